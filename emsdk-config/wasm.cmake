@@ -1,0 +1,35 @@
+# Compile and link settings for WebAssembly targets; included by the top CMakeLists.txt
+# when the wasm tree is configured. The browser page and node tests use the same module.
+
+# Exceptions carry parser errors (file, line, column) out to JS; Debian ships only the
+# JS-based exception runtime (libc++-except), so catching is enabled explicitly.
+set(SHADERX3D_WASM_COMPILE_FLAGS -fexceptions)
+
+# 4 GiB is the wasm32 ceiling; multi-million-atom scenes need well over 2 GiB at peak.
+set(SHADERX3D_WASM_LINK_FLAGS
+  -fexceptions
+  -sDISABLE_EXCEPTION_CATCHING=0
+  -sUSE_WEBGL2=1
+  -sMAX_WEBGL_VERSION=2
+  -sMIN_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1
+  -sINITIAL_MEMORY=64MB
+  -sMAXIMUM_MEMORY=4GB
+  -sMODULARIZE=1
+  -sEXPORT_ES6=1
+  -sEXPORT_NAME=createShaderX3D
+  -sENVIRONMENT=web,worker,node
+  -sFILESYSTEM=0
+  -sSTACK_SIZE=1MB
+  --bind)
+
+# Emscripten's own headers come from its sysroot; GLM is header-only and must be given
+# as a folder that holds only glm (never -I/usr/include, which would shadow the sysroot).
+function(shaderx3d_wasm_glm_include out_var)
+  set(glm_dir "${CMAKE_BINARY_DIR}/deps/glm-only")
+  if(NOT EXISTS "${glm_dir}/glm")
+    file(MAKE_DIRECTORY "${glm_dir}")
+    file(CREATE_LINK /usr/include/glm "${glm_dir}/glm" SYMBOLIC)
+  endif()
+  set(${out_var} "${glm_dir}" PARENT_SCOPE)
+endfunction()

@@ -1,0 +1,30 @@
+# Third-party libraries, as Debian ships them. The wasm tree cannot link Debian's .so,
+# so tinyxml2 is compiled from its Debian source package (.ci/setup fetches it).
+if(EMSCRIPTEN)
+  set(TINYXML2_SOURCE_DIR "${PROJECT_SOURCE_DIR}/build/deps/tinyxml2" CACHE PATH "tinyxml2 source (apt-get source)")
+  if(NOT EXISTS "${TINYXML2_SOURCE_DIR}/tinyxml2.cpp")
+    message(FATAL_ERROR "tinyxml2 source not found in ${TINYXML2_SOURCE_DIR}: run .ci/setup")
+  endif()
+  add_library(tinyxml2 STATIC "${TINYXML2_SOURCE_DIR}/tinyxml2.cpp")
+  target_include_directories(tinyxml2 SYSTEM PUBLIC "${TINYXML2_SOURCE_DIR}")
+  target_compile_options(tinyxml2 PRIVATE ${SHADERX3D_WASM_COMPILE_FLAGS})
+  # zlib comes from Emscripten's ports, which need a writable cache: gzip input is
+  # instead inflated by the browser (DecompressionStream) before it reaches the core.
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+  add_library(tinyxml2 ALIAS PkgConfig::TINYXML2)
+  find_package(ZLIB REQUIRED)
+endif()
+
+add_subdirectory(base)
+add_subdirectory(chem)
+add_subdirectory(slc)
+add_subdirectory(x3d)
+add_subdirectory(render)
+if(EMSCRIPTEN)
+  add_subdirectory(wasm)
+else()
+  add_subdirectory(muse)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,104 @@
+#include "muse/static_files.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <utility>
+
+namespace sx3d::muse {
+namespace fs = std::filesystem;
+
+namespace {
+int hex_value(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+}  // namespace
+
+std::optional<std::string> percent_decode(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '%') {
+      out += text[i];
+      continue;
+    }
+    if (i + 2 >= text.size()) return std::nullopt;
+    int hi = hex_value(text[i + 1]), lo = hex_value(text[i + 2]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    char c = static_cast<char>(hi * 16 + lo);
+    if (c == '\0' || c == '/' || c == '\\') return std::nullopt;
+    out += c;
+    i += 2;
+  }
+  return out;
+}
+
+std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_view target) {
+  // Origin-form only: "/path?query". Absolute-form ("http://host/..."), authority-form
+  // and asterisk-form are not static file requests.
+  if (target.empty() || target.front() != '/') return std::nullopt;
+  target = target.substr(0, std::min(target.find('?'), target.find('#')));
+  auto decoded = percent_decode(target);
+  if (!decoded) return std::nullopt;
+
+  fs::path relative;
+  size_t start = 1;
+  while (start <= decoded->size()) {
+    size_t end = std::min(decoded->find('/', start), decoded->size());
+    std::string_view segment(decoded->data() + start, end - start);
+    start = end + 1;
+    if (segment.empty() || segment == ".") continue;
+    if (segment == ".." || segment.find('\\') != std::string_view::npos ||
+        segment.find(':') != std::string_view::npos)
+      return std::nullopt;
+    relative /= std::string(segment);
+  }
+  fs::path candidate = root / relative;
+  std::error_code ec;
+  if (fs::is_directory(candidate, ec)) candidate /= "index.html";
+  // Follow symlinks and check the real file still lies inside the root.
+  fs::path real = fs::canonical(candidate, ec);
+  if (ec) return std::nullopt;
+  auto [root_end, real_it] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
+  if (root_end != root.end()) return std::nullopt;
+  if (!fs::is_regular_file(real, ec)) return std::nullopt;
+  return real;
+}
+
+std::string_view mime_type_for(const fs::path& file) {
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 22> kTypes{{
+      {".html", "text/html; charset=utf-8"},
+      {".htm", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".json", "application/json"},
+      {".wasm", "application/wasm"},
+      {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".svg", "image/svg+xml"},
+      {".ico", "image/x-icon"},
+      {".txt", "text/plain; charset=utf-8"},
+      {".md", "text/plain; charset=utf-8"},
+      {".x3d", "model/x3d+xml"},
+      {".x3dv", "model/x3d-vrml"},
+      {".wrl", "model/vrml"},
+      {".pdb", "chemical/x-pdb"},
+      {".ent", "chemical/x-pdb"},
+      {".cif", "chemical/x-mmcif"},
+      {".cml", "chemical/x-cml"},
+      {".gz", "application/gzip"},
+      {".xsl", "application/xslt+xml"},
+  }};
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const auto& [e, type] : kTypes)
+    if (e == ext) return type;
+  return "application/octet-stream";
+}
+
+}  // namespace sx3d::muse

@@ -1,0 +1,40 @@
+// The native web server (Boost.Beast): serves the built page from a root folder. The MUSE
+// rooms (WebSocket) join this same server, on the same port.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace sx3d::muse {
+
+struct ServerOptions {
+  std::string host = "127.0.0.1";
+  uint16_t port = 8080;  // 0: any free port (see WebServer::port)
+  std::filesystem::path root;
+  // Static requests carry no body; a small limit keeps a client from holding memory.
+  size_t max_header_bytes = 16 * 1024;
+  size_t max_body_bytes = 64 * 1024;
+};
+
+class WebServer {
+ public:
+  // Binds and listens; throws sx3d::Error when the root or the address is unusable.
+  explicit WebServer(ServerOptions options);
+  ~WebServer();
+  WebServer(const WebServer&) = delete;
+  WebServer& operator=(const WebServer&) = delete;
+
+  uint16_t port() const;
+  // Serves until stop() or until SIGINT/SIGTERM when stop_on_signals is true.
+  void run(bool stop_on_signals);
+  // Safe to call from any thread.
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sx3d::muse

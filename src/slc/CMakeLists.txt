@@ -1,0 +1,1 @@
+shaderx3d_part(sx3d_slc sx3d_base tinyxml2)

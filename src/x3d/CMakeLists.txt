@@ -1,0 +1,1 @@
+shaderx3d_part(sx3d_x3d sx3d_chem sx3d_slc tinyxml2)
