@@ -20,7 +20,7 @@ set(SHADERX3D_WASM_LINK_FLAGS
   -sEXPORT_NAME=createShaderX3D
   -sENVIRONMENT=web,worker,node
   -sFILESYSTEM=0
-  -sSTACK_SIZE=1MB
+  -sTOTAL_STACK=1MB
   --bind)
 
 # Emscripten's own headers come from its sysroot; GLM is header-only and must be given
