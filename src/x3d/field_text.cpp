@@ -1,0 +1,380 @@
+#include "x3d/field_text.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace sx3d::x3d {
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',';
+}
+
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+struct Cursor {
+  const char* begin;
+  const char* p;
+  const char* end;
+  void skip() {
+    while (p < end && is_space(*p)) ++p;
+  }
+  bool done() {
+    skip();
+    return p >= end;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw ValueError(static_cast<size_t>(p - begin), what);
+  }
+  std::string_view word() {
+    const char* s = p;
+    while (p < end && !is_space(*p) && *p != '"') ++p;
+    return {s, static_cast<size_t>(p - s)};
+  }
+};
+
+double read_double(Cursor& c) {
+  double v;
+  const char* q = parse_double(c.p, c.end, v);
+  if (!q) c.fail("expected a number, found '" + std::string(c.word()) + "'");
+  c.p = q;
+  return v;
+}
+
+int32_t read_int(Cursor& c) {
+  int32_t v;
+  const char* q = parse_int32(c.p, c.end, v);
+  if (!q) c.fail("expected an integer, found '" + std::string(c.word()) + "'");
+  c.p = q;
+  return v;
+}
+
+bool read_bool(Cursor& c, Encoding enc) {
+  const char* start = c.p;
+  std::string_view w = c.word();
+  if (w == "true" || w == "TRUE") return true;
+  if (w == "false" || w == "FALSE") return false;
+  c.p = start;
+  c.fail(std::string("expected ") + (enc == Encoding::kXml ? "true or false" : "TRUE or FALSE") +
+         ", found '" + std::string(w) + "'");
+}
+
+std::string read_string(Cursor& c) {
+  if (c.p >= c.end || *c.p != '"') c.fail("expected a string in double quotes");
+  ++c.p;
+  std::string s;
+  while (true) {
+    if (c.p >= c.end) c.fail("string not closed by a double quote");
+    char ch = *c.p++;
+    if (ch == '"') break;
+    if (ch == '\\' && c.p < c.end) ch = *c.p++;
+    s += ch;
+  }
+  return s;
+}
+
+template <class T, class Read>
+void read_all(Cursor& c, std::vector<T>& out, bool multi, int comps, Read read) {
+  while (!c.done()) {
+    out.push_back(read());
+    if (!multi && out.size() > static_cast<size_t>(comps)) c.fail("too many numbers for one value");
+  }
+  if (comps > 0 && out.size() % static_cast<size_t>(comps) != 0)
+    c.fail("expected a multiple of " + std::to_string(comps) + " numbers, found " +
+           std::to_string(out.size()));
+  if (!multi && comps > 0 && out.size() != static_cast<size_t>(comps))
+    c.fail("expected " + std::to_string(comps) + " numbers, found " + std::to_string(out.size()));
+}
+
+}  // namespace
+
+const char* parse_double(const char* p, const char* end, double& out) {
+  const char* s = p;
+  bool negative = false;
+  if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+  uint64_t mantissa = 0;
+  int digits = 0, exponent = 0;
+  bool any = false;
+  while (p < end && *p >= '0' && *p <= '9') {
+    if (digits < 19) {
+      mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+      if (mantissa) ++digits;
+    } else {
+      ++exponent;
+    }
+    ++p;
+    any = true;
+  }
+  if (p < end && *p == '.') {
+    ++p;
+    while (p < end && *p >= '0' && *p <= '9') {
+      if (digits < 19) {
+        mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+        if (mantissa) ++digits;
+        --exponent;
+      }
+      ++p;
+      any = true;
+    }
+  }
+  if (!any) {
+    // inf / nan are not X3D; reject them too.
+    return nullptr;
+  }
+  if (p < end && (*p == 'e' || *p == 'E')) {
+    const char* e = p + 1;
+    bool eneg = false;
+    if (e < end && (*e == '-' || *e == '+')) eneg = *e++ == '-';
+    if (e < end && *e >= '0' && *e <= '9') {
+      int ev = 0;
+      while (e < end && *e >= '0' && *e <= '9') {
+        if (ev < 100000) ev = ev * 10 + (*e - '0');
+        ++e;
+      }
+      exponent += eneg ? -ev : ev;
+      p = e;
+    }
+  }
+  if (p < end && !is_space(*p) && *p != ']' && *p != '"' && *p != '}' && *p != '[' && *p != '#')
+    return nullptr;
+  if (digits <= 15 && exponent >= -22 && exponent <= 22) {
+    double v = static_cast<double>(mantissa);
+    v = exponent < 0 ? v / kPow10[-exponent] : v * kPow10[exponent];
+    out = negative ? -v : v;
+    return p;
+  }
+  // Rare: many digits or a large exponent. strtod needs a terminated copy.
+  char buf[128];
+  size_t n = static_cast<size_t>(p - s);
+  if (n >= sizeof buf) {
+    std::string copy(s, n);
+    out = std::strtod(copy.c_str(), nullptr);
+  } else {
+    std::memcpy(buf, s, n);
+    buf[n] = 0;
+    out = std::strtod(buf, nullptr);
+  }
+  return p;
+}
+
+const char* parse_int32(const char* p, const char* end, int32_t& out) {
+  bool negative = false;
+  if (p < end && (*p == '-' || *p == '+')) negative = *p++ == '-';
+  int64_t v = 0;
+  bool any = false;
+  if (end - p > 2 && p[0] == '0' && (p[1] == 'x' || p[1] == 'X')) {
+    p += 2;
+    while (p < end) {
+      char c = *p;
+      int d = c >= '0' && c <= '9'   ? c - '0'
+              : c >= 'a' && c <= 'f' ? c - 'a' + 10
+              : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                     : -1;
+      if (d < 0) break;
+      v = v * 16 + d;
+      if (v > 0xFFFFFFFFLL) return nullptr;
+      ++p;
+      any = true;
+    }
+    if (!any) return nullptr;
+    // Hex pixels fill all 32 bits.
+    if (p < end && !is_space(*p) && *p != ']' && *p != '}' && *p != '#') return nullptr;
+    out = static_cast<int32_t>(static_cast<uint32_t>(negative ? -v : v));
+    return p;
+  }
+  while (p < end && *p >= '0' && *p <= '9') {
+    v = v * 10 + (*p - '0');
+    if (v > 2147483648LL) return nullptr;
+    ++p;
+    any = true;
+  }
+  if (!any) return nullptr;
+  if (p < end && !is_space(*p) && *p != ']' && *p != '}' && *p != '#') return nullptr;
+  if (negative) v = -v;
+  if (v > 2147483647LL) return nullptr;
+  out = static_cast<int32_t>(v);
+  return p;
+}
+
+Value parse_value(FieldType type, std::string_view text, Encoding enc) {
+  Value v(type);
+  Cursor c{text.data(), text.data(), text.data() + text.size()};
+  bool multi = is_multi(type);
+  int comps = components(type);
+  switch (scalar_kind(type)) {
+    case ScalarKind::kBool:
+      read_all(c, v.as<uint8_t>(), multi, 1, [&] { return uint8_t{read_bool(c, enc)}; });
+      break;
+    case ScalarKind::kInt32:
+      if (type == FieldType::SFImage || type == FieldType::MFImage) {
+        auto& out = v.as<int32_t>();
+        while (!c.done()) {
+          size_t header = out.size();
+          for (int i = 0; i < 3; ++i) {
+            if (c.done()) c.fail("SFImage needs width, height and components");
+            out.push_back(read_int(c));
+          }
+          int64_t pixels = int64_t{out[header]} * out[header + 1];
+          if (out[header] < 0 || out[header + 1] < 0 || out[header + 2] < 0 ||
+              out[header + 2] > 4 || pixels > (int64_t{1} << 28))
+            c.fail("bad SFImage size");
+          for (int64_t i = 0; i < pixels; ++i) {
+            if (c.done()) c.fail("SFImage has fewer pixels than width*height");
+            out.push_back(read_int(c));
+          }
+          if (type == FieldType::SFImage) {
+            if (!c.done()) c.fail("SFImage has more pixels than width*height");
+            break;
+          }
+        }
+        if (type == FieldType::SFImage && out.empty()) out = {0, 0, 0};
+      } else {
+        read_all(c, v.as<int32_t>(), multi, 1, [&] { return read_int(c); });
+      }
+      break;
+    case ScalarKind::kFloat:
+      read_all(c, v.as<float>(), multi, comps, [&] { return static_cast<float>(read_double(c)); });
+      break;
+    case ScalarKind::kDouble:
+      read_all(c, v.as<double>(), multi, comps, [&] { return read_double(c); });
+      break;
+    case ScalarKind::kString: {
+      auto& out = v.as<std::string>();
+      if (!multi) {
+        if (enc == Encoding::kXml) {
+          out.assign(1, std::string(text));
+        } else {
+          c.skip();
+          out.assign(1, read_string(c));
+          if (!c.done()) c.fail("one string expected");
+        }
+        break;
+      }
+      c.skip();
+      // The XML encoding allows a lone unquoted string for a one-string MFString.
+      if (enc == Encoding::kXml && c.p < c.end && *c.p != '"') {
+        std::string_view rest(c.p, static_cast<size_t>(c.end - c.p));
+        while (!rest.empty() && is_space(rest.back()) && rest.back() != ',') rest.remove_suffix(1);
+        out.emplace_back(rest);
+        break;
+      }
+      while (!c.done()) out.push_back(read_string(c));
+      break;
+    }
+    case ScalarKind::kNode:
+      throw std::logic_error("parse_value: node fields are not text");
+    case ScalarKind::kRaw:
+      v.as<std::string>().assign(1, std::string(text));
+      break;
+  }
+  return v;
+}
+
+void append_number(std::string& out, int32_t v) {
+  char buf[16];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+#if defined(__EMSCRIPTEN__)
+// Emscripten's libc++ has no floating-point to_chars: find the shortest %g that reads back.
+template <class T>
+static void append_shortest(std::string& out, T v, int max_digits) {
+  char buf[40];
+  for (int digits = 6; digits <= max_digits; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
+    if (static_cast<T>(std::strtod(buf, nullptr)) == v) break;
+  }
+  out += buf;
+}
+void append_number(std::string& out, float v) {
+  append_shortest(out, v, 9);
+}
+void append_number(std::string& out, double v) {
+  append_shortest(out, v, 17);
+}
+#else
+void append_number(std::string& out, float v) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+void append_number(std::string& out, double v) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+#endif
+
+void append_quoted(std::string& out, std::string_view s) {
+  out += '"';
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  out += '"';
+}
+
+void append_value(std::string& out, const Value& v, Encoding enc) {
+  auto sep = [&](size_t i) {
+    if (i) out += ' ';
+  };
+  switch (scalar_kind(v.type)) {
+    case ScalarKind::kBool: {
+      const auto& d = v.as<uint8_t>();
+      for (size_t i = 0; i < d.size(); ++i) {
+        sep(i);
+        out += enc == Encoding::kXml ? (d[i] ? "true" : "false") : (d[i] ? "TRUE" : "FALSE");
+      }
+      break;
+    }
+    case ScalarKind::kInt32: {
+      const auto& d = v.as<int32_t>();
+      for (size_t i = 0; i < d.size(); ++i) {
+        sep(i);
+        append_number(out, d[i]);
+      }
+      break;
+    }
+    case ScalarKind::kFloat: {
+      const auto& d = v.as<float>();
+      for (size_t i = 0; i < d.size(); ++i) {
+        sep(i);
+        append_number(out, d[i]);
+      }
+      break;
+    }
+    case ScalarKind::kDouble: {
+      const auto& d = v.as<double>();
+      for (size_t i = 0; i < d.size(); ++i) {
+        sep(i);
+        append_number(out, d[i]);
+      }
+      break;
+    }
+    case ScalarKind::kString: {
+      const auto& d = v.as<std::string>();
+      if (!is_multi(v.type) && enc == Encoding::kXml) {
+        if (!d.empty()) out += d[0];
+        break;
+      }
+      for (size_t i = 0; i < d.size(); ++i) {
+        sep(i);
+        append_quoted(out, d[i]);
+      }
+      break;
+    }
+    case ScalarKind::kNode:
+      throw std::logic_error("append_value: node fields are not text");
+    case ScalarKind::kRaw:
+      if (!v.as<std::string>().empty()) out += v.as<std::string>()[0];
+      break;
+  }
+}
+
+}  // namespace sx3d::x3d

@@ -1,0 +1,43 @@
+// Field values as text, in the two encodings: the XML encoding's attribute syntax
+// ("0 1 0", '"a" "b"', true) and the classic VRML encoding's (TRUE, [ "a" "b" ]).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "x3d/scene.h"
+
+namespace sx3d::x3d {
+
+enum class Encoding : uint8_t { kXml, kClassic };
+
+// A bad value; offset is where in the text (bytes) it went wrong, for line:column.
+class ValueError : public std::runtime_error {
+ public:
+  ValueError(size_t offset, const std::string& message)
+      : std::runtime_error(message), offset(offset) {}
+  size_t offset;
+};
+
+// Parses a whole value of a non-node type. For kClassic the text of an MF value is the
+// contents without the brackets. Commas count as white space (both encodings allow them).
+Value parse_value(FieldType type, std::string_view text, Encoding encoding);
+
+// Appends the value's text (no brackets; the classic writer adds them). Node values are
+// not text: they throw std::logic_error.
+void append_value(std::string& out, const Value& value, Encoding encoding);
+
+// Numbers, shortest text that reads back to the same value.
+void append_number(std::string& out, float v);
+void append_number(std::string& out, double v);
+void append_number(std::string& out, int32_t v);
+
+// "a \"b\"" -> "\"a \\\"b\\\"\"": a string in double quotes with \" and \\ escaped.
+void append_quoted(std::string& out, std::string_view s);
+
+// Parses a number starting at p (no leading white space); returns the end or nullptr.
+const char* parse_double(const char* p, const char* end, double& out);
+const char* parse_int32(const char* p, const char* end, int32_t& out);
+
+}  // namespace sx3d::x3d
