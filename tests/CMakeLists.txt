@@ -30,3 +30,11 @@ foreach(dir ${part_dirs})
   gtest_discover_tests(test_${part} TEST_PREFIX "${part}." DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The tree follows .clang-format: every tracked C++ file, checked without rewriting it.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format.clang_format
+           COMMAND sh -c "git ls-files -z -- 'src/*.cpp' 'src/*.h' 'tests/*.cpp' 'tests/*.h' | xargs -0 '${CLANG_FORMAT}' --dry-run -Werror"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+endif()

@@ -43,7 +43,8 @@ std::string gunzip(std::string_view bytes, const std::string& name_for_errors) {
     }
     if (rc != Z_OK) {
       inflateEnd(&zs);
-      throw Error(name_for_errors + ": corrupt gzip data (" + (zs.msg ? zs.msg : "truncated") + ")");
+      throw Error(name_for_errors + ": corrupt gzip data (" + (zs.msg ? zs.msg : "truncated") +
+                  ")");
     }
     if (zs.avail_in == 0 && zs.avail_out != 0) {
       inflateEnd(&zs);

@@ -25,7 +25,8 @@ class Args {
   // Every occurrence of a repeatable option ("--bind a=b --bind c=d").
   std::vector<std::string> options(const std::string& name);
   // An option that must be one of the given values.
-  std::optional<std::string> choice(const std::string& name, const std::vector<std::string>& allowed);
+  std::optional<std::string> choice(const std::string& name,
+                                    const std::vector<std::string>& allowed);
   std::optional<int> integer(const std::string& name, int min, int max);
   // The positional arguments; call after every option was taken. Throws on a leftover
   // "-x" word that no option claimed ("-" alone is a positional: stdin/stdout).

@@ -20,7 +20,8 @@ std::vector<Command>& registry() {
 }
 
 void print_help(std::ostream& out) {
-  out << "shaderx3d " SHADERX3D_VERSION " - molecules to shaded X3D, and shaders between languages\n\n"
+  out << "shaderx3d " SHADERX3D_VERSION
+         " - molecules to shaded X3D, and shaders between languages\n\n"
          "usage: shaderx3d COMMAND [OPTIONS] [ARGS]\n"
          "       shaderx3d COMMAND --help\n\n"
          "commands:\n";
@@ -36,11 +37,14 @@ void print_help(std::ostream& out) {
 
 const std::vector<Command>& commands() {
   auto& all = registry();
-  std::sort(all.begin(), all.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
+  std::sort(all.begin(), all.end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
   return all;
 }
 
-CommandRegistration::CommandRegistration(Command command) { registry().push_back(std::move(command)); }
+CommandRegistration::CommandRegistration(Command command) {
+  registry().push_back(std::move(command));
+}
 
 }  // namespace sx3d::cli
 

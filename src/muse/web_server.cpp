@@ -24,7 +24,7 @@ namespace {
 constexpr auto kIdleTimeout = std::chrono::seconds(30);
 
 http::response<http::string_body> text_response(http::status status, unsigned version,
-                                                 bool keep_alive, std::string text) {
+                                                bool keep_alive, std::string text) {
   http::response<http::string_body> res{status, version};
   res.set(http::field::server, "shaderx3d");
   res.set(http::field::content_type, "text/plain; charset=utf-8");
@@ -48,10 +48,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     parser_->header_limit(static_cast<std::uint32_t>(options_.max_header_bytes));
     parser_->body_limit(options_.max_body_bytes);
     stream_.expires_after(kIdleTimeout);
-    http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, size_t) {
-                       self->on_read(ec);
-                     });
+    http::async_read(
+        stream_, buffer_, *parser_,
+        [self = shared_from_this()](beast::error_code ec, size_t) { self->on_read(ec); });
   }
 
   void on_read(beast::error_code ec) {
@@ -82,8 +81,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     http::file_body::value_type body;
     beast::error_code ec;
     body.open(file->c_str(), beast::file_mode::scan, ec);
-    if (ec)
-      return send(text_response(http::status::not_found, version, keep_alive, "not found\n"));
+    if (ec) return send(text_response(http::status::not_found, version, keep_alive, "not found\n"));
     const auto size = body.size();
     const auto type = mime_type_for(*file);
     if (req.method() == http::verb::head) {
@@ -166,7 +164,9 @@ WebServer::WebServer(ServerOptions options) : impl_(std::make_unique<Impl>()) {
 
 WebServer::~WebServer() = default;
 
-uint16_t WebServer::port() const { return impl_->acceptor.local_endpoint().port(); }
+uint16_t WebServer::port() const {
+  return impl_->acceptor.local_endpoint().port();
+}
 
 void WebServer::run(bool stop_on_signals) {
   asio::signal_set signals(impl_->io);

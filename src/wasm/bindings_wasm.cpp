@@ -7,7 +7,9 @@
 #include "wasm/preview_gl.h"
 
 namespace {
-std::string core_version() { return SHADERX3D_VERSION_STRING; }
+std::string core_version() {
+  return SHADERX3D_VERSION_STRING;
+}
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(shaderx3d) {

@@ -2,15 +2,15 @@
 // `serve` on SIGTERM.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 #include <thread>
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace {
 

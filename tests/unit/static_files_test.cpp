@@ -46,12 +46,27 @@ TEST_F(StaticRoot, ServesFilesInsideTheRoot) {
 }
 
 TEST_F(StaticRoot, RefusesTraversal) {
-  for (const char* target :
-       {"/../secret.txt", "/sub/../../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E/secret.txt",
-        "/sub/%2e%2e/%2e%2e/secret.txt", "/..%2fsecret.txt", "/..%5csecret.txt",
-        "/..\\secret.txt", "/leak.txt", "//etc/passwd", "/etc/passwd", "http://x/index.html",
-        "secret.txt", "*", "", "/%00", "/index.html%00.png", "/%zz", "/%2", "/C:/x",
-        "/missing.html"}) {
+  for (const char* target : {"/../secret.txt",
+                             "/sub/../../secret.txt",
+                             "/%2e%2e/secret.txt",
+                             "/%2E%2E/secret.txt",
+                             "/sub/%2e%2e/%2e%2e/secret.txt",
+                             "/..%2fsecret.txt",
+                             "/..%5csecret.txt",
+                             "/..\\secret.txt",
+                             "/leak.txt",
+                             "//etc/passwd",
+                             "/etc/passwd",
+                             "http://x/index.html",
+                             "secret.txt",
+                             "*",
+                             "",
+                             "/%00",
+                             "/index.html%00.png",
+                             "/%zz",
+                             "/%2",
+                             "/C:/x",
+                             "/missing.html"}) {
     EXPECT_EQ(resolve(target), std::nullopt) << target;
   }
 }

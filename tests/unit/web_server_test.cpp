@@ -71,9 +71,9 @@ TEST_F(LiveServer, ServesPageAndWasmWithTypes) {
 }
 
 TEST_F(LiveServer, RefusesTraversalOnTheWire) {
-  for (const char* target : {"/../secret.txt", "/%2e%2e/secret.txt", "/..%2fsecret.txt",
-                             "/%2e%2e%2fsecret.txt", "/./../secret.txt",
-                             "http://x/../secret.txt", "//../secret.txt"}) {
+  for (const char* target :
+       {"/../secret.txt", "/%2e%2e/secret.txt", "/..%2fsecret.txt", "/%2e%2e%2fsecret.txt",
+        "/./../secret.txt", "http://x/../secret.txt", "//../secret.txt"}) {
     std::string answer = get(target);
     EXPECT_EQ(answer.find("secret"), std::string::npos) << target << "\n" << answer;
     EXPECT_NE(answer.find("HTTP/1.1 404"), std::string::npos) << target << "\n" << answer;
@@ -84,9 +84,10 @@ TEST_F(LiveServer, BoundsRequestSizeAndMethods) {
   std::string huge = "GET / HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(64 * 1024, 'a') +
                      "\r\nConnection: close\r\n\r\n";
   EXPECT_NE(exchange(huge).find("HTTP/1.1 413"), std::string::npos);
-  EXPECT_NE(exchange("POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\nConnection: close\r\n\r\nab")
-                .find("HTTP/1.1 405"),
-            std::string::npos);
+  EXPECT_NE(
+      exchange("POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 2\r\nConnection: close\r\n\r\nab")
+          .find("HTTP/1.1 405"),
+      std::string::npos);
   EXPECT_NE(exchange("NOT HTTP AT ALL\r\n\r\n").find("HTTP/1.1 400"), std::string::npos);
   std::string head = exchange("HEAD /index.html HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
   EXPECT_NE(head.find("Content-Length: 12"), std::string::npos) << head;
