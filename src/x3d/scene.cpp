@@ -142,6 +142,40 @@ size_t Value::count() const {
   return c > 0 ? size() / static_cast<size_t>(c) : size();
 }
 
+Value zero_value(FieldType t) {
+  Value v(t);
+  if (is_multi(t) || t == FieldType::kUnknown) return v;
+  switch (scalar_kind(t)) {
+    case ScalarKind::kBool:
+      v.as<uint8_t>().push_back(0);
+      break;
+    case ScalarKind::kInt32:
+      v.as<int32_t>().assign(t == FieldType::SFImage ? 3 : 1, 0);
+      break;
+    case ScalarKind::kString:
+      v.as<std::string>().emplace_back();
+      break;
+    case ScalarKind::kFloat:
+    case ScalarKind::kDouble: {
+      int n = components(t);
+      std::vector<double> z(static_cast<size_t>(n), 0.0);
+      if (t == FieldType::SFRotation) z[2] = 1;
+      if (n == 9 || n == 16) {
+        int side = n == 9 ? 3 : 4;
+        for (int i = 0; i < side; ++i) z[static_cast<size_t>(i * side + i)] = 1;
+      }
+      if (scalar_kind(t) == ScalarKind::kFloat)
+        v.as<float>().assign(z.begin(), z.end());
+      else
+        v.as<double>() = z;
+      break;
+    }
+    default:
+      break;
+  }
+  return v;
+}
+
 Value make_bool(bool v) {
   Value r(FieldType::SFBool);
   r.as<uint8_t>().push_back(v);

@@ -84,6 +84,10 @@ struct Value {
   size_t count() const;
 };
 
+// The value a field has when an encoding needs one but none was given: zeros for SF numbers
+// (0 0 1 0 for SFRotation, identity for matrices), "" , FALSE, NULL, 0 0 0 for SFImage; MF empty.
+Value zero_value(FieldType type);
+
 // Convenience constructors.
 Value make_bool(bool v);
 Value make_int(int32_t v);
@@ -112,6 +116,7 @@ struct FieldDecl {
   bool has_value = false;
   std::string appinfo;  // XML encoding extras, kept for the round trip
   std::string documentation;
+  std::string unknown_type;  // the type's name when type is kUnknown (a type we do not know)
 };
 
 // <IS><connect nodeField= protoField=/></IS>: the body node's field follows the prototype's.
@@ -165,6 +170,9 @@ struct ProtoDeclare {
   std::vector<Statement> body;   // empty for an ExternProtoDeclare
   bool external = false;         // ExternProtoDeclare
   std::vector<std::string> url;  // ExternProtoDeclare
+  // For an ExternProtoDeclare whose url resolved: the index of the ProtoDeclare read from
+  // there (in Scene::protos, not in any statement list), whose body instances use.
+  int32_t resolved = -1;
   std::string appinfo, documentation;
   int line = 0;
   const FieldDecl* find(std::string_view field) const;

@@ -1,0 +1,355 @@
+#include "x3d/scene_util.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+
+#include "x3d/field_text.h"
+
+namespace sx3d::x3d {
+namespace {
+
+void shift_nodes(Value& v, int32_t by) {
+  if (scalar_kind(v.type) != ScalarKind::kNode) return;
+  for (NodeId& id : v.nodes())
+    if (id != kNoNode) id += by;
+}
+
+void shift_statements(std::vector<Statement>& list, const MergeOffsets& off) {
+  for (Statement& s : list) {
+    if (s.kind == Statement::kNode) s.index += off.nodes;
+    if (s.kind == Statement::kProto) s.index += off.protos;
+    if (s.kind == Statement::kRoute) s.index += off.routes;
+  }
+}
+
+}  // namespace
+
+MergeOffsets merge_scene(Scene& into, Scene other) {
+  MergeOffsets off{static_cast<int32_t>(into.nodes.size()),
+                   static_cast<int32_t>(into.protos.size()),
+                   static_cast<int32_t>(into.routes.size())};
+  for (Node& n : other.nodes) {
+    for (Field& f : n.fields) shift_nodes(f.value, off.nodes);
+    for (FieldDecl& d : n.decls) shift_nodes(d.value, off.nodes);
+    if (n.proto >= 0) n.proto += off.protos;
+    into.nodes.push_back(std::move(n));
+  }
+  for (ProtoDeclare& p : other.protos) {
+    for (FieldDecl& d : p.interface) shift_nodes(d.value, off.nodes);
+    shift_statements(p.body, off);
+    if (p.resolved >= 0) p.resolved += off.protos;
+    into.protos.push_back(std::move(p));
+  }
+  for (Route& r : other.routes) into.routes.push_back(std::move(r));
+  for (std::string& w : other.warnings) into.warnings.push_back(std::move(w));
+  return off;
+}
+
+namespace {
+
+struct Instancer {
+  Scene& scene;
+
+  // Copies node id (a body node) with IS resolved against instance; copies are memoised
+  // so that DEF/USE inside the body stays shared.
+  NodeId copy(NodeId id, NodeId instance, const ProtoDeclare& proto,
+              std::unordered_map<NodeId, NodeId>& done) {
+    if (id == kNoNode) return kNoNode;
+    if (auto it = done.find(id); it != done.end()) return it->second;
+    Node n = scene.node(id);  // copy: scene.nodes may grow below
+    n.is.clear();
+    auto new_id = static_cast<NodeId>(scene.nodes.size());
+    scene.nodes.push_back(Node{});
+    done[id] = new_id;
+    for (Field& f : n.fields)
+      if (scalar_kind(f.value.type) == ScalarKind::kNode)
+        for (NodeId& c : f.value.nodes()) c = copy(c, instance, proto, done);
+    for (const IsConnect& c : scene.node(id).is) {
+      const Node& inst = scene.node(instance);
+      const Field* given = inst.find(c.proto_field);
+      Value v;
+      if (given) {
+        v = given->value;
+      } else if (const FieldDecl* d = proto.find(c.proto_field); d && d->has_value) {
+        v = d->value;
+      } else {
+        continue;
+      }
+      // Node values of the instance are the instance's own nodes: shared, not copied.
+      bool set = false;
+      for (Field& f : n.fields)
+        if (f.name == c.node_field) {
+          f.value = v;
+          set = true;
+        }
+      if (!set) n.fields.push_back({c.node_field, v});
+    }
+    // Nested instances stay instances: the renderer expands them when it meets them.
+    scene.node(new_id) = std::move(n);
+    return new_id;
+  }
+};
+
+const ProtoDeclare* declaration(const Scene& scene, int32_t proto) {
+  if (proto < 0) return nullptr;
+  const ProtoDeclare* p = &scene.protos[static_cast<size_t>(proto)];
+  if (p->external) {
+    if (p->resolved < 0) return nullptr;
+    p = &scene.protos[static_cast<size_t>(p->resolved)];
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<NodeId> instantiate(Scene& scene, NodeId instance) {
+  const Node& inst = scene.node(instance);
+  if (inst.kind != NodeKind::kProtoInstance) return {};
+  const ProtoDeclare* p = declaration(scene, inst.proto);
+  if (!p) return {};
+  ProtoDeclare proto = *p;  // copy: scene.protos does not grow here, but keep it simple
+  Instancer in{scene};
+  std::unordered_map<NodeId, NodeId> done;
+  std::vector<NodeId> roots;
+  for (const Statement& s : proto.body)
+    if (s.kind == Statement::kNode) roots.push_back(in.copy(s.index, instance, proto, done));
+  return roots;
+}
+
+namespace {
+
+class Comparer {
+ public:
+  Comparer(const Scene& a, const Scene& b, const CompareOptions& o) : a_(a), b_(b), o_(o) {}
+
+  std::optional<std::string> scenes() {
+    if (!o_.compare_head) return statements(a_.root, b_.root, "Scene");
+    if (a_.profile != b_.profile) return "profile " + a_.profile + " vs " + b_.profile;
+    {
+      if (a_.meta.size() != b_.meta.size())
+        return "meta count " + std::to_string(a_.meta.size()) + " vs " +
+               std::to_string(b_.meta.size());
+      for (size_t i = 0; i < a_.meta.size(); ++i)
+        if (a_.meta[i].name != b_.meta[i].name || a_.meta[i].content != b_.meta[i].content)
+          return "meta " + a_.meta[i].name + " differs";
+    }
+    if (a_.components.size() != b_.components.size()) return std::string("component count differs");
+    for (size_t i = 0; i < a_.components.size(); ++i)
+      if (a_.components[i].name != b_.components[i].name ||
+          a_.components[i].level != b_.components[i].level)
+        return "component " + a_.components[i].name + " differs";
+    return statements(a_.root, b_.root, "Scene");
+  }
+
+ private:
+  std::optional<std::string> statements(const std::vector<Statement>& x,
+                                        const std::vector<Statement>& y, const std::string& path) {
+    if (x.size() != y.size())
+      return path + ": " + std::to_string(x.size()) + " vs " + std::to_string(y.size()) +
+             " statements";
+    for (size_t i = 0; i < x.size(); ++i) {
+      std::string p = path + "[" + std::to_string(i) + "]";
+      if (x[i].kind != y[i].kind) return p + ": statement kinds differ";
+      std::optional<std::string> d;
+      switch (x[i].kind) {
+        case Statement::kNode:
+          d = node(x[i].index, y[i].index, p);
+          break;
+        case Statement::kProto:
+          d = proto(x[i].index, y[i].index, p);
+          break;
+        case Statement::kRoute: {
+          const Route& r = a_.routes[static_cast<size_t>(x[i].index)];
+          const Route& s = b_.routes[static_cast<size_t>(y[i].index)];
+          if (r.from_node != s.from_node || r.from_field != s.from_field ||
+              r.to_node != s.to_node || r.to_field != s.to_field)
+            d = p + ": ROUTE " + r.from_node + "." + r.from_field + " vs " + s.from_node + "." +
+                s.from_field;
+          break;
+        }
+        case Statement::kImport: {
+          const Import& r = a_.imports[static_cast<size_t>(x[i].index)];
+          const Import& s = b_.imports[static_cast<size_t>(y[i].index)];
+          if (r.inline_def != s.inline_def || r.imported_def != s.imported_def || r.as != s.as)
+            d = p + ": IMPORT differs";
+          break;
+        }
+        case Statement::kExport: {
+          const Export& r = a_.exports[static_cast<size_t>(x[i].index)];
+          const Export& s = b_.exports[static_cast<size_t>(y[i].index)];
+          if (r.local_def != s.local_def || r.as != s.as) d = p + ": EXPORT differs";
+          break;
+        }
+      }
+      if (d) return d;
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> decl(const FieldDecl& x, const FieldDecl& y, const std::string& p) {
+    if (x.name != y.name || x.type != y.type || x.access != y.access)
+      return p + ": field " + x.name + " " + std::string(type_name(x.type)) + " vs " + y.name +
+             " " + std::string(type_name(y.type));
+    // A field given no value has the zero value the classic encoding writes out.
+    bool takes = x.access == AccessType::kInitializeOnly || x.access == AccessType::kInputOutput;
+    if (!takes || scalar_kind(x.type) == ScalarKind::kNode) {
+      if (scalar_kind(x.type) == ScalarKind::kNode)
+        return value(x.value, y.value, p + "/" + x.name);
+      return std::nullopt;
+    }
+    return value(x.has_value ? x.value : zero_value(x.type),
+                 y.has_value ? y.value : zero_value(y.type), p + "/" + x.name);
+  }
+
+  std::optional<std::string> proto(int32_t x, int32_t y, const std::string& path) {
+    const ProtoDeclare& p = a_.protos[static_cast<size_t>(x)];
+    const ProtoDeclare& q = b_.protos[static_cast<size_t>(y)];
+    std::string here = path + "(proto " + p.name + ")";
+    if (p.name != q.name) return here + ": name vs " + q.name;
+    if (p.external != q.external || p.url != q.url) return here + ": extern/url differ";
+    if (p.interface.size() != q.interface.size()) return here + ": interface sizes differ";
+    for (size_t i = 0; i < p.interface.size(); ++i)
+      if (auto d = decl(p.interface[i], q.interface[i], here)) return d;
+    return statements(p.body, q.body, here + "/body");
+  }
+
+  static bool near(double x, double y, double tol) {
+    double scale = std::max({1.0, std::fabs(x), std::fabs(y)});
+    return std::fabs(x - y) <= tol * scale;
+  }
+
+  static std::string text(const Value& v) {
+    std::string s;
+    if (scalar_kind(v.type) == ScalarKind::kNode) return "<nodes>";
+    append_value(s, v, Encoding::kXml);
+    return s.size() > 80 ? s.substr(0, 80) + "..." : s;
+  }
+
+  std::optional<std::string> value(const Value& x, const Value& y, const std::string& p) {
+    if (x.type != y.type) {
+      // Raw text against a typed value: equal when the typed value reads the same way.
+      if (x.type == FieldType::kUnknown || y.type == FieldType::kUnknown) {
+        const Value& raw = x.type == FieldType::kUnknown ? x : y;
+        const Value& typed = x.type == FieldType::kUnknown ? y : x;
+        try {
+          if (scalar_kind(typed.type) != ScalarKind::kNode)
+            return value(parse_value(typed.type, raw.as<std::string>()[0], Encoding::kXml), typed,
+                         p);
+        } catch (const std::exception&) {
+        }
+      }
+      return p + ": types " + std::string(type_name(x.type)) + " vs " +
+             std::string(type_name(y.type));
+    }
+    switch (scalar_kind(x.type)) {
+      case ScalarKind::kFloat: {
+        const auto& u = x.as<float>();
+        const auto& v = y.as<float>();
+        if (u.size() != v.size())
+          return p + ": " + std::to_string(u.size()) + " vs " + std::to_string(v.size()) +
+                 " numbers";
+        for (size_t i = 0; i < u.size(); ++i)
+          if (!near(u[i], v[i], o_.tolerance))
+            return p + ": value " + std::to_string(i) + ": " + std::to_string(u[i]) + " vs " +
+                   std::to_string(v[i]);
+        return std::nullopt;
+      }
+      case ScalarKind::kDouble: {
+        const auto& u = x.as<double>();
+        const auto& v = y.as<double>();
+        if (u.size() != v.size())
+          return p + ": " + std::to_string(u.size()) + " vs " + std::to_string(v.size()) +
+                 " numbers";
+        for (size_t i = 0; i < u.size(); ++i)
+          if (!near(u[i], v[i], o_.tolerance))
+            return p + ": value " + std::to_string(i) + ": " + std::to_string(u[i]) + " vs " +
+                   std::to_string(v[i]);
+        return std::nullopt;
+      }
+      case ScalarKind::kNode: {
+        const auto& u = x.nodes();
+        const auto& v = y.nodes();
+        if (u.size() != v.size())
+          return p + ": " + std::to_string(u.size()) + " vs " + std::to_string(v.size()) + " nodes";
+        for (size_t i = 0; i < u.size(); ++i) {
+          if ((u[i] == kNoNode) != (v[i] == kNoNode)) return p + ": NULL in one only";
+          if (u[i] == kNoNode) continue;
+          if (auto d = node(u[i], v[i], p + "[" + std::to_string(i) + "]")) return d;
+        }
+        return std::nullopt;
+      }
+      default:
+        if (x.data != y.data) return p + ": '" + text(x) + "' vs '" + text(y) + "'";
+        return std::nullopt;
+    }
+  }
+
+  std::optional<std::string> node(NodeId x, NodeId y, const std::string& path) {
+    if (!seen_.insert({x, y}).second) return std::nullopt;
+    const Node& n = a_.node(x);
+    const Node& m = b_.node(y);
+    std::string p = path + "/" + n.type;
+    if (n.type != m.type || n.kind != m.kind) return p + ": node type vs " + m.type;
+    if (o_.compare_def_names && n.def != m.def)
+      return p + ": DEF '" + n.def + "' vs '" + m.def + "'";
+    std::set<std::string> names;
+    for (const Field& f : n.fields) names.insert(f.name);
+    for (const Field& f : m.fields) names.insert(f.name);
+    for (const std::string& name : names) {
+      const Field* f = n.find(name);
+      const Field* g = m.find(name);
+      Value fv, gv;
+      if (f) fv = f->value;
+      if (g) gv = g->value;
+      if (!f || !g) {
+        if (!o_.defaults_equal_absent) return p + ": field " + name + " set in one only";
+        try {
+          if (!f) fv = default_value(a_, n, name);
+          if (!g) gv = default_value(b_, m, name);
+        } catch (const std::exception&) {
+        }
+        if ((!f && fv.type == FieldType::kUnknown) || (!g && gv.type == FieldType::kUnknown))
+          return p + ": field " + name + " set in one only";
+      }
+      if (auto d = value(fv, gv, p + "." + name)) return d;
+    }
+    if (n.decls.size() != m.decls.size()) return p + ": field declaration counts differ";
+    for (size_t i = 0; i < n.decls.size(); ++i)
+      if (auto d = decl(n.decls[i], m.decls[i], p)) return d;
+    auto key = [](const IsConnect& c) { return c.node_field + "=" + c.proto_field; };
+    std::set<std::string> is1, is2;
+    for (const IsConnect& c : n.is) is1.insert(key(c));
+    for (const IsConnect& c : m.is) is2.insert(key(c));
+    if (is1 != is2) return p + ": IS connections differ";
+    return std::nullopt;
+  }
+
+  const Scene& a_;
+  const Scene& b_;
+  const CompareOptions& o_;
+  std::set<std::pair<NodeId, NodeId>> seen_;
+};
+
+}  // namespace
+
+std::optional<std::string> compare_scenes(const Scene& a, const Scene& b,
+                                          const CompareOptions& options) {
+  Comparer c(a, b, options);
+  return c.scenes();
+}
+
+SceneStats stats(const Scene& scene) {
+  SceneStats s;
+  s.nodes = scene.nodes.size();
+  s.protos = scene.protos.size();
+  s.routes = scene.routes.size();
+  for (const Node& n : scene.nodes) {
+    if (n.kind == NodeKind::kProtoInstance) ++s.instances;
+    if (n.kind == NodeKind::kUnknown) ++s.unknown_nodes;
+  }
+  return s;
+}
+
+}  // namespace sx3d::x3d

@@ -1,0 +1,47 @@
+// Operations on whole scenes: merging one into another, expanding prototype instances for
+// a renderer, and the canonical comparison the round-trip and XSLT tests use.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "x3d/scene.h"
+
+namespace sx3d::x3d {
+
+struct MergeOffsets {
+  int32_t nodes = 0, protos = 0, routes = 0;
+};
+
+// Appends other's nodes, prototypes and routes to into (ids shifted by the offsets
+// returned); other's root statements are not added to into's root.
+MergeOffsets merge_scene(Scene& into, Scene other);
+
+// Expands a ProtoInstance: copies its prototype's body (recursively expanding nested
+// instances), applies IS connections with the instance's field values or the interface
+// defaults, and returns the new body root nodes (the first one is the instance's node type;
+// the rest are only for their side effects, as X3D says). Extern prototypes use their
+// resolved declaration. Returns {} for an instance of an unknown prototype.
+std::vector<NodeId> instantiate(Scene& scene, NodeId instance);
+
+struct CompareOptions {
+  double tolerance = 1e-4;  // absolute, and relative for large values
+  bool compare_def_names = true;
+  bool compare_head = true;           // profile, components, meta (VRML97 has none of them)
+  bool defaults_equal_absent = true;  // a field set to its default equals the field left out
+};
+
+// Nullopt when the scenes are the same (same statements, node types, fields and values within
+// the tolerance, same DAG shape), else a description of the first difference with its path
+// ("Scene/Transform[2]/children/Shape: field radius 1 vs 1.5").
+std::optional<std::string> compare_scenes(const Scene& a, const Scene& b,
+                                          const CompareOptions& options = {});
+
+// Counts for tests and reports.
+struct SceneStats {
+  size_t nodes = 0, protos = 0, routes = 0, instances = 0, unknown_nodes = 0;
+};
+SceneStats stats(const Scene& scene);
+
+}  // namespace sx3d::x3d

@@ -1,0 +1,34 @@
+// The classic VRML encoding: X3D's (.x3dv, "#X3D V3.3 utf8") and VRML97's (.wrl,
+// "#VRML V2.0 utf8"), read into the same scene model as the XML encoding.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "x3d/scene.h"
+#include "x3d/x3d_xml.h"
+
+namespace sx3d::x3d {
+
+// True when the bytes start with "#VRML" or "#X3D" (after a UTF-8 byte order mark).
+bool looks_like_classic(std::string_view bytes);
+
+// Reads .x3dv and VRML97 .wrl (PROTO, EXTERNPROTO, DEF/USE, ROUTE, IS, Script fields, the
+// BS Contact shader nodes). VRML97 names are mapped to X3D ones (LOD level -> children,
+// Switch choice -> children). Throws sx3d::ParseError with line:column. VRML 1.0 is refused.
+Scene read_vrml(std::string_view bytes, const ReadOptions& options = {});
+
+// "#X3D V4.0 utf8" with PROFILE, COMPONENT, UNIT and META statements.
+std::string write_x3dv(const Scene& scene);
+
+struct Vrml97Options {
+  // Write Appearance + ComposedShader as the BS Contact nodes the dissertation used
+  // (ShaderAppearance, VertexShader, FragmentShader); otherwise they stay X3D nodes.
+  bool bs_contact_shaders = false;
+};
+
+// "#VRML V2.0 utf8". X3D-only nodes are written as they are (VRML97 browsers that know
+// them, like BS Contact for shaders, read them); head meta become comments.
+std::string write_vrml97(const Scene& scene, const Vrml97Options& options = {});
+
+}  // namespace sx3d::x3d

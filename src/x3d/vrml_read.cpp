@@ -1,0 +1,721 @@
+// Classic VRML encoding reader: a small hand-written lexer over the bytes (no copies of the
+// number lists) and a recursive descent parser that fills the scene model.
+#include <algorithm>
+#include <cstring>
+#include <unordered_map>
+
+#include "base/error.h"
+#include "x3d/field_text.h"
+#include "x3d/scene_util.h"
+#include "x3d/vrml.h"
+
+namespace sx3d::x3d {
+
+bool looks_like_classic(std::string_view b) {
+  if (b.substr(0, 3) == "\xEF\xBB\xBF") b.remove_prefix(3);
+  return b.substr(0, 5) == "#VRML" || b.substr(0, 4) == "#X3D";
+}
+
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',';
+}
+bool is_word_char(char c) {
+  return static_cast<unsigned char>(c) > 0x20 && c != '"' && c != '#' && c != '\'' && c != ',' &&
+         c != '[' && c != ']' && c != '\\' && c != '{' && c != '}';
+}
+
+class VrmlReader {
+ public:
+  VrmlReader(Scene& scene, std::string_view src, const ReadOptions& opt)
+      : scene_(scene), src_(src), opt_(opt), p_(0) {
+    line_starts_.push_back(0);
+    for (size_t i = 0; i < src.size(); ++i)
+      if (src[i] == '\n') line_starts_.push_back(i + 1);
+    defs_.emplace_back();
+  }
+
+  void read() {
+    if (src_.substr(0, 3) == "\xEF\xBB\xBF") p_ = 3;
+    size_t eol = src_.find('\n', p_);
+    std::string_view header = src_.substr(p_, eol == std::string_view::npos ? eol : eol - p_);
+    if (header.substr(0, 10) == "#VRML V1.0")
+      fail(p_, "VRML 1.0 is not supported (only VRML97 '#VRML V2.0 utf8' and X3D classic)");
+    if (header.substr(0, 10) == "#VRML V2.0") {
+      vrml97_ = true;
+      scene_.version = "3.0";
+      scene_.profile = "Immersive";
+    } else if (header.substr(0, 6) == "#X3D V") {
+      std::string_view v = header.substr(6);
+      size_t sp = v.find_first_of(" \t\r");
+      scene_.version = std::string(v.substr(0, sp));
+      scene_.profile = "";
+    } else {
+      fail(p_, "expected a '#VRML V2.0 utf8' or '#X3D V4.0 utf8' header line");
+    }
+    p_ = eol == std::string_view::npos ? src_.size() : eol;
+    if (!vrml97_) read_x3d_header();
+    read_statements(scene_.root, /*until_brace=*/false);
+  }
+
+ private:
+  [[noreturn]] void fail(size_t off, const std::string& msg) const {
+    throw ParseError(at(off), msg);
+  }
+
+  SourceLocation at(size_t off) const {
+    auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), off);
+    size_t line = static_cast<size_t>(it - line_starts_.begin());
+    return {opt_.name, static_cast<int>(line), static_cast<int>(off - line_starts_[line - 1] + 1)};
+  }
+
+  void warn(size_t off, const std::string& what) {
+    scene_.warnings.push_back(format_location(at(off)) + what);
+  }
+
+  void skip() {
+    while (p_ < src_.size()) {
+      char c = src_[p_];
+      if (is_space(c)) {
+        ++p_;
+      } else if (c == '#') {
+        while (p_ < src_.size() && src_[p_] != '\n') ++p_;
+      } else {
+        break;
+      }
+    }
+  }
+
+  bool at_end() {
+    skip();
+    return p_ >= src_.size();
+  }
+
+  char peek() {
+    skip();
+    return p_ < src_.size() ? src_[p_] : '\0';
+  }
+
+  // A word token (identifier, number, keyword); empty when the next token is not one.
+  std::string_view peek_word() {
+    skip();
+    size_t q = p_;
+    while (q < src_.size() && is_word_char(src_[q])) ++q;
+    return src_.substr(p_, q - p_);
+  }
+
+  std::string_view word(const char* what) {
+    std::string_view w = peek_word();
+    if (w.empty()) fail(p_, std::string("expected ") + what + found());
+    p_ += w.size();
+    return w;
+  }
+
+  std::string found() {
+    skip();
+    if (p_ >= src_.size()) return ", found the end of the file";
+    std::string_view w = peek_word();
+    if (w.empty()) return std::string(", found '") + src_[p_] + "'";
+    return ", found '" + std::string(w.substr(0, 40)) + "'";
+  }
+
+  void expect(char c) {
+    if (peek() != c) fail(p_, std::string("expected '") + c + "'" + found());
+    ++p_;
+  }
+
+  std::string string_token() {
+    skip();
+    if (p_ >= src_.size() || src_[p_] != '"')
+      fail(p_, "expected a string in double quotes" + found());
+    size_t start = p_++;
+    std::string s;
+    while (true) {
+      if (p_ >= src_.size()) fail(start, "string not closed by a double quote");
+      char c = src_[p_++];
+      if (c == '"') break;
+      if (c == '\\' && p_ < src_.size()) c = src_[p_++];
+      s += c;
+    }
+    return s;
+  }
+
+  void read_x3d_header() {
+    while (true) {
+      std::string_view w = peek_word();
+      if (w == "PROFILE") {
+        p_ += w.size();
+        scene_.profile = std::string(word("a profile name"));
+      } else if (w == "COMPONENT") {
+        p_ += w.size();
+        size_t at_off = p_;
+        std::string_view c = word("a component name:level");
+        Component comp;
+        size_t colon = c.find(':');
+        comp.name = std::string(c.substr(0, colon));
+        if (colon == std::string_view::npos) {
+          // "COMPONENT Shaders : 1" with spaces
+          if (peek() == ':') {
+            ++p_;
+            c = word("a component level");
+            colon = std::string_view::npos;
+            comp.level = parse_level(c, at_off);
+          }
+        } else {
+          std::string_view lvl = c.substr(colon + 1);
+          if (lvl.empty()) lvl = word("a component level");
+          comp.level = parse_level(lvl, at_off);
+        }
+        scene_.components.push_back(comp);
+      } else if (w == "UNIT") {
+        p_ += w.size();
+        Unit u;
+        u.category = std::string(word("a unit category"));
+        u.name = std::string(word("a unit name"));
+        size_t off = p_;
+        std::string_view f = word("a conversion factor");
+        if (!parse_double(f.data(), f.data() + f.size(), u.conversion_factor))
+          fail(off, "bad conversion factor");
+        scene_.units.push_back(u);
+      } else if (w == "META") {
+        p_ += w.size();
+        Meta m;
+        m.name = string_token();
+        m.content = string_token();
+        scene_.meta.push_back(std::move(m));
+      } else {
+        break;
+      }
+    }
+  }
+
+  int parse_level(std::string_view s, size_t off) {
+    int32_t v;
+    if (!parse_int32(s.data(), s.data() + s.size(), v)) fail(off, "bad component level");
+    return v;
+  }
+
+  void read_statements(std::vector<Statement>& out, bool until_brace) {
+    while (true) {
+      if (at_end()) {
+        if (until_brace) fail(p_, "expected '}' to close the PROTO body");
+        return;
+      }
+      if (until_brace && peek() == '}') return;
+      if (read_statement_keyword(out)) continue;
+      // ROUTE and PROTO statements inside node bodies belong to this statement list:
+      // prototypes before the node (they are used in it), routes after it.
+      pending_.emplace_back();
+      NodeId id = read_node_or_null(false);
+      std::vector<Statement> inner = std::move(pending_.back());
+      pending_.pop_back();
+      for (const Statement& s : inner)
+        if (s.kind == Statement::kProto) out.push_back(s);
+      out.push_back({Statement::kNode, id});
+      for (const Statement& s : inner)
+        if (s.kind != Statement::kProto) out.push_back(s);
+    }
+  }
+
+  // PROTO, EXTERNPROTO, ROUTE, IMPORT, EXPORT; false when the next token is none of them.
+  bool read_statement_keyword(std::vector<Statement>& out) {
+    std::string_view w = peek_word();
+    if (w == "PROTO" || w == "EXTERNPROTO") {
+      out.push_back({Statement::kProto, read_proto()});
+    } else if (w == "ROUTE") {
+      size_t off = p_;
+      p_ += w.size();
+      Route r;
+      split_dotted(word("nodeName.eventName"), off, r.from_node, r.from_field);
+      if (word("TO") != "TO") fail(off, "ROUTE needs TO");
+      split_dotted(word("nodeName.eventName"), off, r.to_node, r.to_field);
+      for (const std::string* d : {&r.from_node, &r.to_node})
+        if (!defs_.back().count(*d) && !imported(*d))
+          warn(off, "ROUTE names '" + *d + "', which no DEF before it defines");
+      scene_.routes.push_back(std::move(r));
+      out.push_back({Statement::kRoute, static_cast<int32_t>(scene_.routes.size() - 1)});
+    } else if (w == "IMPORT") {
+      size_t off = p_;
+      p_ += w.size();
+      Import i;
+      split_dotted(word("inline.exportedName"), off, i.inline_def, i.imported_def);
+      if (peek_word() == "AS") {
+        p_ += 2;
+        i.as = std::string(word("a name"));
+      }
+      scene_.imports.push_back(std::move(i));
+      out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
+    } else if (w == "EXPORT") {
+      p_ += w.size();
+      Export e;
+      e.local_def = std::string(word("a DEF name"));
+      if (peek_word() == "AS") {
+        p_ += 2;
+        e.as = std::string(word("a name"));
+      }
+      scene_.exports.push_back(std::move(e));
+      out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  bool imported(const std::string& name) const {
+    for (const Import& i : scene_.imports)
+      if ((i.as.empty() ? i.imported_def : i.as) == name) return true;
+    return false;
+  }
+
+  void split_dotted(std::string_view w, size_t off, std::string& a, std::string& b) {
+    size_t dot = w.find('.');
+    if (dot == std::string_view::npos || dot == 0 || dot + 1 == w.size())
+      fail(off, "expected name.field, found '" + std::string(w) + "'");
+    a = std::string(w.substr(0, dot));
+    b = std::string(w.substr(dot + 1));
+  }
+
+  FieldType read_type(std::string* unknown) {
+    size_t off = p_;
+    std::string_view t = word("a field type");
+    auto ft = parse_type_name(t);
+    if (!ft) {
+      warn(off, "field of unknown type '" + std::string(t) + "' kept");
+      *unknown = std::string(t);
+      return FieldType::kUnknown;
+    }
+    return *ft;
+  }
+
+  // An interface declaration after its access keyword: type name [value].
+  FieldDecl read_decl(AccessType access, bool with_value, bool external) {
+    FieldDecl d;
+    d.access = access;
+    d.type = read_type(&d.unknown_type);
+    d.name = std::string(word("a field name"));
+    bool takes_value =
+        with_value && !external &&
+        (access == AccessType::kInitializeOnly || access == AccessType::kInputOutput);
+    if (takes_value) {
+      d.value = read_value(d.type);
+      d.has_value = true;
+    } else {
+      d.value = Value(d.type);
+    }
+    return d;
+  }
+
+  int32_t read_proto() {
+    size_t off = p_;
+    bool external = word("PROTO") == "EXTERNPROTO";
+    ProtoDeclare p;
+    p.name = std::string(word("a prototype name"));
+    p.line = at(off).line;
+    p.external = external;
+    expect('[');
+    while (peek() != ']') {
+      size_t aoff = p_;
+      std::string_view a = word("an interface declaration");
+      auto access = parse_access_name(a);
+      if (!access)
+        fail(aoff,
+             "expected field, exposedField, eventIn or eventOut, found '" + std::string(a) + "'");
+      p.interface.push_back(read_decl(*access, true, external));
+    }
+    ++p_;
+    if (external) {
+      size_t uoff = p_;
+      p.url = read_value(FieldType::MFString).as<std::string>();
+      p.resolved = resolve_extern(p, uoff);
+      scene_.protos.push_back(std::move(p));
+      return static_cast<int32_t>(scene_.protos.size() - 1);
+    }
+    scene_.protos.push_back(p);
+    auto index = static_cast<int32_t>(scene_.protos.size() - 1);
+    expect('{');
+    defs_.emplace_back();
+    std::vector<Statement> body;
+    read_statements(body, true);
+    ++p_;
+    defs_.pop_back();
+    scene_.protos[static_cast<size_t>(index)].body = std::move(body);
+    return index;
+  }
+
+  int32_t resolve_extern(const ProtoDeclare& p, size_t off) {
+    std::string tried;
+    for (const std::string& url : p.url) {
+      size_t hash = url.find('#');
+      std::string file = url.substr(0, hash);
+      std::string wanted = hash == std::string::npos ? "" : url.substr(hash + 1);
+      if (!tried.empty()) tried += ", ";
+      tried += url;
+      if (file.empty() || !opt_.resolve || opt_.max_extern_depth <= 0) continue;
+      if (file.find("://") != std::string::npos && file.rfind("file://", 0) != 0) continue;
+      std::optional<std::string> bytes = opt_.resolve(file);
+      if (!bytes) continue;
+      ReadOptions sub = opt_;
+      sub.name = file;
+      sub.max_extern_depth = opt_.max_extern_depth - 1;
+      Scene other = looks_like_classic(*bytes) ? read_vrml(*bytes, sub) : read_x3d_xml(*bytes, sub);
+      int found = -1;
+      for (const Statement& s : other.root)
+        if (s.kind == Statement::kProto && !other.protos[static_cast<size_t>(s.index)].external &&
+            (wanted.empty() || other.protos[static_cast<size_t>(s.index)].name == wanted)) {
+          found = s.index;
+          if (wanted.empty()) break;
+        }
+      if (found < 0) continue;
+      MergeOffsets o = merge_scene(scene_, std::move(other));
+      return found + o.protos;
+    }
+    fail(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried + ")");
+  }
+
+  // Values ------------------------------------------------------------------------------
+
+  // The text of a non-node value: for MF the bracket contents or one value.
+  Value read_value(FieldType type) {
+    if (scalar_kind(type) == ScalarKind::kNode) return read_node_value(type);
+    if (type == FieldType::kUnknown) {
+      size_t off;
+      return read_raw_or_nodes(off);
+    }
+    skip();
+    size_t start = p_;
+    if (is_multi(type)) {
+      if (peek() == '[') {
+        ++p_;
+        size_t begin = p_;
+        size_t end = scan_to_bracket(start);
+        p_ = end + 1;
+        return parse_span(type, begin, end);
+      }
+      // One value without brackets.
+      size_t end = scan_single(single_of(type), start);
+      p_ = end;
+      return parse_span(type, start, end);
+    }
+    size_t end = scan_single(type, start);
+    p_ = end;
+    return parse_span(type, start, end);
+  }
+
+  Value parse_span(FieldType type, size_t begin, size_t end) {
+    std::string_view text = src_.substr(begin, end - begin);
+    bool has_comment = text.find('#') != std::string_view::npos;
+    try {
+      if (!has_comment) return parse_value(type, text, Encoding::kClassic);
+      // Comments inside a value: blank them out (keeping offsets) before parsing.
+      std::string copy(text);
+      bool in_string = false;
+      for (size_t i = 0; i < copy.size(); ++i) {
+        if (copy[i] == '"' && (i == 0 || copy[i - 1] != '\\')) in_string = !in_string;
+        if (!in_string && copy[i] == '#')
+          for (; i < copy.size() && copy[i] != '\n'; ++i) copy[i] = ' ';
+      }
+      return parse_value(type, copy, Encoding::kClassic);
+    } catch (const ValueError& e) {
+      fail(begin + e.offset, std::string(type_name(type)) + ": " + e.what());
+    }
+  }
+
+  size_t scan_to_bracket(size_t open) {
+    size_t q = p_;
+    while (q < src_.size()) {
+      char c = src_[q];
+      if (c == ']') return q;
+      if (c == '"') {
+        ++q;
+        while (q < src_.size() && src_[q] != '"') q += src_[q] == '\\' ? 2 : 1;
+        if (q >= src_.size()) fail(open, "string not closed by a double quote");
+      } else if (c == '#') {
+        while (q < src_.size() && src_[q] != '\n') ++q;
+        continue;
+      } else if (c == '[' || c == '{' || c == '}') {
+        fail(q, std::string("unexpected '") + c + "' in a value list");
+      }
+      ++q;
+    }
+    fail(open, "'[' not closed by ']'");
+  }
+
+  // The end of one SF value starting at p_.
+  size_t scan_single(FieldType type, size_t start) {
+    size_t q = p_;
+    if (scalar_kind(type) == ScalarKind::kString) {
+      if (q >= src_.size() || src_[q] != '"')
+        fail(q, "expected a string in double quotes" + found());
+      ++q;
+      while (q < src_.size() && src_[q] != '"') q += src_[q] == '\\' ? 2 : 1;
+      if (q >= src_.size()) fail(start, "string not closed by a double quote");
+      return q + 1;
+    }
+    int n = components(type);
+    if (type == FieldType::SFImage) {
+      // width height components, then width*height pixels
+      int64_t count = 3;
+      for (int64_t i = 0; i < count; ++i) {
+        q = skip_at(q);
+        size_t w0 = q;
+        while (q < src_.size() && is_word_char(src_[q])) ++q;
+        if (q == w0) fail(q, "SFImage needs width*height pixels");
+        if (i < 2) {
+          int32_t v = 0;
+          parse_int32(src_.data() + w0, src_.data() + q, v);
+          if (i == 0) count = v;
+          if (i == 1) count = 3 + count * v;
+          if (count > (int64_t{1} << 28) || count < 0) fail(w0, "bad SFImage size");
+        }
+      }
+      return q;
+    }
+    for (int i = 0; i < n; ++i) {
+      q = skip_at(q);
+      size_t w0 = q;
+      while (q < src_.size() && is_word_char(src_[q])) ++q;
+      if (q == w0)
+        fail(q, "expected " + std::to_string(n) + " numbers for " + std::string(type_name(type)));
+    }
+    return q;
+  }
+
+  size_t skip_at(size_t q) {
+    while (q < src_.size()) {
+      if (is_space(src_[q])) {
+        ++q;
+      } else if (src_[q] == '#') {
+        while (q < src_.size() && src_[q] != '\n') ++q;
+      } else {
+        break;
+      }
+    }
+    return q;
+  }
+
+  Value read_node_value(FieldType type) {
+    Value v(type);
+    if (type == FieldType::SFNode) {
+      v.nodes()[0] = read_node_or_null(true);
+      return v;
+    }
+    if (peek() == '[') {
+      ++p_;
+      while (peek() != ']') {
+        if (at_end()) fail(p_, "'[' not closed by ']'");
+        NodeId id = read_node_or_null(true);
+        if (id != kNoNode) v.nodes().push_back(id);
+      }
+      ++p_;
+    } else {
+      NodeId id = read_node_or_null(true);
+      if (id != kNoNode) v.nodes().push_back(id);
+    }
+    return v;
+  }
+
+  // Raw text of a field of an unknown node: a bracket list or a run of plain values.
+  Value read_raw_or_nodes(size_t& kind_offset) {
+    skip();
+    kind_offset = p_;
+    if (peek() == '[') {
+      size_t save = p_;
+      ++p_;
+      std::string_view w = peek_word();
+      bool nodes = w == "DEF" || w == "USE" || looks_like_node_start();
+      p_ = save;
+      if (nodes || (peek_after_bracket() == ']')) {
+        if (nodes) return read_node_value(FieldType::MFNode);
+      }
+      ++p_;
+      size_t begin = p_;
+      size_t end = scan_to_bracket(save);
+      p_ = end + 1;
+      return make_raw("[" + std::string(src_.substr(begin, end - begin)) + "]");
+    }
+    std::string_view w = peek_word();
+    if (w == "DEF" || w == "USE" || w == "NULL" || looks_like_node_start())
+      return read_node_value(FieldType::SFNode);
+    size_t begin = p_;
+    while (true) {
+      skip();
+      if (p_ >= src_.size()) break;
+      char c = src_[p_];
+      if (c == '"') {
+        string_token();
+        continue;
+      }
+      std::string_view v = peek_word();
+      if (v.empty()) break;
+      bool plain = v == "TRUE" || v == "FALSE" || v == "true" || v == "false" ||
+                   (v[0] >= '0' && v[0] <= '9') || v[0] == '-' || v[0] == '+' || v[0] == '.';
+      if (!plain) break;
+      p_ += v.size();
+    }
+    if (p_ == begin) fail(p_, "expected a field value" + found());
+    std::string_view text = src_.substr(begin, p_ - begin);
+    while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
+    return make_raw(std::string(text));
+  }
+
+  char peek_after_bracket() {
+    size_t save = p_;
+    ++p_;
+    char c = peek();
+    p_ = save;
+    return c;
+  }
+
+  // An identifier followed by '{'.
+  bool looks_like_node_start() {
+    size_t save = p_;
+    std::string_view w = peek_word();
+    bool yes = false;
+    if (!w.empty() && !(w[0] >= '0' && w[0] <= '9') && w[0] != '-' && w[0] != '.') {
+      p_ += w.size();
+      yes = peek() == '{';
+    }
+    p_ = save;
+    return yes;
+  }
+
+  // Nodes -------------------------------------------------------------------------------
+
+  NodeId read_node_or_null(bool allow_null) {
+    size_t off = p_;
+    std::string_view w = word("a node");
+    if (w == "NULL") {
+      if (!allow_null) fail(off, "NULL is not a node statement");
+      return kNoNode;
+    }
+    if (w == "USE") {
+      size_t noff = p_;
+      std::string name(word("a DEF name"));
+      auto it = defs_.back().find(name);
+      if (it == defs_.back().end()) fail(noff, "USE '" + name + "' names no DEF before it");
+      return it->second;
+    }
+    std::string def;
+    if (w == "DEF") {
+      def = std::string(word("a DEF name"));
+      off = p_;
+      skip();
+      off = p_;
+      w = word("a node type");
+    }
+    return read_node_body(w, std::move(def), off);
+  }
+
+  NodeId read_node_body(std::string_view type, std::string def, size_t off) {
+    std::string type_name_x3d(type);
+    NodeId id;
+    int proto = scene_.find_proto(type);
+    if (proto >= 0) {
+      id = scene_.add_node("", def);
+      Node& n = scene_.node(id);
+      n.type = type_name_x3d;
+      n.kind = NodeKind::kProtoInstance;
+      n.spec = -1;
+      n.proto = proto;
+    } else {
+      id = scene_.add_node(type, def);
+      if (scene_.node(id).kind == NodeKind::kUnknown)
+        warn(off, "unknown node " + type_name_x3d + " kept");
+    }
+    {
+      SourceLocation w = at(off);
+      Node& n = scene_.node(id);
+      n.line = w.line;
+      n.column = w.column;
+    }
+    if (!def.empty()) defs_.back()[def] = id;
+    expect('{');
+    while (true) {
+      if (at_end()) fail(off, "'{' of " + type_name_x3d + " not closed by '}'");
+      if (peek() == '}') {
+        ++p_;
+        break;
+      }
+      // Statements allowed inside node bodies (VRML97 and X3D).
+      std::string_view w = peek_word();
+      if ((w == "ROUTE" || w == "PROTO" || w == "EXTERNPROTO") && !pending_.empty()) {
+        read_statement_keyword(pending_.back());
+        continue;
+      }
+      size_t foff = p_;
+      std::string_view fname = word("a field name");
+      if (auto access = parse_access_name(fname)) {
+        // An interface declaration of a Script / shader node (or a BS Contact shader).
+        FieldDecl d = read_decl(*access, false, false);
+        if (peek_word() == "IS") {
+          p_ += 2;
+          scene_.node(id).is.push_back({d.name, std::string(word("a prototype field"))});
+          d.value = Value(d.type);
+        } else if (d.access == AccessType::kInitializeOnly ||
+                   d.access == AccessType::kInputOutput) {
+          d.value = read_value(d.type);
+          d.has_value = true;
+        }
+        scene_.node(id).decls.push_back(std::move(d));
+        continue;
+      }
+      std::string field(fname);
+      if (peek_word() == "IS") {
+        p_ += 2;
+        scene_.node(id).is.push_back(
+            {x3d_field_name(id, field), std::string(word("a prototype field"))});
+        continue;
+      }
+      field = x3d_field_name(id, field);
+      FieldType t = field_type(scene_, scene_.node(id), field);
+      if (t == FieldType::kUnknown) {
+        if (scene_.node(id).kind != NodeKind::kUnknown)
+          warn(foff, "unknown field '" + field + "' of " + type_name_x3d + " kept");
+        size_t koff;
+        Value v = read_raw_or_nodes(koff);
+        scene_.node(id).fields.push_back({field, std::move(v)});
+        continue;
+      }
+      Value v = read_value(t);
+      Node& n = scene_.node(id);
+      if (Field* f = n.find(field)) {
+        warn(foff, "field '" + field + "' set twice; the last value kept");
+        f->value = std::move(v);
+      } else {
+        n.fields.push_back({std::move(field), std::move(v)});
+      }
+    }
+    return id;
+  }
+
+  // VRML97 names that X3D renamed.
+  std::string x3d_field_name(NodeId id, const std::string& field) const {
+    const Node& n = scene_.node(id);
+    if (n.kind != NodeKind::kBuiltin) return field;
+    if (n.type == "LOD" && field == "level") return "children";
+    if (n.type == "Switch" && field == "choice") return "children";
+    return field;
+  }
+
+  Scene& scene_;
+  std::string_view src_;
+  const ReadOptions& opt_;
+  size_t p_;
+  bool vrml97_ = false;
+  std::vector<size_t> line_starts_;
+  std::vector<std::unordered_map<std::string, NodeId>> defs_;
+  // Routes and prototypes met inside node bodies, per statement list being read.
+  std::vector<std::vector<Statement>> pending_;
+};
+
+}  // namespace
+
+Scene read_vrml(std::string_view bytes, const ReadOptions& options) {
+  Scene scene;
+  VrmlReader reader(scene, bytes, options);
+  reader.read();
+  return scene;
+}
+
+}  // namespace sx3d::x3d

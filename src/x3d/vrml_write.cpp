@@ -1,0 +1,314 @@
+#include "x3d/field_text.h"
+#include "x3d/vrml.h"
+
+namespace sx3d::x3d {
+namespace {
+
+class ClassicWriter {
+ public:
+  ClassicWriter(const Scene& s, bool vrml97, bool bs_contact)
+      : s_(s), vrml97_(vrml97), bs_(bs_contact) {
+    written_.assign(s.nodes.size(), 0);
+    refs_.assign(s.nodes.size(), 0);
+    auto count_value = [&](const Value& v) {
+      if (scalar_kind(v.type) == ScalarKind::kNode)
+        for (NodeId id : v.nodes())
+          if (id != kNoNode) ++refs_[static_cast<size_t>(id)];
+    };
+    for (const Node& n : s.nodes) {
+      for (const Field& f : n.fields) count_value(f.value);
+      for (const FieldDecl& d : n.decls) count_value(d.value);
+    }
+    for (const ProtoDeclare& p : s.protos) {
+      for (const FieldDecl& d : p.interface) count_value(d.value);
+      for (const Statement& st : p.body)
+        if (st.kind == Statement::kNode) ++refs_[static_cast<size_t>(st.index)];
+    }
+    for (const Statement& st : s.root)
+      if (st.kind == Statement::kNode) ++refs_[static_cast<size_t>(st.index)];
+  }
+
+  std::string write() {
+    out_.reserve(s_.nodes.size() * 64 + 1024);
+    if (vrml97_) {
+      out_ += "#VRML V2.0 utf8\n";
+      for (const Meta& m : s_.meta) {
+        out_ += "# meta ";
+        out_ += m.name;
+        out_ += ": ";
+        for (char c : m.content) out_ += c == '\n' ? ' ' : c;
+        out_ += '\n';
+      }
+    } else {
+      out_ += "#X3D V";
+      out_ += s_.version.empty() ? std::string("4.0") : s_.version;
+      out_ += " utf8\n";
+      out_ += "PROFILE ";
+      out_ += s_.profile.empty() ? std::string("Full") : s_.profile;
+      out_ += '\n';
+      for (const Component& c : s_.components)
+        out_ += "COMPONENT " + c.name + ":" + std::to_string(c.level) + "\n";
+      for (const Unit& u : s_.units) {
+        out_ += "UNIT " + u.category + " " + u.name + " ";
+        append_number(out_, u.conversion_factor);
+        out_ += '\n';
+      }
+      for (const Meta& m : s_.meta) {
+        out_ += "META ";
+        append_quoted(out_, m.name);
+        out_ += ' ';
+        append_quoted(out_, m.content);
+        out_ += '\n';
+      }
+    }
+    out_ += '\n';
+    statements(s_.root, 0);
+    return std::move(out_);
+  }
+
+ private:
+  void line(int depth) {
+    out_ += '\n';
+    out_.append(static_cast<size_t>(depth * 2), ' ');
+  }
+
+  std::string_view access(AccessType a) const {
+    return vrml97_ ? vrml97_access_name(a) : access_name(a);
+  }
+
+  std::string def_name(NodeId id) const {
+    const Node& n = s_.node(id);
+    if (!n.def.empty()) return n.def;
+    std::string name(1, '_');
+    name += std::to_string(id);
+    return name;
+  }
+
+  void statements(const std::vector<Statement>& list, int depth) {
+    for (const Statement& st : list) {
+      switch (st.kind) {
+        case Statement::kNode:
+          line(depth);
+          node(st.index, depth);
+          break;
+        case Statement::kProto:
+          proto(s_.protos[static_cast<size_t>(st.index)], depth);
+          break;
+        case Statement::kRoute: {
+          const Route& r = s_.routes[static_cast<size_t>(st.index)];
+          line(depth);
+          out_ +=
+              "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." + r.to_field;
+          break;
+        }
+        case Statement::kImport: {
+          const Import& i = s_.imports[static_cast<size_t>(st.index)];
+          line(depth);
+          out_ += "IMPORT " + i.inline_def + "." + i.imported_def;
+          if (!i.as.empty()) out_ += " AS " + i.as;
+          break;
+        }
+        case Statement::kExport: {
+          const Export& e = s_.exports[static_cast<size_t>(st.index)];
+          line(depth);
+          out_ += "EXPORT " + e.local_def;
+          if (!e.as.empty()) out_ += " AS " + e.as;
+          break;
+        }
+      }
+    }
+    if (depth == 0) out_ += '\n';
+  }
+
+  void value(const Value& v, int depth) {
+    ScalarKind k = scalar_kind(v.type);
+    if (k == ScalarKind::kNode) {
+      if (v.type == FieldType::SFNode) {
+        NodeId id = v.nodes().empty() ? kNoNode : v.nodes()[0];
+        if (id == kNoNode)
+          out_ += "NULL";
+        else
+          node(id, depth);
+        return;
+      }
+      out_ += '[';
+      for (NodeId c : v.nodes()) {
+        if (c == kNoNode) continue;
+        line(depth + 1);
+        node(c, depth + 1);
+      }
+      line(depth);
+      out_ += ']';
+      return;
+    }
+    if (k == ScalarKind::kRaw || !is_multi(v.type)) {
+      append_value(out_, v, Encoding::kClassic);
+      return;
+    }
+    out_ += "[ ";
+    append_value(out_, v, Encoding::kClassic);
+    out_ += " ]";
+  }
+
+  void decl(const FieldDecl& d, int depth, bool with_value, const std::vector<IsConnect>* is) {
+    line(depth);
+    out_ += access(d.access);
+    out_ += ' ';
+    out_ += d.type == FieldType::kUnknown ? std::string_view(d.unknown_type) : type_name(d.type);
+    out_ += ' ';
+    out_ += d.name;
+    if (is)
+      for (const IsConnect& c : *is)
+        if (c.node_field == d.name) {
+          out_ += " IS " + c.proto_field;
+          return;
+        }
+    bool takes = d.access == AccessType::kInitializeOnly || d.access == AccessType::kInputOutput;
+    if (with_value && takes) {
+      out_ += ' ';
+      if (d.has_value || scalar_kind(d.type) == ScalarKind::kNode)
+        value(d.value, depth);
+      else
+        value(zero_value(d.type), depth);  // classic interface fields need a value
+    }
+  }
+
+  void proto(const ProtoDeclare& p, int depth) {
+    line(depth);
+    out_ += p.external ? "EXTERNPROTO " : "PROTO ";
+    out_ += p.name;
+    out_ += " [";
+    for (const FieldDecl& d : p.interface) decl(d, depth + 1, !p.external, nullptr);
+    line(depth);
+    out_ += ']';
+    if (p.external) {
+      out_ += ' ';
+      value(make_strings(p.url), depth);
+      return;
+    }
+    out_ += " {";
+    statements(p.body, depth + 1);
+    line(depth);
+    out_ += '}';
+  }
+
+  std::string_view classic_field_name(const Node& n, const std::string& f) const {
+    if (vrml97_ && n.kind == NodeKind::kBuiltin) {
+      if (n.type == "LOD" && f == "children") return "level";
+      if (n.type == "Switch" && f == "children") return "choice";
+    }
+    return f;
+  }
+
+  static const Node* shader_of(const Scene& s, const Node& appearance) {
+    const Field* f = appearance.find("shaders");
+    if (!f || scalar_kind(f->value.type) != ScalarKind::kNode) return nullptr;
+    for (NodeId id : f->value.nodes())
+      if (id != kNoNode && s.node(id).type == "ComposedShader") return &s.node(id);
+    return nullptr;
+  }
+
+  void node(NodeId id, int depth) {
+    const Node& n = s_.node(id);
+    if (written_[static_cast<size_t>(id)]) {
+      out_ += "USE ";
+      out_ += def_name(id);
+      return;
+    }
+    written_[static_cast<size_t>(id)] = 1;
+    if (!n.def.empty() || refs_[static_cast<size_t>(id)] > 1) {
+      out_ += "DEF ";
+      out_ += def_name(id);
+      out_ += ' ';
+    }
+    if (bs_ && n.type == "Appearance" && shader_of(s_, n)) {
+      bs_appearance(n, *shader_of(s_, n), depth);
+      return;
+    }
+    out_ += n.type;
+    out_ += " {";
+    body(n, depth, {});
+    line(depth);
+    out_ += '}';
+  }
+
+  void body(const Node& n, int depth, std::string_view skip_field) {
+    for (const FieldDecl& d : n.decls) decl(d, depth + 1, true, &n.is);
+    for (const IsConnect& c : n.is) {
+      bool declared = false;
+      for (const FieldDecl& d : n.decls) declared |= d.name == c.node_field;
+      if (declared) continue;
+      line(depth + 1);
+      out_ += classic_field_name(n, c.node_field);
+      out_ += " IS " + c.proto_field;
+    }
+    for (const Field& f : n.fields) {
+      if (f.name == skip_field) continue;
+      if (f.name == "class" || f.name == "id" || f.name == "style") continue;  // XML only
+      bool connected = false;
+      for (const IsConnect& c : n.is) connected |= c.node_field == f.name;
+      if (connected) continue;
+      line(depth + 1);
+      out_ += classic_field_name(n, f.name);
+      out_ += ' ';
+      value(f.value, depth + 1);
+    }
+  }
+
+  // BS Contact: Appearance { material M shaders ComposedShader {fields, parts} } becomes
+  // ShaderAppearance { material M vertexShader VertexShader {...} fragmentShader ... }.
+  void bs_appearance(const Node& appearance, const Node& shader, int depth) {
+    out_ += "ShaderAppearance {";
+    body(appearance, depth, "shaders");
+    const Field* parts = shader.find("parts");
+    for (const char* stage : {"VERTEX", "FRAGMENT"}) {
+      bool vertex = stage[0] == 'V';
+      line(depth + 1);
+      out_ += vertex ? "vertexShader VertexShader {" : "fragmentShader FragmentShader {";
+      // The uniforms go with both stages: each program reads the ones it declares.
+      for (const FieldDecl& d : shader.decls) decl(d, depth + 2, true, &shader.is);
+      std::vector<std::string> urls;
+      if (parts && scalar_kind(parts->value.type) == ScalarKind::kNode)
+        for (NodeId pid : parts->value.nodes()) {
+          if (pid == kNoNode) continue;
+          const Node& part = s_.node(pid);
+          const Field* type = part.find("type");
+          std::string t = type && type->value.type == FieldType::SFString
+                              ? type->value.as<std::string>()[0]
+                              : std::string("VERTEX");
+          if (t != stage) continue;
+          if (const Field* u = part.find("url"); u && u->value.type == FieldType::MFString)
+            for (const std::string& s : u->value.as<std::string>()) urls.push_back(s);
+          if (const Field* c = part.find("sourceCode"); c && c->value.type == FieldType::SFString)
+            urls.push_back(
+                std::string(vertex ? "data:x-shader/x-vertex," : "data:x-shader/x-fragment,") +
+                c->value.as<std::string>()[0]);
+        }
+      line(depth + 2);
+      out_ += "url ";
+      value(make_strings(urls), depth + 2);
+      line(depth + 1);
+      out_ += '}';
+    }
+    line(depth);
+    out_ += '}';
+  }
+
+  const Scene& s_;
+  bool vrml97_, bs_;
+  std::string out_;
+  std::vector<uint8_t> written_;
+  std::vector<uint32_t> refs_;
+};
+
+}  // namespace
+
+std::string write_x3dv(const Scene& scene) {
+  return ClassicWriter(scene, false, false).write();
+}
+
+std::string write_vrml97(const Scene& scene, const Vrml97Options& options) {
+  return ClassicWriter(scene, true, options.bs_contact_shaders).write();
+}
+
+}  // namespace sx3d::x3d

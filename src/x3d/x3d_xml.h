@@ -1,0 +1,39 @@
+// The X3D XML encoding (.x3d): reading into the scene model and writing it back.
+// Bytes in, data out (no file access): external prototypes are resolved through a callback.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "x3d/scene.h"
+
+namespace sx3d::x3d {
+
+// Returns the bytes at url (relative URLs are relative to the file being read), or nullopt
+// when it does not resolve locally. The CLI gives one that reads files; the page none.
+using UrlResolver = std::function<std::optional<std::string>(const std::string& url)>;
+
+struct ReadOptions {
+  std::string name;     // for error messages: "1CRN.x3d"
+  UrlResolver resolve;  // for ExternProtoDeclare and EXTERNPROTO; empty: none resolves
+  int max_extern_depth = 8;
+};
+
+// Throws sx3d::ParseError ("name:line:column: what") for malformed XML, a root that is not
+// <X3D>, bad field values, USE of an unknown DEF, and ExternProtoDeclare whose url does not
+// resolve. Unknown nodes and fields are kept, with a warning in Scene::warnings.
+Scene read_x3d_xml(std::string_view bytes, const ReadOptions& options = {});
+
+struct XmlWriteOptions {
+  bool doctype = true;  // <!DOCTYPE X3D ...> for versions 3.0 to 4.0
+  int indent = 2;       // spaces per level; 0 writes no line breaks between elements
+};
+
+// The X3D XML text. Fields are written as attributes, node fields as child elements
+// (containerField only where it is not the child's default), DEF at the first use in
+// document order and USE after.
+std::string write_x3d_xml(const Scene& scene, const XmlWriteOptions& options = {});
+
+}  // namespace sx3d::x3d

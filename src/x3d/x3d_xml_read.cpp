@@ -1,0 +1,532 @@
+// X3D XML encoding reader on tinyxml2. tinyxml2 gives line numbers; columns are found by
+// looking for the element or attribute in the source line, so messages point at the spot.
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cstring>
+#include <unordered_map>
+
+#include "base/error.h"
+#include "x3d/field_text.h"
+#include "x3d/scene_util.h"
+#include "x3d/vrml.h"
+#include "x3d/x3d_xml.h"
+
+namespace sx3d::x3d {
+namespace {
+
+using tinyxml2::XMLAttribute;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+bool is_blank(const char* s) {
+  for (; s && *s; ++s)
+    if (*s != ' ' && *s != '\t' && *s != '\n' && *s != '\r') return false;
+  return true;
+}
+
+class XmlReader {
+ public:
+  XmlReader(Scene& scene, std::string_view src, const ReadOptions& opt)
+      : scene_(scene), src_(src), opt_(opt) {
+    line_starts_.push_back(0);
+    for (size_t i = 0; i < src.size(); ++i)
+      if (src[i] == '\n') line_starts_.push_back(i + 1);
+    defs_.emplace_back();
+  }
+
+  void read() {
+    // tinyxml2 needs a terminated buffer; the document keeps its own copy anyway.
+    std::string text(src_);
+    tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+      int line = doc.ErrorLineNum();
+      std::string msg = doc.ErrorStr();
+      // "Error=XML_ERROR_PARSING_TEXT ErrorID=8 (0x8) Line number=3: XMLElement name=Foo"
+      throw ParseError({opt_.name, line, line > 0 ? 1 : 0}, "malformed XML: " + msg);
+    }
+    XMLElement* x3d = doc.RootElement();
+    if (!x3d) throw ParseError({opt_.name, 1, 1}, "no root element");
+    if (std::strcmp(x3d->Name(), "X3D") != 0)
+      throw ParseError(where(x3d),
+                       std::string("root element is <") + x3d->Name() + ">, expected <X3D>");
+    const char* v = x3d->Attribute("version");
+    scene_.version = v ? v : "";
+    const char* p = x3d->Attribute("profile");
+    scene_.profile = p ? p : "";
+    for (XMLElement* e = x3d->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      std::string_view name = e->Name();
+      if (name == "head") {
+        read_head(e);
+      } else if (name == "Scene") {
+        read_statements(e, scene_.root);
+      } else {
+        throw ParseError(where(e), "unexpected <" + std::string(name) +
+                                       "> in <X3D>, expected <head> or <Scene>");
+      }
+    }
+  }
+
+ private:
+  SourceLocation at_offset(size_t off) const {
+    auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), off);
+    size_t line = static_cast<size_t>(it - line_starts_.begin());
+    return {opt_.name, static_cast<int>(line), static_cast<int>(off - line_starts_[line - 1] + 1)};
+  }
+
+  // Offset of "<Name" on the element's line (or after), else the line start.
+  size_t element_offset(const XMLElement* e) const {
+    int line = e->GetLineNum();
+    if (line <= 0 || static_cast<size_t>(line) > line_starts_.size()) return 0;
+    size_t start = line_starts_[static_cast<size_t>(line) - 1];
+    std::string needle = std::string("<") + e->Name();
+    size_t pos = src_.find(needle, start);
+    return pos == std::string_view::npos ? start : pos;
+  }
+
+  SourceLocation where(const XMLElement* e) const {
+    if (e->GetLineNum() <= 0) return {opt_.name, 0, 0};
+    return at_offset(element_offset(e));
+  }
+
+  // Where the value of attribute attr starts, plus offset characters into it.
+  SourceLocation where(const XMLElement* e, std::string_view attr, size_t offset = 0) const {
+    size_t pos = element_offset(e);
+    size_t end = src_.find('>', pos);
+    while (true) {
+      pos = src_.find(attr, pos);
+      if (pos == std::string_view::npos || pos > end) return where(e);
+      size_t q = pos + attr.size();
+      while (q < src_.size() &&
+             (src_[q] == ' ' || src_[q] == '\t' || src_[q] == '\n' || src_[q] == '\r'))
+        ++q;
+      bool boundary = pos > 0 && (src_[pos - 1] == ' ' || src_[pos - 1] == '\t' ||
+                                  src_[pos - 1] == '\n' || src_[pos - 1] == '\r');
+      if (boundary && q < src_.size() && src_[q] == '=') {
+        ++q;
+        while (q < src_.size() && src_[q] != '"' && src_[q] != '\'') ++q;
+        return at_offset(std::min(q + 1 + offset, src_.size()));
+      }
+      pos += attr.size();
+    }
+  }
+
+  void warn(const SourceLocation& w, const std::string& what) {
+    scene_.warnings.push_back(format_location(w) + what);
+  }
+
+  Value parse_attr(const XMLElement* e, const char* attr, FieldType type, const char* text) {
+    try {
+      return parse_value(type, text, Encoding::kXml);
+    } catch (const ValueError& err) {
+      throw ParseError(where(e, attr, err.offset),
+                       std::string(type_name(type)) + " field '" + attr + "': " + err.what());
+    }
+  }
+
+  void read_head(XMLElement* head) {
+    for (XMLElement* e = head->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      std::string_view name = e->Name();
+      if (name == "component") {
+        Component c;
+        c.name = attr_or(e, "name", "");
+        c.level = e->IntAttribute("level", 1);
+        scene_.components.push_back(c);
+      } else if (name == "unit") {
+        Unit u;
+        u.category = attr_or(e, "category", "");
+        u.name = attr_or(e, "name", "");
+        u.conversion_factor = e->DoubleAttribute("conversionFactor", 1.0);
+        scene_.units.push_back(u);
+      } else if (name == "meta") {
+        Meta m;
+        for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+          std::string_view an = a->Name();
+          if (an == "name")
+            m.name = a->Value();
+          else if (an == "content")
+            m.content = a->Value();
+          else
+            m.other.emplace_back(a->Name(), a->Value());
+        }
+        scene_.meta.push_back(std::move(m));
+      } else {
+        throw ParseError(where(e), "unexpected <" + std::string(name) +
+                                       "> in <head>, expected component, unit or meta");
+      }
+    }
+  }
+
+  static std::string attr_or(const XMLElement* e, const char* name, const char* fallback) {
+    const char* v = e->Attribute(name);
+    return v ? v : fallback;
+  }
+
+  const char* required(const XMLElement* e, const char* name) {
+    const char* v = e->Attribute(name);
+    if (!v)
+      throw ParseError(where(e),
+                       std::string("<") + e->Name() + "> needs a '" + name + "' attribute");
+    return v;
+  }
+
+  void read_statements(XMLElement* parent, std::vector<Statement>& out) {
+    for (XMLElement* e = parent->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      std::string_view name = e->Name();
+      if (name == "ProtoDeclare" || name == "ExternProtoDeclare") {
+        out.push_back({Statement::kProto, read_proto(e)});
+      } else if (name == "ROUTE") {
+        read_route(e, out);
+      } else if (name == "IMPORT") {
+        scene_.imports.push_back(
+            {required(e, "inlineDEF"), required(e, "importedDEF"), attr_or(e, "AS", "")});
+        out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
+      } else if (name == "EXPORT") {
+        scene_.exports.push_back({required(e, "localDEF"), attr_or(e, "AS", "")});
+        out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
+      } else {
+        // Prototypes declared inside the node go before it, routes after it.
+        pending_.emplace_back();
+        NodeId id = read_node(e);
+        std::vector<Statement> inner = std::move(pending_.back());
+        pending_.pop_back();
+        for (const Statement& s : inner)
+          if (s.kind == Statement::kProto) out.push_back(s);
+        out.push_back({Statement::kNode, id});
+        for (const Statement& s : inner)
+          if (s.kind != Statement::kProto) out.push_back(s);
+      }
+    }
+  }
+
+  void read_route(XMLElement* e, std::vector<Statement>& out) {
+    Route r{required(e, "fromNode"), required(e, "fromField"), required(e, "toNode"),
+            required(e, "toField")};
+    for (const std::string* d : {&r.from_node, &r.to_node})
+      if (!find_def(*d) && !imported(*d))
+        warn(where(e), "ROUTE names '" + *d + "', which no DEF before it defines");
+    scene_.routes.push_back(std::move(r));
+    out.push_back({Statement::kRoute, static_cast<int32_t>(scene_.routes.size() - 1)});
+  }
+
+  bool imported(const std::string& name) const {
+    for (const Import& i : scene_.imports)
+      if ((i.as.empty() ? i.imported_def : i.as) == name) return true;
+    return false;
+  }
+
+  const NodeId* find_def(const std::string& name) const {
+    auto it = defs_.back().find(name);
+    return it == defs_.back().end() ? nullptr : &it->second;
+  }
+
+  FieldDecl read_field_decl(XMLElement* e) {
+    FieldDecl d;
+    d.name = required(e, "name");
+    const char* type = required(e, "type");
+    auto t = parse_type_name(type);
+    if (!t) {
+      warn(where(e, "type"),
+           std::string("field '") + d.name + "' of unknown type '" + type + "' kept");
+      d.type = FieldType::kUnknown;
+      d.unknown_type = type;
+    } else {
+      d.type = *t;
+    }
+    const char* access = e->Attribute("accessType");
+    if (access) {
+      auto a = parse_access_name(access);
+      if (!a)
+        throw ParseError(where(e, "accessType"),
+                         std::string("unknown accessType '") + access + "'");
+      d.access = *a;
+    } else {
+      d.access = AccessType::kInitializeOnly;
+    }
+    d.appinfo = attr_or(e, "appinfo", "");
+    d.documentation = attr_or(e, "documentation", "");
+    read_value_content(e, d.type, d.value, d.has_value);
+    return d;
+  }
+
+  // The value of a <field> or <fieldValue>: a value attribute or child nodes.
+  void read_value_content(XMLElement* e, FieldType type, Value& value, bool& has_value) {
+    if (scalar_kind(type) == ScalarKind::kNode) {
+      value = Value(type);
+      for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (std::strcmp(c->Name(), "IS") == 0) continue;
+        NodeId child = read_node(c);
+        if (type == FieldType::SFNode)
+          value.nodes()[0] = child;
+        else
+          value.nodes().push_back(child);
+        has_value = true;
+      }
+      if (const char* v = e->Attribute("value"); v && std::strcmp(v, "NULL") == 0) has_value = true;
+      if (type == FieldType::MFNode) has_value = true;
+      return;
+    }
+    if (const char* v = e->Attribute("value")) {
+      value = parse_attr(e, "value", type, v);
+      has_value = true;
+    } else {
+      value = Value(type);
+    }
+  }
+
+  int32_t read_proto(XMLElement* e) {
+    ProtoDeclare p;
+    p.name = required(e, "name");
+    p.line = e->GetLineNum();
+    p.appinfo = attr_or(e, "appinfo", "");
+    p.documentation = attr_or(e, "documentation", "");
+    bool external = std::strcmp(e->Name(), "ExternProtoDeclare") == 0;
+    p.external = external;
+    if (external) {
+      p.url = parse_attr(e, "url", FieldType::MFString, required(e, "url")).as<std::string>();
+      for (XMLElement* f = e->FirstChildElement("field"); f; f = f->NextSiblingElement("field"))
+        p.interface.push_back(read_field_decl(f));
+      p.resolved = resolve_extern(p, where(e, "url"));
+      scene_.protos.push_back(std::move(p));
+      return static_cast<int32_t>(scene_.protos.size() - 1);
+    }
+    if (XMLElement* iface = e->FirstChildElement("ProtoInterface")) {
+      for (XMLElement* f = iface->FirstChildElement(); f; f = f->NextSiblingElement()) {
+        if (std::strcmp(f->Name(), "field") != 0)
+          throw ParseError(where(f), std::string("unexpected <") + f->Name() +
+                                         "> in <ProtoInterface>, expected <field>");
+        p.interface.push_back(read_field_decl(f));
+      }
+    }
+    // The prototype is known inside its own body (for nested instances after it).
+    scene_.protos.push_back(p);
+    auto index = static_cast<int32_t>(scene_.protos.size() - 1);
+    if (XMLElement* body = e->FirstChildElement("ProtoBody")) {
+      defs_.emplace_back();  // DEF names inside a body are its own
+      std::vector<Statement> statements;
+      read_statements(body, statements);
+      defs_.pop_back();
+      scene_.protos[static_cast<size_t>(index)].body = std::move(statements);
+    } else {
+      throw ParseError(where(e), "<ProtoDeclare name='" + p.name + "'> has no <ProtoBody>");
+    }
+    return index;
+  }
+
+  int32_t resolve_extern(const ProtoDeclare& p, const SourceLocation& w) {
+    std::string tried;
+    for (const std::string& url : p.url) {
+      size_t hash = url.find('#');
+      std::string file = url.substr(0, hash);
+      std::string wanted = hash == std::string::npos ? "" : url.substr(hash + 1);
+      if (!tried.empty()) tried += ", ";
+      tried += url;
+      if (file.empty() || !opt_.resolve || opt_.max_extern_depth <= 0) continue;
+      if (file.find("://") != std::string::npos && file.rfind("file://", 0) != 0) continue;
+      std::optional<std::string> bytes = opt_.resolve(file);
+      if (!bytes) continue;
+      ReadOptions sub = opt_;
+      sub.name = file;
+      sub.max_extern_depth = opt_.max_extern_depth - 1;
+      Scene other = looks_like_classic(*bytes) ? read_vrml(*bytes, sub) : read_x3d_xml(*bytes, sub);
+      int found = -1;
+      for (const Statement& s : other.root)
+        if (s.kind == Statement::kProto && !other.protos[static_cast<size_t>(s.index)].external &&
+            (wanted.empty() || other.protos[static_cast<size_t>(s.index)].name == wanted)) {
+          found = s.index;
+          if (wanted.empty()) break;
+        }
+      if (found < 0) continue;
+      MergeOffsets off = merge_scene(scene_, std::move(other));
+      return found + off.protos;
+    }
+    throw ParseError(w, "ExternProtoDeclare '" + p.name + "': none of its urls resolves locally (" +
+                            tried + ")");
+  }
+
+  NodeId read_node(XMLElement* e) {
+    std::string_view name = e->Name();
+    if (const char* use = e->Attribute("USE")) {
+      const NodeId* id = find_def(use);
+      if (!id)
+        throw ParseError(where(e, "USE"), std::string("USE '") + use + "' names no DEF before it");
+      if (e->FirstChildElement()) warn(where(e), "a USE node's children are ignored");
+      return *id;
+    }
+    if (name == "IS" || name == "field" || name == "fieldValue" || name == "connect" ||
+        name == "ProtoInterface" || name == "ProtoBody")
+      throw ParseError(where(e), "<" + std::string(name) + "> is not allowed here");
+    NodeId id;
+    if (name == "ProtoInstance") {
+      const char* pname = required(e, "name");
+      id = scene_.add_node("", attr_or(e, "DEF", ""));
+      Node& n = scene_.node(id);
+      n.type = pname;
+      n.kind = NodeKind::kProtoInstance;
+      n.spec = -1;
+      n.proto = scene_.find_proto(pname);
+      if (n.proto < 0)
+        warn(where(e), std::string("ProtoInstance of undeclared prototype '") + pname + "' kept");
+    } else {
+      id = scene_.add_node(name, attr_or(e, "DEF", ""));
+      if (scene_.node(id).kind == NodeKind::kUnknown)
+        warn(where(e), "unknown node " + std::string(name) + " kept");
+    }
+    {
+      Node& n = scene_.node(id);
+      n.line = e->GetLineNum();
+      n.column = where(e).column;
+      if (!n.def.empty()) defs_.back()[n.def] = id;
+    }
+    bool instance = scene_.node(id).kind == NodeKind::kProtoInstance;
+    for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      std::string_view an = a->Name();
+      if (an == "DEF" || an == "containerField" || (instance && an == "name")) continue;
+      if (an.find(':') != std::string_view::npos) continue;  // xmlns / xsd attributes
+      Node& n = scene_.node(id);
+      FieldType t = field_type(scene_, n, an);
+      if (an == "class" || an == "id" || an == "style") t = FieldType::SFString;
+      if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode) {
+        if (n.kind != NodeKind::kUnknown && t == FieldType::kUnknown)
+          warn(where(e, a->Name()),
+               "unknown field '" + std::string(an) + "' of " + n.type + " kept");
+        if (t != FieldType::kUnknown && std::strcmp(a->Value(), "NULL") == 0) continue;
+        scene_.node(id).fields.push_back({std::string(an), make_raw(a->Value())});
+        continue;
+      }
+      Value v = parse_attr(e, a->Name(), t, a->Value());
+      scene_.node(id).fields.push_back({std::string(an), std::move(v)});
+    }
+    std::string source;
+    bool has_source = false;
+    for (XMLNode* c = e->FirstChild(); c; c = c->NextSibling()) {
+      if (tinyxml2::XMLText* text = c->ToText()) {
+        if (!text->CData() && is_blank(text->Value())) continue;
+        source += text->Value();
+        has_source = true;
+        continue;
+      }
+      XMLElement* ce = c->ToElement();
+      if (!ce) continue;
+      std::string_view cn = ce->Name();
+      if ((cn == "ROUTE" || cn == "ProtoDeclare" || cn == "ExternProtoDeclare") &&
+          !pending_.empty()) {
+        // Statements inside a node (allowed by X3D): they join the enclosing statement list.
+        XMLElement* next = ce;
+        std::vector<Statement>& list = pending_.back();
+        if (cn == "ROUTE") {
+          read_route(next, list);
+        } else {
+          list.push_back({Statement::kProto, read_proto(next)});
+        }
+        continue;
+      }
+      if (cn == "fieldValue" && !instance) {
+        // Not X3D, but some old parser tests set node fields this way: value or text.
+        std::string fname = required(ce, "name");
+        warn(where(ce),
+             "<fieldValue> inside " + scene_.node(id).type + " read as field '" + fname + "'");
+        FieldType t = field_type(scene_, scene_.node(id), fname);
+        const char* v = ce->Attribute("value");
+        if (!v) v = ce->GetText();
+        if (!v) v = "";
+        if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode)
+          scene_.node(id).fields.push_back({fname, make_raw(v)});
+        else
+          scene_.node(id).fields.push_back({fname, parse_attr(ce, "value", t, v)});
+        continue;
+      }
+      if (cn == "IS") {
+        for (XMLElement* k = ce->FirstChildElement(); k; k = k->NextSiblingElement()) {
+          if (std::strcmp(k->Name(), "connect") != 0)
+            throw ParseError(where(k), std::string("unexpected <") + k->Name() + "> in <IS>");
+          scene_.node(id).is.push_back({required(k, "nodeField"), required(k, "protoField")});
+        }
+      } else if (cn == "field") {
+        FieldDecl d = read_field_decl(ce);
+        scene_.node(id).decls.push_back(std::move(d));
+      } else if (cn == "fieldValue" && instance) {
+        std::string fname = required(ce, "name");
+        FieldType t = field_type(scene_, scene_.node(id), fname);
+        if (t == FieldType::kUnknown) {
+          if (scene_.node(id).proto >= 0)
+            warn(where(ce), "fieldValue '" + fname + "' is not in prototype " +
+                                scene_.node(id).type + "'s interface; kept");
+          if (const char* v = ce->Attribute("value")) {
+            scene_.node(id).fields.push_back({fname, make_raw(v)});
+          } else {
+            Value nodes(FieldType::MFNode);
+            bool has = false;
+            read_value_content(ce, FieldType::MFNode, nodes, has);
+            scene_.node(id).fields.push_back({fname, std::move(nodes)});
+          }
+          continue;
+        }
+        Value v;
+        bool has = false;
+        read_value_content(ce, t, v, has);
+        scene_.node(id).fields.push_back({fname, std::move(v)});
+      } else {
+        NodeId child = read_node(ce);
+        std::string container = attr_or(ce, "containerField", "");
+        if (container.empty()) container = default_container_field(scene_, scene_.node(child));
+        Node& n = scene_.node(id);
+        if (instance && container == "children" &&
+            scene_.node(child).type.rfind("Metadata", 0) == 0)
+          container = "metadata";
+        FieldType t = field_type(scene_, n, container);
+        if (scalar_kind(t) != ScalarKind::kNode) {
+          if (n.kind != NodeKind::kUnknown)
+            warn(where(ce), "<" + std::string(cn) + "> in field '" + container + "', which " +
+                                n.type + " does not have as a node field; kept");
+          t = FieldType::MFNode;
+        }
+        Field* f = n.find(container);
+        if (!f) {
+          n.fields.push_back({container, Value(t)});
+          f = &n.fields.back();
+          if (t == FieldType::SFNode) f->value.nodes().clear();
+        } else if (scalar_kind(f->value.type) != ScalarKind::kNode) {
+          throw ParseError(where(ce), "field '" + container + "' set twice");
+        }
+        if (f->value.type == FieldType::SFNode && !f->value.nodes().empty()) {
+          // A second node for an SFNode field: keep both rather than lose one.
+          warn(where(ce), "more than one node for SFNode field '" + container + "'; kept");
+          f->value.type = FieldType::MFNode;
+        }
+        f->value.nodes().push_back(child);
+      }
+    }
+    if (has_source) {
+      Node& n = scene_.node(id);
+      if (field_type(scene_, n, "sourceCode") == FieldType::kUnknown &&
+          n.kind != NodeKind::kUnknown)
+        warn(where(e), "text content of " + n.type + " kept as sourceCode");
+      n.fields.push_back({"sourceCode", make_string(std::move(source))});
+    }
+    // SFNode fields that stayed without a node (only via odd input) become NULL.
+    for (Field& f : scene_.node(id).fields)
+      if (f.value.type == FieldType::SFNode && f.value.nodes().empty())
+        f.value.nodes().push_back(kNoNode);
+    return id;
+  }
+
+  Scene& scene_;
+  std::string_view src_;
+  const ReadOptions& opt_;
+  std::vector<size_t> line_starts_;
+  std::vector<std::unordered_map<std::string, NodeId>> defs_;
+  std::vector<std::vector<Statement>> pending_;
+};
+
+}  // namespace
+
+Scene read_x3d_xml(std::string_view bytes, const ReadOptions& options) {
+  Scene scene;
+  scene.meta.clear();
+  XmlReader reader(scene, bytes, options);
+  reader.read();
+  return scene;
+}
+
+}  // namespace sx3d::x3d
