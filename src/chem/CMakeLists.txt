@@ -1,1 +1,1 @@
-shaderx3d_part(sx3d_chem sx3d_base)
+shaderx3d_part(sx3d_chem sx3d_base tinyxml2)

@@ -128,6 +128,15 @@ struct KeptRecord {
 
 enum class Format : uint8_t { Unknown, Pdb, Mmcif, Cml };
 
+// A bond of a component as the file defines it (mmCIF _chem_comp_bond): perceive_bonds uses
+// these as templates for residues of that name that have no built-in template.
+struct ComponentBond {
+  char component[8] = {};
+  char atom1[8] = {};
+  char atom2[8] = {};
+  BondOrder order = BondOrder::Single;
+};
+
 struct Molecule {
   std::string name;  // the input's name, for messages ("1crn.pdb")
   Format format = Format::Unknown;
@@ -141,6 +150,7 @@ struct Molecule {
   std::string title;    // TITLE (joined) / _struct.title / CML molecule title
   std::string kept_text;
   std::vector<KeptRecord> kept;
+  std::vector<ComponentBond> component_bonds;
 
   const Residue& residue_of(const Atom& atom) const { return residues[atom.residue]; }
   const Chain& chain_of(const Atom& atom) const { return chains[residues[atom.residue].chain]; }

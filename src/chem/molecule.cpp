@@ -1,0 +1,114 @@
+#include "chem/molecule.h"
+
+#include <algorithm>
+#include <map>
+
+#include "base/error.h"
+
+namespace sx3d::chem {
+
+static_assert(sizeof(Atom) == 40, "Atom layout: see the byte budget in molecule.h");
+static_assert(sizeof(Residue) == 32, "Residue layout: see the byte budget in molecule.h");
+static_assert(sizeof(Bond) == 12, "Bond layout: see the byte budget in molecule.h");
+
+namespace {
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(),
+                                                suffix.data(), suffix.size()) == 0;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c + 32);
+  return s;
+}
+
+}  // namespace
+
+Format guess_format(std::string_view bytes, const std::string& name) {
+  std::string n = lower(name);
+  if (ends_with(n, ".gz")) n.resize(n.size() - 3);
+  if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".pdb1")) return Format::Pdb;
+  if (ends_with(n, ".cif") || ends_with(n, ".mmcif")) return Format::Mmcif;
+  if (ends_with(n, ".cml") || ends_with(n, ".xml")) return Format::Cml;
+  // By content: skip leading blanks and comments.
+  size_t i = 0;
+  while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' ||
+                              bytes[i] == '\n'))
+    ++i;
+  std::string_view rest = bytes.substr(i);
+  if (rest.substr(0, 1) == "<") return Format::Cml;
+  if (rest.substr(0, 5) == "data_" || rest.substr(0, 1) == "#") return Format::Mmcif;
+  static const char* kPdbRecords[] = {"HEADER", "ATOM  ", "HETATM", "REMARK", "CRYST1",
+                                      "MODEL ", "TITLE ", "COMPND", "EXPDTA"};
+  for (const char* r : kPdbRecords)
+    if (rest.substr(0, 6) == r) return Format::Pdb;
+  return Format::Unknown;
+}
+
+Molecule read_molecule(std::string_view bytes, const std::string& name,
+                       const ReadOptions& options) {
+  switch (guess_format(bytes, name)) {
+    case Format::Pdb: return read_pdb(bytes, name, options);
+    case Format::Mmcif: return read_mmcif(bytes, name, options);
+    case Format::Cml: return read_cml(bytes, name, options);
+    default:
+      throw ParseError(SourceLocation{name, 1, 1},
+                       "expected a PDB, mmCIF or CML file (by its extension .pdb .ent .cif "
+                       ".mmcif .cml .xml, or by its first record)");
+  }
+}
+
+Molecule load_molecule(std::string_view bytes, const std::string& name,
+                       const ReadOptions& options) {
+  Molecule mol = read_molecule(bytes, name, options);
+  perceive_bonds(mol);
+  return mol;
+}
+
+Summary summarize(const Molecule& mol) {
+  Summary s;
+  s.atoms = mol.atoms.size();
+  s.residues = mol.residues.size();
+  s.chains = mol.chains.size();
+  s.models = mol.models.size();
+  s.bonds = mol.bonds.size();
+  size_t counts[kElementCount] = {};
+  for (const Atom& a : mol.atoms) {
+    ++counts[a.element < kElementCount ? a.element : 0];
+    if (is_hydrogen(a.element)) ++s.hydrogens;
+  }
+  s.heavy_atoms = s.atoms - s.hydrogens;
+  for (const Bond& b : mol.bonds) {
+    ++s.bonds_by_source[static_cast<int>(b.source) % 5];
+    ++s.bonds_by_order[static_cast<int>(b.order) % 5];
+  }
+  for (int e = 0; e < kElementCount; ++e)
+    if (counts[e]) s.elements.emplace_back(element_info(static_cast<ElementId>(e)).symbol, counts[e]);
+  std::sort(s.elements.begin(), s.elements.end());
+  return s;
+}
+
+const char* bond_source_name(BondSource source) {
+  switch (source) {
+    case BondSource::Conect: return "conect";
+    case BondSource::Template: return "template";
+    case BondSource::Link: return "link";
+    case BondSource::Distance: return "distance";
+    case BondSource::File: return "file";
+  }
+  return "?";
+}
+
+const char* bond_order_name(BondOrder order) {
+  switch (order) {
+    case BondOrder::Single: return "single";
+    case BondOrder::Double: return "double";
+    case BondOrder::Triple: return "triple";
+    case BondOrder::Aromatic: return "aromatic";
+  }
+  return "?";
+}
+
+}  // namespace sx3d::chem

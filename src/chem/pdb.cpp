@@ -1,0 +1,334 @@
+// PDB reader by the wwPDB format 3.3 column layout.
+//
+// Columns (1-based) of ATOM/HETATM: serial 7-11 (hybrid-36 past 99,999), name 13-16,
+// altLoc 17, resName 18-20 (21 too: some programs write 4-letter names), chainID 22,
+// resSeq 23-26 (hybrid-36 past 9,999), iCode 27, x 31-38, y 39-46, z 47-54, occupancy 55-60,
+// tempFactor 61-66, element 77-78, charge 79-80. Lines may stop after z.
+//
+// Open Babel writes serials past 99,999 as six plain digits with "%5d", which pushes every
+// later column one to the right (gemmi and Open Babel then read wrong coordinates). Such a
+// line is recognised by its digits running into column 12 and its decimal points sitting
+// one (or two) columns late; it is read with that shift.
+#include <cstring>
+
+#include "chem/builder.h"
+#include "chem/molecule.h"
+
+namespace sx3d::chem {
+namespace {
+
+using detail::trim;
+
+// Hybrid-36 (wwPDB): a field of width w holds decimal up to 10^w - 1, then "A000".."ZZZZ"
+// (upper-case base 36 starting at 10^w), then "a000".."zzzz".
+bool decode_hybrid36(std::string_view field, int width, int& out) {
+  std::string_view s = trim(field);
+  if (s.empty()) return false;
+  char c = s[0];
+  if ((c >= '0' && c <= '9') || c == '-' || c == '+') return detail::parse_int(s, out);
+  if (static_cast<int>(s.size()) != width) return false;
+  bool upper = c >= 'A' && c <= 'Z';
+  bool lower = c >= 'a' && c <= 'z';
+  if (!upper && !lower) return false;
+  int64_t value = 0;
+  for (char d : s) {
+    int v;
+    if (d >= '0' && d <= '9')
+      v = d - '0';
+    else if (upper && d >= 'A' && d <= 'Z')
+      v = d - 'A' + 10;
+    else if (lower && d >= 'a' && d <= 'z')
+      v = d - 'a' + 10;
+    else
+      return false;
+    value = value * 36 + v;
+  }
+  int64_t pow36 = 1, pow10 = 1;
+  for (int i = 0; i < width - 1; ++i) pow36 *= 36;
+  for (int i = 0; i < width; ++i) pow10 *= 10;
+  value = value - 10 * pow36 + pow10;
+  if (lower) value += 26 * pow36;
+  if (value > INT32_MAX) return false;
+  out = static_cast<int>(value);
+  return true;
+}
+
+bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// The element when columns 77-78 are blank, from the 4-column name field as the format
+// describes: the symbol is right-justified in columns 13-14, so a name starting in column
+// 14 (or with a digit in 13, old "1HB2" style) is a one-letter element.
+ElementId element_from_name(std::string_view name4, bool hetatm) {
+  char c13 = name4.size() > 0 ? name4[0] : ' ';
+  char c14 = name4.size() > 1 ? name4[1] : ' ';
+  if (c13 == ' ' || is_digit(c13)) {
+    if (is_digit(c13) && (c14 == 'H' || c14 == 'D')) return c14 == 'H' ? kHydrogen : kDeuterium;
+    return element_from_symbol(std::string_view(&c14, 1));
+  }
+  // Four-character names of standard residues starting with H are hydrogens (HG21, HD11):
+  // mercury and hafnium do not occur in ATOM records.
+  if (!hetatm && (c13 == 'H' || c13 == 'D')) return c13 == 'H' ? kHydrogen : kDeuterium;
+  if (is_letter(c14)) {
+    char two[2] = {c13, c14};
+    ElementId id = element_from_symbol(std::string_view(two, 2));
+    if (id != kUnknownElement) return id;
+  }
+  return element_from_symbol(std::string_view(&c13, 1));
+}
+
+class PdbReader {
+ public:
+  PdbReader(std::string_view bytes, const std::string& name, const ReadOptions& options,
+            Molecule& mol)
+      : bytes_(bytes), name_(name), mol_(mol), builder_(mol, options) {}
+
+  void run() {
+    size_t pos = 0;
+    while (pos < bytes_.size()) {
+      const char* start = bytes_.data() + pos;
+      const void* nl = std::memchr(start, '\n', bytes_.size() - pos);
+      size_t len = nl ? static_cast<size_t>(static_cast<const char*>(nl) - start)
+                      : bytes_.size() - pos;
+      pos += len + 1;
+      ++line_no_;
+      std::string_view line(start, len);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+      if (line.empty()) continue;
+      record(line);
+    }
+    builder_.finish(pending_);
+  }
+
+ private:
+  [[noreturn]] void fail(int column, const std::string& message) {
+    throw ParseError(SourceLocation{name_, line_no_, column}, message);
+  }
+
+  static bool is_record(std::string_view line, const char* tag) {
+    size_t n = std::strlen(tag);
+    if (line.size() < n || line.compare(0, n, tag) != 0) return false;
+    for (size_t i = n; i < 6 && i < line.size(); ++i)
+      if (line[i] != ' ') return false;
+    return true;
+  }
+
+  void keep(std::string_view line) {
+    if (!builder_.wanted() && in_model_) return;  // records of a model we skip
+    KeptRecord k;
+    k.offset = static_cast<uint32_t>(mol_.kept_text.size());
+    k.length = static_cast<uint32_t>(line.size());
+    k.atoms_before = static_cast<uint32_t>(mol_.atoms.size());
+    mol_.kept_text.append(line);
+    mol_.kept.push_back(k);
+  }
+
+  void record(std::string_view line) {
+    char c0 = line[0];
+    if (c0 == 'A' && is_record(line, "ATOM")) return atom(line, false);
+    if (c0 == 'H' && is_record(line, "HETATM")) return atom(line, true);
+    if (c0 == 'C' && is_record(line, "CONECT")) return conect(line);
+    if (c0 == 'M' && is_record(line, "MODEL")) return model(line);
+    if (c0 == 'E' && is_record(line, "ENDMDL")) {
+      builder_.end_model();
+      in_model_ = false;
+      return;
+    }
+    if (c0 == 'T' && is_record(line, "TER")) {
+      builder_.chain_break();
+    } else if (c0 == 'H' && is_record(line, "HEADER")) {
+      if (line.size() > 62) mol_.id_code = std::string(trim(line.substr(62, 4)));
+    } else if (c0 == 'T' && is_record(line, "TITLE")) {
+      std::string_view t = line.size() > 10 ? trim(line.substr(10)) : std::string_view();
+      if (!mol_.title.empty() && !t.empty()) mol_.title += ' ';
+      mol_.title += t;
+    } else if (c0 == 'C' && is_record(line, "CRYST1")) {
+      cryst1(line);
+    }
+    keep(line);
+  }
+
+  std::string_view field(std::string_view line, size_t begin, size_t end) const {
+    if (begin >= line.size()) return {};
+    return line.substr(begin, end - begin);
+  }
+
+  float number(std::string_view line, size_t begin, size_t end, const char* what,
+               bool required, float fallback) {
+    std::string_view f = field(line, begin, end);
+    float v;
+    if (detail::parse_float(f, v)) return v;
+    if (trim(f).empty() && !required) return fallback;
+    fail(static_cast<int>(begin) + 1,
+         std::string("expected a number for ") + what + " in columns " +
+             std::to_string(begin + 1) + "-" + std::to_string(end) + ", found '" +
+             std::string(trim(f)) + "'");
+  }
+
+  // How far Open Babel's six- or seven-digit serial pushed the columns (0 when it did not).
+  static size_t serial_shift(std::string_view line) {
+    if (line.size() > 34 && line[34] == '.') return 0;
+    for (size_t k = 1; k <= 2; ++k) {
+      if (line.size() <= 50 + k || line[34 + k] != '.' || line[42 + k] != '.' ||
+          line[50 + k] != '.' || line[11 + k] != ' ')
+        continue;
+      bool digits = true;
+      for (size_t i = 6; i < 11 + k; ++i) digits = digits && (is_digit(line[i]) || line[i] == ' ');
+      if (digits && is_digit(line[10 + k])) return k;
+    }
+    return 0;
+  }
+
+  void atom(std::string_view line, bool hetatm) {
+    if (!builder_.wanted() && in_model_) return;
+    if (builder_.done()) return;  // past the one model wanted; CONECT may still follow
+    if (line.size() < 54) {
+      if (line.size() < 27 || trim(line.substr(30 < line.size() ? 30 : line.size())).empty())
+        fail(static_cast<int>(line.size()) + 1,
+             "expected x, y, z in columns 31-54 of this ATOM/HETATM record, the line ends at "
+             "column " +
+                 std::to_string(line.size()));
+    }
+    size_t k = serial_shift(line);
+    Atom a;
+    int serial = 0;
+    std::string_view serial_field = field(line, 6, 11 + k);
+    if (!trim(serial_field).empty() && !decode_hybrid36(serial_field, 5, serial))
+      fail(7, "expected an atom serial number (decimal or hybrid-36) in columns 7-11, found '" +
+                  std::string(trim(serial_field)) + "'");
+    a.serial = serial;
+    std::string_view name4 = field(line, 12 + k, 16 + k);
+    std::string_view name = trim(name4);
+    if (!name.empty() && name4[0] != ' ') a.flags |= kNameColumn13;
+    set_name(a.name, name);
+    char alt = line.size() > 16 + k ? line[16 + k] : ' ';
+    a.altloc = alt == ' ' ? '\0' : alt;
+    std::string_view resname = trim(field(line, 17 + k, 21 + k));
+    char chain = line.size() > 21 + k ? line[21 + k] : ' ';
+    int seqnum = 0;
+    std::string_view seq_field = field(line, 22 + k, 26 + k);
+    if (!trim(seq_field).empty() && !decode_hybrid36(seq_field, 4, seqnum))
+      fail(static_cast<int>(23 + k),
+           "expected a residue number (decimal or hybrid-36) in columns 23-26, found '" +
+               std::string(trim(seq_field)) + "'");
+    char icode = line.size() > 26 + k ? line[26 + k] : ' ';
+    a.x = number(line, 30 + k, 38 + k, "x", true, 0);
+    a.y = number(line, 38 + k, 46 + k, "y", true, 0);
+    a.z = number(line, 46 + k, 54 + k, "z", true, 0);
+    a.occupancy = number(line, 54 + k, 60 + k, "occupancy", false, 1.0f);
+    a.b_iso = number(line, 60 + k, 66 + k, "tempFactor", false, 0.0f);
+    std::string_view element = trim(field(line, 76 + k, 78 + k));
+    a.element = element.empty() ? kUnknownElement : element_from_symbol(element);
+    if (a.element == kUnknownElement) a.element = element_from_name(name4, hetatm);
+    std::string_view charge = trim(field(line, 78 + k, 80 + k));
+    if (!charge.empty()) {
+      char d = 0, sign = 0;
+      if (charge.size() == 2 && is_digit(charge[0]) && (charge[1] == '+' || charge[1] == '-')) {
+        d = charge[0];
+        sign = charge[1];
+      } else if (charge.size() == 2 && is_digit(charge[1]) &&
+                 (charge[0] == '+' || charge[0] == '-')) {
+        d = charge[1];
+        sign = charge[0];
+      } else if (charge.size() == 1 && (charge[0] == '+' || charge[0] == '-')) {
+        d = '1';
+        sign = charge[0];
+      } else if (charge.size() == 1 && charge[0] == '0') {
+        d = '0';
+        sign = '+';
+      } else {
+        fail(static_cast<int>(79 + k),
+             "expected a charge like '2+' or '1-' in columns 79-80, found '" +
+                 std::string(charge) + "'");
+      }
+      a.charge = static_cast<int8_t>(sign == '-' ? -(d - '0') : (d - '0'));
+    }
+    if (hetatm) a.flags |= kHetatm;
+    builder_.add_atom(a, std::string_view(&chain, chain == ' ' ? 0 : 1), resname, seqnum,
+                      icode == ' ' ? '\0' : icode);
+  }
+
+  void conect(std::string_view line) {
+    int from = 0;
+    std::string_view f0 = field(line, 6, 11);
+    bool fixed = decode_hybrid36(f0, 5, from);
+    std::vector<int> to;
+    if (fixed) {
+      for (size_t c = 11; c < 31 && c < line.size(); c += 5) {
+        std::string_view f = field(line, c, c + 5);
+        if (trim(f).empty()) continue;
+        int v;
+        if (!decode_hybrid36(f, 5, v)) {
+          fixed = false;
+          break;
+        }
+        to.push_back(v);
+      }
+    }
+    if (!fixed) {
+      // Open Babel's wide serials: whitespace-separated numbers.
+      to.clear();
+      std::vector<int> values;
+      size_t i = 6;
+      while (i < line.size()) {
+        while (i < line.size() && line[i] == ' ') ++i;
+        size_t j = i;
+        while (j < line.size() && line[j] != ' ') ++j;
+        if (j > i) {
+          int v;
+          if (!detail::parse_int(line.substr(i, j - i), v))
+            fail(static_cast<int>(i) + 1, "expected atom serial numbers in this CONECT record, "
+                                          "found '" +
+                                              std::string(line.substr(i, j - i)) + "'");
+          values.push_back(v);
+        }
+        i = j;
+      }
+      if (values.empty()) fail(7, "expected an atom serial number in columns 7-11 of CONECT");
+      from = values[0];
+      to.assign(values.begin() + 1, values.end());
+    }
+    for (int t : to) pending_.push_back({from, t, BondSource::Conect});
+  }
+
+  void model(std::string_view line) {
+    int number = 0;
+    std::string_view f = line.size() > 6 ? trim(line.substr(6)) : std::string_view();
+    if (!detail::parse_int(f, number))
+      fail(11, "expected a model serial number after MODEL, found '" + std::string(f) + "'");
+    in_model_ = true;
+    builder_.begin_model(number);
+  }
+
+  void cryst1(std::string_view line) {
+    Cell& c = mol_.cell;
+    c.a = number(line, 6, 15, "a", false, 0);
+    c.b = number(line, 15, 24, "b", false, 0);
+    c.c = number(line, 24, 33, "c", false, 0);
+    c.alpha = number(line, 33, 40, "alpha", false, 90);
+    c.beta = number(line, 40, 47, "beta", false, 90);
+    c.gamma = number(line, 47, 54, "gamma", false, 90);
+    set_name(c.space_group, trim(field(line, 55, 66)));
+    c.present = c.a > 0 && c.b > 0 && c.c > 0;
+  }
+
+  std::string_view bytes_;
+  const std::string& name_;
+  Molecule& mol_;
+  detail::Builder builder_;
+  std::vector<detail::PendingBond> pending_;
+  int line_no_ = 0;
+  bool in_model_ = false;
+};
+
+}  // namespace
+
+Molecule read_pdb(std::string_view bytes, const std::string& name, const ReadOptions& options) {
+  Molecule mol;
+  mol.name = name;
+  mol.format = Format::Pdb;
+  PdbReader(bytes, name, options, mol).run();
+  return mol;
+}
+
+}  // namespace sx3d::chem
