@@ -1,0 +1,170 @@
+// shaderx3d cml2x3d, x3d2vrml and convert: the dissertation's PDB -> CML -> X3D -> VRML
+// pipeline on the X3D core.
+#include <filesystem>
+#include <iostream>
+
+#include "base/error.h"
+#include "base/io.h"
+#include "chem/molecule.h"
+#include "cli/command.h"
+#include "x3d/molecule_scene.h"
+#include "x3d/vrml.h"
+#include "x3d/x3d_xml.h"
+
+namespace sx3d::cli {
+namespace {
+
+std::string extension_of(const std::string& path) {
+  std::string name = input_name_lower(path);  // drops folders and .gz, lower case
+  size_t dot = name.rfind('.');
+  return dot == std::string::npos ? "" : name.substr(dot);
+}
+
+x3d::MoleculeSceneOptions scene_options(Args& args) {
+  x3d::MoleculeSceneOptions o;
+  if (auto s = args.choice("--style", {"ball-and-stick", "spacefill", "sticks", "wireframe"}))
+    o.style = *x3d::parse_style(*s);
+  if (auto p = args.choice("--profile", {"auto", "classic", "instanced"}))
+    o.profile = *x3d::parse_profile(*p);
+  if (auto t = args.integer("--instanced-above", 0, 1 << 30))
+    o.instanced_threshold = static_cast<size_t>(*t);
+  o.labels = args.flag("--labels");
+  o.loq = args.flag("--loq");
+  if (auto t = args.option("--title")) o.title = *t;
+  return o;
+}
+
+// Reads files relative to the input's folder, for ExternProtoDeclare / EXTERNPROTO.
+x3d::ReadOptions x3d_read_options(const std::string& path) {
+  x3d::ReadOptions o;
+  o.name = path;
+  std::filesystem::path dir =
+      path == "-" ? std::filesystem::current_path() : std::filesystem::path(path).parent_path();
+  o.resolve = [dir](const std::string& url) -> std::optional<std::string> {
+    std::string file = url.rfind("file://", 0) == 0 ? url.substr(7) : url;
+    std::filesystem::path p = std::filesystem::path(file);
+    if (!p.is_absolute()) p = dir / p;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(p, ec)) return std::nullopt;
+    return read_input(p.string());
+  };
+  return o;
+}
+
+x3d::Scene read_scene(const std::string& path, std::string_view bytes) {
+  x3d::ReadOptions o = x3d_read_options(path);
+  return x3d::looks_like_classic(bytes) ? x3d::read_vrml(bytes, o) : x3d::read_x3d_xml(bytes, o);
+}
+
+void print_warnings(const x3d::Scene& scene) {
+  for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";
+}
+
+chem::Molecule read_cml_file(const std::string& path, std::string_view bytes) {
+  chem::Molecule mol = chem::read_molecule(bytes, input_name_lower(path));
+  // The bonds the file states are drawn as they are; a file without any gets perceived ones.
+  if (mol.bonds.empty()) chem::perceive_bonds(mol);
+  return mol;
+}
+
+std::string write_scene(const x3d::Scene& scene, const std::string& ext, bool bs_contact) {
+  if (ext == ".x3d") return x3d::write_x3d_xml(scene);
+  if (ext == ".x3dv") return x3d::write_x3dv(scene);
+  if (ext == ".wrl") return x3d::write_vrml97(scene, {bs_contact});
+  throw UsageError("output must end in .x3d, .x3dv or .wrl (or .cml for convert)");
+}
+
+int run_cml2x3d(Args& args) {
+  std::string out = args.option("-o").value_or("-");
+  x3d::MoleculeSceneOptions o = scene_options(args);
+  bool bs = args.flag("--bs-contact");
+  auto in = args.positionals(1, 1);
+  std::string ext = out == "-" ? ".x3d" : extension_of(out);
+  std::string bytes = read_input(in[0]);
+  chem::Molecule mol = read_cml_file(in[0], bytes);
+  x3d::Scene scene = x3d::molecule_scene(mol, o);
+  write_output(out, write_scene(scene, ext, bs));
+  return kOk;
+}
+
+int run_x3d2vrml(Args& args) {
+  std::string out = args.option("-o").value_or("-");
+  bool bs = args.flag("--bs-contact");
+  bool x3dv = args.flag("--x3dv");
+  auto in = args.positionals(1, 1);
+  std::string bytes = read_input(in[0]);
+  x3d::Scene scene = read_scene(in[0], bytes);
+  print_warnings(scene);
+  std::string ext = x3dv || (out != "-" && extension_of(out) == ".x3dv") ? ".x3dv" : ".wrl";
+  write_output(out, write_scene(scene, ext, bs));
+  return kOk;
+}
+
+int run_convert(Args& args) {
+  auto out = args.option("-o");
+  if (!out) throw UsageError("convert needs -o OUT (its extension picks the format)");
+  x3d::MoleculeSceneOptions o = scene_options(args);
+  bool bs = args.flag("--bs-contact");
+  auto in = args.positionals(1, 1);
+  std::string in_ext = extension_of(in[0]);
+  std::string out_ext = extension_of(*out);
+  std::string bytes = read_input(in[0]);
+  if (in_ext == ".x3d" || in_ext == ".x3dv" || in_ext == ".wrl") {
+    if (out_ext == ".cml") throw UsageError("X3D and VRML cannot be converted to CML");
+    x3d::Scene scene = read_scene(in[0], bytes);
+    print_warnings(scene);
+    write_output(*out, write_scene(scene, out_ext, bs));
+    return kOk;
+  }
+  if (in_ext != ".pdb" && in_ext != ".ent" && in_ext != ".cif" && in_ext != ".mmcif" &&
+      in_ext != ".cml" && in_ext != ".xml")
+    throw UsageError("input must end in .pdb, .ent, .cif, .cml (or .x3d, .x3dv, .wrl)");
+  chem::Molecule mol = in_ext == ".cml" || in_ext == ".xml"
+                           ? read_cml_file(in[0], bytes)
+                           : chem::load_molecule(bytes, input_name_lower(in[0]));
+  if (out_ext == ".cml") {
+    write_output(*out, chem::write_cml(mol));
+    return kOk;
+  }
+  x3d::Scene scene = x3d::molecule_scene(mol, o);
+  write_output(*out, write_scene(scene, out_ext, bs));
+  return kOk;
+}
+
+const char* kSceneOptions =
+    "  --style S           ball-and-stick (default), spacefill, sticks, wireframe\n"
+    "  --profile P         auto (default: instanced above 5000 atoms), classic, instanced\n"
+    "  --instanced-above N the atom count above which auto picks instanced\n"
+    "  --labels            element labels (Text) on the atoms (classic profile)\n"
+    "  --loq               levels of quality: LOD with shader / Material / points\n"
+    "  --title T           the scene's title\n"
+    "  --bs-contact        VRML97 output: shaders as BS Contact ShaderAppearance nodes\n";
+
+const CommandRegistration cml2x3d{{
+    "cml2x3d",
+    "CML to shaded X3D (per-element shader prototypes)",
+    std::string("shaderx3d cml2x3d IN.cml [-o OUT.x3d|.x3dv|.wrl] [options]\n") + kSceneOptions,
+    run_cml2x3d,
+}};
+
+const CommandRegistration x3d2vrml{{
+    "x3d2vrml",
+    "X3D (XML or classic) to VRML97 (or .x3dv)",
+    "shaderx3d x3d2vrml IN.x3d [-o OUT.wrl|.x3dv] [--bs-contact] [--x3dv]\n"
+    "  --bs-contact  write shaders as BS Contact ShaderAppearance/VertexShader/FragmentShader\n"
+    "  --x3dv        write the X3D classic encoding instead of VRML97\n",
+    run_x3d2vrml,
+}};
+
+const CommandRegistration convert{{
+    "convert",
+    "the whole pipeline, formats by extension (.pdb/.ent/.cif/.cml -> .cml/.x3d/.x3dv/.wrl)",
+    std::string("shaderx3d convert IN -o OUT [options]\n"
+                "  IN:  .pdb .ent .cif .cml (.gz allowed), or .x3d .x3dv .wrl\n"
+                "  OUT: .cml .x3d .x3dv .wrl\n") +
+        kSceneOptions,
+    run_convert,
+}};
+
+}  // namespace
+}  // namespace sx3d::cli

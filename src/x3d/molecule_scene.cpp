@@ -1,0 +1,654 @@
+#include "x3d/molecule_scene.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "x3d/atom_shader_sources.h"
+
+namespace sx3d::x3d {
+namespace {
+
+using chem::ElementClass;
+
+constexpr float kPi = 3.14159265f;
+constexpr float kHalfTurn = 3.1416f;  // rotation angle of half bonds, as written
+
+struct ShaderDefaults {
+  float ka = 0.2f, kd = 0.7f, ks = 0.5f, phong_n = 32, transparency = 0;
+  float light[3] = {5, 5, 10};
+};
+constexpr ShaderDefaults kShader;
+
+float round3(float v) {
+  return std::round(v * 1000.0f) / 1000.0f;
+}
+
+struct Vec {
+  float x, y, z;
+};
+Vec operator-(Vec a, Vec b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+Vec operator+(Vec a, Vec b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+Vec operator*(Vec a, float s) {
+  return {a.x * s, a.y * s, a.z * s};
+}
+float length(Vec a) {
+  return std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+}
+Vec cross(Vec a, Vec b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+Vec position(const chem::Atom& a) {
+  return {a.x, a.y, a.z};
+}
+
+// A half bond: a cylinder of the given length around center, rotated from +y onto dir.
+struct Half {
+  Vec center;
+  Vec axis;  // rotation axis; the angle is always a half turn
+  float length;
+};
+
+// Rotating +y onto a direction d is a half turn about the bisector of +y and d: no trig,
+// which keeps the XSLT (no sin/cos/acos in XSLT 1.0) computing the same numbers.
+Vec half_turn_axis(Vec d) {
+  Vec h = {d.x, d.y + 1.0f, d.z};
+  float n = length(h);
+  if (n < 1e-6f) return {1, 0, 0};
+  return h * (1.0f / n);
+}
+
+Half make_half(Vec from, Vec to) {
+  Vec d = to - from;
+  float len = length(d);
+  Vec dir = len > 0 ? d * (1.0f / len) : Vec{0, 1, 0};
+  return {(from + to) * 0.5f, half_turn_axis(dir), len};
+}
+
+// Offsets of the parallel cylinders of a bond of that order.
+int strands(chem::BondOrder order) {
+  switch (order) {
+    case chem::BondOrder::Double:
+    case chem::BondOrder::Aromatic:
+      return 2;
+    case chem::BondOrder::Triple:
+      return 3;
+    default:
+      return 1;
+  }
+}
+
+Vec perpendicular(Vec dir) {
+  Vec p = cross(dir, {0, 0, 1});
+  if (length(p) < 1e-3f) p = cross(dir, {0, 1, 0});
+  return p * (1.0f / length(p));
+}
+
+void push3(std::vector<float>& v, Vec p) {
+  v.push_back(round3(p.x));
+  v.push_back(round3(p.y));
+  v.push_back(round3(p.z));
+}
+
+Value color_value(chem::Rgb c) {
+  return make_floats(FieldType::SFColor, {c.r, c.g, c.b});
+}
+
+struct Builder {
+  const chem::Molecule& mol;
+  const MoleculeSceneOptions& opt;
+  Scene s;
+  bool instanced = false;
+  float bond_radius = kBallAndStickBondRadius;
+  float lod_near = 0, lod_far = 0;
+  std::array<int, chem::kElementClassCount> atom_proto{};
+  int bond_proto = -1;
+
+  Builder(const chem::Molecule& m, const MoleculeSceneOptions& o) : mol(m), opt(o) {
+    atom_proto.fill(-1);
+  }
+
+  static ElementClass class_of(const chem::Atom& a) { return chem::element_class(a.element); }
+
+  // Field declarations and IS connections that hand the shader uniforms in.
+  void add_shader_fields(NodeId shader, bool connect, chem::Rgb colour) {
+    struct F {
+      const char* name;
+      Value value;
+    };
+    const F fields[] = {
+        {"baseColor", color_value(colour)},
+        {"Ka", make_float(kShader.ka)},
+        {"Kd", make_float(kShader.kd)},
+        {"Ks", make_float(kShader.ks)},
+        {"phongN", make_float(kShader.phong_n)},
+        {"transparency", make_float(kShader.transparency)},
+        {"lightPosition",
+         make_floats(FieldType::SFVec3f, {kShader.light[0], kShader.light[1], kShader.light[2]})},
+    };
+    for (const F& f : fields) {
+      FieldDecl d;
+      d.name = f.name;
+      d.type = f.value.type;
+      d.access = AccessType::kInputOutput;
+      if (connect) {
+        d.value = Value(d.type);
+        s.node(shader).is.push_back({d.name, d.name});
+      } else {
+        d.value = f.value;
+        d.has_value = true;
+      }
+      s.node(shader).decls.push_back(std::move(d));
+    }
+  }
+
+  void add_interface_shader_fields(ProtoDeclare& p, chem::Rgb colour) {
+    auto add = [&](const char* name, Value v) {
+      FieldDecl d;
+      d.name = name;
+      d.type = v.type;
+      d.access = AccessType::kInputOutput;
+      d.value = std::move(v);
+      d.has_value = true;
+      p.interface.push_back(std::move(d));
+    };
+    add("baseColor", color_value(colour));
+    add("Ka", make_float(kShader.ka));
+    add("Kd", make_float(kShader.kd));
+    add("Ks", make_float(kShader.ks));
+    add("phongN", make_float(kShader.phong_n));
+    add("transparency", make_float(kShader.transparency));
+    add("lightPosition",
+        make_floats(FieldType::SFVec3f, {kShader.light[0], kShader.light[1], kShader.light[2]}));
+  }
+
+  // Appearance { Material; ComposedShader { fields; parts } }.
+  NodeId shader_appearance(bool in_proto, chem::Rgb colour) {
+    NodeId app = s.add_node("Appearance");
+    NodeId mat = s.add_node("Material");
+    if (in_proto) {
+      s.node(mat).is.push_back({"diffuseColor", "baseColor"});
+      s.node(mat).is.push_back({"transparency", "transparency"});
+    } else {
+      s.set(mat, "diffuseColor", color_value(colour));
+    }
+    s.add_child(app, "material", mat);
+    NodeId shader = s.add_node("ComposedShader");
+    s.set(shader, "language", make_string("GLSL"));
+    add_shader_fields(shader, in_proto, colour);
+    for (int stage = 0; stage < 2; ++stage) {
+      NodeId part = s.add_node("ShaderPart");
+      s.set(part, "type", make_string(stage == 0 ? "VERTEX" : "FRAGMENT"));
+      s.set(part, "sourceCode",
+            make_string(std::string(stage == 0 ? atom_vertex_shader() : atom_fragment_shader())));
+      s.add_child(shader, "parts", part);
+    }
+    s.add_child(app, "shaders", shader);
+    return app;
+  }
+
+  NodeId material_appearance(bool in_proto, chem::Rgb colour, bool emissive) {
+    NodeId app = s.add_node("Appearance");
+    NodeId mat = s.add_node("Material");
+    const char* field = emissive ? "emissiveColor" : "diffuseColor";
+    if (in_proto) {
+      s.node(mat).is.push_back({field, "baseColor"});
+      s.node(mat).is.push_back({"transparency", "transparency"});
+    } else {
+      s.set(mat, field, color_value(colour));
+    }
+    s.add_child(app, "material", mat);
+    return app;
+  }
+
+  // The geometry in three levels of quality, or the shader level alone.
+  NodeId quality_levels(NodeId (Builder::*geometry)(), chem::Rgb colour, bool far_points) {
+    auto shape = [&](NodeId app) {
+      NodeId sh = s.add_node("Shape");
+      s.add_child(sh, "appearance", app);
+      s.add_child(sh, "geometry", (this->*geometry)());
+      return sh;
+    };
+    NodeId near = shape(shader_appearance(true, colour));
+    if (!opt.loq) return near;
+    NodeId lod = s.add_node("LOD");
+    s.set(lod, "range", make_floats(FieldType::MFFloat, {round3(lod_near), round3(lod_far)}));
+    s.add_child(lod, "children", near);
+    s.add_child(lod, "children", shape(material_appearance(true, colour, false)));
+    if (far_points) {
+      NodeId far = s.add_node("Shape");
+      s.add_child(far, "appearance", material_appearance(true, colour, true));
+      NodeId points = s.add_node("PointSet");
+      NodeId coord = s.add_node("Coordinate");
+      s.set(coord, "point", make_floats(FieldType::MFVec3f, {0, 0, 0}));
+      s.add_child(points, "coord", coord);
+      s.add_child(far, "geometry", points);
+      s.add_child(lod, "children", far);
+    } else {
+      s.add_child(lod, "children", s.add_node("Group"));  // far away: nothing
+    }
+    return lod;
+  }
+
+  NodeId sphere_geometry() {
+    NodeId sp = s.add_node("Sphere");
+    s.node(sp).is.push_back({"radius", "radius"});
+    return sp;
+  }
+  NodeId cylinder_geometry() {
+    NodeId c = s.add_node("Cylinder");
+    s.set(c, "bottom", make_bool(false));
+    s.set(c, "top", make_bool(false));
+    s.node(c).is.push_back({"height", "length"});
+    s.node(c).is.push_back({"radius", "radius"});
+    return c;
+  }
+
+  static FieldDecl decl(const char* name, AccessType access, Value v) {
+    FieldDecl d;
+    d.name = name;
+    d.type = v.type;
+    d.access = access;
+    d.has_value = true;
+    d.value = std::move(v);
+    return d;
+  }
+
+  int atom_prototype(ElementClass c, float default_radius) {
+    const chem::ElementClassInfo& info = chem::element_class_info(c);
+    ProtoDeclare p;
+    p.name = info.name;
+    p.interface.push_back(
+        decl("position", AccessType::kInputOutput, make_floats(FieldType::SFVec3f, {0, 0, 0})));
+    p.interface.push_back(
+        decl("radius", AccessType::kInitializeOnly, make_float(round3(default_radius))));
+    p.interface.push_back(decl("info", AccessType::kInputOutput, make_strings({})));
+    if (opt.labels)
+      p.interface.push_back(decl("label", AccessType::kInitializeOnly, make_strings({})));
+    add_interface_shader_fields(p, info.colour);
+    NodeId t = s.add_node("Transform");
+    s.node(t).is.push_back({"translation", "position"});
+    NodeId meta = s.add_node("MetadataString");
+    s.set(meta, "name", make_string("atom"));
+    s.node(meta).is.push_back({"value", "info"});
+    s.add_child(t, "metadata", meta);
+    s.add_child(t, "children", quality_levels(&Builder::sphere_geometry, info.colour, true));
+    if (opt.labels) {
+      NodeId bb = s.add_node("Billboard");
+      s.set(bb, "axisOfRotation", make_floats(FieldType::SFVec3f, {0, 0, 0}));
+      NodeId lt = s.add_node("Transform");
+      s.set(lt, "translation",
+            make_floats(FieldType::SFVec3f, {0, 0, round3(default_radius + 0.05f)}));
+      NodeId sh = s.add_node("Shape");
+      NodeId app = s.add_node("Appearance");
+      NodeId mat = s.add_node("Material");
+      s.set(mat, "diffuseColor", make_floats(FieldType::SFColor, {1, 1, 1}));
+      s.add_child(app, "material", mat);
+      s.add_child(sh, "appearance", app);
+      NodeId text = s.add_node("Text");
+      s.node(text).is.push_back({"string", "label"});
+      NodeId font = s.add_node("FontStyle");
+      s.set(font, "justify", make_strings({"MIDDLE", "MIDDLE"}));
+      s.set(font, "size", make_float(0.5f));
+      s.add_child(text, "fontStyle", font);
+      s.add_child(sh, "geometry", text);
+      s.add_child(lt, "children", sh);
+      s.add_child(bb, "children", lt);
+      s.add_child(t, "children", bb);
+    }
+    p.body.push_back({Statement::kNode, t});
+    return s.add_proto(std::move(p));
+  }
+
+  int bond_prototype() {
+    ProtoDeclare p;
+    p.name = "Bond";
+    p.interface.push_back(
+        decl("position", AccessType::kInputOutput, make_floats(FieldType::SFVec3f, {0, 0, 0})));
+    p.interface.push_back(decl("rotation", AccessType::kInputOutput,
+                               make_floats(FieldType::SFRotation, {0, 0, 1, 0})));
+    p.interface.push_back(decl("length", AccessType::kInitializeOnly, make_float(1)));
+    p.interface.push_back(
+        decl("radius", AccessType::kInitializeOnly, make_float(round3(bond_radius))));
+    add_interface_shader_fields(p, chem::element_class_info(ElementClass::Other).colour);
+    NodeId t = s.add_node("Transform");
+    s.node(t).is.push_back({"translation", "position"});
+    s.node(t).is.push_back({"rotation", "rotation"});
+    s.add_child(t, "children",
+                quality_levels(&Builder::cylinder_geometry,
+                               chem::element_class_info(ElementClass::Other).colour, false));
+    p.body.push_back({Statement::kNode, t});
+    return s.add_proto(std::move(p));
+  }
+
+  std::string info_residue(const chem::Atom& a) const {
+    const chem::Residue& r = mol.residue_of(a);
+    std::string out = r.name;
+    if (!out.empty() || r.seqnum) {
+      out += ' ';
+      out += std::to_string(r.seqnum);
+      if (r.icode) out += r.icode;
+    }
+    return out;
+  }
+
+  void header(const std::string& title) {
+    s.version = "4.0";
+    s.profile = "Immersive";
+    s.components.push_back({"Shaders", 1});
+    s.meta.push_back({"title", title, {}});
+    s.meta.push_back({"generator", "shaderx3d cml2x3d", {}});
+    s.meta.push_back({"description",
+                      std::string("style ") + std::string(style_name(opt.style)) + ", profile " +
+                          (instanced ? "instanced" : "classic") + ", " +
+                          std::to_string(mol.atoms.size()) + " atoms",
+                      {}});
+    NodeId wi = s.add_root_node("WorldInfo");
+    s.set(wi, "title", make_string(title));
+    NodeId nav = s.add_root_node("NavigationInfo");
+    s.set(nav, "type", make_strings({"EXAMINE", "ANY"}));
+  }
+
+  void viewpoint(Vec lo, Vec hi, float max_radius) {
+    Vec c = (lo + hi) * 0.5f;
+    float r = length(hi - lo) * 0.5f + max_radius;
+    if (r < 1) r = 1;
+    float dist = r / std::sin(kPi / 8);  // fieldOfView pi/4 sees r at that distance
+    lod_near = 1.5f * dist;
+    lod_far = 4.0f * dist;
+    NodeId vp = s.add_root_node("Viewpoint");
+    s.set(vp, "description", make_string("Molecule"));
+    s.set(vp, "position",
+          make_floats(FieldType::SFVec3f, {round3(c.x), round3(c.y), round3(c.z + dist)}));
+    s.set(vp, "centerOfRotation",
+          make_floats(FieldType::SFVec3f, {round3(c.x), round3(c.y), round3(c.z)}));
+  }
+
+  void wireframe(NodeId group) {
+    // One IndexedLineSet: atoms and bond midpoints as points, each half bond a polyline
+    // coloured by its atom's class.
+    NodeId shape = s.add_node("Shape");
+    NodeId lines = s.add_node("IndexedLineSet");
+    s.set(lines, "colorPerVertex", make_bool(false));
+    std::vector<float> points;
+    points.reserve((mol.atoms.size() + mol.bonds.size()) * 3);
+    for (const chem::Atom& a : mol.atoms) push3(points, position(a));
+    std::vector<int32_t> index, colors;
+    index.reserve(mol.bonds.size() * 6);
+    auto n_atoms = static_cast<int32_t>(mol.atoms.size());
+    for (size_t i = 0; i < mol.bonds.size(); ++i) {
+      const chem::Bond& b = mol.bonds[i];
+      Vec m = (position(mol.atoms[b.a]) + position(mol.atoms[b.b])) * 0.5f;
+      push3(points, m);
+      int32_t mid = n_atoms + static_cast<int32_t>(i);
+      index.insert(index.end(),
+                   {static_cast<int32_t>(b.a), mid, -1, mid, static_cast<int32_t>(b.b), -1});
+      colors.push_back(static_cast<int32_t>(class_of(mol.atoms[b.a])));
+      colors.push_back(static_cast<int32_t>(class_of(mol.atoms[b.b])));
+    }
+    s.set(lines, "colorIndex", make_ints(std::move(colors)));
+    s.set(lines, "coordIndex", make_ints(std::move(index)));
+    NodeId color = s.add_node("Color");
+    std::vector<float> palette;
+    for (int c = 0; c < chem::kElementClassCount; ++c) {
+      chem::Rgb k = chem::element_class_info(static_cast<ElementClass>(c)).colour;
+      palette.insert(palette.end(), {k.r, k.g, k.b});
+    }
+    s.set(color, "color", make_floats(FieldType::MFColor, std::move(palette)));
+    s.add_child(lines, "color", color);
+    NodeId coord = s.add_node("Coordinate");
+    s.set(coord, "point", make_floats(FieldType::MFVec3f, std::move(points)));
+    s.add_child(lines, "coord", coord);
+    s.add_child(shape, "geometry", lines);
+    s.add_child(group, "children", shape);
+  }
+
+  void classic(NodeId group) {
+    for (const chem::Atom& a : mol.atoms) {
+      ElementClass c = class_of(a);
+      int& proto = atom_proto[static_cast<size_t>(c)];
+      float r = atom_radius(mol, a, opt.style);
+      if (proto < 0) proto = atom_prototype(c, r);
+      NodeId inst = s.add_node("");
+      Node& n = s.node(inst);
+      n.type = chem::element_class_info(c).name;
+      n.kind = NodeKind::kProtoInstance;
+      n.spec = -1;
+      n.proto = proto;
+      std::vector<float> p;
+      push3(p, position(a));
+      n.fields.push_back({"position", make_floats(FieldType::SFVec3f, std::move(p))});
+      n.fields.push_back({"radius", make_float(round3(r))});
+      const chem::Chain& chain = mol.chain_of(a);
+      n.fields.push_back(
+          {"info", make_strings({std::to_string(a.serial), a.name, info_residue(a), chain.name})});
+      if (opt.labels)
+        n.fields.push_back({"label", make_strings({chem::element_info(a.element).symbol})});
+      s.add_child(group, "children", inst);
+    }
+    if (opt.style == Style::kSpacefill) return;
+    for (const chem::Bond& b : mol.bonds) {
+      const chem::Atom& a1 = mol.atoms[b.a];
+      const chem::Atom& a2 = mol.atoms[b.b];
+      Vec p1 = position(a1), p2 = position(a2);
+      Vec d = p2 - p1;
+      float len = length(d);
+      if (len < 1e-4f) continue;
+      int k = opt.style == Style::kSticks ? 1 : strands(b.order);
+      Vec perp = k > 1 ? perpendicular(d * (1.0f / len)) : Vec{0, 0, 0};
+      float radius = k > 1 ? bond_radius * 0.6f : bond_radius;
+      float spacing = bond_radius * 1.5f;
+      Vec mid = (p1 + p2) * 0.5f;
+      for (int j = 0; j < k; ++j) {
+        float off = (static_cast<float>(j) - static_cast<float>(k - 1) * 0.5f) * spacing;
+        Vec o = perp * off;
+        for (int side = 0; side < 2; ++side) {
+          const chem::Atom& atom = side == 0 ? a1 : a2;
+          Half h = make_half((side == 0 ? p1 : p2) + o, mid + o);
+          if (bond_proto < 0) bond_proto = bond_prototype();
+          NodeId inst = s.add_node("");
+          Node& n = s.node(inst);
+          n.type = "Bond";
+          n.kind = NodeKind::kProtoInstance;
+          n.spec = -1;
+          n.proto = bond_proto;
+          std::vector<float> p;
+          push3(p, h.center);
+          n.fields.push_back({"position", make_floats(FieldType::SFVec3f, std::move(p))});
+          n.fields.push_back(
+              {"rotation", make_floats(FieldType::SFRotation, {round3(h.axis.x), round3(h.axis.y),
+                                                               round3(h.axis.z), kHalfTurn})});
+          n.fields.push_back({"length", make_float(round3(h.length))});
+          if (k > 1) n.fields.push_back({"radius", make_float(round3(radius))});
+          n.fields.push_back(
+              {"baseColor", color_value(chem::element_class_info(class_of(atom)).colour)});
+          s.add_child(group, "children", inst);
+        }
+      }
+    }
+  }
+
+  void instanced_shapes(NodeId group) {
+    struct PerClass {
+      std::vector<float> translations, scales;
+      std::vector<int32_t> serials;
+      float radius = -1;
+      bool uniform = true;
+      std::vector<float> bond_translations, bond_rotations, bond_scales;
+    };
+    std::array<PerClass, chem::kElementClassCount> per;
+    for (const chem::Atom& a : mol.atoms) {
+      PerClass& pc = per[static_cast<size_t>(class_of(a))];
+      float r = round3(atom_radius(mol, a, opt.style));
+      if (pc.radius < 0) pc.radius = r;
+      if (r != pc.radius) pc.uniform = false;
+      push3(pc.translations, position(a));
+      pc.scales.push_back(r);
+      pc.serials.push_back(a.serial);
+    }
+    if (opt.style != Style::kSpacefill) {
+      for (const chem::Bond& b : mol.bonds) {
+        const chem::Atom& a1 = mol.atoms[b.a];
+        const chem::Atom& a2 = mol.atoms[b.b];
+        Vec p1 = position(a1), p2 = position(a2);
+        Vec d = p2 - p1;
+        float len = length(d);
+        if (len < 1e-4f) continue;
+        int k = opt.style == Style::kSticks ? 1 : strands(b.order);
+        Vec perp = k > 1 ? perpendicular(d * (1.0f / len)) : Vec{0, 0, 0};
+        float spacing = bond_radius * 1.5f;
+        float thin = k > 1 ? 0.6f : 1.0f;
+        Vec mid = (p1 + p2) * 0.5f;
+        ElementClass c1 = class_of(a1), c2 = class_of(a2);
+        for (int j = 0; j < k; ++j) {
+          Vec o = perp * ((static_cast<float>(j) - static_cast<float>(k - 1) * 0.5f) * spacing);
+          auto emit = [&](ElementClass c, Vec from, Vec to) {
+            PerClass& pc = per[static_cast<size_t>(c)];
+            Half h = make_half(from + o, to + o);
+            push3(pc.bond_translations, h.center);
+            pc.bond_rotations.insert(pc.bond_rotations.end(), {round3(h.axis.x), round3(h.axis.y),
+                                                               round3(h.axis.z), kHalfTurn});
+            pc.bond_scales.insert(pc.bond_scales.end(), {thin, round3(h.length), thin});
+          };
+          if (c1 == c2) {
+            emit(c1, p1, p2);  // one cylinder when both halves have the same colour
+          } else {
+            emit(c1, p1, mid);
+            emit(c2, p2, mid);
+          }
+        }
+      }
+    }
+    for (int c = 0; c < chem::kElementClassCount; ++c) {
+      PerClass& pc = per[static_cast<size_t>(c)];
+      const chem::ElementClassInfo& info = chem::element_class_info(static_cast<ElementClass>(c));
+      if (!pc.translations.empty()) {
+        NodeId shape = s.add_node("InstancedShape", std::string(info.name) + "Atoms");
+        NodeId meta = s.add_node("MetadataInteger");
+        s.set(meta, "name", make_string("serial"));
+        s.set(meta, "value", make_ints(std::move(pc.serials)));
+        s.add_child(shape, "metadata", meta);
+        s.set(shape, "translations", make_floats(FieldType::MFVec3f, std::move(pc.translations)));
+        if (!pc.uniform) {
+          std::vector<float> scales;
+          scales.reserve(pc.scales.size() * 3);
+          for (float r : pc.scales) scales.insert(scales.end(), {r, r, r});
+          s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(scales)));
+        }
+        s.add_child(shape, "appearance", material_appearance(false, info.colour, false));
+        NodeId sphere = s.add_node("Sphere");
+        s.set(sphere, "radius", make_float(pc.uniform ? pc.radius : 1.0f));
+        s.add_child(shape, "geometry", sphere);
+        s.add_child(group, "children", shape);
+      }
+      if (!pc.bond_translations.empty()) {
+        NodeId shape = s.add_node("InstancedShape", std::string(info.name) + "Bonds");
+        s.set(shape, "translations",
+              make_floats(FieldType::MFVec3f, std::move(pc.bond_translations)));
+        s.set(shape, "rotations", make_floats(FieldType::MFRotation, std::move(pc.bond_rotations)));
+        s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(pc.bond_scales)));
+        s.add_child(shape, "appearance", material_appearance(false, info.colour, false));
+        NodeId cyl = s.add_node("Cylinder");
+        s.set(cyl, "bottom", make_bool(false));
+        s.set(cyl, "height", make_float(1));
+        s.set(cyl, "radius", make_float(round3(bond_radius)));
+        s.set(cyl, "top", make_bool(false));
+        s.add_child(shape, "geometry", cyl);
+        s.add_child(group, "children", shape);
+      }
+    }
+  }
+
+  Scene build() {
+    instanced = opt.profile == Profile::kInstanced ||
+                (opt.profile == Profile::kAuto && mol.atoms.size() > opt.instanced_threshold);
+    bond_radius = opt.style == Style::kSticks ? kSticksRadius : kBallAndStickBondRadius;
+    std::string title = !opt.title.empty() ? opt.title : !mol.title.empty() ? mol.title : mol.name;
+    header(title);
+    Vec lo{0, 0, 0}, hi{0, 0, 0};
+    float max_r = 0;
+    if (!mol.atoms.empty()) {
+      lo = hi = position(mol.atoms[0]);
+      for (const chem::Atom& a : mol.atoms) {
+        lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
+        hi = {std::max(hi.x, a.x), std::max(hi.y, a.y), std::max(hi.z, a.z)};
+        max_r = std::max(max_r, atom_radius(mol, a, opt.style));
+      }
+    }
+    viewpoint(lo, hi, max_r);
+    NodeId group = s.add_node("Group", "Molecule");
+    if (opt.style == Style::kWireframe)
+      wireframe(group);
+    else if (instanced)
+      instanced_shapes(group);
+    else
+      classic(group);
+    s.root.push_back({Statement::kNode, group});
+    return std::move(s);
+  }
+};
+
+}  // namespace
+
+std::optional<Style> parse_style(std::string_view n) {
+  if (n == "ball-and-stick" || n == "ballandstick" || n == "balls") return Style::kBallAndStick;
+  if (n == "spacefill" || n == "cpk") return Style::kSpacefill;
+  if (n == "sticks" || n == "licorice") return Style::kSticks;
+  if (n == "wireframe" || n == "lines") return Style::kWireframe;
+  return std::nullopt;
+}
+
+std::string_view style_name(Style s) {
+  switch (s) {
+    case Style::kBallAndStick:
+      return "ball-and-stick";
+    case Style::kSpacefill:
+      return "spacefill";
+    case Style::kSticks:
+      return "sticks";
+    case Style::kWireframe:
+      return "wireframe";
+  }
+  return "";
+}
+
+std::optional<Profile> parse_profile(std::string_view n) {
+  if (n == "auto") return Profile::kAuto;
+  if (n == "classic") return Profile::kClassic;
+  if (n == "instanced") return Profile::kInstanced;
+  return std::nullopt;
+}
+
+float atom_radius(const chem::Molecule&, const chem::Atom& atom, Style style) {
+  const chem::ElementInfo& e = chem::element_info(atom.element);
+  switch (style) {
+    case Style::kSpacefill:
+      return e.vdw_radius;
+    case Style::kSticks:
+      return kSticksRadius;
+    case Style::kWireframe:
+      return 0;
+    case Style::kBallAndStick:
+      break;
+  }
+  return 0.3f * e.vdw_radius;
+}
+
+Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& options) {
+  Builder b(mol, options);
+  return b.build();
+}
+
+std::string_view atom_vertex_shader() {
+  return embedded::kAtomVertex;
+}
+std::string_view atom_fragment_shader() {
+  return embedded::kAtomFragment;
+}
+
+}  // namespace sx3d::x3d

@@ -1,0 +1,55 @@
+// Molecule -> X3D scene: the dissertation's CML2X3D with per-element shaders.
+//
+// Classic profile (small molecules): one ProtoDeclare per element class, named as in the
+// dissertation (Carbon, Nitrogen, Oxygen, Hydrogen, Phosphorus, Sulphur, Other), and one
+// "Bond" prototype for half bonds. Their Appearance holds a Material (for browsers without
+// shaders, and the middle level of quality) and a ComposedShader with the library's atom
+// shader in GLSL ES 3.00 and the fields baseColor, Ka, Kd, Ks, phongN, transparency,
+// lightPosition. Each atom is a ProtoInstance with its position, radius and picking info
+// (MFString "serial" "name" "residue seq" "chain"); each bond is two half cylinders in
+// their atoms' class colours (two or three parallel pairs for double and triple bonds).
+//
+// Instanced profile (large molecules, or on request): one InstancedShape per element class
+// for the atoms and one per class for the half bonds (X_ITE's X3D 4.1 proposal: translations,
+// rotations, scales), with a MetadataInteger "serial" per atom shape in instance order.
+// InstancedShape is not in the X3D 4.0 schema: see src/x3d/README.md.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "chem/molecule.h"
+#include "x3d/scene.h"
+
+namespace sx3d::x3d {
+
+enum class Style : uint8_t { kBallAndStick, kSpacefill, kSticks, kWireframe };
+enum class Profile : uint8_t { kAuto, kClassic, kInstanced };
+
+std::optional<Style> parse_style(std::string_view name);  // "ball-and-stick", "spacefill", ...
+std::string_view style_name(Style style);
+std::optional<Profile> parse_profile(std::string_view name);  // "auto", "classic", "instanced"
+
+struct MoleculeSceneOptions {
+  Style style = Style::kBallAndStick;
+  Profile profile = Profile::kAuto;
+  size_t instanced_threshold = 5000;  // kAuto: instanced above this many atoms
+  bool labels = false;                // Text labels (element symbol) per atom; classic profile only
+  bool loq = false;   // levels of quality: LOD near shader / middle Material / far points
+  std::string title;  // WorldInfo and meta title; the molecule's title when empty
+};
+
+// Sizes that depend on the style (Angstrom).
+float atom_radius(const chem::Molecule& mol, const chem::Atom& atom, Style style);
+inline constexpr float kBallAndStickBondRadius = 0.12f;
+inline constexpr float kSticksRadius = 0.18f;
+
+// The scene, in memory (the page renders it without going through text).
+Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& options = {});
+
+// The atom shader sources that go into ShaderPart nodes (GLSL ES 3.00).
+std::string_view atom_vertex_shader();
+std::string_view atom_fragment_shader();
+
+}  // namespace sx3d::x3d
