@@ -1,5 +1,6 @@
 #include "x3d/field_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -31,10 +32,11 @@ struct Cursor {
   [[noreturn]] void fail(const std::string& what) const {
     throw ValueError(static_cast<size_t>(p - begin), what);
   }
-  std::string_view word() {
-    const char* s = p;
-    while (p < end && !is_space(*p) && *p != '"') ++p;
-    return {s, static_cast<size_t>(p - s)};
+  // The word at p, for messages; p stays where the fault is.
+  std::string_view word() const {
+    const char* q = p;
+    while (q < end && !is_space(*q) && *q != '"') ++q;
+    return {p, static_cast<size_t>(q - p)};
   }
 };
 
@@ -55,11 +57,11 @@ int32_t read_int(Cursor& c) {
 }
 
 bool read_bool(Cursor& c, Encoding enc) {
-  const char* start = c.p;
   std::string_view w = c.word();
+  c.p += w.size();
   if (w == "true" || w == "TRUE") return true;
   if (w == "false" || w == "FALSE") return false;
-  c.p = start;
+  c.p -= w.size();
   c.fail(std::string("expected ") + (enc == Encoding::kXml ? "true or false" : "TRUE or FALSE") +
          ", found '" + std::string(w) + "'");
 }
@@ -81,8 +83,9 @@ std::string read_string(Cursor& c) {
 template <class T, class Read>
 void read_all(Cursor& c, std::vector<T>& out, bool multi, int comps, Read read) {
   while (!c.done()) {
+    if (!multi && out.size() >= static_cast<size_t>(std::max(comps, 1)))
+      c.fail("too many numbers for one value");
     out.push_back(read());
-    if (!multi && out.size() > static_cast<size_t>(comps)) c.fail("too many numbers for one value");
   }
   if (comps > 0 && out.size() % static_cast<size_t>(comps) != 0)
     c.fail("expected a multiple of " + std::to_string(comps) + " numbers, found " +

@@ -325,6 +325,7 @@ class VrmlReader {
     }
     ++p_;
     if (external) {
+      skip();
       size_t uoff = p_;
       p.url = read_value(FieldType::MFString).as<std::string>();
       p.resolved = resolve_extern(p, uoff);
@@ -590,6 +591,7 @@ class VrmlReader {
       return kNoNode;
     }
     if (w == "USE") {
+      skip();
       size_t noff = p_;
       std::string name(word("a DEF name"));
       auto it = defs_.back().find(name);
