@@ -19,7 +19,7 @@ import { fileURLToPath } from 'node:url';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repoRoot = path.resolve(here, '../../..');
 const sharedDir = process.env.SHADERX3D_SHARED_DIR || path.resolve(repoRoot, '../shared');
-const GENERATOR_VERSION = 4;  // bump when the output format changes, so old files are rewritten
+const GENERATOR_VERSION = 5;  // bump when the output format changes, so old files are rewritten
 
 // Reads the atom_site loop of an mmCIF file: the column names and, per atom, its value strings.
 function readAtomSite(text) {
@@ -38,6 +38,17 @@ function readAtomSite(text) {
     rows.push(values);
   }
   return { columns, rows };
+}
+
+// The text of whole categories (from their first line to the '#' that ends them), verbatim.
+function copyCategories(text, names) {
+  const out = [];
+  for (const name of names) {
+    const start = text.search(new RegExp(`^(loop_\\n)?_${name}\\.`, 'm'));
+    if (start < 0) throw new Error(`no _${name} category`);
+    out.push(text.slice(start, text.indexOf('\n#', start)) + '\n#\n');
+  }
+  return out.join('');
 }
 
 function boundingBox(atoms, cx, cy, cz) {
@@ -61,8 +72,8 @@ function gridOffsets(n, size, gap) {
   return offsets;
 }
 
-// Streams a tiled mmCIF: only the atom_site category, with the columns of the source.
-function writeTiledCif(file, entryId, site, copies) {
+// Streams a tiled mmCIF: the given categories, then atom_site with the columns of the source.
+function writeTiledCif(file, entryId, site, copies, categories) {
   const col = (name) => site.columns.indexOf(name);
   const [cx, cy, cz] = ['Cartn_x', 'Cartn_y', 'Cartn_z'].map(col);
   const idCol = col('id');
@@ -74,8 +85,8 @@ function writeTiledCif(file, entryId, site, copies) {
   const size = box.max.map((v, k) => v - box.min[k]);
   const offsets = gridOffsets(copies, size, 10);
   const fd = openSync(file, 'w');
-  const header = [`data_${entryId}`, '#', `_entry.id ${entryId}`, '#', 'loop_',
-                  ...site.columns.map((c) => `_atom_site.${c}`)].join('\n') + '\n';
+  const header = [`data_${entryId}`, '#', `_entry.id ${entryId}`, '#'].join('\n') + '\n' + categories +
+    ['loop_', ...site.columns.map((c) => `_atom_site.${c}`)].join('\n') + '\n';
   writeSync(fd, header);
   let serial = 0;
   const all = { min: [Infinity, Infinity, Infinity], max: [-Infinity, -Infinity, -Infinity] };
@@ -155,10 +166,11 @@ function writeAtomsX3d(file, title, atoms, form) {
   return { atoms: atoms.length, box };
 }
 
-export function makeData({ out = path.join(repoRoot, 'build/bench/data'), force = false } = {}) {
+// only: ['1crn'] writes just 1CRN (for the quick page test), without touching the manifest.
+export function makeData({ out = path.join(repoRoot, 'build/bench/data'), force = false, only = null } = {}) {
   mkdirSync(out, { recursive: true });
   const manifestFile = path.join(out, 'manifest.json');
-  if (!force && existsSync(manifestFile)) {
+  if (!force && !only && existsSync(manifestFile)) {
     const old = JSON.parse(readFileSync(manifestFile, 'utf8'));
     if (old.generatorVersion === GENERATOR_VERSION &&
         Object.values(old.files).every((f) => existsSync(path.join(out, f.file)) &&
@@ -175,11 +187,16 @@ export function makeData({ out = path.join(repoRoot, 'build/bench/data'), force 
   const crnAtoms = readFileSync(path.join(out, '1CRN.pdb'), 'utf8').split('\n')
     .filter((l) => l.startsWith('ATOM  ') || l.startsWith('HETATM')).length;
   note('1crn', '1CRN.pdb', { atoms: crnAtoms, format: 'pdb' }, 'shared/data/pdb/1CRN.pdb');
+  if (only && only.length === 1 && only[0] === '1crn') return { generatorVersion: GENERATOR_VERSION, files };
 
-  const site = readAtomSite(gunzipSync(readFileSync(path.join(sharedDir, 'data/mmcif/1AON.cif.gz'))).toString('latin1'));
+  const source = gunzipSync(readFileSync(path.join(sharedDir, 'data/mmcif/1AON.cif.gz'))).toString('latin1');
+  const site = readAtomSite(source);
+  // _entity and _chem_comp name no chain, so they hold for every copy (NGL needs _chem_comp);
+  // categories that list chains (_struct_asym, _entity_poly, ...) would contradict the new IDs.
+  const categories = copyCategories(source, ['entity', 'chem_comp']);
   for (const [key, copies] of [['100k', 2], ['1m', 17]]) {
     const file = `1AON_x${copies}.cif`;
-    const info = writeTiledCif(path.join(out, file), `1AON_X${copies}`, site, copies);
+    const info = writeTiledCif(path.join(out, file), `1AON_X${copies}`, site, copies, categories);
     note(key, file, { ...info, format: 'mmcif', copies }, `shared/data/mmcif/1AON.cif.gz x${copies}`);
   }
 

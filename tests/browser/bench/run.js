@@ -67,8 +67,8 @@ function copyTree(from, to, skip = () => false) {
 
 // build/bench/site/: the server refuses symlinks out of its root, so everything is copied in
 // (the data hard-linked where the file system allows, to spare 100 MB of copying).
-export function assembleSite(manifest) {
-  const site = path.join(benchDir, 'site');
+export function assembleSite(manifest, { site = path.join(benchDir, 'site'),
+                                         dataDir = path.join(benchDir, 'data') } = {}) {
   rmSync(site, { recursive: true, force: true });
   mkdirSync(site, { recursive: true });
   if (existsSync(builtSite)) copyTree(builtSite, site);
@@ -87,7 +87,7 @@ export function assembleSite(manifest) {
   const data = path.join(bench, 'data');
   mkdirSync(data);
   for (const f of Object.values(manifest.files)) {
-    const src = path.join(benchDir, 'data', f.file), dst = path.join(data, f.file);
+    const src = path.join(dataDir, f.file), dst = path.join(data, f.file);
     try { linkSync(src, dst); } catch { copyFileSync(src, dst); }
   }
   const version = (name) => JSON.parse(readFileSync(path.join(nodeModules, name, 'package.json'), 'utf8')).version;
@@ -144,8 +144,9 @@ function withTimeout(promise, ms, what) {
 }
 class TimeoutError extends Error {}
 
-// Fraction of the canvas's composited pixels that differ from its corner (background) pixel,
-// from a real screenshot, so it checks what a person would see.
+// Fraction of the canvas's composited pixels that differ from the background (the pixel 4 px in
+// from the bottom left corner, clear of borders and of the peers' buttons), from a real
+// screenshot, so it checks what a person would see.
 async function litFraction(page, locator) {
   const png = await locator.screenshot({ timeout: 60000 });
   return page.evaluate(async (b64) => {
@@ -154,9 +155,10 @@ async function litFraction(page, locator) {
     const c = new OffscreenCanvas(image.width, image.height), g = c.getContext('2d');
     g.drawImage(image, 0, 0);
     const d = g.getImageData(0, 0, image.width, image.height).data;
+    const b = 4 * ((image.height - 5) * image.width + 4);
     let lit = 0;
     for (let i = 0; i < d.length; i += 4)
-      if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 30) lit++;
+      if (Math.abs(d[i] - d[b]) + Math.abs(d[i + 1] - d[b + 1]) + Math.abs(d[i + 2] - d[b + 2]) > 30) lit++;
     return lit / (d.length / 4);
   }, png.toString('base64'));
 }
