@@ -12,11 +12,11 @@ namespace {
 
 // What the distance pass may do with an atom.
 enum AtomRole : uint8_t {
-  kFree = 0,      // ligand, unknown residue, or atom a template does not know: distance
-  kCovered = 1,   // a template placed its bonds; other atoms may still bond to it
-  kCysSG = 2,     // CYS SG: covered, and may form a disulfide with another SG
-  kWaterO = 3,    // takes hydrogens only
-  kIon = 4,       // never bonded by perception
+  kFree = 0,     // ligand, unknown residue, or atom a template does not know: distance
+  kCovered = 1,  // a template placed its bonds; other atoms may still bond to it
+  kCysSG = 2,    // CYS SG: covered, and may form a disulfide with another SG
+  kWaterO = 3,   // takes hydrogens only
+  kIon = 4,      // never bonded by perception
   kHydrogenAtom = 5,
 };
 
@@ -97,10 +97,14 @@ class Grid {
 int bond_rank(BondSource s) {
   switch (s) {
     case BondSource::Conect:
-    case BondSource::File: return 0;
-    case BondSource::Template: return 1;
-    case BondSource::Link: return 2;
-    default: return 3;
+    case BondSource::File:
+      return 0;
+    case BondSource::Template:
+      return 1;
+    case BondSource::Link:
+      return 2;
+    default:
+      return 3;
   }
 }
 
@@ -225,7 +229,17 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
       else
         ++heavy;
     }
-    if (!t) continue;
+    if (!t) {
+      // A ligand whose every heavy atom has a CONECT or file bond is taken as the file
+      // states it (its geometry may be poor: 4HHB's hemes would gain ring-crossing bonds).
+      bool stated = heavy > 0;
+      for (uint32_t i = res.atom_begin; i < res.atom_end && stated; ++i)
+        stated = role[i] == kHydrogenAtom || has_bond[i];
+      if (stated)
+        for (uint32_t i = res.atom_begin; i < res.atom_end; ++i)
+          if (role[i] != kHydrogenAtom) role[i] = kCovered;
+      continue;
+    }
     ResidueKind kind = t->kind;
     if (kind == ResidueKind::Ion && heavy != 1) continue;  // not a lone ion: distance
     res.kind = static_cast<uint8_t>(kind);
@@ -305,12 +319,15 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
     float rmax = 0;
     for (uint32_t i = begin; i < end; ++i) {
       switch (role[i]) {
-        case kIon: break;
+        case kIon:
+          break;
         case kHydrogenAtom:
           if (!has_bond[i]) hydrogens.push_back(i);
           break;
         case kFree:
-        case kCysSG: queries.push_back(i); [[fallthrough]];
+        case kCysSG:
+          queries.push_back(i);
+          [[fallthrough]];
         default:
           members.push_back(i);
           rmax = std::max(rmax, element_info(atoms[i].element).covalent_radius);

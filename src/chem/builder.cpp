@@ -266,8 +266,8 @@ void Builder::finish(const std::vector<PendingBond>& pending) {
     for (uint32_t i = begin; i < end; ++i) by_serial.emplace_back(atoms[i].serial, i);
     std::sort(by_serial.begin(), by_serial.end());
     auto find = [&](int32_t serial) -> int64_t {
-      auto it = std::lower_bound(by_serial.begin(), by_serial.end(),
-                                 std::make_pair(serial, uint32_t(0)));
+      auto it =
+          std::lower_bound(by_serial.begin(), by_serial.end(), std::make_pair(serial, uint32_t(0)));
       if (it == by_serial.end() || it->first != serial) return -1;
       return it->second;
     };

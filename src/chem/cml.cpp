@@ -22,11 +22,21 @@ constexpr const char* kOurNamespace = "http://shaderx3d.org/ns/pdb";
 void append_escaped(std::string& out, std::string_view s) {
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\t': out += "&#9;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           out += "&#";
@@ -113,10 +123,14 @@ void attr_float(std::string& out, const char* name, float value, int decimals) {
 
 const char* order_code(BondOrder o) {
   switch (o) {
-    case BondOrder::Double: return "2";
-    case BondOrder::Triple: return "3";
-    case BondOrder::Aromatic: return "A";
-    default: return "1";
+    case BondOrder::Double:
+      return "2";
+    case BondOrder::Triple:
+      return "3";
+    case BondOrder::Aromatic:
+      return "A";
+    default:
+      return "1";
   }
 }
 
@@ -170,8 +184,8 @@ std::string write_cml(const Molecule& mol, const CmlOptions& options) {
     }
     out += "  </sx:records>\n";
   }
-  const bool several_models = mol.models.size() > 1 ||
-                              (mol.models.size() == 1 && mol.models[0].number != 1);
+  const bool several_models =
+      mol.models.size() > 1 || (mol.models.size() == 1 && mol.models[0].number != 1);
   out += "  <atomArray>\n";
   for (size_t i = 0; i < mol.atoms.size(); ++i) {
     const Atom& a = mol.atoms[i];
@@ -352,8 +366,8 @@ class CmlReader {
   float number(const XMLElement* e, const char* attr, std::string_view text) {
     float v;
     if (!detail::parse_float(text, v))
-      fail(e, attr, std::string("expected a number for ") + attr + ", found '" +
-                        std::string(text) + "'");
+      fail(e, attr,
+           std::string("expected a number for ") + attr + ", found '" + std::string(text) + "'");
     return v;
   }
 
@@ -461,8 +475,8 @@ class CmlReader {
     if (charge) {
       int q;
       if (!detail::parse_int(charge, q) || q < -127 || q > 127)
-        fail(e, "formalCharge", "expected an integer formalCharge, found '" +
-                                    std::string(charge) + "'");
+        fail(e, "formalCharge",
+             "expected an integer formalCharge, found '" + std::string(charge) + "'");
       a.charge = static_cast<int8_t>(q);
     }
     add(e, a, id ? id : "");
@@ -536,8 +550,9 @@ class CmlReader {
       size_t n = ids.size();
       auto check = [&](const std::vector<std::string_view>& v, const char* what) {
         if (!v.empty() && v.size() != n)
-          fail(arr, what, std::string("expected ") + std::to_string(n) + " values in " + what +
-                              ", found " + std::to_string(v.size()));
+          fail(arr, what,
+               std::string("expected ") + std::to_string(n) + " values in " + what + ", found " +
+                   std::to_string(v.size()));
       };
       check(el, "elementType");
       check(x3, "x3");
@@ -574,8 +589,7 @@ class CmlReader {
   int32_t lookup(const XMLElement* e, const char* attr, std::string_view id) {
     auto it = ids_.find(std::string(id));
     if (it == ids_.end())
-      fail(e, attr, "expected the id of an atom of this molecule, found '" + std::string(id) +
-                        "'");
+      fail(e, attr, "expected the id of an atom of this molecule, found '" + std::string(id) + "'");
     return it->second;
   }
 
@@ -588,7 +602,10 @@ class CmlReader {
   }
 
   void bond(const XMLElement* e) {
-    std::vector<std::string_view> refs = words(attribute(e, "atomRefs2"));
+    // "atomsRefs2" is a misspelling found in EBI's component CML files.
+    const char* refs_attr = attribute(e, "atomRefs2");
+    if (!refs_attr) refs_attr = attribute(e, "atomsRefs2");
+    std::vector<std::string_view> refs = words(refs_attr);
     const char* order = attribute(e, "order");
     if (refs.empty()) {
       for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -606,7 +623,8 @@ class CmlReader {
     if (const char* src = attribute(e, "source")) {
       std::string_view s = src;
       for (int k = 0; k < 5; ++k)
-        if (s == bond_source_name(static_cast<BondSource>(k))) p.source = static_cast<BondSource>(k);
+        if (s == bond_source_name(static_cast<BondSource>(k)))
+          p.source = static_cast<BondSource>(k);
     }
     pending_.push_back(p);
   }

@@ -131,13 +131,15 @@ const ElementInfo kElements[kElementCount] = {
 
 // Table 4-1 of the dissertation (Os Ns Cs Hs Ss Ps Xs columns, R G B rows), in our order.
 const ElementClassInfo kClasses[kElementClassCount] = {
-    {"Carbon", "Cs", {0.5f, 0.5f, 0.5f}},   {"Nitrogen", "Ns", {0.6f, 0.6f, 1.0f}},
-    {"Oxygen", "Os", {1.0f, 0.0f, 0.0f}},   {"Hydrogen", "Hs", {0.9f, 0.9f, 0.9f}},
+    {"Carbon", "Cs", {0.5f, 0.5f, 0.5f}},      {"Nitrogen", "Ns", {0.6f, 0.6f, 1.0f}},
+    {"Oxygen", "Os", {1.0f, 0.0f, 0.0f}},      {"Hydrogen", "Hs", {0.9f, 0.9f, 0.9f}},
     {"Phosphorus", "Ps", {1.0f, 0.65f, 0.0f}}, {"Sulphur", "Ss", {1.0f, 0.8f, 0.2f}},
     {"Other", "Xs", {0.0f, 1.0f, 0.0f}},
 };
 
-char upper(char c) { return c >= 'a' && c <= 'z' ? static_cast<char>(c - 32) : c; }
+char upper(char c) {
+  return c >= 'a' && c <= 'z' ? static_cast<char>(c - 32) : c;
+}
 
 }  // namespace
 
@@ -181,14 +183,21 @@ ElementId element_from_symbol(std::string_view s) {
 
 ElementClass element_class(ElementId id) {
   switch (id) {
-    case kCarbon: return ElementClass::Carbon;
-    case kNitrogen: return ElementClass::Nitrogen;
-    case kOxygen: return ElementClass::Oxygen;
+    case kCarbon:
+      return ElementClass::Carbon;
+    case kNitrogen:
+      return ElementClass::Nitrogen;
+    case kOxygen:
+      return ElementClass::Oxygen;
     case kHydrogen:
-    case kDeuterium: return ElementClass::Hydrogen;
-    case kPhosphorus: return ElementClass::Phosphorus;
-    case kSulfur: return ElementClass::Sulphur;
-    default: return ElementClass::Other;
+    case kDeuterium:
+      return ElementClass::Hydrogen;
+    case kPhosphorus:
+      return ElementClass::Phosphorus;
+    case kSulfur:
+      return ElementClass::Sulphur;
+    default:
+      return ElementClass::Other;
   }
 }
 

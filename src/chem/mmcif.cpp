@@ -23,7 +23,9 @@ struct Token {
   bool null = false;      // unquoted '.' or '?'
 };
 
-bool space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+bool space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
 
 bool iequals_prefix(std::string_view s, const char* prefix) {
   size_t n = std::strlen(prefix);
@@ -164,12 +166,16 @@ class MmcifReader {
           t = lex_.next();
           break;
         }
-        case Tok::Loop: t = loop(t); break;
+        case Tok::Loop:
+          t = loop(t);
+          break;
         case Tok::Save:
-        case Tok::Reserved: t = lex_.next(); break;
+        case Tok::Reserved:
+          t = lex_.next();
+          break;
         default:
-          lex_.fail(t.offset, "expected a tag or loop_, found the value '" +
-                                  std::string(t.text) + "'");
+          lex_.fail(t.offset,
+                    "expected a tag or loop_, found the value '" + std::string(t.text) + "'");
       }
     }
     if (!saw_atoms_)
@@ -284,9 +290,11 @@ class MmcifReader {
     c_b_ = col(tags, "B_iso_or_equiv");
     c_charge_ = col(tags, "pdbx_formal_charge");
     c_model_ = col(tags, "pdbx_PDB_model_num");
-    const char* missing = c_x_ < 0 ? "Cartn_x" : c_y_ < 0 ? "Cartn_y" : c_z_ < 0 ? "Cartn_z"
-                          : c_name_ < 0                                  ? "label_atom_id"
-                                                                         : nullptr;
+    const char* missing = c_x_ < 0      ? "Cartn_x"
+                          : c_y_ < 0    ? "Cartn_y"
+                          : c_z_ < 0    ? "Cartn_z"
+                          : c_name_ < 0 ? "label_atom_id"
+                                        : nullptr;
     if (missing)
       lex_.fail(offset, std::string("expected _atom_site.") + missing + " in the _atom_site loop");
   }
@@ -298,7 +306,8 @@ class MmcifReader {
 
   float number(int c, const char* what, bool required, float fallback) {
     if (c < 0 || row_[c].null) {
-      if (required) lex_.fail(row_[c < 0 ? 0 : c].offset, std::string("expected a number for ") + what);
+      if (required)
+        lex_.fail(row_[c < 0 ? 0 : c].offset, std::string("expected a number for ") + what);
       return fallback;
     }
     float v;
@@ -320,8 +329,7 @@ class MmcifReader {
 
   void atom_row() {
     int model = 1;
-    if (c_model_ >= 0 && !row_[c_model_].null &&
-        !detail::parse_int(row_[c_model_].text, model))
+    if (c_model_ >= 0 && !row_[c_model_].null && !detail::parse_int(row_[c_model_].text, model))
       lex_.fail(row_[c_model_].offset, "expected an integer model number, found '" +
                                            std::string(row_[c_model_].text) + "'");
     if (!model_started_ || model != current_model_) {
@@ -337,8 +345,8 @@ class MmcifReader {
     set_name(a.name, checked_name<8>(c_name_, "an atom name"));
     std::string_view alt = value(c_alt_);
     if (alt.size() > 1)
-      lex_.fail(row_[c_alt_].offset, "expected a one-character label_alt_id, found '" +
-                                         std::string(alt) + "'");
+      lex_.fail(row_[c_alt_].offset,
+                "expected a one-character label_alt_id, found '" + std::string(alt) + "'");
     a.altloc = alt.empty() ? '\0' : alt[0];
     a.x = number(c_x_, "Cartn_x", true, 0);
     a.y = number(c_y_, "Cartn_y", true, 0);
@@ -457,8 +465,7 @@ class MmcifReader {
       for (uint32_t i : found[0])
         for (uint32_t j : found[1]) {
           if (i == j) continue;
-          if (mol_.model_of(mol_.atoms[i]).number != mol_.model_of(mol_.atoms[j]).number)
-            continue;
+          if (mol_.model_of(mol_.atoms[i]).number != mol_.model_of(mol_.atoms[j]).number) continue;
           Bond b;
           b.a = std::min(i, j);
           b.b = std::max(i, j);
@@ -483,8 +490,7 @@ class MmcifReader {
 
 }  // namespace
 
-Molecule read_mmcif(std::string_view bytes, const std::string& name,
-                    const ReadOptions& options) {
+Molecule read_mmcif(std::string_view bytes, const std::string& name, const ReadOptions& options) {
   Molecule mol;
   mol.name = name;
   mol.format = Format::Mmcif;

@@ -14,8 +14,8 @@ static_assert(sizeof(Bond) == 12, "Bond layout: see the byte budget in molecule.
 namespace {
 
 bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(),
-                                                suffix.data(), suffix.size()) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix.data(), suffix.size()) == 0;
 }
 
 std::string lower(std::string s) {
@@ -34,8 +34,8 @@ Format guess_format(std::string_view bytes, const std::string& name) {
   if (ends_with(n, ".cml") || ends_with(n, ".xml")) return Format::Cml;
   // By content: skip leading blanks and comments.
   size_t i = 0;
-  while (i < bytes.size() && (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' ||
-                              bytes[i] == '\n'))
+  while (i < bytes.size() &&
+         (bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\r' || bytes[i] == '\n'))
     ++i;
   std::string_view rest = bytes.substr(i);
   if (rest.substr(0, 1) == "<") return Format::Cml;
@@ -50,9 +50,12 @@ Format guess_format(std::string_view bytes, const std::string& name) {
 Molecule read_molecule(std::string_view bytes, const std::string& name,
                        const ReadOptions& options) {
   switch (guess_format(bytes, name)) {
-    case Format::Pdb: return read_pdb(bytes, name, options);
-    case Format::Mmcif: return read_mmcif(bytes, name, options);
-    case Format::Cml: return read_cml(bytes, name, options);
+    case Format::Pdb:
+      return read_pdb(bytes, name, options);
+    case Format::Mmcif:
+      return read_mmcif(bytes, name, options);
+    case Format::Cml:
+      return read_cml(bytes, name, options);
     default:
       throw ParseError(SourceLocation{name, 1, 1},
                        "expected a PDB, mmCIF or CML file (by its extension .pdb .ent .cif "
@@ -85,28 +88,38 @@ Summary summarize(const Molecule& mol) {
     ++s.bonds_by_order[static_cast<int>(b.order) % 5];
   }
   for (int e = 0; e < kElementCount; ++e)
-    if (counts[e]) s.elements.emplace_back(element_info(static_cast<ElementId>(e)).symbol, counts[e]);
+    if (counts[e])
+      s.elements.emplace_back(element_info(static_cast<ElementId>(e)).symbol, counts[e]);
   std::sort(s.elements.begin(), s.elements.end());
   return s;
 }
 
 const char* bond_source_name(BondSource source) {
   switch (source) {
-    case BondSource::Conect: return "conect";
-    case BondSource::Template: return "template";
-    case BondSource::Link: return "link";
-    case BondSource::Distance: return "distance";
-    case BondSource::File: return "file";
+    case BondSource::Conect:
+      return "conect";
+    case BondSource::Template:
+      return "template";
+    case BondSource::Link:
+      return "link";
+    case BondSource::Distance:
+      return "distance";
+    case BondSource::File:
+      return "file";
   }
   return "?";
 }
 
 const char* bond_order_name(BondOrder order) {
   switch (order) {
-    case BondOrder::Single: return "single";
-    case BondOrder::Double: return "double";
-    case BondOrder::Triple: return "triple";
-    case BondOrder::Aromatic: return "aromatic";
+    case BondOrder::Single:
+      return "single";
+    case BondOrder::Double:
+      return "double";
+    case BondOrder::Triple:
+      return "triple";
+    case BondOrder::Aromatic:
+      return "aromatic";
   }
   return "?";
 }

@@ -53,8 +53,12 @@ bool decode_hybrid36(std::string_view field, int width, int& out) {
   return true;
 }
 
-bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_letter(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 // The element when columns 77-78 are blank, from the 4-column name field as the format
 // describes: the symbol is right-justified in columns 13-14, so a name starting in column
@@ -88,8 +92,8 @@ class PdbReader {
     while (pos < bytes_.size()) {
       const char* start = bytes_.data() + pos;
       const void* nl = std::memchr(start, '\n', bytes_.size() - pos);
-      size_t len = nl ? static_cast<size_t>(static_cast<const char*>(nl) - start)
-                      : bytes_.size() - pos;
+      size_t len =
+          nl ? static_cast<size_t>(static_cast<const char*>(nl) - start) : bytes_.size() - pos;
       pos += len + 1;
       ++line_no_;
       std::string_view line(start, len);
@@ -153,16 +157,15 @@ class PdbReader {
     return line.substr(begin, end - begin);
   }
 
-  float number(std::string_view line, size_t begin, size_t end, const char* what,
-               bool required, float fallback) {
+  float number(std::string_view line, size_t begin, size_t end, const char* what, bool required,
+               float fallback) {
     std::string_view f = field(line, begin, end);
     float v;
     if (detail::parse_float(f, v)) return v;
     if (trim(f).empty() && !required) return fallback;
     fail(static_cast<int>(begin) + 1,
-         std::string("expected a number for ") + what + " in columns " +
-             std::to_string(begin + 1) + "-" + std::to_string(end) + ", found '" +
-             std::string(trim(f)) + "'");
+         std::string("expected a number for ") + what + " in columns " + std::to_string(begin + 1) +
+             "-" + std::to_string(end) + ", found '" + std::string(trim(f)) + "'");
   }
 
   // How far Open Babel's six- or seven-digit serial pushed the columns (0 when it did not).
@@ -238,8 +241,8 @@ class PdbReader {
         sign = '+';
       } else {
         fail(static_cast<int>(79 + k),
-             "expected a charge like '2+' or '1-' in columns 79-80, found '" +
-                 std::string(charge) + "'");
+             "expected a charge like '2+' or '1-' in columns 79-80, found '" + std::string(charge) +
+                 "'");
       }
       a.charge = static_cast<int8_t>(sign == '-' ? -(d - '0') : (d - '0'));
     }
@@ -277,9 +280,10 @@ class PdbReader {
         if (j > i) {
           int v;
           if (!detail::parse_int(line.substr(i, j - i), v))
-            fail(static_cast<int>(i) + 1, "expected atom serial numbers in this CONECT record, "
-                                          "found '" +
-                                              std::string(line.substr(i, j - i)) + "'");
+            fail(static_cast<int>(i) + 1,
+                 "expected atom serial numbers in this CONECT record, "
+                 "found '" +
+                     std::string(line.substr(i, j - i)) + "'");
           values.push_back(v);
         }
         i = j;

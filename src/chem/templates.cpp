@@ -19,7 +19,7 @@ struct Definition {
 
 #define BACKBONE "N-CA CA-C C=O C-OXT "
 #define PHENYL "CA-CB CB-CG CG:CD1 CD1:CE1 CE1:CZ CZ:CE2 CE2:CD2 CD2:CG "
-#define SUGAR_PHOSPHATE                                                                      \
+#define SUGAR_PHOSPHATE \
   "OP3-P P=OP1 P-OP2 P-O5' O5'-C5' C5'-C4' C4'-O4' C4'-C3' C3'-O3' C3'-C2' C2'-C1' C1'-O4' "
 #define RIBOSE "C2'-O2' "
 #define PURINE "N9:C8 C8:N7 N7:C5 C5:C6 C6:N1 N1:C2 C2:N3 N3:C4 C4:C5 C4:N9 C1'-N9 "
@@ -33,8 +33,7 @@ struct Definition {
 const Definition kDefinitions[] = {
     // The 20 amino acids with protonation variants (Amber, CHARMM, GROMACS names).
     {"ALA", ResidueKind::AminoAcid, BACKBONE "CA-CB", ""},
-    {"ARG ARN", ResidueKind::AminoAcid,
-     BACKBONE "CA-CB CB-CG CG-CD CD-NE NE-CZ CZ-NH1 CZ=NH2", ""},
+    {"ARG ARN", ResidueKind::AminoAcid, BACKBONE "CA-CB CB-CG CG-CD CD-NE NE-CZ CZ-NH1 CZ=NH2", ""},
     {"ASN", ResidueKind::AminoAcid, BACKBONE "CA-CB CB-CG CG=OD1 CG-ND2", ""},
     {"ASP ASH", ResidueKind::AminoAcid, BACKBONE "CA-CB CB-CG CG=OD1 CG-OD2", ""},
     {"CYS CYX CYM", ResidueKind::AminoAcid, BACKBONE "CA-CB CB-SG", ""},
@@ -139,7 +138,7 @@ struct Library {
         b.a = atom(bond.substr(0, sep));
         b.b = atom(bond.substr(sep + 1));
         char c = bond[sep];
-        b.order = c == '=' ? BondOrder::Double
+        b.order = c == '='   ? BondOrder::Double
                   : c == '#' ? BondOrder::Triple
                   : c == ':' ? BondOrder::Aromatic
                              : BondOrder::Single;
@@ -181,8 +180,8 @@ const ResidueTemplate* find_template(std::string_view residue_name) {
   if (residue_name.size() > 7) return nullptr;
   const Library& lib = library();
   PackedName key = pack_name(residue_name);
-  auto it = std::lower_bound(lib.by_name.begin(), lib.by_name.end(),
-                             std::make_pair(key, uint16_t(0)));
+  auto it =
+      std::lower_bound(lib.by_name.begin(), lib.by_name.end(), std::make_pair(key, uint16_t(0)));
   if (it == lib.by_name.end() || it->first != key) return nullptr;
   return &lib.templates[it->second];
 }
@@ -207,6 +206,8 @@ PackedName normalize_atom_name(const ResidueTemplate& t, std::string_view n) {
   return pack_name(s);
 }
 
-const std::vector<ResidueTemplate>& all_templates() { return library().templates; }
+const std::vector<ResidueTemplate>& all_templates() {
+  return library().templates;
+}
 
 }  // namespace sx3d::chem
