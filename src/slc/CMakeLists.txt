@@ -1,1 +1,23 @@
-shaderx3d_part(sx3d_slc sx3d_base tinyxml2)
+# The converter core (front/ ir/ back/ and the API in this folder) builds for both trees.
+# The glslang validator (validate/) is native only: Debian's glslang cannot go into wasm.
+file(GLOB slc_sources CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/front/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/ir/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/back/*.cpp")
+if(NOT EMSCRIPTEN)
+  list(FILTER slc_sources EXCLUDE REGEX "_(gl|wasm)\\.cpp$")
+endif()
+shaderx3d_library(sx3d_slc ${slc_sources})
+target_link_libraries(sx3d_slc PUBLIC sx3d_base tinyxml2)
+
+if(NOT EMSCRIPTEN)
+  find_package(Threads REQUIRED)
+  find_package(glslang CONFIG REQUIRED)
+  file(GLOB slc_validate_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/validate/*.cpp")
+  shaderx3d_library(sx3d_slc_validate ${slc_validate_sources})
+  target_link_libraries(sx3d_slc_validate PUBLIC sx3d_slc glslang::glslang
+                        glslang::glslang-default-resource-limits)
+  # The CLI and the tests link sx3d_slc only; the validator rides along with it natively.
+  target_link_libraries(sx3d_slc INTERFACE sx3d_slc_validate)
+endif()

@@ -20,11 +20,11 @@ namespace sx3d::slc {
 
 enum class Language {
   kCg,
-  kHlsl,        // DX9 HLSL (SM2/SM3)
-  kGlsl,        // input: any GLSL, the version comes from #version; output: same as kGlslEs300
-  kGlslEs300,   // WebGL2
+  kHlsl,       // DX9 HLSL (SM2/SM3)
+  kGlsl,       // input: any GLSL, the version comes from #version; output: same as kGlslEs300
+  kGlslEs300,  // WebGL2
   kGlsl120,
-  kXml,         // the middle layer (shaders/SLC-XML.md)
+  kXml,  // the middle layer (shaders/SLC-XML.md)
 };
 
 enum class Stage { kVertex, kFragment };
@@ -91,12 +91,22 @@ struct ProgramResult {
 };
 
 // Converts a vertex + fragment pair so that they link: Cg/HLSL outputs are matched to inputs
-// by semantic (TEXCOORDn, COLORn), GLSL varyings by name; the varyings of the pair get the
-// vertex stage's names and exact types.
+// by semantic (TEXCOORDn, COLORn: one vec4 varying v_TEXCOORDn each), GLSL varyings by name
+// (to Cg/HLSL the fragment stage takes the vertex stage's semantics); a fragment input that
+// the vertex stage does not write reads (0, 0, 0, 1).
 ProgramResult convert_program(std::string_view vertex_source, std::string_view fragment_source,
                               Language from, Language to, const ProgramOptions& options = {});
 
-// The default binding table (uniform name in Cg/HLSL/GLSL source -> GLSL ES expression).
+// The default binding table: uniform name in the source -> GLSL expression over the GLSL
+// built-ins, which the GLSL ES 3.00 back end then writes with X_ITE's x3d_ names
+// ("modelViewProjection" -> "gl_ModelViewProjectionMatrix" -> x3d_ProjectionMatrix *
+// x3d_ModelViewMatrix).
 const std::vector<std::pair<std::string, std::string>>& default_bindings();
+
+// For the page (embind): convert() with names ("cg", "glsl-es-300", "vertex") and the
+// result as JSON {"ok", "code", "xml", "diagnostics": [{"severity", "line", "column",
+// "message"}]}.
+std::string convert_json(const std::string& source, const std::string& from, const std::string& to,
+                         const std::string& stage);
 
 }  // namespace sx3d::slc

@@ -1,0 +1,1217 @@
+#include "slc/front/parser.h"
+
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <regex>
+#include <set>
+
+#include "base/error.h"
+
+namespace sx3d::slc::front {
+namespace {
+
+using ir::Base;
+using ir::Dialect;
+using ir::Expr;
+using ir::ExprKind;
+using ir::Loc;
+using ir::SamplerKind;
+using ir::Stmt;
+using ir::StmtKind;
+using ir::Storage;
+using ir::Type;
+using ir::VarDecl;
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool parse_scalar_word(const std::string& w, Base* base) {
+  static const std::map<std::string, Base> kScalars = {
+      {"bool", Base::kBool},        {"int", Base::kInt},       {"uint", Base::kUint},
+      {"dword", Base::kUint},       {"half", Base::kHalf},     {"fixed", Base::kFixed},
+      {"float", Base::kFloat},      {"double", Base::kDouble}, {"min16float", Base::kHalf},
+      {"min10float", Base::kFixed}, {"min16int", Base::kInt},  {"min16uint", Base::kUint}};
+  auto it = kScalars.find(w);
+  if (it == kScalars.end()) return false;
+  *base = it->second;
+  return true;
+}
+
+// Cg/HLSL: float, float3, float3x4, half2 ...
+bool parse_cg_type_word(const std::string& w, Type* t) {
+  size_t digit = w.find_first_of("0123456789");
+  std::string stem = w.substr(0, digit);
+  Base base;
+  if (!parse_scalar_word(stem, &base)) return false;
+  if (digit == std::string::npos) {
+    *t = ir::scalar(base);
+    return true;
+  }
+  std::string rest = w.substr(digit);
+  if (rest.size() == 1 && rest[0] >= '1' && rest[0] <= '4') {
+    *t = rest[0] == '1' ? ir::scalar(base) : ir::vector(base, rest[0] - '0');
+    return true;
+  }
+  if (rest.size() == 3 && rest[1] == 'x' && rest[0] >= '1' && rest[0] <= '4' && rest[2] >= '1' &&
+      rest[2] <= '4') {
+    *t = ir::matrix(base, rest[0] - '0', rest[2] - '0');
+    return true;
+  }
+  return false;
+}
+
+bool parse_glsl_type_word(const std::string& w, Type* t) {
+  static const std::map<std::string, Type> kTypes = [] {
+    std::map<std::string, Type> m;
+    m["void"] = Type{};
+    m["bool"] = ir::scalar(Base::kBool);
+    m["int"] = ir::scalar(Base::kInt);
+    m["uint"] = ir::scalar(Base::kUint);
+    m["float"] = ir::scalar(Base::kFloat);
+    m["double"] = ir::scalar(Base::kDouble);
+    for (int n = 2; n <= 4; ++n) {
+      std::string s = std::to_string(n);
+      m["vec" + s] = ir::vector(Base::kFloat, n);
+      m["ivec" + s] = ir::vector(Base::kInt, n);
+      m["uvec" + s] = ir::vector(Base::kUint, n);
+      m["bvec" + s] = ir::vector(Base::kBool, n);
+      m["dvec" + s] = ir::vector(Base::kDouble, n);
+      m["mat" + s] = ir::matrix(Base::kFloat, n, n);
+      m["dmat" + s] = ir::matrix(Base::kDouble, n, n);
+      for (int r = 2; r <= 4; ++r) {
+        // GLSL matCxR: C columns, R rows.
+        m["mat" + s + "x" + std::to_string(r)] = ir::matrix(Base::kFloat, r, n);
+        m["dmat" + s + "x" + std::to_string(r)] = ir::matrix(Base::kDouble, r, n);
+      }
+    }
+    const std::pair<const char*, SamplerKind> kSamplers[] = {
+        {"sampler1D", SamplerKind::k1D},
+        {"sampler2D", SamplerKind::k2D},
+        {"sampler3D", SamplerKind::k3D},
+        {"samplerCube", SamplerKind::kCube},
+        {"sampler2DRect", SamplerKind::kRect},
+        {"sampler1DShadow", SamplerKind::k1DShadow},
+        {"sampler2DShadow", SamplerKind::k2DShadow},
+        {"samplerCubeShadow", SamplerKind::kCubeShadow},
+        {"sampler2DArray", SamplerKind::k2DArray},
+        {"samplerExternalOES", SamplerKind::k2D}};
+    for (auto& [name, kind] : kSamplers) {
+      m[name] = ir::sampler(kind);
+      std::string n = name;
+      if (n.rfind("sampler", 0) == 0 && n.find("Shadow") == std::string::npos) {
+        m["i" + n] = ir::sampler(kind);
+        m["u" + n] = ir::sampler(kind);
+      }
+    }
+    return m;
+  }();
+  auto it = kTypes.find(w);
+  if (it == kTypes.end()) return false;
+  *t = it->second;
+  return true;
+}
+
+bool parse_cg_sampler_word(const std::string& w, Type* t) {
+  static const std::map<std::string, SamplerKind> kSamplers = {
+      {"sampler", SamplerKind::kAny},
+      {"sampler1D", SamplerKind::k1D},
+      {"sampler2D", SamplerKind::k2D},
+      {"sampler3D", SamplerKind::k3D},
+      {"samplerCUBE", SamplerKind::kCube},
+      {"samplerRECT", SamplerKind::kRect},
+      {"sampler2DShadow", SamplerKind::k2DShadow},
+      {"sampler1DShadow", SamplerKind::k1DShadow},
+      {"sampler2DARRAY", SamplerKind::k2DArray},
+      {"samplerCube", SamplerKind::kCube},
+      {"SamplerState", SamplerKind::kAny},
+      {"SamplerComparisonState", SamplerKind::k2DShadow},
+      {"Texture1D", SamplerKind::k1D},
+      {"Texture2D", SamplerKind::k2D},
+      {"Texture3D", SamplerKind::k3D},
+      {"TextureCube", SamplerKind::kCube},
+      {"Texture2DArray", SamplerKind::k2DArray}};
+  auto it = kSamplers.find(w);
+  if (it == kSamplers.end()) return false;
+  *t = ir::sampler(it->second);
+  if (w.rfind("Texture", 0) == 0) t->name = "texture-object";
+  if (w.rfind("Sampler", 0) == 0) t->name = "sampler-state";
+  return true;
+}
+
+class Parser {
+ public:
+  Parser(const Preprocessed& in, Dialect dialect, ir::StageKind stage,
+         std::vector<ParseNote>* notes)
+      : toks_(in.tokens), dialect_(dialect), notes_(notes) {
+    module_.dialect = dialect;
+    module_.stage = stage;
+    module_.glsl_version = in.version ? in.version : 110;
+    module_.glsl_es = in.es;
+  }
+
+  ir::Module run() {
+    while (!at_end()) top_level();
+    return std::move(module_);
+  }
+
+  Expr expression_only() {
+    Expr e = expression();
+    if (!at_end()) fail("unexpected '" + peek().text + "' after the expression");
+    return e;
+  }
+
+ private:
+  bool glsl() const { return dialect_ == Dialect::kGlsl; }
+
+  const Token& peek(size_t ahead = 0) const {
+    size_t k = pos_ + ahead;
+    return k < toks_.size() ? toks_[k] : toks_.back();
+  }
+  bool at_end() const { return peek().kind == TokKind::kEnd; }
+  bool is(const char* text, size_t ahead = 0) const {
+    const Token& t = peek(ahead);
+    return t.kind != TokKind::kEnd && t.kind != TokKind::kString && t.text == text;
+  }
+  const Token& next() {
+    const Token& t = peek();
+    if (pos_ < toks_.size() - 1) ++pos_;
+    return t;
+  }
+  bool accept(const char* text) {
+    if (!is(text)) return false;
+    next();
+    return true;
+  }
+  [[noreturn]] void fail(const std::string& message, Loc loc = {}) const {
+    if (loc.line == 0) loc = peek().loc;
+    throw ParseError(SourceLocation{"", loc.line, loc.column}, message);
+  }
+  void expect(const char* text, const char* what = nullptr) {
+    if (!accept(text)) {
+      std::string got = at_end() ? "end of input" : "'" + peek().text + "'";
+      fail(std::string("expected '") + text + "'" + (what ? std::string(" ") + what : "") +
+           ", found " + got);
+    }
+  }
+  std::string identifier(const char* what) {
+    if (peek().kind != TokKind::kIdent) {
+      fail(std::string("expected ") + what + ", found " +
+           (at_end() ? "end of input" : "'" + peek().text + "'"));
+    }
+    return next().text;
+  }
+  void note(Loc loc, std::string message) {
+    if (notes_) notes_->push_back({loc, std::move(message)});
+  }
+
+  // Skips a balanced {...}, (...), <...> or [...] group starting at the current token.
+  void skip_group() {
+    std::string open = peek().text;
+    std::string close = open == "{" ? "}" : open == "(" ? ")" : open == "<" ? ">" : "]";
+    int level = 0;
+    Loc start = peek().loc;
+    do {
+      if (at_end()) fail("unbalanced '" + open + "'", start);
+      if (peek().text == open) ++level;
+      if (peek().text == close) --level;
+      next();
+    } while (level > 0);
+  }
+
+  // ---- types ------------------------------------------------------------------------
+  // Number of tokens of a type starting at ahead (0: not a type).
+  size_t type_length(size_t ahead) const {
+    const Token& t = peek(ahead);
+    if (t.kind != TokKind::kIdent) return 0;
+    Type dummy;
+    if (!glsl() && (t.text == "vector" || t.text == "matrix")) {
+      if (peek(ahead + 1).text != "<") return 1;
+      size_t k = ahead + 1;
+      while (peek(k).kind != TokKind::kEnd && peek(k).text != ">") ++k;
+      return k - ahead + 1;
+    }
+    if (glsl() ? parse_glsl_type_word(t.text, &dummy)
+               : (parse_cg_type_word(t.text, &dummy) || parse_cg_sampler_word(t.text, &dummy) ||
+                  t.text == "void" || t.text == "texture" || t.text == "texture1D" ||
+                  t.text == "texture2D" || t.text == "texture3D" || t.text == "textureCUBE" ||
+                  t.text == "string")) {
+      return 1;
+    }
+    if (structs_.count(t.text) || typedefs_.count(t.text)) return 1;
+    if (t.text == "struct" && peek(ahead + 1).kind == TokKind::kIdent &&
+        structs_.count(peek(ahead + 1).text)) {
+      return 2;
+    }
+    return 0;
+  }
+
+  Type parse_type() {
+    Loc loc = peek().loc;
+    if (is("struct") && peek(1).kind == TokKind::kIdent && structs_.count(peek(1).text)) next();
+    std::string w = identifier("a type");
+    Type t;
+    if (glsl()) {
+      if (parse_glsl_type_word(w, &t)) return t;
+    } else {
+      if (w == "void") return Type{};
+      if (parse_cg_type_word(w, &t)) return t;
+      if (parse_cg_sampler_word(w, &t)) return t;
+      if (w == "texture" || w == "texture1D" || w == "texture2D" || w == "texture3D" ||
+          w == "textureCUBE") {
+        t = ir::sampler(SamplerKind::kAny);
+        t.name = "texture-object";
+        return t;
+      }
+      if (w == "string") {
+        t.base = Base::kVoid;
+        t.name = "string";
+        return t;
+      }
+      if (w == "vector" || w == "matrix") {
+        Base base = Base::kFloat;
+        int a = 4, b = 4;
+        if (accept("<")) {
+          std::string s = identifier("a scalar type");
+          if (!parse_scalar_word(s, &base)) fail("expected a scalar type in " + w + "<>");
+          expect(",");
+          a = std::atoi(next().text.c_str());
+          if (w == "matrix") {
+            expect(",");
+            b = std::atoi(next().text.c_str());
+          }
+          expect(">");
+        }
+        if (a < 1 || a > 4 || b < 1 || b > 4) fail("bad " + w + " size", loc);
+        if (w == "vector") return a == 1 ? ir::scalar(base) : ir::vector(base, a);
+        return ir::matrix(base, a, b);
+      }
+    }
+    auto td = typedefs_.find(w);
+    if (td != typedefs_.end()) return td->second;
+    if (structs_.count(w)) {
+      t.base = Base::kStruct;
+      t.name = w;
+      return t;
+    }
+    fail("unknown type '" + w + "'", loc);
+  }
+
+  // ---- qualifiers ---------------------------------------------------------------------
+  bool is_qualifier_word(const std::string& w) const {
+    static const std::set<std::string> kGlsl = {
+        "const",    "uniform", "attribute", "varying",       "in",        "out",      "inout",
+        "centroid", "flat",    "smooth",    "noperspective", "invariant", "highp",    "mediump",
+        "lowp",     "precise", "layout",    "buffer",        "coherent",  "readonly", "writeonly"};
+    static const std::set<std::string> kCg = {
+        "const",           "uniform",  "static",      "extern",
+        "shared",          "volatile", "in",          "out",
+        "inout",           "inline",   "row_major",   "column_major",
+        "nointerpolation", "linear",   "centroid",    "noperspective",
+        "sample",          "precise",  "groupshared", "varying",
+        "__inline",        "snorm",    "unorm",       "forceinline",
+        "noinline"};
+    return glsl() ? kGlsl.count(w) != 0 : kCg.count(w) != 0;
+  }
+
+  ir::Qualifiers parse_qualifiers(bool* is_inline = nullptr) {
+    ir::Qualifiers q;
+    while (peek().kind == TokKind::kIdent && is_qualifier_word(peek().text)) {
+      // "in" etc. could be variable names in HLSL? Only when followed by an operator.
+      const Token& t = peek();
+      if (!glsl() &&
+          (t.text == "in" || t.text == "out" || t.text == "linear" || t.text == "sample") &&
+          (peek(1).kind != TokKind::kIdent)) {
+        break;
+      }
+      std::string w = next().text;
+      if (w == "const") {
+        if (q.storage == Storage::kNone) q.storage = Storage::kConst;
+        q.is_const = true;
+      } else if (w == "uniform") {
+        q.storage = Storage::kUniform;
+      } else if (w == "static") {
+        if (q.storage == Storage::kNone || q.storage == Storage::kConst) {
+          q.storage = q.is_const ? Storage::kConst : Storage::kStatic;
+        }
+      } else if (w == "attribute") {
+        q.storage = Storage::kIn;
+        q.attribute = true;
+      } else if (w == "varying") {
+        q.varying = true;
+        if (q.storage == Storage::kNone || q.storage == Storage::kConst) {
+          q.storage = Storage::kShared;
+        }
+      } else if (w == "in") {
+        if (q.storage == Storage::kConst) q.is_const = true;
+        q.storage = Storage::kIn;
+      } else if (w == "out") {
+        q.storage = Storage::kOut;
+      } else if (w == "inout") {
+        q.storage = Storage::kInOut;
+      } else if (w == "flat" || w == "nointerpolation") {
+        q.flat = true;
+      } else if (w == "centroid") {
+        q.centroid = true;
+      } else if (w == "noperspective") {
+        q.noperspective = true;
+      } else if (w == "invariant") {
+        q.invariant = true;
+      } else if (w == "highp" || w == "mediump" || w == "lowp") {
+        q.precision = w;
+      } else if (w == "row_major") {
+        q.row_major = true;
+      } else if (w == "column_major") {
+        q.column_major = true;
+      } else if (w == "inline" || w == "__inline" || w == "forceinline") {
+        if (is_inline) *is_inline = true;
+      } else if (w == "layout") {
+        expect("(");
+        while (!is(")") && !at_end()) {
+          std::string key = next().text;
+          if (accept("=")) {
+            std::string value = next().text;
+            if (key == "location") q.location = std::atoi(value.c_str());
+          }
+          accept(",");
+        }
+        expect(")");
+      }
+      // extern, shared, volatile, smooth, linear, precise, sample ...: no meaning here
+    }
+    return q;
+  }
+
+  // Array dimensions after a name or type: [N] [] ...
+  void parse_array_dims(Type* t) {
+    while (is("[")) {
+      next();
+      if (accept("]")) {
+        t->array.push_back(-1);
+        continue;
+      }
+      Expr size = expression();
+      expect("]");
+      t->array.push_back(eval_int(size));
+    }
+  }
+
+  int eval_int(const Expr& e) {
+    switch (e.kind) {
+      case ExprKind::kLiteral:
+        return static_cast<int>(std::strtol(e.name.c_str(), nullptr, 0));
+      case ExprKind::kVar: {
+        auto it = int_consts_.find(e.name);
+        if (it != int_consts_.end()) return it->second;
+        fail("array size '" + e.name + "' is not a constant integer", e.loc);
+      }
+      case ExprKind::kBinary: {
+        int a = eval_int(e.args[0]), b = eval_int(e.args[1]);
+        if (e.name == "+") return a + b;
+        if (e.name == "-") return a - b;
+        if (e.name == "*") return a * b;
+        if ((e.name == "/" || e.name == "%") && b != 0) return e.name == "/" ? a / b : a % b;
+        if (e.name == "<<") return b >= 0 && b < 31 ? a << b : 0;
+        if (e.name == ">>") return b >= 0 && b < 31 ? a >> b : 0;
+        break;
+      }
+      case ExprKind::kCast:
+      case ExprKind::kConstruct:
+        if (e.args.size() == 1) return eval_int(e.args[0]);
+        break;
+      default:
+        break;
+    }
+    fail("array size is not a constant integer", e.loc);
+  }
+
+  // Semantic, register, packoffset and annotations after a declarator.
+  void parse_decl_suffix(VarDecl* v) {
+    while (true) {
+      if (!glsl() && is(":")) {
+        next();
+        if (is("register") || is("packoffset")) {
+          next();
+          skip_group();
+          continue;
+        }
+        std::string s = identifier("a semantic");
+        v->semantic = upper(s);
+        continue;
+      }
+      if (!glsl() && is("<")) {
+        note(peek().loc, "annotation on '" + v->name + "' skipped");
+        skip_group();
+        continue;
+      }
+      break;
+    }
+  }
+
+  // ---- top level ------------------------------------------------------------------------
+  void top_level() {
+    std::string comment = peek().comment;
+    Loc loc = peek().loc;
+    if (accept(";")) return;
+    if (!glsl() && is("[")) {  // [maxvertexcount(3)] and the like before a function
+      skip_group();
+      return;
+    }
+    if (is("precision") && glsl()) {
+      next();
+      std::string text;
+      while (!is(";") && !at_end()) text += (text.empty() ? "" : " ") + next().text;
+      expect(";");
+      ir::Decl d;
+      d.kind = ir::DeclKind::kPrecision;
+      d.text = text;
+      module_.decls.push_back(std::move(d));
+      return;
+    }
+    if (!glsl() && (is("technique") || is("technique9") || is("technique10") || is("technique11") ||
+                    is("pass"))) {
+      std::string w = next().text;
+      while (!is("{") && !at_end()) next();
+      if (at_end()) fail("expected '{' after " + w, loc);
+      skip_group();
+      note(loc, "effect-file block '" + w + "' skipped");
+      return;
+    }
+    if (!glsl() && (is("cbuffer") || is("tbuffer"))) {
+      next();
+      identifier("a cbuffer name");
+      if (accept(":")) {
+        next();
+        if (is("(")) skip_group();
+      }
+      expect("{");
+      while (!accept("}")) {
+        if (at_end()) fail("unterminated cbuffer", loc);
+        global_declaration(peek().comment, peek().loc, Storage::kUniform);
+      }
+      accept(";");
+      return;
+    }
+    if (is("typedef")) {
+      next();
+      ir::Qualifiers q = parse_qualifiers();
+      (void)q;
+      Type t = is("struct") && peek(2).text == "{"   ? parse_struct(comment)
+               : is("struct") && peek(1).text == "{" ? parse_struct(comment)
+                                                     : parse_type();
+      do {
+        std::string name = identifier("a typedef name");
+        Type alias = t;
+        parse_array_dims(&alias);
+        typedefs_[name] = alias;
+      } while (accept(","));
+      expect(";");
+      return;
+    }
+    if (glsl() && is("invariant") && peek(1).kind == TokKind::kIdent && peek(2).text == ";") {
+      next();
+      next();
+      next();
+      return;
+    }
+    // GLSL interface block: uniform Name { ... } [instance];
+    if (glsl() && peek().kind == TokKind::kIdent && is_qualifier_word(peek().text)) {
+      size_t k = 0;
+      while (peek(k).kind == TokKind::kIdent && is_qualifier_word(peek(k).text)) {
+        if (peek(k).text == "layout") {
+          ++k;
+          int level = 0;
+          do {
+            if (peek(k).text == "(") ++level;
+            if (peek(k).text == ")") --level;
+            ++k;
+          } while (level > 0 && peek(k).kind != TokKind::kEnd);
+          continue;
+        }
+        ++k;
+      }
+      if (peek(k).kind == TokKind::kIdent && peek(k + 1).text == "{" &&
+          !structs_.count(peek(k).text)) {
+        interface_block(comment);
+        return;
+      }
+    }
+    global_declaration(comment, loc, Storage::kNone);
+  }
+
+  void interface_block(const std::string& comment) {
+    ir::Qualifiers q = parse_qualifiers();
+    Loc loc = peek().loc;
+    std::string block = identifier("a block name");
+    expect("{");
+    ir::StructDef s;
+    s.name = block;
+    s.loc = loc;
+    while (!accept("}")) {
+      if (at_end()) fail("unterminated interface block", loc);
+      ir::Qualifiers mq = parse_qualifiers();
+      Type t = parse_type();
+      do {
+        VarDecl m;
+        m.loc = peek().loc;
+        m.name = identifier("a member name");
+        m.type = t;
+        m.qual = mq;
+        parse_array_dims(&m.type);
+        s.members.push_back(std::move(m));
+      } while (accept(","));
+      expect(";");
+    }
+    if (peek().kind == TokKind::kIdent) {
+      std::string instance = next().text;
+      Type t;
+      t.base = Base::kStruct;
+      t.name = block;
+      parse_array_dims(&t);
+      expect(";");
+      structs_.insert(block);
+      ir::Decl sd;
+      sd.kind = ir::DeclKind::kStruct;
+      sd.struct_def = s;
+      sd.struct_def.comment = comment;
+      module_.decls.push_back(std::move(sd));
+      ir::Decl vd;
+      vd.kind = ir::DeclKind::kVar;
+      VarDecl v;
+      v.name = instance;
+      v.type = t;
+      v.qual = q;
+      v.loc = loc;
+      vd.vars.push_back(std::move(v));
+      module_.decls.push_back(std::move(vd));
+      return;
+    }
+    expect(";");
+    ir::Decl vd;
+    vd.kind = ir::DeclKind::kVar;
+    for (auto& m : s.members) {
+      VarDecl v = m;
+      v.qual.storage = q.storage;
+      vd.vars.push_back(std::move(v));
+    }
+    vd.vars[0].comment = comment;
+    module_.decls.push_back(std::move(vd));
+  }
+
+  Type parse_struct(const std::string& comment) {
+    Loc loc = peek().loc;
+    expect("struct");
+    std::string name;
+    if (peek().kind == TokKind::kIdent) name = next().text;
+    if (name.empty()) name = "slc_anon_" + std::to_string(++anon_);
+    ir::StructDef s;
+    s.name = name;
+    s.loc = loc;
+    s.comment = comment;
+    expect("{", "to open the struct");
+    while (!accept("}")) {
+      if (at_end()) fail("unterminated struct '" + name + "'", loc);
+      std::string mc = peek().comment;
+      ir::Qualifiers q = parse_qualifiers();
+      Type t = is("struct") && (peek(1).text == "{" || peek(2).text == "{") ? parse_struct("")
+                                                                            : parse_type();
+      do {
+        VarDecl m;
+        m.loc = peek().loc;
+        m.comment = mc;
+        mc.clear();
+        m.name = identifier("a member name");
+        m.type = t;
+        m.qual = q;
+        parse_array_dims(&m.type);
+        parse_decl_suffix(&m);
+        if (is("=")) fail("struct members cannot have initialisers");
+        s.members.push_back(std::move(m));
+      } while (accept(","));
+      expect(";", "after the struct member");
+    }
+    structs_.insert(name);
+    ir::Decl d;
+    d.kind = ir::DeclKind::kStruct;
+    d.struct_def = std::move(s);
+    module_.decls.push_back(std::move(d));
+    Type t;
+    t.base = Base::kStruct;
+    t.name = name;
+    return t;
+  }
+
+  void global_declaration(const std::string& comment, Loc loc, Storage forced) {
+    bool is_inline = false;
+    ir::Qualifiers q = parse_qualifiers(&is_inline);
+    if (forced != Storage::kNone) q.storage = forced;
+    if (is("struct") && (peek(1).text == "{" || peek(2).text == "{")) {
+      Type t = parse_struct(comment);
+      if (accept(";")) return;
+      declarators(t, q, comment, loc, &module_.decls, nullptr);
+      return;
+    }
+    if (type_length(0) == 0) {
+      if (at_end()) fail("unexpected end of input");
+      fail("expected a declaration, found '" + peek().text + "'");
+    }
+    Type t = parse_type();
+    if (q.storage == Storage::kNone && !glsl()) {
+      // HLSL/Cg: a function returning a type, or a global; decided below.
+    }
+    if (peek().kind == TokKind::kIdent && peek(1).text == "(") {
+      function(t, comment, loc, is_inline);
+      return;
+    }
+    declarators(t, q, comment, loc, &module_.decls, nullptr);
+  }
+
+  // name [dims] [: semantic] [= init] {, ...} ;  into a global Decl or a local Stmt.
+  void declarators(const Type& t, const ir::Qualifiers& q, const std::string& comment, Loc loc,
+                   std::vector<ir::Decl>* globals, Stmt* local) {
+    std::vector<VarDecl> vars;
+    bool skip = t.name == "texture-object" || t.name == "string";
+    do {
+      VarDecl v;
+      v.loc = peek().loc;
+      v.name = identifier("a variable name");
+      v.type = t;
+      v.qual = q;
+      v.comment = vars.empty() ? comment : "";
+      parse_array_dims(&v.type);
+      parse_decl_suffix(&v);
+      if (accept("=")) {
+        if (is("sampler_state") || (is("{") && t.base == Base::kSampler)) {
+          Loc sl = peek().loc;
+          accept("sampler_state");
+          skip_group();
+          note(sl, "sampler_state for '" + v.name + "' skipped (texture state is the host's)");
+        } else if (skip && is("<")) {
+          skip_group();
+        } else {
+          v.init = std::make_unique<Expr>(initializer());
+          if (t.is_scalar() && t.is_integer() &&
+              (q.is_const || q.storage == Storage::kConst || q.storage == Storage::kStatic)) {
+            try {
+              int_consts_[v.name] = eval_int(*v.init);
+            } catch (const ParseError&) {
+            }
+          }
+        }
+      }
+      vars.push_back(std::move(v));
+    } while (accept(","));
+    if (!glsl() && is("<")) skip_group();
+    expect(";", "after the declaration");
+    if (skip) {
+      note(loc, "DX9 " + t.name + " declaration skipped");
+      return;
+    }
+    if (globals) {
+      ir::Decl d;
+      d.kind = ir::DeclKind::kVar;
+      d.vars = std::move(vars);
+      globals->push_back(std::move(d));
+    } else {
+      local->kind = StmtKind::kDecl;
+      local->decls = std::move(vars);
+    }
+  }
+
+  Expr initializer() {
+    if (is("{")) {
+      Expr list;
+      list.kind = ExprKind::kInitList;
+      list.loc = next().loc;
+      while (!accept("}")) {
+        list.args.push_back(initializer());
+        if (!accept(",")) {
+          expect("}", "to close the initialiser list");
+          break;
+        }
+      }
+      return list;
+    }
+    return assignment();
+  }
+
+  void function(const Type& return_type, const std::string& comment, Loc loc, bool is_inline) {
+    ir::Function f;
+    f.return_type = return_type;
+    f.loc = loc;
+    f.comment = comment;
+    f.is_inline = is_inline;
+    f.name = next().text;
+    expect("(");
+    if (is("void") && peek(1).text == ")") next();
+    while (!accept(")")) {
+      VarDecl p;
+      p.comment = peek().comment;
+      p.qual = parse_qualifiers();
+      p.loc = peek().loc;
+      p.type = parse_type();
+      if (peek().kind == TokKind::kIdent) {
+        p.loc = peek().loc;
+        p.name = next().text;
+      }
+      parse_array_dims(&p.type);
+      parse_decl_suffix(&p);
+      if (accept("=")) p.init = std::make_unique<Expr>(assignment());
+      f.params.push_back(std::move(p));
+      if (!accept(",")) {
+        expect(")", "to close the parameter list");
+        break;
+      }
+    }
+    if (!glsl() && accept(":")) f.return_semantic = upper(identifier("a semantic"));
+    if (accept(";")) {
+      f.has_body = false;
+    } else {
+      f.has_body = true;
+      f.body = block();
+    }
+    ir::Decl d;
+    d.kind = ir::DeclKind::kFunction;
+    d.function = std::move(f);
+    module_.decls.push_back(std::move(d));
+  }
+
+  // ---- statements -----------------------------------------------------------------------
+  Stmt block() {
+    Stmt s;
+    s.kind = StmtKind::kBlock;
+    s.loc = peek().loc;
+    s.comment = peek().comment;
+    expect("{");
+    while (!is("}")) {
+      if (at_end())
+        fail("missing '}' to close the block opened at line " + std::to_string(s.loc.line));
+      s.body.push_back(statement());
+    }
+    if (!peek().comment.empty()) {
+      Stmt c;
+      c.kind = StmtKind::kEmpty;
+      c.comment = peek().comment;
+      s.body.push_back(std::move(c));
+    }
+    next();
+    return s;
+  }
+
+  bool starts_declaration() const {
+    if (peek().kind != TokKind::kIdent) return false;
+    if (is_qualifier_word(peek().text)) {
+      if (!glsl() && (peek().text == "in" || peek().text == "out") &&
+          peek(1).kind != TokKind::kIdent) {
+        return false;
+      }
+      return true;
+    }
+    if (is("struct")) return true;
+    size_t n = type_length(0);
+    if (n == 0) return false;
+    return peek(n).kind == TokKind::kIdent;
+  }
+
+  Stmt statement() {
+    Stmt s;
+    s.loc = peek().loc;
+    s.comment = peek().comment;
+    std::string attributes;
+    while (!glsl() && is("[")) {  // [unroll], [loop], [branch], [flatten], [unroll(4)]
+      size_t start = pos_;
+      skip_group();
+      for (size_t k = start; k < pos_; ++k) attributes += toks_[k].text;
+    }
+    s.attributes = attributes;
+    if (is("{")) {
+      Stmt b = block();
+      b.comment = s.comment;
+      return b;
+    }
+    if (accept(";")) {
+      s.kind = StmtKind::kEmpty;
+      return s;
+    }
+    if (accept("if")) {
+      s.kind = StmtKind::kIf;
+      expect("(");
+      s.expr = expression();
+      expect(")");
+      s.body.push_back(statement());
+      if (accept("else")) s.body.push_back(statement());
+      return s;
+    }
+    if (accept("for")) {
+      s.kind = StmtKind::kFor;
+      expect("(");
+      Stmt init;
+      if (accept(";")) {
+        init.kind = StmtKind::kEmpty;
+      } else if (starts_declaration()) {
+        init = local_declaration();
+      } else {
+        init.kind = StmtKind::kExpr;
+        init.expr = expression();
+        expect(";");
+      }
+      s.body.push_back(std::move(init));
+      if (!is(";")) {
+        s.expr = expression();
+        s.has_expr = true;
+      }
+      expect(";");
+      if (!is(")")) {
+        s.step = expression();
+        s.has_step = true;
+      }
+      expect(")");
+      s.body.push_back(statement());
+      return s;
+    }
+    if (accept("while")) {
+      s.kind = StmtKind::kWhile;
+      expect("(");
+      s.expr = expression();
+      s.has_expr = true;
+      expect(")");
+      s.body.push_back(statement());
+      return s;
+    }
+    if (accept("do")) {
+      s.kind = StmtKind::kDoWhile;
+      s.body.push_back(statement());
+      expect("while");
+      expect("(");
+      s.expr = expression();
+      s.has_expr = true;
+      expect(")");
+      expect(";");
+      return s;
+    }
+    if (accept("return")) {
+      s.kind = StmtKind::kReturn;
+      if (!is(";")) {
+        s.expr = expression();
+        s.has_expr = true;
+      }
+      expect(";", "after return");
+      return s;
+    }
+    if (accept("break")) {
+      s.kind = StmtKind::kBreak;
+      expect(";");
+      return s;
+    }
+    if (accept("continue")) {
+      s.kind = StmtKind::kContinue;
+      expect(";");
+      return s;
+    }
+    if (accept("discard")) {
+      s.kind = StmtKind::kDiscard;
+      expect(";");
+      return s;
+    }
+    if (accept("switch")) {
+      s.kind = StmtKind::kSwitch;
+      expect("(");
+      s.expr = expression();
+      expect(")");
+      expect("{");
+      while (!accept("}")) {
+        if (at_end()) fail("unterminated switch", s.loc);
+        Stmt c;
+        c.kind = StmtKind::kCase;
+        c.loc = peek().loc;
+        if (accept("case")) {
+          c.expr = conditional();
+          c.has_expr = true;
+        } else {
+          expect("default", "or 'case'");
+        }
+        expect(":");
+        while (!is("case") && !is("default") && !is("}") && !at_end()) {
+          c.body.push_back(statement());
+        }
+        s.body.push_back(std::move(c));
+      }
+      return s;
+    }
+    if (starts_declaration()) return local_declaration();
+    s.kind = StmtKind::kExpr;
+    s.expr = expression();
+    expect(";", "after the expression");
+    return s;
+  }
+
+  Stmt local_declaration() {
+    Stmt s;
+    s.loc = peek().loc;
+    s.comment = peek().comment;
+    ir::Qualifiers q = parse_qualifiers();
+    Type t;
+    if (is("struct") && (peek(1).text == "{" || peek(2).text == "{")) {
+      // A local struct type: its definition goes to the top level, before the function
+      // being parsed (which is appended only when its body is done).
+      t = parse_struct("");
+      if (accept(";")) {
+        s.kind = StmtKind::kEmpty;
+        return s;
+      }
+    } else {
+      t = parse_type();
+    }
+    declarators(t, q, s.comment, s.loc, nullptr, &s);
+    return s;
+  }
+
+  // ---- expressions ----------------------------------------------------------------------
+  Expr make(ExprKind kind, std::string name, Loc loc) {
+    Expr e;
+    e.kind = kind;
+    e.name = std::move(name);
+    e.loc = loc;
+    return e;
+  }
+
+  Expr expression() {
+    Expr e = assignment();
+    if (is(",")) {
+      Expr c = make(ExprKind::kComma, ",", e.loc);
+      c.args.push_back(std::move(e));
+      while (accept(",")) c.args.push_back(assignment());
+      return c;
+    }
+    return e;
+  }
+
+  Expr assignment() {
+    Expr lhs = conditional();
+    static const std::set<std::string> kAssign = {
+        "=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="};
+    if (peek().kind == TokKind::kPunct && kAssign.count(peek().text)) {
+      Token op = next();
+      Expr a = make(ExprKind::kAssign, op.text, op.loc);
+      a.glsl_op = glsl();
+      a.args.push_back(std::move(lhs));
+      a.args.push_back(assignment());
+      return a;
+    }
+    return lhs;
+  }
+
+  Expr conditional() {
+    Expr c = binary(0);
+    if (is("?")) {
+      Token q = next();
+      Expr t = make(ExprKind::kTernary, "?", q.loc);
+      t.args.push_back(std::move(c));
+      t.args.push_back(assignment());
+      expect(":", "in the ?: expression");
+      t.args.push_back(assignment());
+      return t;
+    }
+    return c;
+  }
+
+  static int binary_precedence(const std::string& op) {
+    static const std::map<std::string, int> kPrec = {
+        {"||", 1}, {"^^", 2}, {"&&", 3}, {"|", 4},  {"^", 5},  {"&", 6},  {"==", 7},
+        {"!=", 7}, {"<", 8},  {">", 8},  {"<=", 8}, {">=", 8}, {"<<", 9}, {">>", 9},
+        {"+", 10}, {"-", 10}, {"*", 11}, {"/", 11}, {"%", 11}};
+    auto it = kPrec.find(op);
+    return it == kPrec.end() ? -1 : it->second;
+  }
+
+  Expr binary(int min_prec) {
+    Expr lhs = unary();
+    while (peek().kind == TokKind::kPunct) {
+      std::string op = peek().text;
+      if (op == "^" && is("^", 1)) op = "^^";
+      int p = binary_precedence(op);
+      if (p < 0 || p <= min_prec) break;
+      Token t = next();
+      if (op == "^^") next();
+      Expr rhs = binary(p);
+      Expr b = make(ExprKind::kBinary, op, t.loc);
+      b.glsl_op = glsl();
+      b.args.push_back(std::move(lhs));
+      b.args.push_back(std::move(rhs));
+      lhs = std::move(b);
+    }
+    return lhs;
+  }
+
+  Expr unary() {
+    const Token& t = peek();
+    if (t.kind == TokKind::kPunct) {
+      if (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~") {
+        Token op = next();
+        Expr u = make(ExprKind::kUnary, op.text, op.loc);
+        u.glsl_op = glsl();
+        u.args.push_back(unary());
+        return u;
+      }
+      if (t.text == "++" || t.text == "--") {
+        Token op = next();
+        Expr u = make(ExprKind::kUnary, op.text + "pre", op.loc);
+        u.args.push_back(unary());
+        return u;
+      }
+      // C-style cast (Cg/HLSL; GLSL has none): (float3)v, (float3x3)m, (int)x
+      if (t.text == "(" && !glsl()) {
+        size_t n = type_length(1);
+        if (n > 0 && peek(1 + n).text == ")") {
+          Loc loc = next().loc;
+          Type ty = parse_type();
+          parse_array_dims(&ty);
+          expect(")");
+          Expr c = make(ExprKind::kCast, "", loc);
+          c.type = ty;
+          c.args.push_back(unary());
+          return c;
+        }
+      }
+    }
+    return postfix(primary());
+  }
+
+  Expr postfix(Expr e) {
+    while (true) {
+      if (is("[")) {
+        Loc loc = next().loc;
+        Expr idx = make(ExprKind::kIndex, "[]", loc);
+        idx.matrix_row = !glsl();
+        idx.args.push_back(std::move(e));
+        idx.args.push_back(expression());
+        expect("]");
+        e = std::move(idx);
+      } else if (is(".")) {
+        Loc loc = next().loc;
+        std::string name = identifier("a member name after '.'");
+        if (is("(")) {  // method: tex.Sample(s, uv), arr.length()
+          Expr call = make(ExprKind::kCall, "." + name, loc);
+          call.args.push_back(std::move(e));
+          call_arguments(&call);
+          e = std::move(call);
+          continue;
+        }
+        Expr m = make(ExprKind::kMember, name, loc);
+        m.args.push_back(std::move(e));
+        e = std::move(m);
+      } else if (is("++") || is("--")) {
+        Token op = next();
+        Expr u = make(ExprKind::kUnary, "post" + op.text, op.loc);
+        u.args.push_back(std::move(e));
+        e = std::move(u);
+      } else {
+        return e;
+      }
+    }
+  }
+
+  void call_arguments(Expr* call) {
+    expect("(");
+    if (is("void") && peek(1).text == ")") next();
+    while (!accept(")")) {
+      call->args.push_back(assignment());
+      if (!accept(",")) {
+        expect(")", "to close the argument list");
+        break;
+      }
+    }
+  }
+
+  Expr primary() {
+    const Token& t = peek();
+    Loc loc = t.loc;
+    if (t.kind == TokKind::kInt || t.kind == TokKind::kFloat) {
+      next();
+      Expr e = make(ExprKind::kLiteral, t.text, loc);
+      e.type = ir::scalar(t.kind == TokKind::kFloat ? Base::kFloat : Base::kInt);
+      std::string& s = e.name;
+      // Normalise suffixes: 1.0f -> 1.0, 1.0h -> half, 3u -> uint.
+      while (!s.empty() && std::strchr("fFhHlL", s.back()) && s.rfind("0x", 0) != 0) {
+        if (s.back() == 'h' || s.back() == 'H') e.type = ir::scalar(Base::kHalf);
+        s.pop_back();
+      }
+      if (!s.empty() && (s.back() == 'u' || s.back() == 'U')) {
+        s.pop_back();
+        e.type = ir::scalar(Base::kUint);
+      }
+      if (e.type.is_floating() && s.find_first_of(".eE") == std::string::npos) s += ".0";
+      if (e.type.is_floating() && s.back() == '.') s += "0";
+      if (e.type.is_floating() && s.front() == '.') s = "0" + s;
+      return e;
+    }
+    if (t.kind == TokKind::kIdent) {
+      if (t.text == "true" || t.text == "false") {
+        next();
+        Expr e = make(ExprKind::kLiteral, t.text, loc);
+        e.type = ir::scalar(Base::kBool);
+        return e;
+      }
+      size_t n = type_length(0);
+      if (n > 0 && (peek(n).text == "(" || peek(n).text == "[")) {
+        Type ty = parse_type();
+        if (is("[")) {
+          parse_array_dims(&ty);
+        }
+        Expr c = make(ExprKind::kConstruct, "", loc);
+        c.type = ty;
+        c.row_major = !glsl();
+        call_arguments(&c);
+        return c;
+      }
+      std::string name = next().text;
+      if (is("(")) {
+        Expr call = make(ExprKind::kCall, name, loc);
+        call_arguments(&call);
+        return call;
+      }
+      return make(ExprKind::kVar, name, loc);
+    }
+    if (accept("(")) {
+      Expr e = expression();
+      expect(")", "to close the parenthesis");
+      return e;
+    }
+    if (!glsl() && is("{")) return initializer();
+    if (at_end()) fail("unexpected end of input in an expression");
+    fail("expected an expression, found '" + t.text + "'");
+  }
+
+ private:
+  const std::vector<Token>& toks_;
+  size_t pos_ = 0;
+  Dialect dialect_;
+  std::vector<ParseNote>* notes_;
+  ir::Module module_;
+  std::set<std::string> structs_;
+  std::map<std::string, Type> typedefs_;
+  std::map<std::string, int> int_consts_;
+  int anon_ = 0;
+};
+
+}  // namespace
+
+ir::Module parse(const Preprocessed& input, Dialect dialect, ir::StageKind stage,
+                 std::vector<ParseNote>* notes) {
+  Parser p(input, dialect, stage, notes);
+  ir::Module m = p.run();
+  return m;
+}
+
+ir::Expr parse_glsl_expression(std::string_view text) {
+  PreprocessOptions options;
+  options.glsl = true;
+  Preprocessed pre = preprocess(text, options);
+  Parser p(pre, Dialect::kGlsl, ir::StageKind::kVertex, nullptr);
+  return p.expression_only();
+}
+
+}  // namespace sx3d::slc::front

@@ -1,0 +1,384 @@
+// GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
+#include "slc/slc.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "base/error.h"
+#include "slc/back/back.h"
+#include "slc/front/lexer.h"
+#include "slc/front/parser.h"
+#include "slc/ir/check.h"
+#include "slc/ir/lower.h"
+#include "slc/ir/xml.h"
+
+namespace sx3d::slc {
+namespace {
+
+using ir::Module;
+
+Diagnostic diagnostic(int severity, int line, int column, std::string message) {
+  Diagnostic d;
+  d.severity = severity == 0   ? Diagnostic::Severity::kNote
+               : severity == 1 ? Diagnostic::Severity::kWarning
+                               : Diagnostic::Severity::kError;
+  d.line = line;
+  d.column = column;
+  d.message = std::move(message);
+  return d;
+}
+
+void add_diags(const std::vector<ir::Diag>& diags, ConvertResult* r) {
+  for (const ir::Diag& d : diags) {
+    r->diagnostics.push_back(diagnostic(d.severity, d.loc.line, d.loc.column, d.message));
+  }
+}
+
+bool is_glsl_target(Language l) {
+  return l == Language::kGlsl || l == Language::kGlslEs300 || l == Language::kGlsl120;
+}
+
+// Source text (or XML) -> checked IR in the source's own shape.
+Module front_end(std::string_view source, Language from, Stage stage, const Options& options,
+                 ConvertResult* r) {
+  if (from == Language::kXml) return ir::read_xml(source);
+  front::PreprocessOptions pp;
+  pp.defines = options.defines;
+  pp.include_resolver = options.include_resolver;
+  pp.glsl = from == Language::kGlsl || from == Language::kGlslEs300 || from == Language::kGlsl120;
+  front::Preprocessed pre = front::preprocess(source, pp);
+  for (auto& [loc, text] : pre.notes) {
+    r->diagnostics.push_back(diagnostic(0, loc.line, loc.column, text + " dropped"));
+  }
+  ir::Dialect dialect = from == Language::kCg     ? ir::Dialect::kCg
+                        : from == Language::kHlsl ? ir::Dialect::kHlsl
+                                                  : ir::Dialect::kGlsl;
+  std::vector<front::ParseNote> notes;
+  Module m = front::parse(
+      pre, dialect, stage == Stage::kVertex ? ir::StageKind::kVertex : ir::StageKind::kFragment,
+      &notes);
+  for (const front::ParseNote& n : notes) {
+    r->diagnostics.push_back(diagnostic(0, n.loc.line, n.loc.column, n.message));
+  }
+  if (!options.keep_comments) {
+    for (ir::Decl& d : m.decls) {
+      d.struct_def.comment.clear();
+      d.function.comment.clear();
+      for (ir::VarDecl& v : d.vars) v.comment.clear();
+    }
+  }
+  std::vector<ir::Diag> diags;
+  ir::check(m, &diags);
+  add_diags(diags, r);
+  return m;
+}
+
+std::vector<std::pair<std::string, std::string>> binding_table(const Options& options) {
+  std::vector<std::pair<std::string, std::string>> table;
+  if (options.bind_x3d) table = default_bindings();
+  for (const auto& b : options.bindings) {
+    // A user's binding replaces a default one of the same name.
+    auto it = std::find_if(table.begin(), table.end(), [&](auto& x) { return x.first == b.first; });
+    if (it != table.end())
+      it->second = b.second;
+    else
+      table.push_back(b);
+  }
+  return table;
+}
+
+// Lowers a checked module to the shape of the target.
+void lower(Module& m, Language to, const Options& options, ConvertResult* r,
+           std::map<std::string, std::string>* semantics) {
+  std::vector<ir::Diag> diags;
+  bool from_glsl = m.dialect == ir::Dialect::kGlsl;
+  if (is_glsl_target(to)) {
+    ir::select_entry(m, options.entry);
+    if (!from_glsl) {
+      ir::entry_to_globals(m, &diags);
+      ir::check(m, nullptr);
+    }
+    ir::bind_uniforms(m, binding_table(options), &diags);
+    ir::check(m, nullptr);
+    if (to != Language::kGlsl120) {
+      ir::legacy_to_es(m, &diags);
+      ir::check(m, nullptr);
+    }
+  } else if (from_glsl) {
+    ir::select_entry(m, "main");
+    ir::globals_to_entry(m, to == Language::kCg, semantics, &diags);
+    ir::check(m, nullptr);
+  } else if (!options.entry.empty()) {
+    ir::select_entry(m, options.entry);
+  }
+  add_diags(diags, r);
+}
+
+back::Target target_of(Language to) {
+  switch (to) {
+    case Language::kCg:
+      return back::Target::kCg;
+    case Language::kHlsl:
+      return back::Target::kHlsl;
+    case Language::kGlsl120:
+      return back::Target::kGlsl120;
+    default:
+      return back::Target::kGlslEs300;
+  }
+}
+
+std::string emit(const Module& m, Language from, Language to, const Options& options,
+                 ConvertResult* r) {
+  back::EmitOptions eo;
+  eo.keep_comments = options.keep_comments;
+  eo.banner = "converted by SLC from " + std::string(language_name(from)) + " (" +
+              (m.stage == ir::StageKind::kVertex ? "vertex" : "fragment") + ")";
+  std::vector<ir::Diag> diags;
+  std::string code = back::emit(m, target_of(to), eo, &diags);
+  add_diags(diags, r);
+  return code;
+}
+
+void record_error(const ParseError& e, ConvertResult* r) {
+  r->ok = false;
+  r->diagnostics.push_back(diagnostic(2, e.where().line, e.where().column, e.message()));
+}
+
+}  // namespace
+
+std::optional<Language> parse_language(std::string_view name) {
+  if (name == "cg") return Language::kCg;
+  if (name == "hlsl") return Language::kHlsl;
+  if (name == "glsl") return Language::kGlsl;
+  if (name == "glsl-es-300" || name == "glsl-es" || name == "essl") return Language::kGlslEs300;
+  if (name == "glsl-120") return Language::kGlsl120;
+  if (name == "xml") return Language::kXml;
+  return std::nullopt;
+}
+
+std::string_view language_name(Language l) {
+  switch (l) {
+    case Language::kCg:
+      return "cg";
+    case Language::kHlsl:
+      return "hlsl";
+    case Language::kGlsl:
+      return "glsl";
+    case Language::kGlslEs300:
+      return "glsl-es-300";
+    case Language::kGlsl120:
+      return "glsl-120";
+    case Language::kXml:
+      return "xml";
+  }
+  return "glsl";
+}
+
+std::optional<Stage> parse_stage(std::string_view name) {
+  if (name == "vertex" || name == "vert" || name == "vs") return Stage::kVertex;
+  if (name == "fragment" || name == "frag" || name == "fs" || name == "pixel" || name == "ps") {
+    return Stage::kFragment;
+  }
+  return std::nullopt;
+}
+
+std::string_view stage_name(Stage s) {
+  return s == Stage::kVertex ? "vertex" : "fragment";
+}
+
+std::string format_diagnostic(const Diagnostic& d, std::string_view file_name) {
+  std::string s(file_name);
+  if (d.line > 0) {
+    s += (s.empty() ? "" : ":") + std::to_string(d.line);
+    if (d.column > 0) s += ":" + std::to_string(d.column);
+  }
+  if (!s.empty()) s += ": ";
+  s += d.severity == Diagnostic::Severity::kError     ? "error: "
+       : d.severity == Diagnostic::Severity::kWarning ? "warning: "
+                                                      : "note: ";
+  return s + d.message;
+}
+
+std::string ConvertResult::first_error() const {
+  for (const Diagnostic& d : diagnostics) {
+    if (d.severity == Diagnostic::Severity::kError) {
+      return std::to_string(d.line) + ":" + std::to_string(d.column) + ": " + d.message;
+    }
+  }
+  return "";
+}
+
+const std::vector<std::pair<std::string, std::string>>& default_bindings() {
+  static const std::vector<std::pair<std::string, std::string>> kTable = [] {
+    std::vector<std::pair<std::string, std::string>> t;
+    for (const char* n :
+         {"modelViewProjection", "ModelViewProjection", "modelViewProj", "ModelViewProj",
+          "worldViewProj", "WorldViewProj", "worldViewProjection", "WorldViewProjection"}) {
+      t.push_back({n, "gl_ModelViewProjectionMatrix"});
+    }
+    for (const char* n : {"model", "modelView", "ModelView", "worldView", "WorldView"}) {
+      t.push_back({n, "gl_ModelViewMatrix"});
+    }
+    for (const char* n : {"projection", "Projection"}) t.push_back({n, "gl_ProjectionMatrix"});
+    t.push_back({"modelIT", "mat4(gl_NormalMatrix)"});
+    t.push_back({"modelViewIT", "mat4(gl_NormalMatrix)"});
+    t.push_back({"normalMatrix", "gl_NormalMatrix"});
+    t.push_back({"viewPosition", "vec3(0.0)"});
+    return t;
+  }();
+  return kTable;
+}
+
+ConvertResult convert(std::string_view source, Language from, Language to, Stage stage,
+                      const Options& options) {
+  ConvertResult r;
+  try {
+    Module m = front_end(source, from, stage, options, &r);
+    r.xml = ir::write_xml(m);
+    if (to == Language::kXml) {
+      r.code = r.xml;
+      r.ok = true;
+      return r;
+    }
+    Language shown = from == Language::kXml ? Language::kXml : from;
+    lower(m, to, options, &r, nullptr);
+    r.code = emit(m, shown, to, options, &r);
+    r.ok = true;
+  } catch (const ParseError& e) {
+    record_error(e, &r);
+  } catch (const Error& e) {
+    r.ok = false;
+    r.diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
+  }
+  return r;
+}
+
+ProgramResult convert_program(std::string_view vertex_source, std::string_view fragment_source,
+                              Language from, Language to, const ProgramOptions& options) {
+  ProgramResult p;
+  Options vo = options.common, fo = options.common;
+  if (!options.vertex_entry.empty()) vo.entry = options.vertex_entry;
+  if (!options.fragment_entry.empty()) fo.entry = options.fragment_entry;
+  Module vm, fm;
+  bool vs_ok = false, fs_ok = false;
+  std::map<std::string, std::string> semantics;
+  try {
+    vm = front_end(vertex_source, from, Stage::kVertex, vo, &p.vertex);
+    p.vertex.xml = ir::write_xml(vm);
+    if (to != Language::kXml) lower(vm, to, vo, &p.vertex, &semantics);
+    vs_ok = true;
+  } catch (const ParseError& e) {
+    record_error(e, &p.vertex);
+  }
+  try {
+    fm = front_end(fragment_source, from, Stage::kFragment, fo, &p.fragment);
+    p.fragment.xml = ir::write_xml(fm);
+    if (to != Language::kXml) lower(fm, to, fo, &p.fragment, &semantics);
+    fs_ok = true;
+  } catch (const ParseError& e) {
+    record_error(e, &p.fragment);
+  }
+  try {
+    if (vs_ok && fs_ok && is_glsl_target(to)) {
+      std::vector<std::string> outs = ir::interface_names(vm, ir::Storage::kOut);
+      std::set<std::string> written(outs.begin(), outs.end());
+      std::vector<std::string> missing;
+      for (const std::string& n : ir::interface_names(fm, ir::Storage::kIn)) {
+        if (!written.count(n)) missing.push_back(n);
+      }
+      if (!missing.empty()) {
+        ir::drop_inputs(fm, missing);
+        ir::check(fm, nullptr);
+        for (const std::string& n : missing) {
+          p.fragment.diagnostics.push_back(
+              diagnostic(1, 0, 0,
+                         "fragment input '" + n +
+                             "' is not written by the vertex stage; it reads (0, 0, 0, 1)"));
+        }
+      }
+    }
+    if (vs_ok) {
+      p.vertex.code = to == Language::kXml ? p.vertex.xml : emit(vm, from, to, vo, &p.vertex);
+      p.vertex.ok = true;
+    }
+    if (fs_ok) {
+      p.fragment.code = to == Language::kXml ? p.fragment.xml : emit(fm, from, to, fo, &p.fragment);
+      p.fragment.ok = true;
+    }
+  } catch (const ParseError& e) {
+    record_error(e, vs_ok && !p.vertex.ok ? &p.vertex : &p.fragment);
+  }
+  p.ok = p.vertex.ok && p.fragment.ok;
+  return p;
+}
+
+namespace {
+
+// JSON string literal (the wasm tree has no JSON library: /usr/include is not on its path).
+std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string convert_json(const std::string& source, const std::string& from, const std::string& to,
+                         const std::string& stage) {
+  auto f = parse_language(from);
+  auto t = parse_language(to);
+  auto s = parse_stage(stage);
+  ConvertResult r;
+  if (!f || !t || !s) {
+    r.diagnostics.push_back(diagnostic(2, 0, 0, "unknown language or stage"));
+  } else {
+    r = convert(source, *f, *t, *s);
+  }
+  std::string j = "{\"ok\":" + std::string(r.ok ? "true" : "false") +
+                  ",\"code\":" + json_string(r.code) + ",\"xml\":" + json_string(r.xml) +
+                  ",\"diagnostics\":[";
+  for (size_t k = 0; k < r.diagnostics.size(); ++k) {
+    const Diagnostic& d = r.diagnostics[k];
+    const char* sev = d.severity == Diagnostic::Severity::kError     ? "error"
+                      : d.severity == Diagnostic::Severity::kWarning ? "warning"
+                                                                     : "note";
+    j += (k ? ",{" : "{") + std::string("\"severity\":\"") + sev +
+         "\",\"line\":" + std::to_string(d.line) + ",\"column\":" + std::to_string(d.column) +
+         ",\"message\":" + json_string(d.message) + "}";
+  }
+  return j + "]}";
+}
+
+}  // namespace sx3d::slc

@@ -1,0 +1,51 @@
+#include "slc/validate/validate.h"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+
+namespace sx3d::slc {
+namespace {
+
+// glslang needs one process-wide initialisation; never finalised (tests call it often).
+void ensure_initialised() {
+  static const bool initialised = glslang::InitializeProcess();
+  (void)initialised;
+}
+
+}  // namespace
+
+ValidationResult validate(std::string_view code, Language language, Stage stage,
+                          const std::string& entry) {
+  ensure_initialised();
+  EShLanguage shader_stage = stage == Stage::kVertex ? EShLangVertex : EShLangFragment;
+  glslang::TShader shader(shader_stage);
+  std::string text(code);
+  const char* strings[] = {text.c_str()};
+  shader.setStrings(strings, 1);
+  EShMessages messages = EShMsgDefault;
+  int default_version = 100;
+  if (language == Language::kHlsl) {
+    shader.setEntryPoint(entry.c_str());
+    shader.setEnvInput(glslang::EShSourceHlsl, shader_stage, glslang::EShClientVulkan, 100);
+    shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
+    shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
+    messages = static_cast<EShMessages>(EShMsgReadHlsl | EShMsgSpvRules | EShMsgVulkanRules);
+  } else {
+    default_version = language == Language::kGlsl120 ? 120 : 300;
+  }
+  ValidationResult result;
+  result.ok = shader.parse(GetDefaultResources(), default_version, false, messages);
+  result.log = shader.getInfoLog();
+  if (result.ok && language != Language::kHlsl) {
+    // Linking one stage catches a missing main() and undeclared outputs.
+    glslang::TProgram program;
+    program.addShader(&shader);
+    if (!program.link(EShMsgDefault)) {
+      result.ok = false;
+      result.log += program.getInfoLog();
+    }
+  }
+  return result;
+}
+
+}  // namespace sx3d::slc
