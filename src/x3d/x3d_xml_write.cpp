@@ -146,6 +146,16 @@ class XmlWriter {
   }
 
   void value_attr(std::string_view name, const Value& v) {
+    ScalarKind k = scalar_kind(v.type);
+    if (k != ScalarKind::kString && k != ScalarKind::kRaw) {
+      // Numbers and booleans never need escaping: straight into the output.
+      out_ += ' ';
+      out_ += name;
+      out_ += "='";
+      append_value(out_, v, Encoding::kXml);
+      out_ += '\'';
+      return;
+    }
     scratch_.clear();
     append_value(scratch_, v, Encoding::kXml);
     attr(name, scratch_);

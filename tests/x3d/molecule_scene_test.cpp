@@ -1,0 +1,258 @@
+// CML / PDB -> X3D: the written scenes validate against the X3D 4.0 schema, carry one
+// prototype instance per atom of the right element class (counts from xmllint / gemmi on
+// the inputs, not from our reader), and the embedded shader is what glslang accepts.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "base/error.h"
+#include "chem/molecule.h"
+#include "x3d/molecule_scene.h"
+#include "x3d/scene_util.h"
+#include "x3d/vrml.h"
+#include "x3d/x3d_test_util.h"
+#include "x3d/x3d_xml.h"
+
+namespace sx3d::x3d {
+namespace {
+
+using testing::run;
+using testing::shared;
+
+MoleculeSceneOptions classic() {
+  MoleculeSceneOptions o;
+  o.profile = Profile::kClassic;
+  return o;
+}
+
+std::vector<std::string> cml_files() {
+  auto a = testing::files_under(shared("data/cml"), {".cml", ".xml"});
+  return a;
+}
+
+chem::Molecule load(const std::string& path) {
+  std::string bytes = read_input(path);
+  chem::Molecule mol = chem::read_molecule(bytes, input_name_lower(path));
+  if (mol.bonds.empty()) chem::perceive_bonds(mol);
+  return mol;
+}
+
+size_t xpath_count(const std::string& file, const std::string& xpath) {
+  std::string out;
+  EXPECT_EQ(run("xmllint --nonet --xpath \"count(" + xpath + ")\" " + file, &out), 0) << out;
+  return std::stoul(out);
+}
+
+std::map<std::string, size_t> instances_by_type(const Scene& s) {
+  std::map<std::string, size_t> m;
+  for (const Node& n : s.nodes)
+    if (n.kind == NodeKind::kProtoInstance) ++m[n.type];
+  return m;
+}
+
+// InstancedShape is not in X3D 4.0: validate everything else by writing it as a Shape
+// without the per-instance fields (README.md says so).
+Scene without_instancing(Scene s) {
+  for (Node& n : s.nodes)
+    if (n.type == "InstancedShape") {
+      n.type = "Shape";
+      n.spec = find_node_spec_index("Shape");
+      std::erase_if(n.fields, [](const Field& f) {
+        return f.name == "translations" || f.name == "rotations" || f.name == "scales";
+      });
+    }
+  return s;
+}
+
+TEST(MoleculeScene, EveryCmlFileGivesValidX3dInEveryStyle) {
+  auto files = cml_files();
+  ASSERT_GE(files.size(), 16u);
+  for (const std::string& path : files) {
+    SCOPED_TRACE(path);
+    chem::Molecule mol = load(path);
+    for (Style style :
+         {Style::kBallAndStick, Style::kSpacefill, Style::kSticks, Style::kWireframe}) {
+      MoleculeSceneOptions o;
+      o.style = style;
+      o.profile = Profile::kClassic;
+      o.loq = style == Style::kBallAndStick;
+      o.labels = style == Style::kSpacefill;
+      std::string text = write_x3d_xml(molecule_scene(mol, o));
+      EXPECT_EQ(testing::validate_x3d(text, "cml.x3d"), "") << style_name(style);
+    }
+  }
+}
+
+TEST(MoleculeScene, OneInstancePerAtomOfItsElementClass) {
+  // Element counts by xmllint over the CML itself (CML 2 elementType attributes).
+  for (const char* name :
+       {"caffeine.cml", "ethane.cml", "octane.cml", "GLY.cml", "ferrocene.cml"}) {
+    std::string path = shared(std::string("data/cml/") + name);
+    SCOPED_TRACE(path);
+    Scene s = molecule_scene(load(path), classic());
+    auto by = instances_by_type(s);
+    auto count = [&](const std::string& cond) {
+      return xpath_count(path, "//*[local-name()='atom'][" + cond + "]");
+    };
+    EXPECT_EQ(by["Carbon"], count("@elementType='C'"));
+    EXPECT_EQ(by["Hydrogen"], count("@elementType='H'"));
+    EXPECT_EQ(by["Nitrogen"], count("@elementType='N'"));
+    EXPECT_EQ(by["Oxygen"], count("@elementType='O'"));
+    EXPECT_EQ(by["Other"], count("not(contains('|C|H|N|O|P|S|', concat('|', @elementType, '|')))"));
+    // Two half bonds per single bond, four per double, six per triple (CML order 1/2/3/S/D/T/A).
+    std::string bonds = "//*[local-name()='bond']";
+    size_t single =
+        xpath_count(path, bonds + "[normalize-space(@order)='1' or @order='S' or not(@order)]");
+    size_t dbl =
+        xpath_count(path, bonds + "[normalize-space(@order)='2' or @order='D' or @order='A']");
+    size_t triple = xpath_count(path, bonds + "[normalize-space(@order)='3' or @order='T']");
+    EXPECT_EQ(by["Bond"], 2 * single + 4 * dbl + 6 * triple);
+  }
+}
+
+TEST(MoleculeScene, PdbAtomCountsMatchGemmi) {
+  for (const char* name : {"1CRN.pdb", "304D.pdb", "1ORC.pdb"}) {
+    std::string path = shared(std::string("data/pdb/") + name);
+    SCOPED_TRACE(path);
+    std::string out;
+    ASSERT_EQ(
+        run("/usr/bin/python3 -c \"import gemmi; st=gemmi.read_structure('" + path +
+                "'); st.remove_alternative_conformations(); print(st[0].count_atom_sites())\"",
+            &out),
+        0)
+        << out;
+    size_t expected = std::stoul(out);
+    chem::Molecule mol = chem::load_molecule(read_input(path), name);
+    Scene s = molecule_scene(mol, classic());
+    size_t atoms = 0;
+    for (const auto& [type, n] : instances_by_type(s))
+      if (type != "Bond") atoms += n;
+    EXPECT_EQ(atoms, expected);
+    EXPECT_EQ(testing::validate_x3d(write_x3d_xml(s), "pdb.x3d"), "");
+  }
+}
+
+TEST(MoleculeScene, InstancedProfileIsAFewNodesAndValidatesApartFromInstancedShape) {
+  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/4HHB.pdb")), "4hhb.pdb");
+  for (Style style : {Style::kBallAndStick, Style::kSpacefill}) {
+    MoleculeSceneOptions o;
+    o.style = style;
+    Scene s = molecule_scene(mol, o);  // auto: 4779 atoms is below the threshold
+    EXPECT_GT(instances_by_type(s).size(), 0u);
+    o.profile = Profile::kInstanced;
+    Scene inst = molecule_scene(mol, o);
+    EXPECT_LT(inst.nodes.size(), 120u);
+    size_t translations = 0;
+    for (const Node& n : inst.nodes)
+      if (n.type == "InstancedShape" && n.def.find("Atoms") != std::string::npos)
+        translations += n.find("translations")->value.count();
+    EXPECT_EQ(translations, mol.atoms.size());
+    std::string text = write_x3d_xml(inst);
+    if (style == Style::kSpacefill) {
+      EXPECT_LE(static_cast<double>(text.size()) / static_cast<double>(mol.atoms.size()), 40.0);
+    }
+    EXPECT_NE(testing::validate_x3d(text, "inst.x3d"), "");  // 4.0 does not know InstancedShape
+    EXPECT_EQ(testing::validate_x3d(write_x3d_xml(without_instancing(inst)), "inst_rest.x3d"), "");
+    // and it reads back the same
+    EXPECT_FALSE(compare_scenes(inst, read_x3d_xml(text)));
+  }
+}
+
+TEST(MoleculeScene, AutoProfileSwitchesAboveTheThreshold) {
+  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/1CRN.pdb")), "1crn.pdb");
+  MoleculeSceneOptions o;
+  o.instanced_threshold = 100;
+  Scene s = molecule_scene(mol, o);
+  EXPECT_TRUE(instances_by_type(s).empty());
+  o.instanced_threshold = mol.atoms.size();
+  EXPECT_FALSE(instances_by_type(molecule_scene(mol, o)).empty());
+}
+
+TEST(MoleculeScene, ShaderIsTheLibrarysAndGlslangAcceptsIt) {
+  Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), classic());
+  std::string vert = read_input(std::string(SHADERX3D_SOURCE_DIR) + "/shaders/atom/atom.vert");
+  std::string frag = read_input(std::string(SHADERX3D_SOURCE_DIR) + "/shaders/atom/atom.frag");
+  int parts = 0;
+  for (const Node& n : s.nodes) {
+    if (n.type == "ComposedShader") {
+      std::vector<std::string> names;
+      for (const FieldDecl& d : n.decls) names.push_back(d.name);
+      EXPECT_EQ(names, (std::vector<std::string>{"baseColor", "Ka", "Kd", "Ks", "phongN",
+                                                 "transparency", "lightPosition"}));
+    }
+    if (n.type != "ShaderPart") continue;
+    ++parts;
+    const std::string& code = n.find("sourceCode")->value.as<std::string>()[0];
+    bool vertex = n.find("type")->value.as<std::string>()[0] == "VERTEX";
+    EXPECT_EQ(code, vertex ? vert : frag);
+    std::string file = testing::temp_path(vertex ? "atom.vert" : "atom.frag");
+    write_output(file, code);
+    std::string out;
+    EXPECT_EQ(run("glslangValidator " + file, &out), 0) << out;
+  }
+  // Carbon, Hydrogen, Nitrogen, Oxygen and Bond prototypes, two parts each.
+  EXPECT_EQ(parts, 10);
+}
+
+TEST(MoleculeScene, LevelsOfQualityScaleWithTheMolecule) {
+  auto range_of = [](const Scene& s) {
+    for (const Node& n : s.nodes)
+      if (n.type == "LOD") return n.find("range")->value.as<float>();
+    return std::vector<float>{};
+  };
+  MoleculeSceneOptions o;
+  o.loq = true;
+  o.profile = Profile::kClassic;
+  auto small = range_of(molecule_scene(load(shared("data/cml/ethane.cml")), o));
+  auto big = range_of(
+      molecule_scene(chem::load_molecule(read_input(shared("data/pdb/1CRN.pdb")), "1crn.pdb"), o));
+  ASSERT_EQ(small.size(), 2u);
+  ASSERT_EQ(big.size(), 2u);
+  EXPECT_LT(small[0], small[1]);
+  EXPECT_GT(big[0], 3 * small[0]);
+}
+
+TEST(MoleculeScene, BsContactVrml97KeepsTheShader) {
+  Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), classic());
+  std::string wrl = write_vrml97(s, Vrml97Options{true});
+  EXPECT_NE(wrl.find("ShaderAppearance {"), std::string::npos);
+  EXPECT_NE(wrl.find("fragmentShader FragmentShader {"), std::string::npos);
+  EXPECT_NE(wrl.find("exposedField SFColor baseColor IS baseColor"), std::string::npos);
+  Scene back = read_vrml(wrl);
+  EXPECT_TRUE(back.warnings.empty());
+  Scene plain = read_vrml(write_vrml97(s));
+  CompareOptions o;
+  o.compare_head = false;
+  EXPECT_FALSE(compare_scenes(s, plain, o));
+}
+
+TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
+  std::string cli = SHADERX3D_CLI;
+  std::string x3d = testing::temp_path("cli_1crn.x3d");
+  std::string wrl = testing::temp_path("cli_1crn.wrl");
+  std::string out;
+  EXPECT_EQ(
+      run(cli + " convert " + shared("data/pdb/1CRN.pdb") + " -o " + x3d + " --style sticks --loq",
+          &out),
+      0)
+      << out;
+  EXPECT_EQ(testing::validate_x3d(read_input(x3d), "cli_copy.x3d"), "");
+  EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " -o " + wrl + " --bs-contact", &out), 0) << out;
+  EXPECT_EQ(read_input(wrl).rfind("#VRML V2.0 utf8", 0), 0u);
+  EXPECT_EQ(run(cli + " cml2x3d " + shared("data/cml/caffeine.cml") + " --labels -o " +
+                    testing::temp_path("cli_caf.x3dv"),
+                &out),
+            0)
+      << out;
+  EXPECT_EQ(run(cli + " convert " + shared("data/cml/caffeine.cml") + " -o x.obj", &out), 2) << out;
+  EXPECT_EQ(
+      run(cli + " convert " + shared("data/cml/caffeine.cml") + " --style bogus -o x.x3d", &out),
+      2);
+  std::string bad = testing::temp_path("bad.x3d");
+  write_output(bad, "<X3D><Scene>\n<Box size='1 2'/></Scene></X3D>");
+  EXPECT_EQ(run(cli + " x3d2vrml " + bad, &out), 1);
+  EXPECT_NE(out.find("bad.x3d:2:"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace sx3d::x3d
