@@ -1,22 +1,160 @@
-// The page's glue: load the wasm core and let it draw into the canvas.
-import createShaderX3D from './shaderx3d.js';
+// The page: one Viewer on #view (window.viewer), the drop zone, file picker, ?src=URL, the
+// style selector, per-element shader sliders, picking info, screenshot and downloads.
+import { Viewer, ELEMENT_CLASSES } from './viewer.js';
 
-const status = document.getElementById('status');
+const $ = (id) => document.getElementById(id);
+const status = $('status');
+const errorBox = $('error');
+const DEFAULT_MOLECULE = 'data/1crn.pdb';
+
+function showError(detail) {
+  // "file:line:column: what was wrong"; the molecule shown before stays on screen.
+  errorBox.textContent = `Could not load ${detail.file || 'the file'}: ${detail.error}` +
+    (detail.line ? `\n(line ${detail.line}${detail.column ? `, column ${detail.column}` : ''}: ${detail.message})` : '');
+  errorBox.hidden = false;
+  errorBox.dataset.line = detail.line || '';
+  errorBox.dataset.column = detail.column || '';
+}
+
+function toHex(rgb) {
+  return '#' + rgb.map((v) => Math.round(Math.min(1, Math.max(0, v)) * 255).toString(16).padStart(2, '0')).join('');
+}
+function fromHex(hex) {
+  return [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16) / 255);
+}
+
+function buildShaderRows(viewer) {
+  const rows = $('shader-rows');
+  rows.textContent = '';
+  for (const cls of ELEMENT_CLASSES) {
+    const tr = document.createElement('tr');
+    const colour = Object.assign(document.createElement('input'), { type: 'color', value: toHex(viewer.getShaderParam(cls, 'baseColor')) });
+    const phong = Object.assign(document.createElement('input'), { type: 'range', min: 1, max: 256, step: 1, value: viewer.getShaderParam(cls, 'phongN') });
+    const transparency = Object.assign(document.createElement('input'), { type: 'range', min: 0, max: 1, step: 0.01, value: viewer.getShaderParam(cls, 'transparency') });
+    for (const [input, param] of [[colour, 'baseColor'], [phong, 'phongN'], [transparency, 'transparency']]) {
+      input.dataset.class = cls;
+      input.dataset.param = param;
+      input.title = `${cls} ${param}`;
+      input.setAttribute('aria-label', `${cls} ${param}`);
+      input.addEventListener('input', () => {
+        viewer.setShaderParam(cls, param, param === 'baseColor' ? fromHex(input.value) : Number(input.value));
+      });
+    }
+    const name = document.createElement('td');
+    name.textContent = cls;
+    tr.append(name);
+    for (const input of [colour, phong, transparency]) {
+      const td = document.createElement('td');
+      td.append(input);
+      tr.append(td);
+    }
+    rows.append(tr);
+  }
+}
+
+function showAtom(atom) {
+  $('info-empty').hidden = !!atom;
+  $('info-fields').hidden = !atom;
+  if (!atom) return;
+  const set = (field, text) => { document.querySelector(`[data-field="${field}"]`).textContent = text; };
+  set('element', `${atom.element} (${atom.elementName})`);
+  set('name', atom.name);
+  set('residue', `${atom.residue} ${atom.seq}${atom.icode}`);
+  set('chain', atom.chain);
+  set('serial', String(atom.serial));
+  set('coords', `${atom.x.toFixed(3)} ${atom.y.toFixed(3)} ${atom.z.toFixed(3)}`);
+}
+
+function save(blob, name) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+}
+
+const ACCEPTED = /\.(pdb|ent|cif|mmcif|cml|xml|x3d|x3dv|wrl)(\.gz)?$/i;
 
 async function start() {
-  const core = await createShaderX3D();
-  const preview = new core.Preview('#view');
-  if (!preview.ok()) throw new Error(preview.error());
-  let angle = 0;
-  const frame = () => {
-    preview.draw(angle);
-    angle += 0.01;
-    requestAnimationFrame(frame);
+  const canvas = $('view');
+  const viewer = await Viewer.create(canvas);
+  window.viewer = viewer;
+  window.shaderx3d = { core: viewer.core, ready: true, version: viewer.version };
+
+  viewer.addEventListener('load', (e) => {
+    const s = e.detail;
+    errorBox.hidden = true;
+    status.textContent = s.kind === 'scene'
+      ? `${s.file}: ${s.shapes} shapes in ${s.batches} draws, first frame ${s.firstFrameMs.toFixed(0)} ms`
+      : `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds, first frame ${s.firstFrameMs.toFixed(0)} ms`;
+    if (s.messages?.length) status.title = s.messages.join('\n');
+    showAtom(null);
+    document.body.dataset.loaded = s.file;
+  });
+  viewer.addEventListener('error', (e) => showError(e.detail));
+  viewer.addEventListener('pick', (e) => showAtom(e.detail));
+  const progress = $('progress');
+  viewer.addEventListener('progress', (e) => {
+    const { phase, loaded, total, name } = e.detail;
+    progress.hidden = phase === 'done';
+    $('progress-bar').value = total ? loaded / total : 0;
+    $('progress-text').textContent = phase === 'download'
+      ? `${name}: ${(loaded / 1e6).toFixed(1)}${total ? ` of ${(total / 1e6).toFixed(1)}` : ''} MB`
+      : `${name}: reading…`;
+  });
+
+  buildShaderRows(viewer);
+  const styleSelect = $('style');
+  styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
+  viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
+  $('reset').addEventListener('click', () => viewer.resetView());
+  $('fit').addEventListener('click', () => viewer.fit());
+  $('screenshot').addEventListener('click', async () => {
+    save(await viewer.screenshot(), `${(viewer.stats().file || 'view').replace(/\.[^.]*$/, '')}.png`);
+  });
+  for (const button of document.querySelectorAll('[data-download]')) {
+    button.addEventListener('click', () => {
+      const format = button.dataset.download;
+      try {
+        const text = viewer.exportText(format);
+        const base = (viewer.stats().file || 'scene').replace(/\.[^.]*$/, '');
+        save(new Blob([text], { type: 'text/plain' }), `${base}.${format}`);
+      } catch (error) {
+        showError({ error: error.message, file: viewer.stats().file });
+      }
+    });
+  }
+
+  const openFile = async (file) => {
+    if (!ACCEPTED.test(file.name)) {
+      showError({ file: file.name, error: 'not a molecule or X3D file (.pdb .ent .cif .cml .x3d .x3dv .wrl, or .gz of them)' });
+      return;
+    }
+    status.textContent = `Reading ${file.name}…`;
+    await new Promise(requestAnimationFrame);  // let the status paint before parsing
+    await viewer.load(file, { name: file.name });
   };
-  preview.draw(angle);
-  window.shaderx3d = { core, ready: true, version: core.version() };
-  status.textContent = `Core ${core.version()} running (WebGL2).`;
-  requestAnimationFrame(frame);
+  $('file').addEventListener('change', (e) => { if (e.target.files[0]) openFile(e.target.files[0]); });
+
+  // The whole page (or the element marked data-dropzone) accepts a dropped file.
+  const zone = document.querySelector('[data-dropzone]') || document.body;
+  let depth = 0;
+  zone.addEventListener('dragenter', (e) => { e.preventDefault(); depth++; $('drop-hint').hidden = false; });
+  zone.addEventListener('dragover', (e) => { e.preventDefault(); if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy'; });
+  zone.addEventListener('dragleave', () => { if (--depth <= 0) { depth = 0; $('drop-hint').hidden = true; } });
+  zone.addEventListener('drop', (e) => {
+    e.preventDefault();
+    depth = 0;
+    $('drop-hint').hidden = true;
+    const file = e.dataTransfer?.files?.[0];
+    if (file) openFile(file);
+  });
+
+  const src = new URLSearchParams(location.search).get('src');
+  status.textContent = `Core ${viewer.version}: loading ${src || DEFAULT_MOLECULE}…`;
+  await viewer.load(src || DEFAULT_MOLECULE);
 }
 
 start().catch((error) => {

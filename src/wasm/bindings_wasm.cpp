@@ -1,10 +1,10 @@
-// JS bindings of the core (embind). The page's glue (web/viewer.js) is the only caller;
-// everything it can do is listed here.
+// JS bindings of the core (embind). web/viewer.js is the only caller; everything it can do is
+// listed here.
 #include <emscripten/bind.h>
 
 #include <string>
 
-#include "wasm/preview_gl.h"
+#include "wasm/viewer.h"
 
 namespace {
 std::string core_version() {
@@ -13,10 +13,32 @@ std::string core_version() {
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(shaderx3d) {
+  using sx3d::wasm::Viewer;
   emscripten::function("version", &core_version);
-  emscripten::class_<sx3d::wasm::Preview>("Preview")
+  emscripten::class_<Viewer>("Viewer")
       .constructor<std::string>()
-      .function("ok", &sx3d::wasm::Preview::ok)
-      .function("error", &sx3d::wasm::Preview::error)
-      .function("draw", &sx3d::wasm::Preview::draw);
+      .function("ok", &Viewer::ok)
+      .function("error", &Viewer::error)
+      .function("input", &Viewer::input)
+      .function("load", &Viewer::load)
+      .function("setStyle", &Viewer::setStyle)
+      .function("style", &Viewer::style)
+      .function("setShaderParam", &Viewer::setShaderParam)
+      .function("getShaderParam", &Viewer::getShaderParam)
+      .function("resize", &Viewer::resize)
+      .function("orbit", &Viewer::orbit)
+      .function("zoom", &Viewer::zoom)
+      .function("pan", &Viewer::pan)
+      .function("reset", &Viewer::reset)
+      .function("fit", &Viewer::fit)
+      .function("draw", &Viewer::draw)
+      .function("pick", &Viewer::pick)
+      .function("setHighlight", &Viewer::setHighlight)
+      .function("highlight", &Viewer::highlight)
+      .function("atomInfo", &Viewer::atomInfo)
+      .function("atomScreenPosition", &Viewer::atomScreenPosition)
+      .function("stats", &Viewer::stats)
+      .function("camera", &Viewer::camera)
+      .function("exportText", &Viewer::exportText)
+      .function("atomData", &Viewer::atomData);
 }

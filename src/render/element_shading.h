@@ -1,0 +1,46 @@
+// The parameters of the per-element atom shader (shaders/atom/manifest.json): one set per
+// element class (chem::ElementClass), changed live by the page's sliders and uploaded as
+// uniform arrays indexed by class.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "chem/elements.h"
+
+namespace sx3d::render {
+
+struct ElementShading {
+  float base_color[3] = {0.5f, 0.5f, 0.5f};
+  float ka = 0.2f, kd = 0.7f, ks = 0.5f;
+  float phong_n = 32.0f;
+  float transparency = 0.0f;
+};
+
+struct ShadingTable {
+  std::array<ElementShading, chem::kElementClassCount> classes;
+  float light_position[3] = {5.0f, 5.0f, 10.0f};  // eye space, shared by all classes
+
+  // Defaults of the manifest, baseColor from the dissertation's Table 4-1
+  // (chem::element_class_info).
+  static ShadingTable defaults();
+  bool any_transparent() const;
+};
+
+// "Carbon" ... "Other" (also the shader ids "Cs".."Xs" and element symbols "C", "N", ...).
+// Throws sx3d::Error naming the valid classes.
+chem::ElementClass parse_element_class(std::string_view name);
+
+// name: baseColor (3 values), Ka, Kd, Ks, phongN, transparency (1 value), lightPosition
+// (3 values, shared). Values are clamped to the manifest's ranges. Throws sx3d::Error for an
+// unknown name or a wrong number of values.
+void set_shader_param(ShadingTable& table, chem::ElementClass c, std::string_view name,
+                      const std::vector<float>& value);
+std::vector<float> get_shader_param(const ShadingTable& table, chem::ElementClass c,
+                                    std::string_view name);
+// The parameter names, in manifest order.
+const std::vector<std::string>& shader_param_names();
+
+}  // namespace sx3d::render

@@ -1,0 +1,111 @@
+#include "render/molecule_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "base/error.h"
+
+namespace sx3d::render {
+
+Style parse_style(std::string_view name) {
+  if (name == "ball-and-stick" || name == "ballandstick" || name == "balls")
+    return Style::kBallAndStick;
+  if (name == "spacefill" || name == "cpk" || name == "spheres") return Style::kSpacefill;
+  if (name == "sticks" || name == "licorice") return Style::kSticks;
+  if (name == "wireframe" || name == "lines") return Style::kWireframe;
+  throw Error("unknown style '" + std::string(name) +
+              "' (ball-and-stick, spacefill, sticks, wireframe)");
+}
+
+const char* style_name(Style style) {
+  switch (style) {
+    case Style::kBallAndStick:
+      return "ball-and-stick";
+    case Style::kSpacefill:
+      return "spacefill";
+    case Style::kSticks:
+      return "sticks";
+    case Style::kWireframe:
+      return "wireframe";
+  }
+  return "ball-and-stick";
+}
+
+StyleParams style_params(Style style) {
+  switch (style) {
+    case Style::kBallAndStick:
+      return {0.0f, 0.25f, 0.12f, false};
+    case Style::kSpacefill:
+      return {0.0f, 1.0f, 0.0f, false};
+    case Style::kSticks:
+      return {0.18f, 0.0f, 0.18f, false};
+    case Style::kWireframe:
+      return {0.0f, 0.0f, 0.0f, true};
+  }
+  return {};
+}
+
+float Bounds::radius(const StyleParams& p) const {
+  float r = atom_radius(p, max_vdw);
+  return center_radius + std::max(r, p.bond_radius);
+}
+
+MoleculeGeometry build_geometry(const chem::Molecule& mol) {
+  MoleculeGeometry g;
+  g.atoms.resize(mol.atoms.size());
+  // Element class and radius by element id, so the atom loop does no table walks.
+  uint8_t class_of[chem::kElementCount];
+  float vdw_of[chem::kElementCount];
+  for (int e = 0; e < chem::kElementCount; ++e) {
+    class_of[e] = static_cast<uint8_t>(chem::element_class(static_cast<chem::ElementId>(e)));
+    vdw_of[e] = chem::element_info(static_cast<chem::ElementId>(e)).vdw_radius;
+  }
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  float max_vdw = 0.0f;
+  for (size_t i = 0; i < mol.atoms.size(); ++i) {
+    const chem::Atom& a = mol.atoms[i];
+    unsigned e = a.element < chem::kElementCount ? a.element : 0;
+    AtomInstance& out = g.atoms[i];
+    out = AtomInstance{a.x, a.y, a.z, vdw_of[e], class_of[e], {0, 0, 0}};
+    glm::vec3 p(a.x, a.y, a.z);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+    max_vdw = std::max(max_vdw, vdw_of[e]);
+  }
+  if (mol.atoms.empty()) lo = hi = glm::vec3(0.0f);
+  g.bounds = Bounds{lo, hi, max_vdw, 0.0f};
+  glm::vec3 c = g.bounds.center();
+  float r2 = 0.0f;
+  for (const AtomInstance& a : g.atoms) {
+    glm::vec3 d(a.x - c.x, a.y - c.y, a.z - c.z);
+    r2 = std::max(r2, glm::dot(d, d));
+  }
+  g.bounds.center_radius = std::sqrt(r2);
+  g.bonds.resize(mol.bonds.size());
+  for (size_t i = 0; i < mol.bonds.size(); ++i) {
+    const chem::Bond& b = mol.bonds[i];
+    const AtomInstance& p = g.atoms[b.a];
+    const AtomInstance& q = g.atoms[b.b];
+    g.bonds[i] = BondInstance{{p.x, p.y, p.z},
+                              {q.x, q.y, q.z},
+                              p.element_class,
+                              q.element_class,
+                              static_cast<uint8_t>(b.order),
+                              0};
+  }
+  return g;
+}
+
+Quality quality_for(float projected_radius_pixels, const QualityThresholds& t) {
+  if (projected_radius_pixels >= t.full_pixels) return Quality::kFull;
+  if (projected_radius_pixels >= t.diffuse_pixels) return Quality::kDiffuse;
+  return Quality::kFlat;
+}
+
+float projected_radius(float radius, float depth, float fov_y, int height_pixels) {
+  if (depth <= radius) return INFINITY;
+  return radius / (depth * std::tan(fov_y * 0.5f)) * 0.5f * float(height_pixels);
+}
+
+}  // namespace sx3d::render

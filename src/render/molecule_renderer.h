@@ -1,0 +1,55 @@
+// Draws a MoleculeGeometry with WebGL2 / GLES 3 (molecule_renderer_gl.cpp, wasm tree only).
+// GPU buffers are filled once per molecule in upload(); draw() only sets uniforms and issues
+// one instanced draw per primitive kind and pass: nothing is allocated per frame.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "render/camera.h"
+#include "render/element_shading.h"
+#include "render/molecule_geometry.h"
+
+namespace sx3d::render {
+
+struct FrameStats {
+  uint32_t draw_calls = 0;
+  uint64_t instances = 0;
+};
+
+class MoleculeRenderer {
+ public:
+  MoleculeRenderer() = default;
+  ~MoleculeRenderer();
+  MoleculeRenderer(const MoleculeRenderer&) = delete;
+  MoleculeRenderer& operator=(const MoleculeRenderer&) = delete;
+
+  // Compiles the programs in the current GL context; returns false with the compile log.
+  bool init(std::string& error);
+  void upload(const MoleculeGeometry& geometry);
+  // highlight: atom index or -1. Clears nothing: the caller clears and sets the viewport.
+  FrameStats draw(const Camera& camera, const ShadingTable& shading, const StyleParams& style,
+                  int32_t highlight, const QualityThresholds& quality = {});
+  size_t gpu_bytes() const { return gpu_bytes_; }
+
+ private:
+  struct Program {
+    unsigned id = 0;
+    int model_view = -1, projection = -1;
+    int base_color = -1, ka = -1, kd = -1, ks = -1, phong_n = -1, transparency = -1;
+    int light_position = -1, draw_pass = -1, radius_params = -1, loq_params = -1;
+    int highlight = -1, bond_radius = -1;
+  };
+  bool build(Program& p, const char* vs, const char* fs, std::string& error);
+  void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
+                  int32_t highlight);
+  void release();
+
+  Program sphere_, cylinder_, line_, point_;
+  unsigned atom_buffer_ = 0, bond_buffer_ = 0;
+  unsigned sphere_vao_ = 0, point_vao_ = 0, cylinder_vao_ = 0;
+  uint32_t atom_count_ = 0, bond_count_ = 0;
+  size_t gpu_bytes_ = 0;
+};
+
+}  // namespace sx3d::render

@@ -1,0 +1,147 @@
+// The general X3D path, GL-free so it is tested natively: a scene is walked once (Transform
+// stack, Group-like nodes, Switch, LOD, Billboard, ProtoInstances expanded, DEF/USE shared)
+// into flat lists the GL side draws: meshes (triangulated geometry), appearances (Material or
+// ComposedShader), and batches of instance matrices. Shapes with the same geometry content
+// and the same appearance content (the per-atom ProtoInstances of the dissertation, an
+// InstancedShape) become one batch, drawn with one instanced call.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "x3d/scene.h"
+
+namespace sx3d::render {
+
+struct Mesh {
+  enum Primitive : uint8_t { kTriangles, kLines, kPoints };
+  Primitive primitive = kTriangles;
+  std::vector<float> positions;  // xyz per vertex
+  std::vector<float> normals;    // xyz per vertex (triangles only)
+  std::vector<float> colors;     // rgba per vertex, or empty
+  std::vector<float> texcoords;  // uv per vertex, or empty
+  bool solid = true;             // back faces culled
+  glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounds
+  size_t vertex_count() const { return positions.size() / 3; }
+};
+
+// Material (or UnlitMaterial) fields, X3D defaults.
+struct MaterialDesc {
+  glm::vec3 diffuse{0.8f}, emissive{0.0f}, specular{0.0f};
+  float ambient_intensity = 0.2f, shininess = 0.2f, transparency = 0.0f;
+  bool lit = true;  // false: no Material node, the shape is drawn in its emissive colour (white)
+};
+
+// A shader uniform from a ComposedShader <field>: value as floats or ints.
+struct UniformValue {
+  std::string name;
+  x3d::FieldType type = x3d::FieldType::SFFloat;
+  std::vector<float> floats;
+  std::vector<int32_t> ints;
+};
+
+struct ShaderDesc {
+  std::string language;  // as written: "GLSL", "CG", "HLSL"
+  std::string vertex, fragment;
+  std::vector<UniformValue> uniforms;
+  int line = 0;  // of the ComposedShader, for messages
+};
+
+struct AppearanceDesc {
+  MaterialDesc material;
+  int32_t shader = -1;   // index into FlatScene::shaders, -1: the built-in Phong program
+  bool gouraud = false;  // the built-in Gouraud program (per-vertex lighting)
+};
+
+struct LodDesc {
+  glm::mat4 matrix{1.0f};  // the LOD's world matrix
+  glm::vec3 center{0.0f};
+  std::vector<float> range;
+  int32_t parent = -1, parent_level = 0;  // enclosing LOD, which level of it this LOD is in
+  int32_t billboard = -1;                 // ignored for LOD centres under Billboards
+  int32_t children = 0;
+};
+
+struct BillboardDesc {
+  glm::mat4 matrix{1.0f};            // the Billboard's world matrix
+  glm::vec3 axis{0.0f, 1.0f, 0.0f};  // axisOfRotation; 0 0 0: screen aligned
+};
+
+struct Batch {
+  int32_t mesh = -1, appearance = -1;
+  int32_t lod = -1, lod_level = 0;  // drawn only when lods[lod] picks lod_level
+  int32_t billboard = -1;           // matrices are relative to the Billboard
+  std::vector<glm::mat4> matrices;  // one per instance
+};
+
+struct LightDesc {
+  enum Kind : uint8_t { kDirectional, kPoint, kSpot };
+  Kind kind = kDirectional;
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f, ambient_intensity = 0.0f;
+  glm::vec3 position{0.0f}, direction{0.0f, 0.0f, -1.0f};  // world space
+  glm::vec3 attenuation{1.0f, 0.0f, 0.0f};
+  float radius = 100.0f;
+};
+
+struct ViewpointDesc {
+  glm::vec3 position{0.0f, 0.0f, 10.0f};
+  glm::vec4 orientation{0.0f, 0.0f, 1.0f, 0.0f};  // axis, angle
+  glm::vec3 center_of_rotation{0.0f};
+  float field_of_view = 0.785398f;
+  std::string description;
+};
+
+struct FlatScene {
+  std::vector<Mesh> meshes;
+  std::vector<AppearanceDesc> appearances;
+  std::vector<ShaderDesc> shaders;
+  std::vector<Batch> batches;
+  std::vector<LodDesc> lods;
+  std::vector<BillboardDesc> billboards;
+  std::vector<LightDesc> lights;
+  std::optional<ViewpointDesc> viewpoint;
+  bool headlight = true;
+  std::optional<glm::vec3> background;
+  glm::vec3 lo{0.0f}, hi{0.0f};       // world bounds of everything drawn (LOD level 0)
+  size_t shapes = 0;                  // Shape nodes met (instances counted)
+  std::vector<std::string> messages;  // "line 12: Text is not drawn"
+  glm::vec3 center() const { return (lo + hi) * 0.5f; }
+  float radius() const { return glm::length(hi - lo) * 0.5f; }
+};
+
+// Walks the scene's root statements. ProtoInstances are expanded in place
+// (x3d::instantiate), which is why the scene is taken by reference.
+FlatScene flatten_scene(x3d::Scene& scene);
+
+// Geometry nodes as meshes (exposed for the tests). Returns nullopt for a node that is not
+// geometry we draw.
+std::optional<Mesh> build_mesh(const x3d::Scene& scene, x3d::NodeId geometry, std::string& message);
+
+// X3D transform: T * C * R * SR * S * -SR * -C.
+glm::mat4 transform_matrix(glm::vec3 translation, glm::vec4 rotation, glm::vec3 scale,
+                           glm::vec4 scale_orientation, glm::vec3 center);
+
+// The LOD level for a viewer at eye distance d from its centre: the first i with d < range[i],
+// else range.size() (X3D 4.0 LOD semantics), clamped to the number of children.
+int lod_level(float distance, const std::vector<float>& range, int children);
+
+// The rotation that turns a Billboard's local +z towards the viewer about `axis`
+// (both in the Billboard's frame); a zero axis aligns it with the screen (up: view_up).
+glm::mat4 billboard_rotation(glm::vec3 to_viewer, glm::vec3 axis, glm::vec3 view_up);
+
+}  // namespace sx3d::render
+
+namespace sx3d::render {
+
+// Makes a ComposedShader's vertex stage instanced: its x3d_ModelViewMatrix and
+// x3d_NormalMatrix uniforms become expressions over a per-instance matrix attribute
+// (sx3d_InstanceMatrix) and a per-draw uniform (sx3d_ViewMatrix), so shapes sharing the
+// shader still draw with one call. GLSL ES 1.00 (attribute) and 3.00 (in) both work.
+std::string instance_vertex_shader(std::string_view source);
+
+}  // namespace sx3d::render

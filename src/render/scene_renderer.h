@@ -1,0 +1,39 @@
+// Draws a general X3D scene (the scene model of src/x3d) with WebGL2 (scene_renderer_gl.cpp,
+// wasm tree only): the scene is flattened once into meshes and instanced draws
+// (scene_flatten.h); drawing only walks those lists.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/scene_flatten.h"
+#include "x3d/scene.h"
+
+namespace sx3d::render {
+
+class SceneRenderer {
+ public:
+  SceneRenderer();
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  bool init(std::string& error);
+  // Flattens and uploads the scene. Shader compile errors and unsupported nodes go to
+  // `messages` ("line 12: ComposedShader: 0:3: 'foo' undeclared"); the scene still draws,
+  // with the Material fallback for shapes whose shader failed.
+  void load(x3d::Scene& scene, std::vector<std::string>& messages);
+  const FlatScene& flat() const { return flat_; }
+  int draw(const Camera& camera);
+  size_t gpu_bytes() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  FlatScene flat_;
+};
+
+}  // namespace sx3d::render

@@ -1,0 +1,451 @@
+#include <GLES3/gl3.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/scene_renderer.h"
+#include "render/scene_shaders.h"
+
+namespace sx3d::render {
+namespace {
+
+unsigned compile(GLenum stage, const char* source, std::string& error) {
+  unsigned shader = glCreateShader(stage);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error += std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log;
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+unsigned link(const char* vs_source, const char* fs_source, std::string& error) {
+  unsigned vs = compile(GL_VERTEX_SHADER, vs_source, error);
+  unsigned fs = compile(GL_FRAGMENT_SHADER, fs_source, error);
+  if (!vs || !fs) {
+    if (vs) glDeleteShader(vs);
+    if (fs) glDeleteShader(fs);
+    return 0;
+  }
+  unsigned p = glCreateProgram();
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  // User shaders name the X3D attributes without layout qualifiers.
+  glBindAttribLocation(p, 0, "x3d_Vertex");
+  glBindAttribLocation(p, 1, "x3d_Normal");
+  glBindAttribLocation(p, 2, "x3d_Color");
+  glBindAttribLocation(p, 3, "x3d_TexCoord0");
+  glBindAttribLocation(p, 4, "sx3d_InstanceMatrix");
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096] = {};
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    error += std::string("link: ") + log;
+    glDeleteProgram(p);
+    return 0;
+  }
+  return p;
+}
+
+struct ProgramInfo {
+  unsigned id = 0;
+  int view = -1, projection = -1, has_color = -1, point_size = -1;
+  int light_count = -1, light_type = -1, light_color = -1, light_terms = -1, light_pos = -1,
+      light_dir = -1, light_att = -1;
+  int diffuse = -1, emissive = -1, specular = -1, material_terms = -1, lit = -1;
+  // ComposedShader: its fields and the plain x3d_ matrices of the fragment stage.
+  std::vector<int> uniform_locations;
+  int x3d_projection = -1;
+};
+
+void locate(ProgramInfo& p) {
+  auto at = [&](const char* n) { return glGetUniformLocation(p.id, n); };
+  p.view = at("sx3d_ViewMatrix");
+  p.projection = at("x3d_ProjectionMatrix");
+  p.has_color = at("hasColor");
+  p.point_size = at("pointSize");
+  p.light_count = at("lightCount");
+  p.light_type = at("lightType");
+  p.light_color = at("lightColor");
+  p.light_terms = at("lightTerms");
+  p.light_pos = at("lightPositionEye");
+  p.light_dir = at("lightDirectionEye");
+  p.light_att = at("lightAttenuation");
+  p.diffuse = at("diffuseColor");
+  p.emissive = at("emissiveColor");
+  p.specular = at("specularColor");
+  p.material_terms = at("materialTerms");
+  p.lit = at("lit");
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  ProgramInfo phong, gouraud;
+  std::vector<ProgramInfo> user;  // per FlatScene::shaders, id 0 when it failed
+  struct GpuMesh {
+    unsigned position = 0, normal = 0, color = 0, texcoord = 0;
+    GLenum mode = GL_TRIANGLES;
+    GLsizei count = 0;
+    bool solid = true, has_color = false;
+  };
+  std::vector<GpuMesh> meshes;
+  struct GpuBatch {
+    unsigned vao = 0, instances = 0;
+    GLsizei count = 0;
+    bool transparent = false;
+  };
+  std::vector<GpuBatch> batches;
+  std::vector<int> lod_levels;  // per frame, sized at load
+  std::vector<uint8_t> lod_visible;
+  size_t bytes = 0;
+
+  void clear() {
+    for (GpuMesh& m : meshes)
+      for (unsigned b : {m.position, m.normal, m.color, m.texcoord})
+        if (b) glDeleteBuffers(1, &b);
+    for (GpuBatch& b : batches) {
+      if (b.vao) glDeleteVertexArrays(1, &b.vao);
+      if (b.instances) glDeleteBuffers(1, &b.instances);
+    }
+    for (ProgramInfo& p : user)
+      if (p.id) glDeleteProgram(p.id);
+    meshes.clear();
+    batches.clear();
+    user.clear();
+    bytes = 0;
+  }
+};
+
+SceneRenderer::SceneRenderer() : impl_(std::make_unique<Impl>()) {}
+SceneRenderer::~SceneRenderer() {
+  impl_->clear();
+  if (impl_->phong.id) glDeleteProgram(impl_->phong.id);
+  if (impl_->gouraud.id) glDeleteProgram(impl_->gouraud.id);
+}
+
+size_t SceneRenderer::gpu_bytes() const {
+  return impl_->bytes;
+}
+
+bool SceneRenderer::init(std::string& error) {
+  impl_->phong.id = link(shaders::kPhongVertex, shaders::kPhongFragment, error);
+  impl_->gouraud.id = link(shaders::kGouraudVertex, shaders::kGouraudFragment, error);
+  if (!impl_->phong.id || !impl_->gouraud.id) return false;
+  locate(impl_->phong);
+  locate(impl_->gouraud);
+  return true;
+}
+
+void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) {
+  Impl& im = *impl_;
+  im.clear();
+  flat_ = flatten_scene(scene);
+  messages.insert(messages.end(), flat_.messages.begin(), flat_.messages.end());
+  // ComposedShaders: compile with the instancing rewrite; a failure is reported and the
+  // shapes fall back to the Material program.
+  for (const ShaderDesc& d : flat_.shaders) {
+    ProgramInfo p;
+    std::string lang = d.language;
+    std::transform(lang.begin(), lang.end(), lang.begin(), ::toupper);
+    std::string where = d.line > 0 ? "line " + std::to_string(d.line) + ": " : "";
+    if (!lang.empty() && lang != "GLSL") {
+      messages.push_back(where + "ComposedShader language " + d.language +
+                         " needs the SLC conversion, which this build does not have yet");
+      im.user.push_back(p);
+      continue;
+    }
+    std::string error;
+    std::string vs = instance_vertex_shader(d.vertex);
+    p.id = link(vs.c_str(), d.fragment.c_str(), error);
+    if (!p.id) {
+      messages.push_back(where + "ComposedShader: " + error);
+    } else {
+      locate(p);
+      p.x3d_projection = glGetUniformLocation(p.id, "x3d_ProjectionMatrix");
+      for (const UniformValue& u : d.uniforms)
+        p.uniform_locations.push_back(glGetUniformLocation(p.id, u.name.c_str()));
+    }
+    im.user.push_back(p);
+  }
+  for (const Mesh& m : flat_.meshes) {
+    Impl::GpuMesh g;
+    auto buffer = [&](const std::vector<float>& data) {
+      unsigned b = 0;
+      if (data.empty()) return b;
+      glGenBuffers(1, &b);
+      glBindBuffer(GL_ARRAY_BUFFER, b);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                   GL_STATIC_DRAW);
+      im.bytes += data.size() * sizeof(float);
+      return b;
+    };
+    g.position = buffer(m.positions);
+    g.normal = buffer(m.normals);
+    g.color = buffer(m.colors);
+    g.texcoord = buffer(m.texcoords);
+    g.count = GLsizei(m.vertex_count());
+    g.mode = m.primitive == Mesh::kTriangles ? GL_TRIANGLES
+             : m.primitive == Mesh::kLines   ? GL_LINES
+                                             : GL_POINTS;
+    g.solid = m.solid;
+    g.has_color = !m.colors.empty();
+    im.meshes.push_back(g);
+  }
+  for (const Batch& b : flat_.batches) {
+    Impl::GpuBatch g;
+    const Impl::GpuMesh& m = im.meshes[size_t(b.mesh)];
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m.position);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    if (m.normal) {
+      glBindBuffer(GL_ARRAY_BUFFER, m.normal);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+      glDisableVertexAttribArray(1);
+      glVertexAttrib3f(1, 0.0f, 0.0f, 1.0f);
+    }
+    if (m.color) {
+      glBindBuffer(GL_ARRAY_BUFFER, m.color);
+      glEnableVertexAttribArray(2);
+      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+      glDisableVertexAttribArray(2);
+      glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
+    }
+    if (m.texcoord) {
+      glBindBuffer(GL_ARRAY_BUFFER, m.texcoord);
+      glEnableVertexAttribArray(3);
+      glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    glGenBuffers(1, &g.instances);
+    glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.matrices.size() * sizeof(glm::mat4)),
+                 b.matrices.data(), GL_STATIC_DRAW);
+    im.bytes += b.matrices.size() * sizeof(glm::mat4);
+    for (int k = 0; k < 4; ++k) {
+      glEnableVertexAttribArray(GLuint(4 + k));
+      glVertexAttribPointer(GLuint(4 + k), 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
+                            reinterpret_cast<void*>(sizeof(glm::vec4) * size_t(k)));
+      glVertexAttribDivisor(GLuint(4 + k), 1);
+    }
+    g.count = GLsizei(b.matrices.size());
+    g.transparent = flat_.appearances[size_t(b.appearance)].material.transparency > 0.0f;
+    im.batches.push_back(g);
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  im.lod_levels.assign(flat_.lods.size(), 0);
+  im.lod_visible.assign(flat_.lods.size(), 1);
+}
+
+int SceneRenderer::draw(const Camera& camera) {
+  Impl& im = *impl_;
+  const FlatScene& f = flat_;
+  glm::mat4 view = camera.view(), projection = camera.projection();
+  glm::vec3 eye = camera.eye();
+  // LOD levels for this frame (parents come before children in the list).
+  for (size_t i = 0; i < f.lods.size(); ++i) {
+    const LodDesc& l = f.lods[i];
+    glm::vec3 c = glm::vec3(l.matrix * glm::vec4(l.center, 1.0f));
+    im.lod_levels[i] = lod_level(glm::length(eye - c), l.range, std::max(l.children, 1));
+    im.lod_visible[i] = l.parent < 0 || (im.lod_visible[size_t(l.parent)] &&
+                                         im.lod_levels[size_t(l.parent)] == l.parent_level);
+  }
+  // Lights in eye space; the headlight is a directional light along the view.
+  int light_count = 0;
+  int types[9];
+  float colors[27], terms[27], pos[27], dir[27], att[27];
+  auto add_light = [&](const LightDesc& l) {
+    if (light_count >= 8) return;
+    int i = light_count++;
+    types[i] = l.kind == LightDesc::kDirectional ? 0 : (l.kind == LightDesc::kPoint ? 1 : 2);
+    glm::vec3 p = glm::vec3(view * glm::vec4(l.position, 1.0f));
+    glm::vec3 d = glm::normalize(glm::mat3(view) * l.direction);
+    for (int k = 0; k < 3; ++k) {
+      colors[i * 3 + k] = l.color[k];
+      pos[i * 3 + k] = p[k];
+      dir[i * 3 + k] = d[k];
+      att[i * 3 + k] = l.attenuation[k];
+    }
+    terms[i * 3] = l.intensity;
+    terms[i * 3 + 1] = l.ambient_intensity;
+    terms[i * 3 + 2] = l.radius;
+  };
+  if (f.headlight) {
+    LightDesc head;
+    head.direction = glm::inverse(glm::mat3(view)) * glm::vec3(0, 0, -1);
+    add_light(head);
+  }
+  for (const LightDesc& l : f.lights) add_light(l);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  int calls = 0;
+  auto draw_batch = [&](size_t bi) {
+    const Batch& b = f.batches[bi];
+    const Impl::GpuBatch& g = im.batches[bi];
+    const Impl::GpuMesh& m = im.meshes[size_t(b.mesh)];
+    if (b.lod >= 0 &&
+        (!im.lod_visible[size_t(b.lod)] || im.lod_levels[size_t(b.lod)] != b.lod_level))
+      return;
+    const AppearanceDesc& a = f.appearances[size_t(b.appearance)];
+    const ProgramInfo* p = &im.phong;
+    const ShaderDesc* user = nullptr;
+    if (a.shader >= 0 && im.user[size_t(a.shader)].id) {
+      p = &im.user[size_t(a.shader)];
+      user = &f.shaders[size_t(a.shader)];
+    } else if (a.gouraud) {
+      p = &im.gouraud;
+    }
+    glUseProgram(p->id);
+    glm::mat4 batch_view = view;
+    if (b.billboard >= 0) {
+      const BillboardDesc& bb = f.billboards[size_t(b.billboard)];
+      glm::mat4 inv = glm::inverse(bb.matrix);
+      glm::vec3 local_eye = glm::vec3(inv * glm::vec4(eye, 1.0f));
+      glm::vec3 up = glm::normalize(glm::mat3(inv) * (camera.orientation * glm::vec3(0, 1, 0)));
+      batch_view = view * bb.matrix * billboard_rotation(local_eye, bb.axis, up);
+    }
+    glUniformMatrix4fv(p->view, 1, GL_FALSE, glm::value_ptr(batch_view));
+    glUniformMatrix4fv(p->projection, 1, GL_FALSE, glm::value_ptr(projection));
+    if (p->has_color >= 0) glUniform1i(p->has_color, m.has_color ? 1 : 0);
+    if (p->point_size >= 0) glUniform1f(p->point_size, 2.0f);
+    if (p->light_count >= 0) {
+      glUniform1i(p->light_count, light_count);
+      glUniform1iv(p->light_type, light_count, types);
+      glUniform3fv(p->light_color, light_count, colors);
+      glUniform3fv(p->light_terms, light_count, terms);
+      glUniform3fv(p->light_pos, light_count, pos);
+      glUniform3fv(p->light_dir, light_count, dir);
+      glUniform3fv(p->light_att, light_count, att);
+    }
+    const MaterialDesc& mat = a.material;
+    bool lit = mat.lit && m.mode == GL_TRIANGLES;
+    if (p->diffuse >= 0) glUniform3fv(p->diffuse, 1, glm::value_ptr(mat.diffuse));
+    if (p->emissive >= 0) {
+      // Lines and points are unlit: X3D draws them in the emissive colour.
+      glm::vec3 e = mat.emissive;
+      glUniform3fv(p->emissive, 1, glm::value_ptr(e));
+    }
+    if (p->specular >= 0) glUniform3fv(p->specular, 1, glm::value_ptr(mat.specular));
+    if (p->material_terms >= 0)
+      glUniform3f(p->material_terms, mat.ambient_intensity, mat.shininess, mat.transparency);
+    if (p->lit >= 0) glUniform1i(p->lit, lit ? 1 : 0);
+    if (user) {
+      for (size_t u = 0; u < user->uniforms.size(); ++u) {
+        int loc = p->uniform_locations[u];
+        if (loc < 0) continue;
+        const UniformValue& v = user->uniforms[u];
+        const float* fl = v.floats.data();
+        GLsizei n = GLsizei(v.floats.size());
+        switch (v.type) {
+          case x3d::FieldType::SFFloat:
+          case x3d::FieldType::SFTime:
+          case x3d::FieldType::SFDouble:
+            if (n >= 1) glUniform1f(loc, fl[0]);
+            break;
+          case x3d::FieldType::MFFloat:
+            glUniform1fv(loc, n, fl);
+            break;
+          case x3d::FieldType::SFVec2f:
+            if (n >= 2) glUniform2fv(loc, 1, fl);
+            break;
+          case x3d::FieldType::MFVec2f:
+            glUniform2fv(loc, n / 2, fl);
+            break;
+          case x3d::FieldType::SFColor:
+          case x3d::FieldType::SFVec3f:
+          case x3d::FieldType::SFVec3d:
+            if (n >= 3) glUniform3fv(loc, 1, fl);
+            break;
+          case x3d::FieldType::MFColor:
+          case x3d::FieldType::MFVec3f:
+            glUniform3fv(loc, n / 3, fl);
+            break;
+          case x3d::FieldType::SFColorRGBA:
+          case x3d::FieldType::SFVec4f:
+          case x3d::FieldType::SFRotation:
+            if (n >= 4) glUniform4fv(loc, 1, fl);
+            break;
+          case x3d::FieldType::MFColorRGBA:
+          case x3d::FieldType::MFVec4f:
+            glUniform4fv(loc, n / 4, fl);
+            break;
+          case x3d::FieldType::SFMatrix3f:
+            if (n >= 9) glUniformMatrix3fv(loc, 1, GL_FALSE, fl);
+            break;
+          case x3d::FieldType::SFMatrix4f:
+            if (n >= 16) glUniformMatrix4fv(loc, 1, GL_FALSE, fl);
+            break;
+          case x3d::FieldType::SFInt32:
+          case x3d::FieldType::SFBool:
+            if (!v.ints.empty()) glUniform1i(loc, v.ints[0]);
+            break;
+          case x3d::FieldType::MFInt32:
+          case x3d::FieldType::MFBool:
+            glUniform1iv(loc, GLsizei(v.ints.size()), v.ints.data());
+            break;
+          default:
+            break;
+        }
+      }
+    }
+    if (m.solid && m.mode == GL_TRIANGLES) {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+    } else {
+      glDisable(GL_CULL_FACE);
+    }
+    glBindVertexArray(g.vao);
+    glDrawArraysInstanced(m.mode, 0, m.count, g.count);
+    ++calls;
+  };
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  bool any_transparent = false;
+  for (size_t i = 0; i < im.batches.size(); ++i) {
+    if (im.batches[i].transparent) {
+      any_transparent = true;
+      continue;
+    }
+    draw_batch(i);
+  }
+  if (any_transparent) {
+    // The nearest transparent layer only, blended over the opaque image: independent of
+    // the order of shapes and instances, so no per-frame sorting.
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    for (size_t i = 0; i < im.batches.size(); ++i)
+      if (im.batches[i].transparent) draw_batch(i);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    for (size_t i = 0; i < im.batches.size(); ++i)
+      if (im.batches[i].transparent) draw_batch(i);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+  }
+  glDisable(GL_CULL_FACE);
+  glBindVertexArray(0);
+  return calls;
+}
+
+}  // namespace sx3d::render

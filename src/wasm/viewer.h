@@ -1,0 +1,105 @@
+// The page's viewer: one molecule (or X3D scene) in one WebGL2 context, with the camera,
+// the style, the shading table, the picked atom and the pick grid. web/viewer.js wraps it
+// as the JS API (window.viewer); bindings_wasm.cpp lists what JS can call.
+#pragma once
+
+#include <emscripten/html5.h>
+#include <emscripten/val.h>
+
+#include <memory>
+#include <string>
+
+#include "chem/molecule.h"
+#include "render/camera.h"
+#include "render/element_shading.h"
+#include "render/molecule_geometry.h"
+#include "render/molecule_renderer.h"
+#include "render/pick_grid.h"
+#include "render/scene_renderer.h"
+#include "x3d/molecule_scene.h"
+#include "x3d/scene.h"
+
+namespace sx3d::wasm {
+
+class Viewer {
+ public:
+  // canvas_selector: a CSS selector such as "#view". Viewers given the same selector share
+  // one WebGL context (the embeddable element draws many views through one context).
+  explicit Viewer(std::string canvas_selector);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  bool ok() const { return error_.empty(); }
+  std::string error() const { return error_; }
+
+  // A Uint8Array of n bytes inside wasm memory: JS copies a file's bytes into it once, then
+  // calls load(), which reads them in place.
+  emscripten::val input(size_t n);
+  // Parses the input as `name` (the extension picks PDB, mmCIF, CML, X3D, VRML; else the
+  // content). On success the new content replaces the old and the camera fits it; on failure
+  // the old content stays. Returns {ok, kind, atoms, bonds, ...} or {ok:false, error, file,
+  // line, column, message}.
+  emscripten::val load(std::string name);
+
+  emscripten::val setStyle(std::string style);
+  std::string style() const { return render::style_name(style_); }
+  // value: a number or an array of numbers. Returns {ok} or {ok:false, error}.
+  emscripten::val setShaderParam(std::string element_class, std::string name,
+                                 emscripten::val value);
+  emscripten::val getShaderParam(std::string element_class, std::string name) const;
+
+  void resize(int width, int height);
+  void orbit(float dx, float dy);
+  void zoom(float factor);
+  void pan(float dx, float dy);
+  void reset();
+  void fit();
+  // Draws one frame into the canvas; returns the number of draw calls.
+  int draw();
+
+  // Pick at drawing-buffer pixel (x, y): atom index or -1; sets the highlight.
+  int pick(float x, float y);
+  void setHighlight(int atom) { highlight_ = atom; }
+  int highlight() const { return highlight_; }
+  emscripten::val atomInfo(int atom) const;
+  // Pixel position (x, y, depth) of an atom's centre: for tests that click on atoms.
+  emscripten::val atomScreenPosition(int atom) const;
+
+  emscripten::val stats() const;
+  emscripten::val camera() const;
+  // The molecule as text: "x3d", "x3dv", "wrl" (scene) or "cml". {ok, text} or {ok:false, error}.
+  emscripten::val exportText(std::string format) const;
+  // Views into wasm memory (no copies): atom centres as Float32Array of 5 floats per atom
+  // (x, y, z, vdW radius, class bits), valid until the next load.
+  emscripten::val atomData() const;
+
+ private:
+  void make_current() const;
+  void fit_camera(bool reset_orientation);
+
+  EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context_ = 0;
+  std::string selector_;
+  std::string error_;
+  std::string input_;
+  std::string file_;
+  enum class Kind { kNone, kMolecule, kScene } kind_ = Kind::kNone;
+
+  chem::Molecule molecule_;
+  render::MoleculeGeometry geometry_;
+  render::PickGrid grid_;
+  std::unique_ptr<render::MoleculeRenderer> molecule_renderer_;
+  x3d::Scene scene_;
+  std::unique_ptr<render::SceneRenderer> scene_renderer_;
+
+  render::Camera camera_;
+  render::Style style_ = render::Style::kBallAndStick;
+  render::ShadingTable shading_ = render::ShadingTable::defaults();
+  int highlight_ = -1;
+  float background_[3] = {0.08f, 0.09f, 0.12f};
+  uint64_t frames_ = 0;
+  double parse_ms_ = 0, build_ms_ = 0, upload_ms_ = 0;
+  size_t input_bytes_ = 0;
+};
+
+}  // namespace sx3d::wasm

@@ -1,0 +1,467 @@
+#include <GLES3/gl3.h>
+#include <emscripten/emscripten.h>
+#include <emscripten/heap.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "base/error.h"
+#include "wasm/viewer.h"
+#include "x3d/vrml.h"
+#include "x3d/x3d_xml.h"
+
+namespace sx3d::wasm {
+namespace {
+
+using emscripten::val;
+
+double now_ms() {
+  return emscripten_get_now();
+}
+
+// One WebGL context per canvas, shared by every Viewer drawing into it.
+struct SharedContext {
+  EMSCRIPTEN_WEBGL_CONTEXT_HANDLE handle = 0;
+  int users = 0;
+};
+std::map<std::string, SharedContext>& contexts() {
+  static std::map<std::string, SharedContext> map;
+  return map;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+enum class InputKind { kMolecule, kX3dXml, kClassic };
+
+InputKind input_kind(std::string_view bytes, const std::string& name) {
+  std::string n = lower(name);
+  if (ends_with(n, ".gz")) n.resize(n.size() - 3);
+  if (ends_with(n, ".x3d")) return InputKind::kX3dXml;
+  if (ends_with(n, ".x3dv") || ends_with(n, ".wrl")) return InputKind::kClassic;
+  if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".cif") ||
+      ends_with(n, ".mmcif") || ends_with(n, ".cml"))
+    return InputKind::kMolecule;
+  if (x3d::looks_like_classic(bytes)) return InputKind::kClassic;
+  std::string_view head = bytes.substr(0, 4096);
+  if (head.find("<X3D") != std::string_view::npos) return InputKind::kX3dXml;
+  return InputKind::kMolecule;
+}
+
+val error_object(const std::string& what, const SourceLocation* where, const std::string& message) {
+  val out = val::object();
+  out.set("ok", false);
+  out.set("error", what);
+  out.set("message", message);
+  if (where) {
+    out.set("file", where->file);
+    out.set("line", where->line);
+    out.set("column", where->column);
+  }
+  return out;
+}
+
+val float_array(const std::vector<float>& v) {
+  val a = val::array();
+  for (size_t i = 0; i < v.size(); ++i) a.set(i, v[i]);
+  return a;
+}
+
+}  // namespace
+
+Viewer::Viewer(std::string canvas_selector) : selector_(std::move(canvas_selector)) {
+  SharedContext& shared = contexts()[selector_];
+  if (shared.handle <= 0) {
+    EmscriptenWebGLContextAttributes attributes;
+    emscripten_webgl_init_context_attributes(&attributes);
+    attributes.majorVersion = 2;
+    attributes.minorVersion = 0;
+    attributes.antialias = false;
+    attributes.alpha = false;
+    attributes.preserveDrawingBuffer = true;  // screenshots and tests read pixels back
+    shared.handle = emscripten_webgl_create_context(selector_.c_str(), &attributes);
+    if (shared.handle <= 0) {
+      contexts().erase(selector_);
+      error_ = "WebGL2 is not available for " + selector_;
+      return;
+    }
+  }
+  ++shared.users;
+  context_ = shared.handle;
+  make_current();
+  molecule_renderer_ = std::make_unique<render::MoleculeRenderer>();
+  scene_renderer_ = std::make_unique<render::SceneRenderer>();
+  std::string error;
+  if (!molecule_renderer_->init(error) || !scene_renderer_->init(error))
+    error_ = "renderer shaders failed: " + error;
+  int w = 0, h = 0;
+  emscripten_webgl_get_drawing_buffer_size(context_, &w, &h);
+  camera_.width = std::max(w, 1);
+  camera_.height = std::max(h, 1);
+}
+
+Viewer::~Viewer() {
+  if (context_ <= 0) return;
+  make_current();
+  molecule_renderer_.reset();
+  scene_renderer_.reset();
+  auto it = contexts().find(selector_);
+  if (it != contexts().end() && --it->second.users == 0) {
+    emscripten_webgl_destroy_context(it->second.handle);
+    contexts().erase(it);
+  }
+}
+
+void Viewer::make_current() const {
+  if (context_ > 0 && emscripten_webgl_get_current_context() != context_)
+    emscripten_webgl_make_context_current(context_);
+}
+
+val Viewer::input(size_t n) {
+  input_.resize(n);
+  return val(emscripten::typed_memory_view(n, reinterpret_cast<uint8_t*>(input_.data())));
+}
+
+void Viewer::fit_camera(bool reset_orientation) {
+  glm::vec3 c(0.0f);
+  float r = 1.0f;
+  if (kind_ == Kind::kMolecule) {
+    render::StyleParams p = render::style_params(style_);
+    c = geometry_.bounds.center();
+    r = geometry_.bounds.radius(p);
+  } else if (kind_ == Kind::kScene) {
+    c = scene_renderer_->flat().center();
+    r = std::max(scene_renderer_->flat().radius(), 1e-3f);
+  }
+  if (reset_orientation)
+    camera_.reset(c, r);
+  else
+    camera_.fit(c, r);
+}
+
+val Viewer::load(std::string name) {
+  if (!ok()) return error_object(error_, nullptr, error_);
+  make_current();
+  std::string_view bytes(input_);
+  double t0 = now_ms();
+  try {
+    InputKind kind = input_kind(bytes, name);
+    if (kind == InputKind::kMolecule) {
+      chem::Molecule mol = chem::load_molecule(bytes, name);
+      if (mol.atoms.empty()) throw ParseError({name, 0, 0}, "no atoms found");
+      double t1 = now_ms();
+      render::MoleculeGeometry geometry = render::build_geometry(mol);
+      render::PickGrid grid;
+      grid.build(geometry.atoms, std::max(2.0f * geometry.bounds.max_vdw * 1.15f, 2.0f));
+      double t2 = now_ms();
+      molecule_renderer_->upload(geometry);
+      double t3 = now_ms();
+      molecule_ = std::move(mol);
+      geometry_ = std::move(geometry);
+      grid_ = std::move(grid);
+      scene_ = x3d::Scene();
+      kind_ = Kind::kMolecule;
+      parse_ms_ = t1 - t0;
+      build_ms_ = t2 - t1;
+      upload_ms_ = t3 - t2;
+    } else {
+      x3d::ReadOptions options;
+      options.name = name;
+      x3d::Scene scene = kind == InputKind::kX3dXml ? x3d::read_x3d_xml(bytes, options)
+                                                    : x3d::read_vrml(bytes, options);
+      double t1 = now_ms();
+      std::vector<std::string> messages = scene.warnings;
+      scene_ = std::move(scene);
+      scene_renderer_->load(scene_, messages);
+      double t2 = now_ms();
+      molecule_ = chem::Molecule();
+      geometry_ = render::MoleculeGeometry();
+      grid_ = render::PickGrid();
+      molecule_renderer_->upload(geometry_);
+      kind_ = Kind::kScene;
+      parse_ms_ = t1 - t0;
+      build_ms_ = t2 - t1;
+      upload_ms_ = 0;
+      const render::FlatScene& flat = scene_renderer_->flat();
+      if (flat.background)
+        for (int k = 0; k < 3; ++k) background_[k] = (*flat.background)[k];
+      val msgs = val::array();
+      for (size_t i = 0; i < messages.size(); ++i) msgs.set(i, messages[i]);
+      file_ = name;
+      input_bytes_ = input_.size();
+      highlight_ = -1;
+      fit_camera(true);
+      if (flat.viewpoint) {
+        const render::ViewpointDesc& v = *flat.viewpoint;
+        glm::vec3 axis(v.orientation.x, v.orientation.y, v.orientation.z);
+        camera_.orientation = glm::length(axis) > 0
+                                  ? glm::angleAxis(v.orientation.w, glm::normalize(axis))
+                                  : glm::quat(1, 0, 0, 0);
+        camera_.field_of_view = std::clamp(v.field_of_view, 0.05f, 3.0f);
+        // Examine about the centre of rotation, at the Viewpoint's distance.
+        glm::vec3 forward = camera_.orientation * glm::vec3(0, 0, -1);
+        float d = glm::dot(v.center_of_rotation - v.position, forward);
+        if (d <= 1e-3f) d = glm::length(v.center_of_rotation - v.position);
+        if (d <= 1e-3f) d = camera_.distance;
+        camera_.center = v.position + forward * d;
+        camera_.distance = d;
+      }
+      input_.clear();
+      input_.shrink_to_fit();
+      val out = stats();
+      out.set("ok", true);
+      out.set("messages", msgs);
+      return out;
+    }
+  } catch (const ParseError& e) {
+    return error_object(e.what(), &e.where(), e.message());
+  } catch (const std::exception& e) {
+    return error_object(e.what(), nullptr, e.what());
+  }
+  file_ = name;
+  input_bytes_ = input_.size();
+  input_.clear();
+  input_.shrink_to_fit();
+  highlight_ = -1;
+  background_[0] = 0.08f, background_[1] = 0.09f, background_[2] = 0.12f;
+  camera_.field_of_view = glm::radians(40.0f);
+  fit_camera(true);
+  val out = stats();
+  out.set("ok", true);
+  out.set("messages", val::array());
+  return out;
+}
+
+val Viewer::setStyle(std::string style) {
+  val out = val::object();
+  try {
+    style_ = render::parse_style(style);
+    out.set("ok", true);
+  } catch (const std::exception& e) {
+    out.set("ok", false);
+    out.set("error", std::string(e.what()));
+  }
+  return out;
+}
+
+val Viewer::setShaderParam(std::string element_class, std::string name, val value) {
+  val out = val::object();
+  try {
+    std::vector<float> v;
+    if (value.isArray()) {
+      unsigned n = value["length"].as<unsigned>();
+      for (unsigned i = 0; i < n; ++i) v.push_back(value[i].as<float>());
+    } else {
+      v.push_back(value.as<float>());
+    }
+    render::set_shader_param(shading_, render::parse_element_class(element_class), name, v);
+    out.set("ok", true);
+  } catch (const std::exception& e) {
+    out.set("ok", false);
+    out.set("error", std::string(e.what()));
+  }
+  return out;
+}
+
+val Viewer::getShaderParam(std::string element_class, std::string name) const {
+  try {
+    std::vector<float> v =
+        render::get_shader_param(shading_, render::parse_element_class(element_class), name);
+    if (v.size() == 1) return val(v[0]);
+    return float_array(v);
+  } catch (const std::exception& e) {
+    return val::null();
+  }
+}
+
+void Viewer::resize(int width, int height) {
+  camera_.width = std::max(width, 1);
+  camera_.height = std::max(height, 1);
+}
+void Viewer::orbit(float dx, float dy) {
+  camera_.orbit(dx, dy);
+}
+void Viewer::zoom(float factor) {
+  camera_.zoom(factor);
+}
+void Viewer::pan(float dx, float dy) {
+  camera_.pan(dx, dy);
+}
+void Viewer::reset() {
+  fit_camera(true);
+}
+void Viewer::fit() {
+  fit_camera(false);
+}
+
+int Viewer::draw() {
+  if (!ok()) return 0;
+  make_current();
+  glViewport(0, 0, camera_.width, camera_.height);
+  glClearColor(background_[0], background_[1], background_[2], 1.0f);
+  glDepthMask(GL_TRUE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  int calls = 0;
+  if (kind_ == Kind::kMolecule) {
+    calls =
+        int(molecule_renderer_->draw(camera_, shading_, render::style_params(style_), highlight_)
+                .draw_calls);
+  } else if (kind_ == Kind::kScene) {
+    calls = scene_renderer_->draw(camera_);
+  }
+  ++frames_;
+  return calls;
+}
+
+int Viewer::pick(float x, float y) {
+  if (kind_ != Kind::kMolecule) return -1;
+  render::StyleParams p = render::style_params(style_);
+  render::PickHit hit = grid_.pick(geometry_.atoms, camera_.ray(x, y),
+                                   [&p](float vdw) { return render::atom_radius(p, vdw); });
+  highlight_ = hit.atom;
+  return hit.atom;
+}
+
+val Viewer::atomInfo(int index) const {
+  if (kind_ != Kind::kMolecule || index < 0 || size_t(index) >= molecule_.atoms.size())
+    return val::null();
+  const chem::Atom& a = molecule_.atoms[size_t(index)];
+  const chem::Residue& r = molecule_.residue_of(a);
+  const chem::Chain& c = molecule_.chain_of(a);
+  val out = val::object();
+  out.set("index", index);
+  out.set("element", std::string(chem::element_info(a.element).symbol));
+  out.set("elementName", std::string(chem::element_info(a.element).name));
+  out.set("elementClass",
+          std::string(chem::element_class_info(chem::element_class(a.element)).name));
+  out.set("name", std::string(a.name));
+  out.set("residue", std::string(r.name));
+  out.set("seq", r.seqnum);
+  out.set("icode", r.icode ? std::string(1, r.icode) : std::string());
+  out.set("chain", std::string(c.name));
+  out.set("model", molecule_.model_of(a).number);
+  out.set("serial", a.serial);
+  out.set("x", a.x);
+  out.set("y", a.y);
+  out.set("z", a.z);
+  out.set("altloc", a.altloc ? std::string(1, a.altloc) : std::string());
+  out.set("occupancy", a.occupancy);
+  out.set("bIso", a.b_iso);
+  out.set("het", a.is_het());
+  return out;
+}
+
+val Viewer::atomScreenPosition(int index) const {
+  if (kind_ != Kind::kMolecule || index < 0 || size_t(index) >= geometry_.atoms.size())
+    return val::null();
+  const render::AtomInstance& a = geometry_.atoms[size_t(index)];
+  glm::vec3 p = camera_.project({a.x, a.y, a.z});
+  val out = val::object();
+  out.set("x", p.x);
+  out.set("y", p.y);
+  out.set("depth", p.z);
+  out.set("radius", render::atom_radius(render::style_params(style_), a.vdw_radius) /
+                        (p.z * std::tan(camera_.field_of_view * 0.5f)) * 0.5f * camera_.height);
+  return out;
+}
+
+val Viewer::stats() const {
+  val out = val::object();
+  out.set("file", file_);
+  out.set("kind", std::string(kind_ == Kind::kMolecule ? "molecule"
+                              : kind_ == Kind::kScene  ? "scene"
+                                                       : "none"));
+  out.set("atoms", double(molecule_.atoms.size()));
+  out.set("bonds", double(molecule_.bonds.size()));
+  out.set("residues", double(molecule_.residues.size()));
+  out.set("chains", double(molecule_.chains.size()));
+  out.set("models", double(molecule_.models.size()));
+  out.set("frames", double(frames_));
+  out.set("style", std::string(render::style_name(style_)));
+  out.set("parseMs", parse_ms_);
+  out.set("buildMs", build_ms_);
+  out.set("uploadMs", upload_ms_);
+  out.set("inputBytes", double(input_bytes_));
+  size_t cpu = molecule_.atoms.capacity() * sizeof(chem::Atom) +
+               molecule_.bonds.capacity() * sizeof(chem::Bond) +
+               molecule_.residues.capacity() * sizeof(chem::Residue) +
+               geometry_.atoms.capacity() * sizeof(render::AtomInstance) +
+               geometry_.bonds.capacity() * sizeof(render::BondInstance) + grid_.memory_bytes();
+  size_t gpu =
+      kind_ == Kind::kScene ? scene_renderer_->gpu_bytes() : molecule_renderer_->gpu_bytes();
+  out.set("cpuBytes", double(cpu));
+  out.set("gpuBytes", double(gpu));
+  out.set("bytesPerAtom",
+          molecule_.atoms.empty() ? 0.0 : double(cpu + gpu) / double(molecule_.atoms.size()));
+  out.set("wasmHeapBytes", double(emscripten_get_heap_size()));
+  if (kind_ == Kind::kScene) {
+    const render::FlatScene& f = scene_renderer_->flat();
+    out.set("shapes", double(f.shapes));
+    out.set("meshes", double(f.meshes.size()));
+    out.set("batches", double(f.batches.size()));
+    out.set("nodes", double(scene_.nodes.size()));
+    out.set("lights", double(f.lights.size()));
+  }
+  return out;
+}
+
+val Viewer::camera() const {
+  val out = val::object();
+  out.set("center", float_array({camera_.center.x, camera_.center.y, camera_.center.z}));
+  out.set("distance", camera_.distance);
+  out.set("orientation", float_array({camera_.orientation.x, camera_.orientation.y,
+                                      camera_.orientation.z, camera_.orientation.w}));
+  out.set("fieldOfView", camera_.field_of_view);
+  glm::vec3 e = camera_.eye();
+  out.set("eye", float_array({e.x, e.y, e.z}));
+  out.set("width", camera_.width);
+  out.set("height", camera_.height);
+  return out;
+}
+
+val Viewer::exportText(std::string format) const {
+  val out = val::object();
+  try {
+    std::string text;
+    if (format == "cml") {
+      if (kind_ != Kind::kMolecule) throw Error("CML needs a molecule (this is an X3D scene)");
+      text = chem::write_cml(molecule_);
+    } else if (format == "x3d" || format == "x3dv" || format == "wrl") {
+      const x3d::Scene* scene = &scene_;
+      x3d::Scene made;
+      if (kind_ == Kind::kMolecule) {
+        x3d::MoleculeSceneOptions options;
+        options.style =
+            x3d::parse_style(render::style_name(style_)).value_or(x3d::Style::kBallAndStick);
+        made = x3d::molecule_scene(molecule_, options);
+        scene = &made;
+      }
+      text = format == "x3d"    ? x3d::write_x3d_xml(*scene)
+             : format == "x3dv" ? x3d::write_x3dv(*scene)
+                                : x3d::write_vrml97(*scene);
+    } else {
+      throw Error("unknown format '" + format + "' (x3d, x3dv, wrl, cml)");
+    }
+    out.set("ok", true);
+    out.set("text", text);
+  } catch (const std::exception& e) {
+    out.set("ok", false);
+    out.set("error", std::string(e.what()));
+  }
+  return out;
+}
+
+val Viewer::atomData() const {
+  return val(emscripten::typed_memory_view(geometry_.atoms.size() * 5,
+                                           reinterpret_cast<const float*>(geometry_.atoms.data())));
+}
+
+}  // namespace sx3d::wasm

@@ -1,0 +1,340 @@
+// The JS API of Shader-X3D: one Viewer per canvas, a thin layer over the WebAssembly core
+// (src/wasm/viewer.h). The page (main.js), the embeddable element (shader-x3d.js), the tests
+// and the benchmarks all use this, and only this.
+//
+//   const viewer = await Viewer.create(canvas);
+//   await viewer.load('data/1crn.pdb');                 // URL, File/Blob, ArrayBuffer, Uint8Array
+//   await viewer.load(bytes, { name: '1abc.cif.gz' });   // gzip is inflated here
+//   viewer.stats()       -> { file, atoms, bonds, firstFrameMs, frames, ... }
+//   viewer.setStyle('spacefill')                         // ball-and-stick, spacefill, sticks, wireframe
+//   viewer.setShaderParam('Oxygen', 'phongN', 80)        // baseColor, Ka, Kd, Ks, phongN, transparency
+//   viewer.getShaderParam('Oxygen', 'phongN')
+//   viewer.pick(x, y)    -> atom info or null (CSS pixels from the canvas's top left)
+//   viewer.addEventListener('load' | 'pick' | 'error' | 'progress', e => e.detail)
+import createShaderX3D from './shaderx3d.js';
+
+let corePromise = null;
+// The WebAssembly module, instantiated once per page and shared by every viewer.
+export function loadCore() {
+  if (!corePromise) corePromise = createShaderX3D();
+  return corePromise;
+}
+
+export const STYLES = ['ball-and-stick', 'spacefill', 'sticks', 'wireframe'];
+export const ELEMENT_CLASSES = ['Carbon', 'Nitrogen', 'Oxygen', 'Hydrogen', 'Phosphorus', 'Sulphur', 'Other'];
+export const SHADER_PARAMS = ['baseColor', 'Ka', 'Kd', 'Ks', 'phongN', 'transparency', 'lightPosition'];
+
+const isGzip = (b) => b.length >= 2 && b[0] === 0x1f && b[1] === 0x8b;
+
+async function gunzip(bytes) {
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+function baseName(url) {
+  try {
+    const u = new URL(url, location.href);
+    return decodeURIComponent(u.pathname.split('/').pop() || 'download');
+  } catch {
+    return String(url).split('/').pop();
+  }
+}
+
+let viewerCount = 0;
+
+export class Viewer extends EventTarget {
+  // options.interactive (default true): mouse/touch navigation and click picking on the canvas.
+  // options.selector: a canvas selector the core uses (given the canvas an id when missing).
+  static async create(canvas, options = {}) {
+    const core = await loadCore();
+    if (!canvas.id) canvas.id = `shaderx3d-canvas-${++viewerCount}`;
+    const v = new Viewer(core, canvas, options);
+    return v;
+  }
+
+  constructor(core, canvas, { interactive = true, autoResize = true } = {}) {
+    super();
+    this.core = core;
+    this.canvas = canvas;
+    this.version = core.version();
+    this.native = new core.Viewer(`#${canvas.id}`);
+    if (!this.native.ok()) throw new Error(this.native.error());
+    this.gl = canvas.getContext('webgl2');  // the context the core created (same object)
+    this._dirty = true;
+    this._firstFrameMs = null;
+    this._loadStart = null;
+    this._lastPick = null;
+    this._raf = 0;
+    this._spin = 0;
+    this._destroyed = false;
+    if (autoResize) {
+      this._resizeObserver = new ResizeObserver(() => this.resize());
+      this._resizeObserver.observe(canvas);
+    }
+    this.resize();
+    if (interactive) this._bindNavigation();
+    this._loop = this._loop.bind(this);
+    this._raf = requestAnimationFrame(this._loop);
+  }
+
+  destroy() {
+    this._destroyed = true;
+    cancelAnimationFrame(this._raf);
+    this._resizeObserver?.disconnect();
+    this._unbind?.();
+    this.native.delete();
+  }
+
+  // Drawing-buffer size follows the canvas's CSS size times devicePixelRatio.
+  resize() {
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(this.canvas.clientWidth * dpr)) || this.canvas.width;
+    const h = Math.max(1, Math.round(this.canvas.clientHeight * dpr)) || this.canvas.height;
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    this.native.resize(this.canvas.width, this.canvas.height);
+    this.invalidate();
+  }
+
+  invalidate() { this._dirty = true; }
+
+  _loop() {
+    if (this._destroyed) return;
+    if (this._spin) { this.native.orbit(this._spin, 0); this._dirty = true; }
+    if (this._dirty) this.renderNow();
+    this._raf = requestAnimationFrame(this._loop);
+  }
+
+  // Draws a frame now (the render loop calls this when something changed).
+  renderNow() {
+    this._dirty = false;
+    this.native.draw();
+    this.dispatchEvent(new CustomEvent('frame'));
+  }
+
+  // Turns the view continuously (pixels per frame; 0 stops).
+  spin(pixelsPerFrame = 2) { this._spin = pixelsPerFrame; this.invalidate(); }
+
+  // source: URL string, File/Blob, ArrayBuffer or a typed array. Resolves with stats() plus
+  // {ok: true}, or {ok: false, error, line, column, message} (also an 'error' event); on failure
+  // the molecule shown before stays.
+  async load(source, { name } = {}) {
+    try {
+      let bytes;
+      if (typeof source === 'string' || source instanceof URL) {
+        const url = String(source);
+        name = name || baseName(url);
+        bytes = await this._fetch(url);
+      } else if (source instanceof Blob) {
+        name = name || source.name || 'file';
+        bytes = new Uint8Array(await source.arrayBuffer());
+      } else if (source instanceof ArrayBuffer || ArrayBuffer.isView(source)) {
+        bytes = source instanceof ArrayBuffer ? new Uint8Array(source)
+          : new Uint8Array(source.buffer, source.byteOffset, source.byteLength);
+      } else if (source && typeof source.byteLength === 'number') {  // a typed array of another realm
+        bytes = new Uint8Array(source);
+      } else {
+        throw new Error('load() takes a URL, a File/Blob, an ArrayBuffer or a Uint8Array');
+      }
+      return await this.loadBytes(bytes, { name: name || 'molecule.pdb' });
+    } catch (error) {
+      return this._fail({ ok: false, error: String(error.message || error), message: String(error.message || error), file: name || '' });
+    }
+  }
+
+  // The timed path: from bytes in memory to the first frame drawn with them.
+  async loadBytes(bytes, { name }) {
+    const t0 = performance.now();
+    this._progress({ phase: 'parse', name, loaded: bytes.length, total: bytes.length });
+    if (isGzip(bytes)) {
+      bytes = await gunzip(bytes);
+      if (name.toLowerCase().endsWith('.gz')) name = name.slice(0, -3);
+    }
+    const input = this.native.input(bytes.length);
+    input.set(bytes);  // one copy, into wasm memory; the core parses it in place
+    const result = this.native.load(name);
+    if (!result.ok) return this._fail(result);
+    this._lastPick = null;
+    this.resize();
+    this.renderNow();
+    this._finish();
+    this._firstFrameMs = performance.now() - t0;
+    const stats = { ...this.stats(), ok: true, messages: result.messages };
+    this._progress({ phase: 'done', name, loaded: bytes.length, total: bytes.length });
+    this.dispatchEvent(new CustomEvent('load', { detail: stats }));
+    return stats;
+  }
+
+  _finish() {
+    // Reading one pixel waits for the GPU to finish the frame, so the time is honest.
+    const px = new Uint8Array(4);
+    this.gl?.readPixels(0, 0, 1, 1, this.gl.RGBA, this.gl.UNSIGNED_BYTE, px);
+  }
+
+  async _fetch(url) {
+    const response = await fetch(url);
+    if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
+    const total = Number(response.headers.get('content-length')) || 0;
+    if (!response.body) return new Uint8Array(await response.arrayBuffer());
+    const reader = response.body.getReader();
+    const chunks = [];
+    let loaded = 0;
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      chunks.push(value);
+      loaded += value.length;
+      this._progress({ phase: 'download', name: baseName(url), loaded, total });
+    }
+    const bytes = new Uint8Array(loaded);
+    let at = 0;
+    for (const c of chunks) { bytes.set(c, at); at += c.length; }
+    return bytes;
+  }
+
+  _progress(detail) { this.dispatchEvent(new CustomEvent('progress', { detail })); }
+
+  _fail(result) {
+    const detail = { ok: false, error: result.error, message: result.message ?? result.error,
+                     file: result.file ?? '', line: result.line ?? 0, column: result.column ?? 0 };
+    this.dispatchEvent(new CustomEvent('error', { detail }));
+    return detail;
+  }
+
+  stats() {
+    const s = this.native.stats();
+    s.firstFrameMs = this._firstFrameMs;
+    s.memoryBytes = s.wasmHeapBytes + s.gpuBytes;
+    s.canvas = [this.canvas.width, this.canvas.height];
+    return s;
+  }
+
+  setStyle(name) {
+    const r = this.native.setStyle(name);
+    if (!r.ok) throw new Error(r.error);
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('style', { detail: name }));
+    return this.native.style();
+  }
+  get style() { return this.native.style(); }
+
+  setShaderParam(elementClass, name, value) {
+    const r = this.native.setShaderParam(elementClass, name, value);
+    if (!r.ok) throw new Error(r.error);
+    this.invalidate();
+  }
+  getShaderParam(elementClass, name) { return this.native.getShaderParam(elementClass, name); }
+
+  // Camera controls; pixel amounts are CSS pixels.
+  orbit(dx, dy) { const s = this._scale(); this.native.orbit(dx * s, dy * s); this.invalidate(); }
+  zoom(factor) { this.native.zoom(factor); this.invalidate(); }
+  pan(dx, dy) { const s = this._scale(); this.native.pan(dx * s, dy * s); this.invalidate(); }
+  resetView() { this.native.reset(); this.invalidate(); }
+  fit() { this.native.fit(); this.invalidate(); }
+  camera() { return this.native.camera(); }
+  _scale() { return this.canvas.width / Math.max(1, this.canvas.clientWidth); }
+
+  // Picks the atom under (x, y) in CSS pixels relative to the canvas; highlights it and fires
+  // 'pick' (detail: the atom or null).
+  pick(x, y) {
+    const s = this._scale();
+    const index = this.native.pick(x * s, y * s);
+    const atom = index >= 0 ? this.native.atomInfo(index) : null;
+    this._lastPick = atom;
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('pick', { detail: atom }));
+    return atom;
+  }
+  clearPick() { this.native.setHighlight(-1); this._lastPick = null; this.invalidate(); }
+  get picked() { return this._lastPick; }
+  atom(index) { return this.native.atomInfo(index); }
+  // CSS-pixel position of an atom's centre on the canvas (tests click there).
+  atomScreenPosition(index) {
+    const p = this.native.atomScreenPosition(index);
+    if (!p) return null;
+    const s = this._scale();
+    return { x: p.x / s, y: p.y / s, depth: p.depth, radius: p.radius / s };
+  }
+  // Atom centres in wasm memory (x, y, z, radius, class bits per atom): a view, not a copy.
+  atomData() { return this.native.atomData(); }
+
+  // 'x3d', 'x3dv', 'wrl' or 'cml': the scene or molecule as text.
+  exportText(format) {
+    const r = this.native.exportText(format);
+    if (!r.ok) throw new Error(r.error);
+    return r.text;
+  }
+
+  screenshot() {
+    this.renderNow();
+    return new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png'));
+  }
+
+  _bindNavigation() {
+    const c = this.canvas;
+    const pointers = new Map();
+    let moved = 0, pinch = null, lastTap = 0;
+    c.style.touchAction = 'none';
+    const down = (e) => {
+      pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey });
+      moved = 0;
+      try { c.setPointerCapture(e.pointerId); } catch { /* synthetic events have no capture */ }
+      if (pointers.size === 2) {
+        const [a, b] = [...pointers.values()];
+        pinch = { d: Math.hypot(a.x - b.x, a.y - b.y), x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
+      }
+      e.preventDefault();
+    };
+    const move = (e) => {
+      const p = pointers.get(e.pointerId);
+      if (!p) return;
+      const dx = e.clientX - p.x, dy = e.clientY - p.y;
+      p.x = e.clientX; p.y = e.clientY;
+      moved += Math.abs(dx) + Math.abs(dy);
+      if (pointers.size >= 2 && pinch) {
+        const [a, b] = [...pointers.values()];
+        const d = Math.hypot(a.x - b.x, a.y - b.y), mx = (a.x + b.x) / 2, my = (a.y + b.y) / 2;
+        if (d > 0 && pinch.d > 0) this.zoom(pinch.d / d);
+        this.pan(mx - pinch.x, my - pinch.y);
+        pinch = { d, x: mx, y: my };
+      } else if (p.button === 2 || p.button === 1 || p.shift || e.shiftKey) {
+        this.pan(dx, dy);
+      } else {
+        this.orbit(dx, dy);
+      }
+    };
+    const up = (e) => {
+      const p = pointers.get(e.pointerId);
+      pointers.delete(e.pointerId);
+      if (pointers.size < 2) pinch = null;
+      if (p && moved < 4 && p.button === 0) {
+        const r = c.getBoundingClientRect();
+        const now = performance.now();
+        if (now - lastTap < 300) { this.fit(); lastTap = 0; return; }
+        lastTap = now;
+        this.pick(e.clientX - r.left, e.clientY - r.top);
+      }
+    };
+    const wheel = (e) => {
+      e.preventDefault();
+      this.zoom(Math.exp(Math.sign(e.deltaY) * Math.min(Math.abs(e.deltaY), 200) * 0.002));
+    };
+    const menu = (e) => e.preventDefault();
+    c.addEventListener('pointerdown', down);
+    c.addEventListener('pointermove', move);
+    c.addEventListener('pointerup', up);
+    c.addEventListener('pointercancel', up);
+    c.addEventListener('wheel', wheel, { passive: false });
+    c.addEventListener('contextmenu', menu);
+    this._unbind = () => {
+      c.removeEventListener('pointerdown', down);
+      c.removeEventListener('pointermove', move);
+      c.removeEventListener('pointerup', up);
+      c.removeEventListener('pointercancel', up);
+      c.removeEventListener('wheel', wheel);
+      c.removeEventListener('contextmenu', menu);
+    };
+  }
+}
