@@ -301,7 +301,7 @@ class CmlReader {
       : bytes_(bytes), name_(name), mol_(mol), builder_(mol, options) {}
 
   void run() {
-    tinyxml2::XMLDocument doc(true, tinyxml2::COLLAPSE_WHITESPACE);
+    tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
     if (doc.Parse(bytes_.data(), bytes_.size()) != tinyxml2::XML_SUCCESS) {
       // tinyxml2 knows the line but not the column.
       const char* detail = doc.ErrorStr();
