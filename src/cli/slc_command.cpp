@@ -32,13 +32,13 @@ bool report(const slc::ConvertResult& r, const std::string& file) {
 }
 
 bool validate_output(const std::string& code, slc::Language to, slc::Stage stage,
-                     const std::string& file) {
+                     const std::string& file, const std::string& entry) {
   if (to == slc::Language::kCg || to == slc::Language::kXml) {
     std::cerr << file << ": --validate checks GLSL and HLSL only\n";
     return true;
   }
-  slc::ValidationResult v =
-      slc::validate(code, to == slc::Language::kGlsl ? slc::Language::kGlslEs300 : to, stage);
+  slc::ValidationResult v = slc::validate(
+      code, to == slc::Language::kGlsl ? slc::Language::kGlslEs300 : to, stage, entry);
   std::cerr << "glslang (" << slc::stage_name(stage) << "): " << (v.ok ? "accepted" : "rejected")
             << "\n"
             << v.log;
@@ -65,11 +65,11 @@ int run_slc(Args& args) {
   std::optional<std::string> pair_vs = args.option("--pair");
   std::string out = args.option("-o").value_or("-");
   if (pair_vs) {
-    std::vector<std::string> pos = args.positionals(1, 1);
     slc::ProgramOptions po;
     po.common = options;
     po.vertex_entry = args.option("--vertex-entry").value_or("");
     po.fragment_entry = args.option("--fragment-entry").value_or("");
+    std::vector<std::string> pos = args.positionals(1, 1);
     slc::ProgramResult p =
         slc::convert_program(read_text(*pair_vs), read_text(pos[0]), from, to, po);
     bool ok = report(p.vertex, *pair_vs) & report(p.fragment, pos[0]);
@@ -87,8 +87,9 @@ int run_slc(Args& args) {
       write_output(out + fs_ext, p.fragment.code);
     }
     if (validate) {
-      bool a = validate_output(p.vertex.code, to, slc::Stage::kVertex, *pair_vs);
-      bool b = validate_output(p.fragment.code, to, slc::Stage::kFragment, pos[0]);
+      bool a = validate_output(p.vertex.code, to, slc::Stage::kVertex, *pair_vs, p.vertex.entry);
+      bool b =
+          validate_output(p.fragment.code, to, slc::Stage::kFragment, pos[0], p.fragment.entry);
       if (!a || !b) return kFailed;
     }
     return kOk;
@@ -100,7 +101,7 @@ int run_slc(Args& args) {
   if (!report(r, pos[0])) return kFailed;
   const std::string& text = xml ? r.xml : r.code;
   write_output(out, text);
-  if (validate && !validate_output(r.code, to, stage, pos[0])) return kFailed;
+  if (validate && !validate_output(r.code, to, stage, pos[0], r.entry)) return kFailed;
   return kOk;
 }
 

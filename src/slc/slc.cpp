@@ -101,7 +101,7 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
   if (is_glsl_target(to)) {
     ir::select_entry(m, options.entry);
     if (!from_glsl) {
-      ir::entry_to_globals(m, &diags);
+      ir::entry_to_globals(m, to != Language::kGlsl120, &diags);
       ir::check(m, nullptr);
     }
     ir::bind_uniforms(m, binding_table(options), &diags);
@@ -114,8 +114,10 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
     ir::select_entry(m, "main");
     ir::globals_to_entry(m, to == Language::kCg, semantics, &diags);
     ir::check(m, nullptr);
-  } else if (!options.entry.empty()) {
-    ir::select_entry(m, options.entry);
+  } else {
+    ir::select_entry(m, options.entry, /*drop_unreached=*/false);
+    ir::copy_written_uniforms(m, m.entry, &diags);
+    ir::check(m, nullptr);
   }
   add_diags(diags, r);
 }
@@ -137,10 +139,12 @@ std::string emit(const Module& m, Language from, Language to, const Options& opt
                  ConvertResult* r) {
   back::EmitOptions eo;
   eo.keep_comments = options.keep_comments;
-  eo.banner = "converted by SLC from " + std::string(language_name(from)) + " (" +
-              (m.stage == ir::StageKind::kVertex ? "vertex" : "fragment") + ")";
+  if (options.banner)
+    eo.banner = "converted by SLC from " + std::string(language_name(from)) + " (" +
+                (m.stage == ir::StageKind::kVertex ? "vertex" : "fragment") + ")";
   std::vector<ir::Diag> diags;
   std::string code = back::emit(m, target_of(to), eo, &diags);
+  r->entry = m.entry.empty() ? "main" : m.entry;
   add_diags(diags, r);
   return code;
 }

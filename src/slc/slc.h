@@ -59,6 +59,8 @@ struct Options {
   bool bind_x3d = true;
   // Keep comments from the source in the output (and the XML).
   bool keep_comments = true;
+  // Start the output with a "// converted by SLC from ..." line.
+  bool banner = true;
   // Predefined macros, "NAME" or "NAME=VALUE".
   std::vector<std::string> defines;
   // #include resolver: file name -> contents; without one #include is an error.
@@ -67,8 +69,9 @@ struct Options {
 
 struct ConvertResult {
   bool ok = false;
-  std::string code;  // the target text (for kXml the XML)
-  std::string xml;   // the middle layer for the input (empty when the input did not parse)
+  std::string code;   // the target text (for kXml the XML)
+  std::string xml;    // the middle layer for the input (empty when the input did not parse)
+  std::string entry;  // the output's entry function (HLSL/Cg: for fxc, cgc or glslang)
   std::vector<Diagnostic> diagnostics;
   // The first error as "line:column: message", empty when ok.
   std::string first_error() const;

@@ -473,11 +473,18 @@ class Writer {
     }
     for (const std::string& e : extensions_) out += "#extension " + e + " : enable\n";
     if (!o_.banner.empty()) out += "// " + o_.banner + "\n";
-    if (es_) {
-      out += "precision highp float;\nprecision highp int;\n";
+    if (es_ && !vs_) {
+      // Fragment shaders have no default float precision, nor one for these samplers.
+      std::set<std::string> declared;
+      for (const Decl& d : m_.decls) {
+        if (d.kind == DeclKind::kPrecision) declared.insert(d.text.substr(d.text.find(' ') + 1));
+      }
+      if (!declared.count("float")) out += "precision highp float;\n";
       for (const char* s :
            {"sampler3D", "sampler2DShadow", "samplerCubeShadow", "sampler2DArray"}) {
-        if (samplers_used_.count(s)) out += std::string("precision highp ") + s + ";\n";
+        if (samplers_used_.count(s) && !declared.count(s)) {
+          out += std::string("precision highp ") + s + ";\n";
+        }
       }
     }
     for (const auto& [key, text] : helpers_) out += text;
@@ -1253,9 +1260,13 @@ class Writer {
       if (n == "frexp") fail(e.loc, "frexp has no GLSL ES 3.00 / 1.20 equivalent");
       if ((n == "any" || n == "all") && a[0].type.is_scalar()) return expr(a[0], min);
       if (n == "select") {
-        if (!es_) fail(e.loc, "component-wise ?: needs GLSL ES 3.00");
+        if (es_) {
+          return "mix(" + expr(a[2], kAssignP) + ", " + expr(a[1], kAssignP) + ", " +
+                 expr(a[0], kAssignP) + ")";
+        }
+        if (!e.type.is_floating()) fail(e.loc, "component-wise ?: on integers needs GLSL ES 3.00");
         return "mix(" + expr(a[2], kAssignP) + ", " + expr(a[1], kAssignP) + ", " +
-               expr(a[0], kAssignP) + ")";
+               type_name(e.type) + "(" + expr(a[0], kAssignP) + "))";
       }
       if (n == "isfinite")
         return "!(isinf(" + expr(a[0], kAssignP) + ") || isnan(" + expr(a[0], kAssignP) + "))";

@@ -313,7 +313,7 @@ class Parser {
         "nointerpolation", "linear",   "centroid",    "noperspective",
         "sample",          "precise",  "groupshared", "varying",
         "__inline",        "snorm",    "unorm",       "forceinline",
-        "noinline"};
+        "noinline",        "flat"};
     return glsl() ? kGlsl.count(w) != 0 : kCg.count(w) != 0;
   }
 

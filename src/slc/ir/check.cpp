@@ -57,7 +57,31 @@ Expr make_cast(Expr e, const Type& to) {
   return c;
 }
 
+// .xy of float4(uv, 0, lod) is uv and .w is lod: pick constructor arguments where the
+// components line up, so that tex2Dlod(s, float4(uv, 0, lod)) becomes textureLod(s, uv, lod).
+bool pick_constructor_part(const Expr& e, const std::string& comps, Expr* out) {
+  if (e.kind != ExprKind::kConstruct || !e.type.is_vector()) return false;
+  const std::string xyzw = "xyzw";
+  size_t first = xyzw.find(comps[0]);
+  for (size_t k = 1; k < comps.size(); ++k) {
+    if (xyzw.find(comps[k]) != first + k) return false;
+  }
+  int at = 0;
+  for (const Expr& a : e.args) {
+    int n = a.type.components();
+    if (n <= 0 || !(a.type.is_scalar() || a.type.is_vector())) return false;
+    if (at == static_cast<int>(first) && n == static_cast<int>(comps.size())) {
+      *out = a;
+      return true;
+    }
+    at += n;
+  }
+  return false;
+}
+
 Expr swizzle_of(const Expr& e, const std::string& comps) {
+  Expr picked;
+  if (pick_constructor_part(e, comps, &picked)) return picked;
   Expr m;
   m.kind = ExprKind::kMember;
   m.name = comps;
@@ -620,6 +644,22 @@ class Checker {
         assign(e);
         break;
       case ExprKind::kTernary: {
+        if (!glsl_) {
+          expr(e.args[0]);
+          if (e.args[0].type.is_vector()) {  // HLSL/Cg: a component-wise choice
+            Expr sel = builtin_node("select", {e.args[0], e.args[1], e.args[2]}, e.loc);
+            for (size_t k = 1; k < 3; ++k) expr(sel.args[k]);
+            Type c = common_type(
+                {sel.args[1].type, sel.args[2].type, with_base(e.args[0].type, Base::kFloat)});
+            c.rows = e.args[0].type.rows;
+            sel.args[1].type.is_scalar() ? coerce(sel.args[1], c) : coerce(sel.args[1], c);
+            coerce(sel.args[2], c);
+            sel.type = c;
+            e = std::move(sel);
+            builtin_type(e);
+            break;
+          }
+        }
         condition(e.args[0]);
         expr(e.args[1]);
         expr(e.args[2]);
@@ -1137,6 +1177,20 @@ class Checker {
       if (f == "texture" && a.size() == 3) f = "textureBias";
       if (f == "textureProj" && a.size() == 3) f = "textureProjBias";
       e = builtin_node(f, a, loc);
+      builtin_type(e);
+      return;
+    }
+    if (glsl_ && n == "ftransform" && a.empty()) {  // the fixed-function transform
+      Type m4 = matrix(Base::kFloat, 4, 4);
+      Expr mvp;
+      mvp.kind = ExprKind::kVar;
+      mvp.name = "gl_ModelViewProjectionMatrix";
+      mvp.loc = loc;
+      Expr v = mvp;
+      v.name = "gl_Vertex";
+      expr(mvp);
+      expr(v);
+      e = builtin_node("mul", {mvp, v}, loc);
       builtin_type(e);
       return;
     }

@@ -293,7 +293,8 @@ std::pair<std::string, int> split_semantic(const std::string& s) {
 
 class EntryToGlobals {
  public:
-  EntryToGlobals(Module& m, std::vector<Diag>* diags) : m_(m), diags_(diags) {}
+  EntryToGlobals(Module& m, bool int_varyings, std::vector<Diag>* diags)
+      : m_(m), diags_(diags), int_varyings_(int_varyings) {}
 
   void run() {
     Function* f = find_function(m_, m_.entry);
@@ -311,6 +312,15 @@ class EntryToGlobals {
     call.loc = loc;
     for (VarDecl& p : f->params) {
       Storage st = p.qual.storage;
+      // An entry parameter without a semantic is a uniform (as fxc and cgc take it).
+      bool has_sem = !p.semantic.empty();
+      if (p.type.base == Base::kStruct) {
+        const StructDef* sd = find_struct(m_, p.type.name);
+        if (sd) {
+          for (const VarDecl& mem : sd->members) has_sem |= !mem.semantic.empty();
+        }
+      }
+      if (!has_sem && (st == Storage::kNone || st == Storage::kIn)) st = Storage::kUniform;
       if (st == Storage::kUniform) {
         // A uniform parameter becomes a global uniform passed in (so that writes to it,
         // which Cg allows, stay local).
@@ -456,9 +466,10 @@ class EntryToGlobals {
     if (stem == "TEXCOORD" && sem == "TEXCOORD") sem = "TEXCOORD0";
     if (sem.empty()) fail({}, "varying without a semantic");
     std::string name = "v_" + sem;
-    Type vt = integer ? vector(Base::kInt, 4) : v4;
+    Type vt = integer && int_varyings_ ? vector(Base::kInt, 4) : v4;
     if (t.matrix || t.is_array() || t.base == Base::kStruct) vt = t;
-    add_global(name, vt, input ? Storage::kIn : Storage::kOut, nullptr, integer || flat);
+    add_global(name, vt, input ? Storage::kIn : Storage::kOut, nullptr,
+               (integer && int_varyings_) || flat);
     return var_ref(name, vt);
   }
 
@@ -546,11 +557,12 @@ class EntryToGlobals {
   std::vector<Diag>* diags_;
   std::vector<Decl> new_globals_;
   std::set<std::string> declared_;
+  bool int_varyings_ = true;
 };
 
 }  // namespace
 
-void select_entry(Module& m, const std::string& requested) {
+void select_entry(Module& m, const std::string& requested, bool drop_unreached) {
   if (m.dialect == Dialect::kGlsl) {
     m.entry = "main";
     if (!find_function(m, "main")) fail({}, "no main() function");
@@ -597,11 +609,11 @@ void select_entry(Module& m, const std::string& requested) {
                            : "entry function '" + entry + "' not found");
   }
   m.entry = entry;
-  prune(m, entry);
+  if (drop_unreached) prune(m, entry);
 }
 
-void entry_to_globals(Module& m, std::vector<Diag>* diags) {
-  EntryToGlobals pass(m, diags);
+void entry_to_globals(Module& m, bool int_varyings, std::vector<Diag>* diags) {
+  EntryToGlobals pass(m, int_varyings, diags);
   pass.run();
 }
 
@@ -711,8 +723,7 @@ void declare_x3d(Module& m, bool vertex) {
 
 }  // namespace
 
-void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::string>>& table,
-                   std::vector<Diag>* diags) {
+void copy_written_uniforms(Module& m, const std::string& entry, std::vector<Diag>* diags) {
   // Uniforms the shader writes to (Cg and old HLSL allow it) get a private copy.
   std::set<std::string> written;
   auto note_write = [&](const Expr& lhs) {
@@ -728,7 +739,7 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
       note_write(e.args[0]);
     }
   });
-  Function* main_fn = main_function(m);
+  Function* main_fn = find_function(m, entry);
   std::vector<Decl> copies;
   for (const std::string& name : written) {
     VarDecl* g = find_global(m, name);
@@ -744,6 +755,11 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
           {1, g->loc, "uniform '" + name + "' is written; the shader uses a private copy"});
   }
   insert_globals(m, std::move(copies));
+}
+
+void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::string>>& table,
+                   std::vector<Diag>* diags) {
+  copy_written_uniforms(m, "main", diags);
   for (const auto& [name, text] : table) {
     VarDecl* g = find_global(m, name);
     if (!g || g->qual.storage != Storage::kUniform) continue;
@@ -820,6 +836,11 @@ void rename_state_structs(Module& m) {
   for (Decl& d : m.decls) {
     for (VarDecl& v : d.vars) fix(v.type);
     if (d.kind == DeclKind::kStruct) {
+      Type named;
+      named.base = Base::kStruct;
+      named.name = d.struct_def.name;
+      fix(named);
+      d.struct_def.name = named.name;
       for (VarDecl& v : d.struct_def.members) fix(v.type);
     }
     if (d.kind == DeclKind::kFunction) {

@@ -16,12 +16,12 @@ namespace sx3d::slc::ir {
 
 // Picks the entry for Cg/HLSL input ("" = guess from names and semantics) and drops what
 // it does not reach (a file may hold both stages). Throws ParseError when none fits.
-void select_entry(Module& module, const std::string& requested);
+void select_entry(Module& module, const std::string& requested, bool drop_unreached = true);
 
 // Cg/HLSL shape -> GLSL shape, with neutral gl_ names: POSITION in -> gl_Vertex, out ->
 // gl_Position, TEXCOORDn -> v_TEXCOORDn (vec4), COLOR out of a fragment -> gl_FragColor.
-// `rename` maps semantics to varying names (program linking); empty: v_<SEMANTIC>.
-void entry_to_globals(Module& module, std::vector<Diag>* diags);
+// int_varyings: integer values travel as flat ivec4 (GLSL ES 3.00) or as vec4 (GLSL 1.20).
+void entry_to_globals(Module& module, bool int_varyings, std::vector<Diag>* diags);
 
 // GLSL shape -> Cg/HLSL shape: an entry "main" with semantics; for_cg picks WPOS/FACE.
 // `semantics` (varying name -> semantic) is filled with what was chosen; entries already
@@ -33,6 +33,10 @@ void globals_to_entry(Module& module, bool for_cg, std::map<std::string, std::st
 // x3d_ names). Uniforms written by the shader become private copies first.
 void bind_uniforms(Module& module, const std::vector<std::pair<std::string, std::string>>& table,
                    std::vector<Diag>* diags);
+
+// Uniforms the shader writes to (Cg and old HLSL allow it) become private copies, set at
+// the start of `entry`.
+void copy_written_uniforms(Module& module, const std::string& entry, std::vector<Diag>* diags);
 
 // Legacy gl_ built-ins -> declared X_ITE names (x3d_ModelViewMatrix, x3d_Vertex ...),
 // varyings, and one fragment output, for GLSL ES 3.00.

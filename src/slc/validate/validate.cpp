@@ -36,7 +36,7 @@ ValidationResult validate(std::string_view code, Language language, Stage stage,
   ValidationResult result;
   result.ok = shader.parse(GetDefaultResources(), default_version, false, messages);
   result.log = shader.getInfoLog();
-  if (result.ok && language != Language::kHlsl) {
+  if (result.ok) {
     // Linking one stage catches a missing main() and undeclared outputs.
     glslang::TProgram program;
     program.addShader(&shader);
@@ -45,6 +45,32 @@ ValidationResult validate(std::string_view code, Language language, Stage stage,
       result.log += program.getInfoLog();
     }
   }
+  return result;
+}
+
+ValidationResult validate_program(std::string_view vertex, std::string_view fragment,
+                                  Language language) {
+  ensure_initialised();
+  int version = language == Language::kGlsl120 ? 120 : 300;
+  std::string vs(vertex), fs(fragment);
+  const char* vs_strings[] = {vs.c_str()};
+  const char* fs_strings[] = {fs.c_str()};
+  glslang::TShader vertex_shader(EShLangVertex), fragment_shader(EShLangFragment);
+  vertex_shader.setStrings(vs_strings, 1);
+  fragment_shader.setStrings(fs_strings, 1);
+  ValidationResult result;
+  bool ok = vertex_shader.parse(GetDefaultResources(), version, false, EShMsgDefault);
+  ok = fragment_shader.parse(GetDefaultResources(), version, false, EShMsgDefault) && ok;
+  result.log = vertex_shader.getInfoLog();
+  result.log += fragment_shader.getInfoLog();
+  if (ok) {
+    glslang::TProgram program;
+    program.addShader(&vertex_shader);
+    program.addShader(&fragment_shader);
+    ok = program.link(EShMsgDefault);
+    result.log += program.getInfoLog();
+  }
+  result.ok = ok;
   return result;
 }
 

@@ -19,4 +19,8 @@ struct ValidationResult {
 ValidationResult validate(std::string_view code, Language language, Stage stage,
                           const std::string& entry = "main");
 
+// Links a GLSL vertex + fragment pair (varyings must match).
+ValidationResult validate_program(std::string_view vertex, std::string_view fragment,
+                                  Language language);
+
 }  // namespace sx3d::slc
