@@ -59,10 +59,13 @@ export function installBench(adapter) {
       bytes = null;  // the viewer may keep its own copy; the page keeps none
       const t0 = performance.now();
       const info = await adapter.load(input, { name, format, style });
-      const finished = finishFrame(adapter.gl());
+      const gl = adapter.gl();
+      const finished = finishFrame(gl);
       const firstFrameMs = performance.now() - t0;
       state.loaded = true;
-      return { firstFrameMs, finished, ...info };
+      // The size drawn: every page asks for 800x600; a viewer may still choose otherwise.
+      const drawingBuffer = gl ? [gl.drawingBufferWidth, gl.drawingBufferHeight] : null;
+      return { firstFrameMs, finished, drawingBuffer, ...info };
     },
 
     // Rotates a little every animation frame and counts the frames the viewer draws; stops at the
@@ -84,6 +87,13 @@ export function installBench(adapter) {
       }
       const ms = (frames ? last : performance.now()) - t0;
       return { frames, ms, fps: frames ? frames / (ms / 1000) : 0 };
+    },
+
+    // Where the view is on the page, in CSS pixels, for the runner's screenshot.
+    canvasRect() {
+      const r = adapter.canvasRect ? adapter.canvasRect()
+        : document.getElementById('stage').getBoundingClientRect();
+      return { x: r.left + window.scrollX, y: r.top + window.scrollY, width: r.width, height: r.height };
     },
 
     // Bytes the viewer itself reports (our wasm memory), and the JS heap as the page sees it.

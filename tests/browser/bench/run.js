@@ -147,8 +147,9 @@ class TimeoutError extends Error {}
 // Fraction of the canvas's composited pixels that differ from the background (the pixel 4 px in
 // from the bottom left corner, clear of borders and of the peers' buttons), from a real
 // screenshot, so it checks what a person would see.
-async function litFraction(page, locator) {
-  const png = await locator.screenshot({ timeout: 60000 });
+async function litFraction(page) {
+  const clip = await page.evaluate(() => window.bench.canvasRect());
+  const png = await page.screenshot({ clip, timeout: 60000 });
   return page.evaluate(async (b64) => {
     const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
     const image = await createImageBitmap(blob);
@@ -196,10 +197,6 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
       result.loadLimitMs = SIZES[size].loadTimeoutMs;
       return result;
     }
-    const canvasLocator = viewer === 'ours'
-      ? page.frameLocator('#app').locator(await page.evaluate(() => window.bench.canvasSelector()))
-      : page.locator('#stage');
-    try { result.litFraction = await litFraction(page, canvasLocator); } catch (e) { result.litFraction = null; result.litError = String(e.message).split('\n')[0]; }
     const after = await memorySnapshot(page, cdp);
     const per = (a, b) => (a != null && b != null ? (a - b) / file.atoms : null);
     result.memory = { before, after,
@@ -215,6 +212,8 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
       result.fps = null;
       result.rotateError = String(error.message || error).split('\n')[0];
     }
+    // After the rotation (the view still shows the molecule): is there a molecule on screen?
+    try { result.litFraction = await litFraction(page); } catch (e) { result.litFraction = null; result.litError = String(e.message).split('\n')[0]; }
     if (viewer === 'ours') result.viewerStats = await page.evaluate(() => window.bench.viewerStats?.()).catch(() => null);
     result.consoleErrors = errors.slice(0, 5);
     return result;
