@@ -53,7 +53,7 @@ void add(std::vector<Bond>& bonds, uint32_t a, uint32_t b, BondOrder order, Bond
 class Grid {
  public:
   Grid(const std::vector<Atom>& atoms, const std::vector<uint32_t>& members, float cell)
-      : atoms_(atoms), inv_(1.0f / cell) {
+      : inv_(1.0f / cell) {
     size_t size = 1;
     while (size < members.size() * 2) size <<= 1;
     mask_ = size - 1;
@@ -87,7 +87,6 @@ class Grid {
   }
   size_t slot(const Atom& a) const { return hash(coord(a.x), coord(a.y), coord(a.z)); }
 
-  const std::vector<Atom>& atoms_;
   float inv_;
   size_t mask_ = 0;
   std::vector<uint32_t> start_;
