@@ -219,7 +219,6 @@ const std::set<std::string>& glsl_reserved() {
                                           "modf",
                                           "outerProduct",
                                           "matrixCompMult",
-                                          "main_",
                                           "gl_Position",
                                           "vec2",
                                           "vec3",
@@ -358,8 +357,6 @@ const std::set<std::string>& hlsl_reserved() {
                                           "union",
                                           "using",
                                           "virtual",
-                                          "main_",
-                                          "vs_main",
                                           "float2",
                                           "float3",
                                           "float4",
@@ -498,6 +495,8 @@ class Writer {
   }
 
   std::string ident(const std::string& n) {
+    // A name the source's own language accepted stays as it is in that language family.
+    if (glsl_ == (m_.dialect == Dialect::kGlsl)) return n;
     std::string r = n;
     if (glsl_) {
       if (n.rfind("gl_", 0) == 0) return n;
@@ -739,6 +738,9 @@ class Writer {
         break;
       case Storage::kConst:
         s += "const ";
+        break;
+      case Storage::kStatic:
+        s += "static ";
         break;
       default:
         break;

@@ -1279,7 +1279,18 @@ class Checker {
         Type c = common_type(types);
         if (rule == Rule::kGenFloat || rule == Rule::kScalar) c.base = float_base(c.base);
         if (e.name == "not" || e.name == "any" || e.name == "all") c.base = Base::kBool;
-        for (Expr& x : a) coerce(x, c);
+        // Where every language has a scalar form (mix(v, w, t), max(v, 0.0), clamp(v, lo, hi),
+        // step(edge, v), smoothstep(lo, hi, v)), a scalar argument stays a scalar.
+        static const std::map<std::string, std::vector<size_t>> kScalarOk = {
+            {"mix", {2}},      {"min", {1}},  {"max", {1}},
+            {"clamp", {1, 2}}, {"step", {0}}, {"smoothstep", {0, 1}}};
+        auto scalar_ok = kScalarOk.find(e.name);
+        for (size_t k = 0; k < a.size(); ++k) {
+          bool keep = scalar_ok != kScalarOk.end() && a[k].type.is_scalar() && !c.matrix &&
+                      std::find(scalar_ok->second.begin(), scalar_ok->second.end(), k) !=
+                          scalar_ok->second.end();
+          coerce(a[k], keep ? scalar(c.base) : c);
+        }
         e.type = rule == Rule::kScalar    ? scalar(c.base)
                  : rule == Rule::kBoolVec ? with_base(c, Base::kBool)
                                           : c;
