@@ -29,8 +29,8 @@ export const SIZES = {
   '1crn': { data: '1crn', label: '1CRN', styles: 'molecule', loadTimeoutMs: 60000 },
   '100k': { data: '100k', label: '1AON x2', styles: 'molecule', loadTimeoutMs: 120000 },
   '1m': { data: '1m', label: '1AON x17', styles: 'molecule', loadTimeoutMs: 150000 },
-  'x3d10k': { data: 'x3d10k', label: 'X3D 10k protos', styles: 'x3d', loadTimeoutMs: 120000 },
-  'x3d100k': { data: 'x3d100k', label: 'X3D 100k protos', styles: 'x3d', loadTimeoutMs: 120000 },
+  'x3d10k': { data: 'x3d10k', label: 'X3D 10k', styles: 'x3d', loadTimeoutMs: 120000 },
+  'x3d100k': { data: 'x3d100k', label: 'X3D 100k', styles: 'x3d', loadTimeoutMs: 120000 },
 };
 export const VIEWERS = {
   ours: { page: 'ours.html', kinds: ['molecule', 'x3d'] },
@@ -289,6 +289,36 @@ export function table(rows) {
   }).join('\n');
 }
 
+// The issue's targets, each judged on this run's figures (a missing figure is "not measured").
+export function targets(rows) {
+  const groups = [...new Set(rows.map((r) => `${r.size}|${r.style}`))].map((k) => k.split('|'));
+  const ours = (size, style) => rows.find((r) => r.viewer === 'ours' && r.size === size && r.style === style);
+  const peer = (size, style) => rows.find((r) => r.viewer !== 'ours' && r.size === size && r.style === style);
+  const out = [];
+  const judge = (target, r, ok, detail) => out.push({ target, detail: r && r.status === 'ok' ? detail() : '',
+    status: !r ? 'not measured (not run)' : r.status !== 'ok' ? `not measured (${r.error || r.status})` : ok() ? 'met' : 'not met' });
+  const against = (r) => (r.fastestPeerLoadMs != null ? `, fastest peer ${fmt(r.fastestPeerLoadMs)} ms` : ', no peer loaded it');
+  for (const [size, style] of groups) {
+    const r = ours(size, style), label = `${SIZES[size].label} ${style}`;
+    if (size === '1crn')
+      judge(`${label}: first frame < 100 ms and before the fastest peer`, r,
+            () => r.firstFrameMs < 100 && r.loadRatio < 1, () => `${fmt(r.firstFrameMs)} ms${against(r)}`);
+    if (size === '1m')
+      judge(`${label}: loaded (first frame) < 3 s and before the fastest peer`, r,
+            () => r.firstFrameMs < 3000 && (r.loadRatio == null || r.loadRatio < 1), () => `${fmt(r.firstFrameMs)} ms${against(r)}`);
+    if (size === 'x3d100k' && style === 'protos')
+      judge(`${label}: 100,000 per-atom ProtoInstances loaded < 3 s`, r, () => r.firstFrameMs < 3000,
+            () => `${fmt(r.firstFrameMs)} ms; X_ITE: ${peer(size, style)?.status ?? 'not run'}`);
+    judge(`${label}: rotation fps at least the fastest peer's`, r,
+          () => (r.fpsRatio != null ? r.fpsRatio >= 1 : r.fps > 0),
+          () => `${fmtFps(r.fps)} fps, fastest peer ${fmtFps(r.fastestPeerFps)} fps, ratio ${fmt(r.fpsRatio, 2)}`);
+  }
+  const mem = rows.filter((r) => r.viewer === 'ours' && r.memory?.viewerPerAtom != null && r.atoms >= 10000);
+  out.push({ target: 'bytes of memory per atom reported', status: mem.length ? 'met' : 'not measured',
+             detail: mem.map((r) => `${SIZES[r.size].label} ${r.style}: ${fmt(r.memory.viewerPerAtom)} B/atom`).join('; ') });
+  return out;
+}
+
 async function main() {
   const opts = parseArgs(process.argv.slice(2));
   runCase.linesFallback = opts.linesFallback;
@@ -334,7 +364,11 @@ async function main() {
                    versions, options: { ...opts, out: undefined }, files: manifest.files, results: rows };
   mkdirSync(path.dirname(opts.out), { recursive: true });
   writeFileSync(opts.out, JSON.stringify(report, null, 1));
+  report.targets = targets(rows);
+  writeFileSync(opts.out, JSON.stringify(report, null, 1));
   console.log(table(rows));
+  console.log('\nTargets (issue 6), judged on this run:');
+  for (const t of report.targets) console.log(`  ${t.status.padEnd(10)} ${t.target}${t.detail ? `: ${t.detail}` : ''}`);
   console.log(`\n${rows.length} cases in ${((Date.now() - t0) / 60000).toFixed(1)} min; JSON: ${path.relative(process.cwd(), opts.out)}`);
 }
 
