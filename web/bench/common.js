@@ -6,7 +6,7 @@
 //   await bench.load({name, format, style}) time from those bytes to the first finished frame
 //   await bench.rotate({minMs, minFrames, maxMs}) frames drawn per second while rotating
 //
-// An adapter is {name, version, init(), prepare?(bytes), load(bytes, opts), rotateStep(radians),
+// An adapter is {name, version, init(), prepare?(bytes, opts), load(bytes, opts), rotateStep(radians),
 // stopRotation?(), onFrame(callback), gl(), memoryBytes?()}. load must resolve only once a frame showing the new molecule has been
 // drawn (the adapter forces or waits for it); bench.load then reads one pixel back, which waits
 // for the GPU (SwiftShader here) to finish that frame, so the figure is bytes-to-finished-frame.
@@ -55,7 +55,7 @@ export function installBench(adapter) {
     async load({ name, format, style }) {
       if (!bytes) throw new Error('fetchFile first');
       // prepare (untimed) may move the bytes where the viewer takes them, e.g. into its frame.
-      const input = adapter.prepare ? adapter.prepare(bytes) : bytes;
+      const input = adapter.prepare ? adapter.prepare(bytes, { name, format, style }) : bytes;
       bytes = null;  // the viewer may keep its own copy; the page keeps none
       const t0 = performance.now();
       const info = await adapter.load(input, { name, format, style });
