@@ -498,6 +498,9 @@ MaterialDesc material_of(const Scene& s, NodeId appearance) {
 // ShaderPart source: inline text (CDATA lands in url) or a data: URL; external files are not
 // fetched by the page.
 std::string part_source(const Scene& s, const Node& part, std::string& message) {
+  // The X3D reader keeps CDATA text as X_ITE does, in the field sourceCode.
+  for (const std::string& code : strings(s, part, "sourceCode"))
+    if (!code.empty()) return code;
   for (const std::string& url : strings(s, part, "url")) {
     std::string_view u = url;
     while (!u.empty() &&
