@@ -942,6 +942,9 @@ class Parser {
       return s;
     }
     if (starts_declaration()) return local_declaration();
+    if (peek().kind == TokKind::kIdent && peek(1).kind == TokKind::kIdent) {
+      fail("unknown type '" + peek().text + "'");
+    }
     s.kind = StmtKind::kExpr;
     s.expr = expression();
     expect(";", "after the expression");

@@ -1202,11 +1202,11 @@ class Checker {
       else if (is_glsl_only_name(n))
         fail(loc, "'" + n + "' is GLSL; " + ir::dialect_name(m_.dialect) + " has no such function");
     } else {
-      if (n == "atan" && a.size() == 2) n = "atan2";
       if (n == "atan2" || n == "saturate" || n == "lerp" || n == "frac" || n == "mul" ||
           n == "rsqrt" || n == "clip" || n == "lit" || n == "fmod" || n == "sincos") {
         fail(loc, "undeclared function '" + n + "' (a Cg/HLSL name; GLSL has none)");
       }
+      if (n == "atan" && a.size() == 2) n = "atan2";
     }
     if (n == "noise" || n == "noise1" || n == "noise2" || n == "noise3" || n == "noise4") {
       fail(loc, "'" + n + "' has no equivalent in the targets (GLSL ES lacks noise)");
