@@ -145,9 +145,11 @@ class MmcifReader {
  public:
   MmcifReader(std::string_view bytes, const std::string& name, const ReadOptions& options,
               Molecule& mol)
-      : lex_(bytes, name), mol_(mol), builder_(mol, options) {}
+      : lex_(bytes, name), mol_(mol), builder_(mol, options), bytes_size_(bytes.size()) {}
 
   void run() {
+    // Rows are 80-130 bytes: reserve for the longer kind so that capacity stays near size.
+    mol_.atoms.reserve(bytes_size_ / 130 + 16);
     Token t = lex_.next();
     while (t.kind != Tok::End && t.kind != Tok::Data) {
       if (t.kind != Tok::Reserved)
@@ -478,6 +480,7 @@ class MmcifReader {
   Lexer lex_;
   Molecule& mol_;
   detail::Builder builder_;
+  size_t bytes_size_;
   std::vector<Token> row_;
   std::vector<Conn> conns_;
   bool saw_atoms_ = false;

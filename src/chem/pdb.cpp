@@ -88,6 +88,9 @@ class PdbReader {
       : bytes_(bytes), name_(name), mol_(mol), builder_(mol, options) {}
 
   void run() {
+    // ATOM lines are 81 bytes with their newline: one allocation for typical files.
+    mol_.atoms.reserve(bytes_.size() / 81 + 16);
+    mol_.residues.reserve(bytes_.size() / 81 / 8 + 16);
     size_t pos = 0;
     while (pos < bytes_.size()) {
       const char* start = bytes_.data() + pos;
