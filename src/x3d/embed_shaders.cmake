@@ -1,5 +1,19 @@
 # Writes a header with the atom shader's sources as string literals, so that the wasm
 # build (no file system) and the CLI carry the same shader. Run by src/x3d/CMakeLists.txt.
+# The Cg pair is what molecule_scene converts through the SLC; the GLSL ES pair is the
+# fallback when that conversion fails, and the instanced vertex stage is ours (src/x3d/).
 file(READ "${IN_DIR}/atom.vert" vert)
 file(READ "${IN_DIR}/atom.frag" frag)
-file(WRITE "${OUT}" "// Generated from shaders/atom/ by src/x3d/embed_shaders.cmake. Do not edit.\n#pragma once\nnamespace sx3d::x3d::embedded {\ninline constexpr const char* kAtomVertex = R\"sx3d(${vert})sx3d\";\ninline constexpr const char* kAtomFragment = R\"sx3d(${frag})sx3d\";\n}\n")
+file(READ "${IN_DIR}/atom_vert.cg" vert_cg)
+file(READ "${IN_DIR}/atom_frag.cg" frag_cg)
+file(READ "${INSTANCED}" vert_instanced)
+file(WRITE "${OUT}" "// Generated from shaders/atom/ by src/x3d/embed_shaders.cmake. Do not edit.
+#pragma once
+namespace sx3d::x3d::embedded {
+inline constexpr const char* kAtomVertex = R\"sx3d(${vert})sx3d\";
+inline constexpr const char* kAtomFragment = R\"sx3d(${frag})sx3d\";
+inline constexpr const char* kAtomVertexCg = R\"sx3d(${vert_cg})sx3d\";
+inline constexpr const char* kAtomFragmentCg = R\"sx3d(${frag_cg})sx3d\";
+inline constexpr const char* kAtomVertexInstanced = R\"sx3d(${vert_instanced})sx3d\";
+}
+")

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"
 
 namespace sx3d::x3d {
@@ -168,7 +169,7 @@ struct Builder {
   }
 
   // Appearance { Material; ComposedShader { fields; parts } }.
-  NodeId shader_appearance(bool in_proto, chem::Rgb colour) {
+  NodeId shader_appearance(bool in_proto, chem::Rgb colour, std::string_view vertex) {
     NodeId app = s.add_node("Appearance");
     NodeId mat = s.add_node("Material");
     if (in_proto) {
@@ -185,7 +186,7 @@ struct Builder {
       NodeId part = s.add_node("ShaderPart");
       s.set(part, "type", make_string(stage == 0 ? "VERTEX" : "FRAGMENT"));
       s.set(part, "sourceCode",
-            make_string(std::string(stage == 0 ? atom_vertex_shader() : atom_fragment_shader())));
+            make_string(std::string(stage == 0 ? vertex : atom_fragment_shader())));
       s.add_child(shader, "parts", part);
     }
     s.add_child(app, "shaders", shader);
@@ -214,7 +215,7 @@ struct Builder {
       s.add_child(sh, "geometry", (this->*geometry)());
       return sh;
     };
-    NodeId near = shape(shader_appearance(true, colour));
+    NodeId near = shape(shader_appearance(true, colour, atom_vertex_shader()));
     if (!opt.loq) return near;
     NodeId lod = s.add_node("LOD");
     s.set(lod, "range", make_floats(FieldType::MFFloat, {round3(lod_near), round3(lod_far)}));
@@ -540,7 +541,8 @@ struct Builder {
           for (float r : pc.scales) scales.insert(scales.end(), {r, r, r});
           s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(scales)));
         }
-        s.add_child(shape, "appearance", material_appearance(false, info.colour, false));
+        s.add_child(shape, "appearance",
+                    shader_appearance(false, info.colour, atom_instanced_vertex_shader()));
         NodeId sphere = s.add_node("Sphere");
         s.set(sphere, "radius", make_float(pc.uniform ? pc.radius : 1.0f));
         s.add_child(shape, "geometry", sphere);
@@ -552,7 +554,8 @@ struct Builder {
               make_floats(FieldType::MFVec3f, std::move(pc.bond_translations)));
         s.set(shape, "rotations", make_floats(FieldType::MFRotation, std::move(pc.bond_rotations)));
         s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(pc.bond_scales)));
-        s.add_child(shape, "appearance", material_appearance(false, info.colour, false));
+        s.add_child(shape, "appearance",
+                    shader_appearance(false, info.colour, atom_instanced_vertex_shader()));
         NodeId cyl = s.add_node("Cylinder");
         s.set(cyl, "bottom", make_bool(false));
         s.set(cyl, "height", make_float(1));
@@ -644,11 +647,36 @@ Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& opti
   return b.build();
 }
 
+const AtomShaderSources& atom_shader_sources() {
+  // Converted once: the SLC takes a few hundred microseconds, a scene may be built often.
+  static const AtomShaderSources sources = [] {
+    AtomShaderSources s;
+    slc::ProgramResult r = slc::convert_program(embedded::kAtomVertexCg, embedded::kAtomFragmentCg,
+                                                slc::Language::kCg, slc::Language::kGlslEs300);
+    if (r.ok) {
+      s.vertex = std::move(r.vertex.code);
+      s.fragment = std::move(r.fragment.code);
+      s.from_slc = true;
+    } else {
+      s.slc_error = !r.vertex.ok ? "vertex: " + r.vertex.first_error()
+                                 : "fragment: " + r.fragment.first_error();
+      s.vertex = embedded::kAtomVertex;
+      s.fragment = embedded::kAtomFragment;
+    }
+    s.instanced_vertex = embedded::kAtomVertexInstanced;
+    return s;
+  }();
+  return sources;
+}
+
 std::string_view atom_vertex_shader() {
-  return embedded::kAtomVertex;
+  return atom_shader_sources().vertex;
 }
 std::string_view atom_fragment_shader() {
-  return embedded::kAtomFragment;
+  return atom_shader_sources().fragment;
+}
+std::string_view atom_instanced_vertex_shader() {
+  return atom_shader_sources().instanced_vertex;
 }
 
 }  // namespace sx3d::x3d

@@ -11,7 +11,8 @@
 //
 // Instanced profile (large molecules, or on request): one InstancedShape per element class
 // for the atoms and one per class for the half bonds (X_ITE's X3D 4.1 proposal: translations,
-// rotations, scales), with a MetadataInteger "serial" per atom shape in instance order.
+// rotations, scales), with a MetadataInteger "serial" per atom shape in instance order, and
+// the atom shader with an instanced vertex stage.
 // InstancedShape is not in the X3D 4.0 schema: see src/x3d/README.md.
 #pragma once
 
@@ -48,8 +49,19 @@ inline constexpr float kSticksRadius = 0.18f;
 // The scene, in memory (the page renders it without going through text).
 Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& options = {});
 
-// The atom shader sources that go into ShaderPart nodes (GLSL ES 3.00).
+// The atom shader that goes into ShaderPart nodes (GLSL ES 3.00): the library's Cg pair
+// (shaders/atom/atom_vert.cg, atom_frag.cg, the dissertation's language) converted by the
+// SLC. Should the SLC reject it, the hand-written GLSL ES pair (atom.vert, atom.frag) is
+// used and slc_error says why. The instanced vertex stage (src/x3d/atom_instanced.vert)
+// applies X_ITE's per-instance x3d_InstanceMatrix and feeds the same fragment stage.
+struct AtomShaderSources {
+  std::string vertex, fragment, instanced_vertex;
+  bool from_slc = false;
+  std::string slc_error;
+};
+const AtomShaderSources& atom_shader_sources();
 std::string_view atom_vertex_shader();
 std::string_view atom_fragment_shader();
+std::string_view atom_instanced_vertex_shader();
 
 }  // namespace sx3d::x3d

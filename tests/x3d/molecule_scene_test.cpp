@@ -168,30 +168,50 @@ TEST(MoleculeScene, AutoProfileSwitchesAboveTheThreshold) {
   EXPECT_FALSE(instances_by_type(molecule_scene(mol, o)).empty());
 }
 
-TEST(MoleculeScene, ShaderIsTheLibrarysAndGlslangAcceptsIt) {
-  Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), classic());
-  std::string vert = read_input(std::string(SHADERX3D_SOURCE_DIR) + "/shaders/atom/atom.vert");
-  std::string frag = read_input(std::string(SHADERX3D_SOURCE_DIR) + "/shaders/atom/atom.frag");
-  int parts = 0;
-  for (const Node& n : s.nodes) {
-    if (n.type == "ComposedShader") {
-      std::vector<std::string> names;
-      for (const FieldDecl& d : n.decls) names.push_back(d.name);
-      EXPECT_EQ(names, (std::vector<std::string>{"baseColor", "Ka", "Kd", "Ks", "phongN",
-                                                 "transparency", "lightPosition"}));
-    }
-    if (n.type != "ShaderPart") continue;
-    ++parts;
-    const std::string& code = n.find("sourceCode")->value.as<std::string>()[0];
-    bool vertex = n.find("type")->value.as<std::string>()[0] == "VERTEX";
-    EXPECT_EQ(code, vertex ? vert : frag);
-    std::string file = testing::temp_path(vertex ? "atom.vert" : "atom.frag");
-    write_output(file, code);
-    std::string out;
-    EXPECT_EQ(run("glslangValidator " + file, &out), 0) << out;
+// The shader is the SLC's conversion of the library's Cg pair; glslang accepts each stage
+// and links vertex with fragment, for the classic and the instanced vertex stage.
+TEST(MoleculeScene, ShaderIsTheLibrarysThroughTheSlcAndGlslangAcceptsIt) {
+  const AtomShaderSources& src = atom_shader_sources();
+  EXPECT_TRUE(src.from_slc) << src.slc_error;
+  EXPECT_NE(src.vertex.find("converted by SLC from cg"), std::string::npos);
+  std::string frag_file = testing::temp_path("atom.frag");
+  write_output(frag_file, src.fragment);
+  std::string out;
+  for (const std::string* vert : {&src.vertex, &src.instanced_vertex}) {
+    std::string vert_file = testing::temp_path("atom.vert");
+    write_output(vert_file, *vert);
+    EXPECT_EQ(run("glslangValidator -l " + vert_file + " " + frag_file, &out), 0) << out;
   }
-  // Carbon, Hydrogen, Nitrogen, Oxygen and Bond prototypes, two parts each.
-  EXPECT_EQ(parts, 10);
+  EXPECT_NE(src.instanced_vertex.find("in mat4 x3d_InstanceMatrix;"), std::string::npos);
+
+  for (Profile profile : {Profile::kClassic, Profile::kInstanced}) {
+    MoleculeSceneOptions o;
+    o.profile = profile;
+    Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), o);
+    int parts = 0;
+    for (const Node& n : s.nodes) {
+      if (n.type == "ComposedShader") {
+        std::vector<std::string> names;
+        for (const FieldDecl& d : n.decls) names.push_back(d.name);
+        EXPECT_EQ(names, (std::vector<std::string>{"baseColor", "Ka", "Kd", "Ks", "phongN",
+                                                   "transparency", "lightPosition"}));
+      }
+      if (n.type != "ShaderPart") continue;
+      ++parts;
+      const std::string& code = n.find("sourceCode")->value.as<std::string>()[0];
+      bool vertex = n.find("type")->value.as<std::string>()[0] == "VERTEX";
+      const std::string& want = !vertex                         ? src.fragment
+                                : profile == Profile::kClassic ? src.vertex
+                                                               : src.instanced_vertex;
+      EXPECT_EQ(code, want);
+      std::string file = testing::temp_path(vertex ? "part.vert" : "part.frag");
+      write_output(file, code);
+      EXPECT_EQ(run("glslangValidator " + file, &out), 0) << out;
+    }
+    // Classic: Carbon, Hydrogen, Nitrogen, Oxygen and Bond prototypes. Instanced: the same
+    // four classes' atoms and bonds (caffeine has C-C, C-H, N-C... bonds in all four).
+    EXPECT_EQ(parts, profile == Profile::kClassic ? 10 : 16);
+  }
 }
 
 TEST(MoleculeScene, LevelsOfQualityScaleWithTheMolecule) {
