@@ -37,6 +37,7 @@ export function installBench(adapter) {
     ready: (async () => {
       try {
         await adapter.init();
+        state.version = adapter.version ?? state.version;
         state.ready = true;
       } catch (error) {
         state.error = `init: ${error && error.message || error}`;

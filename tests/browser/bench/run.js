@@ -12,6 +12,7 @@
 //          [--viewers ours,molstar,ngl,3dmol,x_ite] [--styles ball-and-stick,spacefill]
 //          [--x3d-forms protos,shapes]
 //          [--rotate-ms 5000] [--out build/bench/results.json] [--no-lines-fallback]
+//          [--site build/bench/site]   (where to assemble the served folder; one per parallel run)
 // Figures move 2-3x with the machine's load: compare only within one run.
 import { cpSync, mkdirSync, rmSync, readdirSync, readFileSync, writeFileSync, linkSync,
          copyFileSync, existsSync, statSync } from 'node:fs';
@@ -54,6 +55,7 @@ function parseArgs(argv) {
     else if (a === '--rotate-ms') opts.rotateMs = Number(next());
     else if (a === '--out') opts.out = path.resolve(next());
     else if (a === '--no-lines-fallback') opts.linesFallback = false;
+    else if (a === '--site') opts.site = path.resolve(next());
     else throw new Error(`unknown option ${a}`);
   }
   for (const s of opts.sizes) if (!SIZES[s]) throw new Error(`unknown size ${s}`);
@@ -180,8 +182,14 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
     }), 90000, 'page ready');
     result.version = state.version;
     if (state.error) { result.status = 'unavailable'; result.error = state.error; return result; }
+    const phases = result.phaseMs = {};
+    let mark = Date.now();
+    const phase = (name) => { const now = Date.now(); phases[name] = now - mark; mark = now; };
+    phase('open');
     await page.evaluate((u) => window.bench.fetchFile(u), `data/${file.file}`);
+    phase('fetch');
     const before = await memorySnapshot(page, cdp);
+    phase('memoryBefore');
     const format = file.format;
     let loadStyle = style;
     if (viewer === '3dmol' && size === '1m' && style === 'ball-and-stick' && runCase.linesFallback)
@@ -197,7 +205,9 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
       result.loadLimitMs = SIZES[size].loadTimeoutMs;
       return result;
     }
+    phase('load');
     const after = await memorySnapshot(page, cdp);
+    phase('memoryAfter');
     const per = (a, b) => (a != null && b != null ? (a - b) / file.atoms : null);
     result.memory = { before, after,
                       heapPerAtom: per(after.heapUsed + (after.backing ?? 0), before.heapUsed + (before.backing ?? 0)),
@@ -212,8 +222,10 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
       result.fps = null;
       result.rotateError = String(error.message || error).split('\n')[0];
     }
+    phase('rotate');
     // After the rotation (the view still shows the molecule): is there a molecule on screen?
     try { result.litFraction = await litFraction(page); } catch (e) { result.litFraction = null; result.litError = String(e.message).split('\n')[0]; }
+    phase('screenshot');
     if (viewer === 'ours') result.viewerStats = await page.evaluate(() => window.bench.viewerStats?.()).catch(() => null);
     result.consoleErrors = errors.slice(0, 5);
     return result;
@@ -309,8 +321,11 @@ export function targets(rows) {
     if (size === 'x3d100k' && style === 'protos')
       judge(`${label}: 100,000 per-atom ProtoInstances loaded < 3 s`, r, () => r.firstFrameMs < 3000,
             () => `${fmt(r.firstFrameMs)} ms; X_ITE: ${peer(size, style)?.status ?? 'not run'}`);
-    judge(`${label}: rotation fps at least the fastest peer's`, r,
-          () => (r.fpsRatio != null ? r.fpsRatio >= 1 : r.fps > 0),
+    if (r && r.status === 'ok' && r.fastestPeerFps == null)
+      out.push({ target: `${label}: rotation fps at least the fastest peer's`, status: 'not measured (no peer fps in this run)',
+                 detail: `${fmtFps(r.fps)} fps` });
+    else judge(`${label}: rotation fps at least the fastest peer's`, r,
+          () => r.fpsRatio >= 1,
           () => `${fmtFps(r.fps)} fps, fastest peer ${fmtFps(r.fastestPeerFps)} fps, ratio ${fmt(r.fpsRatio, 2)}`);
   }
   const mem = rows.filter((r) => r.viewer === 'ours' && r.memory?.viewerPerAtom != null && r.atoms >= 10000);
@@ -324,7 +339,7 @@ async function main() {
   runCase.linesFallback = opts.linesFallback;
   const t0 = Date.now();
   const manifest = makeData();
-  const { site, versions } = assembleSite(manifest);
+  const { site, versions } = assembleSite(manifest, opts.site ? { site: opts.site } : {});
   const server = await startServer({ root: site });
   const cases = planCases(opts);
   const results = [];
