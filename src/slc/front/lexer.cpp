@@ -1,3 +1,8 @@
+// GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include "slc/front/lexer.h"
 
 #include <cctype>
@@ -27,6 +32,7 @@ struct RawTok {
 // Splits the whole text into tokens; comments become trivia, newlines are marked.
 std::vector<RawTok> tokenize(std::string_view s, int depth_line_offset = 0) {
   std::vector<RawTok> out;
+  out.reserve(s.size() / 4 + 4);
   size_t i = 0;
   int line = 1 + depth_line_offset, col = 1;
   bool line_start = true, space = false;
@@ -170,6 +176,7 @@ class Preprocessor {
   Preprocessor(const PreprocessOptions& options) : options_(options) {}
 
   Preprocessed run(std::string_view source) {
+    out_.tokens.reserve(source.size() / 4 + 4);
     if (options_.glsl) define_simple("GL_ES_SLC", "1");
     for (const std::string& d : options_.defines) {
       size_t eq = d.find('=');
@@ -205,37 +212,34 @@ class Preprocessor {
 
   void process(std::vector<RawTok> toks, int depth) {
     size_t i = 0;
-    std::vector<RawTok> text;  // active tokens waiting for macro expansion
-    auto flush = [&]() {
-      if (!text.empty()) {
-        expand(text, 0, text.size(), emit_);
-        text.clear();
-      }
+    size_t run = 0;  // start of the active text since the last directive
+    bool in_run = false;
+    auto flush = [&](size_t end) {
+      if (in_run && end > run) expand(toks, run, end, emit_);
+      in_run = false;
     };
     while (i < toks.size() && toks[i].tok.kind != TokKind::kEnd) {
       if (toks[i].line_start && toks[i].tok.text == "#" && toks[i].tok.kind == TokKind::kPunct) {
+        flush(i);
         size_t e = i + 1;
         while (!toks[e].line_start) ++e;
         std::vector<RawTok> line(toks.begin() + static_cast<long>(i) + 1,
                                  toks.begin() + static_cast<long>(e));
         if (active() && !toks[i].tok.comment.empty()) pending_comment_ += toks[i].tok.comment;
-        flush();
         directive(toks[i].tok.loc, line, depth);
         i = e;
         continue;
       }
-      if (active()) {
-        text.push_back(toks[i]);
+      if (active() && !in_run) {
+        run = i;
+        in_run = true;
+      } else if (!active() && in_run) {
+        flush(i);
       }
       ++i;
     }
-    if (active() && !toks[i].tok.comment.empty()) {
-      // a trailing comment: keep it on the end token
-      RawTok c;
-      flush();
-      pending_comment_ += toks[i].tok.comment;
-    }
-    flush();
+    flush(i);
+    if (active() && !toks[i].tok.comment.empty()) pending_comment_ += toks[i].tok.comment;
     last_loc_ = toks[i].tok.loc;
   }
 
@@ -257,6 +261,15 @@ class Preprocessor {
   void expand(std::vector<RawTok>& toks, size_t b, size_t e,
               const std::function<void(RawTok&&)>& sink, int depth = 0) {
     if (depth > 64) fail(toks[b].tok.loc, "macro expansion too deep");
+    // Most text names no macro: pass it straight through.
+    bool any_macro = false;
+    for (size_t k = b; k < e && !any_macro; ++k) {
+      any_macro = toks[k].tok.kind == TokKind::kIdent && macros_.count(toks[k].tok.text) != 0;
+    }
+    if (!any_macro) {
+      for (size_t k = b; k < e; ++k) sink(std::move(toks[k]));
+      return;
+    }
     std::deque<RawTok> work;
     for (size_t k = b; k < e; ++k) work.push_back(std::move(toks[k]));
     size_t budget = 2000000;

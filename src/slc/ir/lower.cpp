@@ -1,3 +1,8 @@
+// GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include "slc/ir/lower.h"
 
 #include <algorithm>
@@ -760,7 +765,9 @@ void copy_written_uniforms(Module& m, const std::string& entry, std::vector<Diag
 void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::string>>& table,
                    std::vector<Diag>* diags) {
   copy_written_uniforms(m, "main", diags);
-  for (const auto& [name, text] : table) {
+  for (const auto& binding : table) {
+    const std::string& name = binding.first;
+    const std::string& text = binding.second;
     VarDecl* g = find_global(m, name);
     if (!g || g->qual.storage != Storage::kUniform) continue;
     Expr bound;

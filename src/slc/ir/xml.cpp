@@ -1,3 +1,8 @@
+// GCC 12 reports a false -Wrestrict inside std::string concatenation (GCC bug 105329).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wrestrict"
+#endif
+
 #include "slc/ir/xml.h"
 
 #include <tinyxml2.h>
