@@ -369,6 +369,9 @@ async function main() {
       console.error(`  -> ${r.status} first frame ${fmt(r.firstFrameMs)} ms, ${fmtFps(r.fps)} fps` +
                     `${r.error ? `, ${r.error}` : ''} (${(r.caseMs / 1000).toFixed(1)} s)`);
       results.push(r);
+      // Kept after every case, so an interrupted run still leaves its figures.
+      mkdirSync(path.dirname(opts.out), { recursive: true });
+      writeFileSync(`${opts.out}.partial`, JSON.stringify({ versions, files: manifest.files, results }, null, 1));
     }
   } finally {
     await server.stop();
@@ -384,6 +387,7 @@ async function main() {
   console.log(table(rows));
   console.log('\nTargets (issue 6), judged on this run:');
   for (const t of report.targets) console.log(`  ${t.status.padEnd(10)} ${t.target}${t.detail ? `: ${t.detail}` : ''}`);
+  rmSync(`${opts.out}.partial`, { force: true });
   console.log(`\n${rows.length} cases in ${((Date.now() - t0) / 60000).toFixed(1)} min; JSON: ${path.relative(process.cwd(), opts.out)}`);
 }
 
