@@ -360,7 +360,8 @@ async function main() {
       }
       const broken = results.find((r) => r.viewer === c.viewer && r.status === 'unavailable');
       if (broken) {  // the page itself is missing something: it will not appear mid-run
-        results.push({ ...c, atoms: null, status: 'unavailable', error: broken.error, caseMs: 0 });
+        const file = manifest.files[SIZES[c.size].styles === 'x3d' ? `${c.size}-${c.style}` : c.size];
+        results.push({ ...c, file: file.file, atoms: file.atoms, status: 'unavailable', error: broken.error, caseMs: 0 });
         console.error(`  -> unavailable (${broken.error})`);
         continue;
       }
