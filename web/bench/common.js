@@ -86,8 +86,11 @@ export function installBench(adapter) {
         adapter.stopRotation?.();
         stop();
       }
-      const ms = (frames ? last : performance.now()) - t0;
-      return { frames, ms, fps: frames ? frames / (ms / 1000) : 0 };
+      // The window ends at the last frame drawn when enough were drawn, else at the cap: one
+      // early frame must not pass for a high rate.
+      const capped = frames < minFrames;
+      const ms = (capped ? performance.now() : last) - t0;
+      return { frames, ms, fps: frames / (ms / 1000), capped };
     },
 
     // Where the view is on the page, in CSS pixels, for the runner's screenshot.

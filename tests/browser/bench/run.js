@@ -217,7 +217,7 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
     try {
       const rot = await withTimeout(page.evaluate((o) => window.bench.rotate(o), { minMs: rotateMs, minFrames: 3, maxMs: Math.max(rotateMs * 4, 20000) }),
                                     Math.max(rotateMs * 4, 20000) + 60000, 'rotate');
-      Object.assign(result, { fps: rot.fps, frames: rot.frames, rotateMs: rot.ms });
+      Object.assign(result, { fps: rot.fps, frames: rot.frames, rotateMs: rot.ms, fpsCapped: rot.capped });
     } catch (error) {
       result.fps = null;
       result.rotateError = String(error.message || error).split('\n')[0];
@@ -288,7 +288,7 @@ export function table(rows) {
     const style = r.styleUsed ? `${r.style} (${r.styleUsed})` : r.style;
     lines.push([SIZES[r.size]?.label ?? r.size, style, r.viewer, String(r.viewerAtoms ?? r.atoms),
                 r.status === 'ok' ? fmt(r.firstFrameMs) : r.status,
-                fmt(r.loadRatio, 2), fmtFps(r.fps), fmt(r.fpsRatio, 2),
+                fmt(r.loadRatio, 2), `${r.fpsCapped ? '*' : ''}${fmtFps(r.fps)}`, fmt(r.fpsRatio, 2),
                 ...(r.atoms >= 10000 ? [fmt(r.memory?.heapPerAtom), fmt(r.memory?.rssPerAtom)] : ['-', '-']),
                 fmt(r.memory?.viewerPerAtom),
                 r.litFraction != null ? fmt(100 * r.litFraction, 1) : '-',
@@ -386,6 +386,8 @@ async function main() {
   report.targets = targets(rows);
   writeFileSync(opts.out, JSON.stringify(report, null, 1));
   console.log(table(rows));
+  if (rows.some((r) => r.fpsCapped))
+    console.log('* fewer than 3 frames in the rotation window: frames over the whole window (a frame can take longer than the window)');
   console.log('\nTargets (issue 6), judged on this run:');
   for (const t of report.targets) console.log(`  ${t.status.padEnd(10)} ${t.target}${t.detail ? `: ${t.detail}` : ''}`);
   rmSync(`${opts.out}.partial`, { force: true });
