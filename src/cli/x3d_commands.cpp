@@ -60,10 +60,12 @@ void print_warnings(const x3d::Scene& scene) {
   for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";
 }
 
-chem::Molecule read_cml_file(const std::string& path, std::string_view bytes) {
+// The contract with xsl/cml2x3d.xsl: CML in, the bonds the CML states are the bonds drawn
+// (the XSLT cannot perceive bonds), so both give the same scene. --perceive-bonds adds
+// perceived bonds to a CML that states none.
+chem::Molecule read_cml_file(const std::string& path, std::string_view bytes, bool perceive) {
   chem::Molecule mol = chem::read_molecule(bytes, input_name_lower(path));
-  // The bonds the file states are drawn as they are; a file without any gets perceived ones.
-  if (mol.bonds.empty()) chem::perceive_bonds(mol);
+  if (perceive && mol.bonds.empty()) chem::perceive_bonds(mol);
   return mol;
 }
 
@@ -80,8 +82,9 @@ int run_cml2x3d(Args& args) {
   bool bs = args.flag("--bs-contact");
   auto in = args.positionals(1, 1);
   std::string ext = out == "-" ? ".x3d" : extension_of(out);
+  bool perceive = args.flag("--perceive-bonds");
   std::string bytes = read_input(in[0]);
-  chem::Molecule mol = read_cml_file(in[0], bytes);
+  chem::Molecule mol = read_cml_file(in[0], bytes, perceive);
   x3d::Scene scene = x3d::molecule_scene(mol, o);
   write_output(out, write_scene(scene, ext, bs));
   return kOk;
@@ -106,6 +109,7 @@ int run_convert(Args& args) {
   x3d::MoleculeSceneOptions o = scene_options(args);
   bool bs = args.flag("--bs-contact");
   auto in = args.positionals(1, 1);
+  bool perceive = args.flag("--perceive-bonds");
   std::string in_ext = extension_of(in[0]);
   std::string out_ext = extension_of(*out);
   std::string bytes = read_input(in[0]);
@@ -120,7 +124,7 @@ int run_convert(Args& args) {
       in_ext != ".cml" && in_ext != ".xml")
     throw UsageError("input must end in .pdb, .ent, .cif, .cml (or .x3d, .x3dv, .wrl)");
   chem::Molecule mol = in_ext == ".cml" || in_ext == ".xml"
-                           ? read_cml_file(in[0], bytes)
+                           ? read_cml_file(in[0], bytes, perceive)
                            : chem::load_molecule(bytes, input_name_lower(in[0]));
   if (out_ext == ".cml") {
     write_output(*out, chem::write_cml(mol));
@@ -138,7 +142,9 @@ const char* kSceneOptions =
     "  --labels            element labels (Text) on the atoms (classic profile)\n"
     "  --loq               levels of quality: LOD with shader / Material / points\n"
     "  --title T           the scene's title\n"
-    "  --bs-contact        VRML97 output: shaders as BS Contact ShaderAppearance nodes\n";
+    "  --bs-contact        VRML97 output: shaders as BS Contact ShaderAppearance nodes\n"
+    "  --perceive-bonds    CML input without bonds: perceive them (default: the CML's own\n"
+    "                      bonds only, as xsl/cml2x3d.xsl does)\n";
 
 const CommandRegistration cml2x3d{{
     "cml2x3d",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -284,6 +285,66 @@ void append_number(std::string& out, int32_t v) {
   out.append(buf, r.ptr);
 }
 
+namespace {
+
+// The shortest fixed-point text (no exponent) that reads back to v, for |v| < 1e7 with at
+// most 7 decimals: integer arithmetic after one multiply, no library call, no allocation.
+// Molecule scenes are made of such numbers (coordinates rounded to 0.001, colours), and
+// this is what makes writing a million atoms fast (Emscripten 3.1.6 has no floating-point
+// to_chars, and snprintf is several times slower). Returns false for the rest.
+//
+// Exactness: a decimal r / 10^p is written only when it lies closer to v than half the gap
+// to v's neighbouring floats, so the correctly rounded strtof of the text is v; the first p (fewest
+// decimals) that has one gives the shortest such text. The test
+// FieldText.FastFloatTextReadsBackAndMatchesSnprintf checks millions of values against strtof and
+// snprintf.
+bool append_fixed(std::string& out, float v) {
+  float a = std::fabs(v);
+  if (!(a < 1e7f)) return false;  // also NaN, infinities
+  char buf[32];
+  char* p = buf;
+  if (std::signbit(v)) *p++ = '-';
+  if (a == 0) {
+    *p++ = '0';
+    out.append(buf, p);
+    return true;
+  }
+  uint32_t bits;
+  std::memcpy(&bits, &a, sizeof bits);
+  int exponent = static_cast<int>(bits >> 23) - 127;
+  if (exponent < -30) return false;  // tiny and subnormal values: the general path
+  double ulp = std::ldexp(1.0, exponent - 23);
+  double d = a;
+  for (int decimals = 0; decimals <= 7; ++decimals) {
+    double scaled = d * kPow10[decimals];
+    double r = std::nearbyint(scaled);
+    double back = r / kPow10[decimals];
+    // Half the gap to the neighbour on that side (below a power of two the gap halves),
+    // less a hair for the rounding of the two double operations above.
+    double half_gap = (back < d && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
+    if (std::fabs(back - d) >= half_gap) continue;
+    auto n = static_cast<uint64_t>(r);
+    // Digits of n, then the decimal point `decimals` places from the right.
+    char digits[24];
+    int len = 0;
+    do {
+      digits[len++] = static_cast<char>('0' + n % 10);
+      n /= 10;
+    } while (n);
+    while (len <= decimals) digits[len++] = '0';  // 0.00x: leading zeros
+    for (int i = len - 1; i >= decimals; --i) *p++ = digits[i];
+    if (decimals) {
+      *p++ = '.';
+      for (int i = decimals - 1; i >= 0; --i) *p++ = digits[i];
+    }
+    out.append(buf, p);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 #if defined(__EMSCRIPTEN__)
 // Emscripten's libc++ has no floating-point to_chars: find the shortest %g that reads back.
 template <class T>
@@ -296,13 +357,14 @@ static void append_shortest(std::string& out, T v, int max_digits) {
   out += buf;
 }
 void append_number(std::string& out, float v) {
-  append_shortest(out, v, 9);
+  if (!append_fixed(out, v)) append_shortest(out, v, 9);
 }
 void append_number(std::string& out, double v) {
   append_shortest(out, v, 17);
 }
 #else
 void append_number(std::string& out, float v) {
+  if (append_fixed(out, v)) return;
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
@@ -313,6 +375,21 @@ void append_number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 #endif
+
+size_t text_size_estimate(const Value& v) {
+  switch (scalar_kind(v.type)) {
+    case ScalarKind::kString:
+    case ScalarKind::kRaw: {
+      size_t n = 0;
+      for (const std::string& s : v.as<std::string>()) n += s.size() + 3;
+      return n;
+    }
+    case ScalarKind::kNode:
+      return 0;
+    default:
+      return v.size() * 8;  // "-12.345 "
+  }
+}
 
 void append_quoted(std::string& out, std::string_view s) {
   out += '"';

@@ -28,6 +28,9 @@ Value parse_value(FieldType type, std::string_view text, Encoding encoding);
 // not text: they throw std::logic_error.
 void append_value(std::string& out, const Value& value, Encoding encoding);
 
+// About how many bytes append_value writes (for reserving the output once).
+size_t text_size_estimate(const Value& value);
+
 // Numbers, shortest text that reads back to the same value.
 void append_number(std::string& out, float v);
 void append_number(std::string& out, double v);

@@ -200,7 +200,7 @@ TEST(MoleculeScene, ShaderIsTheLibrarysThroughTheSlcAndGlslangAcceptsIt) {
       ++parts;
       const std::string& code = n.find("sourceCode")->value.as<std::string>()[0];
       bool vertex = n.find("type")->value.as<std::string>()[0] == "VERTEX";
-      const std::string& want = !vertex                         ? src.fragment
+      const std::string& want = !vertex                        ? src.fragment
                                 : profile == Profile::kClassic ? src.vertex
                                                                : src.instanced_vertex;
       EXPECT_EQ(code, want);
