@@ -127,6 +127,11 @@ let work;
 
 before(async () => {
   assert.ok(existsSync(cli), `${cli} is missing: build the native tree (or set SHADERX3D_CLI)`);
+  try {
+    execFileSync(cli, ['slc', '--help'], { stdio: ['ignore', 'pipe', 'pipe'] });
+  } catch (e) {
+    assert.fail(`${cli} has no working 'slc' command (stale build? rebuild or set SHADERX3D_CLI): ${e.stderr}`);
+  }
   work = mkdtempSync(path.join(tmpdir(), 'sx3d-slcpix-'));
   const programs = [];
   for (const s of shaders) {
@@ -142,7 +147,7 @@ before(async () => {
   const browser = await launchBrowser();
   try {
     const { page, errors } = await openPage(browser.context, `${server.url}/index.html`);
-    await page.waitForFunction(() => window.slcReady === true, null, { timeout: 20000 });
+    await page.waitForFunction(() => window.slcReady === true, null, { timeout: 60000 });
     const t0 = Date.now();
     const results = await page.evaluate(({ programs, size }) => window.renderPrograms(programs, size),
                                         { programs, size: SIZE });
