@@ -24,7 +24,8 @@
 //   - away from those flips, the largest difference is at most LEVELS (2/255);
 //   - the image is not blank: at least MIN_COVERAGE (10%) of the pixels differ from the clear
 //     colour by more than 8/255 (the sphere covers ~37% of the view, the teapot ~23%).
-// Measured (Debian chromium, SwiftShader, Dec 2026): all 72 comparisons bit-identical. Scaling the
+// Measured (Debian chromium, SwiftShader, Dec 2026): all 144 comparisons (3 converted versions and the
+// unconverted GLSL, pairwise, 2 meshes, 12 shaders) bit-identical. Scaling the
 // HLSL phong output by 0.98 fails (27.7% of the sphere's pixels past 2/255); moving the Cg toon
 // band rounding from +0.5 to +0.45 fails (1.9% of the pixels, up to 54/255).
 import { test, before, after, describe } from 'node:test';
@@ -50,6 +51,10 @@ const BLANK_LEVELS = 8;         // of 255: "differs from the clear colour"
 const MIN_COVERAGE = 0.10;
 const CLEAR = [0.1, 0.1, 0.12, 1.0].map((c) => Math.round(c * 255));
 const LANGUAGES = ['cg', 'hlsl', 'glsl'];
+// The library's hand-written GLSL ES 3.00 pair, drawn unconverted: the reference that every
+// converted version is also compared with (so a bug common to all three conversions shows too).
+const ORIGINAL = 'original';
+const VERSIONS = [...LANGUAGES, ORIGINAL];
 const MESHES = ['sphere', 'teapot'];
 
 // Shader versions excluded from the pixel comparison, each with its reason. Empty: every
@@ -141,6 +146,13 @@ before(async () => {
       if (converted[id].error) continue;
       programs.push({ id, ...converted[id], uniforms: s.manifest.uniforms || [] });
     }
+    const st = s.manifest.stages;
+    converted[`${s.name}_${ORIGINAL}`] = {
+      vertex: readFileSync(path.join(s.dir, st.vertex.glsl.file), 'utf8'),
+      fragment: readFileSync(path.join(s.dir, st.fragment.glsl.file), 'utf8'),
+    };
+    programs.push({ id: `${s.name}_${ORIGINAL}`, ...converted[`${s.name}_${ORIGINAL}`],
+                    uniforms: s.manifest.uniforms || [] });
   }
   assembleSite();
   const server = await startServer({ root: siteDir });
@@ -172,7 +184,7 @@ test('the library has its twelve shaders', () => {
 
 for (const s of shaders) {
   describe(s.name, () => {
-    for (const language of LANGUAGES) {
+    for (const language of VERSIONS) {
       const id = `${s.name}_${language}`;
       test(`${language} converts, compiles and links in WebGL2, and draws`, (t) => {
         assert.ok(!converted[id].error, `conversion failed:\n${converted[id].error}`);
@@ -188,9 +200,9 @@ for (const s of shaders) {
         }
       });
     }
-    for (let i = 0; i < LANGUAGES.length; i++) {
-      for (let j = i + 1; j < LANGUAGES.length; j++) {
-        const a = LANGUAGES[i], b = LANGUAGES[j];
+    for (let i = 0; i < VERSIONS.length; i++) {
+      for (let j = i + 1; j < VERSIONS.length; j++) {
+        const a = VERSIONS[i], b = VERSIONS[j];
         const reason = EXCLUDED[`${s.name}_${a}`] || EXCLUDED[`${s.name}_${b}`];
         test(`${a} and ${b} versions agree on the sphere and the teapot`, { skip: reason }, (t) => {
           const ra = rendered[`${s.name}_${a}`], rb = rendered[`${s.name}_${b}`];
