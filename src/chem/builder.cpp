@@ -101,41 +101,56 @@ void Builder::end_model() {
   in_wanted_model_ = false;
 }
 
+// Names are compared as their fixed, NUL-padded arrays (set_name pads), one 8-byte compare
+// instead of strlen + memcmp per atom.
+template <size_t N>
+bool same_name(const char (&stored)[N], const char (&key)[N]) {
+  return std::memcmp(stored, key, N) == 0;
+}
+
 void Builder::add_atom(const Atom& atom, std::string_view chain, std::string_view resname,
-                       int seqnum, char icode, std::string_view segment) {
+                       int seqnum, char icode, std::string_view chain_key, std::string_view segid) {
   if (!have_model_) {
     // Atoms before any MODEL record: an implicit model 1.
     if (done_ || models_seen_ > 0) return;
     begin_model(1);
     if (!in_wanted_model_) return;
   }
+  char chain_name[sizeof(Chain::name)];
+  set_name(chain_name, chain);
+  char residue_name[sizeof(Residue::name)];
+  set_name(residue_name, resname);
+  char segment[sizeof(Residue::segment)] = {};
+  for (size_t i = 0; i < segid.size() && i < sizeof segment; ++i) segment[i] = segid[i];
+
   uint32_t model_index = static_cast<uint32_t>(mol_.models.size() - 1);
   bool new_chain = force_new_chain_ || mol_.chains.empty() ||
                    mol_.chains.back().model != model_index ||
-                   std::string_view(mol_.chains.back().name) != chain || segment != last_segment_;
+                   !same_name(mol_.chains.back().name, chain_name) || chain_key != last_chain_key_;
   if (new_chain) {
     Chain c;
-    set_name(c.name, chain);
+    std::memcpy(c.name, chain_name, sizeof c.name);
     c.model = model_index;
     c.residue_begin = c.residue_end = static_cast<uint32_t>(mol_.residues.size());
     mol_.chains.push_back(c);
     force_new_chain_ = false;
-    if (segment != last_segment_) last_segment_.assign(segment);
+    if (chain_key != last_chain_key_) last_chain_key_.assign(chain_key);
   }
   uint32_t chain_index = static_cast<uint32_t>(mol_.chains.size() - 1);
   bool new_residue = new_chain || mol_.residues.empty();
   if (!new_residue) {
     const Residue& r = mol_.residues.back();
-    new_residue = r.seqnum != seqnum || r.icode != icode || std::string_view(r.name) != resname;
+    new_residue = r.seqnum != seqnum || r.icode != icode || !same_name(r.name, residue_name) ||
+                  !same_name(r.segment, segment);
   }
   if (new_residue) {
-    Residue r;
-    set_name(r.name, resname);
+    Residue& r = mol_.residues.emplace_back();
+    std::memcpy(r.name, residue_name, sizeof r.name);
+    std::memcpy(r.segment, segment, sizeof r.segment);
     r.seqnum = seqnum;
     r.icode = icode;
     r.chain = chain_index;
     r.atom_begin = r.atom_end = static_cast<uint32_t>(mol_.atoms.size());
-    mol_.residues.push_back(r);
   }
   Atom& a = mol_.atoms.emplace_back(atom);
   a.residue = static_cast<uint32_t>(mol_.residues.size() - 1);
@@ -264,7 +279,9 @@ void Builder::finish(const std::vector<PendingBond>& pending) {
     uint32_t end = mol_.residues[mol_.chains[m.chain_end - 1].residue_end - 1].atom_end;
     by_serial.clear();
     for (uint32_t i = begin; i < end; ++i) by_serial.emplace_back(atoms[i].serial, i);
-    std::sort(by_serial.begin(), by_serial.end());
+    // Serials usually ascend already: checking is cheaper than sorting.
+    if (!std::is_sorted(by_serial.begin(), by_serial.end()))
+      std::sort(by_serial.begin(), by_serial.end());
     auto find = [&](int32_t serial) -> int64_t {
       auto it =
           std::lower_bound(by_serial.begin(), by_serial.end(), std::make_pair(serial, uint32_t(0)));

@@ -17,7 +17,8 @@
 namespace sx3d::chem::detail {
 
 inline bool is_blank(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+  // One compare for the usual non-blank character.
+  return static_cast<unsigned char>(c) <= ' ' && (c == ' ' || c == '\t' || c == '\r' || c == '\n');
 }
 
 inline std::string_view trim(std::string_view s) {
@@ -31,6 +32,68 @@ inline std::string_view trim(std::string_view s) {
 // strtod on a small copy.
 bool parse_float(std::string_view s, float& out);
 bool parse_int(std::string_view s, int& out);
+
+inline bool is_digit(char c) {
+  return static_cast<unsigned char>(c - '0') < 10;
+}
+
+// A fixed-column PDB number as printf("%W.Df") writes it (x, y, z are %8.3f, occupancy and
+// tempFactor %6.2f): right-justified, blanks, an optional '-', digits, '.', exactly D
+// digits, filling the field. Read as an integer mantissa over 10^D: both are exact doubles,
+// so the quotient is the correctly rounded double, the same value strtod gives, and the
+// float from it equals float(strtod(field)). Anything else (short fields, '+', exponents,
+// other widths) goes to parse_float, which accepts the same texts as before.
+template <size_t W, size_t D>
+inline bool parse_fixed(std::string_view s, float& out) {
+  static_assert(W > D + 1 && D >= 1 && D <= 4 && W <= 10);  // W - 1 digits fit in uint32
+  constexpr size_t dot = W - D - 1;
+  if (s.size() != W || s[dot] != '.') return parse_float(s, out);
+  const char* p = s.data();
+  size_t i = 0;
+  while (i < dot && p[i] == ' ') ++i;
+  bool negative = i < dot && p[i] == '-';
+  i += negative;
+  if (i == dot) return parse_float(s, out);  // no integer digit ("  -.500")
+  // Digits are checked all at once: any byte outside '0'..'9' sets a bit of `bad`.
+  uint32_t mantissa = 0, bad = 0;
+  for (; i < dot; ++i) {
+    uint32_t d = static_cast<unsigned char>(p[i]) - uint32_t{'0'};
+    bad |= d > 9;
+    mantissa = mantissa * 10 + d;
+  }
+  for (size_t j = dot + 1; j < W; ++j) {
+    uint32_t d = static_cast<unsigned char>(p[j]) - uint32_t{'0'};
+    bad |= d > 9;
+    mantissa = mantissa * 10 + d;
+  }
+  if (bad) return parse_float(s, out);
+  constexpr double kScale = D == 1 ? 1e1 : D == 2 ? 1e2 : D == 3 ? 1e3 : 1e4;
+  double v = static_cast<double>(mantissa) / kScale;
+  out = static_cast<float>(negative ? -v : v);
+  return true;
+}
+
+// A right-justified decimal integer field (PDB serial, resSeq): blanks, optional '-',
+// digits, blanks. Returns false for anything else (hybrid-36, '+'), which the caller then
+// decodes the general way; an all-blank field is false too.
+inline bool parse_fixed_int(std::string_view s, int& out) {
+  const char* p = s.data();
+  size_t i = 0, n = s.size();
+  while (i < n && p[i] == ' ') ++i;
+  while (n > i && p[n - 1] == ' ') --n;
+  bool negative = i < n && p[i] == '-';
+  i += negative;
+  if (i == n || n - i > 9) return false;
+  uint32_t v = 0, bad = 0;
+  for (; i < n; ++i) {
+    uint32_t d = static_cast<unsigned char>(p[i]) - uint32_t{'0'};
+    bad |= d > 9;
+    v = v * 10 + d;
+  }
+  if (bad) return false;
+  out = negative ? -static_cast<int>(v) : static_cast<int>(v);
+  return true;
+}
 
 // Accepts 1..N characters; longer names are an error so that nothing is cut silently.
 template <size_t N>
@@ -59,9 +122,11 @@ class Builder {
   // A TER record: the next atom starts a new chain entry even with the same chain name.
   void chain_break() { force_new_chain_ = true; }
 
-  // Adds an atom; the atom's residue field is set here.
+  // Adds an atom; the atom's residue field is set here. chain_key (mmCIF label_asym_id)
+  // starts a new chain entry when it changes; segid (PDB columns 73-76, up to 4 characters,
+  // longer is cut) is part of the residue's identity.
   void add_atom(const Atom& atom, std::string_view chain, std::string_view resname, int seqnum,
-                char icode, std::string_view segment = {});
+                char icode, std::string_view chain_key = {}, std::string_view segid = {});
 
   // Finishes: altloc selection, hierarchy ranges, remaps kept records and pending bonds.
   void finish(const std::vector<PendingBond>& pending = {});
@@ -76,7 +141,7 @@ class Builder {
   bool have_model_ = false;
   bool force_new_chain_ = true;
   int models_seen_ = 0;
-  std::string last_segment_;
+  std::string last_chain_key_;
 };
 
 // Maps (line offset) to line and column for messages: only computed on error.

@@ -214,6 +214,7 @@ std::string write_cml(const Molecule& mol, const CmlOptions& options) {
       attr_int(out, "sx:resSeq", r.seqnum);
       if (r.icode) attr(out, "sx:iCode", std::string_view(&r.icode, 1));
       attr(out, "sx:chain", c.name);
+      if (r.segment[0]) attr(out, "sx:segId", r.segment_id());
       attr_float(out, "sx:b", a.b_iso, 2);
       if (a.is_het()) out += " sx:het=\"1\"";
       if (a.flags & kNameColumn13) out += " sx:col13=\"1\"";
@@ -486,7 +487,7 @@ class CmlReader {
     // Ours: the PDB fields.
     const char* serial = attribute(e, "serial");
     int model = molecule_number_;
-    std::string_view chain, resname;
+    std::string_view chain, resname, segid;
     int seq = 0;
     char icode = '\0';
     if (serial) {
@@ -501,6 +502,11 @@ class CmlReader {
       if (attribute(e, "col13")) a.flags |= kNameColumn13;
       if (const char* r = attribute(e, "resName")) resname = r;
       if (const char* c = attribute(e, "chain")) chain = c;
+      if (const char* sg = attribute(e, "segId")) {
+        segid = sg;
+        if (segid.size() > sizeof(Residue::segment))
+          fail(e, "sx:segId", "expected an sx:segId of at most 4 characters (PDB columns 73-76)");
+      }
       if (const char* s = attribute(e, "resSeq"))
         if (!detail::parse_int(s, seq)) fail(e, "sx:resSeq", "expected an integer sx:resSeq");
       if (const char* ic = attribute(e, "iCode")) icode = ic[0];
@@ -519,7 +525,7 @@ class CmlReader {
     a.serial = static_cast<int32_t>(serials_.size() - 1);  // the ordinal until finish()
     ids_.emplace(std::string(id), a.serial);
     ++ordinal_in_molecule_;
-    if (builder_.wanted()) builder_.add_atom(a, chain, resname, seq, icode);
+    if (builder_.wanted()) builder_.add_atom(a, chain, resname, seq, icode, {}, segid);
   }
 
   void atom_array(const XMLElement* arr) {

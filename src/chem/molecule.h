@@ -12,9 +12,9 @@
 // entries named "A" (gemmi does the same).
 //
 // Memory. No per-atom heap or string allocation: names are fixed char arrays, NUL
-// terminated. sizeof(Atom) == 44, sizeof(Residue) == 32, sizeof(Bond) == 12. A protein has
+// terminated. sizeof(Atom) == 40, sizeof(Residue) == 32, sizeof(Bond) == 12. A protein has
 // about 8 atoms per residue and 1.05 bonds per atom, so model plus bonds costs about
-// 44 + 32/8 + 12*1.05 = 61 bytes per atom (bench_chem reports the measured figure).
+// 40 + 32/8 + 12*1.05 = 57 bytes per atom (bench_chem reports the measured figure).
 //
 // Bytes in, molecule out: nothing here touches files. gzip is inflated before (base/io.h in
 // native code, the browser on the page). Every reader throws sx3d::ParseError with
@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,11 +33,12 @@
 namespace sx3d::chem {
 
 // Copies s into a fixed array, NUL terminated; throws nothing, the readers check lengths.
+// The padding is one fixed-size store; names compare as whole arrays (builder.cpp).
 template <size_t N>
 void set_name(char (&dst)[N], std::string_view s) {
   size_t n = s.size() < N - 1 ? s.size() : N - 1;
+  std::memset(dst, 0, N);
   for (size_t i = 0; i < n; ++i) dst[i] = s[i];
-  for (size_t i = n; i < N; ++i) dst[i] = '\0';
 }
 
 enum AtomFlags : uint8_t {
@@ -67,9 +69,17 @@ struct Residue {
   uint16_t unused = 0;
   uint32_t chain = 0;                     // index into Molecule::chains
   uint32_t atom_begin = 0, atom_end = 0;  // range in Molecule::atoms
-  uint32_t reserved = 0;
+  // PDB segID (columns 73-76), trimmed, NUL-padded, not NUL-terminated when 4 long: use
+  // segment_id(). Part of the residue's identity, as in gemmi (a new segID starts a new
+  // residue). Empty for mmCIF, which has no such item.
+  char segment[4] = {};
 
   uint32_t atom_count() const { return atom_end - atom_begin; }
+  std::string_view segment_id() const {
+    size_t n = 0;
+    while (n < sizeof segment && segment[n]) ++n;
+    return std::string_view(segment, n);
+  }
 };
 
 enum class ResidueKind : uint8_t {

@@ -56,8 +56,11 @@ bool decode_hybrid36(std::string_view field, int width, int& out) {
 bool is_letter(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
 }
-bool is_digit(char c) {
-  return c >= '0' && c <= '9';
+using detail::is_digit;
+
+// A serial or resSeq field: plain decimal fast, hybrid-36 and the rest the general way.
+inline bool decode_serial(std::string_view field, int width, int& out) {
+  return detail::parse_fixed_int(field, out) || decode_hybrid36(field, width, out);
 }
 
 // The element when columns 77-78 are blank, from the 4-column name field as the format
@@ -112,9 +115,10 @@ class PdbReader {
     throw ParseError(SourceLocation{name_, line_no_, column}, message);
   }
 
-  static bool is_record(std::string_view line, const char* tag) {
-    size_t n = std::strlen(tag);
-    if (line.size() < n || line.compare(0, n, tag) != 0) return false;
+  template <size_t M>
+  static bool is_record(std::string_view line, const char (&tag)[M]) {
+    constexpr size_t n = M - 1;
+    if (line.size() < n || std::memcmp(line.data(), tag, n) != 0) return false;
     for (size_t i = n; i < 6 && i < line.size(); ++i)
       if (line[i] != ' ') return false;
     return true;
@@ -160,11 +164,24 @@ class PdbReader {
     return line.substr(begin, end - begin);
   }
 
+  // W, D: the field's printf format (%W.Df), for the exact fast path (builder.h).
+  template <size_t W = 0, size_t D = 0>
   float number(std::string_view line, size_t begin, size_t end, const char* what, bool required,
                float fallback) {
     std::string_view f = field(line, begin, end);
     float v;
-    if (detail::parse_float(f, v)) return v;
+    if constexpr (W > 0) {
+      if (detail::parse_fixed<W, D>(f, v)) [[likely]]
+        return v;
+    } else {
+      if (detail::parse_float(f, v)) return v;
+    }
+    return not_a_number(f, begin, end, what, required, fallback);
+  }
+
+  // Blank optional fields and errors: out of line, so that number() stays small.
+  [[gnu::noinline]] float not_a_number(std::string_view f, size_t begin, size_t end,
+                                       const char* what, bool required, float fallback) {
     if (trim(f).empty() && !required) return fallback;
     fail(static_cast<int>(begin) + 1,
          std::string("expected a number for ") + what + " in columns " + std::to_string(begin + 1) +
@@ -199,7 +216,7 @@ class PdbReader {
     Atom a;
     int serial = 0;
     std::string_view serial_field = field(line, 6, 11 + k);
-    if (!trim(serial_field).empty() && !decode_hybrid36(serial_field, 5, serial))
+    if (!decode_serial(serial_field, 5, serial) && !trim(serial_field).empty())
       fail(7, "expected an atom serial number (decimal or hybrid-36) in columns 7-11, found '" +
                   std::string(trim(serial_field)) + "'");
     a.serial = serial;
@@ -213,18 +230,28 @@ class PdbReader {
     char chain = line.size() > 21 + k ? line[21 + k] : ' ';
     int seqnum = 0;
     std::string_view seq_field = field(line, 22 + k, 26 + k);
-    if (!trim(seq_field).empty() && !decode_hybrid36(seq_field, 4, seqnum))
+    if (!decode_serial(seq_field, 4, seqnum) && !trim(seq_field).empty())
       fail(static_cast<int>(23 + k),
            "expected a residue number (decimal or hybrid-36) in columns 23-26, found '" +
                std::string(trim(seq_field)) + "'");
     char icode = line.size() > 26 + k ? line[26 + k] : ' ';
-    a.x = number(line, 30 + k, 38 + k, "x", true, 0);
-    a.y = number(line, 38 + k, 46 + k, "y", true, 0);
-    a.z = number(line, 46 + k, 54 + k, "z", true, 0);
-    a.occupancy = number(line, 54 + k, 60 + k, "occupancy", false, 1.0f);
-    a.b_iso = number(line, 60 + k, 66 + k, "tempFactor", false, 0.0f);
+    a.x = number<8, 3>(line, 30 + k, 38 + k, "x", true, 0);
+    a.y = number<8, 3>(line, 38 + k, 46 + k, "y", true, 0);
+    a.z = number<8, 3>(line, 46 + k, 54 + k, "z", true, 0);
+    a.occupancy = number<6, 2>(line, 54 + k, 60 + k, "occupancy", false, 1.0f);
+    a.b_iso = number<6, 2>(line, 60 + k, 66 + k, "tempFactor", false, 0.0f);
+    std::string_view segid = trim(field(line, 72 + k, 76 + k));
     std::string_view element = trim(field(line, 76 + k, 78 + k));
-    a.element = element.empty() ? kUnknownElement : element_from_symbol(element);
+    if (element.empty()) {
+      a.element = kUnknownElement;
+    } else if (element == std::string_view(last_symbol_, last_symbol_size_)) {
+      a.element = last_element_;  // runs of one element: skip the table lookup
+    } else {
+      a.element = element_from_symbol(element);
+      last_symbol_size_ = element.size();
+      std::memcpy(last_symbol_, element.data(), element.size());
+      last_element_ = a.element;
+    }
     if (a.element == kUnknownElement) a.element = element_from_name(name4, hetatm);
     std::string_view charge = trim(field(line, 78 + k, 80 + k));
     if (!charge.empty()) {
@@ -251,7 +278,7 @@ class PdbReader {
     }
     if (hetatm) a.flags |= kHetatm;
     builder_.add_atom(a, std::string_view(&chain, chain == ' ' ? 0 : 1), resname, seqnum,
-                      icode == ' ' ? '\0' : icode);
+                      icode == ' ' ? '\0' : icode, {}, segid);
   }
 
   void conect(std::string_view line) {
@@ -326,6 +353,9 @@ class PdbReader {
   std::vector<detail::PendingBond> pending_;
   int line_no_ = 0;
   bool in_model_ = false;
+  char last_symbol_[2] = {};  // columns 77-78 of the previous atom, trimmed
+  size_t last_symbol_size_ = 0;
+  ElementId last_element_ = kUnknownElement;
 };
 
 }  // namespace

@@ -33,6 +33,7 @@ void expect_same(const Molecule& a, const Molecule& b) {
     ASSERT_STREQ(a.residues[i].name, b.residues[i].name);
     ASSERT_EQ(a.residues[i].seqnum, b.residues[i].seqnum);
     ASSERT_EQ(a.residues[i].icode, b.residues[i].icode);
+    ASSERT_EQ(a.residues[i].segment_id(), b.residues[i].segment_id());
     ASSERT_EQ(a.residues[i].chain, b.residues[i].chain);
     ASSERT_EQ(a.residues[i].atom_begin, b.residues[i].atom_begin);
     ASSERT_EQ(a.residues[i].atom_end, b.residues[i].atom_end);
