@@ -445,6 +445,14 @@ class Writer {
     for (const StructDef& s : glsl_state_structs()) {
       if (!structs_.count(s.name)) structs_[s.name] = &s;
     }
+    if (es_ && !vs_) {
+      // GLSL ES needs a location on every fragment output once there are several.
+      int outs = 0;
+      for (const Decl& d : m.decls)
+        for (const VarDecl& v : d.vars)
+          outs += d.kind == DeclKind::kVar && v.qual.storage == Storage::kOut;
+      many_frag_outputs_ = outs > 1;
+    }
     if (t_ == Target::kGlsl120 && !vs_) {
       // GLSL 1.20 has no declared fragment outputs: they are gl_FragColor / gl_FragData[n].
       for (const Decl& d : m.decls) {
@@ -656,8 +664,8 @@ class Writer {
     if (glsl_ && global) {
       if (st == Storage::kShared) st = vs_ ? Storage::kOut : Storage::kIn;
       bool varying = (st == Storage::kOut && vs_) || (st == Storage::kIn && !vs_);
-      if (es_ && q.location >= 0 && st == Storage::kOut && !vs_) {
-        s += "layout(location = " + std::to_string(q.location) + ") ";
+      if (es_ && (q.location >= 0 || many_frag_outputs_) && st == Storage::kOut && !vs_) {
+        s += "layout(location = " + std::to_string(std::max(q.location, 0)) + ") ";
       }
       if (varying && (q.flat || integer)) s += es_ ? "flat " : "";
       if (varying && q.centroid) s += "centroid ";
@@ -1483,7 +1491,7 @@ class Writer {
   Target t_;
   const EmitOptions& o_;
   std::vector<Diag>* diags_;
-  bool glsl_ = false, es_ = false, cg_ = false, vs_ = false;
+  bool glsl_ = false, es_ = false, cg_ = false, vs_ = false, many_frag_outputs_ = false;
   std::map<std::string, const StructDef*> structs_;
   std::map<std::string, std::string> helpers_;
   std::map<std::string, std::string> frag_outputs_;
