@@ -5,6 +5,7 @@
 
 #include "slc/front/lexer.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <unordered_map>
 
 #include "base/error.h"
 
@@ -137,6 +139,7 @@ std::vector<RawTok> tokenize(std::string_view s, int depth_line_offset = 0) {
                                             "<=",  ">=",  "==",  "!=", "&&", "||", "::", "->"};
       size_t len = 1;
       for (const char* p : kPuncts) {
+        if (p[0] != c) continue;  // most punctuation is one character: skip the compares
         size_t n = std::strlen(p);
         if (s.substr(i, n) == p) {
           len = n;
@@ -223,8 +226,9 @@ class Preprocessor {
         flush(i);
         size_t e = i + 1;
         while (!toks[e].line_start) ++e;
-        std::vector<RawTok> line(toks.begin() + static_cast<long>(i) + 1,
-                                 toks.begin() + static_cast<long>(e));
+        // The directive's tokens are not read again: move them rather than copy.
+        std::vector<RawTok> line(std::make_move_iterator(toks.begin() + static_cast<long>(i) + 1),
+                                 std::make_move_iterator(toks.begin() + static_cast<long>(e)));
         if (active() && !toks[i].tok.comment.empty()) pending_comment_ += toks[i].tok.comment;
         directive(toks[i].tok.loc, line, depth);
         i = e;
@@ -305,7 +309,7 @@ class Preprocessor {
               continue;
             }
           }
-          args.back().push_back(work[k]);
+          args.back().push_back(std::move(work[k]));  // erased from work just below
         }
         if (k >= work.size()) fail(t.tok.loc, "unterminated call of macro '" + name + "'");
         work.erase(work.begin(), work.begin() + static_cast<long>(k) + 1);
@@ -341,10 +345,11 @@ class Preprocessor {
         bool pasted = (k + 1 < m.body.size() && m.body[k + 1].tok.text == "##") || paste_after;
         size_t before = result.size();
         if (p >= 0) {
-          std::vector<RawTok> arg = args[static_cast<size_t>(p)];
+          const std::vector<RawTok>& param_arg = args[static_cast<size_t>(p)];
           if (pasted) {
-            for (auto& a : arg) result.push_back(a);
+            result.insert(result.end(), param_arg.begin(), param_arg.end());
           } else {
+            std::vector<RawTok> arg = param_arg;  // expand consumes its input
             expand(
                 arg, 0, arg.size(), [&](RawTok&& x) { result.push_back(std::move(x)); }, depth + 1);
           }
@@ -361,9 +366,16 @@ class Preprocessor {
       }
       for (auto& r : result) {
         r.tok.loc = t.tok.loc;
-        auto h = std::make_shared<std::set<std::string>>(*hide);
-        if (r.hide) h->insert(r.hide->begin(), r.hide->end());
-        r.hide = h;
+        // Share one hide set among the results unless a token brings names of its own:
+        // a fresh set per token was most of the preprocessor's allocations.
+        if (r.hide && r.hide != hide &&
+            !std::includes(hide->begin(), hide->end(), r.hide->begin(), r.hide->end())) {
+          auto h = std::make_shared<std::set<std::string>>(*hide);
+          h->insert(r.hide->begin(), r.hide->end());
+          r.hide = std::move(h);
+        } else {
+          r.hide = hide;
+        }
         r.line_start = false;
       }
       if (!result.empty()) {
@@ -629,7 +641,7 @@ class Preprocessor {
   }
 
   const PreprocessOptions& options_;
-  std::map<std::string, Macro> macros_;
+  std::unordered_map<std::string, Macro> macros_;  // looked up for every identifier
   std::vector<Cond> conds_;
   Preprocessed out_;
   std::string pending_comment_;
