@@ -286,7 +286,7 @@ export function table(rows) {
   const lines = [head];
   for (const r of rows) {
     const style = r.styleUsed ? `${r.style} (${r.styleUsed})` : r.style;
-    lines.push([SIZES[r.size]?.label ?? r.size, style, r.viewer, String(r.viewerAtoms ?? r.atoms),
+    lines.push([SIZES[r.size]?.label ?? r.size, style, r.viewer, String(r.atoms),
                 r.status === 'ok' ? fmt(r.firstFrameMs) : r.status,
                 fmt(r.loadRatio, 2), `${r.fpsCapped ? '*' : ''}${fmtFps(r.fps)}`, fmt(r.fpsRatio, 2),
                 ...(r.atoms >= 10000 ? [fmt(r.memory?.heapPerAtom), fmt(r.memory?.rssPerAtom)] : ['-', '-']),
