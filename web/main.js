@@ -57,6 +57,15 @@ function showAtom(atom) {
   $('info-fields').hidden = !atom;
   if (!atom) return;
   const set = (field, text) => { document.querySelector(`[data-field="${field}"]`).textContent = text; };
+  if (atom.kind === 'shape') {  // an X3D scene: the shape instance that was hit
+    set('element', atom.elementClass || '–');
+    set('name', atom.def || '–');
+    set('residue', atom.prototype || '–');
+    set('chain', '–');
+    set('serial', atom.line ? `line ${atom.line}` : '–');
+    set('coords', `${atom.x.toFixed(3)} ${atom.y.toFixed(3)} ${atom.z.toFixed(3)}`);
+    return;
+  }
   set('element', `${atom.element} (${atom.elementName})`);
   set('name', atom.name);
   set('residue', `${atom.residue} ${atom.seq}${atom.icode}`);

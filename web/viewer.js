@@ -47,15 +47,20 @@ export class Viewer extends EventTarget {
   // options.selector: a canvas selector the core uses (given the canvas an id when missing).
   static async create(canvas, options = {}) {
     const core = await loadCore();
+    if (options.view && !options.view.id) options.view.id = `shaderx3d-view-${++viewerCount}`;
     if (!canvas.id) canvas.id = `shaderx3d-canvas-${++viewerCount}`;
     const v = new Viewer(core, canvas, options);
     return v;
   }
 
-  constructor(core, canvas, { interactive = true, autoResize = true } = {}) {
+  // view: a 2D canvas to show the frames in, when `canvas` is a WebGL canvas shared by several
+  // viewers (the embeddable element: one WebGL context for all elements of a page).
+  constructor(core, canvas, { interactive = true, autoResize = true, view = null } = {}) {
     super();
     this.core = core;
-    this.canvas = canvas;
+    this.glCanvas = canvas;
+    this.canvas = view || canvas;
+    this._view2d = view ? view.getContext('2d') : null;
     this.version = core.version();
     this.native = new core.Viewer(`#${canvas.id}`);
     if (!this.native.ok()) throw new Error(this.native.error());
@@ -94,11 +99,22 @@ export class Viewer extends EventTarget {
       this.canvas.width = w;
       this.canvas.height = h;
     }
+    this._fitShared();
     this.native.resize(this.canvas.width, this.canvas.height);
     this.invalidate();
   }
 
   invalidate() { this._dirty = true; }
+
+  // A shared WebGL canvas must be at least as large as every view drawn through it.
+  _fitShared() {
+    if (!this._view2d) return;
+    const g = this.glCanvas;
+    if (g.width < this.canvas.width || g.height < this.canvas.height) {
+      g.width = Math.max(g.width, this.canvas.width);
+      g.height = Math.max(g.height, this.canvas.height);
+    }
+  }
 
   _loop() {
     if (this._destroyed) return;
@@ -110,7 +126,17 @@ export class Viewer extends EventTarget {
   // Draws a frame now (the render loop calls this when something changed).
   renderNow() {
     this._dirty = false;
+    if (this._view2d) {
+      this._fitShared();
+      this.native.resize(this.canvas.width, this.canvas.height);
+    }
     this.native.draw();
+    if (this._view2d) {
+      // The frame is the bottom-left corner of the shared drawing buffer.
+      const { width: w, height: h } = this.canvas;
+      this._view2d.clearRect(0, 0, w, h);
+      this._view2d.drawImage(this.glCanvas, 0, this.glCanvas.height - h, w, h, 0, 0, w, h);
+    }
     this.dispatchEvent(new CustomEvent('frame'));
   }
 
@@ -240,8 +266,7 @@ export class Viewer extends EventTarget {
   // 'pick' (detail: the atom or null).
   pick(x, y) {
     const s = this._scale();
-    const index = this.native.pick(x * s, y * s);
-    const atom = index >= 0 ? this.native.atomInfo(index) : null;
+    const atom = this.native.pickInfo(x * s, y * s);
     this._lastPick = atom;
     this.invalidate();
     this.dispatchEvent(new CustomEvent('pick', { detail: atom }));

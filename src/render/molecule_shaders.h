@@ -35,27 +35,69 @@ namespace sx3d::render::shaders {
   "}\n"
 
 // The quad bounding an eye-space box [lo, hi] on screen, and the depth of its front.
-#define SX3D_BOUNDING_QUAD                                                         \
-  "uniform mat4 x3d_ModelViewMatrix;\n"                                            \
-  "uniform mat4 x3d_ProjectionMatrix;\n"                                           \
-  "out vec2 vNdc;\n"                                                               \
-  "void boundingQuad(vec3 lo, vec3 hi) {\n"                                        \
-  "  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));\n" \
-  "  float P00 = x3d_ProjectionMatrix[0][0], P11 = x3d_ProjectionMatrix[1][1];\n"  \
-  "  float P22 = x3d_ProjectionMatrix[2][2], P32 = x3d_ProjectionMatrix[3][2];\n"  \
-  "  float nearZ = P32 / (P22 - 1.0);\n"                                           \
-  "  float wn = max(-hi.z, nearZ), wf = max(-lo.z, nearZ);\n"                      \
-  "  vec2 a = lo.xy / wn, b = lo.xy / wf, c = hi.xy / wn, d = hi.xy / wf;\n"       \
-  "  vec2 mn = min(min(a, b), min(c, d)) * vec2(P00, P11);\n"                      \
-  "  vec2 mx = max(max(a, b), max(c, d)) * vec2(P00, P11);\n"                      \
-  "  if (-hi.z <= nearZ) { mn = vec2(-1.0); mx = vec2(1.0); }\n"                   \
-  "  mn = max(mn, vec2(-1.0)); mx = min(mx, vec2(1.0));\n"                         \
-  "  vec2 p = mix(mn, mx, corner);\n"                                              \
-  "  vNdc = p;\n"                                                                  \
-  "  float z = (P22 * -wn + P32) / wn;\n"                                          \
-  "  gl_Position = vec4(p, clamp(z, -1.0, 1.0), 1.0);\n"                           \
-  "}\n"                                                                            \
-  "void cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); vNdc = vec2(0.0); }\n"
+#define SX3D_BOUNDING_QUAD                                                                         \
+  "uniform mat4 x3d_ModelViewMatrix;\n"                                                            \
+  "uniform mat4 x3d_ProjectionMatrix;\n"                                                           \
+  "out vec2 vNdc;\n"                                                                               \
+  "void boundingQuad(vec3 lo, vec3 hi) {\n"                                                        \
+  "  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));\n"                 \
+  "  float P00 = x3d_ProjectionMatrix[0][0], P11 = x3d_ProjectionMatrix[1][1];\n"                  \
+  "  float P22 = x3d_ProjectionMatrix[2][2], P32 = x3d_ProjectionMatrix[3][2];\n"                  \
+  "  float nearZ = P32 / (P22 - 1.0);\n"                                                           \
+  "  float wn = max(-hi.z, nearZ), wf = max(-lo.z, nearZ);\n"                                      \
+  "  vec2 a = lo.xy / wn, b = lo.xy / wf, c = hi.xy / wn, d = hi.xy / wf;\n"                       \
+  "  vec2 mn = min(min(a, b), min(c, d)) * vec2(P00, P11);\n"                                      \
+  "  vec2 mx = max(max(a, b), max(c, d)) * vec2(P00, P11);\n"                                      \
+  "  if (-hi.z <= nearZ) { mn = vec2(-1.0); mx = vec2(1.0); }\n"                                   \
+  "  mn = max(mn, vec2(-1.0)); mx = min(mx, vec2(1.0));\n"                                         \
+  "  vec2 p = mix(mn, mx, corner);\n"                                                              \
+  "  vNdc = p;\n"                                                                                  \
+  "  float z = (P22 * -wn + P32) / wn;\n"                                                          \
+  "  gl_Position = vec4(p, clamp(z, -1.0, 1.0), 1.0);\n"                                           \
+  "}\n"                                                                                            \
+  "void cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); vNdc = vec2(0.0); }\n" /* A cylinder a-b  \
+                                                                                   of radius r:    \
+                                                                                   the rectangle   \
+                                                                                   along the       \
+                                                                                   projected axis  \
+                                                                                   that holds both \
+                                                                                   end discs. A    \
+                                                                                   sphere at depth \
+                                                                                   w projects      \
+                                                                                   within r * P11  \
+                                                                                   * (1 + |xy| /   \
+                                                                                   w) / (w - r) of \
+                                                                                   its projected   \
+                                                                                   centre          \
+                                                                                   (isotropic      \
+                                                                                   units: ndc.x *  \
+                                                                                   aspect, ndc.y). \
+                                                                                 */                \
+  "bool orientedQuad(vec3 a, vec3 b, float r) {\n"                                                 \
+  "  float P00 = x3d_ProjectionMatrix[0][0], P11 = x3d_ProjectionMatrix[1][1];\n"                  \
+  "  float P22 = x3d_ProjectionMatrix[2][2], P32 = x3d_ProjectionMatrix[3][2];\n"                  \
+  "  float nearZ = P32 / (P22 - 1.0);\n"                                                           \
+  "  float wa = -a.z, wb = -b.z;\n"                                                                \
+  "  if (wa - r <= nearZ || wb - r <= nearZ) return false;\n"                                      \
+  "  float aspect = P11 / P00;\n"                                                                  \
+  "  vec2 pa = a.xy / wa * P11, pb = b.xy / wb * P11;\n"                                           \
+  "  float ra = r * P11 * (1.0 + length(a.xy) / wa) / (wa - r);\n"                                 \
+  "  float rb = r * P11 * (1.0 + length(b.xy) / wb) / (wb - r);\n"                                 \
+  "  float rm = max(ra, rb);\n"                                                                    \
+  "  vec2 axis = pb - pa;\n"                                                                       \
+  "  float len = length(axis);\n"                                                                  \
+  "  vec2 D = len > 1e-6 ? axis / len : vec2(1.0, 0.0);\n"                                         \
+  "  vec2 N = vec2(-D.y, D.x);\n"                                                                  \
+  "  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));\n"                 \
+  "  vec2 along = corner.x < 0.5 ? pa - D * rm : pb + D * rm;\n"                                   \
+  "  vec2 q = along + N * rm * (corner.y * 2.0 - 1.0);\n"                                          \
+  "  vec2 p = vec2(q.x / aspect, q.y);\n"                                                          \
+  "  vNdc = p;\n"                                                                                  \
+  "  float wn = min(wa, wb) - r;\n"                                                                \
+  "  float z = (P22 * -wn + P32) / wn;\n"                                                          \
+  "  gl_Position = vec4(p, clamp(z, -1.0, 1.0), 1.0);\n"                                           \
+  "  return true;\n"                                                                               \
+  "}\n"
 
 #define SX3D_FRAGMENT_COMMON                                               \
   "uniform mat4 x3d_ProjectionMatrix;\n"                                   \
@@ -150,7 +192,7 @@ inline constexpr const char* kCylinderVertex =
     "  float depth = max(min(-a.z, -b.z), 1e-6);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / depth * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
-    "  boundingQuad(min(a, b) - vec3(r), max(a, b) + vec3(r));\n"
+    "  if (!orientedQuad(a, b, r)) boundingQuad(min(a, b) - vec3(r), max(a, b) + vec3(r));\n"
     "}\n";
 
 inline constexpr const char* kCylinderFragment =

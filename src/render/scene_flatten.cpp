@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "render/element_shading.h"
 #include "x3d/scene_util.h"
 
 namespace sx3d::render {
@@ -531,7 +532,17 @@ std::string part_source(const Scene& s, const Node& part, std::string& message) 
 struct Context {
   glm::mat4 matrix{1.0f};
   int32_t lod = -1, lod_level = 0, billboard = -1;
+  int32_t element_class = -1;
+  NodeId source = x3d::kNoNode;  // outermost ProtoInstance
 };
+
+int32_t class_of_proto(const std::string& name) {
+  static const char* names[] = {"Carbon",     "Nitrogen", "Oxygen", "Hydrogen",
+                                "Phosphorus", "Sulphur",  "Other",  "Sulfur"};
+  for (int i = 0; i < 8; ++i)
+    if (name == names[i]) return i == 7 ? int32_t(chem::ElementClass::Sulphur) : i;
+  return -1;
+}
 
 struct Walker {
   Walker(Scene& s, FlatScene& o) : scene(s), out(o), hasher{s, {}} {}
@@ -541,13 +552,13 @@ struct Walker {
   std::unordered_map<uint64_t, int32_t> mesh_of_hash, appearance_of_hash;
   std::unordered_map<NodeId, int32_t> shader_of_node;
   struct KeyHash {
-    size_t operator()(const std::array<int32_t, 5>& k) const {
+    size_t operator()(const std::array<int32_t, 6>& k) const {
       uint64_t h = 1469598103934665603ull;
       for (int32_t v : k) h = (h ^ uint32_t(v)) * 1099511628211ull;
       return size_t(h);
     }
   };
-  std::unordered_map<std::array<int32_t, 5>, int32_t, KeyHash> batch_of_key;
+  std::unordered_map<std::array<int32_t, 6>, int32_t, KeyHash> batch_of_key;
   std::unordered_map<std::string, int> warned;
   bool have_bounds = false;
   int depth = 0;
@@ -641,7 +652,8 @@ struct Walker {
   }
 
   void add_instance(int32_t mesh, int32_t appearance, const Context& ctx, const glm::mat4& m) {
-    std::array<int32_t, 5> key{mesh, appearance, ctx.lod, ctx.lod_level, ctx.billboard};
+    std::array<int32_t, 6> key{mesh,          appearance,    ctx.lod,
+                               ctx.lod_level, ctx.billboard, ctx.element_class};
     auto [it, fresh] = batch_of_key.emplace(key, int32_t(out.batches.size()));
     if (fresh) {
       Batch b;
@@ -650,9 +662,11 @@ struct Walker {
       b.lod = ctx.lod;
       b.lod_level = ctx.lod_level;
       b.billboard = ctx.billboard;
+      b.element_class = ctx.element_class;
       out.batches.push_back(std::move(b));
     }
     out.batches[size_t(it->second)].matrices.push_back(m);
+    out.batches[size_t(it->second)].sources.push_back(ctx.source);
     // World bounds from the mesh box corners (billboards: their origin).
     const Mesh& mesh_ref = out.meshes[size_t(mesh)];
     glm::mat4 world = ctx.billboard >= 0 ? out.billboards[size_t(ctx.billboard)].matrix * m : m;
@@ -676,7 +690,9 @@ struct Walker {
     int32_t mesh = mesh_index(geometry);
     if (mesh < 0) return;
     int32_t app = appearance_index(appearance);
-    add_instance(mesh, app, ctx, ctx.matrix);
+    Context c = ctx;
+    if (c.source == x3d::kNoNode) c.source = id;
+    add_instance(mesh, app, c, ctx.matrix);
   }
 
   void instanced_shape(NodeId id, const Context& ctx) {
@@ -690,6 +706,8 @@ struct Walker {
     std::vector<float> t = floats(scene, n, "translations"), r = floats(scene, n, "rotations"),
                        s = floats(scene, n, "scales");
     size_t count = std::max({t.size() / 3, r.size() / 4, s.size() / 3});
+    Context ictx = ctx;
+    if (ictx.source == x3d::kNoNode) ictx.source = id;
     out.shapes += count;
     for (size_t i = 0; i < count; ++i) {
       glm::vec3 ti = t.size() >= 3 ? glm::vec3(t[std::min(i, t.size() / 3 - 1) * 3],
@@ -706,7 +724,7 @@ struct Walker {
         size_t k = std::min(i, s.size() / 3 - 1) * 3;
         si = glm::vec3(s[k], s[k + 1], s[k + 2]);
       }
-      add_instance(mesh, app, ctx,
+      add_instance(mesh, app, ictx,
                    ctx.matrix * transform_matrix(ti, ri, si, glm::vec4(0, 0, 1, 0), glm::vec3(0)));
     }
   }
@@ -732,7 +750,10 @@ struct Walker {
         warn(scene.node(id), "ProtoInstance of unknown prototype " + type + " not drawn");
         return;
       }
-      walk(roots[0], ctx);
+      Context c = ctx;
+      if (c.source == x3d::kNoNode) c.source = id;
+      if (c.element_class < 0) c.element_class = class_of_proto(type);
+      walk(roots[0], c);
       return;
     }
     const Node& n = scene.node(id);
@@ -958,6 +979,42 @@ std::string instance_vertex_shader(std::string_view source) {
   }
   if (!inserted) out = header + out;
   return out;
+}
+
+}  // namespace sx3d::render
+
+namespace sx3d::render {
+
+ScenePick pick_scene(const FlatScene& flat, glm::vec3 origin, glm::vec3 direction) {
+  ScenePick best;
+  float best_t = INFINITY;
+  for (size_t bi = 0; bi < flat.batches.size(); ++bi) {
+    const Batch& b = flat.batches[bi];
+    const Mesh& m = flat.meshes[size_t(b.mesh)];
+    if (m.primitive != Mesh::kTriangles || b.lod >= 0 || b.billboard >= 0) continue;
+    glm::vec3 c = (m.lo + m.hi) * 0.5f;
+    float r = glm::length(m.hi - m.lo) * 0.5f;
+    for (size_t i = 0; i < b.matrices.size(); ++i) {
+      const glm::mat4& M = b.matrices[i];
+      glm::vec3 wc = glm::vec3(M * glm::vec4(c, 1.0f));
+      float scale = std::max({glm::length(glm::vec3(M[0])), glm::length(glm::vec3(M[1])),
+                              glm::length(glm::vec3(M[2]))});
+      float wr = r * scale;
+      glm::vec3 oc = wc - origin;
+      float tb = glm::dot(oc, direction);
+      float disc = tb * tb - (glm::dot(oc, oc) - wr * wr);
+      if (disc < 0.0f) continue;
+      float t = tb - std::sqrt(disc);
+      if (t < 0.0f || t >= best_t) continue;
+      best_t = t;
+      best.batch = int32_t(bi);
+      best.instance = int32_t(i);
+      best.center = wc;
+      best.source = i < b.sources.size() ? b.sources[i] : x3d::kNoNode;
+      best.element_class = b.element_class;
+    }
+  }
+  return best;
 }
 
 }  // namespace sx3d::render

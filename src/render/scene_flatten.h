@@ -75,7 +75,12 @@ struct Batch {
   int32_t mesh = -1, appearance = -1;
   int32_t lod = -1, lod_level = 0;  // drawn only when lods[lod] picks lod_level
   int32_t billboard = -1;           // matrices are relative to the Billboard
-  std::vector<glm::mat4> matrices;  // one per instance
+  // The element class of the atom prototype (ProtoDeclare named Carbon ... Other, as the
+  // dissertation's and our converter's scenes name them) the shapes came from, or -1: the
+  // page's per-element sliders act on these batches.
+  int32_t element_class = -1;
+  std::vector<glm::mat4> matrices;   // one per instance
+  std::vector<x3d::NodeId> sources;  // per instance: the outermost ProtoInstance, or the Shape
 };
 
 struct LightDesc {
@@ -143,5 +148,19 @@ namespace sx3d::render {
 // (sx3d_InstanceMatrix) and a per-draw uniform (sx3d_ViewMatrix), so shapes sharing the
 // shader still draw with one call. GLSL ES 1.00 (attribute) and 3.00 (in) both work.
 std::string instance_vertex_shader(std::string_view source);
+
+}  // namespace sx3d::render
+
+namespace sx3d::render {
+
+// Picking in a general scene: the nearest drawn shape instance whose bounding sphere the ray
+// enters (atoms are spheres, so for atom scenes this is exact).
+struct ScenePick {
+  int32_t batch = -1, instance = -1;
+  int32_t element_class = -1;
+  x3d::NodeId source = x3d::kNoNode;
+  glm::vec3 center{0.0f};
+};
+ScenePick pick_scene(const FlatScene& flat, glm::vec3 origin, glm::vec3 direction);
 
 }  // namespace sx3d::render

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/element_shading.h"
 #include "render/scene_flatten.h"
 #include "x3d/scene.h"
 
@@ -27,7 +28,12 @@ class SceneRenderer {
   // with the Material fallback for shapes whose shader failed.
   void load(x3d::Scene& scene, std::vector<std::string>& messages);
   const FlatScene& flat() const { return flat_; }
-  int draw(const Camera& camera);
+  // overrides: the page's per-element parameters; touched[class] has bit k set when
+  // parameter k (shader_param_names() order) was changed for that class. They act on batches
+  // from atom prototypes: a Material takes baseColor as diffuseColor, transparency, and
+  // phongN / 128 as shininess; a ComposedShader gets the uniforms of the same names.
+  int draw(const Camera& camera, const ShadingTable* overrides = nullptr,
+           const uint8_t* touched = nullptr);
   size_t gpu_bytes() const;
 
  private:

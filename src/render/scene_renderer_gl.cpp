@@ -254,7 +254,8 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
   im.lod_visible.assign(flat_.lods.size(), 1);
 }
 
-int SceneRenderer::draw(const Camera& camera) {
+int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
+                        const uint8_t* touched) {
   Impl& im = *impl_;
   const FlatScene& f = flat_;
   glm::mat4 view = camera.view(), projection = camera.projection();
@@ -335,7 +336,17 @@ int SceneRenderer::draw(const Camera& camera) {
       glUniform3fv(p->light_dir, light_count, dir);
       glUniform3fv(p->light_att, light_count, att);
     }
-    const MaterialDesc& mat = a.material;
+    MaterialDesc mat = a.material;
+    uint8_t changed = 0;
+    const ElementShading* o = nullptr;
+    if (overrides && touched && b.element_class >= 0) {
+      changed = touched[b.element_class];
+      o = &overrides->classes[size_t(b.element_class)];
+      if (changed & 1)
+        mat.diffuse = glm::vec3(o->base_color[0], o->base_color[1], o->base_color[2]);
+      if (changed & 16) mat.shininess = std::clamp(o->phong_n / 128.0f, 0.0f, 1.0f);
+      if (changed & 32) mat.transparency = o->transparency;
+    }
     bool lit = mat.lit && m.mode == GL_TRIANGLES;
     if (p->diffuse >= 0) glUniform3fv(p->diffuse, 1, glm::value_ptr(mat.diffuse));
     if (p->emissive >= 0) {
@@ -406,6 +417,20 @@ int SceneRenderer::draw(const Camera& camera) {
         }
       }
     }
+    if (user && o && changed) {
+      const float* values[6] = {o->base_color, &o->ka,      &o->kd,
+                                &o->ks,        &o->phong_n, &o->transparency};
+      const char* names[6] = {"baseColor", "Ka", "Kd", "Ks", "phongN", "transparency"};
+      for (int k = 0; k < 6; ++k) {
+        if (!(changed & (1 << k))) continue;
+        int loc = glGetUniformLocation(p->id, names[k]);
+        if (loc < 0) continue;
+        if (k == 0)
+          glUniform3fv(loc, 1, values[k]);
+        else
+          glUniform1f(loc, *values[k]);
+      }
+    }
     if (m.solid && m.mode == GL_TRIANGLES) {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_BACK);
@@ -420,7 +445,12 @@ int SceneRenderer::draw(const Camera& camera) {
   glDepthMask(GL_TRUE);
   bool any_transparent = false;
   for (size_t i = 0; i < im.batches.size(); ++i) {
-    if (im.batches[i].transparent) {
+    const Batch& b = f.batches[i];
+    bool t = f.appearances[size_t(b.appearance)].material.transparency > 0.0f;
+    if (overrides && touched && b.element_class >= 0 && (touched[b.element_class] & 32))
+      t = overrides->classes[size_t(b.element_class)].transparency > 0.0f;
+    im.batches[i].transparent = t;
+    if (t) {
       any_transparent = true;
       continue;
     }

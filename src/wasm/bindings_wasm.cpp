@@ -36,6 +36,7 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("setHighlight", &Viewer::setHighlight)
       .function("highlight", &Viewer::highlight)
       .function("atomInfo", &Viewer::atomInfo)
+      .function("pickInfo", &Viewer::pickInfo)
       .function("atomScreenPosition", &Viewer::atomScreenPosition)
       .function("stats", &Viewer::stats)
       .function("camera", &Viewer::camera)

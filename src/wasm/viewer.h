@@ -63,6 +63,9 @@ class Viewer {
   void setHighlight(int atom) { highlight_ = atom; }
   int highlight() const { return highlight_; }
   emscripten::val atomInfo(int atom) const;
+  // pick() and then what was hit: atomInfo() for a molecule; for an X3D scene the shape
+  // instance ({kind: "shape", elementClass, prototype, def, x, y, z, line}); null for nothing.
+  emscripten::val pickInfo(float x, float y);
   // Pixel position (x, y, depth) of an atom's centre: for tests that click on atoms.
   emscripten::val atomScreenPosition(int atom) const;
 
@@ -95,10 +98,11 @@ class Viewer {
   render::Camera camera_;
   render::Style style_ = render::Style::kBallAndStick;
   render::ShadingTable shading_ = render::ShadingTable::defaults();
+  uint8_t touched_[chem::kElementClassCount] = {};  // parameters set by the page, per class
   int highlight_ = -1;
   float background_[3] = {0.08f, 0.09f, 0.12f};
   uint64_t frames_ = 0;
-  double parse_ms_ = 0, build_ms_ = 0, upload_ms_ = 0;
+  double parse_ms_ = 0, build_ms_ = 0, upload_ms_ = 0, grid_ms_ = 0;
   size_t input_bytes_ = 0;
 };
 

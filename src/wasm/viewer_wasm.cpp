@@ -158,9 +158,11 @@ val Viewer::load(std::string name) {
       if (mol.atoms.empty()) throw ParseError({name, 0, 0}, "no atoms found");
       double t1 = now_ms();
       render::MoleculeGeometry geometry = render::build_geometry(mol);
+      grid_ms_ = now_ms();
       render::PickGrid grid;
       grid.build(geometry.atoms, std::max(2.0f * geometry.bounds.max_vdw * 1.15f, 2.0f));
       double t2 = now_ms();
+      grid_ms_ = t2 - grid_ms_;
       molecule_renderer_->upload(geometry);
       double t3 = now_ms();
       molecule_ = std::move(mol);
@@ -185,6 +187,7 @@ val Viewer::load(std::string name) {
       geometry_ = render::MoleculeGeometry();
       grid_ = render::PickGrid();
       molecule_renderer_->upload(geometry_);
+      std::fill(std::begin(touched_), std::end(touched_), uint8_t(0));
       kind_ = Kind::kScene;
       parse_ms_ = t1 - t0;
       build_ms_ = t2 - t1;
@@ -261,7 +264,11 @@ val Viewer::setShaderParam(std::string element_class, std::string name, val valu
     } else {
       v.push_back(value.as<float>());
     }
-    render::set_shader_param(shading_, render::parse_element_class(element_class), name, v);
+    chem::ElementClass c = render::parse_element_class(element_class);
+    render::set_shader_param(shading_, c, name, v);
+    const std::vector<std::string>& names = render::shader_param_names();
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) touched_[size_t(c)] |= uint8_t(1u << k);
     out.set("ok", true);
   } catch (const std::exception& e) {
     out.set("ok", false);
@@ -315,7 +322,7 @@ int Viewer::draw() {
         int(molecule_renderer_->draw(camera_, shading_, render::style_params(style_), highlight_)
                 .draw_calls);
   } else if (kind_ == Kind::kScene) {
-    calls = scene_renderer_->draw(camera_);
+    calls = scene_renderer_->draw(camera_, &shading_, touched_);
   }
   ++frames_;
   return calls;
@@ -359,6 +366,32 @@ val Viewer::atomInfo(int index) const {
   return out;
 }
 
+val Viewer::pickInfo(float x, float y) {
+  if (kind_ == Kind::kMolecule) return atomInfo(pick(x, y));
+  if (kind_ != Kind::kScene) return val::null();
+  render::Ray ray = camera_.ray(x, y);
+  render::ScenePick hit = render::pick_scene(scene_renderer_->flat(), ray.origin, ray.direction);
+  if (hit.batch < 0) return val::null();
+  val out = val::object();
+  out.set("kind", std::string("shape"));
+  out.set("index", hit.instance);
+  out.set("batch", hit.batch);
+  out.set("elementClass",
+          hit.element_class >= 0
+              ? std::string(chem::element_class_info(chem::ElementClass(hit.element_class)).name)
+              : std::string());
+  if (hit.source != x3d::kNoNode) {
+    const x3d::Node& n = scene_.node(hit.source);
+    out.set("prototype", n.kind == x3d::NodeKind::kProtoInstance ? n.type : std::string());
+    out.set("def", n.def);
+    out.set("line", n.line);
+  }
+  out.set("x", hit.center.x);
+  out.set("y", hit.center.y);
+  out.set("z", hit.center.z);
+  return out;
+}
+
 val Viewer::atomScreenPosition(int index) const {
   if (kind_ != Kind::kMolecule || index < 0 || size_t(index) >= geometry_.atoms.size())
     return val::null();
@@ -389,6 +422,7 @@ val Viewer::stats() const {
   out.set("parseMs", parse_ms_);
   out.set("buildMs", build_ms_);
   out.set("uploadMs", upload_ms_);
+  out.set("gridMs", grid_ms_);
   out.set("inputBytes", double(input_bytes_));
   size_t cpu = molecule_.atoms.capacity() * sizeof(chem::Atom) +
                molecule_.bonds.capacity() * sizeof(chem::Bond) +

@@ -1,0 +1,81 @@
+// Helpers for the page's browser tests: drop a file through a real drop event, wait for the
+// viewer, project world points with the camera state (an implementation independent of the
+// core's), and read pixels.
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { openPage, readCanvasPixels } from '../harness.js';
+
+export async function openViewer(context, url) {
+  const opened = await openPage(context, url);
+  await opened.page.waitForFunction(() => window.shaderx3d && (window.shaderx3d.ready === false ||
+    (window.viewer && window.viewer.stats().frames > 0 && document.body.dataset.loaded)), null, { timeout: 90000 });
+  return opened;
+}
+
+// Dispatches dragenter/dragover/drop with a DataTransfer holding the file on the drop zone,
+// as a person dropping it would; resolves with the viewer's 'load' or 'error' detail.
+export async function dropFile(page, file, name = path.basename(file)) {
+  const base64 = readFileSync(file).toString('base64');
+  return page.evaluate(async ({ base64, name }) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([bytes], name));
+    const zone = document.querySelector('[data-dropzone]') || document.body;
+    const done = new Promise((resolve) => {
+      const onLoad = (e) => { off(); resolve({ event: 'load', ...e.detail }); };
+      const onError = (e) => { off(); resolve({ event: 'error', ...e.detail }); };
+      const off = () => { window.viewer.removeEventListener('load', onLoad); window.viewer.removeEventListener('error', onError); };
+      window.viewer.addEventListener('load', onLoad);
+      window.viewer.addEventListener('error', onError);
+    });
+    for (const type of ['dragenter', 'dragover', 'drop'])
+      zone.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: transfer }));
+    const detail = await done;
+    await new Promise(requestAnimationFrame);
+    return detail;
+  }, { base64, name });
+}
+
+// World point -> CSS pixel on the canvas, from viewer.camera() (eye, orientation quaternion
+// [x, y, z, w], vertical field of view, drawing-buffer size).
+export function projector(camera, cssScale) {
+  const [qx, qy, qz, qw] = camera.orientation;
+  const [ex, ey, ez] = camera.eye;
+  const t = Math.tan(camera.fieldOfView / 2);
+  const aspect = camera.width / camera.height;
+  return ([x, y, z]) => {
+    // Rotate by the conjugate quaternion: world -> eye frame.
+    const vx = x - ex, vy = y - ey, vz = z - ez;
+    const cx = -qx, cy = -qy, cz = -qz;
+    const tx = 2 * (cy * vz - cz * vy), ty = 2 * (cz * vx - cx * vz), tz = 2 * (cx * vy - cy * vx);
+    const px = vx + qw * tx + (cy * tz - cz * ty);
+    const py = vy + qw * ty + (cz * tx - cx * tz);
+    const pz = vz + qw * tz + (cx * ty - cy * tx);
+    const ndcX = px / -pz / (t * aspect), ndcY = py / -pz / t;
+    return { x: (ndcX + 1) / 2 * camera.width / cssScale, y: (1 - ndcY) / 2 * camera.height / cssScale, depth: -pz };
+  };
+}
+
+export async function cameraProjector(page) {
+  const { camera, scale } = await page.evaluate(() => ({
+    camera: window.viewer.camera(),
+    scale: window.viewer.canvas.width / window.viewer.canvas.clientWidth,
+  }));
+  return projector(camera, scale);
+}
+
+export const pixels = (page, points) => readCanvasPixels(page, '#view', points.map((p) => [p.x, p.y]));
+
+export function colourDistance(a, b) {
+  return Math.abs(a[0] - b[0]) + Math.abs(a[1] - b[1]) + Math.abs(a[2] - b[2]);
+}
+
+// Asks for a redraw and waits until the render loop has drawn it (so pixels show every change
+// made before the call).
+export async function nextFrame(page) {
+  await page.evaluate(async () => {
+    const n = window.viewer.stats().frames;
+    window.viewer.invalidate();
+    while (window.viewer.stats().frames <= n) await new Promise(requestAnimationFrame);
+  });
+}
