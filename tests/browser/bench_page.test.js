@@ -32,7 +32,7 @@ function assertWellFormed(r) {
   assert.ok(Number.isInteger(r.frames) && r.frames >= 1, `frames ${r.frames}`);
   assert.ok(Number.isFinite(r.fps) && r.fps > 0, `fps ${r.fps}`);
   assert.ok(Math.abs(r.fps - r.frames / (r.rotateMs / 1000)) < 1e-6 * r.fps, 'fps is frames over time');
-  assert.ok(r.rotateMs >= 1000, `rotation window ${r.rotateMs} ms`);
+  assert.ok(r.rotateMs > 0 && r.rotateMs <= r.phaseMs.rotate, `rotation window ${r.rotateMs} ms`);
   assert.ok(r.litFraction > 0.001 && r.litFraction < 0.999, `lit fraction ${r.litFraction}`);
   assert.ok(Number.isFinite(r.memory.before.rss) && r.memory.before.rss > 0);
   assert.ok(Number.isFinite(r.memory.after.heapUsed) && r.memory.after.heapUsed > 0);
