@@ -12,3 +12,11 @@ list(FILTER chem_wasm_link_flags EXCLUDE REGEX
   "^-s(ENVIRONMENT|FILESYSTEM|MODULARIZE|EXPORT_ES6|EXPORT_NAME)=")
 target_link_options(bench_chem_wasm PRIVATE ${chem_wasm_link_flags}
   -sENVIRONMENT=node -sFILESYSTEM=1 -sNODERAWFS=1 -sMODULARIZE=0 -sEXPORT_ES6=0)
+
+# bench_chem_web: the same measurement in a browser, with the project's settings unchanged
+# (an ES6 module like the page's); chem_web.html and run_chromium.py drive it.
+add_executable(bench_chem_web "${CMAKE_CURRENT_SOURCE_DIR}/chem_web.cpp")
+set_target_properties(bench_chem_web PROPERTIES SUFFIX ".js")
+target_compile_options(bench_chem_web PRIVATE ${SHADERX3D_WARNINGS})
+target_link_libraries(bench_chem_web PRIVATE sx3d_chem sx3d_base)
+target_link_options(bench_chem_web PRIVATE ${SHADERX3D_WASM_LINK_FLAGS})
