@@ -7,6 +7,7 @@
 
 #include "render/scene_renderer.h"
 #include "render/scene_shaders.h"
+#include "slc/slc.h"
 
 namespace sx3d::render {
 namespace {
@@ -161,15 +162,29 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
     std::string lang = d.language;
     std::transform(lang.begin(), lang.end(), lang.begin(), ::toupper);
     std::string where = d.line > 0 ? "line " + std::to_string(d.line) + ": " : "";
-    if (!lang.empty() && lang != "GLSL") {
-      messages.push_back(where + "ComposedShader language " + d.language +
-                         " needs the SLC conversion, which this build does not have yet");
+    std::string vertex = d.vertex, fragment = d.fragment;
+    if (lang == "CG" || lang == "HLSL") {
+      // Cg and HLSL parts are converted to GLSL ES 3.00 by the SLC at load time.
+      slc::ProgramResult r = slc::convert_program(
+          d.vertex, d.fragment, lang == "CG" ? slc::Language::kCg : slc::Language::kHlsl,
+          slc::Language::kGlslEs300);
+      if (!r.ok) {
+        std::string e = !r.vertex.ok ? "vertex: " + r.vertex.first_error()
+                                     : "fragment: " + r.fragment.first_error();
+        messages.push_back(where + "ComposedShader (" + d.language + "): " + e);
+        im.user.push_back(p);
+        continue;
+      }
+      vertex = r.vertex.code;
+      fragment = r.fragment.code;
+    } else if (!lang.empty() && lang != "GLSL") {
+      messages.push_back(where + "ComposedShader language " + d.language + " is not supported");
       im.user.push_back(p);
       continue;
     }
     std::string error;
-    std::string vs = instance_vertex_shader(d.vertex);
-    p.id = link(vs.c_str(), d.fragment.c_str(), error);
+    std::string vs = instance_vertex_shader(vertex);
+    p.id = link(vs.c_str(), fragment.c_str(), error);
     if (!p.id) {
       messages.push_back(where + "ComposedShader: " + error);
     } else {

@@ -8,7 +8,7 @@ set_target_properties(shaderx3d_wasm PROPERTIES
   SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY "${SHADERX3D_SITE_DIR}")
 target_compile_options(shaderx3d_wasm PRIVATE ${SHADERX3D_WARNINGS})
-target_link_libraries(shaderx3d_wasm PRIVATE sx3d_render sx3d_x3d sx3d_chem sx3d_base)
+target_link_libraries(shaderx3d_wasm PRIVATE sx3d_render sx3d_x3d sx3d_slc sx3d_chem sx3d_base)
 target_link_options(shaderx3d_wasm PRIVATE ${SHADERX3D_WASM_LINK_FLAGS})
 
 # The page's own files (web/) are copied beside the module on every build.
