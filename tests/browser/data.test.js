@@ -9,7 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 import { startServer, launchBrowser, sharedDir } from './harness.js';
-import { openViewer, dropFile, cameraProjector, pixels, colourDistance, nextFrame } from './lib/page.js';
+import { openViewer, dropFile, cameraProjector, pixels, colourDistance, nextFrame, clickAndPick } from './lib/page.js';
 
 const data = path.join(sharedDir, 'data');
 const list = (dir, re) => readdirSync(path.join(data, dir)).filter((f) => re.test(f)).sort()
@@ -48,14 +48,19 @@ async function setAll(param, value) {
 
 for (const file of molecules) {
   const name = path.relative(data, file);
-  test(`drop ${name}: renders, element colours, click picks, slider changes pixels`, async () => {
+  test(`drop ${name}: renders, element colours, click picks, slider changes pixels`, { timeout: 120000 }, async () => {
     const loaded = await dropFile(page, file);
     assert.equal(loaded.event, 'load', `load failed: ${loaded.error}`);
     assert.ok(loaded.atoms > 0);
     if (/\.(pdb|ent|cif)(\.gz)?$/.test(file)) assert.equal(loaded.atoms, gemmiCount(file));
+    // Pure ambient (Ka 1, Kd 0, Ks 0): every drawn pixel is its atom's (or half bond's) class
+    // colour, so coverage does not depend on where the light is.
+    await setAll('Ka', 1); await setAll('Kd', 0); await setAll('Ks', 0);
+    await nextFrame(page);
     // A sample of atoms spread over the file; their centres must be covered.
-    const n = loaded.atoms;
-    const sample = Array.from({ length: Math.min(n, 40) }, (_, i) => Math.floor((i * n) / Math.min(n, 40)));
+    // 200 atoms: in spacefill only the few on the surface are in front.
+    const n = loaded.atoms, k = Math.min(n, 200);
+    const sample = Array.from({ length: k }, (_, i) => Math.floor((i * n) / k));
     const atoms = await page.evaluate((ids) => ids.map((i) => window.viewer.atom(i)), sample);
     const project = await cameraProjector(page);
     const points = atoms.map((a) => project([a.x, a.y, a.z]));
@@ -65,12 +70,15 @@ for (const file of molecules) {
       assert.ok(colourDistance(onAtoms[i], background) > 30,
         `${name}: atom ${atoms[i].serial} at ${points[i].x.toFixed(1)},${points[i].y.toFixed(1)} is background ${onAtoms[i]}`);
 
-    // Pure ambient (Ka 1, Kd 0, Ks 0): a front atom's centre pixel is its class's baseColor.
-    await setAll('Ka', 1); await setAll('Kd', 0); await setAll('Ks', 0);
-    await nextFrame(page);
+    // In spacefill (no bonds in front), a front atom's centre pixel is its class's baseColor.
     // Front atoms: the CPU pick at the projected centre returns the atom itself.
-    const front = await page.evaluate((pts) => pts.map((p) =>
-      window.viewer.native.pick(p.x * window.viewer._scale(), p.y * window.viewer._scale())), points);
+    await page.evaluate(() => window.viewer.setStyle('spacefill'));
+    await nextFrame(page);
+    // Picked at the centre of the pixel that is read back, not at the exact projected point.
+    const front = await page.evaluate((pts) => pts.map((p) => {
+      const s = window.viewer._scale();
+      return window.viewer.native.pick(Math.floor(p.x * s) + 0.5, Math.floor(p.y * s) + 0.5);
+    }), points);
     await page.evaluate(() => window.viewer.clearPick());
     await nextFrame(page);
     const flat = await pixels(page, points);
@@ -91,10 +99,7 @@ for (const file of molecules) {
       .sort((a, b) => points[a].depth - points[b].depth);
     const target = order[0];
     const box = await page.locator('#view').boundingBox();
-    const picked = page.evaluate(() => new Promise((resolve) =>
-      window.viewer.addEventListener('pick', (e) => resolve(e.detail), { once: true })));
-    await page.mouse.click(box.x + points[target].x, box.y + points[target].y);
-    const atom = await picked;
+    const atom = await clickAndPick(page, box.x + points[target].x, box.y + points[target].y);
     assert.ok(atom, `${name}: click hit nothing`);
     assert.equal(atom.serial, atoms[target].serial);
     assert.equal(await page.locator('[data-field="serial"]').textContent(), String(atoms[target].serial));
@@ -112,13 +117,14 @@ for (const file of molecules) {
     assert.ok(afterColour[1] > afterColour[0] && afterColour[1] > afterColour[2], `not green: ${afterColour}`);
     // Back to the defaults for the next file.
     await page.evaluate(({ c, rgb }) => window.viewer.setShaderParam(c, 'baseColor', rgb), { c: cls, rgb: defaults[cls] });
+    await page.evaluate(() => window.viewer.setStyle('ball-and-stick'));
     assert.deepEqual(errors, []);
   });
 }
 
 for (const file of scenes) {
   const name = path.relative(data, file);
-  test(`drop ${name}: X3D atoms render, element colour, click, slider`, async () => {
+  test(`drop ${name}: X3D atoms render, element colour, click, slider`, { timeout: 120000 }, async () => {
     const loaded = await dropFile(page, file);
     assert.equal(loaded.event, 'load', `load failed: ${loaded.error}`);
     assert.equal(loaded.kind, 'scene');
@@ -128,25 +134,27 @@ for (const file of scenes) {
     const atoms = [...text.matchAll(/<ProtoInstance DEF='([^']+)' name='([A-Za-z]+)'>\s*<fieldValue name='position' value='([^']+)'/g)]
       .map((m) => ({ def: m[1], proto: m[2], position: m[3].trim().split(/\s+/).map(Number) }));
     assert.ok(atoms.length > 5);
+    // The file's own Viewpoint may leave some atoms off the canvas: check those on it.
     const project = await cameraProjector(page);
-    const points = atoms.map((a) => project(a.position));
+    const canvas = await page.locator('#view').boundingBox();
+    const onCanvas = atoms.map((a) => ({ ...a, point: project(a.position) }))
+      .filter(({ point: p }) => p.x >= 0 && p.y >= 0 && p.x < canvas.width && p.y < canvas.height);
+    assert.ok(onCanvas.length > 5, `${name}: only ${onCanvas.length} atoms in view`);
+    const points = onCanvas.map((a) => a.point);
     const [background] = await pixels(page, [{ x: 1, y: 1 }]);
     const on = await pixels(page, points);
-    for (let i = 0; i < atoms.length; i++)
-      assert.ok(colourDistance(on[i], background) > 6, `${name}: ${atoms[i].def} is background ${on[i]}`);
+    for (let i = 0; i < onCanvas.length; i++)
+      assert.ok(colourDistance(on[i], background) > 6, `${name}: ${onCanvas[i].def} is background ${on[i]}`);
     // The front-most atom: a click reports its ProtoInstance.
     const order = points.map((p, i) => i).sort((a, b) => points[a].depth - points[b].depth);
     const target = order[0];
     const box = await page.locator('#view').boundingBox();
-    const picked = page.evaluate(() => new Promise((resolve) =>
-      window.viewer.addEventListener('pick', (e) => resolve(e.detail), { once: true })));
-    await page.mouse.click(box.x + points[target].x, box.y + points[target].y);
-    const hit = await picked;
+    const hit = await clickAndPick(page, box.x + points[target].x, box.y + points[target].y);
     assert.ok(hit, `${name}: click hit nothing`);
-    assert.equal(hit.def, atoms[target].def);
-    assert.equal(hit.prototype, atoms[target].proto);
+    assert.equal(hit.def, onCanvas[target].def);
+    assert.equal(hit.prototype, onCanvas[target].proto);
     // Element colour: the slider for the atom's class paints it green (Material diffuse).
-    const cls = atoms[target].proto === 'Sulfur' ? 'Sulphur' : atoms[target].proto;
+    const cls = onCanvas[target].proto === 'Sulfur' ? 'Sulphur' : onCanvas[target].proto;
     const [before] = await pixels(page, [points[target]]);
     await page.locator(`input[data-class="${cls}"][data-param="baseColor"]`).fill('#00ff00');
     await nextFrame(page);

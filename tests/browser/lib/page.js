@@ -79,3 +79,19 @@ export async function nextFrame(page) {
     while (window.viewer.stats().frames <= n) await new Promise(requestAnimationFrame);
   });
 }
+
+// A real mouse click at page point (x, y); resolves with the detail of the 'pick' event that
+// `target` (a CSS selector, or the page's viewer) fires for it. The listener is in place
+// before the click is sent: a listener added in the same round trip as the click can miss it.
+export async function clickAndPick(page, x, y, target = null) {
+  await page.evaluate((selector) => {
+    const source = selector ? document.querySelector(selector) : window.viewer;
+    window.__nextPick = new Promise((resolve) =>
+      source.addEventListener('pick', (e) => resolve(e.detail), { once: true }));
+  }, target);
+  await page.mouse.click(x, y);
+  const detail = await page.evaluate(() => Promise.race([window.__nextPick,
+    new Promise((resolve) => setTimeout(() => resolve('no pick event'), 10000))]));
+  if (detail === 'no pick event') throw new Error(`a click at ${x.toFixed(1)},${y.toFixed(1)} fired no 'pick' event`);
+  return detail;
+}
