@@ -283,7 +283,6 @@ export class Viewer extends EventTarget {
     return { x: p.x / s, y: p.y / s, depth: p.depth, radius: p.radius / s };
   }
   // Atom centres in wasm memory (x, y, z, radius, class bits per atom): a view, not a copy.
-  atomData() { return this.native.atomData(); }
 
   // 'x3d', 'x3dv', 'wrl' or 'cml': the scene or molecule as text.
   exportText(format) {

@@ -66,8 +66,7 @@ MoleculeGeometry build_geometry(const chem::Molecule& mol) {
   for (size_t i = 0; i < mol.atoms.size(); ++i) {
     const chem::Atom& a = mol.atoms[i];
     unsigned e = a.element < chem::kElementCount ? a.element : 0;
-    AtomInstance& out = g.atoms[i];
-    out = AtomInstance{a.x, a.y, a.z, vdw_of[e], class_of[e], {0, 0, 0}};
+    g.atoms[i] = AtomRecord{a.x, a.y, a.z, AtomRecord::pack(class_of[e], vdw_of[e])};
     glm::vec3 p(a.x, a.y, a.z);
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
@@ -77,23 +76,13 @@ MoleculeGeometry build_geometry(const chem::Molecule& mol) {
   g.bounds = Bounds{lo, hi, max_vdw, 0.0f};
   glm::vec3 c = g.bounds.center();
   float r2 = 0.0f;
-  for (const AtomInstance& a : g.atoms) {
+  for (const AtomRecord& a : g.atoms) {
     glm::vec3 d(a.x - c.x, a.y - c.y, a.z - c.z);
     r2 = std::max(r2, glm::dot(d, d));
   }
   g.bounds.center_radius = std::sqrt(r2);
   g.bonds.resize(mol.bonds.size());
-  for (size_t i = 0; i < mol.bonds.size(); ++i) {
-    const chem::Bond& b = mol.bonds[i];
-    const AtomInstance& p = g.atoms[b.a];
-    const AtomInstance& q = g.atoms[b.b];
-    g.bonds[i] = BondInstance{{p.x, p.y, p.z},
-                              {q.x, q.y, q.z},
-                              p.element_class,
-                              q.element_class,
-                              static_cast<uint8_t>(b.order),
-                              0};
-  }
+  for (size_t i = 0; i < mol.bonds.size(); ++i) g.bonds[i] = {mol.bonds[i].a, mol.bonds[i].b};
   return g;
 }
 

@@ -1,8 +1,11 @@
-// What the GPU draws for a molecule, built in one pass over atoms and bonds: one instance
-// record per atom (a ray-cast sphere impostor) and per bond (a ray-cast cylinder impostor,
-// or two line segments in wireframe). The records do not depend on the style: a style only
-// changes the radii, which the shaders compute from uniforms (atom radius = fixed +
-// scale * van der Waals radius), so switching style rebuilds nothing.
+// What the GPU draws for a molecule, built in one pass over atoms and bonds: one record per
+// atom (a ray-cast sphere impostor) and per bond (a ray-cast cylinder impostor, or two line
+// segments in wireframe). The records go to the GPU as they are, as the texels of two integer
+// textures that the vertex stage reads by gl_VertexID (molecule_renderer_gl.cpp says why not
+// instancing). They do not depend on the style: a style only changes the radii, which the
+// shaders compute from uniforms (atom radius = fixed + scale * van der Waals radius), so
+// switching style rebuilds nothing, and a bond names its atoms, so moving an atom moves its
+// bonds.
 #pragma once
 
 #include <cstdint>
@@ -15,24 +18,27 @@
 
 namespace sx3d::render {
 
-// 20 bytes: the vertex shader reads it as vec4 (centre, vdW radius) + uint class.
-struct AtomInstance {
+// 16 bytes, one RGBA32UI texel: the centre's float bits, then the element class (bits 0-7)
+// and the van der Waals radius in 1/4096 Angstrom (bits 8-31).
+struct AtomRecord {
   float x, y, z;
-  float vdw_radius;
-  uint8_t element_class;  // chem::ElementClass
-  uint8_t pad[3];
-};
-static_assert(sizeof(AtomInstance) == 20);
+  uint32_t class_and_radius;
 
-// 28 bytes: the two atom centres and their classes (each half takes its atom's colour).
-struct BondInstance {
-  float a[3];
-  float b[3];
-  uint8_t class_a, class_b;
-  uint8_t order;  // chem::BondOrder
-  uint8_t pad;
+  static constexpr float kRadiusUnit = 1.0f / 4096.0f;
+  static uint32_t pack(uint8_t element_class, float vdw_radius) {
+    return uint32_t(element_class) | uint32_t(vdw_radius / kRadiusUnit + 0.5f) << 8;
+  }
+  uint8_t element_class() const { return uint8_t(class_and_radius & 0xffu); }
+  float vdw_radius() const { return float(class_and_radius >> 8) * kRadiusUnit; }
 };
-static_assert(sizeof(BondInstance) == 28);
+static_assert(sizeof(AtomRecord) == 16);
+
+// 8 bytes, one RG32UI texel: the indices of the bond's two atoms (each half of the drawn bond
+// takes its atom's colour).
+struct BondRecord {
+  uint32_t a, b;
+};
+static_assert(sizeof(BondRecord) == 8);
 
 enum class Style : uint8_t { kBallAndStick, kSpacefill, kSticks, kWireframe };
 
@@ -63,8 +69,8 @@ struct Bounds {
 };
 
 struct MoleculeGeometry {
-  std::vector<AtomInstance> atoms;  // same order as Molecule::atoms
-  std::vector<BondInstance> bonds;  // same order as Molecule::bonds
+  std::vector<AtomRecord> atoms;  // same order as Molecule::atoms
+  std::vector<BondRecord> bonds;  // same order as Molecule::bonds
   Bounds bounds;
 };
 

@@ -1,6 +1,12 @@
 // Draws a MoleculeGeometry with WebGL2 / GLES 3 (molecule_renderer_gl.cpp, wasm tree only).
-// GPU buffers are filled once per molecule in upload(); draw() only sets uniforms and issues
-// one instanced draw per primitive kind and pass: nothing is allocated per frame.
+// The records go to two textures once per molecule in upload(); draw() only sets uniforms and
+// issues one draw per primitive kind and pass: nothing is allocated per frame.
+//
+// Why textures and gl_VertexID rather than instanced draws: SwiftShader, the WebGL of
+// machines without a GPU (and of headless browsers), runs an instanced draw as one draw per
+// instance; measured in Chromium here, a million instanced quads took 18x longer than the
+// same million as plain triangles. Pulling records by vertex index is as fast as instancing
+// on real GPUs and keeps the GPU copy at the records' own 16 bytes per atom and 8 per bond.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +32,8 @@ class MoleculeRenderer {
 
   // Compiles the programs in the current GL context; returns false with the compile log.
   bool init(std::string& error);
-  void upload(const MoleculeGeometry& geometry);
+  // Replaces the drawn molecule; false (with a message) when it exceeds the GPU's textures.
+  bool upload(const MoleculeGeometry& geometry, std::string& error);
   // highlight: atom index or -1. Clears nothing: the caller clears and sets the viewport.
   FrameStats draw(const Camera& camera, const ShadingTable& shading, const StyleParams& style,
                   int32_t highlight, const QualityThresholds& quality = {});
@@ -43,11 +50,11 @@ class MoleculeRenderer {
   bool build(Program& p, const char* vs, const char* fs, std::string& error);
   void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
                   int32_t highlight);
-  void release();
+  static constexpr int kAtomUnit = 0, kBondUnit = 1;
 
   Program sphere_, cylinder_, line_, point_;
-  unsigned atom_buffer_ = 0, bond_buffer_ = 0;
-  unsigned sphere_vao_ = 0, point_vao_ = 0, cylinder_vao_ = 0;
+  unsigned vao_ = 0, atom_texture_ = 0, bond_texture_ = 0;
+  int max_texture_size_ = 0;
   uint32_t atom_count_ = 0, bond_count_ = 0;
   size_t gpu_bytes_ = 0;
 };

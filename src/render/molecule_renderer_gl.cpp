@@ -1,5 +1,7 @@
 #include <GLES3/gl3.h>
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/molecule_renderer.h"
@@ -27,12 +29,11 @@ unsigned compile(GLenum stage, const char* source, std::string& error) {
 }  // namespace
 
 MoleculeRenderer::~MoleculeRenderer() {
-  release();
   for (Program* p : {&sphere_, &cylinder_, &line_, &point_})
     if (p->id) glDeleteProgram(p->id);
-  if (sphere_vao_) glDeleteVertexArrays(1, &sphere_vao_);
-  if (point_vao_) glDeleteVertexArrays(1, &point_vao_);
-  if (cylinder_vao_) glDeleteVertexArrays(1, &cylinder_vao_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (atom_texture_) glDeleteTextures(1, &atom_texture_);
+  if (bond_texture_) glDeleteTextures(1, &bond_texture_);
 }
 
 bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_source,
@@ -69,6 +70,11 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
   p.loq_params = at("loqParams");
   p.highlight = at("highlightAtom");
   p.bond_radius = at("bondRadius");
+  // The record textures live on fixed units for every program.
+  glUseProgram(p.id);
+  glUniform1i(at("atomRecords"), kAtomUnit);
+  glUniform1i(at("bondRecords"), kBondUnit);
+  glUseProgram(0);
   return true;
 }
 
@@ -78,58 +84,57 @@ bool MoleculeRenderer::init(std::string& error) {
       !build(line_, shaders::kLineVertex, shaders::kFlatFragment, error) ||
       !build(point_, shaders::kPointVertex, shaders::kPointFragment, error))
     return false;
-  glGenVertexArrays(1, &sphere_vao_);
-  glGenVertexArrays(1, &point_vao_);
-  glGenVertexArrays(1, &cylinder_vao_);
-  glGenBuffers(1, &atom_buffer_);
-  glGenBuffers(1, &bond_buffer_);
-  // Attribute layout, fixed once: the buffers are refilled per molecule, the VAOs stay.
-  auto atom_layout = [&](unsigned vao, unsigned divisor) {
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, atom_buffer_);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, sizeof(AtomInstance), nullptr);
-    glVertexAttribDivisor(0, divisor);
-    glEnableVertexAttribArray(1);
-    glVertexAttribIPointer(1, 1, GL_UNSIGNED_BYTE, sizeof(AtomInstance),
-                           reinterpret_cast<void*>(offsetof(AtomInstance, element_class)));
-    glVertexAttribDivisor(1, divisor);
-  };
-  atom_layout(sphere_vao_, 1);
-  atom_layout(point_vao_, 0);
-  glBindVertexArray(cylinder_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, bond_buffer_);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(BondInstance), nullptr);
-  glVertexAttribDivisor(0, 1);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(BondInstance),
-                        reinterpret_cast<void*>(offsetof(BondInstance, b)));
-  glVertexAttribDivisor(1, 1);
-  glEnableVertexAttribArray(2);
-  glVertexAttribIPointer(2, 2, GL_UNSIGNED_BYTE, sizeof(BondInstance),
-                         reinterpret_cast<void*>(offsetof(BondInstance, class_a)));
-  glVertexAttribDivisor(2, 1);
-  glBindVertexArray(0);
+  // Every program pulls its data from the record textures by gl_VertexID, so the one vertex
+  // array has no attributes (WebGL2 still wants one bound).
+  glGenVertexArrays(1, &vao_);
+  for (unsigned* t : {&atom_texture_, &bond_texture_}) {
+    glGenTextures(1, t);
+    glBindTexture(GL_TEXTURE_2D, *t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
   return true;
 }
 
-void MoleculeRenderer::release() {
-  atom_count_ = bond_count_ = 0;
-  gpu_bytes_ = 0;
+// Fills a record texture kRecordTextureWidth texels wide: whole rows in one upload, the
+// partial last row in a second, so the records are never copied into a padded array.
+static size_t upload_records(unsigned texture, GLenum internal_format, GLenum format,
+                             const void* records, size_t count, size_t record_bytes) {
+  const size_t width = shaders::kRecordTextureWidth;
+  size_t rows = std::max<size_t>((count + width - 1) / width, 1);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), GLsizei(width), GLsizei(rows), 0, format,
+               GL_UNSIGNED_INT, nullptr);
+  size_t full = count / width, rest = count % width;
+  const char* bytes = static_cast<const char*>(records);
+  if (full)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(width), GLsizei(full), format, GL_UNSIGNED_INT,
+                    bytes);
+  if (rest)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, GLint(full), GLsizei(rest), 1, format, GL_UNSIGNED_INT,
+                    bytes + full * width * record_bytes);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return width * rows * record_bytes;
 }
 
-void MoleculeRenderer::upload(const MoleculeGeometry& g) {
-  glBindBuffer(GL_ARRAY_BUFFER, atom_buffer_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.atoms.size() * sizeof(AtomInstance)),
-               g.atoms.empty() ? nullptr : g.atoms.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ARRAY_BUFFER, bond_buffer_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(g.bonds.size() * sizeof(BondInstance)),
-               g.bonds.empty() ? nullptr : g.bonds.data(), GL_STATIC_DRAW);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
+bool MoleculeRenderer::upload(const MoleculeGeometry& g, std::string& error) {
+  size_t rows_needed = std::max(g.atoms.size(), g.bonds.size()) / shaders::kRecordTextureWidth + 1;
+  if (rows_needed > size_t(max_texture_size_)) {
+    error = "the molecule has " + std::to_string(std::max(g.atoms.size(), g.bonds.size())) +
+            " atoms or bonds; this GPU holds at most " +
+            std::to_string(size_t(max_texture_size_) * shaders::kRecordTextureWidth);
+    return false;
+  }
+  gpu_bytes_ = upload_records(atom_texture_, GL_RGBA32UI, GL_RGBA_INTEGER, g.atoms.data(),
+                              g.atoms.size(), sizeof(AtomRecord)) +
+               upload_records(bond_texture_, GL_RG32UI, GL_RG_INTEGER, g.bonds.data(),
+                              g.bonds.size(), sizeof(BondRecord));
   atom_count_ = uint32_t(g.atoms.size());
   bond_count_ = uint32_t(g.bonds.size());
-  gpu_bytes_ = g.atoms.size() * sizeof(AtomInstance) + g.bonds.size() * sizeof(BondInstance);
+  return true;
 }
 
 void MoleculeRenderer::set_common(const Program& p, const Camera& camera,
@@ -165,6 +170,12 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
                                   const QualityThresholds& quality) {
   FrameStats stats;
   if (atom_count_ == 0) return stats;
+  glBindVertexArray(vao_);
+  glActiveTexture(GL_TEXTURE0 + kAtomUnit);
+  glBindTexture(GL_TEXTURE_2D, atom_texture_);
+  glActiveTexture(GL_TEXTURE0 + kBondUnit);
+  glBindTexture(GL_TEXTURE_2D, bond_texture_);
+  glActiveTexture(GL_TEXTURE0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
@@ -173,13 +184,11 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
     glUseProgram(line_.id);
     set_common(line_, camera, shading, highlight);
     if (bond_count_) {
-      glBindVertexArray(cylinder_vao_);
-      glDrawArraysInstanced(GL_LINES, 0, 4, GLsizei(bond_count_));
+      glDrawArrays(GL_LINES, 0, GLsizei(4 * bond_count_));
       ++stats.draw_calls;
       stats.instances += bond_count_;
     }
     set_common(point_, camera, shading, highlight);
-    glBindVertexArray(point_vao_);
     glDrawArrays(GL_POINTS, 0, GLsizei(atom_count_));
     ++stats.draw_calls;
     stats.instances += atom_count_;
@@ -196,8 +205,7 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
       glUniform1i(sphere_.draw_pass, pass);
       glUniform3f(sphere_.radius_params, style.atom_fixed, atom_radius_scale, 1.15f);
       glUniform3f(sphere_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      glBindVertexArray(sphere_vao_);
-      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(atom_count_));
+      glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * atom_count_));
       ++stats.draw_calls;
       stats.instances += atom_count_;
     }
@@ -206,8 +214,7 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
       glUniform1i(cylinder_.draw_pass, pass);
       glUniform1f(cylinder_.bond_radius, style.bond_radius);
       glUniform3f(cylinder_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      glBindVertexArray(cylinder_vao_);
-      glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(bond_count_));
+      glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * bond_count_));
       ++stats.draw_calls;
       stats.instances += bond_count_;
     }

@@ -2,15 +2,18 @@
 // lit with the per-element atom shader (shaders/atom/atom.frag, the same Blinn-Phong terms
 // and uniform names, as arrays indexed by element class), and lines for wireframe.
 //
-// Impostors: each instance is one screen-space quad that bounds the projection of the
-// primitive's eye-space bounding box; the fragment stage casts the eye ray (rebuilt from the
-// fragment's NDC position, so the quad needs no depth of its own), discards misses, lights
-// the hit point and writes its true depth, so spheres and cylinders intersect correctly.
+// Impostors: each atom is one screen-space triangle and each bond one quad that bound the
+// primitive's projection; the fragment stage casts the eye ray (rebuilt from the fragment's
+// NDC position, so the bound needs no depth of its own), discards misses, lights the hit
+// point and writes its true depth, so spheres and cylinders intersect correctly.
 // The uniforms x3d_ModelViewMatrix / x3d_ProjectionMatrix are those of the X3D shader
 // binding. The projection must be a symmetric perspective (glm::perspective).
 #pragma once
 
 namespace sx3d::render::shaders {
+
+// Width in texels of the record textures; the shaders below index with i & 2047 and i >> 11.
+inline constexpr int kRecordTextureWidth = 2048;
 
 // Shared by all programs: the element-class shading table and LOQ thresholds.
 #define SX3D_SHADING_UNIFORMS                                           \
@@ -34,70 +37,80 @@ namespace sx3d::render::shaders {
   "  return vec4(color, 1.0 - transparency[c]);\n"                      \
   "}\n"
 
-// The quad bounding an eye-space box [lo, hi] on screen, and the depth of its front.
-#define SX3D_BOUNDING_QUAD                                                                         \
-  "uniform mat4 x3d_ModelViewMatrix;\n"                                                            \
-  "uniform mat4 x3d_ProjectionMatrix;\n"                                                           \
-  "out vec2 vNdc;\n"                                                                               \
-  "void boundingQuad(vec3 lo, vec3 hi) {\n"                                                        \
-  "  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));\n"                 \
-  "  float P00 = x3d_ProjectionMatrix[0][0], P11 = x3d_ProjectionMatrix[1][1];\n"                  \
-  "  float P22 = x3d_ProjectionMatrix[2][2], P32 = x3d_ProjectionMatrix[3][2];\n"                  \
-  "  float nearZ = P32 / (P22 - 1.0);\n"                                                           \
-  "  float wn = max(-hi.z, nearZ), wf = max(-lo.z, nearZ);\n"                                      \
-  "  vec2 a = lo.xy / wn, b = lo.xy / wf, c = hi.xy / wn, d = hi.xy / wf;\n"                       \
-  "  vec2 mn = min(min(a, b), min(c, d)) * vec2(P00, P11);\n"                                      \
-  "  vec2 mx = max(max(a, b), max(c, d)) * vec2(P00, P11);\n"                                      \
-  "  if (-hi.z <= nearZ) { mn = vec2(-1.0); mx = vec2(1.0); }\n"                                   \
-  "  mn = max(mn, vec2(-1.0)); mx = min(mx, vec2(1.0));\n"                                         \
-  "  vec2 p = mix(mn, mx, corner);\n"                                                              \
-  "  vNdc = p;\n"                                                                                  \
-  "  float z = (P22 * -wn + P32) / wn;\n"                                                          \
-  "  gl_Position = vec4(p, clamp(z, -1.0, 1.0), 1.0);\n"                                           \
-  "}\n"                                                                                            \
-  "void cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); vNdc = vec2(0.0); }\n" /* A cylinder a-b  \
-                                                                                   of radius r:    \
-                                                                                   the rectangle   \
-                                                                                   along the       \
-                                                                                   projected axis  \
-                                                                                   that holds both \
-                                                                                   end discs. A    \
-                                                                                   sphere at depth \
-                                                                                   w projects      \
-                                                                                   within r * P11  \
-                                                                                   * (1 + |xy| /   \
-                                                                                   w) / (w - r) of \
-                                                                                   its projected   \
-                                                                                   centre          \
-                                                                                   (isotropic      \
-                                                                                   units: ndc.x *  \
-                                                                                   aspect, ndc.y). \
-                                                                                 */                \
-  "bool orientedQuad(vec3 a, vec3 b, float r) {\n"                                                 \
-  "  float P00 = x3d_ProjectionMatrix[0][0], P11 = x3d_ProjectionMatrix[1][1];\n"                  \
-  "  float P22 = x3d_ProjectionMatrix[2][2], P32 = x3d_ProjectionMatrix[3][2];\n"                  \
-  "  float nearZ = P32 / (P22 - 1.0);\n"                                                           \
-  "  float wa = -a.z, wb = -b.z;\n"                                                                \
-  "  if (wa - r <= nearZ || wb - r <= nearZ) return false;\n"                                      \
-  "  float aspect = P11 / P00;\n"                                                                  \
-  "  vec2 pa = a.xy / wa * P11, pb = b.xy / wb * P11;\n"                                           \
-  "  float ra = r * P11 * (1.0 + length(a.xy) / wa) / (wa - r);\n"                                 \
-  "  float rb = r * P11 * (1.0 + length(b.xy) / wb) / (wb - r);\n"                                 \
-  "  float rm = max(ra, rb);\n"                                                                    \
-  "  vec2 axis = pb - pa;\n"                                                                       \
-  "  float len = length(axis);\n"                                                                  \
-  "  vec2 D = len > 1e-6 ? axis / len : vec2(1.0, 0.0);\n"                                         \
-  "  vec2 N = vec2(-D.y, D.x);\n"                                                                  \
-  "  vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));\n"                 \
-  "  vec2 along = corner.x < 0.5 ? pa - D * rm : pb + D * rm;\n"                                   \
-  "  vec2 q = along + N * rm * (corner.y * 2.0 - 1.0);\n"                                          \
-  "  vec2 p = vec2(q.x / aspect, q.y);\n"                                                          \
-  "  vNdc = p;\n"                                                                                  \
-  "  float wn = min(wa, wb) - r;\n"                                                                \
-  "  float z = (P22 * -wn + P32) / wn;\n"                                                          \
-  "  gl_Position = vec4(p, clamp(z, -1.0, 1.0), 1.0);\n"                                           \
-  "  return true;\n"                                                                               \
-  "}\n"
+// The records (molecule_geometry.h) as the vertex stage reads them: texel i of a texture
+// kRecordTextureWidth (2048) texels wide holds record i.
+#define SX3D_RECORDS                                              \
+  "uniform highp usampler2D atomRecords;\n"                       \
+  "uniform highp usampler2D bondRecords;\n"                       \
+  "uvec4 record(highp usampler2D t, int i) {\n"                   \
+  "  return texelFetch(t, ivec2(i & 2047, i >> 11), 0);\n"        \
+  "}\n"                                                           \
+  "vec3 atomCentre(uvec4 a) { return uintBitsToFloat(a.xyz); }\n" \
+  "uint atomClass(uvec4 a) { return a.w & 255u; }\n"              \
+  "float atomVdw(uvec4 a) { return float(a.w >> 8) * (1.0 / 4096.0); }\n"
+
+// Screen-space bounds of impostors. A sphere of radius r at eye-space centre c (depth
+// w = -c.z) projects inside the circle of radius r * P11 * (1 + |c.xy| / w) / (w - r) around
+// its projected centre (isotropic units: ndc.x * aspect, ndc.y); a sphere is one triangle
+// around that circle (three vertices per atom), a cylinder a-b the rectangle along its
+// projected axis that holds both end circles (six vertices). The primitive's depth is its
+// front; the fragment stage writes the true depth of the hit.
+#define SX3D_BOUNDS                                                                                    \
+  "uniform mat4 x3d_ModelViewMatrix;\n"                                                                \
+  "uniform mat4 x3d_ProjectionMatrix;\n"                                                               \
+  "out vec2 vNdc;\n"                                                                                   \
+  "float nearZ() {\n"                                                                                  \
+  "  return x3d_ProjectionMatrix[3][2] / (x3d_ProjectionMatrix[2][2] - 1.0);\n"                        \
+  "}\n"                                                                                                \
+  "void emit(vec2 isotropic, float front) {\n"                                                         \
+  "  float aspect = x3d_ProjectionMatrix[1][1] / x3d_ProjectionMatrix[0][0];\n"                        \
+  "  vNdc = vec2(isotropic.x / aspect, isotropic.y);\n"                                                \
+  "  float z = (x3d_ProjectionMatrix[2][2] * -front + x3d_ProjectionMatrix[3][2]) / front;\n"          \
+  "  gl_Position = vec4(vNdc, clamp(z, -1.0, 1.0), 1.0);\n"                                            \
+  "}\n"                                                                                                \
+  "float projectedRadius(vec3 c, float r) {\n"                                                         \
+  "  float w = -c.z;\n"                                                                                \
+  "  return r * x3d_ProjectionMatrix[1][1] * (1.0 + length(c.xy) / w) / (w - r);\n"                    \
+  "}\n"                                                                                                \
+  "vec2 projectIsotropic(vec3 c) { return c.xy / -c.z * x3d_ProjectionMatrix[1][1]; }\n" /* A          \
+                                                                                            primitive  \
+                                                                                            reaching   \
+                                                                                            the        \
+                                                                                            near       \
+                                                                                            plane      \
+                                                                                            covers     \
+                                                                                            the        \
+                                                                                            screen     \
+                                                                                            (one       \
+                                                                                            big        \
+                                                                                            triangle). \
+                                                                                          */           \
+  "void fullScreen(int corner) {\n"                                                                    \
+  "  vec2 p = corner == 0 ? vec2(-1.0, -1.0) : (corner == 1 ? vec2(3.0, -1.0) : vec2(-1.0, "           \
+  "3.0));\n"                                                                                           \
+  "  vNdc = p;\n"                                                                                      \
+  "  gl_Position = vec4(p, -1.0, 1.0);\n"                                                              \
+  "}\n"                                                                                                \
+  "void sphereTriangle(vec3 c, float r, int corner) {\n"                                               \
+  "  if (-c.z - r <= nearZ()) { fullScreen(corner); return; }\n"                                       \
+  "  float R = projectedRadius(c, r);\n"                                                               \
+  "  vec2 k = corner == 0 ? vec2(0.0, 2.0) : vec2(corner == 1 ? -1.7320508 : 1.7320508, -1.0);\n"      \
+  "  emit(projectIsotropic(c) + R * k, -c.z - r);\n"                                                   \
+  "}\n"                                                                                                \
+  "void cylinderQuad(vec3 a, vec3 b, float r, int corner) {\n"                                         \
+  "  if (min(-a.z, -b.z) - r <= nearZ()) { fullScreen(corner < 3 ? corner : 0); return; }\n"           \
+  "  vec2 pa = projectIsotropic(a), pb = projectIsotropic(b);\n"                                       \
+  "  float rm = max(projectedRadius(a, r), projectedRadius(b, r));\n"                                  \
+  "  vec2 axis = pb - pa;\n"                                                                           \
+  "  float len = length(axis);\n"                                                                      \
+  "  vec2 D = len > 1e-6 ? axis / len : vec2(1.0, 0.0);\n"                                             \
+  "  vec2 N = vec2(-D.y, D.x);\n" /* Two triangles: corners 0 1 2 and 2 1 3 of the strip order. */     \
+  "  int k = corner < 3 ? corner : 6 - corner;\n"                                                      \
+  "  vec2 along = (k & 1) == 0 ? pa - D * rm : pb + D * rm;\n"                                         \
+  "  vec2 q = along + N * rm * ((k & 2) == 0 ? -1.0 : 1.0);\n"                                         \
+  "  emit(q, min(-a.z, -b.z) - r);\n"                                                                  \
+  "}\n"                                                                                                \
+  "void cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); vNdc = vec2(0.0); }\n"
 
 #define SX3D_FRAGMENT_COMMON                                               \
   "uniform mat4 x3d_ProjectionMatrix;\n"                                   \
@@ -121,27 +134,31 @@ namespace sx3d::render::shaders {
   "uniform vec3 loqParams;\n"    /* full px, diffuse px, viewport height px */  \
   "uniform int highlightAtom;\n"
 
+// One triangle per atom: vertex 3i + k is corner k of atom i.
 inline constexpr const char* kSphereVertex =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n"
-    "layout(location = 0) in vec4 atom;\n"  // centre, van der Waals radius
-    "layout(location = 1) in uint atomClass;\n" SX3D_PASS_UNIFORMS SX3D_BOUNDING_QUAD
+    "precision highp int;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_BOUNDS
     "flat out vec3 vCenter;\n"
     "flat out float vRadius;\n"
     "flat out uint vClass;\n"
     "flat out int vQuality;\n"
     "flat out int vHighlight;\n"
     "void main() {\n"
-    "  bool highlight = gl_InstanceID == highlightAtom;\n"
-    "  float r = (radiusParams.x + radiusParams.y * atom.w) * (highlight ? radiusParams.z : 1.0);\n"
-    "  bool transparentClass = transparency[atomClass] > 0.0;\n"
+    "  int atom = gl_VertexID / 3;\n"
+    "  int corner = gl_VertexID - atom * 3;\n"
+    "  uvec4 rec = record(atomRecords, atom);\n"
+    "  uint cls = atomClass(rec);\n"
+    "  bool highlight = atom == highlightAtom;\n"
+    "  float r = (radiusParams.x + radiusParams.y * atomVdw(rec)) * (highlight ? radiusParams.z : "
+    "1.0);\n"
+    "  bool transparentClass = transparency[cls] > 0.0;\n"
     "  if (transparentClass != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
-    "  vec3 c = (x3d_ModelViewMatrix * vec4(atom.xyz, 1.0)).xyz;\n"
-    "  vCenter = c; vRadius = r; vClass = atomClass; vHighlight = highlight ? 1 : 0;\n"
+    "  vec3 c = (x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0)).xyz;\n"
+    "  vCenter = c; vRadius = r; vClass = cls; vHighlight = highlight ? 1 : 0;\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / max(-c.z, 1e-6) * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
-    "  boundingQuad(c - vec3(r), c + vec3(r));\n"
+    "  sphereTriangle(c, r, corner);\n"
     "}\n";
 
 inline constexpr const char* kSphereFragment =
@@ -170,29 +187,32 @@ inline constexpr const char* kSphereFragment =
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
+// Two triangles per bond: vertex 6i + k is corner k of bond i.
 inline constexpr const char* kCylinderVertex =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "layout(location = 0) in vec3 endA;\n"
-    "layout(location = 1) in vec3 endB;\n"
-    "layout(location = 2) in uvec2 classes;\n"
-    "uniform float bondRadius;\n" SX3D_PASS_UNIFORMS SX3D_BOUNDING_QUAD
+    "uniform float bondRadius;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_BOUNDS
     "flat out vec3 vA;\n"
     "flat out vec3 vB;\n"
     "flat out uvec2 vClasses;\n"
     "flat out int vQuality;\n"
     "void main() {\n"
+    "  int bond = gl_VertexID / 6;\n"
+    "  int corner = gl_VertexID - bond * 6;\n"
+    "  uvec4 ends = record(bondRecords, bond);\n"
+    "  uvec4 atomA = record(atomRecords, int(ends.x)), atomB = record(atomRecords, int(ends.y));\n"
+    "  uvec2 classes = uvec2(atomClass(atomA), atomClass(atomB));\n"
     "  float r = bondRadius;\n"
     "  bool transparentBond = transparency[classes.x] > 0.0 || transparency[classes.y] > 0.0;\n"
     "  if (transparentBond != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
-    "  vec3 a = (x3d_ModelViewMatrix * vec4(endA, 1.0)).xyz;\n"
-    "  vec3 b = (x3d_ModelViewMatrix * vec4(endB, 1.0)).xyz;\n"
+    "  vec3 a = (x3d_ModelViewMatrix * vec4(atomCentre(atomA), 1.0)).xyz;\n"
+    "  vec3 b = (x3d_ModelViewMatrix * vec4(atomCentre(atomB), 1.0)).xyz;\n"
     "  vA = a; vB = b; vClasses = classes;\n"
     "  float depth = max(min(-a.z, -b.z), 1e-6);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / depth * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
-    "  if (!orientedQuad(a, b, r)) boundingQuad(min(a, b) - vec3(r), max(a, b) + vec3(r));\n"
+    "  cylinderQuad(a, b, r, corner);\n"
     "}\n";
 
 inline constexpr const char* kCylinderFragment =
@@ -227,42 +247,40 @@ inline constexpr const char* kCylinderFragment =
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
-// Wireframe: each bond is two segments (four vertices of one instance), each half in its
-// atom's colour; atoms are points, so bondless atoms (ions, waters) stay visible.
+// Wireframe: each bond is two segments (vertices 4i .. 4i+3), each half in its atom's
+// colour; atoms are points (vertex i), so bondless atoms (ions, waters) stay visible.
 inline constexpr const char* kLineVertex =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n"
-    "layout(location = 0) in vec3 endA;\n"
-    "layout(location = 1) in vec3 endB;\n"
-    "layout(location = 2) in uvec2 classes;\n"
+    "precision highp int;\n" SX3D_RECORDS
     "uniform mat4 x3d_ModelViewMatrix;\n"
     "uniform mat4 x3d_ProjectionMatrix;\n"
     "flat out uint vClass;\n"
     "void main() {\n"
-    "  vec3 mid = 0.5 * (endA + endB);\n"
-    "  int v = gl_VertexID;\n"
-    "  vec3 p = v == 0 ? endA : (v == 3 ? endB : mid);\n"
-    "  vClass = v < 2 ? classes.x : classes.y;\n"
+    "  int bond = gl_VertexID >> 2, v = gl_VertexID & 3;\n"
+    "  uvec4 ends = record(bondRecords, bond);\n"
+    "  uvec4 atomA = record(atomRecords, int(ends.x)), atomB = record(atomRecords, int(ends.y));\n"
+    "  vec3 a = atomCentre(atomA), b = atomCentre(atomB);\n"
+    "  vec3 p = v == 0 ? a : (v == 3 ? b : 0.5 * (a + b));\n"
+    "  vClass = v < 2 ? atomClass(atomA) : atomClass(atomB);\n"
     "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(p, 1.0);\n"
     "}\n";
 
 inline constexpr const char* kPointVertex =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n"
-    "layout(location = 0) in vec4 atom;\n"
-    "layout(location = 1) in uint atomClass;\n"
+    "precision highp int;\n" SX3D_RECORDS
     "uniform mat4 x3d_ModelViewMatrix;\n"
     "uniform mat4 x3d_ProjectionMatrix;\n"
     "uniform int highlightAtom;\n"
     "flat out uint vClass;\n"
     "flat out int vHighlight;\n"
     "void main() {\n"
-    "  vClass = atomClass;\n"
+    "  uvec4 rec = record(atomRecords, gl_VertexID);\n"
+    "  vClass = atomClass(rec);\n"
     "  vHighlight = gl_VertexID == highlightAtom ? 1 : 0;\n"
     "  gl_PointSize = vHighlight == 1 ? 9.0 : 3.0;\n"
-    "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(atom.xyz, 1.0);\n"
+    "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0);\n"
     "}\n";
 
 inline constexpr const char* kFlatFragment =
@@ -298,7 +316,8 @@ inline constexpr const char* kPointFragment =
     "}\n";
 
 #undef SX3D_SHADING_UNIFORMS
-#undef SX3D_BOUNDING_QUAD
+#undef SX3D_RECORDS
+#undef SX3D_BOUNDS
 #undef SX3D_FRAGMENT_COMMON
 #undef SX3D_PASS_UNIFORMS
 

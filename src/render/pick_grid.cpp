@@ -22,10 +22,10 @@ glm::ivec3 PickGrid::cell_of(glm::vec3 p) const {
   return glm::clamp(c, glm::ivec3(0), dims_ - 1);
 }
 
-void PickGrid::build(const std::vector<AtomInstance>& atoms, float cell) {
+void PickGrid::build(const std::vector<AtomRecord>& atoms, float cell) {
   cell_ = std::max(cell, 1e-3f);
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const AtomInstance& a : atoms) {
+  for (const AtomRecord& a : atoms) {
     lo = glm::min(lo, glm::vec3(a.x, a.y, a.z));
     hi = glm::max(hi, glm::vec3(a.x, a.y, a.z));
   }
@@ -53,7 +53,7 @@ void PickGrid::build(const std::vector<AtomInstance>& atoms, float cell) {
   for (size_t i = 0; i < atoms.size(); ++i) items_[fill[cell_index[i]]++] = uint32_t(i);
 }
 
-PickHit PickGrid::pick(const std::vector<AtomInstance>& atoms, const Ray& ray,
+PickHit PickGrid::pick(const std::vector<AtomRecord>& atoms, const Ray& ray,
                        const std::function<float(float)>& radius_of) const {
   PickHit best;
   if (atoms.empty() || cell_start_.empty()) return best;
@@ -92,8 +92,8 @@ PickHit PickGrid::pick(const std::vector<AtomInstance>& atoms, const Ray& ray,
             continue;
           size_t k = index(q);
           for (uint32_t j = cell_start_[k]; j < cell_start_[k + 1]; ++j) {
-            const AtomInstance& a = atoms[items_[j]];
-            float hit = intersect_sphere(ray, {a.x, a.y, a.z}, radius_of(a.vdw_radius));
+            const AtomRecord& a = atoms[items_[j]];
+            float hit = intersect_sphere(ray, {a.x, a.y, a.z}, radius_of(a.vdw_radius()));
             if (hit >= 0.0f && hit < best_t) {
               best_t = hit;
               best.atom = int32_t(items_[j]);
@@ -105,13 +105,13 @@ PickHit PickGrid::pick(const std::vector<AtomInstance>& atoms, const Ray& ray,
   return best;
 }
 
-PickHit pick_brute_force(const std::vector<AtomInstance>& atoms, const Ray& ray,
+PickHit pick_brute_force(const std::vector<AtomRecord>& atoms, const Ray& ray,
                          const std::function<float(float)>& radius_of) {
   PickHit best;
   float best_t = INFINITY;
   for (size_t i = 0; i < atoms.size(); ++i) {
-    const AtomInstance& a = atoms[i];
-    float hit = intersect_sphere(ray, {a.x, a.y, a.z}, radius_of(a.vdw_radius));
+    const AtomRecord& a = atoms[i];
+    float hit = intersect_sphere(ray, {a.x, a.y, a.z}, radius_of(a.vdw_radius()));
     if (hit >= 0.0f && hit < best_t) {
       best_t = hit;
       best.atom = int32_t(i);

@@ -23,10 +23,10 @@ class PickGrid {
  public:
   // cell: the cell edge in Angstrom; at least twice the largest radius picked with, so a
   // sphere reaches only the cells next to its centre's cell.
-  void build(const std::vector<AtomInstance>& atoms, float cell);
+  void build(const std::vector<AtomRecord>& atoms, float cell);
   // The nearest sphere along the ray; radius_of(vdw) gives the radius for the current style.
   // radius_of must not exceed cell/2.
-  PickHit pick(const std::vector<AtomInstance>& atoms, const Ray& ray,
+  PickHit pick(const std::vector<AtomRecord>& atoms, const Ray& ray,
                const std::function<float(float)>& radius_of) const;
   float cell() const { return cell_; }
   size_t memory_bytes() const {
@@ -46,7 +46,7 @@ class PickGrid {
 };
 
 // The nearest sphere hit by testing every atom: the reference the grid is tested against.
-PickHit pick_brute_force(const std::vector<AtomInstance>& atoms, const Ray& ray,
+PickHit pick_brute_force(const std::vector<AtomRecord>& atoms, const Ray& ray,
                          const std::function<float(float)>& radius_of);
 
 // Distance along the ray to the front of the sphere, or a negative value when missed.

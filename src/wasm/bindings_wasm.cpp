@@ -40,6 +40,5 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("atomScreenPosition", &Viewer::atomScreenPosition)
       .function("stats", &Viewer::stats)
       .function("camera", &Viewer::camera)
-      .function("exportText", &Viewer::exportText)
-      .function("atomData", &Viewer::atomData);
+      .function("exportText", &Viewer::exportText);
 }

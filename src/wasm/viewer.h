@@ -73,9 +73,6 @@ class Viewer {
   emscripten::val camera() const;
   // The molecule as text: "x3d", "x3dv", "wrl" (scene) or "cml". {ok, text} or {ok:false, error}.
   emscripten::val exportText(std::string format) const;
-  // Views into wasm memory (no copies): atom centres as Float32Array of 5 floats per atom
-  // (x, y, z, vdW radius, class bits), valid until the next load.
-  emscripten::val atomData() const;
 
  private:
   void make_current() const;

@@ -163,7 +163,8 @@ val Viewer::load(std::string name) {
       grid.build(geometry.atoms, std::max(2.0f * geometry.bounds.max_vdw * 1.15f, 2.0f));
       double t2 = now_ms();
       grid_ms_ = t2 - grid_ms_;
-      molecule_renderer_->upload(geometry);
+      std::string too_big;
+      if (!molecule_renderer_->upload(geometry, too_big)) throw Error(too_big);
       double t3 = now_ms();
       molecule_ = std::move(mol);
       geometry_ = std::move(geometry);
@@ -186,7 +187,8 @@ val Viewer::load(std::string name) {
       molecule_ = chem::Molecule();
       geometry_ = render::MoleculeGeometry();
       grid_ = render::PickGrid();
-      molecule_renderer_->upload(geometry_);
+      std::string unused;
+      molecule_renderer_->upload(geometry_, unused);
       std::fill(std::begin(touched_), std::end(touched_), uint8_t(0));
       kind_ = Kind::kScene;
       parse_ms_ = t1 - t0;
@@ -395,13 +397,13 @@ val Viewer::pickInfo(float x, float y) {
 val Viewer::atomScreenPosition(int index) const {
   if (kind_ != Kind::kMolecule || index < 0 || size_t(index) >= geometry_.atoms.size())
     return val::null();
-  const render::AtomInstance& a = geometry_.atoms[size_t(index)];
+  const render::AtomRecord& a = geometry_.atoms[size_t(index)];
   glm::vec3 p = camera_.project({a.x, a.y, a.z});
   val out = val::object();
   out.set("x", p.x);
   out.set("y", p.y);
   out.set("depth", p.z);
-  out.set("radius", render::atom_radius(render::style_params(style_), a.vdw_radius) /
+  out.set("radius", render::atom_radius(render::style_params(style_), a.vdw_radius()) /
                         (p.z * std::tan(camera_.field_of_view * 0.5f)) * 0.5f * camera_.height);
   return out;
 }
@@ -427,8 +429,8 @@ val Viewer::stats() const {
   size_t cpu = molecule_.atoms.capacity() * sizeof(chem::Atom) +
                molecule_.bonds.capacity() * sizeof(chem::Bond) +
                molecule_.residues.capacity() * sizeof(chem::Residue) +
-               geometry_.atoms.capacity() * sizeof(render::AtomInstance) +
-               geometry_.bonds.capacity() * sizeof(render::BondInstance) + grid_.memory_bytes();
+               geometry_.atoms.capacity() * sizeof(render::AtomRecord) +
+               geometry_.bonds.capacity() * sizeof(render::BondRecord) + grid_.memory_bytes();
   size_t gpu =
       kind_ == Kind::kScene ? scene_renderer_->gpu_bytes() : molecule_renderer_->gpu_bytes();
   out.set("cpuBytes", double(cpu));
@@ -491,11 +493,6 @@ val Viewer::exportText(std::string format) const {
     out.set("error", std::string(e.what()));
   }
   return out;
-}
-
-val Viewer::atomData() const {
-  return val(emscripten::typed_memory_view(geometry_.atoms.size() * 5,
-                                           reinterpret_cast<const float*>(geometry_.atoms.data())));
 }
 
 }  // namespace sx3d::wasm

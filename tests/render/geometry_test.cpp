@@ -37,22 +37,25 @@ TEST(Geometry, OneRecordPerAtomAndBondWithClassAndRadius) {
   MoleculeGeometry g = build_geometry(mol);
   ASSERT_EQ(g.atoms.size(), 3u);
   ASSERT_EQ(g.bonds.size(), 1u);
-  EXPECT_EQ(g.atoms[0].element_class, uint8_t(chem::ElementClass::Oxygen));
-  EXPECT_EQ(g.atoms[1].element_class, uint8_t(chem::ElementClass::Hydrogen));
-  EXPECT_EQ(g.atoms[2].element_class, uint8_t(chem::ElementClass::Other));
-  EXPECT_FLOAT_EQ(g.atoms[0].vdw_radius, chem::element_info(chem::kOxygen).vdw_radius);
-  EXPECT_FLOAT_EQ(g.bonds[0].b[0], 0.96f);
-  EXPECT_EQ(g.bonds[0].class_a, uint8_t(chem::ElementClass::Oxygen));
-  EXPECT_EQ(g.bonds[0].class_b, uint8_t(chem::ElementClass::Hydrogen));
+  EXPECT_EQ(g.atoms[0].element_class(), uint8_t(chem::ElementClass::Oxygen));
+  EXPECT_EQ(g.atoms[1].element_class(), uint8_t(chem::ElementClass::Hydrogen));
+  EXPECT_EQ(g.atoms[2].element_class(), uint8_t(chem::ElementClass::Other));
+  // The radius is kept to 1/4096 Angstrom in the packed record.
+  EXPECT_NEAR(g.atoms[0].vdw_radius(), chem::element_info(chem::kOxygen).vdw_radius, 1.0 / 8192);
+  EXPECT_NEAR(g.atoms[2].vdw_radius(),
+              chem::element_info(chem::element_from_symbol("FE")).vdw_radius, 1.0 / 8192);
+  EXPECT_FLOAT_EQ(g.atoms[1].x, 0.96f);
+  EXPECT_EQ(g.bonds[0].a, 0u);
+  EXPECT_EQ(g.bonds[0].b, 1u);
   EXPECT_FLOAT_EQ(g.bounds.lo.x, -3.0f);
   EXPECT_FLOAT_EQ(g.bounds.hi.x, 0.96f);
   // The bounding sphere holds every atom at its drawn radius in every style.
   for (Style s : {Style::kBallAndStick, Style::kSpacefill, Style::kSticks, Style::kWireframe}) {
     StyleParams p = style_params(s);
-    for (const AtomInstance& a : g.atoms)
-      EXPECT_LE(
-          glm::length(glm::vec3(a.x, a.y, a.z) - g.bounds.center()) + atom_radius(p, a.vdw_radius),
-          g.bounds.radius(p) + 1e-5f);
+    for (const AtomRecord& a : g.atoms)
+      EXPECT_LE(glm::length(glm::vec3(a.x, a.y, a.z) - g.bounds.center()) +
+                    atom_radius(p, a.vdw_radius()),
+                g.bounds.radius(p) + 1e-5f);
   }
 }
 

@@ -14,18 +14,18 @@
 namespace sx3d::render {
 namespace {
 
-std::vector<AtomInstance> random_cloud(size_t n, float extent, uint32_t seed) {
+std::vector<AtomRecord> random_cloud(size_t n, float extent, uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(-extent, extent);
   std::uniform_real_distribution<float> r(1.1f, 2.0f);
-  std::vector<AtomInstance> atoms(n);
-  for (AtomInstance& a : atoms) a = {u(rng), u(rng), u(rng), r(rng), 0, {0, 0, 0}};
+  std::vector<AtomRecord> atoms(n);
+  for (AtomRecord& a : atoms) a = {u(rng), u(rng), u(rng), AtomRecord::pack(0, r(rng))};
   return atoms;
 }
 
 TEST(PickGrid, AgreesWithBruteForceOnRandomRays) {
   for (Style style : {Style::kBallAndStick, Style::kSpacefill, Style::kSticks}) {
-    std::vector<AtomInstance> atoms = random_cloud(3000, 15.0f, 11);
+    std::vector<AtomRecord> atoms = random_cloud(3000, 15.0f, 11);
     PickGrid grid;
     grid.build(atoms, 4.6f);
     StyleParams p = style_params(style);
@@ -53,7 +53,7 @@ TEST(PickGrid, AgreesWithBruteForceOnRandomRays) {
 }
 
 TEST(PickGrid, RaysFromInsideTheGridAndAxisAligned) {
-  std::vector<AtomInstance> atoms = random_cloud(500, 10.0f, 3);
+  std::vector<AtomRecord> atoms = random_cloud(500, 10.0f, 3);
   PickGrid grid;
   grid.build(atoms, 4.0f);
   auto radius = [](float vdw) { return vdw; };
@@ -66,7 +66,7 @@ TEST(PickGrid, RaysFromInsideTheGridAndAxisAligned) {
 
 TEST(PickGrid, EmptyMoleculePicksNothing) {
   PickGrid grid;
-  std::vector<AtomInstance> none;
+  std::vector<AtomRecord> none;
   grid.build(none, 4.0f);
   EXPECT_EQ(grid.pick(none, Ray{}, [](float) { return 1.0f; }).atom, -1);
 }
