@@ -10,6 +10,8 @@
 // binding. The projection must be a symmetric perspective (glm::perspective).
 #pragma once
 
+#include "render/impostor_glsl.h"
+
 namespace sx3d::render::shaders {
 
 // Width in texels of the record textures; the shaders below index with i & 2047 and i >> 11.
@@ -49,82 +51,6 @@ inline constexpr int kRecordTextureWidth = 2048;
   "uint atomClass(uvec4 a) { return a.w & 255u; }\n"              \
   "float atomVdw(uvec4 a) { return float(a.w >> 8) * (1.0 / 4096.0); }\n"
 
-// Screen-space bounds of impostors. A sphere of radius r at eye-space centre c (depth
-// w = -c.z) projects inside the circle of radius r * P11 * (1 + |c.xy| / w) / (w - r) around
-// its projected centre (isotropic units: ndc.x * aspect, ndc.y); a sphere is one triangle
-// around that circle (three vertices per atom), a cylinder a-b the rectangle along its
-// projected axis that holds both end circles (six vertices). The primitive's depth is its
-// front; the fragment stage writes the true depth of the hit.
-#define SX3D_BOUNDS                                                                                    \
-  "uniform mat4 x3d_ModelViewMatrix;\n"                                                                \
-  "uniform mat4 x3d_ProjectionMatrix;\n"                                                               \
-  "out vec2 vNdc;\n"                                                                                   \
-  "float nearZ() {\n"                                                                                  \
-  "  return x3d_ProjectionMatrix[3][2] / (x3d_ProjectionMatrix[2][2] - 1.0);\n"                        \
-  "}\n"                                                                                                \
-  "void emit(vec2 isotropic, float front) {\n"                                                         \
-  "  float aspect = x3d_ProjectionMatrix[1][1] / x3d_ProjectionMatrix[0][0];\n"                        \
-  "  vNdc = vec2(isotropic.x / aspect, isotropic.y);\n"                                                \
-  "  float z = (x3d_ProjectionMatrix[2][2] * -front + x3d_ProjectionMatrix[3][2]) / front;\n"          \
-  "  gl_Position = vec4(vNdc, clamp(z, -1.0, 1.0), 1.0);\n"                                            \
-  "}\n"                                                                                                \
-  "float projectedRadius(vec3 c, float r) {\n"                                                         \
-  "  float w = -c.z;\n"                                                                                \
-  "  return r * x3d_ProjectionMatrix[1][1] * (1.0 + length(c.xy) / w) / (w - r);\n"                    \
-  "}\n"                                                                                                \
-  "vec2 projectIsotropic(vec3 c) { return c.xy / -c.z * x3d_ProjectionMatrix[1][1]; }\n" /* A          \
-                                                                                            primitive  \
-                                                                                            reaching   \
-                                                                                            the        \
-                                                                                            near       \
-                                                                                            plane      \
-                                                                                            covers     \
-                                                                                            the        \
-                                                                                            screen     \
-                                                                                            (one       \
-                                                                                            big        \
-                                                                                            triangle). \
-                                                                                          */           \
-  "void fullScreen(int corner) {\n"                                                                    \
-  "  vec2 p = corner == 0 ? vec2(-1.0, -1.0) : (corner == 1 ? vec2(3.0, -1.0) : vec2(-1.0, "           \
-  "3.0));\n"                                                                                           \
-  "  vNdc = p;\n"                                                                                      \
-  "  gl_Position = vec4(p, -1.0, 1.0);\n"                                                              \
-  "}\n"                                                                                                \
-  "void sphereTriangle(vec3 c, float r, int corner) {\n"                                               \
-  "  if (-c.z - r <= nearZ()) { fullScreen(corner); return; }\n"                                       \
-  "  float R = projectedRadius(c, r);\n"                                                               \
-  "  vec2 k = corner == 0 ? vec2(0.0, 2.0) : vec2(corner == 1 ? -1.7320508 : 1.7320508, -1.0);\n"      \
-  "  emit(projectIsotropic(c) + R * k, -c.z - r);\n"                                                   \
-  "}\n"                                                                                                \
-  "void cylinderQuad(vec3 a, vec3 b, float r, int corner) {\n"                                         \
-  "  if (min(-a.z, -b.z) - r <= nearZ()) { fullScreen(corner < 3 ? corner : 0); return; }\n"           \
-  "  vec2 pa = projectIsotropic(a), pb = projectIsotropic(b);\n"                                       \
-  "  float rm = max(projectedRadius(a, r), projectedRadius(b, r));\n"                                  \
-  "  vec2 axis = pb - pa;\n"                                                                           \
-  "  float len = length(axis);\n"                                                                      \
-  "  vec2 D = len > 1e-6 ? axis / len : vec2(1.0, 0.0);\n"                                             \
-  "  vec2 N = vec2(-D.y, D.x);\n" /* Two triangles: corners 0 1 2 and 2 1 3 of the strip order. */     \
-  "  int k = corner < 3 ? corner : 6 - corner;\n"                                                      \
-  "  vec2 along = (k & 1) == 0 ? pa - D * rm : pb + D * rm;\n"                                         \
-  "  vec2 q = along + N * rm * ((k & 2) == 0 ? -1.0 : 1.0);\n"                                         \
-  "  emit(q, min(-a.z, -b.z) - r);\n"                                                                  \
-  "}\n"                                                                                                \
-  "void cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); vNdc = vec2(0.0); }\n"
-
-#define SX3D_FRAGMENT_COMMON                                               \
-  "uniform mat4 x3d_ProjectionMatrix;\n"                                   \
-  "in vec2 vNdc;\n"                                                        \
-  "out vec4 fragColor;\n"                                                  \
-  "vec3 eyeRay() {\n"                                                      \
-  "  return normalize(vec3(vNdc.x / x3d_ProjectionMatrix[0][0],\n"         \
-  "                        vNdc.y / x3d_ProjectionMatrix[1][1], -1.0));\n" \
-  "}\n"                                                                    \
-  "float depthOf(vec3 P) {\n"                                              \
-  "  vec4 clip = x3d_ProjectionMatrix * vec4(P, 1.0);\n"                   \
-  "  return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);\n"               \
-  "}\n"
-
 // Per-pass gating shared by spheres and cylinders: pass 0 draws opaque classes, pass 1
 // transparent ones (first into depth only, then colour over the opaque image).
 #define SX3D_PASS_UNIFORMS                                                      \
@@ -138,7 +64,7 @@ inline constexpr int kRecordTextureWidth = 2048;
 inline constexpr const char* kSphereVertex =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_BOUNDS
+    "precision highp int;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_IMPOSTOR_BOUNDS
     "flat out vec3 vCenter;\n"
     "flat out float vRadius;\n"
     "flat out uint vClass;\n"
@@ -164,7 +90,7 @@ inline constexpr const char* kSphereVertex =
 inline constexpr const char* kSphereFragment =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n" SX3D_SHADING_UNIFORMS SX3D_FRAGMENT_COMMON
+    "precision highp int;\n" SX3D_SHADING_UNIFORMS SX3D_IMPOSTOR_FRAGMENT
     "flat in vec3 vCenter;\n"
     "flat in float vRadius;\n"
     "flat in uint vClass;\n"
@@ -192,7 +118,7 @@ inline constexpr const char* kCylinderVertex =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform float bondRadius;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_BOUNDS
+    "uniform float bondRadius;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_IMPOSTOR_BOUNDS
     "flat out vec3 vA;\n"
     "flat out vec3 vB;\n"
     "flat out uvec2 vClasses;\n"
@@ -219,7 +145,7 @@ inline constexpr const char* kCylinderFragment =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform float bondRadius;\n" SX3D_SHADING_UNIFORMS SX3D_FRAGMENT_COMMON
+    "uniform float bondRadius;\n" SX3D_SHADING_UNIFORMS SX3D_IMPOSTOR_FRAGMENT
     "flat in vec3 vA;\n"
     "flat in vec3 vB;\n"
     "flat in uvec2 vClasses;\n"
@@ -317,8 +243,6 @@ inline constexpr const char* kPointFragment =
 
 #undef SX3D_SHADING_UNIFORMS
 #undef SX3D_RECORDS
-#undef SX3D_BOUNDS
-#undef SX3D_FRAGMENT_COMMON
 #undef SX3D_PASS_UNIFORMS
 
 }  // namespace sx3d::render::shaders

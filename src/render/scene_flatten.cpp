@@ -914,7 +914,11 @@ glm::mat4 billboard_rotation(glm::vec3 to_viewer, glm::vec3 axis, glm::vec3 view
 std::optional<Mesh> build_mesh(const Scene& s, NodeId geometry, std::string& message) {
   const Node& n = s.node(geometry);
   const std::string& t = n.type;
-  if (t == "Sphere") return sphere_mesh(number(s, n, "radius", 1.0f));
+  if (t == "Sphere") {
+    Mesh m = sphere_mesh(number(s, n, "radius", 1.0f));
+    m.sphere_radius = number(s, n, "radius", 1.0f);
+    return m;
+  }
   if (t == "Box") return box_mesh(vec3(s, n, "size", glm::vec3(2)));
   if (t == "Cone")
     return cone_mesh(number(s, n, "bottomRadius", 1.0f), number(s, n, "height", 2.0f),

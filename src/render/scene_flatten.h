@@ -25,6 +25,7 @@ struct Mesh {
   std::vector<float> colors;     // rgba per vertex, or empty
   std::vector<float> texcoords;  // uv per vertex, or empty
   bool solid = true;             // back faces culled
+  float sphere_radius = 0.0f;    // > 0: a Sphere node's mesh (the GL side may ray-cast it)
   glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounds
   size_t vertex_count() const { return positions.size() / 3; }
 };

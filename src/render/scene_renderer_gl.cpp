@@ -91,10 +91,33 @@ void locate(ProgramInfo& p) {
   p.lit = at("lit");
 }
 
+// The world centre and radius of each instance of a sphere mesh, when every instance matrix
+// is a similarity (rotation, uniform scale, translation): then the instances are spheres and
+// can be ray-cast. Empty otherwise.
+std::vector<glm::vec4> sphere_instances(const Mesh& mesh, const Batch& batch) {
+  std::vector<glm::vec4> out;
+  if (mesh.sphere_radius <= 0.0f || batch.billboard >= 0) return out;
+  out.reserve(batch.matrices.size());
+  for (const glm::mat4& m : batch.matrices) {
+    glm::vec3 x(m[0]), y(m[1]), z(m[2]);
+    float s = glm::length(x);
+    float tolerance = 1e-4f * std::max(s, 1e-6f);
+    if (std::abs(glm::length(y) - s) > tolerance || std::abs(glm::length(z) - s) > tolerance ||
+        std::abs(glm::dot(x, y)) > tolerance * s || std::abs(glm::dot(y, z)) > tolerance * s ||
+        std::abs(glm::dot(x, z)) > tolerance * s || m[0][3] != 0.0f || m[1][3] != 0.0f ||
+        m[2][3] != 0.0f || m[3][3] != 1.0f)
+      return {};
+    out.emplace_back(glm::vec3(m[3]), mesh.sphere_radius * s);
+  }
+  return out;
+}
+
+constexpr int kImpostorTextureWidth = 2048;  // the impostor shader indexes with i & 2047
+
 }  // namespace
 
 struct SceneRenderer::Impl {
-  ProgramInfo phong, gouraud;
+  ProgramInfo phong, gouraud, sphere_impostor;
   std::vector<ProgramInfo> user;  // per FlatScene::shaders, id 0 when it failed
   struct GpuMesh {
     unsigned position = 0, normal = 0, color = 0, texcoord = 0;
@@ -105,10 +128,12 @@ struct SceneRenderer::Impl {
   std::vector<GpuMesh> meshes;
   struct GpuBatch {
     unsigned vao = 0, instances = 0;
+    unsigned sphere_texture = 0;  // set: drawn as ray-cast spheres, 3 vertices per instance
     GLsizei count = 0;
     bool transparent = false;
   };
   std::vector<GpuBatch> batches;
+  unsigned empty_vao = 0;       // impostor draws pull everything from their texture
   std::vector<int> lod_levels;  // per frame, sized at load
   std::vector<uint8_t> lod_visible;
   size_t bytes = 0;
@@ -120,6 +145,7 @@ struct SceneRenderer::Impl {
     for (GpuBatch& b : batches) {
       if (b.vao) glDeleteVertexArrays(1, &b.vao);
       if (b.instances) glDeleteBuffers(1, &b.instances);
+      if (b.sphere_texture) glDeleteTextures(1, &b.sphere_texture);
     }
     for (ProgramInfo& p : user)
       if (p.id) glDeleteProgram(p.id);
@@ -135,6 +161,8 @@ SceneRenderer::~SceneRenderer() {
   impl_->clear();
   if (impl_->phong.id) glDeleteProgram(impl_->phong.id);
   if (impl_->gouraud.id) glDeleteProgram(impl_->gouraud.id);
+  if (impl_->sphere_impostor.id) glDeleteProgram(impl_->sphere_impostor.id);
+  if (impl_->empty_vao) glDeleteVertexArrays(1, &impl_->empty_vao);
 }
 
 size_t SceneRenderer::gpu_bytes() const {
@@ -144,9 +172,18 @@ size_t SceneRenderer::gpu_bytes() const {
 bool SceneRenderer::init(std::string& error) {
   impl_->phong.id = link(shaders::kPhongVertex, shaders::kPhongFragment, error);
   impl_->gouraud.id = link(shaders::kGouraudVertex, shaders::kGouraudFragment, error);
-  if (!impl_->phong.id || !impl_->gouraud.id) return false;
+  impl_->sphere_impostor.id =
+      link(shaders::kSphereImpostorVertex, shaders::kSphereImpostorFragment, error);
+  if (!impl_->phong.id || !impl_->gouraud.id || !impl_->sphere_impostor.id) return false;
   locate(impl_->phong);
   locate(impl_->gouraud);
+  ProgramInfo& impostor = impl_->sphere_impostor;
+  locate(impostor);
+  impostor.view = glGetUniformLocation(impostor.id, "x3d_ModelViewMatrix");
+  glUseProgram(impostor.id);
+  glUniform1i(glGetUniformLocation(impostor.id, "sphereInstances"), 0);
+  glUseProgram(0);
+  glGenVertexArrays(1, &impl_->empty_vao);
   return true;
 }
 
@@ -221,6 +258,26 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
   }
   for (const Batch& b : flat_.batches) {
     Impl::GpuBatch g;
+    g.count = GLsizei(b.matrices.size());
+    g.transparent = flat_.appearances[size_t(b.appearance)].material.transparency > 0.0f;
+    const AppearanceDesc& appearance = flat_.appearances[size_t(b.appearance)];
+    bool user_shader = appearance.shader >= 0 && im.user[size_t(appearance.shader)].id;
+    std::vector<glm::vec4> spheres =
+        user_shader ? std::vector<glm::vec4>() : sphere_instances(flat_.meshes[size_t(b.mesh)], b);
+    if (!spheres.empty()) {
+      size_t rows = (spheres.size() + kImpostorTextureWidth - 1) / kImpostorTextureWidth;
+      spheres.resize(rows * kImpostorTextureWidth, glm::vec4(0.0f));
+      glGenTextures(1, &g.sphere_texture);
+      glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kImpostorTextureWidth, GLsizei(rows), 0, GL_RGBA,
+                   GL_FLOAT, spheres.data());
+      glBindTexture(GL_TEXTURE_2D, 0);
+      im.bytes += spheres.size() * sizeof(glm::vec4);
+      im.batches.push_back(g);
+      continue;
+    }
     const Impl::GpuMesh& m = im.meshes[size_t(b.mesh)];
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
@@ -259,8 +316,6 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
                             reinterpret_cast<void*>(sizeof(glm::vec4) * size_t(k)));
       glVertexAttribDivisor(GLuint(4 + k), 1);
     }
-    g.count = GLsizei(b.matrices.size());
-    g.transparent = flat_.appearances[size_t(b.appearance)].material.transparency > 0.0f;
     im.batches.push_back(g);
   }
   glBindVertexArray(0);
@@ -323,7 +378,9 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
     const AppearanceDesc& a = f.appearances[size_t(b.appearance)];
     const ProgramInfo* p = &im.phong;
     const ShaderDesc* user = nullptr;
-    if (a.shader >= 0 && im.user[size_t(a.shader)].id) {
+    if (g.sphere_texture) {
+      p = &im.sphere_impostor;
+    } else if (a.shader >= 0 && im.user[size_t(a.shader)].id) {
       p = &im.user[size_t(a.shader)];
       user = &f.shaders[size_t(a.shader)];
     } else if (a.gouraud) {
@@ -445,6 +502,15 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
         else
           glUniform1f(loc, *values[k]);
       }
+    }
+    if (g.sphere_texture) {
+      glDisable(GL_CULL_FACE);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
+      glBindVertexArray(im.empty_vao);
+      glDrawArrays(GL_TRIANGLES, 0, 3 * g.count);
+      ++calls;
+      return;
     }
     if (m.solid && m.mode == GL_TRIANGLES) {
       glEnable(GL_CULL_FACE);

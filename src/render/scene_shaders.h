@@ -4,6 +4,8 @@
 // appearance are one instanced draw.
 #pragma once
 
+#include "render/impostor_glsl.h"
+
 namespace sx3d::render::shaders {
 
 #define SX3D_X3D_LIGHTING                                                                          \
@@ -111,6 +113,46 @@ inline constexpr const char* kGouraudFragment =
     "in vec4 vColor;\n"
     "out vec4 fragColor;\n"
     "void main() { fragColor = vColor; }\n";
+
+// Sphere batches under similarity transforms with a Material: one ray-cast triangle per
+// instance instead of a tessellated sphere each (3 vertices instead of 3,072, and no
+// per-instance draw on SwiftShader). Texel i of sphereInstances (RGBA32F, 2048 wide) is
+// instance i's world centre and world radius.
+inline constexpr const char* kSphereImpostorVertex =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n"
+    "uniform highp sampler2D sphereInstances;\n" SX3D_IMPOSTOR_BOUNDS
+    "flat out vec3 vCenter;\n"
+    "flat out float vRadius;\n"
+    "void main() {\n"
+    "  int i = gl_VertexID / 3;\n"
+    "  int corner = gl_VertexID - i * 3;\n"
+    "  vec4 s = texelFetch(sphereInstances, ivec2(i & 2047, i >> 11), 0);\n"
+    "  vec3 c = (x3d_ModelViewMatrix * vec4(s.xyz, 1.0)).xyz;\n"
+    "  vCenter = c; vRadius = s.w;\n"
+    "  sphereTriangle(c, s.w, corner);\n"
+    "}\n";
+
+inline constexpr const char* kSphereImpostorFragment =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n" SX3D_X3D_LIGHTING SX3D_IMPOSTOR_FRAGMENT
+    "flat in vec3 vCenter;\n"
+    "flat in float vRadius;\n"
+    "void main() {\n"
+    "  vec3 rd = eyeRay();\n"
+    "  float b = dot(rd, vCenter);\n"
+    "  float disc = b * b - (dot(vCenter, vCenter) - vRadius * vRadius);\n"
+    "  if (disc < 0.0) discard;\n"
+    "  float t = b - sqrt(disc);\n"
+    "  if (t <= 0.0) discard;\n"
+    "  vec3 P = rd * t;\n"
+    "  vec3 N = (P - vCenter) / vRadius;\n"
+    "  vec3 base = lit == 1 ? diffuseColor : emissiveColor;\n"
+    "  fragColor = vec4(x3dLighting(P, N, base), 1.0 - materialTerms.z);\n"
+    "  gl_FragDepth = depthOf(P);\n"
+    "}\n";
 
 #undef SX3D_X3D_LIGHTING
 #undef SX3D_X3D_ATTRIBUTES

@@ -47,6 +47,8 @@ TEST(Shaders, SceneProgramsAreValidGlslEs300) {
   EXPECT_EQ(glslang(shaders::kPhongFragment, "frag"), "");
   EXPECT_EQ(glslang(shaders::kGouraudVertex, "vert"), "");
   EXPECT_EQ(glslang(shaders::kGouraudFragment, "frag"), "");
+  EXPECT_EQ(glslang(shaders::kSphereImpostorVertex, "vert"), "");
+  EXPECT_EQ(glslang(shaders::kSphereImpostorFragment, "frag"), "");
 }
 
 TEST(Shaders, TheBrokenShaderIsRejected) {
