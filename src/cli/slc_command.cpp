@@ -72,8 +72,10 @@ int run_slc(Args& args) {
     std::vector<std::string> pos = args.positionals(1, 1);
     slc::ProgramResult p =
         slc::convert_program(read_text(*pair_vs), read_text(pos[0]), from, to, po);
-    bool ok = report(p.vertex, *pair_vs) & report(p.fragment, pos[0]);
-    if (!ok) return kFailed;
+    // Both stages report their errors, so no short circuit.
+    bool vertex_ok = report(p.vertex, *pair_vs);
+    bool fragment_ok = report(p.fragment, pos[0]);
+    if (!vertex_ok || !fragment_ok) return kFailed;
     std::string ext = to == slc::Language::kCg     ? ".cg"
                       : to == slc::Language::kHlsl ? ".hlsl"
                       : to == slc::Language::kXml  ? ".xml"

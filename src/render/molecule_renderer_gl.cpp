@@ -214,7 +214,7 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
       glUniform1i(cylinder_.draw_pass, pass);
       glUniform1f(cylinder_.bond_radius, style.bond_radius);
       glUniform3f(cylinder_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      glDrawArrays(GL_TRIANGLES, 0, GLsizei(6 * bond_count_));
+      glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * bond_count_));
       ++stats.draw_calls;
       stats.instances += bond_count_;
     }

@@ -113,7 +113,7 @@ inline constexpr const char* kSphereFragment =
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
-// Two triangles per bond: vertex 6i + k is corner k of bond i.
+// One triangle per bond: vertex 3i + k is corner k of bond i.
 inline constexpr const char* kCylinderVertex =
     "#version 300 es\n"
     "precision highp float;\n"
@@ -124,8 +124,8 @@ inline constexpr const char* kCylinderVertex =
     "flat out uvec2 vClasses;\n"
     "flat out int vQuality;\n"
     "void main() {\n"
-    "  int bond = gl_VertexID / 6;\n"
-    "  int corner = gl_VertexID - bond * 6;\n"
+    "  int bond = gl_VertexID / 3;\n"
+    "  int corner = gl_VertexID - bond * 3;\n"
     "  uvec4 ends = record(bondRecords, bond);\n"
     "  uvec4 atomA = record(atomRecords, int(ends.x)), atomB = record(atomRecords, int(ends.y));\n"
     "  uvec2 classes = uvec2(atomClass(atomA), atomClass(atomB));\n"
@@ -138,7 +138,7 @@ inline constexpr const char* kCylinderVertex =
     "  float depth = max(min(-a.z, -b.z), 1e-6);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / depth * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
-    "  cylinderQuad(a, b, r, corner);\n"
+    "  cylinderTriangle(a, b, r, corner);\n"
     "}\n";
 
 inline constexpr const char* kCylinderFragment =

@@ -18,6 +18,11 @@ if(NOT EMSCRIPTEN)
   shaderx3d_library(sx3d_slc_validate ${slc_validate_sources})
   target_link_libraries(sx3d_slc_validate PUBLIC sx3d_slc glslang::glslang
                         glslang::glslang-default-resource-limits)
+  # Debian's glslang is built without RTTI, so UBSan's vptr check (fuzz tree) cannot link
+  # against its classes.
+  if(SHADERX3D_FUZZ)
+    target_compile_options(sx3d_slc_validate PRIVATE -fno-sanitize=vptr)
+  endif()
   # The CLI and the tests link sx3d_slc only; the validator rides along with it natively.
   target_link_libraries(sx3d_slc INTERFACE sx3d_slc_validate)
 endif()

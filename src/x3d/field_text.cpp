@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace sx3d::x3d {
@@ -45,8 +46,21 @@ double read_double(Cursor& c) {
   double v;
   const char* q = parse_double(c.p, c.end, v);
   if (!q) c.fail("expected a number, found '" + std::string(c.word()) + "'");
+  if (!std::isfinite(v)) c.fail("number out of range: '" + std::string(c.word()) + "'");
   c.p = q;
   return v;
+}
+
+// A float field's value: one that a float cannot hold is an error, not a silent infinity
+// (which no X3D reader, ours included, would read back).
+float read_float(Cursor& c) {
+  const char* at = c.p;
+  double v = read_double(c);
+  if (std::abs(v) > double(std::numeric_limits<float>::max())) {
+    c.p = at;
+    c.fail("number out of range for a 32-bit float: '" + std::string(c.word()) + "'");
+  }
+  return static_cast<float>(v);
 }
 
 int32_t read_int(Cursor& c) {
@@ -242,7 +256,7 @@ Value parse_value(FieldType type, std::string_view text, Encoding enc) {
       }
       break;
     case ScalarKind::kFloat:
-      read_all(c, v.as<float>(), multi, comps, [&] { return static_cast<float>(read_double(c)); });
+      read_all(c, v.as<float>(), multi, comps, [&] { return read_float(c); });
       break;
     case ScalarKind::kDouble:
       read_all(c, v.as<double>(), multi, comps, [&] { return read_double(c); });

@@ -222,7 +222,8 @@ class VrmlReader {
   bool read_statement_keyword(std::vector<Statement>& out) {
     std::string_view w = peek_word();
     if (w == "PROTO" || w == "EXTERNPROTO") {
-      out.push_back({Statement::kProto, read_proto()});
+      int32_t proto = read_proto();  // before touching `out`: reading may grow what holds it
+      out.push_back({Statement::kProto, proto});
     } else if (w == "ROUTE") {
       size_t off = p_;
       p_ += w.size();
@@ -642,7 +643,11 @@ class VrmlReader {
       // Statements allowed inside node bodies (VRML97 and X3D).
       std::string_view w = peek_word();
       if ((w == "ROUTE" || w == "PROTO" || w == "EXTERNPROTO") && !pending_.empty()) {
-        read_statement_keyword(pending_.back());
+        // Into a local first: a nested PROTO body grows pending_, which would leave a
+        // reference to pending_.back() dangling (found by fuzz_vrml).
+        std::vector<Statement> nested;
+        read_statement_keyword(nested);
+        pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
         continue;
       }
       size_t foff = p_;

@@ -227,6 +227,10 @@ TEST(BadInput, ErrorsCarryLineAndColumn) {
       {"#VRML V2.0 utf8\nWorldInfo { title \"open\n", true, 2, 19, "string not closed"},
       {"#X3D V4.0 utf8\nPROFILE Immersive\nEXTERNPROTO X [ ] \"missing.x3dv#X\"\n", true, 3, 19,
        "resolves locally"},
+      // A float field value past FLT_MAX is refused, not kept as an infinity (fuzz_vrml).
+      {"<X3D><Scene>\n<Material diffuseColor='0 0 1e39'/></Scene></X3D>", false, 2, 29,
+       "out of range for a 32-bit float"},
+      {"#VRML V2.0 utf8\nTransform { scale 1 1e999 1 }\n", true, 2, 21, "number out of range"},
   };
   for (const Bad& b : cases) {
     SCOPED_TRACE(b.text);
