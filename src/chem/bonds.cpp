@@ -79,7 +79,11 @@ class Grid {
   }
 
  private:
-  int coord(float v) const { return static_cast<int>(std::floor(v * inv_)); }
+  // Clamped: a far-off atom (a typo, a fuzzed 1e30) lands in an edge cell instead of
+  // overflowing the int.
+  int coord(float v) const {
+    return static_cast<int>(std::clamp(std::floor(v * inv_), -1e9f, 1e9f));
+  }
   size_t hash(int x, int y, int z) const {
     uint32_t h = static_cast<uint32_t>(x) * 73856093u ^ static_cast<uint32_t>(y) * 19349663u ^
                  static_cast<uint32_t>(z) * 83492791u;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace sx3d::chem::detail {
 
@@ -50,7 +51,9 @@ bool parse_float(std::string_view s, float& out) {
   buf[s.size()] = '\0';
   char* end = nullptr;
   double v = std::strtod(buf, &end);
-  if (end != buf + s.size() || !std::isfinite(v)) return false;
+  // A value a float cannot hold is not a number here (it would become an infinity).
+  if (end != buf + s.size() || !(std::abs(v) <= double(std::numeric_limits<float>::max())))
+    return false;
   out = static_cast<float>(v);
   return true;
 }

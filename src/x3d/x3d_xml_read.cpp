@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <unordered_map>
 
@@ -424,6 +425,14 @@ class XmlReader {
       if (cn == "fieldValue" && !instance) {
         // Not X3D, but some old parser tests set node fields this way: value or text.
         std::string fname = required(ce, "name");
+        // The field becomes an attribute when written back, so its name must be one.
+        bool xml_name = !fname.empty() &&
+                        (std::isalpha(static_cast<unsigned char>(fname[0])) || fname[0] == '_');
+        for (char c : fname)
+          xml_name &= std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
+                      c == '.' || c == ':';
+        if (!xml_name)
+          throw ParseError(where(ce), "field name '" + fname + "' is not an X3D field name");
         warn(where(ce),
              "<fieldValue> inside " + scene_.node(id).type + " read as field '" + fname + "'");
         FieldType t = field_type(scene_, scene_.node(id), fname);
@@ -465,6 +474,9 @@ class XmlReader {
         Value v;
         bool has = false;
         read_value_content(ce, t, v, has);
+        // An SF value cannot be empty (and would not read back): say so here.
+        if (!has && scalar_kind(t) != ScalarKind::kNode && !is_multi(t))
+          throw ParseError(where(ce), "fieldValue '" + fname + "' has no value");
         scene_.node(id).fields.push_back({fname, std::move(v)});
       } else {
         NodeId child = read_node(ce);

@@ -298,7 +298,8 @@ class XmlWriter {
         children |= has_nodes(f.value) || instance;
         continue;
       }
-      if (f.name == "sourceCode" && f.value.type == FieldType::SFString) {
+      // Script and shader text goes out as CDATA; a ProtoInstance has only fieldValues.
+      if (f.name == "sourceCode" && f.value.type == FieldType::SFString && !instance) {
         source = &f;
         children = true;
         continue;

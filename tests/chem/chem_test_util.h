@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include <unistd.h>
 #include <vector>
 
 #include "base/io.h"
@@ -49,8 +51,11 @@ inline std::string run(const std::string& command, int* status = nullptr) {
   return out;
 }
 
+// One folder per test process: ctest runs tests in parallel, and two that write the same
+// scratch file read each other's half-written bytes.
 inline std::string temp_dir() {
-  std::filesystem::path d = std::filesystem::temp_directory_path() / "sx3d_chem_test";
+  std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("sx3d_chem_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(d);
   return d.string();
 }
