@@ -299,7 +299,7 @@ export class Viewer extends EventTarget {
   _bindNavigation() {
     const c = this.canvas;
     const pointers = new Map();
-    let moved = 0, pinch = null, lastTap = 0;
+    let moved = 0, pinch = null, lastTap = 0, lastTapX = 0, lastTapY = 0;
     c.style.touchAction = 'none';
     const down = (e) => {
       pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey });
@@ -336,8 +336,10 @@ export class Viewer extends EventTarget {
       if (p && moved < 4 && p.button === 0) {
         const r = c.getBoundingClientRect();
         const now = performance.now();
-        if (now - lastTap < 300) { this.fit(); lastTap = 0; return; }
-        lastTap = now;
+        // A double tap is two taps at one place: quick clicks on two atoms are two picks.
+        const near = Math.abs(e.clientX - lastTapX) + Math.abs(e.clientY - lastTapY) < 10;
+        if (now - lastTap < 300 && near) { this.fit(); lastTap = 0; return; }
+        lastTap = now; lastTapX = e.clientX; lastTapY = e.clientY;
         this.pick(e.clientX - r.left, e.clientY - r.top);
       }
     };

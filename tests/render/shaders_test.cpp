@@ -2,6 +2,7 @@
 // front end) as GLSL ES 3.00, and so is the instancing rewrite of the library's atom shader.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +18,9 @@ namespace {
 
 // Runs glslangValidator on the source; returns its output, empty when accepted.
 std::string glslang(const std::string& source, const char* stage) {
-  auto dir = std::filesystem::temp_directory_path() / "sx3d_render_glsl";
+  // Per process: ctest runs these tests in parallel, and unseeded rand() repeats its names.
+  auto dir =
+      std::filesystem::temp_directory_path() / ("sx3d_render_glsl_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   auto file = dir / (std::string("shader_") + std::to_string(std::rand()) + "." + stage);
   std::ofstream(file) << source;

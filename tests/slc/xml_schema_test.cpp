@@ -2,6 +2,7 @@
 // grammar in shaders/slc-xml.rng, checked by xmllint (an independent validator).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 
@@ -11,7 +12,8 @@ namespace {
 
 TEST(XmlSchema, LibraryXmlValidates) {
   auto rng = slc_test::shaders_dir() / "slc-xml.rng";
-  auto tmp = std::filesystem::temp_directory_path() / "slc_xml_schema_test";
+  auto tmp =
+      std::filesystem::temp_directory_path() / ("slc_xml_schema_test_" + std::to_string(getpid()));
   std::filesystem::create_directories(tmp);
   int n = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(slc_test::shaders_dir())) {

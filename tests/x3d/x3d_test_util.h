@@ -1,6 +1,7 @@
 // Helpers shared by the X3D tests: files of the shared data, xmllint validation.
 #pragma once
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -30,7 +31,9 @@ inline std::vector<std::string> files_under(const std::string& dir,
 }
 
 inline std::string temp_path(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / "sx3d_x3d_tests";
+  // Per process: ctest runs the tests in parallel.
+  auto dir =
+      std::filesystem::temp_directory_path() / ("sx3d_x3d_tests_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
