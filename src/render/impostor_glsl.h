@@ -67,4 +67,20 @@
   "float depthOf(vec3 P) {\n"                                              \
   "  vec4 clip = x3d_ProjectionMatrix * vec4(P, 1.0);\n"                   \
   "  return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);\n"               \
+  "}\n"                                                                    \
+  "bool hitSphere(vec3 rd, vec3 c, float r, out vec3 P) {\n"               \
+  "  float b = dot(rd, c);\n"                                              \
+  "  float disc = b * b - (dot(c, c) - r * r);\n"                          \
+  "  if (disc < 0.0) return false;\n"                                      \
+  "  float t = b - sqrt(disc);\n"                                          \
+  "  P = rd * t;\n"                                                        \
+  "  return t > 0.0;\n"                                                    \
   "}\n"
+
+namespace sx3d::render::shaders {
+
+// Width in texels of the textures the impostor vertex stages read (the molecule renderer's
+// records, the X3D path's sphere instances); the shaders index with i & 2047 and i >> 11.
+inline constexpr int kRecordTextureWidth = 2048;
+
+}  // namespace sx3d::render::shaders

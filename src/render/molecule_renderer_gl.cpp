@@ -137,6 +137,11 @@ bool MoleculeRenderer::upload(const MoleculeGeometry& g, std::string& error) {
   return true;
 }
 
+void MoleculeRenderer::clear() {
+  std::string unused;  // an empty molecule always fits
+  upload(MoleculeGeometry(), unused);
+}
+
 void MoleculeRenderer::set_common(const Program& p, const Camera& camera,
                                   const ShadingTable& shading, int32_t highlight) {
   glUseProgram(p.id);

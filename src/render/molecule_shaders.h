@@ -14,9 +14,6 @@
 
 namespace sx3d::render::shaders {
 
-// Width in texels of the record textures; the shaders below index with i & 2047 and i >> 11.
-inline constexpr int kRecordTextureWidth = 2048;
-
 // Shared by all programs: the element-class shading table and LOQ thresholds.
 #define SX3D_SHADING_UNIFORMS                                           \
   "uniform vec3 baseColor[7];\n"                                        \
@@ -98,12 +95,8 @@ inline constexpr const char* kSphereFragment =
     "flat in int vHighlight;\n"
     "void main() {\n"
     "  vec3 rd = eyeRay();\n"
-    "  float b = dot(rd, vCenter);\n"
-    "  float disc = b * b - (dot(vCenter, vCenter) - vRadius * vRadius);\n"
-    "  if (disc < 0.0) discard;\n"
-    "  float t = b - sqrt(disc);\n"
-    "  if (t <= 0.0) discard;\n"
-    "  vec3 P = rd * t;\n"
+    "  vec3 P;\n"
+    "  if (!hitSphere(rd, vCenter, vRadius, P)) discard;\n"
     "  vec3 N = (P - vCenter) / vRadius;\n"
     "  if (vQuality == 2) {\n"  // flat: the colour a head-on diffuse light gives
     "    fragColor = shade(vClass, vCenter, vec3(0.0, 0.0, 1.0), 2, vHighlight == 1);\n"

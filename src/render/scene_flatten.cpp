@@ -915,8 +915,9 @@ std::optional<Mesh> build_mesh(const Scene& s, NodeId geometry, std::string& mes
   const Node& n = s.node(geometry);
   const std::string& t = n.type;
   if (t == "Sphere") {
-    Mesh m = sphere_mesh(number(s, n, "radius", 1.0f));
-    m.sphere_radius = number(s, n, "radius", 1.0f);
+    float radius = number(s, n, "radius", 1.0f);
+    Mesh m = sphere_mesh(radius);
+    m.sphere_radius = radius;
     return m;
   }
   if (t == "Box") return box_mesh(vec3(s, n, "size", glm::vec3(2)));

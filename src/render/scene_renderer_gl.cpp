@@ -112,8 +112,6 @@ std::vector<glm::vec4> sphere_instances(const Mesh& mesh, const Batch& batch) {
   return out;
 }
 
-constexpr int kImpostorTextureWidth = 2048;  // the impostor shader indexes with i & 2047
-
 }  // namespace
 
 struct SceneRenderer::Impl {
@@ -259,20 +257,21 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
   for (const Batch& b : flat_.batches) {
     Impl::GpuBatch g;
     g.count = GLsizei(b.matrices.size());
-    g.transparent = flat_.appearances[size_t(b.appearance)].material.transparency > 0.0f;
     const AppearanceDesc& appearance = flat_.appearances[size_t(b.appearance)];
+    g.transparent = appearance.material.transparency > 0.0f;
     bool user_shader = appearance.shader >= 0 && im.user[size_t(appearance.shader)].id;
     std::vector<glm::vec4> spheres =
         user_shader ? std::vector<glm::vec4>() : sphere_instances(flat_.meshes[size_t(b.mesh)], b);
     if (!spheres.empty()) {
-      size_t rows = (spheres.size() + kImpostorTextureWidth - 1) / kImpostorTextureWidth;
-      spheres.resize(rows * kImpostorTextureWidth, glm::vec4(0.0f));
+      size_t rows =
+          (spheres.size() + shaders::kRecordTextureWidth - 1) / shaders::kRecordTextureWidth;
+      spheres.resize(rows * shaders::kRecordTextureWidth, glm::vec4(0.0f));
       glGenTextures(1, &g.sphere_texture);
       glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kImpostorTextureWidth, GLsizei(rows), 0, GL_RGBA,
-                   GL_FLOAT, spheres.data());
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, shaders::kRecordTextureWidth, GLsizei(rows), 0,
+                   GL_RGBA, GL_FLOAT, spheres.data());
       glBindTexture(GL_TEXTURE_2D, 0);
       im.bytes += spheres.size() * sizeof(glm::vec4);
       im.batches.push_back(g);

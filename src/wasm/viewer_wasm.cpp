@@ -187,8 +187,7 @@ val Viewer::load(std::string name) {
       molecule_ = chem::Molecule();
       geometry_ = render::MoleculeGeometry();
       grid_ = render::PickGrid();
-      std::string unused;
-      molecule_renderer_->upload(geometry_, unused);
+      molecule_renderer_->clear();
       std::fill(std::begin(touched_), std::end(touched_), uint8_t(0));
       kind_ = Kind::kScene;
       parse_ms_ = t1 - t0;
