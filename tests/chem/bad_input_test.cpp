@@ -29,6 +29,14 @@ TEST(BadInput, PdbNumberNamesColumnAndField) {
             "bad.pdb:3:39: expected a number for y in columns 39-46, found '1x.784'");
 }
 
+TEST(BadInput, PdbCoordinatePastTheFloatRange) {
+  // Found by fuzz_pdb: it used to become an infinity and then undefined behaviour in the grid.
+  std::string pdb =
+      "ATOM      1  N   THR A   1      17.e47  14.099   3.625  1.00 13.79           N\n";
+  EXPECT_EQ(error_of(pdb, "far.pdb"),
+            "far.pdb:1:31: expected a number for x in columns 31-38, found '17.e47'");
+}
+
 TEST(BadInput, PdbShortLineWithoutCoordinates) {
   std::string pdb = "ATOM      1  N   THR A   1      17.047\r\n";
   EXPECT_EQ(error_of(pdb, "short.pdb"),

@@ -231,6 +231,14 @@ TEST(BadInput, ErrorsCarryLineAndColumn) {
       {"<X3D><Scene>\n<Material diffuseColor='0 0 1e39'/></Scene></X3D>", false, 2, 29,
        "out of range for a 32-bit float"},
       {"#VRML V2.0 utf8\nTransform { scale 1 1e999 1 }\n", true, 2, 21, "number out of range"},
+      // fuzz_x3d_xml: field names that cannot be attributes, SF fieldValues without a value.
+      {"<X3D><Scene>\n<Sphere>\n  <fieldValue name='ra$dius' value='1'/></Sphere></Scene></X3D>",
+       false, 3, 3, "not an X3D field name"},
+      {"<X3D><Scene>\n<ProtoDeclare name='P'><ProtoInterface><field name='p' type='SFVec3f' "
+       "accessType='inputOutput' value='0 0 0'/></ProtoInterface><ProtoBody><Group/></ProtoBody>"
+       "</ProtoDeclare>\n<ProtoInstance name='P'>\n  <fieldValue name='p'/></ProtoInstance>"
+       "</Scene></X3D>",
+       false, 4, 3, "has no value"},
   };
   for (const Bad& b : cases) {
     SCOPED_TRACE(b.text);
