@@ -347,8 +347,9 @@ void main()
           <connect nodeField="transparency" protoField="transparency"/>
           <connect nodeField="lightPosition" protoField="lightPosition"/>
         </IS>
-        <ShaderPart type="VERTEX"><xsl:value-of select="$vertexShader"/></ShaderPart>
-        <ShaderPart type="FRAGMENT"><xsl:value-of select="$fragmentShader"/></ShaderPart>
+        <!-- A data: URL, as X_ITE requires of inline shader text. -->
+        <ShaderPart type="VERTEX"><xsl:value-of select="concat('data:x-shader/x-vertex,', $vertexShader)"/></ShaderPart>
+        <ShaderPart type="FRAGMENT"><xsl:value-of select="concat('data:x-shader/x-fragment,', $fragmentShader)"/></ShaderPart>
       </ComposedShader>
     </Appearance>
   </xsl:template>

@@ -496,35 +496,12 @@ MaterialDesc material_of(const Scene& s, NodeId appearance) {
   return d;
 }
 
-// ShaderPart source: inline text (CDATA lands in url) or a data: URL; external files are not
-// fetched by the page.
+// ShaderPart source: a data: URL or bare text, in the CDATA (which the X3D reader keeps in
+// sourceCode, as X_ITE does) or in url; external files are not fetched by the page.
 std::string part_source(const Scene& s, const Node& part, std::string& message) {
-  // The X3D reader keeps CDATA text as X_ITE does, in the field sourceCode.
-  for (const std::string& code : strings(s, part, "sourceCode"))
-    if (!code.empty()) return code;
-  for (const std::string& url : strings(s, part, "url")) {
-    std::string_view u = url;
-    while (!u.empty() &&
-           (u.front() == ' ' || u.front() == '\n' || u.front() == '\r' || u.front() == '\t'))
-      u.remove_prefix(1);
-    if (u.substr(0, 5) == "data:") {
-      size_t comma = u.find(',');
-      if (comma == std::string_view::npos) continue;
-      std::string out;
-      std::string_view body = u.substr(comma + 1);
-      for (size_t i = 0; i < body.size(); ++i) {
-        if (body[i] == '%' && i + 2 < body.size()) {
-          out += char(std::stoi(std::string(body.substr(i + 1, 2)), nullptr, 16));
-          i += 2;
-        } else {
-          out += body[i];
-        }
-      }
-      return out;
-    }
-    if (u.find('\n') != std::string_view::npos || u.find("main") != std::string_view::npos)
-      return std::string(u);
-  }
+  for (const char* field : {"sourceCode", "url"})
+    for (const std::string& text : strings(s, part, field))
+      if (std::optional<std::string> source = x3d::inline_source(text)) return *source;
   message = where(part) + "ShaderPart source not inline (external shader files are not fetched)";
   return {};
 }
@@ -962,6 +939,14 @@ std::string instance_vertex_shader(std::string_view source) {
     header += "#define x3d_NormalMatrix (transpose(inverse(mat3(x3d_ModelViewMatrix))))\n";
   else  // GLSL ES 1.00 has no inverse(): the upper 3x3 is right for rigid and uniform scale
     header += "#define x3d_NormalMatrix (mat3(x3d_ModelViewMatrix))\n";
+  header += "#define x3d_InstanceMatrix mat4(1.0)\n#define x3d_InstanceNormalMatrix mat3(1.0)\n";
+  auto declares = [](std::string_view line, std::string_view name) {
+    size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return false;
+    std::string_view t = line.substr(first);
+    return (t.substr(0, 3) == "in " || t.substr(0, 10) == "attribute ") &&
+           t.find(name) != std::string_view::npos;
+  };
   size_t pos = 0;
   bool inserted = false;
   while (pos < source.size()) {
@@ -972,6 +957,8 @@ std::string instance_vertex_shader(std::string_view source) {
                 (line.find("x3d_ModelViewMatrix") != std::string_view::npos ||
                  line.find("x3d_NormalMatrix") != std::string_view::npos ||
                  line.find("x3d_ModelMatrix") != std::string_view::npos);
+    drop =
+        drop || declares(line, "x3d_InstanceMatrix") || declares(line, "x3d_InstanceNormalMatrix");
     if (!drop) {
       out.append(line);
       out += '\n';

@@ -148,6 +148,9 @@ namespace sx3d::render {
 // x3d_NormalMatrix uniforms become expressions over a per-instance matrix attribute
 // (sx3d_InstanceMatrix) and a per-draw uniform (sx3d_ViewMatrix), so shapes sharing the
 // shader still draw with one call. GLSL ES 1.00 (attribute) and 3.00 (in) both work.
+// A shader written for X_ITE's InstancedShape applies the instance transform itself, from the
+// attributes x3d_InstanceMatrix and x3d_InstanceNormalMatrix; our x3d_ModelViewMatrix already
+// holds it, so those become identities.
 std::string instance_vertex_shader(std::string_view source);
 
 }  // namespace sx3d::render

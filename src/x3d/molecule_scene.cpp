@@ -6,6 +6,7 @@
 
 #include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"
+#include "x3d/scene_util.h"
 
 namespace sx3d::x3d {
 namespace {
@@ -186,7 +187,7 @@ struct Builder {
       NodeId part = s.add_node("ShaderPart");
       s.set(part, "type", make_string(stage == 0 ? "VERTEX" : "FRAGMENT"));
       s.set(part, "sourceCode",
-            make_string(std::string(stage == 0 ? vertex : atom_fragment_shader())));
+            make_string(shader_data_url(stage == 0, stage == 0 ? vertex : atom_fragment_shader())));
       s.add_child(shader, "parts", part);
     }
     s.add_child(app, "shaders", shader);
@@ -342,6 +343,8 @@ struct Builder {
     s.version = "4.0";
     s.profile = "Immersive";
     s.components.push_back({"Shaders", 1});
+    // X_ITE defines InstancedShape in its own component and refuses the node without it.
+    if (instanced) s.components.push_back({"X_ITE", 1});
     s.meta.push_back({"title", title, {}});
     s.meta.push_back({"generator", "shaderx3d cml2x3d", {}});
     s.meta.push_back({"description",

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "x3d/scene.h"
@@ -43,5 +44,14 @@ struct SceneStats {
   size_t nodes = 0, protos = 0, routes = 0, instances = 0, unknown_nodes = 0;
 };
 SceneStats stats(const Scene& scene);
+
+// Script and shader text inline in a url value, as X3D allows: a data: URL ("data:x-shader/
+// x-vertex,<source>", which X_ITE requires and we write) or, as older files have it, the bare
+// source. Percent escapes are decoded only when all of them are well formed (X_ITE's rule:
+// "a % b" in GLSL stays as it is). Nullopt for a plain URL of an external file.
+std::optional<std::string> inline_source(std::string_view url);
+
+// The data: URL our writers put in a ShaderPart (X_ITE reads nothing else inline).
+std::string shader_data_url(bool vertex, std::string_view source);
 
 }  // namespace sx3d::x3d

@@ -1,4 +1,5 @@
 #include "x3d/field_text.h"
+#include "x3d/scene_util.h"
 #include "x3d/vrml.h"
 
 namespace sx3d::x3d {
@@ -284,9 +285,9 @@ class ClassicWriter {
           if (const Field* u = part.find("url"); u && u->value.type == FieldType::MFString)
             for (const std::string& s : u->value.as<std::string>()) urls.push_back(s);
           if (const Field* c = part.find("sourceCode"); c && c->value.type == FieldType::SFString)
-            urls.push_back(
-                std::string(vertex ? "data:x-shader/x-vertex," : "data:x-shader/x-fragment,") +
-                c->value.as<std::string>()[0]);
+            for (const std::string& text : c->value.as<std::string>())
+              urls.push_back(text.compare(0, 5, "data:") == 0 ? text
+                                                              : shader_data_url(vertex, text));
         }
       line(depth + 2);
       out_ += "url ";

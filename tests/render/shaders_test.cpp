@@ -73,5 +73,16 @@ TEST(Shaders, InstancingRewriteOfTheAtomShaderCompiles) {
   EXPECT_EQ(glslang(instance_vertex_shader(es1), "vert"), "");
 }
 
+// The instanced profile's vertex stage is written for X_ITE, which hands it the instance
+// transform as the attribute x3d_InstanceMatrix; ours has it in x3d_ModelViewMatrix already.
+TEST(Shaders, InstancingRewriteOfAnXIteInstancedShaderCompilesWithoutTheAttribute) {
+  std::string vert = read_input(std::string(SHADERX3D_SOURCE_DIR) + "/src/x3d/atom_instanced.vert");
+  ASSERT_NE(vert.find("in mat4 x3d_InstanceMatrix;"), std::string::npos);
+  std::string rewritten = instance_vertex_shader(vert);
+  EXPECT_EQ(rewritten.find("in mat4 x3d_InstanceMatrix;"), std::string::npos);
+  EXPECT_NE(rewritten.find("#define x3d_InstanceMatrix mat4(1.0)"), std::string::npos);
+  EXPECT_EQ(glslang(rewritten, "vert"), "");
+}
+
 }  // namespace
 }  // namespace sx3d::render

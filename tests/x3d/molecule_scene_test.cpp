@@ -61,6 +61,7 @@ Scene without_instancing(Scene s) {
         return f.name == "translations" || f.name == "rotations" || f.name == "scales";
       });
     }
+  std::erase_if(s.components, [](const Component& c) { return c.name == "X_ITE"; });
   return s;
 }
 
@@ -198,8 +199,11 @@ TEST(MoleculeScene, ShaderIsTheLibrarysThroughTheSlcAndGlslangAcceptsIt) {
       }
       if (n.type != "ShaderPart") continue;
       ++parts;
-      const std::string& code = n.find("sourceCode")->value.as<std::string>()[0];
       bool vertex = n.find("type")->value.as<std::string>()[0] == "VERTEX";
+      const std::string& url = n.find("sourceCode")->value.as<std::string>()[0];
+      const std::string prefix = vertex ? "data:x-shader/x-vertex," : "data:x-shader/x-fragment,";
+      ASSERT_EQ(url.substr(0, prefix.size()), prefix);  // X_ITE reads inline shaders only so
+      std::string code = url.substr(prefix.size());
       const std::string& want = !vertex                        ? src.fragment
                                 : profile == Profile::kClassic ? src.vertex
                                                                : src.instanced_vertex;

@@ -186,6 +186,20 @@ TEST(Instantiate, ExpandsIsConnections) {
   EXPECT_EQ(s.node(sphere).find("radius")->value.as<float>()[0], 2.0f);  // the default
 }
 
+TEST(InlineSource, DataUrlsAndBareTextAreInlineFileNamesAreNot) {
+  EXPECT_EQ(inline_source("data:x-shader/x-vertex,void main() {}"), "void main() {}");
+  EXPECT_EQ(inline_source("  data:text/plain,a%20b"), "a b");
+  // A '%' that is not an escape (GLSL's modulo) leaves the whole text undecoded, as in X_ITE.
+  EXPECT_EQ(inline_source("data:x-shader/x-fragment,int a = b % 4; // %20"),
+            "int a = b % 4; // %20");
+  EXPECT_EQ(inline_source("void main()\n{\n}\n"), "void main()\n{\n}\n");
+  EXPECT_EQ(inline_source("shaders/atom.frag"), std::nullopt);
+  EXPECT_EQ(inline_source("data:x-shader/x-vertex;base64,dm9pZA=="), std::nullopt);
+  EXPECT_EQ(inline_source("data:no-comma"), std::nullopt);
+  EXPECT_EQ(inline_source(" \n"), std::nullopt);
+  EXPECT_EQ(shader_data_url(false, "x"), "data:x-shader/x-fragment,x");
+}
+
 TEST(UnknownNodes, KeptAndWrittenBackWithAWarning) {
   const char* text = R"(<X3D profile='Immersive' version='4.0'><Scene>
   <Transform fancy='1 2' translation='1 0 0'><FooNode bar='"a" "b"'><Shape containerField='thing'/></FooNode></Transform>

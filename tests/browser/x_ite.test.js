@@ -1,0 +1,287 @@
+// Our X3D in X_ITE (npm x_ite, a second X3D browser nobody here wrote), and X_ITE against our
+// renderer on the same files (issue 5: our X3D, shaders included, loads and renders in X_ITE
+// without console errors and shows the atoms in their element colours; issue 6: for small
+// molecules our renderer and X_ITE draw alike from the same viewpoint).
+//
+// Files: `shaderx3d convert` of real molecules, in the classic profile (a ProtoInstance per atom,
+// each with the atom ComposedShader) and the instanced profile (InstancedShape per class). X_ITE
+// compiles one program per ProtoInstance, so the classic profile stays small here (caffeine,
+// ferrocene: seconds; 1CRN's 327 atoms take X_ITE 156 s); 1CRN goes in the instanced profile.
+//
+// Both canvases have the same CSS size, and both renderers use the file's Viewpoint, so the test
+// projects the atoms itself from that Viewpoint (X3D: the field of view spans the smaller side).
+// Pixels: X_ITE's from a screenshot of its canvas, ours from our canvas's drawing buffer.
+//
+// Checks and tolerances:
+//   - X_ITE prints no console error and no exception;
+//   - with the shader set to pure ambient (Ka 1, Kd 0, Ks 0, written into the file), each atom
+//     centre shows a class colour of the file within COLOUR_TOLERANCE (sum of |dRGB| over 0-255
+//     channels), the atom's own class for at least MIN_OWN_COLOUR of the atoms
+//     (the rest lie behind others); at least MIN_AGREE of the centres show a class colour in
+//     each renderer and the same colour in both (a centre may fall on the edge between two
+//     atoms);
+//   - with the file's own shading, the covered pixels (differing from the renderer's own
+//     background by more than FOREGROUND levels) overlap: at least MIN_OVERLAP of the covered
+//     pixels of each picture are covered in the other within one pixel (edges differ by sphere
+//     tessellation and rasterisation), and inside what both cover (pixels whose neighbours are
+//     all covered too: edge pixels mix colours), at least MIN_CLOSE of the pixels differ by at
+//     most CLOSE (sum over the channels): the same GLSL runs in both, but the normals are
+//     interpolated over two different sphere tessellations, which moves the small, sharp
+//     highlights (phongN 32) by a pixel or two; and the centroids of the covered pixels lie at
+//     most MAX_SHIFT pixels apart (the same camera).
+// Measured (Debian chromium, SwiftShader, Dec 2026): overlap 0.998-1.000, 99.6-99.9% of the
+// inner pixels within CLOSE, centroids 0.1-0.4 px apart; 97-100% of the atom centres alike.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { startServer, launchBrowser, openPage, cli, siteRoot, sharedDir, repoRoot } from './harness.js';
+import { openViewer, dropFile, projector, colourDistance } from './lib/page.js';
+
+const COLOUR_TOLERANCE = 12;
+const MIN_OWN_COLOUR = 0.6;
+const MIN_AGREE = 0.97;
+const FOREGROUND = 30;
+const MIN_OVERLAP = 0.97;
+const CLOSE = 48;
+const MAX_SHIFT = 1;
+const MIN_CLOSE = 0.98;
+
+const data = path.join(sharedDir, 'data');
+const CASES = [
+  { input: 'cml/caffeine.cml', profile: 'classic', style: 'ball-and-stick' },
+  { input: 'cml/caffeine.cml', profile: 'instanced', style: 'ball-and-stick' },
+  { input: 'cml/ferrocene.cml', profile: 'classic', style: 'ball-and-stick' },
+  { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'ball-and-stick' },
+  // Spacefill buries about half of a protein's atoms behind their neighbours.
+  { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'spacefill', minOwnColour: 0.4 },
+];
+
+const X_ITE_PAGE = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>X_ITE</title><link rel="icon" href="data:,">
+<script src="x_ite/x_ite.min.js"></script>
+<style>body { margin: 0; } x3d-canvas { display: block; }</style></head>
+<body><x3d-canvas id="x3d" splashScreen="false" contextMenu="false" notifications="false"
+  timings="false" antialiased="false"></x3d-canvas>
+<script>
+  window.loadScene = async (url, width, height) => {
+    const canvas = document.querySelector('#x3d');
+    canvas.style.width = width + 'px';
+    canvas.style.height = height + 'px';
+    await customElements.whenDefined('x3d-canvas');
+    const browser = X3D.getBrowser('#x3d');
+    await browser.loadURL(new X3D.MFString(url));
+    for (let i = 0; i < 3; i++) await browser.nextFrame();
+  };
+</script></body></html>`;
+
+let server, browser, ours, ourErrors, xite, xiteErrors, site, scratch;
+before(async () => {
+  scratch = mkdtempSync(path.join(tmpdir(), 'sx3d-xite-'));
+  site = path.join(scratch, 'site');
+  cpSync(siteRoot, site, { recursive: true });
+  cpSync(path.join(repoRoot, 'tests/browser/node_modules/x_ite/dist'), path.join(site, 'x_ite'),
+    { recursive: true, filter: (src) => !src.endsWith('.map') && !src.endsWith('.d.ts') });
+  writeFileSync(path.join(site, 'x_ite.html'), X_ITE_PAGE);
+  server = await startServer({ root: site });
+  browser = await launchBrowser();
+  ({ page: ours, errors: ourErrors } = await openViewer(browser.context, `${server.url}/`));
+  // A landscape canvas: X3D's fieldOfView spans the smaller side, and our camera takes it as
+  // the vertical angle (the same thing only when the canvas is wider than tall).
+  await ours.setViewportSize({ width: 1400, height: 768 });
+  ({ page: xite, errors: xiteErrors } = await openPage(browser.context, `${server.url}/x_ite.html`));
+});
+after(async () => {
+  await browser?.close();
+  await server?.stop();
+  if (scratch) rmSync(scratch, { recursive: true, force: true });
+});
+
+// The atoms of the input with their X3D class, from our CML of it (independent of the X3D).
+function atomsOf(input) {
+  const cml = path.join(scratch, path.basename(input) + '.cml');
+  execFileSync(cli, ['convert', path.join(data, input), '-o', cml]);
+  const classOf = { C: 'Carbon', N: 'Nitrogen', O: 'Oxygen', H: 'Hydrogen', P: 'Phosphorus', S: 'Sulphur' };
+  return [...readFileSync(cml, 'utf8').matchAll(/<atom\b[^>]*>/g)].map(([tag]) => {
+    const attr = (name) => tag.match(new RegExp(`\\b${name}="([^"]*)"`))?.[1];
+    return { element: attr('elementType'), cls: classOf[attr('elementType')] ?? 'Other',
+             position: ['x3', 'y3', 'z3'].map((a) => Number(attr(a))) };
+  });
+}
+
+// The class colours of a scene: the baseColor of each atom class's shader (a ProtoDeclare's
+// interface in the classic profile, the ComposedShader's field in the instanced one, whose
+// InstancedShape DEF names the class).
+function classColours(text) {
+  const colours = {};
+  const re = /<(?:ProtoDeclare name|InstancedShape DEF)='(Carbon|Nitrogen|Oxygen|Hydrogen|Phosphorus|Sulphur|Other)[^']*'[\s\S]*?name='baseColor' type='SFColor' value='([^']+)'/g;
+  for (const [, cls, value] of text.matchAll(re))
+    colours[cls] ??= value.trim().split(/\s+/).map((c) => Math.round(Number(c) * 255));
+  return colours;
+}
+
+function pureAmbient(text) {
+  return text.replace(/(name='Ka' type='SFFloat' value=')[^']*'/g, "$11'")
+    .replace(/(name='(?:Kd|Ks)' type='SFFloat' value=')[^']*'/g, "$10'");
+}
+
+// RGBA pixels of an element's screenshot, decoded by the page itself.
+// XITE_DUMP=dir keeps every screenshot there.
+async function screenshotPixels(page, selector, name) {
+  const png = await page.locator(selector).screenshot();
+  if (process.env.XITE_DUMP) writeFileSync(path.join(process.env.XITE_DUMP, `${name}.png`), png);
+  return page.evaluate(async (base64) => {
+    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+    const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
+    const canvas = new OffscreenCanvas(image.width, image.height);
+    const ctx = canvas.getContext('2d');
+    ctx.drawImage(image, 0, 0);
+    const rgba = ctx.getImageData(0, 0, image.width, image.height).data;
+    let binary = '';
+    for (let i = 0; i < rgba.length; i += 8192) binary += String.fromCharCode(...rgba.subarray(i, i + 8192));
+    return { width: image.width, height: image.height, rgba: btoa(binary) };
+  }, png.toString('base64')).then((p) => ({ ...p, rgba: Buffer.from(p.rgba, 'base64') }));
+}
+
+// RGBA pixels of our canvas's drawing buffer (its box on the page starts at a fractional y,
+// which would shift a screenshot by a pixel).
+async function canvasPixels(page, selector, name) {
+  const p = await page.evaluate(async (selector) => {
+    const source = document.querySelector(selector);
+    const canvas = new OffscreenCanvas(source.width, source.height);
+    const ctx = canvas.getContext('2d');
+    ctx.drawImage(source, 0, 0);
+    const rgba = ctx.getImageData(0, 0, source.width, source.height).data;
+    let binary = '';
+    for (let i = 0; i < rgba.length; i += 8192) binary += String.fromCharCode(...rgba.subarray(i, i + 8192));
+    const png = new Uint8Array(await (await canvas.convertToBlob()).arrayBuffer());
+    let pngBinary = '';
+    for (let i = 0; i < png.length; i += 8192) pngBinary += String.fromCharCode(...png.subarray(i, i + 8192));
+    return { width: source.width, height: source.height, rgba: btoa(binary), png: btoa(pngBinary) };
+  }, selector);
+  if (process.env.XITE_DUMP) writeFileSync(path.join(process.env.XITE_DUMP, `${name}.png`), Buffer.from(p.png, 'base64'));
+  return { width: p.width, height: p.height, rgba: Buffer.from(p.rgba, 'base64') };
+}
+
+const at = (img, x, y) => {
+  const i = 4 * (Math.min(img.height - 1, Math.max(0, Math.round(y))) * img.width +
+                 Math.min(img.width - 1, Math.max(0, Math.round(x))));
+  return [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]];
+};
+
+// Both renderers draw one file; returns their pictures.
+async function drawBoth(file, width, height) {
+  const name = path.basename(file);
+  const loaded = await dropFile(ours, file, name);
+  assert.equal(loaded.event, 'load', `our page: ${loaded.error}`);
+  await xite.evaluate(({ url, width, height }) => window.loadScene(url, width, height),
+    { url: `${server.url}/${path.relative(site, file)}`, width, height });
+  return { ours: await canvasPixels(ours, '#view', `${name}.ours`),
+           xite: await screenshotPixels(xite, '#x3d', `${name}.x_ite`) };
+}
+
+for (const c of CASES) {
+  test(`X_ITE: ${c.input} ${c.profile} ${c.style}: no errors, element colours, alike with ours`,
+       { timeout: 240000 }, async (t) => {
+    const base = `${path.basename(c.input)}.${c.profile}.${c.style}`;
+    const x3d = path.join(site, `${base}.x3d`);
+    execFileSync(cli, ['convert', path.join(data, c.input), '-o', x3d, '--profile', c.profile,
+                       '--style', c.style]);
+    const text = readFileSync(x3d, 'utf8');
+    const ambient = path.join(site, `${base}.ambient.x3d`);
+    writeFileSync(ambient, pureAmbient(text));
+    const colours = classColours(text);
+    const atoms = atomsOf(c.input);
+    assert.ok(atoms.length > 5 && Object.keys(colours).length >= 2, `${Object.keys(colours)}`);
+
+    const box = await ours.locator('#view').boundingBox();
+    const width = Math.round(box.width), height = Math.round(box.height);
+    const vp = text.match(/<Viewpoint [^>]*position='([^']+)'/)[1].trim().split(/\s+/).map(Number);
+    assert.doesNotMatch(text, /<Viewpoint [^>]*(orientation|fieldOfView)=/, 'the projection below assumes the defaults');
+    // X3D's fieldOfView (0.7854 by default) spans the smaller side of the canvas.
+    const fov = width >= height ? Math.PI / 4 : 2 * Math.atan(Math.tan(Math.PI / 8) * height / width);
+    const project = projector({ eye: vp, orientation: [0, 0, 0, 1], fieldOfView: fov, width, height }, 1);
+    const centres = atoms.map((a) => ({ ...a, p: project(a.position) }))
+      .filter(({ p }) => p.x > 2 && p.y > 2 && p.x < width - 2 && p.y < height - 2);
+    assert.ok(centres.length >= Math.min(atoms.length, 20), `only ${centres.length} atoms on the canvas`);
+
+    // Pure ambient: atom centres show class colours, the same in both renderers.
+    const flat = await drawBoth(ambient, width, height);
+    assert.deepEqual(xiteErrors, [], 'X_ITE console errors');
+    assert.equal(flat.xite.width, flat.ours.width);
+    const palette = Object.values(colours);
+    const nearest = (rgb) => Math.min(...palette.map((p) => colourDistance(p, rgb)));
+    let own = 0, agree = 0, classX = 0, classO = 0;
+    const odd = { x: '', o: '', pair: '' };
+    for (const a of centres) {
+      const x = at(flat.xite, a.p.x, a.p.y), o = at(flat.ours, a.p.x, a.p.y);
+      const where = `${a.element} ${a.position}`;
+      if (nearest(x) <= COLOUR_TOLERANCE) classX++; else odd.x ||= `${where}: ${x}`;
+      if (nearest(o) <= COLOUR_TOLERANCE) classO++; else odd.o ||= `${where}: ${o}`;
+      if (colourDistance(x, o) <= COLOUR_TOLERANCE) agree++; else odd.pair ||= `${where}: X_ITE ${x}, ours ${o}`;
+      if (colourDistance(x, colours[a.cls]) <= COLOUR_TOLERANCE) own++;
+    }
+    const n = centres.length;
+    t.diagnostic(`${base}: ${n} atom centres: class colour ${classX} X_ITE, ${classO} ours; ` +
+                 `${own} own colour; ${agree} alike`);
+    assert.ok(classX >= MIN_AGREE * n, `X_ITE: ${classX} of ${n} atom centres in a class colour; ${odd.x}`);
+    assert.ok(classO >= MIN_AGREE * n, `ours: ${classO} of ${n} atom centres in a class colour; ${odd.o}`);
+    assert.ok(agree >= MIN_AGREE * n, `${agree} of ${n} alike; ${odd.pair}`);
+    assert.ok(own >= (c.minOwnColour ?? MIN_OWN_COLOUR) * centres.length, `${own} of ${centres.length} atoms in their own colour`);
+
+    // The file's own shading: same coverage, similar colours.
+    const shaded = await drawBoth(x3d, width, height);
+    assert.deepEqual(xiteErrors, [], 'X_ITE console errors');
+    const bgX = at(shaded.xite, 0, 0), bgO = at(shaded.ours, 0, 0);
+    const mask = (img, bg) => {
+      const m = new Uint8Array(width * height);
+      for (let y = 0; y < height; y++)
+        for (let x = 0; x < width; x++) m[y * width + x] = colourDistance(at(img, x, y), bg) > FOREGROUND ? 1 : 0;
+      return m;
+    };
+    const mx = mask(shaded.xite, bgX), mo = mask(shaded.ours, bgO);
+    // A covered pixel counts as matched when the other picture covers it or a neighbour of it
+    // (edges of one-pixel-wide bonds land a pixel apart in two rasterisers).
+    const near = (m, x, y) => {
+      for (let dy = -1; dy <= 1; dy++)
+        for (let dx = -1; dx <= 1; dx++) {
+          const u = x + dx, v = y + dy;
+          if (u >= 0 && v >= 0 && u < width && v < height && m[v * width + u]) return true;
+        }
+      return false;
+    };
+    const interior = (m, x, y) => {
+      for (let dy = -1; dy <= 1; dy++)
+        for (let dx = -1; dx <= 1; dx++) if (!m[(y + dy) * width + x + dx]) return false;
+      return true;
+    };
+    let covered = 0, matched = 0, both = 0, close = 0;
+    for (let y = 1; y < height - 1; y++) {
+      for (let x = 1; x < width - 1; x++) {
+        const i = y * width + x;
+        if (mx[i]) { covered++; if (near(mo, x, y)) matched++; }
+        if (mo[i]) { covered++; if (near(mx, x, y)) matched++; }
+        if (interior(mx, x, y) && interior(mo, x, y)) {
+          both++;
+          if (colourDistance(at(shaded.xite, x, y), at(shaded.ours, x, y)) <= CLOSE) close++;
+        }
+      }
+    }
+    const overlap = matched / covered, alike = close / both;
+    const centroid = (m) => {
+      let n = 0, sx = 0, sy = 0;
+      for (let i = 0; i < m.length; i++) if (m[i]) { n++; sx += i % width; sy += Math.floor(i / width); }
+      return [sx / n, sy / n];
+    };
+    const [cxX, cyX] = centroid(mx), [cxO, cyO] = centroid(mo);
+    const shift = Math.hypot(cxX - cxO, cyX - cyO);
+    assert.ok(shift <= MAX_SHIFT, `the pictures' centroids lie ${shift.toFixed(2)} px apart`);
+    assert.ok(covered > 0.02 * width * height, `almost nothing drawn (${covered / 2} pixels)`);
+    assert.ok(overlap >= MIN_OVERLAP, `coverage overlap ${overlap.toFixed(3)} < ${MIN_OVERLAP}`);
+    assert.ok(alike >= MIN_CLOSE, `${(100 * alike).toFixed(1)}% of the inner pixels within ${CLOSE} (want ${100 * MIN_CLOSE}%)`);
+    t.diagnostic(`${base}: overlap ${overlap.toFixed(3)}, ${(100 * alike).toFixed(1)}% of ${both} inner pixels within ${CLOSE}, centroids ${shift.toFixed(2)} px apart`);
+    assert.deepEqual(ourErrors, []);
+  });
+}
