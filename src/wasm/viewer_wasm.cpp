@@ -247,6 +247,13 @@ val Viewer::setStyle(std::string style) {
   val out = val::object();
   try {
     style_ = render::parse_style(style);
+    // The view stays, but the depth range must hold the new radii: spacefill atoms are several
+    // times the ball-and-stick ones, and surfaces in front of the near plane all clamp to
+    // depth 0, where draw order, not distance, picks the atom shown.
+    if (kind_ == Kind::kMolecule) {
+      camera_.scene_center = geometry_.bounds.center();
+      camera_.scene_radius = geometry_.bounds.radius(render::style_params(style_));
+    }
     out.set("ok", true);
   } catch (const std::exception& e) {
     out.set("ok", false);
@@ -455,6 +462,8 @@ val Viewer::camera() const {
   out.set("orientation", float_array({camera_.orientation.x, camera_.orientation.y,
                                       camera_.orientation.z, camera_.orientation.w}));
   out.set("fieldOfView", camera_.field_of_view);
+  out.set("near", camera_.near_plane());
+  out.set("far", camera_.far_plane());
   glm::vec3 e = camera_.eye();
   out.set("eye", float_array({e.x, e.y, e.z}));
   out.set("width", camera_.width);
