@@ -1,6 +1,7 @@
 // The page: one Viewer on #view (window.viewer), the drop zone, file picker, ?src=URL, the
-// style selector, per-element shader sliders, picking info, screenshot and downloads.
+// style selector, per-element shader sliders, picking info, screenshot and downloads; ?room=NAME joins a MUSE room.
 import { Viewer, ELEMENT_CLASSES } from './viewer.js';
+import { joinRoom } from './muse.js';
 
 const $ = (id) => document.getElementById(id);
 const status = $('status');
@@ -161,9 +162,22 @@ async function start() {
     if (file) openFile(file);
   });
 
-  const src = new URLSearchParams(location.search).get('src');
+  const params = new URLSearchParams(location.search);
+  const src = params.get('src');
   status.textContent = `Core ${viewer.version}: loading ${src || DEFAULT_MOLECULE}…`;
   await viewer.load(src || DEFAULT_MOLECULE);
+  // ?room=NAME: share this view with everyone else on the same page and room (MUSE).
+  const roomName = params.get('room');
+  if (roomName) {
+    const room = joinRoom(viewer, roomName);
+    window.room = room;
+    const roomStatus = document.createElement('span');
+    roomStatus.id = 'room-status';
+    status.after(roomStatus);
+    room.addEventListener('members', (e) => { roomStatus.textContent = ` Room ${roomName}: ${e.detail} here.`; });
+    room.addEventListener('error', (e) => { roomStatus.textContent = ` Room ${roomName}: ${e.detail}`; });
+    room.addEventListener('close', () => { roomStatus.textContent = ` Room ${roomName}: disconnected.`; });
+  }
 }
 
 start().catch((error) => {

@@ -6,9 +6,11 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/version.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
 #include <iostream>
 
 #include "base/error.h"
+#include "muse/muse_session.h"
 #include "muse/static_files.h"
 
 namespace sx3d::muse {
@@ -37,8 +39,8 @@ http::response<http::string_body> text_response(http::status status, unsigned ve
 // One HTTP/1.1 connection: read a request, answer it, repeat while keep-alive.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, const ServerOptions& options)
-      : stream_(std::move(socket)), options_(options) {}
+  HttpSession(tcp::socket socket, const ServerOptions& options, MuseHub& hub)
+      : stream_(std::move(socket)), options_(options), hub_(hub) {}
 
   void start() { read_request(); }
 
@@ -74,6 +76,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return send(text_response(http::status::method_not_allowed, version, keep_alive,
                                 "only GET and HEAD are served\n"));
     auto target = req.target();
+    if (beast::websocket::is_upgrade(req)) {
+      if (muse_room_of(std::string_view(target.data(), target.size())).empty())
+        return send(text_response(http::status::not_found, version, false,
+                                  "WebSocket rooms are /muse/<room>: letters, digits, '-', '_'\n"));
+      return start_muse_session(std::move(stream_), std::move(req), hub_);
+    }
     auto file = resolve_static_path(options_.root, std::string_view(target.data(), target.size()));
     if (!file)
       return send(text_response(http::status::not_found, version, keep_alive, "not found\n"));
@@ -122,6 +130,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
   const ServerOptions& options_;
+  MuseHub& hub_;
   std::optional<http::request_parser<http::string_body>> parser_;
 };
 
@@ -129,13 +138,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
 struct WebServer::Impl {
   ServerOptions options;
+  MuseHub hub;
   asio::io_context io{1};
   tcp::acceptor acceptor{io};
 
   void accept() {
     acceptor.async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
       if (!acceptor.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(std::move(socket), options)->start();
+      if (!ec) std::make_shared<HttpSession>(std::move(socket), options, hub)->start();
       accept();
     });
   }
@@ -147,6 +157,7 @@ WebServer::WebServer(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   if (fs_ec || !fs::is_directory(options.root))
     throw Error("web root '" + options.root.string() + "' is not a folder");
   impl_->options = std::move(options);
+  impl_->hub.limits = impl_->options.rooms;
 
   beast::error_code ec;
   auto address = asio::ip::make_address(impl_->options.host, ec);

@@ -1,11 +1,13 @@
-// The native web server (Boost.Beast): serves the built page from a root folder. The MUSE
-// rooms (WebSocket) join this same server, on the same port.
+// The native web server (Boost.Beast): serves the built page from a root folder, and the MUSE
+// rooms (WebSocket upgrades to /muse/<room>, muse_session.h) on the same port.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
+
+#include "muse/room.h"
 
 namespace sx3d::muse {
 
@@ -16,6 +18,7 @@ struct ServerOptions {
   // Static requests carry no body; a small limit keeps a client from holding memory.
   size_t max_header_bytes = 16 * 1024;
   size_t max_body_bytes = 64 * 1024;
+  RoomLimits rooms;
 };
 
 class WebServer {

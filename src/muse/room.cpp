@@ -1,0 +1,88 @@
+#include "muse/room.h"
+
+#include <algorithm>
+
+namespace sx3d::muse {
+namespace {
+
+constexpr size_t kMaxKeyBytes = 128;
+constexpr size_t kMaxFileNameBytes = 255;
+constexpr std::string_view kHighlight = "highlight";
+
+bool is_name_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+         c == '_';
+}
+
+// Keys are paths such as "style" or "shader/Carbon/phongN".
+bool valid_key(std::string_view key) {
+  if (key.empty() || key.size() > kMaxKeyBytes) return false;
+  return std::all_of(key.begin(), key.end(),
+                     [](char c) { return is_name_char(c) || c == '/' || c == '.'; });
+}
+
+std::string size_text(size_t bytes) {
+  return bytes >= 1024 * 1024 ? std::to_string(bytes / (1024 * 1024)) + " MiB"
+                              : std::to_string(bytes) + " bytes";
+}
+
+}  // namespace
+
+bool valid_room_name(std::string_view name) {
+  return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), is_name_char);
+}
+
+std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits) {
+  const std::string& data = *message.data;
+  size_t newline = data.find('\n');
+  if (message.binary) {
+    if (data.size() > limits.max_molecule_bytes)
+      return "molecule of " + size_text(data.size()) + " refused: the room takes at most " +
+             size_text(limits.max_molecule_bytes);
+    if (newline == std::string::npos || newline == 0 || newline > kMaxFileNameBytes)
+      return "a molecule frame is the file name, a line break, then the file's bytes";
+    if (std::any_of(data.begin(), data.begin() + std::ptrdiff_t(newline),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == '/'; }))
+      return "the file name of a molecule frame has a control character or a '/'";
+    room.molecule = message.data;
+    std::erase_if(room.settings, [](const auto& s) { return s.first == kHighlight; });
+    return {};
+  }
+  if (data.size() > limits.max_text_bytes)
+    return "setting of " + size_text(data.size()) + " refused: at most " +
+           size_text(limits.max_text_bytes);
+  std::string_view key(data.data(), newline == std::string::npos ? data.size() : newline);
+  if (newline == std::string::npos || !valid_key(key))
+    return "a setting frame is a key (letters, digits, '-', '_', '.', '/'), a line break, then "
+           "its value";
+  if (key == "members" || key == "error") {
+    std::string why(key);  // appended, not operator+: GCC 12 warns wrongly on that (-Wrestrict)
+    why += " is a key only the server sends";
+    return why;
+  }
+  auto it = std::find_if(room.settings.begin(), room.settings.end(),
+                         [&](const auto& s) { return s.first == key; });
+  if (it != room.settings.end())
+    it->second = message.data;
+  else
+    room.settings.emplace_back(std::string(key), message.data);
+  return {};
+}
+
+std::vector<RoomMessage> snapshot(const Room& room) {
+  std::vector<RoomMessage> out;
+  out.reserve(room.settings.size() + 1);
+  if (room.molecule) out.push_back({true, room.molecule});
+  for (const auto& [key, frame] : room.settings) out.push_back({false, frame});
+  return out;
+}
+
+Frame members_frame(size_t count) {
+  return std::make_shared<const std::string>("members\n" + std::to_string(count));
+}
+
+Frame error_frame(std::string_view what) {
+  return std::make_shared<const std::string>("error\n" + std::string(what));
+}
+
+}  // namespace sx3d::muse

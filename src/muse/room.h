@@ -1,0 +1,50 @@
+// A MUSE room's shared state: the molecule everyone in it sees and the latest value of each
+// shared setting (style, shader parameters, the highlighted atom). Plain data and free
+// functions, no sockets: the WebSocket sessions (muse_session.cpp) drive it, the tests call it
+// directly. The protocol is in src/muse/README.md.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace sx3d::muse {
+
+// A frame as it travels: shared, because one frame goes to every member of a room.
+using Frame = std::shared_ptr<const std::string>;
+
+struct RoomMessage {
+  bool binary = false;
+  Frame data;
+};
+
+struct RoomLimits {
+  size_t max_text_bytes = 64 * 1024;              // a setting: "key\nvalue"
+  size_t max_molecule_bytes = 256 * 1024 * 1024;  // "name\nfile bytes" (1M atoms of mmCIF: ~90 MB)
+};
+
+struct Room {
+  Frame molecule;  // the last molecule frame, or null
+  // key -> the whole text frame that set it, in the order keys first appeared.
+  std::vector<std::pair<std::string, Frame>> settings;
+};
+
+// Room names are what a person types into ?room=: letters, digits, '-' and '_', 1-64 chars.
+bool valid_room_name(std::string_view name);
+
+// Checks a frame a member sent and records it in the room. Returns "" when it is to be passed
+// on to the other members, else what was wrong with it (for an "error" frame to the sender).
+// A new molecule clears the highlight, which named an atom of the old one.
+std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits);
+
+// What a newcomer is sent: the molecule first, then every setting.
+std::vector<RoomMessage> snapshot(const Room& room);
+
+// Text frames the server itself sends.
+Frame members_frame(size_t count);
+Frame error_frame(std::string_view what);
+
+}  // namespace sx3d::muse

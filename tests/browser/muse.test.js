@@ -1,0 +1,67 @@
+// MUSE in the real page: two pages of `shaderx3d serve` in one room (?room=NAME) see the same
+// molecule, style, shader values and highlight, whoever changed them; a third page joining
+// later gets all of it; another room gets none of it.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { startServer, launchBrowser, sharedDir } from './harness.js';
+import { openViewer, dropFile, pixels, nextFrame, clickAndPick } from './lib/page.js';
+
+let server, browser;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+});
+after(async () => { await browser?.close(); await server?.stop(); });
+
+async function joinPage(room) {
+  const opened = await openViewer(browser.context, `${server.url}/?room=${room}`);
+  await opened.page.waitForFunction(() => window.room && window.room.members > 0);
+  return opened;
+}
+
+// Waits until the page has applied what the room sent and fn(page state) holds.
+async function until(page, fn, arg) {
+  await page.waitForFunction(async ({ fn, arg }) => {
+    await window.room.settled();
+    return new Function('arg', `return (${fn})(arg)`)(arg);
+  }, { fn: String(fn), arg }, { timeout: 20000 });
+}
+
+test('two pages in a room share molecule, style, shader values and highlight', { timeout: 120000 }, async () => {
+  const a = await joinPage('lab1');
+  const b = await joinPage('lab1');
+  const loner = await joinPage('elsewhere');
+  await until(a.page, () => window.room.members === 2);
+
+  const loaded = await dropFile(a.page, path.join(sharedDir, 'data/cml/caffeine.cml'));
+  assert.equal(loaded.event, 'load');
+  await until(b.page, (n) => window.viewer.stats().file === 'caffeine.cml' && window.viewer.stats().atoms === n, loaded.atoms);
+
+  await a.page.evaluate(() => window.viewer.setStyle('spacefill'));
+  await until(b.page, () => window.viewer.style === 'spacefill');
+  await b.page.evaluate(() => window.viewer.setShaderParam('Oxygen', 'baseColor', [0, 1, 0]));
+  await until(a.page, () => window.viewer.getShaderParam('Oxygen', 'baseColor')[1] === 1);
+
+  // Same molecule, camera and shading: the same picture, pixel for pixel, on both canvases.
+  await nextFrame(a.page); await nextFrame(b.page);
+  const grid = [];
+  for (let y = 100; y <= 600; y += 50) for (let x = 100; x <= 600; x += 50) grid.push({ x, y });
+  const [pa, pb] = [await pixels(a.page, grid), await pixels(b.page, grid)];
+  assert.deepEqual(pb, pa);
+  assert.ok(pa.some((p) => p[1] > 200 && p[0] < 60), 'the green oxygens are on the canvas');
+
+  // A click on an atom in B highlights the same atom in A.
+  const target = await b.page.evaluate(() => window.viewer.atomScreenPosition(0));
+  const box = await b.page.locator('#view').boundingBox();
+  const hit = await clickAndPick(b.page, box.x + target.x, box.y + target.y);
+  assert.ok(hit && hit.index >= 0);
+  await until(a.page, (i) => window.viewer.native.highlight() === i, hit.index);
+
+  // A newcomer gets the room's state; the other room got nothing.
+  const c = await joinPage('lab1');
+  await until(c.page, (i) => window.viewer.stats().file === 'caffeine.cml' && window.viewer.style === 'spacefill' &&
+    window.viewer.getShaderParam('Oxygen', 'baseColor')[1] === 1 && window.viewer.native.highlight() === i, hit.index);
+  assert.equal(await loner.page.evaluate(() => window.viewer.stats().file), '1crn.pdb');
+  for (const p of [a, b, c, loner]) assert.deepEqual(p.errors, []);
+});
