@@ -29,12 +29,17 @@ float Camera::far_plane() const {
   return std::max(depth + scene_radius * 1.01f, near_plane() * 2.0f);
 }
 
+float Camera::vertical_field_of_view() const {
+  if (aspect() >= 1.0f) return field_of_view;
+  return 2.0f * std::atan(std::tan(field_of_view * 0.5f) / aspect());
+}
+
 glm::mat4 Camera::projection() const {
-  return glm::perspective(field_of_view, aspect(), near_plane(), far_plane());
+  return glm::perspective(vertical_field_of_view(), aspect(), near_plane(), far_plane());
 }
 
 float Camera::pixel_size_at_center() const {
-  return 2.0f * distance * std::tan(field_of_view * 0.5f) / float(std::max(height, 1));
+  return 2.0f * distance * std::tan(vertical_field_of_view() * 0.5f) / float(std::max(height, 1));
 }
 
 void Camera::fit(glm::vec3 sphere_center, float sphere_radius) {
@@ -42,7 +47,7 @@ void Camera::fit(glm::vec3 sphere_center, float sphere_radius) {
   center = sphere_center;
   scene_center = sphere_center;
   scene_radius = sphere_radius;
-  float half_y = field_of_view * 0.5f;
+  float half_y = vertical_field_of_view() * 0.5f;
   float half_x = std::atan(std::tan(half_y) * aspect());
   float half = std::min(half_x, half_y);
   distance = sphere_radius / std::sin(half) * 1.02f;
@@ -73,7 +78,7 @@ void Camera::pan(float dx, float dy) {
 Ray Camera::ray(float x, float y) const {
   float ndc_x = 2.0f * x / float(std::max(width, 1)) - 1.0f;
   float ndc_y = 1.0f - 2.0f * y / float(std::max(height, 1));
-  float t = std::tan(field_of_view * 0.5f);
+  float t = std::tan(vertical_field_of_view() * 0.5f);
   glm::vec3 eye_dir = glm::normalize(glm::vec3(ndc_x * t * aspect(), ndc_y * t, -1.0f));
   return Ray{eye(), glm::normalize(orientation * eye_dir)};
 }

@@ -13,11 +13,12 @@ struct Ray {
 };
 
 struct Camera {
-  glm::vec3 center{0.0f};                     // the point orbited, world space
-  float distance = 10.0f;                     // from the eye to center
-  glm::quat orientation{1, 0, 0, 0};          // the eye frame in world space
-  float field_of_view = glm::radians(40.0f);  // vertical, radians (X3D Viewpoint: smaller side)
-  int width = 800, height = 600;              // drawing-buffer pixels
+  glm::vec3 center{0.0f};             // the point orbited, world space
+  float distance = 10.0f;             // from the eye to center
+  glm::quat orientation{1, 0, 0, 0};  // the eye frame in world space
+  // Radians across the smaller side of the canvas, as X3D's Viewpoint fieldOfView is.
+  float field_of_view = glm::radians(40.0f);
+  int width = 800, height = 600;  // drawing-buffer pixels
   // The scene's bounding sphere, so near and far planes enclose it at any distance.
   glm::vec3 scene_center{0.0f};
   float scene_radius = 1.0f;
@@ -28,6 +29,8 @@ struct Camera {
   float near_plane() const;
   float far_plane() const;
   float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
+  // field_of_view across the height: wider than it on a portrait canvas.
+  float vertical_field_of_view() const;
   // World units per pixel in the plane through center.
   float pixel_size_at_center() const;
 

@@ -410,7 +410,8 @@ val Viewer::atomScreenPosition(int index) const {
   out.set("y", p.y);
   out.set("depth", p.z);
   out.set("radius", render::atom_radius(render::style_params(style_), a.vdw_radius()) /
-                        (p.z * std::tan(camera_.field_of_view * 0.5f)) * 0.5f * camera_.height);
+                        (p.z * std::tan(camera_.vertical_field_of_view() * 0.5f)) * 0.5f *
+                        camera_.height);
   return out;
 }
 
@@ -461,7 +462,8 @@ val Viewer::camera() const {
   out.set("distance", camera_.distance);
   out.set("orientation", float_array({camera_.orientation.x, camera_.orientation.y,
                                       camera_.orientation.z, camera_.orientation.w}));
-  out.set("fieldOfView", camera_.field_of_view);
+  out.set("fieldOfView", camera_.field_of_view);  // across the smaller side, as in X3D
+  out.set("verticalFieldOfView", camera_.vertical_field_of_view());
   out.set("near", camera_.near_plane());
   out.set("far", camera_.far_plane());
   glm::vec3 e = camera_.eye();

@@ -74,10 +74,17 @@ for (const file of molecules) {
     // Front atoms: the CPU pick at the projected centre returns the atom itself.
     await page.evaluate(() => window.viewer.setStyle('spacefill'));
     await nextFrame(page);
-    // Picked at the centre of the pixel that is read back, not at the exact projected point.
+    // Picked at the centre of the pixel that is read back, not at the exact projected point,
+    // and at that pixel's corners: a front atom must own the whole pixel. Where another sphere's
+    // silhouette grazes the pixel, the CPU's and the GPU's ray-sphere tests (both exact, in
+    // different float orders) may pick different atoms (304D: O3 and C17 of the ligand).
     const front = await page.evaluate((pts) => pts.map((p) => {
       const s = window.viewer._scale();
-      return window.viewer.native.pick(Math.floor(p.x * s) + 0.5, Math.floor(p.y * s) + 0.5);
+      const x = Math.floor(p.x * s), y = Math.floor(p.y * s);
+      const centre = window.viewer.native.pick(x + 0.5, y + 0.5);
+      for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]])
+        if (window.viewer.native.pick(x + dx, y + dy) !== centre) return -1;
+      return centre;
     }), points);
     await page.evaluate(() => window.viewer.clearPick());
     await nextFrame(page);

@@ -8,8 +8,9 @@
 // compiles one program per ProtoInstance, so the classic profile stays small here (caffeine,
 // ferrocene: seconds; 1CRN's 327 atoms take X_ITE 156 s); 1CRN goes in the instanced profile.
 //
-// Both canvases have the same CSS size, and both renderers use the file's Viewpoint, so the test
-// projects the atoms itself from that Viewpoint (X3D: the field of view spans the smaller side).
+// Both canvases have the same CSS size (the page's, taller than wide), and both renderers use the
+// file's Viewpoint, so the test projects the atoms itself from that Viewpoint (X3D: the field of
+// view spans the smaller side, here the width).
 // Pixels: X_ITE's from a screenshot of its canvas, ours from our canvas's drawing buffer.
 //
 // Checks and tolerances:
@@ -88,9 +89,6 @@ before(async () => {
   server = await startServer({ root: site });
   browser = await launchBrowser();
   ({ page: ours, errors: ourErrors } = await openViewer(browser.context, `${server.url}/`));
-  // A landscape canvas: X3D's fieldOfView spans the smaller side, and our camera takes it as
-  // the vertical angle (the same thing only when the canvas is wider than tall).
-  await ours.setViewportSize({ width: 1400, height: 768 });
   ({ page: xite, errors: xiteErrors } = await openPage(browser.context, `${server.url}/x_ite.html`));
 });
 after(async () => {
@@ -202,7 +200,7 @@ for (const c of CASES) {
     assert.doesNotMatch(text, /<Viewpoint [^>]*(orientation|fieldOfView)=/, 'the projection below assumes the defaults');
     // X3D's fieldOfView (0.7854 by default) spans the smaller side of the canvas.
     const fov = width >= height ? Math.PI / 4 : 2 * Math.atan(Math.tan(Math.PI / 8) * height / width);
-    const project = projector({ eye: vp, orientation: [0, 0, 0, 1], fieldOfView: fov, width, height }, 1);
+    const project = projector({ eye: vp, orientation: [0, 0, 0, 1], verticalFieldOfView: fov, width, height }, 1);
     const centres = atoms.map((a) => ({ ...a, p: project(a.position) }))
       .filter(({ p }) => p.x > 2 && p.y > 2 && p.x < width - 2 && p.y < height - 2);
     assert.ok(centres.length >= Math.min(atoms.length, 20), `only ${centres.length} atoms on the canvas`);

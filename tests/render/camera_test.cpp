@@ -52,6 +52,28 @@ TEST(Camera, FitFillsTheSmallerSide) {
   EXPECT_GT(top.y, 0.0f);
 }
 
+// X3D: a Viewpoint's fieldOfView spans the smaller side, so on a portrait canvas it is the
+// horizontal angle (X_ITE draws it so; our pictures must match).
+TEST(Camera, FieldOfViewSpansTheWidthOnAPortraitCanvas) {
+  Camera cam;
+  cam.width = 600;
+  cam.height = 800;
+  cam.field_of_view = glm::pi<float>() / 4;
+  cam.center = {0, 0, 0};
+  cam.distance = 10.0f;
+  // A point on the edge of the horizontal frustum, tan(fov / 2) * depth off axis, lies on the
+  // canvas's right edge.
+  glm::vec3 right = cam.project({10.0f * std::tan(glm::pi<float>() / 8), 0, 0});
+  EXPECT_NEAR(right.x, 600.0f, 0.01f);
+  EXPECT_NEAR(cam.vertical_field_of_view(),
+              2 * std::atan(std::tan(glm::pi<float>() / 8) * 800.0f / 600.0f), 1e-6f);
+  Ray r = cam.ray(600.0f, 400.0f);
+  EXPECT_NEAR(r.direction.x / -r.direction.z, std::tan(glm::pi<float>() / 8), 1e-5f);
+  cam.width = 800;
+  cam.height = 600;
+  EXPECT_EQ(cam.vertical_field_of_view(), cam.field_of_view);
+}
+
 TEST(Camera, OrbitKeepsDistanceAndCentre) {
   Camera cam;
   cam.reset({1, 2, 3}, 5.0f);

@@ -37,11 +37,11 @@ export async function dropFile(page, file, name = path.basename(file)) {
 }
 
 // World point -> CSS pixel on the canvas, from viewer.camera() (eye, orientation quaternion
-// [x, y, z, w], vertical field of view, drawing-buffer size).
+// [x, y, z, w], field of view across the height, drawing-buffer size).
 export function projector(camera, cssScale) {
   const [qx, qy, qz, qw] = camera.orientation;
   const [ex, ey, ez] = camera.eye;
-  const t = Math.tan(camera.fieldOfView / 2);
+  const t = Math.tan(camera.verticalFieldOfView / 2);
   const aspect = camera.width / camera.height;
   return ([x, y, z]) => {
     // Rotate by the conjugate quaternion: world -> eye frame.
