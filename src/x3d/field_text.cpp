@@ -301,6 +301,23 @@ void append_number(std::string& out, int32_t v) {
 
 namespace {
 
+// The digits of n with a decimal point `decimals` places from the right (0.00x: leading zeros).
+char* put_decimal(char* p, uint64_t n, int decimals) {
+  char digits[24];
+  int len = 0;
+  do {
+    digits[len++] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n);
+  while (len <= decimals) digits[len++] = '0';
+  for (int i = len - 1; i >= decimals; --i) *p++ = digits[i];
+  if (decimals) {
+    *p++ = '.';
+    for (int i = decimals - 1; i >= 0; --i) *p++ = digits[i];
+  }
+  return p;
+}
+
 // The shortest fixed-point text (no exponent) that reads back to v, for |v| < 1e7 with at
 // most 7 decimals: integer arithmetic after one multiply, no library call, no allocation.
 // Molecule scenes are made of such numbers (coordinates rounded to 0.001, colours), and
@@ -329,7 +346,28 @@ bool append_fixed(std::string& out, float v) {
   if (exponent < -30) return false;  // tiny and subnormal values: the general path
   double ulp = std::ldexp(1.0, exponent - 23);
   double d = a;
-  for (int decimals = 0; decimals <= 7; ++decimals) {
+  // Scenes round coordinates to 0.001, so start there. Any text with fewer decimals is also a
+  // three-decimal text, so if the nearest three-decimal one does not read back, none of those
+  // does; and below 8192 the float spacing (<= 2^-10) leaves room for only one three-decimal
+  // text that reads back, so the shortest is that one with its trailing zeros dropped.
+  int first = 0;
+  if (a < 8192.0f) {
+    double r = std::nearbyint(d * 1000.0);
+    double back = r / 1000.0;
+    double half_gap = (back < d && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
+    if (std::fabs(back - d) < half_gap) {
+      auto n = static_cast<uint64_t>(r);
+      int decimals = 3;
+      while (decimals > 0 && n % 10 == 0) {
+        n /= 10;
+        --decimals;
+      }
+      out.append(buf, put_decimal(p, n, decimals));
+      return true;
+    }
+    first = 4;
+  }
+  for (int decimals = first; decimals <= 7; ++decimals) {
     double scaled = d * kPow10[decimals];
     double r = std::nearbyint(scaled);
     double back = r / kPow10[decimals];
@@ -337,21 +375,7 @@ bool append_fixed(std::string& out, float v) {
     // less a hair for the rounding of the two double operations above.
     double half_gap = (back < d && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
     if (std::fabs(back - d) >= half_gap) continue;
-    auto n = static_cast<uint64_t>(r);
-    // Digits of n, then the decimal point `decimals` places from the right.
-    char digits[24];
-    int len = 0;
-    do {
-      digits[len++] = static_cast<char>('0' + n % 10);
-      n /= 10;
-    } while (n);
-    while (len <= decimals) digits[len++] = '0';  // 0.00x: leading zeros
-    for (int i = len - 1; i >= decimals; --i) *p++ = digits[i];
-    if (decimals) {
-      *p++ = '.';
-      for (int i = decimals - 1; i >= 0; --i) *p++ = digits[i];
-    }
-    out.append(buf, p);
+    out.append(buf, put_decimal(p, static_cast<uint64_t>(r), decimals));
     return true;
   }
   return false;
@@ -401,7 +425,9 @@ size_t text_size_estimate(const Value& v) {
     case ScalarKind::kNode:
       return 0;
     default:
-      return v.size() * 8;  // "-12.345 "
+      // "-1234.567 ": an over-estimate costs untouched address space, an under-estimate a
+      // copy of the whole text.
+      return v.size() * 10;
   }
 }
 

@@ -486,6 +486,26 @@ struct Builder {
       std::vector<float> bond_translations, bond_rotations, bond_scales;
     };
     std::array<PerClass, chem::kElementClassCount> per;
+    // Sizes first: a million atoms grown by push_back spend more time copying and faulting in
+    // pages than building.
+    std::array<size_t, chem::kElementClassCount> atoms_of{}, halves_of{};
+    for (const chem::Atom& a : mol.atoms) ++atoms_of[static_cast<size_t>(class_of(a))];
+    if (opt.style != Style::kSpacefill)
+      for (const chem::Bond& b : mol.bonds) {
+        size_t k = opt.style == Style::kSticks ? 1 : static_cast<size_t>(strands(b.order));
+        auto c1 = static_cast<size_t>(class_of(mol.atoms[b.a]));
+        auto c2 = static_cast<size_t>(class_of(mol.atoms[b.b]));
+        halves_of[c1] += k;
+        if (c2 != c1) halves_of[c2] += k;
+      }
+    for (size_t c = 0; c < per.size(); ++c) {
+      per[c].translations.reserve(atoms_of[c] * 3);
+      per[c].scales.reserve(atoms_of[c]);
+      per[c].serials.reserve(atoms_of[c]);
+      per[c].bond_translations.reserve(halves_of[c] * 3);
+      per[c].bond_rotations.reserve(halves_of[c] * 4);
+      per[c].bond_scales.reserve(halves_of[c] * 3);
+    }
     for (const chem::Atom& a : mol.atoms) {
       PerClass& pc = per[static_cast<size_t>(class_of(a))];
       float r = round3(atom_radius(mol, a, opt.style));

@@ -39,7 +39,8 @@ bool same_bits(float a, float b) {
 TEST(FieldText, FastFloatTextReadsBackAndMatchesSnprintf) {
   std::mt19937 rng(12345);
   std::uniform_int_distribution<uint32_t> bits;
-  std::uniform_int_distribution<int> thousandths(-5000000, 5000000);  // -5000 .. 5000 A
+  // -9000 .. 9000 A: across 8192, where the writer stops trying three decimals first.
+  std::uniform_int_distribution<int> thousandths(-9000000, 9000000);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   int failures = 0;
   for (int i = 0; i < 3000000 && failures < 10; ++i) {
