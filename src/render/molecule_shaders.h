@@ -14,26 +14,35 @@
 
 namespace sx3d::render::shaders {
 
-// Shared by all programs: the element-class shading table and LOQ thresholds.
-#define SX3D_SHADING_UNIFORMS                                           \
-  "uniform vec3 baseColor[7];\n"                                        \
-  "uniform float Ka[7];\n"                                              \
-  "uniform float Kd[7];\n"                                              \
-  "uniform float Ks[7];\n"                                              \
-  "uniform float phongN[7];\n"                                          \
-  "uniform float transparency[7];\n"                                    \
-  "uniform vec3 lightPosition;\n"                                       \
-  "vec4 shade(uint c, vec3 P, vec3 N, int quality, bool highlight) {\n" \
-  "  vec3 L = normalize(lightPosition - P);\n"                          \
-  "  vec3 V = normalize(-P);\n"                                         \
-  "  float diffuse = max(dot(N, L), 0.0);\n"                            \
-  "  vec3 color = baseColor[c] * (Ka[c] + Kd[c] * diffuse);\n"          \
-  "  if (quality == 0 && diffuse > 0.0) {\n"                            \
-  "    vec3 H = normalize(L + V);\n"                                    \
-  "    color += vec3(Ks[c] * pow(max(dot(N, H), 0.0), phongN[c]));\n"   \
-  "  }\n"                                                               \
-  "  if (highlight) color = mix(color, vec3(1.0, 0.9, 0.1), 0.55);\n"   \
-  "  return vec4(color, 1.0 - transparency[c]);\n"                      \
+// The per-element atom shader in two halves. The vertex stage looks a class's terms up in the
+// uniform arrays once per atom or bond (SwiftShader pays a per-fragment indexed uniform read
+// dearly: 1CRN spacefill drew 16.7 fps with the lookups in the fragment stage, 24 without), the
+// fragment stage lights with them. Terms: ambient = baseColor * Ka, diffuse = baseColor * Kd,
+// specular = (Ks, phongN, alpha).
+#define SX3D_CLASS_TERMS                                                               \
+  "uniform vec3 baseColor[7];\n"                                                       \
+  "uniform float Ka[7];\n"                                                             \
+  "uniform float Kd[7];\n"                                                             \
+  "uniform float Ks[7];\n"                                                             \
+  "uniform float phongN[7];\n"                                                         \
+  "void classTerms(uint c, out vec3 ambient, out vec3 diffuse, out vec3 specular) {\n" \
+  "  ambient = baseColor[c] * Ka[c];\n"                                                \
+  "  diffuse = baseColor[c] * Kd[c];\n"                                                \
+  "  specular = vec3(Ks[c], phongN[c], 1.0 - transparency[c]);\n"                      \
+  "}\n"
+
+// Blinn-Phong at eye-space point P with unit normal N; quality 0 adds the highlight.
+#define SX3D_SHADE                                                                              \
+  "uniform vec3 lightPosition;\n"                                                               \
+  "vec4 shade(vec3 ambient, vec3 diffuseColor, vec3 specular, vec3 P, vec3 N, int quality) {\n" \
+  "  vec3 L = normalize(lightPosition - P);\n"                                                  \
+  "  float diffuse = max(dot(N, L), 0.0);\n"                                                    \
+  "  vec3 color = ambient + diffuseColor * diffuse;\n"                                          \
+  "  if (quality == 0 && diffuse > 0.0) {\n"                                                    \
+  "    vec3 H = normalize(L + normalize(-P));\n"                                                \
+  "    color += vec3(specular.x * pow(max(dot(N, H), 0.0), specular.y));\n"                     \
+  "  }\n"                                                                                       \
+  "  return vec4(color, specular.z);\n"                                                         \
   "}\n"
 
 // The records (molecule_geometry.h) as the vertex stage reads them: texel i of a texture
@@ -64,9 +73,11 @@ inline constexpr const char* kSphereVertex =
     "precision highp int;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_IMPOSTOR_BOUNDS
     "flat out vec3 vCenter;\n"
     "flat out float vRadius;\n"
-    "flat out uint vClass;\n"
     "flat out int vQuality;\n"
     "flat out int vHighlight;\n"
+    "flat out vec3 vAmbient;\n"
+    "flat out vec3 vDiffuse;\n"
+    "flat out vec3 vSpecular;\n" SX3D_CLASS_TERMS
     "void main() {\n"
     "  int atom = gl_VertexID / 3;\n"
     "  int corner = gl_VertexID - atom * 3;\n"
@@ -78,7 +89,8 @@ inline constexpr const char* kSphereVertex =
     "  bool transparentClass = transparency[cls] > 0.0;\n"
     "  if (transparentClass != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
     "  vec3 c = (x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0)).xyz;\n"
-    "  vCenter = c; vRadius = r; vClass = cls; vHighlight = highlight ? 1 : 0;\n"
+    "  vCenter = c; vRadius = r; vHighlight = highlight ? 1 : 0;\n"
+    "  classTerms(cls, vAmbient, vDiffuse, vSpecular);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / max(-c.z, 1e-6) * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
     "  sphereTriangle(c, r, corner);\n"
@@ -87,22 +99,24 @@ inline constexpr const char* kSphereVertex =
 inline constexpr const char* kSphereFragment =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n" SX3D_SHADING_UNIFORMS SX3D_IMPOSTOR_FRAGMENT
+    "precision highp int;\n" SX3D_SHADE SX3D_IMPOSTOR_FRAGMENT
     "flat in vec3 vCenter;\n"
     "flat in float vRadius;\n"
-    "flat in uint vClass;\n"
     "flat in int vQuality;\n"
     "flat in int vHighlight;\n"
+    "flat in vec3 vAmbient;\n"
+    "flat in vec3 vDiffuse;\n"
+    "flat in vec3 vSpecular;\n"
     "void main() {\n"
     "  vec3 rd = eyeRay();\n"
     "  vec3 P;\n"
     "  if (!hitSphere(rd, vCenter, vRadius, P)) discard;\n"
-    "  vec3 N = (P - vCenter) / vRadius;\n"
     "  if (vQuality == 2) {\n"  // flat: the colour a head-on diffuse light gives
-    "    fragColor = shade(vClass, vCenter, vec3(0.0, 0.0, 1.0), 2, vHighlight == 1);\n"
+    "    fragColor = shade(vAmbient, vDiffuse, vSpecular, vCenter, vec3(0.0, 0.0, 1.0), 2);\n"
     "  } else {\n"
-    "    fragColor = shade(vClass, P, N, vQuality, vHighlight == 1);\n"
+    "    fragColor = shade(vAmbient, vDiffuse, vSpecular, P, (P - vCenter) / vRadius, vQuality);\n"
     "  }\n"
+    "  if (vHighlight == 1) fragColor.rgb = mix(fragColor.rgb, vec3(1.0, 0.9, 0.1), 0.55);\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
@@ -114,8 +128,9 @@ inline constexpr const char* kCylinderVertex =
     "uniform float bondRadius;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_IMPOSTOR_BOUNDS
     "flat out vec3 vA;\n"
     "flat out vec3 vB;\n"
-    "flat out uvec2 vClasses;\n"
     "flat out int vQuality;\n"
+    "flat out vec3 vAmbientA, vAmbientB, vDiffuseA, vDiffuseB;\n"
+    "flat out vec3 vSpecularA, vSpecularB;\n" SX3D_CLASS_TERMS
     "void main() {\n"
     "  int bond = gl_VertexID / 3;\n"
     "  int corner = gl_VertexID - bond * 3;\n"
@@ -127,7 +142,9 @@ inline constexpr const char* kCylinderVertex =
     "  if (transparentBond != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
     "  vec3 a = (x3d_ModelViewMatrix * vec4(atomCentre(atomA), 1.0)).xyz;\n"
     "  vec3 b = (x3d_ModelViewMatrix * vec4(atomCentre(atomB), 1.0)).xyz;\n"
-    "  vA = a; vB = b; vClasses = classes;\n"
+    "  vA = a; vB = b;\n"
+    "  classTerms(classes.x, vAmbientA, vDiffuseA, vSpecularA);\n"
+    "  classTerms(classes.y, vAmbientB, vDiffuseB, vSpecularB);\n"
     "  float depth = max(min(-a.z, -b.z), 1e-6);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / depth * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
@@ -138,11 +155,12 @@ inline constexpr const char* kCylinderFragment =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform float bondRadius;\n" SX3D_SHADING_UNIFORMS SX3D_IMPOSTOR_FRAGMENT
+    "uniform float bondRadius;\n" SX3D_SHADE SX3D_IMPOSTOR_FRAGMENT
     "flat in vec3 vA;\n"
     "flat in vec3 vB;\n"
-    "flat in uvec2 vClasses;\n"
     "flat in int vQuality;\n"
+    "flat in vec3 vAmbientA, vAmbientB, vDiffuseA, vDiffuseB;\n"
+    "flat in vec3 vSpecularA, vSpecularB;\n"
     "void main() {\n"
     "  vec3 rd = eyeRay();\n"
     "  vec3 axis = vB - vA;\n"
@@ -161,8 +179,8 @@ inline constexpr const char* kCylinderFragment =
     "  float s = dot(P - vA, A);\n"
     "  if (s < 0.0 || s > len) discard;\n"  // open tube: the ends lie inside the atoms
     "  vec3 N = normalize(P - vA - A * s);\n"
-    "  uint c = s < 0.5 * len ? vClasses.x : vClasses.y;\n"
-    "  fragColor = shade(c, P, N, vQuality, false);\n"
+    "  fragColor = s < 0.5 * len ? shade(vAmbientA, vDiffuseA, vSpecularA, P, N, vQuality)\n"
+    "                            : shade(vAmbientB, vDiffuseB, vSpecularB, P, N, vQuality);\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
@@ -191,8 +209,8 @@ inline constexpr const char* kPointVertex =
     "precision highp int;\n" SX3D_RECORDS
     "uniform mat4 x3d_ModelViewMatrix;\n"
     "uniform mat4 x3d_ProjectionMatrix;\n"
-    "uniform int highlightAtom;\n"
     "flat out uint vClass;\n"
+    "uniform int highlightAtom;\n"
     "flat out int vHighlight;\n"
     "void main() {\n"
     "  uvec4 rec = record(atomRecords, gl_VertexID);\n"
@@ -234,7 +252,8 @@ inline constexpr const char* kPointFragment =
     "  fragColor = vec4(color, 1.0 - transparency[vClass]);\n"
     "}\n";
 
-#undef SX3D_SHADING_UNIFORMS
+#undef SX3D_CLASS_TERMS
+#undef SX3D_SHADE
 #undef SX3D_RECORDS
 #undef SX3D_PASS_UNIFORMS
 
