@@ -56,25 +56,25 @@
   "}\n"                                                                                           \
   "void cull() { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); vNdc = vec2(0.0); }\n"
 
-#define SX3D_IMPOSTOR_FRAGMENT                                             \
-  "uniform mat4 x3d_ProjectionMatrix;\n"                                   \
-  "in vec2 vNdc;\n"                                                        \
-  "out vec4 fragColor;\n"                                                  \
-  "vec3 eyeRay() {\n"                                                      \
-  "  return normalize(vec3(vNdc.x / x3d_ProjectionMatrix[0][0],\n"         \
-  "                        vNdc.y / x3d_ProjectionMatrix[1][1], -1.0));\n" \
-  "}\n"                                                                    \
-  "float depthOf(vec3 P) {\n"                                              \
-  "  vec4 clip = x3d_ProjectionMatrix * vec4(P, 1.0);\n"                   \
-  "  return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);\n"               \
-  "}\n"                                                                    \
-  "bool hitSphere(vec3 rd, vec3 c, float r, out vec3 P) {\n"               \
-  "  float b = dot(rd, c);\n"                                              \
-  "  float disc = b * b - (dot(c, c) - r * r);\n"                          \
-  "  if (disc < 0.0) return false;\n"                                      \
-  "  float t = b - sqrt(disc);\n"                                          \
-  "  P = rd * t;\n"                                                        \
-  "  return t > 0.0;\n"                                                    \
+#define SX3D_IMPOSTOR_FRAGMENT                                                           \
+  "uniform mat4 x3d_ProjectionMatrix;\n"                                                 \
+  "in vec2 vNdc;\n"                                                                      \
+  "out vec4 fragColor;\n"                                                                \
+  "vec3 eyeRay() {\n"                                                                    \
+  "  return normalize(vec3(vNdc.x / x3d_ProjectionMatrix[0][0],\n"                       \
+  "                        vNdc.y / x3d_ProjectionMatrix[1][1], -1.0));\n"               \
+  "}\n" /* The projection's z and w rows: a symmetric perspective has no other terms. */ \
+  "float depthOf(vec3 P) {\n"                                                            \
+  "  float z = x3d_ProjectionMatrix[2][2] * P.z + x3d_ProjectionMatrix[3][2];\n"         \
+  "  return clamp(z / -P.z * 0.5 + 0.5, 0.0, 1.0);\n"                                    \
+  "}\n"                                                                                  \
+  "bool hitSphere(vec3 rd, vec3 c, float r, out vec3 P) {\n"                             \
+  "  float b = dot(rd, c);\n"                                                            \
+  "  float disc = b * b - (dot(c, c) - r * r);\n"                                        \
+  "  if (disc < 0.0) return false;\n"                                                    \
+  "  float t = b - sqrt(disc);\n"                                                        \
+  "  P = rd * t;\n"                                                                      \
+  "  return t > 0.0;\n"                                                                  \
   "}\n"
 
 namespace sx3d::render::shaders {
