@@ -51,6 +51,11 @@ function buildShaderRows(viewer) {
     }
     rows.append(tr);
   }
+  // Changes made elsewhere (a MUSE room, a script) move the sliders too.
+  viewer.addEventListener('shaderparam', ({ detail: { elementClass, name, value } }) => {
+    const input = document.querySelector(`input[data-class="${elementClass}"][data-param="${name}"]`);
+    if (input) input.value = name === 'baseColor' ? toHex(value) : value;
+  });
 }
 
 function showAtom(atom) {

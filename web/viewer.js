@@ -10,7 +10,8 @@
 //   viewer.setShaderParam('Oxygen', 'phongN', 80)        // baseColor, Ka, Kd, Ks, phongN, transparency
 //   viewer.getShaderParam('Oxygen', 'phongN')
 //   viewer.pick(x, y)    -> atom info or null (CSS pixels from the canvas's top left)
-//   viewer.addEventListener('load' | 'pick' | 'error' | 'progress', e => e.detail)
+//   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam',
+//                           e => e.detail)
 import createShaderX3D from './shaderx3d.js';
 
 let corePromise = null;
@@ -250,6 +251,7 @@ export class Viewer extends EventTarget {
     const r = this.native.setShaderParam(elementClass, name, value);
     if (!r.ok) throw new Error(r.error);
     this.invalidate();
+    this.dispatchEvent(new CustomEvent('shaderparam', { detail: { elementClass, name, value } }));
   }
   getShaderParam(elementClass, name) { return this.native.getShaderParam(elementClass, name); }
 

@@ -42,6 +42,9 @@ test('two pages in a room share molecule, style, shader values and highlight', {
   await until(b.page, () => window.viewer.style === 'spacefill');
   await b.page.evaluate(() => window.viewer.setShaderParam('Oxygen', 'baseColor', [0, 1, 0]));
   await until(a.page, () => window.viewer.getShaderParam('Oxygen', 'baseColor')[1] === 1);
+  // The controls follow: A's colour picker and style selector show what B and A's room chose.
+  assert.equal(await a.page.locator('input[data-class="Oxygen"][data-param="baseColor"]').inputValue(), '#00ff00');
+  assert.equal(await b.page.locator('#style').inputValue(), 'spacefill');
 
   // Same molecule, camera and shading: the same picture, pixel for pixel, on both canvases.
   await nextFrame(a.page); await nextFrame(b.page);
