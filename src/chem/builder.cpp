@@ -214,7 +214,8 @@ void Builder::select_altlocs() {
   }
   kept_before[atoms.size()] = static_cast<uint32_t>(w);
   atoms.resize(w);
-  for (KeptRecord& k : mol_.kept) k.atoms_before = kept_before[k.atoms_before];
+  for (KeptRecord& k : mol_.kept)
+    k.atoms_before = kept_before[std::min<size_t>(k.atoms_before, atoms.size())];
 }
 
 void Builder::finish(const std::vector<PendingBond>& pending) {

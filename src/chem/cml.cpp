@@ -659,6 +659,7 @@ class CmlReader {
       if (const char* id = attribute(m, "idCode")) mol_.id_code = id;
     }
     if (const XMLElement* c = child(m, "crystal")) crystal(c);
+    const size_t first_record = mol_.kept.size();
     if (const XMLElement* rec = child(m, "records")) {
       for (const XMLElement* r = rec->FirstChildElement(); r; r = r->NextSiblingElement()) {
         KeptRecord k;
@@ -668,6 +669,7 @@ class CmlReader {
         k.length = static_cast<uint32_t>(line.size());
         int at = 0;
         if (const char* v = attribute(r, "at")) detail::parse_int(v, at);
+        if (at < 0) fail(r, "at", "expected the number of atoms before the record, 0 or more");
         k.atoms_before = static_cast<uint32_t>(at);
         mol_.kept_text.append(line);
         mol_.kept.push_back(k);
@@ -675,6 +677,15 @@ class CmlReader {
     }
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement())
       if (local_name(c) == "atomArray") atom_array(c);
+    // A record placed past the atoms read so far names atoms that do not exist.
+    if (const XMLElement* rec = child(m, "records")) {
+      const XMLElement* r = rec->FirstChildElement();
+      for (size_t i = first_record; i < mol_.kept.size() && r; ++i, r = r->NextSiblingElement())
+        if (mol_.kept[i].atoms_before > mol_.atoms.size())
+          fail(r, "at",
+               "a record after atom " + std::to_string(mol_.kept[i].atoms_before) + ", but only " +
+                   std::to_string(mol_.atoms.size()) + " atoms precede it");
+    }
     for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement())
       if (local_name(c) == "bondArray") bond_array(c);
   }

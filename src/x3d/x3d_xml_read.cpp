@@ -413,13 +413,15 @@ class XmlReader {
       if ((cn == "ROUTE" || cn == "ProtoDeclare" || cn == "ExternProtoDeclare") &&
           !pending_.empty()) {
         // Statements inside a node (allowed by X3D): they join the enclosing statement list.
+        // Into a local first: a nested ProtoDeclare's body grows pending_, which would leave
+        // a reference to pending_.back() dangling (found by fuzz_x3d_xml).
         XMLElement* next = ce;
-        std::vector<Statement>& list = pending_.back();
-        if (cn == "ROUTE") {
-          read_route(next, list);
-        } else {
-          list.push_back({Statement::kProto, read_proto(next)});
-        }
+        std::vector<Statement> nested;
+        if (cn == "ROUTE")
+          read_route(next, nested);
+        else
+          nested.push_back({Statement::kProto, read_proto(next)});
+        pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
         continue;
       }
       if (cn == "fieldValue" && !instance) {

@@ -119,6 +119,13 @@ TEST(BadInput, CmlErrors) {
                      "</bondArray></molecule>\n",
                      "r.cml"),
             "r.cml:2:18: expected the id of an atom of this molecule, found 'a9'");
+  // Our kept PDB records name the atom count before them; past the atoms is refused (a fuzz
+  // find: it read out of bounds).
+  EXPECT_EQ(error_of("<cml xmlns:sx='http://shaderx3d.org/ns/pdb'><molecule>\n<sx:records>"
+                     "<sx:r at='5'>END</sx:r></sx:records><atomArray><atom id='a1' "
+                     "elementType='C' x3='1' y3='2' z3='3'/></atomArray></molecule></cml>\n",
+                     "k.cml"),
+            "k.cml:2:19: a record after atom 5, but only 1 atoms precede it");
   std::string broken = error_of("<cml>\n<molecule>\n<atomArray>\n</molecule>\n", "x.cml");
   EXPECT_EQ(broken.rfind("x.cml:", 0), 0u) << broken;
   EXPECT_NE(broken.find("expected well-formed XML"), std::string::npos) << broken;

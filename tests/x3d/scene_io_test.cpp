@@ -225,6 +225,21 @@ struct Bad {
   const char* message;
 };
 
+// A ProtoDeclare inside a node body whose own body declares more of them (found by
+// fuzz_x3d_xml: the reader held a reference into a list that the nested read grew).
+TEST(Protos, NestedDeclarationsInsideNodeBodiesRead) {
+  std::string text = "<X3D version='4.0'><Scene><Group>";
+  for (int i = 0; i < 12; ++i)
+    text += "<ProtoDeclare name='P" + std::to_string(i) +
+            "'><ProtoBody><Group><ProtoDeclare name='Q" + std::to_string(i) +
+            "'><ProtoBody><Box/></ProtoBody></ProtoDeclare></Group></ProtoBody></ProtoDeclare>";
+  text += "</Group></Scene></X3D>";
+  Scene s = read_x3d_xml(text);
+  EXPECT_EQ(s.protos.size(), 24u);
+  Scene back = read_x3d_xml(write_x3d_xml(s));
+  EXPECT_EQ(compare_scenes(s, back), std::nullopt);
+}
+
 TEST(BadInput, ErrorsCarryLineAndColumn) {
   const Bad cases[] = {
       {"<X3D version='4.0'><Scene>\n  <Transform translation='1 x 3'/>\n</Scene></X3D>", false, 2,
