@@ -26,3 +26,9 @@ if(NOT EMSCRIPTEN)
   # The CLI and the tests link sx3d_slc only; the validator rides along with it natively.
   target_link_libraries(sx3d_slc INTERFACE sx3d_slc_validate)
 endif()
+
+# The WebAssembly conversion benchmark (node), only in the wasm tree.
+if(EMSCRIPTEN)
+  add_subdirectory("${PROJECT_SOURCE_DIR}/tests/bench/slc_wasm"
+                   "${CMAKE_BINARY_DIR}/tests/bench/slc_wasm")
+endif()
