@@ -33,3 +33,17 @@ function(shaderx3d_wasm_glm_include out_var)
   endif()
   set(${out_var} "${glm_dir}" PARENT_SCOPE)
 endfunction()
+
+# A node command-line program (the wasm benchmarks): the settings above with what such a
+# program needs changed: ENVIRONMENT=node, FILESYSTEM with NODERAWFS (it opens the paths it is
+# given), and no MODULARIZE/ES6 export, so that main() runs. Remaining arguments: libraries.
+function(shaderx3d_node_program target source)
+  add_executable(${target} "${source}")
+  set_target_properties(${target} PROPERTIES SUFFIX ".js")
+  target_compile_options(${target} PRIVATE ${SHADERX3D_WARNINGS})
+  target_link_libraries(${target} PRIVATE ${ARGN})
+  set(flags ${SHADERX3D_WASM_LINK_FLAGS})
+  list(FILTER flags EXCLUDE REGEX "^-s(ENVIRONMENT|FILESYSTEM|MODULARIZE|EXPORT_ES6|EXPORT_NAME)=")
+  target_link_options(${target} PRIVATE ${flags}
+    -sENVIRONMENT=node -sFILESYSTEM=1 -sNODERAWFS=1 -sMODULARIZE=0 -sEXPORT_ES6=0)
+endfunction()

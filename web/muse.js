@@ -12,6 +12,7 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
   const socket = new WebSocket(url);
   socket.binaryType = 'arraybuffer';
   let applying = false;  // a change that came from the room is not sent back to it
+  let pending = Promise.resolve();  // room frames are applied one after another, in order
   const send = (frame) => { if (!applying && socket.readyState === WebSocket.OPEN) socket.send(frame); };
   const setting = (key, value) => send(`${key}\n${JSON.stringify(value)}`);
 
@@ -70,7 +71,6 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
       .catch((error) => room.dispatchEvent(new CustomEvent('error', { detail: String(error.message || error) })));
   });
   socket.addEventListener('close', () => room.dispatchEvent(new CustomEvent('close', { detail: url })));
-  let pending = Promise.resolve();
 
   room.close = () => {
     socket.close();

@@ -5,35 +5,20 @@
 #include <cctype>
 #include <utility>
 
+#include "base/percent_decode.h"
+
 namespace sx3d::muse {
 namespace fs = std::filesystem;
 
-namespace {
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-}  // namespace
-
 std::optional<std::string> percent_decode(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '%') {
-      out += text[i];
-      continue;
-    }
-    if (i + 2 >= text.size()) return std::nullopt;
-    int hi = hex_value(text[i + 1]), lo = hex_value(text[i + 2]);
-    if (hi < 0 || lo < 0) return std::nullopt;
-    char c = static_cast<char>(hi * 16 + lo);
-    if (c == '\0' || c == '/' || c == '\\') return std::nullopt;
-    out += c;
-    i += 2;
+  // An escaped NUL, '/' or '\\' is refused before decoding, where it can still be told from
+  // a literal separator.
+  for (size_t i = text.find('%'); i != std::string_view::npos; i = text.find('%', i + 1)) {
+    std::string_view code = text.substr(i + 1, 2);
+    if (code == "00" || code == "2f" || code == "2F" || code == "5c" || code == "5C")
+      return std::nullopt;
   }
-  return out;
+  return sx3d::percent_decode(text);
 }
 
 std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_view target) {

@@ -5,6 +5,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "base/percent_decode.h"
 #include "x3d/field_text.h"
 
 namespace sx3d::x3d {
@@ -352,32 +353,6 @@ SceneStats stats(const Scene& scene) {
   return s;
 }
 
-namespace {
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-std::string percent_decoded(std::string_view body) {
-  for (size_t i = body.find('%'); i != std::string_view::npos; i = body.find('%', i + 1))
-    if (i + 2 >= body.size() || hex_digit(body[i + 1]) < 0 || hex_digit(body[i + 2]) < 0)
-      return std::string(body);
-  std::string out;
-  out.reserve(body.size());
-  for (size_t i = 0; i < body.size(); ++i) {
-    if (body[i] == '%') {
-      out += char(hex_digit(body[i + 1]) * 16 + hex_digit(body[i + 2]));
-      i += 2;
-    } else {
-      out += body[i];
-    }
-  }
-  return out;
-}
-}  // namespace
-
 std::optional<std::string> inline_source(std::string_view url) {
   size_t start = url.find_first_not_of(" \t\r\n");
   if (start == std::string_view::npos) return std::nullopt;
@@ -387,7 +362,8 @@ std::optional<std::string> inline_source(std::string_view url) {
     // Base64 shader text does not occur in X3D files; a URL we cannot read is not inline.
     if (comma == std::string_view::npos || u.substr(0, comma).find(";base64") != u.npos)
       return std::nullopt;
-    return percent_decoded(u.substr(comma + 1));
+    std::string_view body = u.substr(comma + 1);
+    return percent_decode(body).value_or(std::string(body));
   }
   // A file name has neither line breaks nor an entry point.
   if (u.find('\n') != u.npos || u.find("main") != u.npos) return std::string(u);

@@ -126,39 +126,26 @@ function pureAmbient(text) {
 }
 
 // RGBA pixels of an element's screenshot, decoded by the page itself.
-// XITE_DUMP=dir keeps every screenshot there.
-async function screenshotPixels(page, selector, name) {
-  const png = await page.locator(selector).screenshot();
-  if (process.env.XITE_DUMP) writeFileSync(path.join(process.env.XITE_DUMP, `${name}.png`), png);
-  return page.evaluate(async (base64) => {
-    const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
-    const image = await createImageBitmap(new Blob([bytes], { type: 'image/png' }));
-    const canvas = new OffscreenCanvas(image.width, image.height);
-    const ctx = canvas.getContext('2d');
-    ctx.drawImage(image, 0, 0);
-    const rgba = ctx.getImageData(0, 0, image.width, image.height).data;
-    let binary = '';
-    for (let i = 0; i < rgba.length; i += 8192) binary += String.fromCharCode(...rgba.subarray(i, i + 8192));
-    return { width: image.width, height: image.height, rgba: btoa(binary) };
-  }, png.toString('base64')).then((p) => ({ ...p, rgba: Buffer.from(p.rgba, 'base64') }));
-}
-
-// RGBA pixels of our canvas's drawing buffer (its box on the page starts at a fractional y,
-// which would shift a screenshot by a pixel).
-async function canvasPixels(page, selector, name) {
-  const p = await page.evaluate(async (selector) => {
-    const source = document.querySelector(selector);
+// RGBA pixels of a picture, read in the page: X_ITE's canvas from a screenshot (given as PNG
+// bytes), ours from the canvas's drawing buffer (its box on the page starts at a fractional y,
+// which would shift a screenshot by a pixel). XITE_DUMP=dir keeps every picture there as PNG.
+async function pixelsOf(page, { selector, png = null }, name) {
+  const p = await page.evaluate(async ({ selector, png, dump }) => {
+    const base64 = (bytes) => {
+      let binary = '';
+      for (let i = 0; i < bytes.length; i += 8192) binary += String.fromCharCode(...bytes.subarray(i, i + 8192));
+      return btoa(binary);
+    };
+    const source = png
+      ? await createImageBitmap(new Blob([Uint8Array.from(atob(png), (c) => c.charCodeAt(0))], { type: 'image/png' }))
+      : document.querySelector(selector);
     const canvas = new OffscreenCanvas(source.width, source.height);
     const ctx = canvas.getContext('2d');
     ctx.drawImage(source, 0, 0);
     const rgba = ctx.getImageData(0, 0, source.width, source.height).data;
-    let binary = '';
-    for (let i = 0; i < rgba.length; i += 8192) binary += String.fromCharCode(...rgba.subarray(i, i + 8192));
-    const png = new Uint8Array(await (await canvas.convertToBlob()).arrayBuffer());
-    let pngBinary = '';
-    for (let i = 0; i < png.length; i += 8192) pngBinary += String.fromCharCode(...png.subarray(i, i + 8192));
-    return { width: source.width, height: source.height, rgba: btoa(binary), png: btoa(pngBinary) };
-  }, selector);
+    const picture = dump && !png ? base64(new Uint8Array(await (await canvas.convertToBlob()).arrayBuffer())) : png;
+    return { width: source.width, height: source.height, rgba: base64(rgba), png: picture };
+  }, { selector, png, dump: !!process.env.XITE_DUMP });
   if (process.env.XITE_DUMP) writeFileSync(path.join(process.env.XITE_DUMP, `${name}.png`), Buffer.from(p.png, 'base64'));
   return { width: p.width, height: p.height, rgba: Buffer.from(p.rgba, 'base64') };
 }
@@ -176,8 +163,9 @@ async function drawBoth(file, width, height) {
   assert.equal(loaded.event, 'load', `our page: ${loaded.error}`);
   await xite.evaluate(({ url, width, height }) => window.loadScene(url, width, height),
     { url: `${server.url}/${path.relative(site, file)}`, width, height });
-  return { ours: await canvasPixels(ours, '#view', `${name}.ours`),
-           xite: await screenshotPixels(xite, '#x3d', `${name}.x_ite`) };
+  const shot = (await xite.locator('#x3d').screenshot()).toString('base64');
+  return { ours: await pixelsOf(ours, { selector: '#view' }, `${name}.ours`),
+           xite: await pixelsOf(xite, { png: shot }, `${name}.x_ite`) };
 }
 
 for (const c of CASES) {

@@ -108,12 +108,14 @@ class LiveRooms : public ::testing::Test {
     }
   };
 
-  std::unique_ptr<Client> join(const std::string& room) {
+  // A WebSocket client after its handshake to `target`; throws when the server refuses it.
+  std::unique_ptr<Client> connect(const std::string& target) {
     auto c = std::make_unique<Client>();
     c->ws.next_layer().connect({boost::asio::ip::make_address("127.0.0.1"), server_->port()});
-    c->ws.handshake("127.0.0.1", "/muse/" + room);
+    c->ws.handshake("127.0.0.1", target);
     return c;
   }
+  std::unique_ptr<Client> join(const std::string& room) { return connect("/muse/" + room); }
 
   fs::path root_;
   std::unique_ptr<WebServer> server_;
@@ -167,9 +169,7 @@ TEST_F(LiveRooms, AnOversizedFrameIsRefusedAndTheRoomGoesOn) {
 }
 
 TEST_F(LiveRooms, AnUpgradeOutsideMuseIsRefused) {
-  Client c;
-  c.ws.next_layer().connect({boost::asio::ip::make_address("127.0.0.1"), server_->port()});
-  EXPECT_THROW(c.ws.handshake("127.0.0.1", "/muse/../etc"), boost::system::system_error);
+  EXPECT_THROW(connect("/muse/../etc"), boost::system::system_error);
 }
 
 }  // namespace
