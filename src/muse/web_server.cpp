@@ -1,5 +1,6 @@
 #include "muse/web_server.h"
 
+#include <array>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/strand.hpp>
@@ -24,6 +25,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr auto kIdleTimeout = std::chrono::seconds(30);
+constexpr auto kLingerTimeout = std::chrono::seconds(2);
+constexpr size_t kLingerBytes = 1 << 20;
 
 http::response<http::string_body> text_response(http::status status, unsigned version,
                                                 bool keep_alive, std::string text) {
@@ -122,9 +125,22 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                       });
   }
 
+  // A lingering close: after our answer, read and drop what the client still sends until it
+  // closes too. Closing with unread input makes the kernel answer with a reset, which can destroy
+  // our answer (a 413, say) before the client has read it, while it is still writing its request.
   void close() {
     beast::error_code ignored;
     stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    stream_.expires_after(kLingerTimeout);
+    drain(0);
+  }
+
+  void drain(size_t drained) {
+    if (drained > kLingerBytes) return;
+    stream_.async_read_some(asio::buffer(discard_),
+                            [self = shared_from_this(), drained](beast::error_code ec, size_t n) {
+                              if (!ec) self->drain(drained + n);
+                            });
   }
 
   beast::tcp_stream stream_;
@@ -132,6 +148,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   const ServerOptions& options_;
   MuseHub& hub_;
   std::optional<http::request_parser<http::string_body>> parser_;
+  std::array<char, 4096> discard_;
 };
 
 }  // namespace
