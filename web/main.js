@@ -90,6 +90,30 @@ function save(blob, name) {
   setTimeout(() => URL.revokeObjectURL(a.href), 10000);
 }
 
+// Moving and adding atoms; the molecule's counts in the status line follow.
+function bindEditing(viewer) {
+  const moveAtoms = $('move-atoms'), addButton = $('add-atom'), element = $('add-element');
+  moveAtoms.addEventListener('change', () => { viewer.moveAtoms = moveAtoms.checked; });
+  viewer.addEventListener('pick', (e) => { addButton.disabled = !e.detail || e.detail.kind === 'shape'; });
+  viewer.addEventListener('load', () => { addButton.disabled = true; });
+  addButton.addEventListener('click', () => {
+    const anchor = viewer.picked;
+    if (!anchor || anchor.kind === 'shape') return;
+    try {
+      const added = viewer.addAtom(element.value, { bondTo: anchor.index });
+      viewer.select(added.atom);
+    } catch (error) {
+      status.textContent = `Could not add the atom: ${error.message}`;
+    }
+  });
+  viewer.addEventListener('edit', (e) => {
+    const s = viewer.stats();
+    const what = e.detail.op === 'add' ? `added ${viewer.atom(e.detail.atom).name}` : `moved ${viewer.atom(e.detail.atom).name}`;
+    status.textContent = `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds (edited: ${what})`;
+    if (viewer.picked && viewer.picked.index === e.detail.atom) showAtom(viewer.picked);
+  });
+}
+
 const ACCEPTED = /\.(pdb|ent|cif|mmcif|cml|xml|x3d|x3dv|wrl)(\.gz)?$/i;
 
 async function start() {
@@ -121,6 +145,7 @@ async function start() {
   });
 
   buildShaderRows(viewer);
+  bindEditing(viewer);
   const styleSelect = $('style');
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });

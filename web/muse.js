@@ -1,6 +1,6 @@
 // MUSE, the page's side: joins a room of `shaderx3d serve` (ws://<host>/muse/<room>) and keeps
 // one viewer in step with everyone else in it: the molecule loaded, the style, every shader
-// parameter and the highlighted atom. The frames are those of src/muse/README.md: a molecule is
+// parameter, the highlighted atom and every edit (atoms moved and added). The frames are those of src/muse/README.md: a molecule is
 // a binary frame "name\n<file bytes>", a setting a text frame "key\n<JSON value>".
 //
 //   const room = joinRoom(viewer, 'lab');   // room.members, room.close(); events on room:
@@ -40,6 +40,11 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
   };
   const onPick = (e) => setting('highlight', e.detail && e.detail.kind !== 'shape' ? e.detail.index : -1);
   viewer.addEventListener('pick', onPick);
+  // Edits go out with absolute positions, so replaying them in order gives every member the
+  // same molecule (the room keeps them for newcomers, after the molecule).
+  const onEdit = ({ detail: { op, atom, element, bondTo, x, y, z } }) =>
+    setting('edit', op === 'add' ? { op, atom, element, bondTo, x, y, z } : { op, atom, x, y, z });
+  viewer.addEventListener('edit', onEdit);
 
   const apply = async (action) => {
     applying = true;
@@ -75,6 +80,7 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
   room.close = () => {
     socket.close();
     viewer.removeEventListener('pick', onPick);
+    viewer.removeEventListener('edit', onEdit);
     Object.assign(viewer, { loadBytes, setStyle, setShaderParam });
   };
   // Resolves once every frame received so far has been applied (tests wait on it).
@@ -94,6 +100,14 @@ function applySetting(viewer, key, value) {
     viewer.native.setHighlight(value);
     viewer.invalidate();
     viewer.dispatchEvent(new CustomEvent('pick', { detail: { ...viewer.atom(value), remote: true } }));
+    return;
+  }
+  if (key === 'edit') {
+    if (value.op === 'move') return viewer.moveAtom(value.atom, value.x, value.y, value.z);
+    if (value.op === 'add') {
+      const added = viewer.addAtom(value.element, { bondTo: value.bondTo, x: value.x, y: value.y, z: value.z });
+      if (added.atom !== value.atom) throw new Error(`edit: the room added atom ${value.atom}, this page ${added.atom}`);
+    }
     return;
   }
   const shader = key.match(/^shader\/([A-Za-z]+)\/([A-Za-z]+)$/);

@@ -10,8 +10,10 @@
 //   viewer.setShaderParam('Oxygen', 'phongN', 80)        // baseColor, Ka, Kd, Ks, phongN, transparency
 //   viewer.getShaderParam('Oxygen', 'phongN')
 //   viewer.pick(x, y)    -> atom info or null (CSS pixels from the canvas's top left)
-//   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam',
-//                           e => e.detail)
+//   viewer.moveAtom(i, x, y, z), viewer.addAtom('O', { bondTo: i })   // edits
+//   viewer.moveAtoms = true                              // dragging an atom moves it
+//   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam' |
+//                           'edit', e => e.detail)
 import createShaderX3D from './shaderx3d.js';
 
 let corePromise = null;
@@ -70,6 +72,7 @@ export class Viewer extends EventTarget {
     this._firstFrameMs = null;
     this._loadStart = null;
     this._lastPick = null;
+    this.moveAtoms = false;  // true: dragging an atom moves it instead of turning the view
     this._raf = 0;
     this._spin = 0;
     this._destroyed = false;
@@ -274,6 +277,14 @@ export class Viewer extends EventTarget {
     this.dispatchEvent(new CustomEvent('pick', { detail: atom }));
     return atom;
   }
+  // Highlights atom `index` as if it had been clicked (fires 'pick').
+  select(index) {
+    this.native.setHighlight(index);
+    this._lastPick = this.atom(index);
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('pick', { detail: this._lastPick }));
+    return this._lastPick;
+  }
   clearPick() { this.native.setHighlight(-1); this._lastPick = null; this.invalidate(); }
   get picked() { return this._lastPick; }
   atom(index) { return this.native.atomInfo(index); }
@@ -284,7 +295,33 @@ export class Viewer extends EventTarget {
     const s = this._scale();
     return { x: p.x / s, y: p.y / s, depth: p.depth, radius: p.radius / s };
   }
-  // Atom centres in wasm memory (x, y, z, radius, class bits per atom): a view, not a copy.
+
+  // Edits of the molecule (chem/edit.h). Each fires 'edit' with {op, atom, x, y, z} (and
+  // element and bondTo for 'add'), returns that detail, and throws, changing nothing, on a
+  // bad edit. Downloads and MUSE rooms carry the edited molecule.
+  moveAtom(atom, x, y, z) {
+    return this._edited({ op: 'move' }, this.native.moveAtom(atom, x, y, z));
+  }
+  // Moves the atom under (x, y), CSS pixels of the canvas, in the plane through it facing the
+  // viewer: what dragging it does while moveAtoms is on.
+  dragAtom(atom, x, y) {
+    const s = this._scale();
+    return this._edited({ op: 'move' }, this.native.dragAtom(atom, x * s, y * s));
+  }
+  // Adds an atom of `element` ("C", "O", ...) bonded to atom bondTo (-1: none), at x, y, z or,
+  // with no position, a bond length from bondTo away from its other bonds.
+  addAtom(element, { bondTo = -1, x = NaN, y = NaN, z = NaN } = {}) {
+    return this._edited({ op: 'add', element, bondTo },
+                        this.native.addAtom(element, bondTo, x, y, z));
+  }
+  _edited(detail, result) {
+    if (!result.ok) throw new Error(result.error);
+    Object.assign(detail, { atom: result.atom, x: result.x, y: result.y, z: result.z });
+    if (this._lastPick && this._lastPick.index === detail.atom) this._lastPick = this.atom(detail.atom);
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('edit', { detail }));
+    return detail;
+  }
 
   // 'x3d', 'x3dv', 'wrl' or 'cml': the scene or molecule as text.
   exportText(format) {
@@ -304,8 +341,14 @@ export class Viewer extends EventTarget {
     let moved = 0, pinch = null, lastTap = 0, lastTapX = 0, lastTapY = 0;
     c.style.touchAction = 'none';
     const down = (e) => {
-      pointers.set(e.pointerId, { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey });
+      const p = { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey, dragging: -1 };
+      pointers.set(e.pointerId, p);
       moved = 0;
+      if (this.moveAtoms && pointers.size === 1 && e.button === 0 && !e.shiftKey) {
+        const r = c.getBoundingClientRect();
+        const hit = this.pick(e.clientX - r.left, e.clientY - r.top);
+        if (hit && hit.kind !== 'shape') p.dragging = hit.index;
+      }
       try { c.setPointerCapture(e.pointerId); } catch { /* synthetic events have no capture */ }
       if (pointers.size === 2) {
         const [a, b] = [...pointers.values()];
@@ -325,6 +368,9 @@ export class Viewer extends EventTarget {
         if (d > 0 && pinch.d > 0) this.zoom(pinch.d / d);
         this.pan(mx - pinch.x, my - pinch.y);
         pinch = { d, x: mx, y: my };
+      } else if (p.dragging >= 0) {
+        const r = c.getBoundingClientRect();
+        this.dragAtom(p.dragging, e.clientX - r.left, e.clientY - r.top);
       } else if (p.button === 2 || p.button === 1 || p.shift || e.shiftKey) {
         this.pan(dx, dy);
       } else {
@@ -335,7 +381,7 @@ export class Viewer extends EventTarget {
       const p = pointers.get(e.pointerId);
       pointers.delete(e.pointerId);
       if (pointers.size < 2) pinch = null;
-      if (p && moved < 4 && p.button === 0) {
+      if (p && moved < 4 && p.button === 0 && p.dragging < 0) {
         const r = c.getBoundingClientRect();
         const now = performance.now();
         // A double tap is two taps at one place: quick clicks on two atoms are two picks.

@@ -8,6 +8,7 @@ namespace {
 constexpr size_t kMaxKeyBytes = 128;
 constexpr size_t kMaxFileNameBytes = 255;
 constexpr std::string_view kHighlight = "highlight";
+constexpr std::string_view kEdit = "edit";
 
 bool is_name_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
@@ -45,6 +46,8 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == '/'; }))
       return "the file name of a molecule frame has a control character or a '/'";
     room.molecule = message.data;
+    room.edits.clear();
+    room.edit_bytes = 0;
     std::erase_if(room.settings, [](const auto& s) { return s.first == kHighlight; });
     return {};
   }
@@ -60,6 +63,14 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     why += " is a key only the server sends";
     return why;
   }
+  if (key == kEdit) {
+    if (room.edit_bytes + data.size() > limits.max_edit_log_bytes)
+      return "edit refused: the room keeps at most " + size_text(limits.max_edit_log_bytes) +
+             " of edits per molecule; load the edited molecule again (its CML) to go on";
+    room.edits.push_back(message.data);
+    room.edit_bytes += data.size();
+    return {};
+  }
   auto it = std::find_if(room.settings.begin(), room.settings.end(),
                          [&](const auto& s) { return s.first == key; });
   if (it != room.settings.end())
@@ -71,8 +82,9 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
 
 std::vector<RoomMessage> snapshot(const Room& room) {
   std::vector<RoomMessage> out;
-  out.reserve(room.settings.size() + 1);
+  out.reserve(room.settings.size() + room.edits.size() + 1);
   if (room.molecule) out.push_back({true, room.molecule});
+  for (const Frame& edit : room.edits) out.push_back({false, edit});
   for (const auto& [key, frame] : room.settings) out.push_back({false, frame});
   return out;
 }

@@ -1,5 +1,6 @@
-// A MUSE room's shared state: the molecule everyone in it sees and the latest value of each
-// shared setting (style, shader parameters, the highlighted atom). Plain data and free
+// A MUSE room's shared state: the molecule everyone in it sees, the edits made to it since
+// (atoms moved and added, in order) and the latest value of each shared setting (style,
+// shader parameters, the highlighted atom). Plain data and free
 // functions, no sockets: the WebSocket sessions (muse_session.cpp) drive it, the tests call it
 // directly. The protocol is in src/muse/README.md.
 #pragma once
@@ -24,10 +25,15 @@ struct RoomMessage {
 struct RoomLimits {
   size_t max_text_bytes = 64 * 1024;              // a setting: "key\nvalue"
   size_t max_molecule_bytes = 256 * 1024 * 1024;  // "name\nfile bytes" (1M atoms of mmCIF: ~90 MB)
+  size_t max_edit_log_bytes = 16 * 1024 * 1024;   // about 200,000 atom moves
 };
 
 struct Room {
   Frame molecule;  // the last molecule frame, or null
+  // Every "edit" frame since that molecule, in order: unlike a setting, an edit builds on the
+  // ones before it (an added atom's index is the count before it).
+  std::vector<Frame> edits;
+  size_t edit_bytes = 0;
   // key -> the whole text frame that set it, in the order keys first appeared.
   std::vector<std::pair<std::string, Frame>> settings;
 };
@@ -37,10 +43,10 @@ bool valid_room_name(std::string_view name);
 
 // Checks a frame a member sent and records it in the room. Returns "" when it is to be passed
 // on to the other members, else what was wrong with it (for an "error" frame to the sender).
-// A new molecule clears the highlight, which named an atom of the old one.
+// A new molecule clears the highlight, which named an atom of the old one, and the edits.
 std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits);
 
-// What a newcomer is sent: the molecule first, then every setting.
+// What a newcomer is sent: the molecule first, then its edits, then every setting.
 std::vector<RoomMessage> snapshot(const Room& room);
 
 // Text frames the server itself sends.

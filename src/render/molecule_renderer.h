@@ -34,6 +34,8 @@ class MoleculeRenderer {
   bool init(std::string& error);
   // Replaces the drawn molecule; false (with a message) when it exceeds the GPU's textures.
   bool upload(const MoleculeGeometry& geometry, std::string& error);
+  // Replaces one atom's record (a moved atom): one texel, its bonds follow.
+  void update_atom(uint32_t index, const AtomRecord& record);
   // Draws nothing until the next upload and gives the textures' storage back.
   void clear();
   // highlight: atom index or -1. Clears nothing: the caller clears and sets the viewport.

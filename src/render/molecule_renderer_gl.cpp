@@ -137,6 +137,15 @@ bool MoleculeRenderer::upload(const MoleculeGeometry& g, std::string& error) {
   return true;
 }
 
+void MoleculeRenderer::update_atom(uint32_t index, const AtomRecord& record) {
+  if (index >= atom_count_) return;
+  const uint32_t width = shaders::kRecordTextureWidth;
+  glBindTexture(GL_TEXTURE_2D, atom_texture_);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, GLint(index % width), GLint(index / width), 1, 1,
+                  GL_RGBA_INTEGER, GL_UNSIGNED_INT, &record);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void MoleculeRenderer::clear() {
   std::string unused;  // an empty molecule always fits
   upload(MoleculeGeometry(), unused);

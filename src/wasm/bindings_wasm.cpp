@@ -38,6 +38,9 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("atomInfo", &Viewer::atomInfo)
       .function("pickInfo", &Viewer::pickInfo)
       .function("atomScreenPosition", &Viewer::atomScreenPosition)
+      .function("moveAtom", &Viewer::moveAtom)
+      .function("dragAtom", &Viewer::dragAtom)
+      .function("addAtom", &Viewer::addAtom)
       .function("stats", &Viewer::stats)
       .function("camera", &Viewer::camera)
       .function("exportText", &Viewer::exportText);

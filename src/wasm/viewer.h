@@ -69,6 +69,16 @@ class Viewer {
   // Pixel position (x, y, depth) of an atom's centre: for tests that click on atoms.
   emscripten::val atomScreenPosition(int atom) const;
 
+  // Edits of the molecule shown (chem/edit.h), for the page and for MUSE to replay.
+  // Each returns {ok, atom, x, y, z} or {ok:false, error} and changes nothing on error.
+  emscripten::val moveAtom(int atom, float x, float y, float z);
+  // Moves the atom, in the plane through it that faces the viewer, under drawing-buffer
+  // pixel (x, y): what dragging it does.
+  emscripten::val dragAtom(int atom, float x, float y);
+  // Adds an atom of element `symbol` bonded to atom bond_to (-1: to none) at (x, y, z), or,
+  // when x is NaN, where chem::place_bonded_atom puts it.
+  emscripten::val addAtom(std::string symbol, int bond_to, float x, float y, float z);
+
   emscripten::val stats() const;
   emscripten::val camera() const;
   // The molecule as text: "x3d", "x3dv", "wrl" (scene) or "cml". {ok, text} or {ok:false, error}.
@@ -77,6 +87,8 @@ class Viewer {
  private:
   void make_current() const;
   void fit_camera(bool reset_orientation);
+  void rebuild_molecule_geometry();
+  render::PickGrid& pick_grid();
 
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context_ = 0;
   std::string selector_;
@@ -88,6 +100,7 @@ class Viewer {
   chem::Molecule molecule_;
   render::MoleculeGeometry geometry_;
   render::PickGrid grid_;
+  bool grid_stale_ = false;  // atoms moved since the grid was built: rebuilt on the next pick
   std::unique_ptr<render::MoleculeRenderer> molecule_renderer_;
   x3d::Scene scene_;
   std::unique_ptr<render::SceneRenderer> scene_renderer_;

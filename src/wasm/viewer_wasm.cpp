@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
+#include <optional>
 
 #include "base/error.h"
+#include "chem/edit.h"
 #include "wasm/viewer.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_xml.h"
@@ -15,6 +18,11 @@ namespace sx3d::wasm {
 namespace {
 
 using emscripten::val;
+
+// The pick grid's cell: two of the largest atoms drawn, 1.15 times for the highlight.
+float pick_cell(const render::MoleculeGeometry& g) {
+  return std::max(2.0f * g.bounds.max_vdw * 1.15f, 2.0f);
+}
 
 double now_ms() {
   return emscripten_get_now();
@@ -160,7 +168,7 @@ val Viewer::load(std::string name) {
       render::MoleculeGeometry geometry = render::build_geometry(mol);
       grid_ms_ = now_ms();
       render::PickGrid grid;
-      grid.build(geometry.atoms, std::max(2.0f * geometry.bounds.max_vdw * 1.15f, 2.0f));
+      grid.build(geometry.atoms, pick_cell(geometry));
       double t2 = now_ms();
       grid_ms_ = t2 - grid_ms_;
       std::string too_big;
@@ -169,6 +177,7 @@ val Viewer::load(std::string name) {
       molecule_ = std::move(mol);
       geometry_ = std::move(geometry);
       grid_ = std::move(grid);
+      grid_stale_ = false;
       scene_ = x3d::Scene();
       kind_ = Kind::kMolecule;
       parse_ms_ = t1 - t0;
@@ -339,8 +348,8 @@ int Viewer::draw() {
 int Viewer::pick(float x, float y) {
   if (kind_ != Kind::kMolecule) return -1;
   render::StyleParams p = render::style_params(style_);
-  render::PickHit hit = grid_.pick(geometry_.atoms, camera_.ray(x, y),
-                                   [&p](float vdw) { return render::atom_radius(p, vdw); });
+  render::PickHit hit = pick_grid().pick(geometry_.atoms, camera_.ray(x, y),
+                                         [&p](float vdw) { return render::atom_radius(p, vdw); });
   highlight_ = hit.atom;
   return hit.atom;
 }
@@ -413,6 +422,101 @@ val Viewer::atomScreenPosition(int index) const {
                         (p.z * std::tan(camera_.vertical_field_of_view() * 0.5f)) * 0.5f *
                         camera_.height);
   return out;
+}
+
+render::PickGrid& Viewer::pick_grid() {
+  if (grid_stale_) {
+    grid_.build(geometry_.atoms, pick_cell(geometry_));
+    grid_stale_ = false;
+  }
+  return grid_;
+}
+
+void Viewer::rebuild_molecule_geometry() {
+  render::MoleculeGeometry geometry = render::build_geometry(molecule_);
+  std::string too_big;
+  if (!molecule_renderer_->upload(geometry, too_big)) throw Error(too_big);
+  geometry_ = std::move(geometry);
+  grid_stale_ = true;
+  camera_.scene_radius =
+      std::max(camera_.scene_radius, geometry_.bounds.radius(render::style_params(style_)));
+}
+
+namespace {
+
+val edited(int atom, const chem::Atom& a) {
+  val out = val::object();
+  out.set("ok", true);
+  out.set("atom", atom);
+  out.set("x", a.x);
+  out.set("y", a.y);
+  out.set("z", a.z);
+  return out;
+}
+
+val edit_error(const std::string& why) {
+  val out = val::object();
+  out.set("ok", false);
+  out.set("error", why);
+  return out;
+}
+
+constexpr const char* kNotAMolecule =
+    "edits work on a molecule (PDB, mmCIF, CML), not on an X3D or VRML scene";
+
+}  // namespace
+
+val Viewer::moveAtom(int atom, float x, float y, float z) {
+  if (kind_ != Kind::kMolecule) return edit_error(kNotAMolecule);
+  try {
+    chem::move_atom(molecule_, uint32_t(std::max(atom, -1)), {x, y, z});
+  } catch (const std::exception& e) {
+    return edit_error(e.what());
+  }
+  render::AtomRecord& r = geometry_.atoms[size_t(atom)];
+  r.x = x, r.y = y, r.z = z;
+  make_current();
+  molecule_renderer_->update_atom(uint32_t(atom), r);
+  grid_stale_ = true;
+  return edited(atom, molecule_.atoms[size_t(atom)]);
+}
+
+val Viewer::dragAtom(int atom, float x, float y) {
+  if (kind_ != Kind::kMolecule) return edit_error(kNotAMolecule);
+  if (atom < 0 || size_t(atom) >= molecule_.atoms.size())
+    return edit_error("drag: atom " + std::to_string(atom) + " does not exist");
+  const chem::Atom& a = molecule_.atoms[size_t(atom)];
+  glm::vec3 p(a.x, a.y, a.z);
+  render::Ray ray = camera_.ray(x, y);
+  glm::vec3 forward = camera_.orientation * glm::vec3(0, 0, -1);
+  float along = glm::dot(ray.direction, forward);
+  if (std::abs(along) < 1e-6f) return edit_error("drag: the pointer's ray misses the atom's plane");
+  glm::vec3 to = ray.origin + ray.direction * (glm::dot(p - ray.origin, forward) / along);
+  return moveAtom(atom, to.x, to.y, to.z);
+}
+
+val Viewer::addAtom(std::string symbol, int bond_to, float x, float y, float z) {
+  if (kind_ != Kind::kMolecule) return edit_error(kNotAMolecule);
+  chem::ElementId element = chem::element_from_symbol(symbol);
+  if (element == chem::kUnknownElement)
+    return edit_error("add: '" + symbol + "' is not an element symbol");
+  chem::Molecule before = molecule_;  // a failed upload must leave the molecule as it was
+  try {
+    std::optional<uint32_t> anchor;
+    if (bond_to >= 0) anchor = uint32_t(bond_to);
+    chem::Position at{x, y, z};
+    if (std::isnan(x)) {
+      if (!anchor) return edit_error("add: give a position or an atom to bond the new one to");
+      at = chem::place_bonded_atom(molecule_, *anchor, element);
+    }
+    uint32_t index = chem::add_atom(molecule_, element, at, anchor);
+    make_current();
+    rebuild_molecule_geometry();
+    return edited(int(index), molecule_.atoms[index]);
+  } catch (const std::exception& e) {
+    molecule_ = std::move(before);
+    return edit_error(e.what());
+  }
 }
 
 val Viewer::stats() const {

@@ -68,3 +68,36 @@ test('two pages in a room share molecule, style, shader values and highlight', {
   assert.equal(await loner.page.evaluate(() => window.viewer.stats().file), '1crn.pdb');
   for (const p of [a, b, c, loner]) assert.deepEqual(p.errors, []);
 });
+
+test('edits made in one page reach the others in the room, and a newcomer replays them', { timeout: 120000 }, async () => {
+  const a = await joinPage('edits');
+  const b = await joinPage('edits');
+  await until(a.page, () => window.room.members === 2);
+  const edits = await a.page.evaluate(() => {
+    const v = window.viewer, first = v.atom(10);
+    const moved = v.moveAtom(10, first.x + 2.5, first.y - 1, first.z);
+    const added = v.addAtom('N', { bondTo: 10 });
+    v.select(added.atom);
+    return { moved, added };
+  });
+  assert.equal(edits.added.atom, 327);
+  await until(b.page, () => window.viewer.stats().atoms === 328 && window.viewer.native.highlight() === 327);
+  const state = (page) => page.evaluate(() => ({
+    moved: window.viewer.atom(10), added: window.viewer.atom(327), bonds: window.viewer.stats().bonds }));
+  const [sa, sb] = [await state(a.page), await state(b.page)];
+  assert.deepEqual(sb, sa);
+  assert.equal(sb.added.element, 'N');
+  assert.equal(sb.moved.x, edits.moved.x);
+
+  // A drag in B, then a newcomer: it gets the molecule, both edits of A and B's drag, in order.
+  await b.page.evaluate(() => window.viewer.moveAtom(327, 1, 2, 3));
+  await until(a.page, () => window.viewer.atom(327).x === 1);
+  const c = await joinPage('edits');
+  await until(c.page, () => window.viewer.stats().atoms === 328 && window.viewer.atom(327).z === 3);
+  assert.deepEqual(await state(c.page), await state(a.page));
+  await nextFrame(a.page); await nextFrame(c.page);
+  const grid = [];
+  for (let y = 100; y <= 600; y += 50) for (let x = 100; x <= 600; x += 50) grid.push({ x, y });
+  assert.deepEqual(await pixels(c.page, grid), await pixels(a.page, grid));
+  for (const p of [a, b, c]) assert.deepEqual(p.errors, []);
+});

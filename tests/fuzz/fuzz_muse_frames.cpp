@@ -14,6 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sx3d::muse::RoomLimits limits;
   limits.max_text_bytes = 256;
   limits.max_molecule_bytes = 1024;
+  limits.max_edit_log_bytes = 512;
   size_t accepted = 0;
   size_t start = 0;
   for (size_t i = 0; i <= size; ++i) {

@@ -54,6 +54,36 @@ TEST(Room, KeepsTheLatestValueOfEachKeyAndTheMoleculeFirst) {
   EXPECT_EQ(*s[2].data, "shader/Carbon/phongN\n64");
 }
 
+TEST(Room, KeepsEveryEditInOrderUntilTheNextMolecule) {
+  Room room;
+  RoomLimits limits;
+  const std::string add = R"(edit
+{"op":"add","atom":327,"element":"O","bondTo":0,"x":1,"y":2,"z":3})";
+  const std::string move = "edit\n{\"op\":\"move\",\"atom\":327,\"x\":4,\"y\":5,\"z\":6}";
+  limits.max_edit_log_bytes = add.size() + move.size() + 10;  // room for these two only
+  ASSERT_EQ(accept_frame(room, binary("1crn.pdb\nATOM..."), limits), "");
+  ASSERT_EQ(accept_frame(room, text("highlight\n327"), limits), "");
+  ASSERT_EQ(accept_frame(room, text(add), limits), "");
+  ASSERT_EQ(accept_frame(room, text(move), limits), "");
+  std::vector<RoomMessage> s = snapshot(room);
+  // Edits follow the molecule and come before the settings (the highlight names atom 327,
+  // which the first edit adds).
+  ASSERT_EQ(s.size(), 4u);
+  EXPECT_TRUE(s[0].binary);
+  EXPECT_EQ(*s[1].data, add);
+  EXPECT_EQ(*s[2].data, move);
+  EXPECT_EQ(*s[3].data, "highlight\n327");
+  // The log is bounded; past it the room refuses with what to do.
+  std::string refused = accept_frame(room, text(move), limits);
+  EXPECT_NE(refused.find("bytes of edits per molecule"), std::string::npos) << refused;
+  EXPECT_EQ(snapshot(room).size(), 4u);
+  // A new molecule starts a new log.
+  ASSERT_EQ(accept_frame(room, binary("caffeine.cml\n<cml/>"), limits), "");
+  EXPECT_TRUE(room.edits.empty());
+  ASSERT_EQ(accept_frame(room, text(move), limits), "");
+  EXPECT_EQ(snapshot(room).size(), 2u);
+}
+
 TEST(Room, RefusesMalformedAndOversizedFramesWithAReason) {
   Room room;
   RoomLimits limits;
