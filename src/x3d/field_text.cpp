@@ -301,6 +301,10 @@ void append_number(std::string& out, int32_t v) {
 
 namespace {
 
+// The longest text of a float: "-1.17549435e-38" (shortest round trip) or "-9999999.9999999"
+// (the fixed path), each under 24.
+constexpr size_t kMaxFloatChars = 24;
+
 // The digits of n with a decimal point `decimals` places from the right (0.00x: leading zeros).
 char* put_decimal(char* p, uint64_t n, int decimals) {
   char digits[24];
@@ -329,22 +333,22 @@ char* put_decimal(char* p, uint64_t n, int decimals) {
 // decimals) that has one gives the shortest such text. The test
 // FieldText.FastFloatTextReadsBackAndMatchesSnprintf checks millions of values against strtof and
 // snprintf.
-bool append_fixed(std::string& out, float v) {
+char* put_fixed(char* p, float v) {
   float a = std::fabs(v);
-  if (!(a < 1e7f)) return false;  // also NaN, infinities
-  char buf[32];
-  char* p = buf;
+  if (!(a < 1e7f)) return nullptr;  // also NaN, infinities
   if (std::signbit(v)) *p++ = '-';
   if (a == 0) {
     *p++ = '0';
-    out.append(buf, p);
-    return true;
+    return p;
   }
   uint32_t bits;
   std::memcpy(&bits, &a, sizeof bits);
   int exponent = static_cast<int>(bits >> 23) - 127;
-  if (exponent < -30) return false;  // tiny and subnormal values: the general path
-  double ulp = std::ldexp(1.0, exponent - 23);
+  if (exponent < -30) return nullptr;  // tiny and subnormal values: the general path
+  // 2^(exponent - 23), the spacing of floats at v, built from its bits (ldexp is a call).
+  uint64_t ulp_bits = static_cast<uint64_t>(exponent - 23 + 1023) << 52;
+  double ulp;
+  std::memcpy(&ulp, &ulp_bits, sizeof ulp);
   double d = a;
   // Scenes round coordinates to 0.001, so start there. Any text with fewer decimals is also a
   // three-decimal text, so if the nearest three-decimal one does not read back, none of those
@@ -362,8 +366,7 @@ bool append_fixed(std::string& out, float v) {
         n /= 10;
         --decimals;
       }
-      out.append(buf, put_decimal(p, n, decimals));
-      return true;
+      return put_decimal(p, n, decimals);
     }
     first = 4;
   }
@@ -375,10 +378,9 @@ bool append_fixed(std::string& out, float v) {
     // less a hair for the rounding of the two double operations above.
     double half_gap = (back < d && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
     if (std::fabs(back - d) >= half_gap) continue;
-    out.append(buf, put_decimal(p, static_cast<uint64_t>(r), decimals));
-    return true;
+    return put_decimal(p, static_cast<uint64_t>(r), decimals);
   }
-  return false;
+  return nullptr;
 }
 
 }  // namespace
@@ -386,26 +388,28 @@ bool append_fixed(std::string& out, float v) {
 #if defined(__EMSCRIPTEN__)
 // Emscripten's libc++ has no floating-point to_chars: find the shortest %g that reads back.
 template <class T>
-static void append_shortest(std::string& out, T v, int max_digits) {
+static char* put_shortest(char* p, T v, int max_digits) {
   char buf[40];
+  int n = 0;
   for (int digits = 6; digits <= max_digits; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
+    n = std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
     if (static_cast<T>(std::strtod(buf, nullptr)) == v) break;
   }
-  out += buf;
+  std::memcpy(p, buf, static_cast<size_t>(n));
+  return p + n;
 }
-void append_number(std::string& out, float v) {
-  if (!append_fixed(out, v)) append_shortest(out, v, 9);
+static char* put_float(char* p, float v) {
+  char* end = put_fixed(p, v);
+  return end ? end : put_shortest(p, v, 9);
 }
 void append_number(std::string& out, double v) {
-  append_shortest(out, v, 17);
+  char buf[40];
+  out.append(buf, put_shortest(buf, v, 17));
 }
 #else
-void append_number(std::string& out, float v) {
-  if (append_fixed(out, v)) return;
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+static char* put_float(char* p, float v) {
+  char* end = put_fixed(p, v);
+  return end ? end : std::to_chars(p, p + kMaxFloatChars, v).ptr;
 }
 void append_number(std::string& out, double v) {
   char buf[32];
@@ -413,6 +417,10 @@ void append_number(std::string& out, double v) {
   out.append(buf, r.ptr);
 }
 #endif
+void append_number(std::string& out, float v) {
+  char buf[kMaxFloatChars];
+  out.append(buf, put_float(buf, v));
+}
 
 size_t text_size_estimate(const Value& v) {
   switch (scalar_kind(v.type)) {
@@ -462,10 +470,19 @@ void append_value(std::string& out, const Value& v, Encoding enc) {
       break;
     }
     case ScalarKind::kFloat: {
+      // A chunk at a time into a buffer on the stack, then one append: a million atoms are
+      // 20 million numbers, and an append per number costs a call and a capacity check each.
       const auto& d = v.as<float>();
-      for (size_t i = 0; i < d.size(); ++i) {
-        sep(i);
-        append_number(out, d[i]);
+      constexpr size_t kChunk = 512;  // 12.8 KB of stack
+      char buf[kChunk * (kMaxFloatChars + 1)];
+      for (size_t begin = 0; begin < d.size(); begin += kChunk) {
+        size_t end = std::min(d.size(), begin + kChunk);
+        char* p = buf;
+        for (size_t i = begin; i < end; ++i) {
+          if (i) *p++ = ' ';
+          p = put_float(p, d[i]);
+        }
+        out.append(buf, p);
       }
       break;
     }
