@@ -1073,6 +1073,11 @@ class Parser {
       // C-style cast (Cg/HLSL; GLSL has none): (float3)v, (float3x3)m, (int)x
       if (t.text == "(" && !glsl()) {
         size_t n = type_length(1);
+        // (float[3])v: an array type in a cast
+        while (n > 0 && peek(1 + n).text == "[" && peek(2 + n).kind == TokKind::kInt &&
+               peek(3 + n).text == "]") {
+          n += 3;
+        }
         if (n > 0 && peek(1 + n).text == ")") {
           Loc loc = next().loc;
           Type ty = parse_type();

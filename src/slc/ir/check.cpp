@@ -771,6 +771,7 @@ class Checker {
       coerce(e.args[0], a.is_vector() ? with_base(a, Base::kBool) : scalar(Base::kBool));
       coerce(e.args[1], b.is_vector() ? with_base(b, Base::kBool) : scalar(Base::kBool));
       e.type = e.args[0].type;
+      if (e.type.is_vector() || e.args[1].type.is_vector()) vector_logical(e);
       return;
     }
     if (op == "*" && e.glsl_op && (a.matrix || b.matrix) && !a.is_scalar() && !b.is_scalar()) {
@@ -823,6 +824,40 @@ class Checker {
     keep_shape(e.args[0], c);
     keep_shape(e.args[1], c);
     e.type = c;
+  }
+
+  // HLSL/Cg a && b, a || b, a ^^ b on bool vectors work per component (no short cut); GLSL
+  // takes only scalar bools there. a ^^ b is notEqual(a, b); a && b is bvecN(vecN(a) *
+  // vecN(b)) and a || b is bvecN(vecN(a) + vecN(b)) (a non-zero float converts to true).
+  void vector_logical(Expr& e) {
+    Type bt = e.args[0].type.is_vector() ? e.args[0].type : e.args[1].type;
+    for (Expr& x : e.args) shape(x, bt);
+    if (e.name == "^^") {
+      e.kind = ExprKind::kBuiltin;
+      e.name = "notEqual";
+      e.type = bt;
+      return;
+    }
+    Type ft = with_base(bt, Base::kFloat);
+    Expr sum;
+    sum.kind = ExprKind::kBinary;
+    sum.name = e.name == "&&" ? "*" : "+";
+    sum.loc = e.loc;
+    sum.type = ft;
+    for (Expr& x : e.args) {
+      Expr c;
+      c.kind = ExprKind::kConstruct;
+      c.type = ft;
+      c.loc = x.loc;
+      c.args.push_back(std::move(x));
+      sum.args.push_back(std::move(c));
+    }
+    Expr out;
+    out.kind = ExprKind::kConstruct;
+    out.type = bt;
+    out.loc = e.loc;
+    out.args.push_back(std::move(sum));
+    e = std::move(out);
   }
 
   // Converts to c's base; scalars stay scalars, other shapes become c's shape.
@@ -1537,6 +1572,35 @@ class Checker {
     }
     if (to.base == Base::kStruct) {
       if (!from.is_scalar()) fail(e.loc, "cannot cast " + type_text(from) + " to " + to.name);
+      return;
+    }
+    if (to.is_array() && to.array.size() == 1 && !from.is_array() && !from.matrix &&
+        from.is_numeric() && element_type(to).is_scalar() && to.array[0] > 0 &&
+        to.array[0] <= from.components() &&
+        (e.args[0].kind == ExprKind::kVar || e.args[0].kind == ExprKind::kMember ||
+         e.args[0].kind == ExprKind::kIndex)) {
+      // HLSL (float[3])v, (int[4])indices: the array of v's first components
+      Type el = element_type(to);
+      Expr c;
+      c.kind = ExprKind::kConstruct;
+      c.type = to;
+      c.loc = e.loc;
+      for (int k = 0; k < to.array[0]; ++k) {
+        Expr m = e.args[0];
+        if (from.is_vector()) {
+          Expr s;
+          s.kind = ExprKind::kMember;
+          s.name = std::string(1, "xyzw"[k]);
+          s.swizzle = true;
+          s.type = scalar(from.base);
+          s.loc = e.loc;
+          s.args.push_back(std::move(m));
+          m = std::move(s);
+        }
+        coerce(m, el);
+        c.args.push_back(std::move(m));
+      }
+      e = std::move(c);
       return;
     }
     if (!from.is_numeric() || !to.is_numeric() || from.is_array() || to.is_array()) {

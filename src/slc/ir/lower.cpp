@@ -279,6 +279,8 @@ std::string unique_name(Module& m, const std::string& base) {
   return n;
 }
 
+void insert_globals(Module& m, std::vector<Decl> globals);
+
 const StructDef* find_struct(const Module& m, const std::string& name) {
   for (const Decl& d : m.decls) {
     if (d.kind == DeclKind::kStruct && d.struct_def.name == name) return &d.struct_def;
@@ -372,13 +374,7 @@ class EntryToGlobals {
     main_decl.function.body = std::move(body);
     main_decl.function.loc = loc;
     // Globals go before the functions that use them: insert new ones at the first function.
-    size_t first_fn = 0;
-    while (first_fn < m_.decls.size() && m_.decls[first_fn].kind != DeclKind::kFunction) {
-      ++first_fn;
-    }
-    m_.decls.insert(m_.decls.begin() + static_cast<long>(first_fn),
-                    std::make_move_iterator(new_globals_.begin()),
-                    std::make_move_iterator(new_globals_.end()));
+    insert_globals(m_, std::move(new_globals_));
     m_.decls.push_back(std::move(main_decl));
     m_.entry = "main";
   }
@@ -656,6 +652,37 @@ Function* main_function(Module& m) {
 void insert_globals(Module& m, std::vector<Decl> globals) {
   size_t first_fn = 0;
   while (first_fn < m.decls.size() && m.decls[first_fn].kind != DeclKind::kFunction) ++first_fn;
+  // A global of a struct type declared after the first function (Cg: helper functions, then
+  // struct Light, then the entry with "uniform Light lights[2]") goes right after its struct.
+  std::vector<Decl> late;
+  std::vector<size_t> late_at;
+  for (size_t k = 0; k < globals.size();) {
+    const Decl& g = globals[k];
+    size_t at = 0;
+    if (g.kind == DeclKind::kVar && !g.vars.empty() && g.vars[0].type.base == Base::kStruct) {
+      for (size_t j = first_fn; j < m.decls.size(); ++j) {
+        if (m.decls[j].kind == DeclKind::kStruct &&
+            m.decls[j].struct_def.name == g.vars[0].type.name) {
+          at = j + 1;
+        }
+      }
+    }
+    if (at > first_fn) {
+      late.push_back(std::move(globals[k]));
+      late_at.push_back(at);
+      globals.erase(globals.begin() + static_cast<long>(k));
+    } else {
+      ++k;
+    }
+  }
+  std::vector<size_t> order(late.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  // The furthest first, so that an insertion never moves a place still to fill.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return late_at[a] > late_at[b]; });
+  for (size_t k : order) {
+    m.decls.insert(m.decls.begin() + static_cast<long>(late_at[k]), std::move(late[k]));
+  }
   m.decls.insert(m.decls.begin() + static_cast<long>(first_fn),
                  std::make_move_iterator(globals.begin()), std::make_move_iterator(globals.end()));
 }

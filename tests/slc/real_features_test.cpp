@@ -1,0 +1,82 @@
+// Constructs met in real Cg / DX9 HLSL / GLSL 1.x shaders outside the corpus (Panda3D,
+// Irrlicht, effect files, OGRE wiki skinning): each converts to GLSL ES 3.00 that glslang
+// accepts, in the form the comment says. Small sources written for these tests.
+#include <gtest/gtest.h>
+
+#include "slc/validate/validate.h"
+#include "slc_test_util.h"
+
+namespace {
+
+using sx3d::slc::Language;
+using sx3d::slc::Stage;
+
+std::string to_es(const std::string& src, Language from, Stage stage, const std::string& entry) {
+  sx3d::slc::Options o;
+  o.banner = false;
+  o.entry = entry;
+  auto r = sx3d::slc::convert(src, from, Language::kGlslEs300, stage, o);
+  EXPECT_TRUE(r.ok) << slc_test::errors_of(r) << src;
+  if (!r.ok) return "";
+  auto v = sx3d::slc::validate(r.code, Language::kGlslEs300, stage);
+  EXPECT_TRUE(v.ok) << v.log << "\n" << r.code;
+  return r.code;
+}
+
+// HLSL: a && b and a || b on bool vectors work per component (float4 < float4 gives a bool4).
+TEST(RealFeatures, VectorLogicalOperators) {
+  std::string src =
+      "float4 k;\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR0 {\n"
+      "  float4 d = float4(uv, uv);\n"
+      "  float r = d > 0.25 && d < k ? 1 : 0;\n"
+      "  bool4 o = d < 0.1 || d > k;\n"
+      "  bool2 x = bool2(true, false) ^^ (uv > 0.5);\n"
+      "  return r + (any(o) ? 1 : 0) + (x.x ? 1 : 0);\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_NE(es.find("bvec4(vec4(greaterThan("), std::string::npos) << es;
+  EXPECT_NE(es.find(")) * vec4(lessThan("), std::string::npos) << es;
+  EXPECT_NE(es.find(")) + vec4(greaterThan("), std::string::npos) << es;
+  EXPECT_NE(es.find("notEqual(bvec2(true, false), greaterThan("), std::string::npos) << es;
+}
+
+// HLSL skinning: float afBlendWeights[3] = (float[3])input.weights; a cast to an array type.
+TEST(RealFeatures, CastOfAVectorToAnArray) {
+  std::string src =
+      "float4x4 Palette[8];\n"
+      "float4 main(float4 p : POSITION, float3 w : BLENDWEIGHT, int4 i : BLENDINDICES) : "
+      "POSITION {\n"
+      "  float aw[3] = (float[3])w;\n"
+      "  int ai[4] = (int[4])i;\n"
+      "  return mul(p, Palette[ai[0]]) * aw[0] + mul(p, Palette[ai[1]]) * aw[1];\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kVertex, "main");
+  EXPECT_NE(es.find("float aw[3] = float[3](w.x, w.y, w.z);"), std::string::npos) << es;
+  EXPECT_NE(es.find("int ai[4] = int[4](i.x, i.y, i.z, i.w);"), std::string::npos) << es;
+  // A cast of an expression with effects to an array is named, with its place.
+  sx3d::slc::Options o;
+  o.entry = "main";
+  auto r = sx3d::slc::convert(
+      "float4 main(float3 w : TEXCOORD0) : COLOR { float a[3] = (float[3])normalize(w); "
+      "return a[0]; }",
+      Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(slc_test::errors_of(r).find("1:"), std::string::npos) << slc_test::errors_of(r);
+}
+
+// Cg: helper functions first, then a struct, then the entry with a uniform of that struct
+// (uniform Light lights[2]): the uniform must follow the struct in the output.
+TEST(RealFeatures, UniformOfAStructDeclaredAfterAFunction) {
+  std::string src =
+      "half luma(in const half3 c) { return dot(c, half3(0.3, 0.59, 0.11)); }\n"
+      "struct Light { float3 pos; float4 col; };\n"
+      "float4 main_fp(float2 uv : TEXCOORD0, uniform Light lights[2]) : COLOR {\n"
+      "  return lights[0].col * luma(lights[1].col.rgb);\n}\n";
+  std::string es = to_es(src, Language::kCg, Stage::kFragment, "main_fp");
+  size_t s = es.find("struct Light");
+  size_t u = es.find("uniform Light lights[2];");
+  ASSERT_NE(s, std::string::npos) << es;
+  ASSERT_NE(u, std::string::npos) << es;
+  EXPECT_LT(s, u) << es;
+}
+
+}  // namespace
