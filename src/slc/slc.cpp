@@ -74,7 +74,22 @@ Module front_end(std::string_view source, Language from, Stage stage, const Opti
     }
   }
   std::vector<ir::Diag> diags;
-  ir::check(m, &diags);
+  if (m.dialect == ir::Dialect::kGlsl || options.entry.empty()) {
+    ir::check(m, &diags);
+  } else {
+    // A Cg/HLSL file often holds both stages (Panda3D .sha: vshader and fshader). An error in
+    // a function the requested entry never calls must not fail that entry: check again
+    // without the unreached functions; an error in a reached one still stands.
+    Module whole = m;
+    try {
+      ir::check(m, &diags);
+    } catch (const ParseError&) {
+      m = std::move(whole);
+      diags.clear();
+      ir::select_entry(m, options.entry, /*drop_unreached=*/true);
+      ir::check(m, &diags);
+    }
+  }
   add_diags(diags, r);
   return m;
 }

@@ -79,4 +79,36 @@ TEST(RealFeatures, UniformOfAStructDeclaredAfterAFunction) {
   EXPECT_LT(s, u) << es;
 }
 
+// Cg's shadow2D / shadow2Dproj (Panda3D's shadow sample writes shadow2DProj): depth
+// comparisons on a sampler2DShadow.
+TEST(RealFeatures, CgShadowFunctions) {
+  std::string src =
+      "void fshader(float4 sc : TEXCOORD1, uniform sampler2DShadow k_depth : TEXUNIT1,\n"
+      "             uniform sampler2D plain, out float4 o_color : COLOR) {\n"
+      "  float a = shadow2DProj(k_depth, sc).r;\n"
+      "  float b = shadow2Dproj(k_depth, sc).r;\n"
+      "  float c = shadow2D(plain, sc.xyz).x;\n"
+      "  o_color = float4(a, b, c, 1);\n}\n";
+  std::string es = to_es(src, Language::kCg, Stage::kFragment, "fshader");
+  EXPECT_NE(es.find("float a = textureProj(k_depth, sc);"), std::string::npos) << es;
+  EXPECT_NE(es.find("uniform sampler2DShadow plain;"), std::string::npos) << es;
+}
+
+// A Cg/HLSL file with both stages: an error in the function the requested entry never calls
+// does not fail that entry; asking for the broken one still gives its line and column.
+TEST(RealFeatures, AnErrorOutsideTheEntryDoesNotFailIt) {
+  std::string src =
+      "void vs(float4 p : POSITION, out float4 o : POSITION, uniform float4x4 m) {\n"
+      "  o = mul(m, p); }\n"
+      "float4 fs(float2 uv : TEXCOORD0, uniform sampler2D t) : COLOR {\n"
+      "  return frobnicate(t, uv); }\n";
+  std::string es = to_es(src, Language::kCg, Stage::kVertex, "vs");
+  EXPECT_NE(es.find("gl_Position"), std::string::npos) << es;
+  sx3d::slc::Options o;
+  o.entry = "fs";
+  auto r = sx3d::slc::convert(src, Language::kCg, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(slc_test::errors_of(r).find("4:10"), std::string::npos) << slc_test::errors_of(r);
+}
+
 }  // namespace

@@ -1084,6 +1084,15 @@ class Checker {
           return 2;
       }
     };
+    if (!glsl_ && !a.empty() &&
+        (n == "shadow2D" || n == "shadow2Dproj" || n == "shadow2DProj" || n == "shadow1D" ||
+         n == "shadow1Dproj" || n == "shadow1DProj")) {
+      // Cg's shadow2D(s, float3) / shadow2Dproj(s, float4) (Panda3D writes shadow2DProj):
+      // depth comparisons, as tex2D / tex2Dproj on a shadow sampler.
+      bool one = n[6] == '1';
+      refine_sampler(a[0], one ? SamplerKind::k1DShadow : SamplerKind::k2DShadow);
+      n = std::string(one ? "tex1D" : "tex2D") + (n.size() > 8 ? "proj" : "");
+    }
     if (!glsl_ && n.rfind("tex", 0) == 0 && n.rfind("texture", 0) != 0 && n != "texelFetch") {
       static const std::map<std::string, SamplerKind> kKinds = {
           {"1D", SamplerKind::k1D},     {"2D", SamplerKind::k2D},
