@@ -111,4 +111,30 @@ TEST(RealFeatures, AnErrorOutsideTheEntryDoesNotFailIt) {
   EXPECT_NE(slc_test::errors_of(r).find("4:10"), std::string::npos) << slc_test::errors_of(r);
 }
 
+// DX9 skinning: blend indices packed as a D3DCOLOR, D3DCOLORtoUBYTE4(idx); dst() and rcp().
+TEST(RealFeatures, Dx9IntrinsicsWithoutAGlslFunction) {
+  std::string src =
+      "float4x4 Bones[20];\n"
+      "float4 main(float4 p : POSITION, float4 idx : BLENDINDICES, float4 w : BLENDWEIGHT) : "
+      "POSITION {\n"
+      "  int4 i = D3DCOLORtoUBYTE4(idx);\n"
+      "  float4 d = dst(p, w);\n"
+      "  return mul(p, Bones[i.x]) * rcp(w.x) + d;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kVertex, "main");
+  EXPECT_NE(es.find("ivec4 i = ivec4(idx.zyxw * 255.001953);"), std::string::npos) << es;
+  EXPECT_NE(es.find("vec4 d = vec4(1.0, p.y * w.y, p.z, w.w);"), std::string::npos) << es;
+  EXPECT_NE(es.find("(1.0 / w.x)"), std::string::npos) << es;
+}
+
+// HLSL arithmetic on bools counts them as ints: any(a) + all(b), (x > 0.5) * 2.
+TEST(RealFeatures, ArithmeticOnBools) {
+  std::string src =
+      "float4 main(float4 uv : TEXCOORD0) : COLOR {\n"
+      "  float4 r = any(uv) + all(uv.xy);\n"
+      "  r.x += (uv.x > 0.5) * 2;\n"
+      "  return r;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_NE(es.find("int(any(bvec4(uv))) + int(all(bvec2(uv.xy)))"), std::string::npos) << es;
+}
+
 }  // namespace

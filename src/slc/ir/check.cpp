@@ -815,6 +815,8 @@ class Checker {
       return;
     }
     // + - * / component-wise: operands take the common base; a scalar stays a scalar.
+    // Cg/HLSL arithmetic on bools (any(v) + all(w), (a > b) * 2) counts them as ints.
+    if (c.base == Base::kBool && !glsl_) c = with_base(c, Base::kInt);
     if (a.matrix && b.matrix && (a.rows != b.rows || a.cols != b.cols)) {
       fail(e.loc, "operator " + op + " on " + type_text(a) + " and " + type_text(b));
     }
@@ -1241,6 +1243,47 @@ class Checker {
       expr(v);
       e = builtin_node("mul", {mvp, v}, loc);
       builtin_type(e);
+      return;
+    }
+    // DX9 HLSL intrinsics without a GLSL function, written with others.
+    if (!glsl_ && (n == "D3DCOLORtoUBYTE4" || n == "rcp" || n == "dst")) {
+      if (a.size() != (n == "dst" ? 2u : 1u)) fail(loc, n + ": wrong number of arguments");
+      auto lit = [&](const char* text) {
+        Expr l;
+        l.kind = ExprKind::kLiteral;
+        l.name = text;
+        l.type = scalar(Base::kFloat);
+        l.loc = loc;
+        return l;
+      };
+      auto bin = [&](const char* op, Expr x, Expr y) {
+        Expr b;
+        b.kind = ExprKind::kBinary;
+        b.name = op;
+        b.loc = loc;
+        b.args.push_back(std::move(x));
+        b.args.push_back(std::move(y));
+        return b;
+      };
+      Expr out;
+      out.kind = ExprKind::kConstruct;
+      out.loc = loc;
+      if (n == "rcp") {  // 1 / x
+        e = bin("/", lit("1.0"), a[0]);
+      } else if (n == "D3DCOLORtoUBYTE4") {  // blend indices packed as a D3DCOLOR (BGRA)
+        if (!a[0].type.is_vector() || a[0].type.rows != 4) fail(loc, n + " takes a float4");
+        out.type = vector(Base::kInt, 4);
+        out.args.push_back(bin("*", sw(0, "zyxw"), lit("255.001953")));
+        e = std::move(out);
+      } else {  // dst(a, b) = (1, a.y * b.y, a.z, b.w)
+        out.type = vector(Base::kFloat, 4);
+        out.args.push_back(lit("1.0"));
+        out.args.push_back(bin("*", sw(0, "y"), sw(1, "y")));
+        out.args.push_back(sw(0, "z"));
+        out.args.push_back(sw(1, "w"));
+        e = std::move(out);
+      }
+      expr(e);
       return;
     }
     // Everything else: rename and type.
