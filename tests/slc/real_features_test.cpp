@@ -137,4 +137,27 @@ TEST(RealFeatures, ArithmeticOnBools) {
   EXPECT_NE(es.find("int(any(bvec4(uv))) + int(all(bvec2(uv.xy)))"), std::string::npos) << es;
 }
 
+// D3D10-style effect files: SamplerState s { Filter = ...; }; and BlendState / RasterizerState /
+// DepthStencilState blocks are skipped with a note, like DX9 sampler_state.
+TEST(RealFeatures, EffectStateBlocksAreSkippedWithANote) {
+  std::string src =
+      "SamplerState g_samVolume\n{\n    Filter = MIN_MAG_LINEAR_MIP_POINT;\n"
+      "    AddressU = Wrap;\n};\n"
+      "BlendState NoBlend { BlendEnable[0] = FALSE; };\n"
+      "RasterizerState NoCull { CullMode = NONE; };\n"
+      "DepthStencilState NoDepth { DepthEnable = FALSE; DepthWriteMask = ZERO; };\n"
+      "Texture2D Input;\n"
+      "float4 main(float4 p : SV_Position, float2 uv : TEXCOORD0) : SV_Target {\n"
+      "  float depth = Input.Sample(g_samVolume, uv);\n"
+      "  return depth;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_EQ(es.find("NoBlend"), std::string::npos) << es;
+  sx3d::slc::Options o;
+  o.entry = "main";
+  auto r = sx3d::slc::convert(src, Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  std::string notes = slc_test::errors_of(r);
+  EXPECT_NE(notes.find("g_samVolume"), std::string::npos) << notes;
+  EXPECT_NE(notes.find("BlendState 'NoBlend' skipped"), std::string::npos) << notes;
+}
+
 }  // namespace

@@ -659,6 +659,17 @@ class Parser {
       declarators(t, q, comment, loc, &module_.decls, nullptr);
       return;
     }
+    if (!glsl() && peek().kind == TokKind::kIdent && peek(1).kind == TokKind::kIdent &&
+        (is("BlendState") || is("DepthStencilState") || is("RasterizerState"))) {
+      // D3D10/11 effect-file render states: BlendState NoBlend { BlendEnable[0] = FALSE; };
+      Loc sl = peek().loc;
+      std::string what = next().text;
+      std::string name = next().text;
+      if (is("{")) skip_group();
+      expect(";", "after the declaration");
+      note(sl, what + " '" + name + "' skipped (render state is the host's)");
+      return;
+    }
     if (type_length(0) == 0) {
       if (at_end()) fail("unexpected end of input");
       fail("expected a declaration, found '" + peek().text + "'");
@@ -678,7 +689,10 @@ class Parser {
   void declarators(const Type& t, const ir::Qualifiers& q, const std::string& comment, Loc loc,
                    std::vector<ir::Decl>* globals, Stmt* local) {
     std::vector<VarDecl> vars;
-    bool skip = t.name == "texture-object" || t.name == "string";
+    // DX9 texture objects (texture, texture2D) only feed sampler_state blocks; an SM4 Texture2D
+    // (typed) is sampled itself (t.Sample(s, uv)) and stays, as a sampler.
+    bool skip =
+        (t.name == "texture-object" && t.sampler == SamplerKind::kAny) || t.name == "string";
     do {
       VarDecl v;
       v.loc = peek().loc;
@@ -688,7 +702,12 @@ class Parser {
       v.comment = vars.empty() ? comment : "";
       parse_array_dims(&v.type);
       parse_decl_suffix(&v);
-      if (accept("=")) {
+      if (!glsl() && globals && t.base == Base::kSampler && is("{")) {
+        // D3D10 effect style: SamplerState s { Filter = ...; AddressU = Wrap; };
+        Loc sl = peek().loc;
+        skip_group();
+        note(sl, "sampler state block for '" + v.name + "' skipped (texture state is the host's)");
+      } else if (accept("=")) {
         if (is("sampler_state") || (is("{") && t.base == Base::kSampler)) {
           Loc sl = peek().loc;
           accept("sampler_state");
