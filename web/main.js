@@ -114,7 +114,7 @@ function bindEditing(viewer) {
   });
 }
 
-const ACCEPTED = /\.(pdb|ent|cif|mmcif|cml|xml|x3d|x3dv|wrl)(\.gz)?$/i;
+const ACCEPTED = /\.(pdb|ent|cif|mmcif|cml|xml|sdf|sd|mol|x3d|x3dv|wrl)(\.gz)?$/i;
 
 async function start() {
   const canvas = $('view');
@@ -169,7 +169,7 @@ async function start() {
 
   const openFile = async (file) => {
     if (!ACCEPTED.test(file.name)) {
-      showError({ file: file.name, error: 'not a molecule or X3D file (.pdb .ent .cif .cml .x3d .x3dv .wrl, or .gz of them)' });
+      showError({ file: file.name, error: 'not a molecule or X3D file (.pdb .ent .cif .cml .sdf .mol .x3d .x3dv .wrl, or .gz of them)' });
       return;
     }
     status.textContent = `Reading ${file.name}…`;

@@ -204,7 +204,8 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
   std::vector<Bond>& bonds = mol.bonds;
   sort_and_merge(bonds);
   for (Residue& r : mol.residues) r.kind = static_cast<uint8_t>(ResidueKind::Other);
-  if (mol.format == Format::Cml && !bonds.empty()) return;  // the file's bonds are complete
+  // A CML bondArray or a molfile's bond block is complete: add nothing to it.
+  if ((mol.format == Format::Cml || mol.format == Format::Sdf) && !bonds.empty()) return;
 
   std::vector<uint8_t> has_bond(atoms.size(), 0);
   for (const Bond& b : bonds) has_bond[b.a] = has_bond[b.b] = 1;

@@ -32,6 +32,7 @@ Format guess_format(std::string_view bytes, const std::string& name) {
   if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".pdb1")) return Format::Pdb;
   if (ends_with(n, ".cif") || ends_with(n, ".mmcif")) return Format::Mmcif;
   if (ends_with(n, ".cml") || ends_with(n, ".xml")) return Format::Cml;
+  if (ends_with(n, ".sdf") || ends_with(n, ".sd") || ends_with(n, ".mol")) return Format::Sdf;
   // By content: skip leading blanks and comments.
   size_t i = 0;
   while (i < bytes.size() &&
@@ -44,6 +45,18 @@ Format guess_format(std::string_view bytes, const std::string& name) {
                                       "MODEL ", "TITLE ", "COMPND", "EXPDTA"};
   for (const char* r : kPdbRecords)
     if (rest.substr(0, 6) == r) return Format::Pdb;
+  // A molfile: its fourth line is the counts line, which ends in V2000 or V3000.
+  size_t line_start = 0;
+  for (int line = 0; line < 3 && line_start != std::string_view::npos; ++line) {
+    line_start = bytes.find('\n', line_start);
+    if (line_start != std::string_view::npos) ++line_start;
+  }
+  if (line_start != std::string_view::npos) {
+    std::string_view counts = bytes.substr(line_start, bytes.find('\n', line_start) - line_start);
+    if (counts.find("V2000") != std::string_view::npos ||
+        counts.find("V3000") != std::string_view::npos)
+      return Format::Sdf;
+  }
   return Format::Unknown;
 }
 
@@ -56,10 +69,12 @@ Molecule read_molecule(std::string_view bytes, const std::string& name,
       return read_mmcif(bytes, name, options);
     case Format::Cml:
       return read_cml(bytes, name, options);
+    case Format::Sdf:
+      return read_sdf(bytes, name, options);
     default:
       throw ParseError(SourceLocation{name, 1, 1},
-                       "expected a PDB, mmCIF or CML file (by its extension .pdb .ent .cif "
-                       ".mmcif .cml .xml, or by its first record)");
+                       "expected a PDB, mmCIF, CML or SDF file (by its extension .pdb .ent "
+                       ".cif .mmcif .cml .xml .sdf .sd .mol, or by its content)");
   }
 }
 

@@ -136,7 +136,7 @@ struct KeptRecord {
   uint32_t atoms_before = 0;        // how many atoms were read before this record
 };
 
-enum class Format : uint8_t { Unknown, Pdb, Mmcif, Cml };
+enum class Format : uint8_t { Unknown, Pdb, Mmcif, Cml, Sdf };
 
 // A bond of a component as the file defines it (mmCIF _chem_comp_bond): perceive_bonds uses
 // these as templates for residues of that name that have no built-in template.
@@ -194,9 +194,11 @@ Molecule read_mmcif(std::string_view bytes, const std::string& name,
                     const ReadOptions& options = {});
 // read_cml: our CML (lossless), Open Babel's (also crystal + xFract), CML 1 (Polys style).
 Molecule read_cml(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
+// read_sdf: MDL molfiles and SD files, V2000 and V3000; each SD record is a model (sdf.cpp).
+Molecule read_sdf(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 
-// Picks the reader by the name's extension (.pdb .ent .cif .mmcif .cml .xml, ".gz"
-// already stripped by the caller) and, failing that, by the content.
+// Picks the reader by the name's extension (.pdb .ent .cif .mmcif .cml .xml .sdf .sd .mol,
+// ".gz" already stripped by the caller) and, failing that, by the content.
 Format guess_format(std::string_view bytes, const std::string& name);
 Molecule read_molecule(std::string_view bytes, const std::string& name,
                        const ReadOptions& options = {});

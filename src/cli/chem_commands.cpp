@@ -138,7 +138,7 @@ const CommandRegistration pdb2cml_registration{{
     "pdb2cml",
     "convert PDB or mmCIF (optionally .gz) to CML with perceived bonds",
     std::string("shaderx3d pdb2cml IN [-o OUT] [--model N|all] [--all-altlocs]\n"
-                "  IN      .pdb .ent .cif .mmcif (.gz too), or - for stdin\n"
+                "  IN      .pdb .ent .cif .mmcif .sdf .mol (.gz too), or - for stdin\n"
                 "  -o OUT  output file (default: - for stdout)\n") +
         kReadUsage,
     run_pdb2cml,
@@ -148,7 +148,7 @@ const CommandRegistration info_registration{{
     "info",
     "print atoms, residues, chains, models, bonds and elements of a molecule file",
     std::string("shaderx3d info IN [--json] [--model N|all] [--all-altlocs]\n"
-                "  IN      .pdb .ent .cif .mmcif .cml (.gz too), or - for stdin\n"
+                "  IN      .pdb .ent .cif .mmcif .cml .sdf .mol (.gz too), or - for stdin\n"
                 "  --json  one JSON object: atoms, heavy_atoms, hydrogens, residues, chains,\n"
                 "          models, bonds (numbers), bonds_by_source, bonds_by_order, elements\n") +
         kReadUsage,

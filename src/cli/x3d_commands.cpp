@@ -121,8 +121,9 @@ int run_convert(Args& args) {
     return kOk;
   }
   if (in_ext != ".pdb" && in_ext != ".ent" && in_ext != ".cif" && in_ext != ".mmcif" &&
-      in_ext != ".cml" && in_ext != ".xml")
-    throw UsageError("input must end in .pdb, .ent, .cif, .cml (or .x3d, .x3dv, .wrl)");
+      in_ext != ".cml" && in_ext != ".xml" && in_ext != ".sdf" && in_ext != ".sd" &&
+      in_ext != ".mol")
+    throw UsageError("input must end in .pdb, .ent, .cif, .cml, .sdf, .mol (or .x3d, .x3dv, .wrl)");
   chem::Molecule mol = in_ext == ".cml" || in_ext == ".xml"
                            ? read_cml_file(in[0], bytes, perceive)
                            : chem::load_molecule(bytes, input_name_lower(in[0]));
@@ -166,7 +167,7 @@ const CommandRegistration convert{{
     "convert",
     "the whole pipeline, formats by extension (.pdb/.ent/.cif/.cml -> .cml/.x3d/.x3dv/.wrl)",
     std::string("shaderx3d convert IN -o OUT [options]\n"
-                "  IN:  .pdb .ent .cif .cml (.gz allowed), or .x3d .x3dv .wrl\n"
+                "  IN:  .pdb .ent .cif .cml .sdf .mol (.gz allowed), or .x3d .x3dv .wrl\n"
                 "  OUT: .cml .x3d .x3dv .wrl\n") +
         kSceneOptions,
     run_convert,

@@ -55,7 +55,8 @@ InputKind input_kind(std::string_view bytes, const std::string& name) {
   if (ends_with(n, ".x3d")) return InputKind::kX3dXml;
   if (ends_with(n, ".x3dv") || ends_with(n, ".wrl")) return InputKind::kClassic;
   if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".cif") ||
-      ends_with(n, ".mmcif") || ends_with(n, ".cml"))
+      ends_with(n, ".mmcif") || ends_with(n, ".cml") || ends_with(n, ".sdf") ||
+      ends_with(n, ".sd") || ends_with(n, ".mol"))
     return InputKind::kMolecule;
   if (x3d::looks_like_classic(bytes)) return InputKind::kClassic;
   std::string_view head = bytes.substr(0, 4096);

@@ -16,7 +16,7 @@ const list = (dir, re) => readdirSync(path.join(data, dir)).filter((f) => re.tes
   .map((f) => path.join(data, dir, f));
 const molecules = [
   ...list('pdb', /\.(pdb|ent)(\.gz)?$/), ...list('mmcif', /\.cif(\.gz)?$/),
-  ...list('cml', /\.cml$/), ...list('cml/web3d-examples', /\.xml$/),
+  ...list('cml', /\.cml$/), ...list('cml/web3d-examples', /\.xml$/), ...list('sdf', /\.(sdf|mol)(\.gz)?$/),
 ];
 const scenes = list('x3d/chemistry', /\.x3d$/);
 
@@ -25,6 +25,12 @@ function gemmiCount(file) {
   const script = 'import gemmi,sys\nst=gemmi.read_structure(sys.argv[1])\n' +
     'st.remove_alternative_conformations()\nprint(sum(1 for c in st[0] for r in c for a in r))';
   return Number(execFileSync('/usr/bin/python3', ['-c', script, file]).toString().trim());
+}
+
+// Open Babel: atoms of the first record of an SD file.
+function obabelCount(file) {
+  const out = execFileSync('obabel', [file, '-l', '1', '-otxt', '--append', 'atoms'], { stdio: ['ignore', 'pipe', 'ignore'] });
+  return Number(out.toString().trim().split(/\s+/).pop());
 }
 
 let server, browser, page, errors;
@@ -53,6 +59,7 @@ for (const file of molecules) {
     assert.equal(loaded.event, 'load', `load failed: ${loaded.error}`);
     assert.ok(loaded.atoms > 0);
     if (/\.(pdb|ent|cif)(\.gz)?$/.test(file)) assert.equal(loaded.atoms, gemmiCount(file));
+    if (/\.(sdf|mol)$/.test(file)) assert.equal(loaded.atoms, obabelCount(file));
     // Pure ambient (Ka 1, Kd 0, Ks 0): every drawn pixel is its atom's (or half bond's) class
     // colour, so coverage does not depend on where the light is.
     await setAll('Ka', 1); await setAll('Kd', 0); await setAll('Ks', 0);

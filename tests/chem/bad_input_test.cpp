@@ -133,8 +133,8 @@ TEST(BadInput, CmlErrors) {
 
 TEST(BadInput, UnknownFormatAndEmpty) {
   EXPECT_EQ(error_of("hello", "what.txt"),
-            "what.txt:1:1: expected a PDB, mmCIF or CML file (by its extension .pdb .ent .cif "
-            ".mmcif .cml .xml, or by its first record)");
+            "what.txt:1:1: expected a PDB, mmCIF, CML or SDF file (by its extension .pdb .ent "
+            ".cif .mmcif .cml .xml .sdf .sd .mol, or by its content)");
   EXPECT_EQ(error_of("", "empty.cif"),
             "empty.cif:1:1: expected a data_ block, found the end of input");
 }
