@@ -2,9 +2,10 @@
 // Each SD record (ended by $$$$) is a model, numbered from 1, of one residue UNL in chain A,
 // its atoms named by element and count (C1, C2, O1) as Open Babel names them. The file's
 // bonds are its bonds (source File, orders 1-3 and aromatic 4; the query types 5-8 read as
-// single). Charges from the atom block, superseded by M  CHG lines as the format says. What
-// the model has no place for (SD data items, M  ISO/RAD and other properties, stereo flags)
-// is read past.
+// single). Charges from the atom block, superseded by M  CHG lines as the format says. Lines
+// the model has no place for (SD data items, M  ISO/RAD and other properties) are kept
+// records, written back by the CML writer; V3000 blocks other than atoms and bonds (SGROUP,
+// COLLECTION) and the atom block's stereo and mass columns are read past.
 #include <algorithm>
 #include <cstring>
 #include <string>
@@ -110,7 +111,19 @@ class SdfReader {
     std::string_view line;
     while (next_line(line)) {
       if (line.substr(0, 4) == "$$$$") return;
+      if (wanted) keep(line);
     }
+  }
+
+  // A line the model does not interpret (an SD data item, a property such as M  ISO), kept
+  // verbatim with the atoms read before it, so that CML carries it (sx:records).
+  void keep(std::string_view line) {
+    KeptRecord k;
+    k.offset = static_cast<uint32_t>(mol_.kept_text.size());
+    k.length = static_cast<uint32_t>(line.size());
+    k.atoms_before = static_cast<uint32_t>(mol_.atoms.size());
+    mol_.kept_text.append(line);
+    mol_.kept.push_back(k);
   }
 
   // Serials run on across records: bonds are resolved by serial within every model that has
@@ -190,7 +203,11 @@ class SdfReader {
         line_no_ = line_before;
         return;
       }
-      if (line.substr(0, 6) == "M  CHG" && wanted) {
+      if (line.substr(0, 6) != "M  CHG") {
+        if (wanted) keep(line);
+        continue;
+      }
+      if (wanted) {
         if (!charges_reset)
           for (size_t k = first_atom_; k < mol_.atoms.size(); ++k) mol_.atoms[k].charge = 0;
         charges_reset = true;
