@@ -160,4 +160,24 @@ TEST(RealFeatures, EffectStateBlocksAreSkippedWithANote) {
   EXPECT_NE(notes.find("BlendState 'NoBlend' skipped"), std::string::npos) << notes;
 }
 
+// DX9 effect files keep compiled shader objects as globals:
+// VertexShader vsArray[2] = { compile vs_1_1 VS(1), compile vs_1_1 VS(2) }; skipped with a note.
+TEST(RealFeatures, EffectShaderObjectsAreSkipped) {
+  std::string src =
+      "float4x4 wvp;\n"
+      "float4 VS(float4 p : POSITION, uniform int n) : POSITION { return mul(p, wvp) * n; }\n"
+      "float4 PS() : COLOR { return 1; }\n"
+      "VertexShader vsArray[2] = { compile vs_1_1 VS(1), compile vs_1_1 VS(2) };\n"
+      "PixelShader psMain = compile ps_2_0 PS();\n"
+      "technique T { pass P { VertexShader = (vsArray[1]); PixelShader = (psMain); } }\n";
+  to_es(src, Language::kHlsl, Stage::kVertex, "VS");
+  sx3d::slc::Options o;
+  o.entry = "PS";
+  auto r = sx3d::slc::convert(src, Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_TRUE(r.ok);
+  EXPECT_NE(slc_test::errors_of(r).find("4:1: note: VertexShader 'vsArray' skipped"),
+            std::string::npos)
+      << slc_test::errors_of(r);
+}
+
 }  // namespace

@@ -670,6 +670,24 @@ class Parser {
       note(sl, what + " '" + name + "' skipped (render state is the host's)");
       return;
     }
+    if (!glsl() && peek().kind == TokKind::kIdent && peek(1).kind == TokKind::kIdent &&
+        (is("VertexShader") || is("PixelShader") || is("vertexshader") || is("pixelshader") ||
+         is("GeometryShader"))) {
+      // Effect-file shader objects: VertexShader vsArray[2] = { compile vs_1_1 VS(1), ... };
+      Loc sl = peek().loc;
+      std::string what = next().text;
+      std::string name = next().text;
+      while (!at_end() && !is(";")) {
+        if (is("{") || is("(") || is("[")) {
+          skip_group();
+        } else {
+          next();
+        }
+      }
+      expect(";", "after the declaration");
+      note(sl, what + " '" + name + "' skipped (an effect-file shader object)");
+      return;
+    }
     if (type_length(0) == 0) {
       if (at_end()) fail("unexpected end of input");
       fail("expected a declaration, found '" + peek().text + "'");
