@@ -180,4 +180,24 @@ TEST(RealFeatures, EffectShaderObjectsAreSkipped) {
       << slc_test::errors_of(r);
 }
 
+// GLSL 1.x names that GLSL ES 3.00 reserves or uses for a built-in function: a sampler named
+// texture (common in old shaders), an array named sample, a user function round().
+TEST(RealFeatures, Glsl1NamesReservedInEs300AreRenamed) {
+  std::string src =
+      "uniform sampler2D texture;\n"
+      "varying vec2 coord;\n"
+      "float round(float x) { return floor(x + 0.5); }\n"
+      "void main() {\n"
+      "  vec4 sample[2];\n"
+      "  sample[0] = texture2D(texture, coord);\n"
+      "  sample[1] = vec4(round(coord.x));\n"
+      "  float filter = 0.5, smooth = 0.25;\n"
+      "  gl_FragColor = (sample[0] + sample[1]) * filter * smooth;\n}\n";
+  std::string es = to_es(src, Language::kGlsl, Stage::kFragment, "");
+  EXPECT_NE(es.find("uniform sampler2D texture_;"), std::string::npos) << es;
+  EXPECT_NE(es.find("texture(texture_, coord)"), std::string::npos) << es;
+  EXPECT_NE(es.find("float round_(float x)"), std::string::npos) << es;
+  EXPECT_NE(es.find("vec4 sample_[2];"), std::string::npos) << es;
+}
+
 }  // namespace

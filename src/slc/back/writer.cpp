@@ -503,8 +503,13 @@ class Writer {
   }
 
   std::string ident(const std::string& n) {
-    // A name the source's own language accepted stays as it is in that language family.
-    if (glsl_ == (m_.dialect == Dialect::kGlsl)) return n;
+    // A name the source's own language accepted stays as it is in that language family, except
+    // GLSL 1.x names that GLSL ES 3.00 reserves or gives a built-in function (uniform sampler2D
+    // texture; float sample; a user round()): those take a "_" as from Cg/HLSL.
+    if (glsl_ == (m_.dialect == Dialect::kGlsl)) {
+      if (!(es_ && glsl_ && n.rfind("gl_", 0) != 0 && glsl_reserved().count(n))) return n;
+      return n + "_";
+    }
     std::string r = n;
     if (glsl_) {
       if (n.rfind("gl_", 0) == 0) return n;
