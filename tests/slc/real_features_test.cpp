@@ -200,4 +200,19 @@ TEST(RealFeatures, Glsl1NamesReservedInEs300AreRenamed) {
   EXPECT_NE(es.find("vec4 sample_[2];"), std::string::npos) << es;
 }
 
+// Cg fp30/fp40 typed lookups (NVIDIA SDK shaders): h4tex2D, f3tex2D, x1texCUBE ...
+TEST(RealFeatures, CgTypedTextureLookups) {
+  std::string src =
+      "float4 main(float2 uv : TEXCOORD0, float3 d : TEXCOORD1, uniform sampler2D t,\n"
+      "            uniform samplerCUBE c) : COLOR {\n"
+      "  half4 a = h4tex2D(t, uv);\n"
+      "  float3 b = f3tex2D(t, uv);\n"
+      "  fixed f = x1texCUBE(c, d);\n"
+      "  return a + b.xyzz + f;\n}\n";
+  std::string es = to_es(src, Language::kCg, Stage::kFragment, "main");
+  EXPECT_NE(es.find("vec4 a = texture(t, uv);"), std::string::npos) << es;
+  EXPECT_NE(es.find("vec3 b = texture(t, uv).xyz;"), std::string::npos) << es;
+  EXPECT_NE(es.find("float f = texture(c, d).x;"), std::string::npos) << es;
+}
+
 }  // namespace

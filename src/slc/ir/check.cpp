@@ -1086,6 +1086,27 @@ class Checker {
           return 2;
       }
     };
+    if (!glsl_ && n.size() > 5 && (n[0] == 'h' || n[0] == 'f' || n[0] == 'x') && n[1] >= '1' &&
+        n[1] <= '4' && n.compare(2, 3, "tex") == 0) {
+      // Cg fp30/fp40 typed lookups: h4tex2D, f3tex2D, x1texRECT ... = tex2D(...).xyz
+      int k = n[1] - '0';
+      Expr inner = e;
+      inner.name = n.substr(2);
+      inner.kind = ExprKind::kCall;
+      if (k == 4) {
+        e = std::move(inner);
+      } else {
+        Expr s;
+        s.kind = ExprKind::kMember;
+        s.swizzle = true;
+        s.name = std::string("xyzw").substr(0, static_cast<size_t>(k));
+        s.loc = loc;
+        s.args.push_back(std::move(inner));
+        e = std::move(s);
+      }
+      expr(e);
+      return;
+    }
     if (!glsl_ && !a.empty() &&
         (n == "shadow2D" || n == "shadow2Dproj" || n == "shadow2DProj" || n == "shadow1D" ||
          n == "shadow1Dproj" || n == "shadow1DProj")) {
