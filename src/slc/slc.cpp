@@ -120,6 +120,7 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
       ir::check(m, nullptr);
     }
     ir::bind_uniforms(m, binding_table(options), &diags);
+    ir::constant_sampler_indexes(m);
     ir::check(m, nullptr);
     if (to != Language::kGlsl120) {
       ir::legacy_to_es(m, &diags);

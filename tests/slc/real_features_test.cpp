@@ -215,4 +215,26 @@ TEST(RealFeatures, CgTypedTextureLookups) {
   EXPECT_NE(es.find("float f = texture(c, d).x;"), std::string::npos) << es;
 }
 
+// Terrain-style loops over an array of samplers: GLSL takes only a constant sampler index.
+TEST(RealFeatures, SamplerArrayIndexedByALoopVariable) {
+  std::string hlsl =
+      "sampler2D layers[3];\nfloat4 weights;\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  float4 c = 0;\n"
+      "  for (int i = 0; i < 3; i++) c += tex2D(layers[i], uv) * weights[i];\n"
+      "  return c + tex2D(layers[1], uv);\n}\n";
+  std::string es = to_es(hlsl, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_NE(es.find("(i == 0 ? texture(layers[0], uv) : i == 1 ? texture(layers[1], uv) : "
+                    "texture(layers[2], uv))"),
+            std::string::npos)
+      << es;
+  EXPECT_NE(es.find("c + texture(layers[1], uv)"), std::string::npos) << es;
+  std::string glsl =
+      "uniform sampler2D layers[2];\nvarying vec2 uv;\n"
+      "void main() { vec4 c = vec4(0.0);\n"
+      "  for (int i = 0; i < 2; i++) c += texture2D(layers[i], uv);\n"
+      "  gl_FragColor = c; }\n";
+  to_es(glsl, Language::kGlsl, Stage::kFragment, "");
+}
+
 }  // namespace

@@ -1372,4 +1372,45 @@ void drop_inputs(Module& m, const std::vector<std::string>& names) {
   }
 }
 
+void constant_sampler_indexes(Module& m) {
+  walk_module(m, [](Expr& e) {
+    if (e.kind != ExprKind::kBuiltin || e.args.empty()) return;
+    const Expr& ix = e.args[0];
+    if (ix.kind != ExprKind::kIndex || ix.type.base != Base::kSampler) return;
+    if (ix.args[1].kind == ExprKind::kLiteral) return;
+    const Type& at = ix.args[0].type;
+    if (!at.is_array() || at.array[0] <= 0) return;
+    int n = at.array[0];
+    auto lookup = [&](int k) {
+      Expr c = e;
+      Expr lit;
+      lit.kind = ExprKind::kLiteral;
+      lit.name = std::to_string(k);
+      lit.type = scalar(Base::kInt);
+      lit.loc = e.loc;
+      c.args[0].args[1] = std::move(lit);
+      return c;
+    };
+    Expr out = lookup(n - 1);
+    for (int k = n - 2; k >= 0; --k) {
+      Expr cond;
+      cond.kind = ExprKind::kBinary;
+      cond.name = "==";
+      cond.type = scalar(Base::kBool);
+      cond.loc = e.loc;
+      cond.args.push_back(ix.args[1]);
+      cond.args.push_back(lookup(k).args[0].args[1]);
+      Expr t;
+      t.kind = ExprKind::kTernary;
+      t.type = e.type;
+      t.loc = e.loc;
+      t.args.push_back(std::move(cond));
+      t.args.push_back(lookup(k));
+      t.args.push_back(std::move(out));
+      out = std::move(t);
+    }
+    e = std::move(out);
+  });
+}
+
 }  // namespace sx3d::slc::ir

@@ -42,6 +42,11 @@ void copy_written_uniforms(Module& module, const std::string& entry, std::vector
 // varyings, and one fragment output, for GLSL ES 3.00.
 void legacy_to_es(Module& module, std::vector<Diag>* diags);
 
+// GLSL indexes an array of samplers only with a constant (DX9 HLSL and Cg loops do
+// tex2D(layers[i], uv); fxc unrolled them): a lookup through a variable index becomes
+// (i == 0 ? texture(layers[0], uv) : i == 1 ? ... : texture(layers[N-1], uv)).
+void constant_sampler_indexes(Module& module);
+
 // Names of the in (or out) globals of a GLSL-shaped module.
 std::vector<std::string> interface_names(const Module& module, Storage storage);
 
