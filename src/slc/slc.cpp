@@ -121,6 +121,7 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
     }
     ir::bind_uniforms(m, binding_table(options), &diags);
     ir::constant_sampler_indexes(m);
+    ir::global_initializers_to_main(m);
     ir::check(m, nullptr);
     if (to != Language::kGlsl120) {
       ir::legacy_to_es(m, &diags);

@@ -237,4 +237,24 @@ TEST(RealFeatures, SamplerArrayIndexedByALoopVariable) {
   to_es(glsl, Language::kGlsl, Stage::kFragment, "");
 }
 
+// HLSL statics set from uniforms: GLSL ES 3.00 takes only constant global initialisers, so
+// these are set at the start of main; constant ones stay where they are.
+TEST(RealFeatures, NonConstantGlobalInitialisersMoveToMain) {
+  std::string src =
+      "float4 gColor;\nfloat gScale;\n"
+      "static float4 gTint = gColor * 2;\n"
+      "static const float3 L = normalize(float3(1, 1, 1));\n"
+      "static float2 offs[2] = { float2(gScale, 0), float2(0, gScale) };\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  return gTint * dot(L, uv.xyx) + offs[1].y;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_NE(es.find("\nvec4 gTint;\n"), std::string::npos) << es;
+  size_t m = es.find("void main()");
+  ASSERT_NE(m, std::string::npos) << es;
+  EXPECT_LT(es.find("vec3 L = normalize(vec3(1.0, 1.0, 1.0));"), m) << es;
+  EXPECT_NE(es.find("gTint = gColor * 2.0;", m), std::string::npos) << es;
+  EXPECT_NE(es.find("offs = vec2[2](vec2(gScale, 0.0), vec2(0.0, gScale));", m), std::string::npos)
+      << es;
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -1411,6 +1412,55 @@ void constant_sampler_indexes(Module& m) {
     }
     e = std::move(out);
   });
+}
+
+void global_initializers_to_main(Module& m) {
+  Function* main_fn = main_function(m);
+  if (!main_fn || !main_fn->has_body) return;
+  std::set<std::string> consts;
+  for (const Decl& d : m.decls) {
+    for (const VarDecl& v : d.vars) {
+      if (v.qual.is_const || v.qual.storage == Storage::kConst) consts.insert(v.name);
+    }
+  }
+  std::function<bool(const Expr&)> constant = [&](const Expr& e) {
+    switch (e.kind) {
+      case ExprKind::kVar:
+        return consts.count(e.name) > 0;
+      case ExprKind::kCall:
+      case ExprKind::kAssign:
+        return false;
+      case ExprKind::kBuiltin:
+        if (e.name.rfind("texture", 0) == 0 || e.name.rfind("texel", 0) == 0 || e.name == "dFdx" ||
+            e.name == "dFdy" || e.name == "fwidth" || e.name == "ddx" || e.name == "ddy") {
+          return false;
+        }
+        break;
+      default:
+        break;
+    }
+    for (const Expr& a : e.args) {
+      if (!constant(a)) return false;
+    }
+    return true;
+  };
+  std::vector<Stmt> sets;
+  for (Decl& d : m.decls) {
+    if (d.kind != DeclKind::kVar) continue;
+    for (VarDecl& v : d.vars) {
+      if (!v.init || v.qual.is_const || v.qual.storage == Storage::kConst ||
+          v.qual.storage == Storage::kUniform || v.qual.storage == Storage::kIn ||
+          v.qual.storage == Storage::kOut || v.type.base == Base::kSampler) {
+        continue;
+      }
+      if (constant(*v.init)) continue;
+      Expr init = std::move(*v.init);
+      v.init.reset();
+      sets.push_back(expr_stmt(assign(var_ref(v.name, v.type), std::move(init))));
+    }
+  }
+  main_fn->body.body.insert(main_fn->body.body.begin(), std::make_move_iterator(sets.begin()),
+                            std::make_move_iterator(sets.end()));
 }
 
 }  // namespace sx3d::slc::ir

@@ -47,6 +47,10 @@ void legacy_to_es(Module& module, std::vector<Diag>* diags);
 // (i == 0 ? texture(layers[0], uv) : i == 1 ? ... : texture(layers[N-1], uv)).
 void constant_sampler_indexes(Module& module);
 
+// GLSL ES 3.00 takes only constant initialisers on globals; HLSL statics are often set from
+// uniforms (static float4 tint = color * 2;). Such an initialiser moves to the start of main.
+void global_initializers_to_main(Module& module);
+
 // Names of the in (or out) globals of a GLSL-shaped module.
 std::vector<std::string> interface_names(const Module& module, Storage storage);
 
