@@ -257,4 +257,21 @@ TEST(RealFeatures, NonConstantGlobalInitialisersMoveToMain) {
       << es;
 }
 
+// Entry output arrays: out float4 oColor[2] : COLOR0 (MRT) and out float2 oUv[3] : TEXCOORD0
+// take one slot per element, COLOR0/COLOR1 and TEXCOORD0..2.
+TEST(RealFeatures, OutputArraysTakeOneSemanticPerElement) {
+  std::string ps =
+      "void main(float2 uv : TEXCOORD0, out float4 oColor[2] : COLOR0) {\n"
+      "  oColor[0] = uv.xyxy; oColor[1] = uv.yxyx; }\n";
+  std::string es = to_es(ps, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_NE(es.find("fragColor = oColor_[0];"), std::string::npos) << es;
+  EXPECT_NE(es.find("fragData1 = oColor_[1];"), std::string::npos) << es;
+  std::string vs =
+      "void main(float4 p : POSITION, out float4 oPos : POSITION, out float2 oUv[3] : TEXCOORD0) "
+      "{\n"
+      "  oPos = p; oUv[0] = p.xy; oUv[1] = p.yz; oUv[2] = p.zw; }\n";
+  es = to_es(vs, Language::kHlsl, Stage::kVertex, "main");
+  EXPECT_NE(es.find("v_TEXCOORD2 = vec4(oUv_[2], 0.0, 1.0);"), std::string::npos) << es;
+}
+
 }  // namespace

@@ -543,6 +543,13 @@ class EntryToGlobals {
       return;
     }
     if (semantic.empty()) fail({}, "output without a semantic");
+    if (t.is_array()) {  // out float4 oColor[2] : COLOR0 -> COLOR0, COLOR1
+      auto [stem, n] = split_semantic(semantic);
+      for (int k = 0; k < t.array[0]; ++k) {
+        write_interface(index(source, k), stem + std::to_string(n + k), element_type(t), vs, out);
+      }
+      return;
+    }
     Expr dst = slot(semantic, t, vs, false, false);
     Type dt = dst.type;
     out->push_back(expr_stmt(assign(dst, convert(source, dt))));
