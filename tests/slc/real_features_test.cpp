@@ -274,4 +274,18 @@ TEST(RealFeatures, OutputArraysTakeOneSemanticPerElement) {
   EXPECT_NE(es.find("v_TEXCOORD2 = vec4(oUv_[2], 0.0, 1.0);"), std::string::npos) << es;
 }
 
+// Instancing: a per-instance matrix as a vertex input (float4x4 inst : TEXCOORD4) is one mat4
+// attribute; a float3x3 varying (tangent frame : TEXCOORD1) travels as a mat3.
+TEST(RealFeatures, MatrixVertexInputsAndVaryings) {
+  std::string src =
+      "struct VOut { float4 pos : POSITION; float3x3 tbn : TEXCOORD1; };\n"
+      "VOut vs(float4 p : POSITION, float3 n : NORMAL, float3 t : TANGENT,\n"
+      "        float4x4 inst : TEXCOORD4, uniform float4x4 vp) {\n"
+      "  VOut o; o.pos = mul(vp, mul(inst, p)); o.tbn = float3x3(t, cross(n, t), n);\n"
+      "  return o; }\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kVertex, "vs");
+  EXPECT_NE(es.find("in mat4 a_TEXCOORD4;"), std::string::npos) << es;
+  EXPECT_NE(es.find("out mat3 v_TEXCOORD1;"), std::string::npos) << es;
+}
+
 }  // namespace

@@ -411,7 +411,10 @@ class EntryToGlobals {
     auto [stem, n] = split_semantic(semantic);
     Type v4 = vector(Base::kFloat, 4);
     bool integer = t.base == Base::kInt || t.base == Base::kUint || t.base == Base::kBool;
-    if (vs && input) {
+    // A matrix or array input (instancing: float4x4 world : TEXCOORD4) is one attribute of its
+    // own type, not the built-in vec4 of its first register.
+    bool whole = t.matrix || t.is_array();
+    if (vs && input && !whole) {
       if (stem == "POSITION" && n == 0) return var_ref("gl_Vertex", v4);
       if (stem == "NORMAL" && n == 0) return var_ref("gl_Normal", vector(Base::kFloat, 3));
       if ((stem == "COLOR" || stem == "DIFFUSE") && n == 0) return var_ref("gl_Color", v4);
@@ -424,6 +427,8 @@ class EntryToGlobals {
         if (n < 5 && kAttr[n][0]) return var_ref(kAttr[n], n == 2 ? vector(Base::kFloat, 3) : v4);
         if (n >= 8 && n <= 15) return var_ref("gl_MultiTexCoord" + std::to_string(n - 8), v4);
       }
+    }
+    if (vs && input) {
       if (semantic.empty()) fail({}, "vertex input without a semantic");
       std::string name = "a_" + semantic;
       Type at = integer ? vector(Base::kInt, 4) : v4;
