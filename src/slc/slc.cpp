@@ -108,6 +108,83 @@ std::vector<std::pair<std::string, std::string>> binding_table(const Options& op
   return table;
 }
 
+// Cg's OpenGL state bindings (semantic "STATE.MATRIX.MVP", "STATE.LIGHT[0].POSITION", also
+// from glstate.* in code) as the GLSL built-in they name; "" when there is none.
+std::string gl_state_expression(const std::string& sem) {
+  std::string s = sem.substr(6);  // after "STATE."
+  auto take = [&](const std::string& p) {
+    if (s.rfind(p, 0) != 0) return false;
+    s = s.substr(p.size());
+    return true;
+  };
+  auto index = [&]() {
+    std::string n = "0";
+    if (!s.empty() && s[0] == '[') {
+      size_t e = s.find(']');
+      n = s.substr(1, e - 1);
+      s = s.substr(e + 1);
+    }
+    return n;
+  };
+  if (take("MATRIX.")) {
+    std::string base;
+    std::string suffix;
+    if (take("MVP")) {
+      base = "gl_ModelViewProjectionMatrix";
+    } else if (take("MODELVIEW")) {
+      if (index() != "0") return "";
+      base = "gl_ModelViewMatrix";
+    } else if (take("PROJECTION")) {
+      base = "gl_ProjectionMatrix";
+    } else if (take("TEXTURE")) {
+      std::string n = index();
+      base = "gl_TextureMatrix";
+      suffix = "[" + n + "]";
+    } else {
+      return "";
+    }
+    if (take(".INVTRANS")) {
+      base += "InverseTranspose";
+    } else if (take(".INVERSE")) {
+      base += "Inverse";
+    } else if (take(".TRANSPOSE")) {
+      base += "Transpose";
+    }
+    return s.empty() ? base + suffix : "";
+  }
+  static const std::map<std::string, std::string> kLight = {
+      {".AMBIENT", "ambient"},   {".DIFFUSE", "diffuse"}, {".SPECULAR", "specular"},
+      {".POSITION", "position"}, {".HALF", "halfVector"}, {".SPOT.DIRECTION", "x"},
+      {".ATTENUATION", "x"}};
+  if (s == "LIGHTMODEL.AMBIENT") return "gl_LightModel.ambient";
+  if (take("LIGHT")) {
+    std::string n = index();
+    std::string l = "gl_LightSource[" + n + "]";
+    if (s == ".SPOT.DIRECTION") return "vec4(" + l + ".spotDirection, " + l + ".spotCosCutoff)";
+    if (s == ".ATTENUATION") {
+      return "vec4(" + l + ".constantAttenuation, " + l + ".linearAttenuation, " + l +
+             ".quadraticAttenuation, " + l + ".spotExponent)";
+    }
+    auto it = kLight.find(s);
+    return it == kLight.end() ? "" : l + "." + it->second;
+  }
+  if (take("MATERIAL")) {
+    if (take(".FRONT") || take(".BACK")) {
+    }
+    if (s == ".AMBIENT" || s == ".DIFFUSE" || s == ".SPECULAR" || s == ".EMISSION") {
+      std::string f = s.substr(1);
+      for (size_t k = 1; k < f.size(); ++k) f[k] = static_cast<char>(std::tolower(f[k]));
+      f[0] = static_cast<char>(std::tolower(f[0]));
+      return "gl_FrontMaterial." + f;
+    }
+    if (s == ".SHININESS") return "vec4(gl_FrontMaterial.shininess)";
+    return "";
+  }
+  if (s == "FOG.COLOR") return "gl_Fog.color";
+  if (s == "FOG.PARAMS") return "vec4(gl_Fog.density, gl_Fog.start, gl_Fog.end, gl_Fog.scale)";
+  return "";
+}
+
 // Lowers a checked module to the shape of the target.
 void lower(Module& m, Language to, const Options& options, ConvertResult* r,
            std::map<std::string, std::string>* semantics) {
@@ -119,7 +196,19 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
       ir::entry_to_globals(m, to != Language::kGlsl120, &diags);
       ir::check(m, nullptr);
     }
-    ir::bind_uniforms(m, binding_table(options), &diags);
+    auto table = binding_table(options);
+    for (const ir::Decl& d : m.decls) {  // Cg state bindings
+      for (const ir::VarDecl& v : d.vars) {
+        if (v.qual.storage != ir::Storage::kUniform || v.semantic.rfind("STATE.", 0) != 0) continue;
+        std::string x = gl_state_expression(v.semantic);
+        if (x.empty()) {
+          throw ParseError(SourceLocation{"", v.loc.line, v.loc.column},
+                           "OpenGL state '" + v.semantic + "' has no GLSL equivalent");
+        }
+        table.insert(table.begin(), {v.name, x});
+      }
+    }
+    ir::bind_uniforms(m, table, &diags);
     ir::constant_sampler_indexes(m);
     ir::global_initializers_to_main(m);
     ir::check(m, nullptr);

@@ -288,4 +288,31 @@ TEST(RealFeatures, MatrixVertexInputsAndVaryings) {
   EXPECT_NE(es.find("out mat3 v_TEXCOORD1;"), std::string::npos) << es;
 }
 
+// Cg for OpenGL binds uniforms to the GL state (uniform float4x4 mvp : state.matrix.mvp) or
+// reads glstate.* directly; both become the GLSL built-ins (then X_ITE's names).
+TEST(RealFeatures, CgOpenGlStateBindings) {
+  std::string src =
+      "void main(float4 p : POSITION, float3 n : NORMAL, out float4 o : POSITION,\n"
+      "          out float4 c : COLOR, uniform float4x4 mvp : state.matrix.mvp,\n"
+      "          uniform float4 lp : state.light[0].position) {\n"
+      "  o = mul(mvp, p);\n"
+      "  c = dot(n, lp.xyz) * glstate.light[0].diffuse + glstate.lightmodel.ambient +\n"
+      "      mul(glstate.matrix.modelview[0], p);\n}\n";
+  std::string es = to_es(src, Language::kCg, Stage::kVertex, "main");
+  EXPECT_NE(es.find("x3d_ProjectionMatrix * x3d_ModelViewMatrix"), std::string::npos) << es;
+  EXPECT_NE(es.find("slc_LightSource[0].diffuse"), std::string::npos) << es;
+  EXPECT_NE(es.find("x3d_ModelViewMatrix * p"), std::string::npos) << es;
+  EXPECT_EQ(es.find("glstate"), std::string::npos) << es;
+  sx3d::slc::Options o;
+  o.entry = "main";
+  auto r = sx3d::slc::convert(
+      "void main(float4 p : POSITION, out float4 o : POSITION,\n"
+      "          uniform float4x4 m : state.matrix.program[0]) { o = mul(m, p); }",
+      Language::kCg, Language::kGlslEs300, Stage::kVertex, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(slc_test::errors_of(r).find("2:28: error: OpenGL state 'STATE.MATRIX.PROGRAM[0]'"),
+            std::string::npos)
+      << slc_test::errors_of(r);
+}
+
 }  // namespace

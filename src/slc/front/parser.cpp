@@ -444,6 +444,19 @@ class Parser {
           continue;
         }
         std::string s = identifier("a semantic");
+        // Cg OpenGL state bindings: uniform float4x4 mvp : state.matrix.mvp,
+        // state.light[0].position: kept whole, bound to the gl_ state when lowered.
+        while (s == "state" || s.rfind("state.", 0) == 0) {
+          if (accept(".")) {
+            s += "." + identifier("a state name");
+          } else if (is("[") && peek(1).kind == TokKind::kInt && peek(2).text == "]") {
+            next();
+            s += "[" + next().text + "]";
+            next();
+          } else {
+            break;
+          }
+        }
         v->semantic = upper(s);
         continue;
       }
@@ -1197,6 +1210,43 @@ class Parser {
       if (e.type.is_floating() && s.back() == '.') s += "0";
       if (e.type.is_floating() && s.front() == '.') s = "0" + s;
       return e;
+    }
+    if (t.kind == TokKind::kIdent && !glsl() && t.text == "glstate" && peek(1).text == ".") {
+      // Cg glstate.matrix.mvp, glstate.light[0].diffuse: a uniform bound to that state.
+      std::string path = "state";
+      next();
+      while (true) {
+        if (accept(".")) {
+          path += "." + identifier("a state name");
+        } else if (is("[") && peek(1).kind == TokKind::kInt && peek(2).text == "]") {
+          next();
+          path += "[" + next().text + "]";
+          next();
+        } else {
+          break;
+        }
+      }
+      std::string name = "glstate";
+      for (char c : path.substr(5)) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      Type ty = path.rfind("state.matrix.", 0) == 0 ? ir::matrix(Base::kFloat, 4, 4)
+                                                    : ir::vector(Base::kFloat, 4);
+      bool known = false;
+      for (const ir::Decl& d : module_.decls) {
+        for (const VarDecl& v : d.vars) known |= v.name == name;
+      }
+      if (!known) {
+        ir::Decl d;
+        d.kind = ir::DeclKind::kVar;
+        VarDecl v;
+        v.name = name;
+        v.type = ty;
+        v.qual.storage = Storage::kUniform;
+        v.semantic = upper(path);
+        v.loc = loc;
+        d.vars.push_back(std::move(v));
+        module_.decls.insert(module_.decls.begin(), std::move(d));
+      }
+      return make(ExprKind::kVar, name, loc);
     }
     if (t.kind == TokKind::kIdent) {
       if (t.text == "true" || t.text == "false") {

@@ -333,6 +333,11 @@ class EntryToGlobals {
         // A uniform parameter becomes a global uniform passed in (so that writes to it,
         // which Cg allows, stay local).
         add_global(p.name, p.type, Storage::kUniform, p.init.get());
+        if (p.semantic.rfind("STATE.", 0) == 0 && !new_globals_.empty() &&
+            new_globals_.back().vars[0].name == p.name) {
+          new_globals_.back().vars[0].semantic = p.semantic;  // bound to the GL state later
+          new_globals_.back().vars[0].loc = p.loc;
+        }
         call.args.push_back(var_ref(p.name, p.type));
         p.qual.storage = Storage::kNone;
         p.init.reset();
@@ -366,7 +371,9 @@ class EntryToGlobals {
       if (d.kind == DeclKind::kStruct) {
         for (VarDecl& v : d.struct_def.members) v.semantic.clear();
       }
-      for (VarDecl& v : d.vars) v.semantic.clear();
+      for (VarDecl& v : d.vars) {
+        if (v.semantic.rfind("STATE.", 0) != 0) v.semantic.clear();  // Cg state: bound later
+      }
     }
     Decl main_decl;
     main_decl.kind = DeclKind::kFunction;
