@@ -315,4 +315,17 @@ TEST(RealFeatures, CgOpenGlStateBindings) {
       << slc_test::errors_of(r);
 }
 
+// An entry parameter whose semantic has no GLSL slot is named with its line and column.
+TEST(RealFeatures, InterfaceErrorsHaveTheParametersPlace) {
+  sx3d::slc::Options o;
+  o.entry = "main";
+  auto r = sx3d::slc::convert(
+      "void main(float2 uv : TEXCOORD0,\n  out float4 o : TEXCOORD1) { o = uv.xyxy; }",
+      Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(slc_test::errors_of(r).find("2:14: error: fragment output semantic 'TEXCOORD1'"),
+            std::string::npos)
+      << slc_test::errors_of(r);
+}
+
 }  // namespace

@@ -350,8 +350,13 @@ class EntryToGlobals {
       Expr init;
       body.body.push_back(local_decl(local, p.type));
       Expr ref = var_ref(local, p.type);
-      if (in) read_interface(ref, p.semantic, p.type, vs, &body, p.qual.flat);
-      if (out) write_interface(ref, p.semantic, p.type, vs, &after);
+      try {
+        if (in) read_interface(ref, p.semantic, p.type, vs, &body, p.qual.flat);
+        if (out) write_interface(ref, p.semantic, p.type, vs, &after);
+      } catch (const ParseError& e) {
+        if (e.where().line != 0) throw;
+        fail(p.loc, e.message() + " (parameter '" + p.name + "')");
+      }
       call.args.push_back(ref);
       p.semantic.clear();
       if (p.qual.storage == Storage::kNone) p.qual.storage = Storage::kIn;
