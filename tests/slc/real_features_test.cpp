@@ -328,4 +328,15 @@ TEST(RealFeatures, InterfaceErrorsHaveTheParametersPlace) {
       << slc_test::errors_of(r);
 }
 
+// GLSL 1.x MRT loops: gl_FragData[i] = ... with a loop index; ES 3.00 outputs take only
+// constant indexes.
+TEST(RealFeatures, FragDataStoresThroughAVariableIndex) {
+  std::string src =
+      "uniform sampler2D t[2];\nvarying vec2 uv;\n"
+      "void main() { for (int i = 0; i < 2; i++) gl_FragData[i] = texture2D(t[i], uv); }\n";
+  std::string es = to_es(src, Language::kGlsl, Stage::kFragment, "");
+  EXPECT_NE(es.find("if (i == 0)\n      fragColor = "), std::string::npos) << es;
+  EXPECT_NE(es.find("else if (i == 1)\n      fragData1 = "), std::string::npos) << es;
+}
+
 }  // namespace

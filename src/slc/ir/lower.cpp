@@ -916,8 +916,58 @@ void rename_state_structs(Module& m) {
 
 }  // namespace
 
+namespace {
+
+// gl_FragData[i] = x with a variable i (MRT loops): GLSL ES 3.00 indexes fragment outputs only
+// with constants, so the store becomes if (i == 0) gl_FragData[0] = x; else if ... (the
+// gl_MaxDrawBuffers of 4).
+void constant_fragdata_stores(Stmt& s) {
+  for (Stmt& c : s.body) constant_fragdata_stores(c);
+  if (s.kind != StmtKind::kExpr || s.expr.kind != ExprKind::kAssign) return;
+  const Expr& lhs = s.expr.args[0];
+  if (lhs.kind != ExprKind::kIndex || lhs.args[0].kind != ExprKind::kVar ||
+      lhs.args[0].name != "gl_FragData" || lhs.args[1].kind == ExprKind::kLiteral) {
+    return;
+  }
+  Expr idx = lhs.args[1];
+  Stmt chain;
+  for (int k = 3; k >= 0; --k) {
+    Stmt store = s;
+    store.expr.args[0].args[1] = literal(std::to_string(k), Base::kInt);
+    if (k == 3) {
+      chain = std::move(store);
+      continue;
+    }
+    Expr cond;
+    cond.kind = ExprKind::kBinary;
+    cond.name = "==";
+    cond.type = scalar(Base::kBool);
+    cond.loc = s.loc;
+    cond.args.push_back(idx);
+    cond.args.push_back(literal(std::to_string(k), Base::kInt));
+    Stmt branch;
+    branch.kind = StmtKind::kIf;
+    branch.loc = s.loc;
+    branch.expr = std::move(cond);
+    branch.has_expr = true;
+    branch.body.push_back(std::move(store));
+    branch.body.push_back(std::move(chain));
+    chain = std::move(branch);
+  }
+  s = std::move(chain);
+}
+
+}  // namespace
+
 void legacy_to_es(Module& m, std::vector<Diag>* diags) {
   bool vs = m.stage == StageKind::kVertex;
+  if (!vs) {
+    for (Decl& d : m.decls) {
+      if (d.kind == DeclKind::kFunction && d.function.has_body) {
+        constant_fragdata_stores(d.function.body);
+      }
+    }
+  }
   std::map<std::string, int> fragdata_location_;
   std::map<std::string, std::pair<Type, Storage>> declare;  // new globals
   std::set<std::string> state_structs;
