@@ -339,4 +339,14 @@ TEST(RealFeatures, FragDataStoresThroughAVariableIndex) {
   EXPECT_NE(es.find("else if (i == 1)\n      fragData1 = "), std::string::npos) << es;
 }
 
+// HLSL swizzles on float literals: 1.xx, 0.xxxx, 0.5.x; 1.f and 3.e2 stay numbers.
+TEST(RealFeatures, SwizzledFloatLiterals) {
+  std::string src =
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  float4 a = float4(1.xx, 0.5.x, 2.) + 0.xxxx + 1.f + 3.e2;\n"
+      "  return a * uv.x;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_NE(es.find("vec4(vec2(1.0), 0.5, 2.0) + vec4(0.0) + 1.0 + 3.e2"), std::string::npos) << es;
+}
+
 }  // namespace

@@ -106,7 +106,16 @@ std::vector<RawTok> tokenize(std::string_view s, int depth_line_offset = 0) {
         while (i < s.size() && std::isxdigit(static_cast<unsigned char>(s[i]))) ++i;
       } else {
         while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
-        if (i < s.size() && s[i] == '.') {
+        // HLSL swizzles a float literal: 1.xxx, 0.xxxx (the number is 1., then .xxx).
+        size_t w = i + 1;
+        while (w < s.size() && w - i <= 4 && s[w] != 0 && std::strchr("xyzwrgba", s[w]) != nullptr)
+          ++w;
+        bool swizzled =
+            i < s.size() && s[i] == '.' && w > i + 1 && w - i <= 5 &&
+            (w >= s.size() || !(std::isalnum(static_cast<unsigned char>(s[w])) || s[w] == '_'));
+        if (swizzled) {
+          is_float = true;
+        } else if (i < s.size() && s[i] == '.') {
           is_float = true;
           ++i;
           while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
