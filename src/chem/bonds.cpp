@@ -218,98 +218,113 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
   std::vector<const ResidueTemplate*> res_template(mol.residues.size(), nullptr);
   auto from_file = file_templates(mol);
 
-  // 1. Templates, residue by residue.
-  for (size_t r = 0; r < mol.residues.size(); ++r) {
-    Residue& res = mol.residues[r];
-    const ResidueTemplate* t = find_template(res.name);
-    if (!t && !from_file.empty()) {
-      auto it = from_file.find(pack_name(res.name));
-      if (it != from_file.end()) t = &it->second;
-    }
-    size_t heavy = 0;
-    for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
-      if (is_hydrogen(atoms[i].element))
-        role[i] = kHydrogenAtom;
-      else
-        ++heavy;
-    }
-    if (!t) {
-      // A ligand whose every heavy atom has a CONECT or file bond is taken as the file
-      // states it (its geometry may be poor: 4HHB's hemes would gain ring-crossing bonds).
-      bool stated = heavy > 0;
-      for (uint32_t i = res.atom_begin; i < res.atom_end && stated; ++i)
-        stated = role[i] == kHydrogenAtom || has_bond[i];
-      if (stated)
-        for (uint32_t i = res.atom_begin; i < res.atom_end; ++i)
-          if (role[i] != kHydrogenAtom) role[i] = kCovered;
-      continue;
-    }
-    ResidueKind kind = t->kind;
-    if (kind == ResidueKind::Ion && heavy != 1) continue;  // not a lone ion: distance
-    res.kind = static_cast<uint8_t>(kind);
-    res_template[r] = t;
-    bool duplicates = false;
-    int16_t first[256];
-    std::fill(first, first + t->atoms.size(), int16_t(-1));
-    for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
-      if (role[i] == kHydrogenAtom) continue;
-      int k = t->find(normalize_atom_name(*t, atoms[i].name));
-      if (k < 0) continue;  // an atom the template does not know: distance criterion
-      tidx[i] = static_cast<int16_t>(k);
-      role[i] = kind == ResidueKind::Water ? kWaterO
-                : kind == ResidueKind::Ion ? kIon
-                : k == t->link_sg          ? kCysSG
-                                           : kCovered;
-      if (first[k] >= 0)
-        duplicates = true;
-      else
-        first[k] = static_cast<int16_t>(i - res.atom_begin);
-    }
-    for (const TemplateBond& tb : t->bonds) {
-      if (!duplicates) {
-        if (first[tb.a] >= 0 && first[tb.b] >= 0)
-          add(bonds, res.atom_begin + first[tb.a], res.atom_begin + first[tb.b], tb.order,
-              BondSource::Template);
-        continue;
-      }
-      for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
-        if (tidx[i] != tb.a) continue;
-        for (uint32_t j = res.atom_begin; j < res.atom_end; ++j)
-          if (tidx[j] == tb.b && compatible(atoms[i], atoms[j]))
-            add(bonds, i, j, tb.order, BondSource::Template);
-      }
-    }
-  }
+  // Each pass runs over ranges of a few thousand residues or atoms, one call per range: a
+  // WebAssembly engine (V8) runs a call in its baseline tier until the call returns, so one
+  // call over a million atoms would never use the optimized code (see mmcif.cpp).
+  constexpr size_t kPerCall = 4096;
+  auto in_ranges = [](size_t n, auto&& pass) {
+    for (size_t begin = 0; begin < n; begin += kPerCall) pass(begin, std::min(n, begin + kPerCall));
+  };
 
-  // 2. Peptide C(i)-N(i+1) and phosphodiester O3'(i)-P(i+1) links by distance.
-  for (const Chain& chain : mol.chains) {
-    for (uint32_t r = chain.residue_begin; r + 1 < chain.residue_end; ++r) {
-      const ResidueTemplate* t1 = res_template[r];
-      const ResidueTemplate* t2 = res_template[r + 1];
-      if (!t1 || !t2) continue;
-      int from = -1, to = -1;
-      if (t1->link_c >= 0 && t2->link_n >= 0) {
-        from = t1->link_c;
-        to = t2->link_n;
-      } else if (t1->link_o3 >= 0 && t2->link_p >= 0) {
-        from = t1->link_o3;
-        to = t2->link_p;
-      } else {
+  // 1. Templates, residue by residue.
+  auto templates = [&](size_t r_begin, size_t r_end) __attribute__((noinline)) {
+    for (size_t r = r_begin; r < r_end; ++r) {
+      Residue& res = mol.residues[r];
+      const ResidueTemplate* t = find_template(res.name);
+      if (!t && !from_file.empty()) {
+        auto it = from_file.find(pack_name(res.name));
+        if (it != from_file.end()) t = &it->second;
+      }
+      size_t heavy = 0;
+      for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
+        if (is_hydrogen(atoms[i].element))
+          role[i] = kHydrogenAtom;
+        else
+          ++heavy;
+      }
+      if (!t) {
+        // A ligand whose every heavy atom has a CONECT or file bond is taken as the file
+        // states it (its geometry may be poor: 4HHB's hemes would gain ring-crossing bonds).
+        bool stated = heavy > 0;
+        for (uint32_t i = res.atom_begin; i < res.atom_end && stated; ++i)
+          stated = role[i] == kHydrogenAtom || has_bond[i];
+        if (stated)
+          for (uint32_t i = res.atom_begin; i < res.atom_end; ++i)
+            if (role[i] != kHydrogenAtom) role[i] = kCovered;
         continue;
       }
-      const Residue& a = mol.residues[r];
-      const Residue& b = mol.residues[r + 1];
-      for (uint32_t i = a.atom_begin; i < a.atom_end; ++i) {
-        if (tidx[i] != from) continue;
-        for (uint32_t j = b.atom_begin; j < b.atom_end; ++j) {
-          if (tidx[j] != to || !compatible(atoms[i], atoms[j])) continue;
-          float limit = ideal_length(atoms[i].element, atoms[j].element) + tol;
-          if (dist2(atoms[i], atoms[j]) <= limit * limit)
-            add(bonds, i, j, BondOrder::Single, BondSource::Link);
+      ResidueKind kind = t->kind;
+      if (kind == ResidueKind::Ion && heavy != 1) continue;  // not a lone ion: distance
+      res.kind = static_cast<uint8_t>(kind);
+      res_template[r] = t;
+      bool duplicates = false;
+      int16_t first[256];
+      std::fill(first, first + t->atoms.size(), int16_t(-1));
+      for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
+        if (role[i] == kHydrogenAtom) continue;
+        int k = t->find(normalize_atom_name(*t, atoms[i].name));
+        if (k < 0) continue;  // an atom the template does not know: distance criterion
+        tidx[i] = static_cast<int16_t>(k);
+        role[i] = kind == ResidueKind::Water ? kWaterO
+                  : kind == ResidueKind::Ion ? kIon
+                  : k == t->link_sg          ? kCysSG
+                                             : kCovered;
+        if (first[k] >= 0)
+          duplicates = true;
+        else
+          first[k] = static_cast<int16_t>(i - res.atom_begin);
+      }
+      for (const TemplateBond& tb : t->bonds) {
+        if (!duplicates) {
+          if (first[tb.a] >= 0 && first[tb.b] >= 0)
+            add(bonds, res.atom_begin + first[tb.a], res.atom_begin + first[tb.b], tb.order,
+                BondSource::Template);
+          continue;
+        }
+        for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
+          if (tidx[i] != tb.a) continue;
+          for (uint32_t j = res.atom_begin; j < res.atom_end; ++j)
+            if (tidx[j] == tb.b && compatible(atoms[i], atoms[j]))
+              add(bonds, i, j, tb.order, BondSource::Template);
         }
       }
     }
-  }
+  };
+  in_ranges(mol.residues.size(), templates);
+
+  // 2. Peptide C(i)-N(i+1) and phosphodiester O3'(i)-P(i+1) links by distance.
+  auto links = [&](size_t c_begin, size_t c_end) __attribute__((noinline)) {
+    for (size_t c = c_begin; c < c_end; ++c) {
+      const Chain& chain = mol.chains[c];
+      for (uint32_t r = chain.residue_begin; r + 1 < chain.residue_end; ++r) {
+        const ResidueTemplate* t1 = res_template[r];
+        const ResidueTemplate* t2 = res_template[r + 1];
+        if (!t1 || !t2) continue;
+        int from = -1, to = -1;
+        if (t1->link_c >= 0 && t2->link_n >= 0) {
+          from = t1->link_c;
+          to = t2->link_n;
+        } else if (t1->link_o3 >= 0 && t2->link_p >= 0) {
+          from = t1->link_o3;
+          to = t2->link_p;
+        } else {
+          continue;
+        }
+        const Residue& a = mol.residues[r];
+        const Residue& b = mol.residues[r + 1];
+        for (uint32_t i = a.atom_begin; i < a.atom_end; ++i) {
+          if (tidx[i] != from) continue;
+          for (uint32_t j = b.atom_begin; j < b.atom_end; ++j) {
+            if (tidx[j] != to || !compatible(atoms[i], atoms[j])) continue;
+            float limit = ideal_length(atoms[i].element, atoms[j].element) + tol;
+            if (dist2(atoms[i], atoms[j]) <= limit * limit)
+              add(bonds, i, j, BondOrder::Single, BondSource::Link);
+          }
+        }
+      }
+    }
+  };
+  in_ranges(mol.chains.size(), links);
 
   // 3. The distance criterion and 4. hydrogens, model by model on a hashed grid.
   std::vector<uint32_t> members, queries, hydrogens;
@@ -340,50 +355,58 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
     if (members.empty()) continue;
     const float cell = std::max(0.76f + rmax + tol, 1.5f);
     Grid grid(atoms, members, cell);
-    for (uint32_t i : queries) {
-      const Atom& ai = atoms[i];
-      float ri = element_info(ai.element).covalent_radius;
-      int reach = static_cast<int>(std::ceil((ri + rmax + tol) / cell));
-      grid.near(ai, reach, [&](uint32_t j) {
-        if (j == i) return;
-        uint8_t rj = role[j];
-        if (rj == kWaterO) return;
-        if (role[i] == kCysSG) {
-          // Disulfide: SG-SG only from this side; SG-ligand pairs come from the ligand.
-          if (rj != kCysSG || j < i) return;
-        } else if (rj == kFree && j < i) {
-          return;  // the pair is seen from both sides
-        }
-        const Atom& aj = atoms[j];
-        if (!compatible(ai, aj)) return;
-        if (ai.residue == aj.residue && tidx[i] >= 0 && tidx[j] >= 0) return;
-        float limit = ideal_length(ai.element, aj.element) + tol;
-        float d2 = dist2(ai, aj);
-        if (d2 > limit * limit || d2 < min2) return;
-        add(bonds, i, j, BondOrder::Single,
-            role[i] == kCysSG ? BondSource::Link : BondSource::Distance);
-      });
-    }
+    auto distance_bonds = [&](size_t q_begin, size_t q_end) __attribute__((noinline)) {
+      for (size_t q = q_begin; q < q_end; ++q) {
+        const uint32_t i = queries[q];
+        const Atom& ai = atoms[i];
+        float ri = element_info(ai.element).covalent_radius;
+        int reach = static_cast<int>(std::ceil((ri + rmax + tol) / cell));
+        grid.near(ai, reach, [&](uint32_t j) {
+          if (j == i) return;
+          uint8_t rj = role[j];
+          if (rj == kWaterO) return;
+          if (role[i] == kCysSG) {
+            // Disulfide: SG-SG only from this side; SG-ligand pairs come from the ligand.
+            if (rj != kCysSG || j < i) return;
+          } else if (rj == kFree && j < i) {
+            return;  // the pair is seen from both sides
+          }
+          const Atom& aj = atoms[j];
+          if (!compatible(ai, aj)) return;
+          if (ai.residue == aj.residue && tidx[i] >= 0 && tidx[j] >= 0) return;
+          float limit = ideal_length(ai.element, aj.element) + tol;
+          float d2 = dist2(ai, aj);
+          if (d2 > limit * limit || d2 < min2) return;
+          add(bonds, i, j, BondOrder::Single,
+              role[i] == kCysSG ? BondSource::Link : BondSource::Distance);
+        });
+      }
+    };
+    in_ranges(queries.size(), distance_bonds);
     const float rh = element_info(kHydrogen).covalent_radius;
     const int reach_h = static_cast<int>(std::ceil((rh + rmax + tol) / cell));
-    for (uint32_t i : hydrogens) {
-      const Atom& h = atoms[i];
-      int64_t best = -1;
-      float best_d2 = 0;
-      grid.near(h, reach_h, [&](uint32_t j) {
-        const Atom& aj = atoms[j];
-        if (!compatible(h, aj)) return;
-        float limit = rh + element_info(aj.element).covalent_radius + tol;
-        float d2 = dist2(h, aj);
-        if (d2 > limit * limit || d2 < min2 * 0.25f) return;
-        if (best < 0 || d2 < best_d2 || (d2 == best_d2 && j < best)) {
-          best = j;
-          best_d2 = d2;
-        }
-      });
-      if (best >= 0)
-        add(bonds, i, static_cast<uint32_t>(best), BondOrder::Single, BondSource::Distance);
-    }
+    auto hydrogen_bonds = [&](size_t h_begin, size_t h_end) __attribute__((noinline)) {
+      for (size_t k = h_begin; k < h_end; ++k) {
+        const uint32_t i = hydrogens[k];
+        const Atom& h = atoms[i];
+        int64_t best = -1;
+        float best_d2 = 0;
+        grid.near(h, reach_h, [&](uint32_t j) {
+          const Atom& aj = atoms[j];
+          if (!compatible(h, aj)) return;
+          float limit = rh + element_info(aj.element).covalent_radius + tol;
+          float d2 = dist2(h, aj);
+          if (d2 > limit * limit || d2 < min2 * 0.25f) return;
+          if (best < 0 || d2 < best_d2 || (d2 == best_d2 && j < best)) {
+            best = j;
+            best_d2 = d2;
+          }
+        });
+        if (best >= 0)
+          add(bonds, i, static_cast<uint32_t>(best), BondOrder::Single, BondSource::Distance);
+      }
+    };
+    in_ranges(hydrogens.size(), hydrogen_bonds);
   }
 
   if (options.guess_ligand_orders) guess_ligand_orders(mol, first_new);

@@ -220,6 +220,29 @@ class MmcifReader {
     c.present = c.a > 0 && c.b > 0 && c.c > 0;
   }
 
+  enum LoopKind { kSkip, kAtoms, kConn, kCompBond };
+
+  // Up to kValuesPerCall values of a loop's rows, from t on; returns the token after them.
+  // In chunks, not in one call for the whole loop: a WebAssembly engine (V8) runs a call in
+  // its baseline tier until the call returns, even once the optimized code is ready, and the
+  // _atom_site loop of a million atoms is one call of a second or more. Measured under node:
+  // the first read of a 1M-atom file took as long as with --liftoff-only.
+  [[gnu::noinline]] Token rows(Token t, const std::vector<std::string_view>& tags, LoopKind what,
+                               size_t& column) {
+    constexpr size_t kValuesPerCall = 1 << 16;
+    for (size_t n = 0; n < kValuesPerCall && t.kind == Tok::Value; ++n) {
+      if (what != kSkip) row_[column] = t;
+      if (++column == tags.size()) {
+        column = 0;
+        if (what == kAtoms) atom_row();
+        if (what == kConn) conn_row(tags);
+        if (what == kCompBond) comp_bond_row(tags);
+      }
+      t = lex_.next();
+    }
+    return t;
+  }
+
   // Reads one loop; returns the token after it.
   Token loop(const Token& loop_token) {
     std::vector<std::string_view> tags;
@@ -234,7 +257,7 @@ class MmcifReader {
       if (!iequal(category_of(tag), cat))
         lex_.fail(loop_token.offset, "expected every tag of this loop in category " +
                                          std::string(cat) + ", found " + std::string(tag));
-    enum { kSkip, kAtoms, kConn, kCompBond } what = kSkip;
+    LoopKind what = kSkip;
     if (iequal(cat, "_atom_site")) what = kAtoms;
     if (iequal(cat, "_struct_conn")) what = kConn;
     if (iequal(cat, "_chem_comp_bond")) what = kCompBond;
@@ -245,16 +268,7 @@ class MmcifReader {
     }
     row_.assign(tags.size(), Token());
     size_t column = 0;
-    while (t.kind == Tok::Value) {
-      if (what != kSkip) row_[column] = t;
-      if (++column == tags.size()) {
-        column = 0;
-        if (what == kAtoms) atom_row();
-        if (what == kConn) conn_row(tags);
-        if (what == kCompBond) comp_bond_row(tags);
-      }
-      t = lex_.next();
-    }
+    while (t.kind == Tok::Value) t = rows(t, tags, what, column);
     if (column != 0)
       lex_.fail(t.offset, "expected " + std::to_string(tags.size()) +
                               " values per row in this loop of " + std::string(cat) +

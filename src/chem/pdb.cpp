@@ -95,7 +95,15 @@ class PdbReader {
     mol_.atoms.reserve(bytes_.size() / 81 + 16);
     mol_.residues.reserve(bytes_.size() / 81 / 8 + 16);
     size_t pos = 0;
-    while (pos < bytes_.size()) {
+    while (pos < bytes_.size()) pos = lines(pos);
+    builder_.finish(pending_);
+  }
+
+ private:
+  // Up to 64k lines from pos; returns where it stopped. In chunks: a WebAssembly engine runs
+  // a call in its baseline tier until it returns (see mmcif.cpp).
+  [[gnu::noinline]] size_t lines(size_t pos) {
+    for (int n = 0; n < (1 << 16) && pos < bytes_.size(); ++n) {
       const char* start = bytes_.data() + pos;
       const void* nl = std::memchr(start, '\n', bytes_.size() - pos);
       size_t len =
@@ -107,10 +115,9 @@ class PdbReader {
       if (line.empty()) continue;
       record(line);
     }
-    builder_.finish(pending_);
+    return pos;
   }
 
- private:
   [[noreturn]] void fail(int column, const std::string& message) {
     throw ParseError(SourceLocation{name_, line_no_, column}, message);
   }
