@@ -1,4 +1,6 @@
 // shaderx3d slc: convert shaders between Cg, HLSL, GLSL and the XML middle layer.
+#include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "base/error.h"
@@ -45,6 +47,23 @@ bool validate_output(const std::string& code, slc::Language to, slc::Stage stage
   return v.ok;
 }
 
+// #include "name" is looked up beside each input file, then in each -I folder, in order.
+std::function<std::optional<std::string>(std::string_view)> include_resolver(
+    const std::vector<std::string>& inputs, const std::vector<std::string>& include_dirs) {
+  std::vector<std::filesystem::path> dirs;
+  for (const std::string& in : inputs)
+    if (in != "-") dirs.push_back(std::filesystem::path(in).parent_path());
+  for (const std::string& d : include_dirs) dirs.emplace_back(d);
+  return [dirs](std::string_view name) -> std::optional<std::string> {
+    for (const std::filesystem::path& dir : dirs) {
+      std::filesystem::path file = dir / std::filesystem::path(std::string(name));
+      std::error_code ec;
+      if (std::filesystem::is_regular_file(file, ec)) return read_input(file.string());
+    }
+    return std::nullopt;
+  };
+}
+
 int run_slc(Args& args) {
   slc::Options options;
   slc::Language from = language(args, "--from", nullptr);
@@ -64,12 +83,14 @@ int run_slc(Args& args) {
   bool xml = args.flag("--xml");
   std::optional<std::string> pair_vs = args.option("--pair");
   std::string out = args.option("-o").value_or("-");
+  std::vector<std::string> include_dirs = args.options("-I");
   if (pair_vs) {
     slc::ProgramOptions po;
     po.common = options;
     po.vertex_entry = args.option("--vertex-entry").value_or("");
     po.fragment_entry = args.option("--fragment-entry").value_or("");
     std::vector<std::string> pos = args.positionals(1, 1);
+    po.common.include_resolver = include_resolver({*pair_vs, pos[0]}, include_dirs);
     slc::ProgramResult p =
         slc::convert_program(read_text(*pair_vs), read_text(pos[0]), from, to, po);
     // Both stages report their errors, so no short circuit.
@@ -99,6 +120,7 @@ int run_slc(Args& args) {
   if (!stage_name && from != slc::Language::kXml) throw UsageError("--stage is required");
   std::vector<std::string> pos = args.positionals(1, 1);
   slc::Stage stage = stage_name ? *slc::parse_stage(*stage_name) : slc::Stage::kVertex;
+  options.include_resolver = include_resolver({pos[0]}, include_dirs);
   slc::ConvertResult r = slc::convert(read_text(pos[0]), from, to, stage, options);
   if (!report(r, pos[0])) return kFailed;
   const std::string& text = xml ? r.xml : r.code;
@@ -112,7 +134,7 @@ const CommandRegistration registration{{
     "convert shaders between Cg, HLSL, GLSL and the SLC XML middle layer",
     "shaderx3d slc --from cg|hlsl|glsl|xml [--to glsl-es-300|glsl-120|cg|hlsl|xml]\n"
     "              --stage vertex|fragment [--entry NAME] [--bind a=b]... [-D NAME[=V]]...\n"
-    "              [--no-x3d] [--no-comments] [--xml] [--validate] IN [-o OUT]\n"
+    "              [--no-x3d] [--no-comments] [--xml] [--validate] [-I DIR]... IN [-o OUT]\n"
     "shaderx3d slc --pair VS --from ... --to ... [--vertex-entry N] [--fragment-entry N]\n"
     "              FS [-o PREFIX]   (writes PREFIX.vert/.frag or PREFIX_vert.cg ...)\n"
     "  --to        target (default glsl-es-300, WebGL2 with X_ITE's x3d_ names)\n"
@@ -121,7 +143,8 @@ const CommandRegistration registration{{
     "              --bind worldViewProj=gl_ModelViewProjectionMatrix\n"
     "  --no-x3d    no default binding table (keep the source's uniform names)\n"
     "  --xml       write the XML middle layer of the input instead of the target\n"
-    "  --validate  run glslang on GLSL/HLSL output and print its log (exit 1 on rejection)\n",
+    "  --validate  run glslang on GLSL/HLSL output and print its log (exit 1 on rejection)\n"
+    "  -I DIR      where #include \"name\" is looked for after the input file's own folder\n",
     run_slc,
 }};
 

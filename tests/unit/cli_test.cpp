@@ -9,6 +9,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -61,6 +63,30 @@ TEST(Cli, ServeStopsCleanlyOnSigterm) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_TRUE(WIFEXITED(status)) << "serve did not exit on SIGTERM";
   EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+TEST(Cli, SlcFindsIncludesBesideTheInputAndInIncludeFolders) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("sx3d-cli-include-" + std::to_string(getpid()));
+  fs::create_directories(dir / "lib");
+  std::ofstream(dir / "lib" / "common.hlsl") << "float4 tint(float4 c) { return c * 0.5; }\n";
+  std::ofstream(dir / "beside.hlsl") << "#include \"lib/common.hlsl\"\nfloat4 main(float4 c : "
+                                        "COLOR0) : COLOR { return tint(c); }\n";
+  std::ofstream(dir / "elsewhere.hlsl")
+      << "#include \"common.hlsl\"\nfloat4 main(float4 c : COLOR0) : COLOR { return tint(c); }\n";
+  std::string slc = "slc --from hlsl --stage fragment --validate ";
+  CliRun beside = run(slc + (dir / "beside.hlsl").string());
+  EXPECT_EQ(beside.exit_code, 0) << beside.output;
+  EXPECT_NE(beside.output.find("vec4 tint(vec4 c)"), std::string::npos) << beside.output;
+  EXPECT_NE(beside.output.find("accepted"), std::string::npos) << beside.output;
+  CliRun missing = run(slc + (dir / "elsewhere.hlsl").string());
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("elsewhere.hlsl:1:"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("common.hlsl"), std::string::npos) << missing.output;
+  CliRun with_dir =
+      run(slc + "-I " + (dir / "lib").string() + " " + (dir / "elsewhere.hlsl").string());
+  EXPECT_EQ(with_dir.exit_code, 0) << with_dir.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace
