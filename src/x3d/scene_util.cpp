@@ -298,6 +298,13 @@ class Comparer {
     std::set<std::string> names;
     for (const Field& f : n.fields) names.insert(f.name);
     for (const Field& f : m.fields) names.insert(f.name);
+    if (n.kind == NodeKind::kBuiltin && n.type == "Script" &&
+        (n.find("sourceCode") || m.find("sourceCode"))) {
+      // Code as sourceCode (XML CDATA) or as the first url entry (VRML97) is the same code.
+      if (script_urls(n) != script_urls(m)) return p + ": script code or url differ";
+      names.erase("sourceCode");
+      names.erase("url");
+    }
     for (const std::string& name : names) {
       const Field* f = n.find(name);
       const Field* g = m.find(name);
@@ -327,6 +334,15 @@ class Comparer {
     return std::nullopt;
   }
 
+  static std::vector<std::string> script_urls(const Node& n) {
+    std::vector<std::string> out;
+    if (const Field* c = n.find("sourceCode"); c && c->value.type == FieldType::SFString)
+      out.push_back(script_code_url(c->value.as<std::string>()[0]));
+    if (const Field* u = n.find("url"); u && u->value.type == FieldType::MFString)
+      for (const std::string& x : u->value.as<std::string>()) out.push_back(x);
+    return out;
+  }
+
   const Scene& a_;
   const Scene& b_;
   const CompareOptions& o_;
@@ -351,6 +367,13 @@ SceneStats stats(const Scene& scene) {
     if (n.kind == NodeKind::kUnknown) ++s.unknown_nodes;
   }
   return s;
+}
+
+std::string script_code_url(std::string_view source_code) {
+  size_t begin = source_code.find_first_not_of(" \t\r\n");
+  if (begin == std::string_view::npos) return "";
+  size_t end = source_code.find_last_not_of(" \t\r\n");
+  return std::string(source_code.substr(begin, end + 1 - begin));
 }
 
 std::optional<std::string> inline_source(std::string_view url) {

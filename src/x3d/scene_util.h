@@ -51,6 +51,11 @@ SceneStats stats(const Scene& scene);
 // "a % b" in GLSL stays as it is). Nullopt for a plain URL of an external file.
 std::optional<std::string> inline_source(std::string_view url);
 
+// The url entry a Script's sourceCode (the XML encoding's CDATA) stands for, as VRML97 has
+// it: "ecmascript:..." without the white space around it. compare_scenes takes a Script with
+// sourceCode and one with that entry first in its url as the same.
+std::string script_code_url(std::string_view source_code);
+
 // The data: URL our writers put in a ShaderPart (X_ITE reads nothing else inline).
 std::string shader_data_url(bool vertex, std::string_view source);
 

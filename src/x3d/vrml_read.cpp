@@ -46,8 +46,14 @@ class VrmlReader {
       vrml97_ = true;
       scene_.version = "3.0";
       scene_.profile = "Immersive";
-    } else if (header.substr(0, 6) == "#X3D V") {
-      std::string_view v = header.substr(6);
+    } else if (header.substr(0, 6) == "#X3D V" || header.substr(0, 8) == "#VRML V3" ||
+               header.substr(0, 8) == "#VRML V4") {
+      // X3DPSAIL (x3d.py) writes its .x3dv files with "#VRML V4.0 utf8": X3D classic.
+      bool vrml_named = header[1] == 'V';
+      if (vrml_named)
+        warn(p_, "header '#VRML V" + std::string(1, header[7]) +
+                     "...' read as X3D classic ('#X3D V" + header[7] + ".x utf8')");
+      std::string_view v = header.substr(vrml_named ? 7 : 6);
       size_t sp = v.find_first_of(" \t\r");
       scene_.version = std::string(v.substr(0, sp));
       scene_.profile = "";
@@ -141,6 +147,26 @@ class VrmlReader {
     return s;
   }
 
+  // A META value. Generators (X3DPSAIL) write quotes inside it unescaped ("a/"b"_c"): a
+  // closing quote with text glued to it is taken as part of the string, with a warning.
+  std::string meta_string() {
+    skip();
+    size_t start = p_;
+    std::string s = string_token();
+    bool glued = false;
+    while (p_ < src_.size() && is_word_char(src_[p_])) {
+      size_t close = p_;
+      while (close < src_.size() && src_[close] != '"' && src_[close] != '\n') ++close;
+      if (close >= src_.size() || src_[close] != '"') break;
+      s += '"';
+      s.append(src_.substr(p_, close - p_));
+      p_ = close + 1;
+      glued = true;
+    }
+    if (glued) warn(start, "META value with unescaped '\"' inside read as one string");
+    return s;
+  }
+
   void read_x3d_header() {
     while (true) {
       std::string_view w = peek_word();
@@ -182,7 +208,7 @@ class VrmlReader {
         p_ += w.size();
         Meta m;
         m.name = string_token();
-        m.content = string_token();
+        m.content = meta_string();
         scene_.meta.push_back(std::move(m));
       } else {
         break;
@@ -222,8 +248,17 @@ class VrmlReader {
   bool read_statement_keyword(std::vector<Statement>& out) {
     std::string_view w = peek_word();
     if (w == "PROTO" || w == "EXTERNPROTO") {
+      // Nodes of the interface's default values may hold PROTO statements (and ROUTEs) too
+      // (OpenVRML's proto-in-proto-default-value.wrl): they go before (after) this one.
+      pending_.emplace_back();
       int32_t proto = read_proto();  // before touching `out`: reading may grow what holds it
+      std::vector<Statement> inner = std::move(pending_.back());
+      pending_.pop_back();
+      for (const Statement& s : inner)
+        if (s.kind == Statement::kProto) out.push_back(s);
       out.push_back({Statement::kProto, proto});
+      for (const Statement& s : inner)
+        if (s.kind != Statement::kProto) out.push_back(s);
     } else if (w == "ROUTE") {
       size_t off = p_;
       p_ += w.size();
@@ -309,6 +344,7 @@ class VrmlReader {
 
   int32_t read_proto() {
     size_t off = p_;
+    DepthGuard guard(*this, off);
     bool external = word("PROTO") == "EXTERNPROTO";
     ProtoDeclare p;
     p.name = std::string(word("a prototype name"));
@@ -338,10 +374,17 @@ class VrmlReader {
     expect('{');
     defs_.emplace_back();
     std::vector<Statement> body;
+    // A prototype is not in scope in its own body (recursion is not allowed): a PROTO that
+    // redefines a name and uses it inside (X_ITE's Double.x3dv) means the one before it.
+    scene_.protos[static_cast<size_t>(index)].name.clear();
+    ++proto_bodies_;
     read_statements(body, true);
+    --proto_bodies_;
     ++p_;
     defs_.pop_back();
-    scene_.protos[static_cast<size_t>(index)].body = std::move(body);
+    ProtoDeclare& declared = scene_.protos[static_cast<size_t>(index)];
+    declared.name = std::move(p.name);
+    declared.body = std::move(body);
     return index;
   }
 
@@ -372,7 +415,11 @@ class VrmlReader {
       MergeOffsets o = merge_scene(scene_, std::move(other));
       return found + o.protos;
     }
-    fail(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried + ")");
+    // Real files name prototypes on servers (or files not shipped with them): the declaration
+    // and its instances are kept, unexpanded, with a warning.
+    warn(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried +
+                  "); its instances are kept unexpanded");
+    return -1;
   }
 
   // Values ------------------------------------------------------------------------------
@@ -457,7 +504,8 @@ class VrmlReader {
     int n = components(type);
     if (type == FieldType::SFImage) {
       // width height components, then width*height pixels
-      int64_t count = 3;
+      // (The width read first is not the token count: "1 2 1 255 0" has five.)
+      int64_t count = 3, width = 0;
       for (int64_t i = 0; i < count; ++i) {
         q = skip_at(q);
         size_t w0 = q;
@@ -466,9 +514,10 @@ class VrmlReader {
         if (i < 2) {
           int32_t v = 0;
           parse_int32(src_.data() + w0, src_.data() + q, v);
-          if (i == 0) count = v;
-          if (i == 1) count = 3 + count * v;
-          if (count > (int64_t{1} << 28) || count < 0) fail(w0, "bad SFImage size");
+          if (v < 0) fail(w0, "bad SFImage size");
+          if (i == 0) width = v;
+          if (i == 1) count = 3 + width * v;
+          if (count > (int64_t{1} << 28)) fail(w0, "bad SFImage size");
         }
       }
       return q;
@@ -610,7 +659,22 @@ class VrmlReader {
     return read_node_body(w, std::move(def), off);
   }
 
+  // Deeper input is refused instead of overflowing the stack (100000 nested Groups did);
+  // real scenes (H-Anim skeletons included) nest a few dozen levels.
+  static constexpr int kMaxDepth = 1000;
+  struct DepthGuard {
+    int& depth;
+    DepthGuard(VrmlReader& r, size_t off) : depth(r.depth_) {
+      if (++depth > kMaxDepth) {
+        --depth;
+        r.fail(off, "nodes nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
+    }
+    ~DepthGuard() { --depth; }
+  };
+
   NodeId read_node_body(std::string_view type, std::string def, size_t off) {
+    DepthGuard guard(*this, off);
     std::string type_name_x3d(type);
     NodeId id;
     int proto = scene_.find_proto(type);
@@ -656,6 +720,7 @@ class VrmlReader {
         // An interface declaration of a Script / shader node (or a BS Contact shader).
         FieldDecl d = read_decl(*access, false, false);
         if (peek_word() == "IS") {
+          check_inside_proto(foff);
           p_ += 2;
           scene_.node(id).is.push_back({d.name, std::string(word("a prototype field"))});
           d.value = Value(d.type);
@@ -669,6 +734,7 @@ class VrmlReader {
       }
       std::string field(fname);
       if (peek_word() == "IS") {
+        check_inside_proto(foff);
         p_ += 2;
         scene_.node(id).is.push_back(
             {x3d_field_name(id, field), std::string(word("a prototype field"))});
@@ -696,12 +762,18 @@ class VrmlReader {
     return id;
   }
 
+  void check_inside_proto(size_t off) const {
+    if (proto_bodies_ == 0)
+      fail(off, "IS outside a PROTO body: there is no prototype field to connect");
+  }
+
   // VRML97 names that X3D renamed.
   std::string x3d_field_name(NodeId id, const std::string& field) const {
     const Node& n = scene_.node(id);
     if (n.kind != NodeKind::kBuiltin) return field;
     if (n.type == "LOD" && field == "level") return "children";
     if (n.type == "Switch" && field == "choice") return "children";
+    if (n.type == "Collision" && field == "collide") return "enabled";
     return field;
   }
 
@@ -710,6 +782,8 @@ class VrmlReader {
   const ReadOptions& opt_;
   size_t p_;
   bool vrml97_ = false;
+  int depth_ = 0;         // nodes and PROTO bodies being read, one inside the other
+  int proto_bodies_ = 0;  // PROTO bodies being read (IS is allowed only inside one)
   std::vector<size_t> line_starts_;
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
   // Routes and prototypes met inside node bodies, per statement list being read.

@@ -201,6 +201,7 @@ class ClassicWriter {
     if (vrml97_ && n.kind == NodeKind::kBuiltin) {
       if (n.type == "LOD" && f == "children") return "level";
       if (n.type == "Switch" && f == "children") return "choice";
+      if (n.type == "Collision" && f == "enabled") return "collide";
     }
     return f;
   }
@@ -247,12 +248,30 @@ class ClassicWriter {
       out_ += classic_field_name(n, c.node_field);
       out_ += " IS " + c.proto_field;
     }
+    // VRML97 has no sourceCode: a Script's code (the XML encoding's CDATA) is its first url,
+    // as the X3D XML encoding defines it.
+    const Field* code = vrml97_ && n.kind == NodeKind::kBuiltin && n.type == "Script"
+                            ? n.find("sourceCode")
+                            : nullptr;
+    if (code && code->value.type != FieldType::SFString) code = nullptr;
+    bool url_written = false;
     for (const Field& f : n.fields) {
       if (f.name == skip_field) continue;
       if (f.name == "class" || f.name == "id" || f.name == "style") continue;  // XML only
       bool connected = false;
       for (const IsConnect& c : n.is) connected |= c.node_field == f.name;
       if (connected) continue;
+      if (code && (f.name == "sourceCode" || f.name == "url")) {
+        if (url_written) continue;
+        url_written = true;
+        std::vector<std::string> urls = {script_code_url(code->value.as<std::string>()[0])};
+        if (const Field* u = n.find("url"); u && u->value.type == FieldType::MFString)
+          for (const std::string& x : u->value.as<std::string>()) urls.push_back(x);
+        line(depth + 1);
+        out_ += "url ";
+        value(make_strings(urls), depth + 1);
+        continue;
+      }
       line(depth + 1);
       out_ += classic_field_name(n, f.name);
       out_ += ' ';

@@ -22,8 +22,9 @@ struct ReadOptions {
 };
 
 // Throws sx3d::ParseError ("name:line:column: what") for malformed XML, a root that is not
-// <X3D>, bad field values, USE of an unknown DEF, and ExternProtoDeclare whose url does not
-// resolve. Unknown nodes and fields are kept, with a warning in Scene::warnings.
+// <X3D>, bad field values and USE of an unknown DEF. Unknown nodes and fields are kept, with
+// a warning in Scene::warnings; so is an ExternProtoDeclare whose url does not resolve (its
+// instances stay unexpanded: instantiate() gives nothing for them).
 Scene read_x3d_xml(std::string_view bytes, const ReadOptions& options = {});
 
 struct XmlWriteOptions {

@@ -26,6 +26,18 @@ bool is_blank(const char* s) {
   return true;
 }
 
+// "group" and "Group".
+bool same_but_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+
 class XmlReader {
  public:
   XmlReader(Scene& scene, std::string_view src, const ReadOptions& opt)
@@ -59,7 +71,8 @@ class XmlReader {
       std::string_view name = e->Name();
       if (name == "head") {
         read_head(e);
-      } else if (name == "Scene") {
+      } else if (name == "Scene" || same_but_case(name, "Scene")) {
+        if (name != "Scene") warn(where(e), "<" + std::string(name) + "> read as <Scene>");
         read_statements(e, scene_.root);
       } else {
         throw ParseError(where(e), "unexpected <" + std::string(name) +
@@ -299,14 +312,18 @@ class XmlReader {
         p.interface.push_back(read_field_decl(f));
       }
     }
-    // The prototype is known inside its own body (for nested instances after it).
+    // The index is taken before the body (nested declarations come after it), but the name is
+    // not in scope there: recursion is not allowed, and a redefinition that uses the name in
+    // its body (X_ITE's Double.x3dv) means the prototype before it.
     scene_.protos.push_back(p);
     auto index = static_cast<int32_t>(scene_.protos.size() - 1);
+    scene_.protos[static_cast<size_t>(index)].name.clear();
     if (XMLElement* body = e->FirstChildElement("ProtoBody")) {
       defs_.emplace_back();  // DEF names inside a body are its own
       std::vector<Statement> statements;
       read_statements(body, statements);
       defs_.pop_back();
+      scene_.protos[static_cast<size_t>(index)].name = p.name;
       scene_.protos[static_cast<size_t>(index)].body = std::move(statements);
     } else {
       throw ParseError(where(e), "<ProtoDeclare name='" + p.name + "'> has no <ProtoBody>");
@@ -341,8 +358,11 @@ class XmlReader {
       MergeOffsets off = merge_scene(scene_, std::move(other));
       return found + off.protos;
     }
-    throw ParseError(w, "ExternProtoDeclare '" + p.name + "': none of its urls resolves locally (" +
-                            tried + ")");
+    // Real files name prototypes on servers (or files not shipped with them): the declaration
+    // and its instances are kept, unexpanded, with a warning.
+    warn(w, "ExternProtoDeclare '" + p.name + "': none of its urls resolves locally (" + tried +
+                "); its instances are kept unexpanded");
+    return -1;
   }
 
   NodeId read_node(XMLElement* e) {
@@ -369,7 +389,19 @@ class XmlReader {
       if (n.proto < 0)
         warn(where(e), std::string("ProtoInstance of undeclared prototype '") + pname + "' kept");
     } else {
-      id = scene_.add_node(name, attr_or(e, "DEF", ""));
+      std::string_view type = name;
+      if (!find_node_spec(name)) {
+        // x3dom pages and the files made for them are HTML, case-insensitive: <group>,
+        // <timeSensor>. A name that matches one node type but for case is read as that type.
+        for (const NodeSpec& spec : node_specs())
+          if (same_but_case(spec.name, name)) {
+            warn(where(e), "<" + std::string(name) + "> read as <" + spec.name +
+                               "> (X3D XML names are case-sensitive)");
+            type = spec.name;
+            break;
+          }
+      }
+      id = scene_.add_node(type, attr_or(e, "DEF", ""));
       if (scene_.node(id).kind == NodeKind::kUnknown)
         warn(where(e), "unknown node " + std::string(name) + " kept");
     }
@@ -385,6 +417,11 @@ class XmlReader {
       if (an == "DEF" || an == "containerField" || (instance && an == "name")) continue;
       if (an.find(':') != std::string_view::npos) continue;  // xmlns / xsd attributes
       Node& n = scene_.node(id);
+      if (an == "collide" && n.kind == NodeKind::kBuiltin && n.type == "Collision") {
+        // VRML97's name, still in X3D files converted from it (xj3d's parser tests).
+        warn(where(e, a->Name()), "Collision field 'collide' (VRML97) read as 'enabled'");
+        an = "enabled";
+      }
       FieldType t = field_type(scene_, n, an);
       if (an == "class" || an == "id" || an == "style") t = FieldType::SFString;
       if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode) {
@@ -396,7 +433,12 @@ class XmlReader {
         continue;
       }
       Value v = parse_attr(e, a->Name(), t, a->Value());
-      scene_.node(id).fields.push_back({std::string(an), std::move(v)});
+      Node& target = scene_.node(id);
+      if (Field* twice = target.find(an)) {
+        twice->value = std::move(v);  // collide and enabled both given: the last one wins
+        continue;
+      }
+      target.fields.push_back({std::string(an), std::move(v)});
     }
     std::string source;
     bool has_source = false;
