@@ -220,13 +220,32 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
     std::string error;
     std::string vs = instance_vertex_shader(vertex);
     p.id = link(vs.c_str(), fragment.c_str(), error);
+    if (!p.id && lang != "CG" && lang != "HLSL") {
+      // X3D files of the 2000s carry desktop GLSL 1.10/1.20 (gl_Vertex, gl_ModelViewMatrix,
+      // varying, gl_FragColor), which WebGL2 refuses: through the SLC from GLSL it becomes
+      // GLSL ES 3.00 on X_ITE's x3d_ names. Only when the part fails as written, so GLSL ES
+      // parts reach the GPU untouched.
+      slc::ProgramResult r = slc::convert_program(d.vertex, d.fragment, slc::Language::kGlsl,
+                                                  slc::Language::kGlslEs300);
+      std::string converted_error;
+      if (r.ok) {
+        std::string converted_vs = instance_vertex_shader(r.vertex.code);
+        p.id = link(converted_vs.c_str(), r.fragment.code.c_str(), converted_error);
+      }
+      if (p.id)
+        messages.push_back(where + "ComposedShader: desktop GLSL converted to GLSL ES 3.00");
+    }
     if (!p.id) {
       messages.push_back(where + "ComposedShader: " + error);
     } else {
       locate(p);
       p.x3d_projection = glGetUniformLocation(p.id, "x3d_ProjectionMatrix");
-      for (const UniformValue& u : d.uniforms)
-        p.uniform_locations.push_back(glGetUniformLocation(p.id, u.name.c_str()));
+      for (const UniformValue& u : d.uniforms) {
+        int location = glGetUniformLocation(p.id, u.name.c_str());
+        // The SLC appends '_' to names GLSL ES reserves (a uniform named `texture`).
+        if (location < 0) location = glGetUniformLocation(p.id, (u.name + "_").c_str());
+        p.uniform_locations.push_back(location);
+      }
     }
     im.user.push_back(p);
   }
