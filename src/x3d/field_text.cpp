@@ -514,4 +514,60 @@ void append_value(std::string& out, const Value& v, Encoding enc) {
   }
 }
 
+namespace {
+
+// Length of the UTF-8 sequence at p (1..4), or 0 when it is not one (overlong forms,
+// surrogates and code points past U+10FFFF are not).
+size_t utf8_length(const unsigned char* p, const unsigned char* end) {
+  unsigned char c = p[0];
+  if (c < 0x80) return 1;
+  size_t n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+  if (n == 0 || c > 0xF4 || static_cast<size_t>(end - p) < n) return 0;
+  for (size_t i = 1; i < n; ++i)
+    if ((p[i] & 0xC0) != 0x80) return 0;
+  if (n == 3 && c == 0xE0 && p[1] < 0xA0) return 0;   // overlong
+  if (n == 3 && c == 0xED && p[1] >= 0xA0) return 0;  // surrogate
+  if (n == 4 && c == 0xF0 && p[1] < 0x90) return 0;   // overlong
+  if (n == 4 && c == 0xF4 && p[1] >= 0x90) return 0;  // past U+10FFFF
+  return n;
+}
+
+}  // namespace
+
+bool latin1_to_utf8(std::string_view in, bool all_latin1, std::string& out) {
+  const auto* p = reinterpret_cast<const unsigned char*>(in.data());
+  const auto* end = p + in.size();
+  bool high = false, valid = true;
+  for (const unsigned char* q = p; q < end;) {
+    if (*q < 0x80) {
+      ++q;
+      continue;
+    }
+    high = true;
+    size_t n = utf8_length(q, end);
+    if (n == 0) {
+      valid = false;
+      break;
+    }
+    q += n;
+  }
+  if (!high || (valid && !all_latin1)) return false;
+  out.clear();
+  out.reserve(in.size() + in.size() / 8);
+  for (const unsigned char* q = p; q < end;) {
+    size_t n = all_latin1 || *q < 0x80 ? 0 : utf8_length(q, end);
+    if (*q < 0x80) {
+      out += static_cast<char>(*q++);
+    } else if (n > 0) {
+      out.append(reinterpret_cast<const char*>(q), n);
+      q += n;
+    } else {
+      out += static_cast<char>(0xC0 | (*q >> 6));
+      out += static_cast<char>(0x80 | (*q & 0x3F));
+      ++q;
+    }
+  }
+  return true;
+}
+
 }  // namespace sx3d::x3d

@@ -43,4 +43,10 @@ void append_quoted(std::string& out, std::string_view s);
 const char* parse_double(const char* p, const char* end, double& out);
 const char* parse_int32(const char* p, const char* end, int32_t& out);
 
+// Text of files from before UTF-8 was the rule: bytes that are not UTF-8 (Latin-1 or
+// Windows-1252 names and comments of 1990s VRML, XML declared encoding='ISO-8859-1') are
+// read as Latin-1 and written to out as UTF-8; every byte when all_latin1. False (out left
+// alone) when the bytes are already UTF-8 and all_latin1 is false, or have no byte >= 0x80.
+bool latin1_to_utf8(std::string_view in, bool all_latin1, std::string& out);
+
 }  // namespace sx3d::x3d

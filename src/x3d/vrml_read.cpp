@@ -794,6 +794,14 @@ class VrmlReader {
 
 Scene read_vrml(std::string_view bytes, const ReadOptions& options) {
   Scene scene;
+  // "utf8" says the header, but 1990s files have Latin-1 names and comments: converted, so
+  // that what is written is UTF-8.
+  std::string converted;
+  if (latin1_to_utf8(bytes, false, converted)) {
+    scene.warnings.push_back(format_location({options.name, 1, 1}) +
+                             "bytes that are not UTF-8 read as Latin-1");
+    bytes = converted;
+  }
   VrmlReader reader(scene, bytes, options);
   reader.read();
   return scene;

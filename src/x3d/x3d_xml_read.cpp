@@ -580,6 +580,25 @@ class XmlReader {
 Scene read_x3d_xml(std::string_view bytes, const ReadOptions& options) {
   Scene scene;
   scene.meta.clear();
+  // The declaration's encoding: tinyxml2 reads bytes as UTF-8 only, and our writers write
+  // UTF-8, so Latin-1 text is converted first (else it would be written as invalid UTF-8).
+  std::string_view decl = bytes.substr(0, std::min<size_t>(bytes.size(), 200));
+  size_t q = decl.find("?>");
+  decl = decl.substr(0, q == std::string_view::npos ? 0 : q);
+  std::string lower;
+  for (char c : decl) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  bool latin1 =
+      lower.find("encoding") != std::string::npos &&
+      (lower.find("iso-8859-1") != std::string::npos || lower.find("latin1") != std::string::npos ||
+       lower.find("latin-1") != std::string::npos ||
+       lower.find("windows-1252") != std::string::npos);
+  std::string converted;
+  if (latin1_to_utf8(bytes, latin1, converted)) {
+    scene.warnings.push_back(format_location({options.name, 1, 1}) +
+                             (latin1 ? "ISO-8859-1 text read and kept as UTF-8"
+                                     : "bytes that are not UTF-8 read as Latin-1"));
+    bytes = converted;
+  }
   XmlReader reader(scene, bytes, options);
   reader.read();
   return scene;

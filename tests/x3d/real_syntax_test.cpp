@@ -246,6 +246,26 @@ TEST(RealSyntax, ScriptCdataIsTheFirstUrlInVrml97) {
   expect_round_trips(s);
 }
 
+TEST(RealSyntax, Latin1TextIsKeptAsUtf8) {
+  // 1990s files: "#VRML V2.0 utf8" with Latin-1 names; XML declared ISO-8859-1. Written as
+  // they were, the output (UTF-8 by its declaration) was not UTF-8, and xmllint refused it.
+  ReadOptions o;
+  o.name = "old.wrl";
+  Scene v = read_vrml("#VRML V2.0 utf8\n# \xe9t\xe9\nWorldInfo { title \"Caf\xe9\" }\n", o);
+  EXPECT_EQ(first_of(v, "WorldInfo")->find("title")->value.as<std::string>()[0], "Caf\xc3\xa9");
+  EXPECT_TRUE(has_warning(v, "old.wrl:1:1: bytes that are not UTF-8 read as Latin-1"));
+  Scene x = read_x3d_xml(
+      "<?xml version='1.0' encoding='ISO-8859-1'?>\n<X3D profile='Immersive' version='3.0'>"
+      "<Scene><WorldInfo title='M\xfcller'/></Scene></X3D>");
+  EXPECT_EQ(first_of(x, "WorldInfo")->find("title")->value.as<std::string>()[0], "M\xc3\xbcller");
+  // UTF-8 input is left as it is, in both readers.
+  Scene u = read_vrml("#VRML V2.0 utf8\nWorldInfo { title \"Caf\xc3\xa9 \xe2\x82\xac\" }\n");
+  EXPECT_EQ(first_of(u, "WorldInfo")->find("title")->value.as<std::string>()[0],
+            "Caf\xc3\xa9 \xe2\x82\xac");
+  EXPECT_TRUE(u.warnings.empty());
+  expect_round_trips(x);
+}
+
 TEST(RealSyntax, IsOutsideAProtoBodyIsAnError) {
   // OpenVRML's tests/vrml97/bad/is-outside-proto.wrl.
   for (const char* text : {"#VRML V2.0 utf8\nGroup {\n  children IS foo\n}\n",
