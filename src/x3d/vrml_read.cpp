@@ -415,11 +415,9 @@ class VrmlReader {
       MergeOffsets o = merge_scene(scene_, std::move(other));
       return found + o.protos;
     }
-    // Real files name prototypes on servers (or files not shipped with them): the declaration
-    // and its instances are kept, unexpanded, with a warning.
-    warn(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried +
-                  "); its instances are kept unexpanded");
-    return -1;
+    // The rule: an EXTERNPROTO must resolve locally, or the file is refused with
+    // where and what (its instances could be neither drawn nor expanded).
+    fail(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried + ")");
   }
 
   // Values ------------------------------------------------------------------------------

@@ -358,11 +358,10 @@ class XmlReader {
       MergeOffsets off = merge_scene(scene_, std::move(other));
       return found + off.protos;
     }
-    // Real files name prototypes on servers (or files not shipped with them): the declaration
-    // and its instances are kept, unexpanded, with a warning.
-    warn(w, "ExternProtoDeclare '" + p.name + "': none of its urls resolves locally (" + tried +
-                "); its instances are kept unexpanded");
-    return -1;
+    // An ExternProtoDeclare must resolve locally, or the file is refused with where and what
+    // (its instances could be neither drawn nor expanded).
+    throw ParseError(w, "ExternProtoDeclare '" + p.name + "': none of its urls resolves locally (" +
+                            tried + ")");
   }
 
   NodeId read_node(XMLElement* e) {

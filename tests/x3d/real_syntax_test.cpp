@@ -52,42 +52,40 @@ TEST(RealSyntax, SFImageOfWidthOneOrZeroIsReadWhole) {
   expect_round_trips(s);
 }
 
-TEST(RealSyntax, UnresolvedExternProtoIsKeptWithAWarning) {
-  // Archive files name prototypes on servers ("https://savage.nps.edu/...#Name") or "urn:"s.
+TEST(RealSyntax, UnresolvedExternProtoIsAnErrorNamingIt) {
+  // Archive files name prototypes on servers ("https://savage.nps.edu/...#Name") or "urn:"s;
+  // none resolves here, and the file is refused with where and which (the issue's rule).
   for (bool classic : {true, false}) {
     SCOPED_TRACE(classic);
     ReadOptions o;
     o.name = "ext";
-    Scene s = classic ? read_vrml(
-                            "#VRML V2.0 utf8\n"
-                            "EXTERNPROTO Refractive [ exposedField SFColor diffuseColor\n"
-                            "  exposedField SFFloat indexOfRefraction ]\n"
-                            "[ \"urn:inet:foo.com:types:Refractive\", \"Refractive.wrl\", ]\n"
-                            "Shape { appearance Appearance { material Refractive {\n"
-                            "  diffuseColor 1 0 0 indexOfRefraction 0.3 } } }\n",
-                            o)
-                      : read_x3d_xml(
-                            "<X3D profile='Immersive' version='3.3'><Scene>\n"
-                            "<ExternProtoDeclare name='Refractive' url='\"https://example."
-                            "org/r.x3d#Refractive\"'>\n"
-                            "<field accessType='inputOutput' name='diffuseColor' "
-                            "type='SFColor'/></ExternProtoDeclare>\n"
-                            "<ProtoInstance name='Refractive'><fieldValue name='diffuseColor'"
-                            " value='1 0 0'/></ProtoInstance></Scene></X3D>",
-                            o);
-    ASSERT_EQ(s.protos.size(), 1u);
-    EXPECT_TRUE(s.protos[0].external);
-    EXPECT_EQ(s.protos[0].resolved, -1);
-    EXPECT_TRUE(has_warning(s, "none of its urls resolves locally")) << s.warnings.size();
-    EXPECT_TRUE(has_warning(s, classic ? "ext:4:1" : "ext:2:"));
-    const Node* inst = first_of(s, "Refractive");
-    ASSERT_NE(inst, nullptr);
-    EXPECT_EQ(inst->kind, NodeKind::kProtoInstance);
-    EXPECT_NE(inst->find("diffuseColor"), nullptr);
-    Scene copy = s;
-    NodeId id = static_cast<NodeId>(inst - s.nodes.data());
-    EXPECT_TRUE(instantiate(copy, id).empty());  // nothing to expand, nothing invented
-    expect_round_trips(s);
+    try {
+      if (classic)
+        read_vrml(
+            "#VRML V2.0 utf8\n"
+            "EXTERNPROTO Refractive [ exposedField SFColor diffuseColor\n"
+            "  exposedField SFFloat indexOfRefraction ]\n"
+            "[ \"urn:inet:foo.com:types:Refractive\", \"Refractive.wrl\", ]\n"
+            "Shape { appearance Appearance { material Refractive {\n"
+            "  diffuseColor 1 0 0 indexOfRefraction 0.3 } } }\n",
+            o);
+      else
+        read_x3d_xml(
+            "<X3D profile='Immersive' version='3.3'><Scene>\n"
+            "<ExternProtoDeclare name='Refractive' url='\"https://example."
+            "org/r.x3d#Refractive\"'>\n"
+            "<field accessType='inputOutput' name='diffuseColor' "
+            "type='SFColor'/></ExternProtoDeclare>\n"
+            "<ProtoInstance name='Refractive'><fieldValue name='diffuseColor'"
+            " value='1 0 0'/></ProtoInstance></Scene></X3D>",
+            o);
+      ADD_FAILURE() << "no error";
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find("'Refractive': none of its urls resolves locally"),
+                std::string::npos)
+          << e.what();
+      EXPECT_EQ(e.where().line, classic ? 4 : 2) << e.what();
+    }
   }
 }
 

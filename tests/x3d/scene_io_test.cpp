@@ -37,6 +37,10 @@ Scene read_any(const std::string& path) {
 
 // Files that must fail, with the reason: not every parser test file is valid X3D.
 bool expected_failure(const std::string& path, std::string* why) {
+  if (path.find("xite_statements.x3d") != std::string::npos) {
+    *why = "none of its urls resolves locally";  // ExternProtoDeclare url proto.x3d is absent
+    return true;
+  }
   if (path.find("xj3d_dvdcontroller.x3d") != std::string::npos) {
     *why = "string not closed";  // url="&quot;Controllable...x3dv" lacks its closing quote
     return true;
@@ -138,20 +142,17 @@ TEST(RealFiles, ExternProtoResolvesLocally) {
   EXPECT_EQ(externs, 1);
 }
 
-TEST(RealFiles, ExternProtoWithoutResolverIsKeptWithAWarning) {
+TEST(RealFiles, ExternProtoWithoutResolverIsAClearError) {
   std::string path = shared("data/x3d/general/create3000_PlaneSensor/PlaneSensor.x3d");
   ReadOptions o;
   o.name = "PlaneSensor.x3d";
-  Scene s = read_x3d_xml(read_input(path), o);
-  bool warned = false;
-  for (const std::string& w : s.warnings)
-    if (w.find("PlaneSensor.x3d:") == 0 && w.find("ExternProtoDeclare 'Grid'") != std::string::npos)
-      warned = true;
-  EXPECT_TRUE(warned);
-  for (const ProtoDeclare& p : s.protos) {
-    if (p.external) {
-      EXPECT_EQ(p.resolved, -1);
-    }
+  try {
+    read_x3d_xml(read_input(path), o);
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("ExternProtoDeclare 'Grid'"), std::string::npos)
+        << e.what();
+    EXPECT_GT(e.where().line, 0);
   }
 }
 
@@ -253,6 +254,8 @@ TEST(BadInput, ErrorsCarryLineAndColumn) {
       {"#VRML V2.0 utf8\nGroup { children [ Shape { } \n", true, 3, 1, "not closed"},
       {"#VRML V1.0 ascii\nSeparator { }\n", true, 1, 1, "VRML 1.0"},
       {"#VRML V2.0 utf8\nWorldInfo { title \"open\n", true, 2, 19, "string not closed"},
+      {"#X3D V4.0 utf8\nPROFILE Immersive\nEXTERNPROTO X [ ] \"missing.x3dv#X\"\n", true, 3, 19,
+       "resolves locally"},
       // A float field value past FLT_MAX is refused, not kept as an infinity (fuzz_vrml).
       {"<X3D><Scene>\n<Material diffuseColor='0 0 1e39'/></Scene></X3D>", false, 2, 29,
        "out of range for a 32-bit float"},
