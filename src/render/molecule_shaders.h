@@ -31,18 +31,20 @@ namespace sx3d::render::shaders {
   "  specular = vec3(Ks[c], phongN[c], 1.0 - transparency[c]);\n"                      \
   "}\n"
 
-// Blinn-Phong at eye-space point P with unit normal N; quality 0 adds the highlight.
-#define SX3D_SHADE                                                                              \
-  "uniform vec3 lightPosition;\n"                                                               \
-  "vec4 shade(vec3 ambient, vec3 diffuseColor, vec3 specular, vec3 P, vec3 N, int quality) {\n" \
-  "  vec3 L = normalize(lightPosition - P);\n"                                                  \
-  "  float diffuse = max(dot(N, L), 0.0);\n"                                                    \
-  "  vec3 color = ambient + diffuseColor * diffuse;\n"                                          \
-  "  if (quality == 0 && diffuse > 0.0) {\n"                                                    \
-  "    vec3 H = normalize(L + normalize(-P));\n"                                                \
-  "    color += vec3(specular.x * pow(max(dot(N, H), 0.0), specular.y));\n"                     \
-  "  }\n"                                                                                       \
-  "  return vec4(color, specular.z);\n"                                                         \
+// Blinn-Phong at eye-space point P with unit normal N, V the unit vector from P to the eye
+// (the negated eye ray: no normalize per fragment); quality 0 adds the highlight.
+#define SX3D_SHADE                                                                       \
+  "uniform vec3 lightPosition;\n"                                                        \
+  "vec4 shade(vec3 ambient, vec3 diffuseColor, vec3 specular, vec3 P, vec3 N, vec3 V,\n" \
+  "           int quality) {\n"                                                          \
+  "  vec3 L = normalize(lightPosition - P);\n"                                           \
+  "  float diffuse = max(dot(N, L), 0.0);\n"                                             \
+  "  vec3 color = ambient + diffuseColor * diffuse;\n"                                   \
+  "  if (quality == 0 && diffuse > 0.0) {\n"                                             \
+  "    vec3 H = normalize(L + V);\n"                                                     \
+  "    color += vec3(specular.x * pow(max(dot(N, H), 0.0), specular.y));\n"              \
+  "  }\n"                                                                                \
+  "  return vec4(color, specular.z);\n"                                                  \
   "}\n"
 
 // The records (molecule_geometry.h) as the vertex stage reads them: texel i of a texture
@@ -112,9 +114,10 @@ inline constexpr const char* kSphereFragment =
     "  vec3 P;\n"
     "  if (!hitSphere(rd, vCenter, vRadius, P)) discard;\n"
     "  if (vQuality == 2) {\n"  // flat: the colour a head-on diffuse light gives
-    "    fragColor = shade(vAmbient, vDiffuse, vSpecular, vCenter, vec3(0.0, 0.0, 1.0), 2);\n"
+    "    fragColor = shade(vAmbient, vDiffuse, vSpecular, vCenter, vec3(0.0, 0.0, 1.0), -rd, 2);\n"
     "  } else {\n"
-    "    fragColor = shade(vAmbient, vDiffuse, vSpecular, P, (P - vCenter) / vRadius, vQuality);\n"
+    "    fragColor =\n"
+    "        shade(vAmbient, vDiffuse, vSpecular, P, (P - vCenter) / vRadius, -rd, vQuality);\n"
     "  }\n"
     "  if (vHighlight == 1) fragColor.rgb = mix(fragColor.rgb, vec3(1.0, 0.9, 0.1), 0.55);\n"
     "  gl_FragDepth = depthOf(P);\n"
@@ -179,8 +182,8 @@ inline constexpr const char* kCylinderFragment =
     "  float s = dot(P - vA, A);\n"
     "  if (s < 0.0 || s > len) discard;\n"  // open tube: the ends lie inside the atoms
     "  vec3 N = normalize(P - vA - A * s);\n"
-    "  fragColor = s < 0.5 * len ? shade(vAmbientA, vDiffuseA, vSpecularA, P, N, vQuality)\n"
-    "                            : shade(vAmbientB, vDiffuseB, vSpecularB, P, N, vQuality);\n"
+    "  fragColor = s < 0.5 * len ? shade(vAmbientA, vDiffuseA, vSpecularA, P, N, -rd, vQuality)\n"
+    "                            : shade(vAmbientB, vDiffuseB, vSpecularB, P, N, -rd, vQuality);\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
