@@ -129,6 +129,9 @@ async function start() {
       ? `${s.file}: ${s.shapes} shapes in ${s.batches} draws, first frame ${s.firstFrameMs.toFixed(0)} ms`
       : `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds, first frame ${s.firstFrameMs.toFixed(0)} ms`;
     if (s.messages?.length) status.title = s.messages.join('\n');
+    // Models or records not shown are said, not dropped silently.
+    const more = (s.messages || []).find((m) => /showing the first/.test(m));
+    if (more) status.textContent += ` (${more.slice(more.indexOf(': ') + 2)})`;
     showAtom(null);
     document.body.dataset.loaded = s.file;
   });

@@ -19,6 +19,25 @@ namespace {
 
 using emscripten::val;
 
+// How many models a PDB file (MODEL records) or SD file (records ended by $$$$) holds: the
+// page shows the first, as the readers do by default, and says so. Other formats: 0.
+size_t model_count(std::string_view bytes, chem::Format format) {
+  std::string_view mark = format == chem::Format::Pdb   ? "\nMODEL "
+                          : format == chem::Format::Sdf ? "\n$$$$"
+                                                        : "";
+  if (mark.empty()) return 0;
+  size_t n = bytes.substr(0, mark.size() - 1) == mark.substr(1) ? 1 : 0;
+  for (size_t at = bytes.find(mark); at != std::string_view::npos; at = bytes.find(mark, at + 1))
+    ++n;
+  // An SD file's last record may lack its $$$$.
+  if (format == chem::Format::Sdf) {
+    std::string_view rest =
+        bytes.substr(bytes.rfind("$$$$") == std::string_view::npos ? 0 : bytes.rfind("$$$$") + 4);
+    if (rest.find_first_not_of(" \t\r\n") != std::string_view::npos) ++n;
+  }
+  return n;
+}
+
 // The pick grid's cell: two of the largest atoms drawn, 1.15 times for the highlight.
 float pick_cell(const render::MoleculeGeometry& g) {
   return std::max(2.0f * g.bounds.max_vdw * 1.15f, 2.0f);
@@ -241,6 +260,11 @@ val Viewer::load(std::string name) {
   }
   file_ = name;
   input_bytes_ = input_.size();
+  val msgs = val::array();
+  if (size_t n = model_count(input_, molecule_.format); n > 1)
+    msgs.set(0, name + ": " + std::to_string(n) +
+                    (molecule_.format == chem::Format::Sdf ? " records" : " models") +
+                    "; showing the first (shaderx3d info --model all reads them all)");
   input_.clear();
   input_.shrink_to_fit();
   highlight_ = -1;
@@ -249,7 +273,7 @@ val Viewer::load(std::string name) {
   fit_camera(true);
   val out = stats();
   out.set("ok", true);
-  out.set("messages", val::array());
+  out.set("messages", msgs);
   return out;
 }
 

@@ -7,6 +7,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
+import { gunzipSync } from 'node:zlib';
 import path from 'node:path';
 import { startServer, launchBrowser, sharedDir } from './harness.js';
 import { openViewer, dropFile, cameraProjector, pixels, colourDistance, nextFrame, clickAndPick } from './lib/page.js';
@@ -60,6 +61,14 @@ for (const file of molecules) {
     assert.ok(loaded.atoms > 0);
     if (/\.(pdb|ent|cif)(\.gz)?$/.test(file)) assert.equal(loaded.atoms, gemmiCount(file));
     if (/\.(sdf|mol)$/.test(file)) assert.equal(loaded.atoms, obabelCount(file));
+    // More models (NMR ensembles) or SD records than the first one shown: the page says so.
+    const raw = readFileSync(file);
+    const text = (file.endsWith('.gz') ? gunzipSync(raw) : raw).toString('latin1');
+    const models = /\.(sdf|mol)$/.test(file) ? (text.match(/^\$\$\$\$/gm) || []).length
+      : /\.(pdb|ent)(\.gz)?$/.test(file) ? (text.match(/^MODEL /gm) || []).length : 0;
+    const status = await page.locator('#status').textContent();
+    if (models > 1) assert.match(status, new RegExp(`${models} (models|records); showing the first`), status);
+    else assert.doesNotMatch(status, /showing the first/, status);
     // Pure ambient (Ka 1, Kd 0, Ks 0): every drawn pixel is its atom's (or half bond's) class
     // colour, so coverage does not depend on where the light is.
     await setAll('Ka', 1); await setAll('Kd', 0); await setAll('Ks', 0);
