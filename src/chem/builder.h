@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,32 @@ namespace sx3d::chem::detail {
 inline bool is_blank(char c) {
   // One compare for the usual non-blank character.
   return static_cast<unsigned char>(c) <= ' ' && (c == ' ' || c == '\t' || c == '\r' || c == '\n');
+}
+
+// The line at pos (without its "\n" or "\r\n"), and pos moved past it; false at the end.
+inline bool next_line(std::string_view bytes, size_t& pos, std::string_view& line) {
+  if (pos >= bytes.size()) return false;
+  const char* start = bytes.data() + pos;
+  const void* nl = std::memchr(start, '\n', bytes.size() - pos);
+  size_t len = nl ? static_cast<size_t>(static_cast<const char*>(nl) - start) : bytes.size() - pos;
+  pos += len + 1;
+  line = std::string_view(start, len);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  return true;
+}
+
+// The words of s between runs of spaces.
+inline std::vector<std::string_view> split_words(std::string_view s) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && s[i] == ' ') ++i;
+    size_t j = i;
+    while (j < s.size() && s[j] != ' ') ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
 }
 
 inline std::string_view trim(std::string_view s) {

@@ -103,15 +103,9 @@ class PdbReader {
   // Up to 64k lines from pos; returns where it stopped. In chunks: a WebAssembly engine runs
   // a call in its baseline tier until it returns (see mmcif.cpp).
   [[gnu::noinline]] size_t lines(size_t pos) {
-    for (int n = 0; n < (1 << 16) && pos < bytes_.size(); ++n) {
-      const char* start = bytes_.data() + pos;
-      const void* nl = std::memchr(start, '\n', bytes_.size() - pos);
-      size_t len =
-          nl ? static_cast<size_t>(static_cast<const char*>(nl) - start) : bytes_.size() - pos;
-      pos += len + 1;
+    std::string_view line;
+    for (int n = 0; n < (1 << 16) && detail::next_line(bytes_, pos, line); ++n) {
       ++line_no_;
-      std::string_view line(start, len);
-      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       if (line.empty()) continue;
       record(line);
     }

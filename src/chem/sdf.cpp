@@ -46,15 +46,8 @@ class SdfReader {
 
   // The next line without its line break; false at the end of the input.
   bool next_line(std::string_view& line) {
-    if (pos_ >= bytes_.size()) return false;
-    const char* start = bytes_.data() + pos_;
-    const void* nl = std::memchr(start, '\n', bytes_.size() - pos_);
-    size_t len =
-        nl ? static_cast<size_t>(static_cast<const char*>(nl) - start) : bytes_.size() - pos_;
-    pos_ += len + 1;
+    if (!detail::next_line(bytes_, pos_, line)) return false;
     ++line_no_;
-    line = std::string_view(start, len);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     return true;
   }
   std::string_view require_line(const char* what) {
@@ -245,33 +238,20 @@ class SdfReader {
     }
   }
 
-  static std::vector<std::string_view> words(std::string_view s) {
-    std::vector<std::string_view> out;
-    size_t i = 0;
-    while (i < s.size()) {
-      while (i < s.size() && s[i] == ' ') ++i;
-      size_t j = i;
-      while (j < s.size() && s[j] != ' ') ++j;
-      if (j > i) out.push_back(s.substr(i, j - i));
-      i = j;
-    }
-    return out;
-  }
-
   void read_v3000(bool wanted) {
     begin_atoms();
     std::vector<int> index_of_id;  // V3000 atom index -> position in the table, 1-based
     int atoms = 0;
     for (;;) {
       std::string line = v30_line("the V3000 connection table");
-      std::vector<std::string_view> w = words(line);
+      std::vector<std::string_view> w = detail::split_words(line);
       if (w.empty()) continue;
       if (w[0] == "END" && w.size() > 1 && w[1] == "CTAB") break;
       if (w[0] == "BEGIN" && w.size() > 1 && w[1] == "CTAB") continue;
       if (w[0] == "BEGIN" && w.size() > 1 && w[1] == "ATOM") {
         for (;;) {
           std::string a = v30_line("the V3000 atom block");
-          std::vector<std::string_view> f = words(a);
+          std::vector<std::string_view> f = detail::split_words(a);
           if (f.size() >= 2 && f[0] == "END" && f[1] == "ATOM") break;
           if (f.size() < 5) fail(8, "expected a V3000 atom: index, type, x, y, z");
           int id = integer(f[0], 8, "an atom index");
@@ -292,7 +272,7 @@ class SdfReader {
       } else if (w[0] == "BEGIN" && w.size() > 1 && w[1] == "BOND") {
         for (;;) {
           std::string b = v30_line("the V3000 bond block");
-          std::vector<std::string_view> f = words(b);
+          std::vector<std::string_view> f = detail::split_words(b);
           if (f.size() >= 2 && f[0] == "END" && f[1] == "BOND") break;
           if (f.size() < 4) fail(8, "expected a V3000 bond: index, type, atom, atom");
           int type = integer(f[1], 8, "a bond type");
@@ -306,8 +286,8 @@ class SdfReader {
       } else if (w[0] == "BEGIN") {  // SGROUP, COLLECTION, 3D, ...: read past
         std::string block(w.size() > 1 ? w[1] : std::string_view());
         for (;;) {
-          std::string inner = v30_line("a V3000 block");  // words() points into it
-          std::vector<std::string_view> f = words(inner);
+          std::string inner = v30_line("a V3000 block");  // the words point into it
+          std::vector<std::string_view> f = detail::split_words(inner);
           if (f.size() >= 2 && f[0] == "END" && f[1] == block) break;
         }
       }

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <string>
 
+#include "chem/builder.h"
+
 namespace sx3d::chem {
 namespace {
 
@@ -101,19 +103,6 @@ const Definition kDefinitions[] = {
     {"IOD", ResidueKind::Ion, "", "I"},
 };
 
-std::vector<std::string_view> split(std::string_view s) {
-  std::vector<std::string_view> out;
-  size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && s[i] == ' ') ++i;
-    size_t j = i;
-    while (j < s.size() && s[j] != ' ') ++j;
-    if (j > i) out.push_back(s.substr(i, j - i));
-    i = j;
-  }
-  return out;
-}
-
 struct Library {
   std::vector<ResidueTemplate> templates;
   std::vector<std::pair<PackedName, uint16_t>> by_name;  // sorted
@@ -121,7 +110,7 @@ struct Library {
   Library() {
     templates.reserve(sizeof kDefinitions / sizeof kDefinitions[0]);
     for (const Definition& d : kDefinitions) {
-      std::vector<std::string_view> names = split(d.names);
+      std::vector<std::string_view> names = detail::split_words(d.names);
       ResidueTemplate t;
       t.name = names[0];
       t.kind = d.kind;
@@ -132,7 +121,7 @@ struct Library {
         t.atoms.push_back(p);
         return static_cast<uint8_t>(t.atoms.size() - 1);
       };
-      for (std::string_view bond : split(d.bonds)) {
+      for (std::string_view bond : detail::split_words(d.bonds)) {
         size_t sep = bond.find_first_of("-=#:");
         TemplateBond b;
         b.a = atom(bond.substr(0, sep));
@@ -144,7 +133,7 @@ struct Library {
                              : BondOrder::Single;
         t.bonds.push_back(b);
       }
-      for (std::string_view n : split(d.lone_atoms)) atom(n);
+      for (std::string_view n : detail::split_words(d.lone_atoms)) atom(n);
       auto link = [&](const char* n) { return static_cast<int8_t>(t.find(pack_name(n))); };
       if (t.kind == ResidueKind::AminoAcid) {
         t.link_n = link("N");
