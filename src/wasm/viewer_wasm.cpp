@@ -31,8 +31,8 @@ size_t model_count(std::string_view bytes, chem::Format format) {
     ++n;
   // An SD file's last record may lack its $$$$.
   if (format == chem::Format::Sdf) {
-    std::string_view rest =
-        bytes.substr(bytes.rfind("$$$$") == std::string_view::npos ? 0 : bytes.rfind("$$$$") + 4);
+    size_t last = bytes.rfind("$$$$");
+    std::string_view rest = last == std::string_view::npos ? bytes : bytes.substr(last + 4);
     if (rest.find_first_not_of(" \t\r\n") != std::string_view::npos) ++n;
   }
   return n;
