@@ -96,11 +96,7 @@ function roomUrl(name) {
 function applySetting(viewer, key, value) {
   if (key === 'style') return viewer.setStyle(value);
   if (key === 'highlight') {
-    if (value < 0) return viewer.clearPick();
-    viewer.native.setHighlight(value);
-    viewer.invalidate();
-    viewer.dispatchEvent(new CustomEvent('pick', { detail: { ...viewer.atom(value), remote: true } }));
-    return;
+    return value < 0 ? viewer.clearPick() : viewer.select(value);
   }
   if (key === 'edit') {
     if (value.op === 'move') return viewer.moveAtom(value.atom, value.x, value.y, value.z);
