@@ -34,7 +34,8 @@ struct RawTok {
 // Splits the whole text into tokens; comments become trivia, newlines are marked.
 std::vector<RawTok> tokenize(std::string_view s, int depth_line_offset = 0) {
   std::vector<RawTok> out;
-  out.reserve(s.size() / 4 + 4);
+  // About one token per 2.8 characters in shader code: no regrowth (and its copy) for text.
+  out.reserve(s.size() / 2 + 4);
   size_t i = 0;
   int line = 1 + depth_line_offset, col = 1;
   bool line_start = true, space = false;
@@ -188,13 +189,14 @@ class Preprocessor {
   Preprocessor(const PreprocessOptions& options) : options_(options) {}
 
   Preprocessed run(std::string_view source) {
-    out_.tokens.reserve(source.size() / 4 + 4);
     if (options_.glsl) define_simple("GL_ES_SLC", "1");
     for (const std::string& d : options_.defines) {
       size_t eq = d.find('=');
       define_simple(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
     }
-    process(tokenize(source), 0);
+    std::vector<RawTok> raw = tokenize(source);
+    out_.tokens.reserve(raw.size() + 1);  // exact unless macros expand
+    process(std::move(raw), 0);
     if (!conds_.empty()) fail(conds_.back().loc, "#if without #endif");
     RawTok end;
     end.tok.kind = TokKind::kEnd;

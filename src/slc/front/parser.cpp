@@ -11,6 +11,8 @@
 #include <map>
 #include <regex>
 #include <set>
+#include <string_view>
+#include <unordered_set>
 
 #include "base/error.h"
 
@@ -34,29 +36,33 @@ std::string upper(std::string s) {
   return s;
 }
 
-bool parse_scalar_word(const std::string& w, Base* base) {
-  static const std::map<std::string, Base> kScalars = {
+bool parse_scalar_word(std::string_view w, Base* base) {
+  // Looked up for every identifier the parser asks "is this a type?" of: a flat table.
+  static constexpr std::pair<std::string_view, Base> kScalars[] = {
       {"bool", Base::kBool},        {"int", Base::kInt},       {"uint", Base::kUint},
       {"dword", Base::kUint},       {"half", Base::kHalf},     {"fixed", Base::kFixed},
       {"float", Base::kFloat},      {"double", Base::kDouble}, {"min16float", Base::kHalf},
       {"min10float", Base::kFixed}, {"min16int", Base::kInt},  {"min16uint", Base::kUint}};
-  auto it = kScalars.find(w);
-  if (it == kScalars.end()) return false;
-  *base = it->second;
-  return true;
+  for (const auto& [word, b] : kScalars) {
+    if (word == w) {
+      *base = b;
+      return true;
+    }
+  }
+  return false;
 }
 
 // Cg/HLSL: float, float3, float3x4, half2 ...
-bool parse_cg_type_word(const std::string& w, Type* t) {
+bool parse_cg_type_word(std::string_view w, Type* t) {
   size_t digit = w.find_first_of("0123456789");
-  std::string stem = w.substr(0, digit);
+  std::string_view stem = w.substr(0, digit);
   Base base;
   if (!parse_scalar_word(stem, &base)) return false;
-  if (digit == std::string::npos) {
+  if (digit == std::string_view::npos) {
     *t = ir::scalar(base);
     return true;
   }
-  std::string rest = w.substr(digit);
+  std::string_view rest = w.substr(digit);
   if (rest.size() == 1 && rest[0] >= '1' && rest[0] <= '4') {
     *t = rest[0] == '1' ? ir::scalar(base) : ir::vector(base, rest[0] - '0');
     return true;
@@ -121,6 +127,7 @@ bool parse_glsl_type_word(const std::string& w, Type* t) {
 }
 
 bool parse_cg_sampler_word(const std::string& w, Type* t) {
+  if (w.empty() || (w[0] != 's' && w[0] != 'S' && w[0] != 'T')) return false;
   static const std::map<std::string, SamplerKind> kSamplers = {
       {"sampler", SamplerKind::kAny},
       {"sampler1D", SamplerKind::k1D},
@@ -307,11 +314,11 @@ class Parser {
 
   // ---- qualifiers ---------------------------------------------------------------------
   bool is_qualifier_word(const std::string& w) const {
-    static const std::set<std::string> kGlsl = {
+    static const std::unordered_set<std::string_view> kGlsl = {
         "const",    "uniform", "attribute", "varying",       "in",        "out",      "inout",
         "centroid", "flat",    "smooth",    "noperspective", "invariant", "highp",    "mediump",
         "lowp",     "precise", "layout",    "buffer",        "coherent",  "readonly", "writeonly"};
-    static const std::set<std::string> kCg = {
+    static const std::unordered_set<std::string_view> kCg = {
         "const",           "uniform",  "static",      "extern",
         "shared",          "volatile", "in",          "out",
         "inout",           "inline",   "row_major",   "column_major",
@@ -319,7 +326,7 @@ class Parser {
         "sample",          "precise",  "groupshared", "varying",
         "__inline",        "snorm",    "unorm",       "forceinline",
         "noinline",        "flat"};
-    return glsl() ? kGlsl.count(w) != 0 : kCg.count(w) != 0;
+    return glsl() ? kGlsl.count(std::string_view(w)) != 0 : kCg.count(std::string_view(w)) != 0;
   }
 
   ir::Qualifiers parse_qualifiers(bool* is_inline = nullptr) {
@@ -1047,12 +1054,17 @@ class Parser {
     return e;
   }
 
+  static bool is_assign_op(const std::string& t) {
+    // =, op= for + - * / % & | ^, <<=, >>=
+    if (t == "=") return true;
+    if (t.size() == 2) return t[1] == '=' && std::strchr("+-*/%&|^", t[0]) != nullptr;
+    return t == "<<=" || t == ">>=";
+  }
+
   Expr assignment() {
     Expr lhs = conditional();
-    static const std::set<std::string> kAssign = {
-        "=", "+=", "-=", "*=", "/=", "%=", "&=", "|=", "^=", "<<=", ">>="};
-    if (peek().kind == TokKind::kPunct && kAssign.count(peek().text)) {
-      Token op = next();
+    if (peek().kind == TokKind::kPunct && is_assign_op(peek().text)) {
+      const Token& op = next();
       Expr a = make(ExprKind::kAssign, op.text, op.loc);
       a.glsl_op = glsl();
       a.args.push_back(std::move(lhs));
@@ -1065,7 +1077,7 @@ class Parser {
   Expr conditional() {
     Expr c = binary(0);
     if (is("?")) {
-      Token q = next();
+      const Token& q = next();
       Expr t = make(ExprKind::kTernary, "?", q.loc);
       t.args.push_back(std::move(c));
       t.args.push_back(assignment());
@@ -1077,12 +1089,33 @@ class Parser {
   }
 
   static int binary_precedence(const std::string& op) {
-    static const std::map<std::string, int> kPrec = {
-        {"||", 1}, {"^^", 2}, {"&&", 3}, {"|", 4},  {"^", 5},  {"&", 6},  {"==", 7},
-        {"!=", 7}, {"<", 8},  {">", 8},  {"<=", 8}, {">=", 8}, {"<<", 9}, {">>", 9},
-        {"+", 10}, {"-", 10}, {"*", 11}, {"/", 11}, {"%", 11}};
-    auto it = kPrec.find(op);
-    return it == kPrec.end() ? -1 : it->second;
+    if (op.empty() || op.size() > 2) return -1;
+    char a = op[0], b = op.size() > 1 ? op[1] : '\0';
+    switch (a) {
+      case '|':
+        return b == '|' ? 1 : b == '\0' ? 4 : -1;
+      case '^':
+        return b == '^' ? 2 : b == '\0' ? 5 : -1;
+      case '&':
+        return b == '&' ? 3 : b == '\0' ? 6 : -1;
+      case '=':
+        return b == '=' ? 7 : -1;
+      case '!':
+        return b == '=' ? 7 : -1;
+      case '<':
+        return b == '\0' || b == '=' ? 8 : b == '<' ? 9 : -1;
+      case '>':
+        return b == '\0' || b == '=' ? 8 : b == '>' ? 9 : -1;
+      case '+':
+      case '-':
+        return b == '\0' ? 10 : -1;
+      case '*':
+      case '/':
+      case '%':
+        return b == '\0' ? 11 : -1;
+      default:
+        return -1;
+    }
   }
 
   Expr binary(int min_prec) {
@@ -1092,7 +1125,7 @@ class Parser {
       if (op == "^" && is("^", 1)) op = "^^";
       int p = binary_precedence(op);
       if (p < 0 || p <= min_prec) break;
-      Token t = next();
+      const Token& t = next();
       if (op == "^^") next();
       Expr rhs = binary(p);
       Expr b = make(ExprKind::kBinary, op, t.loc);
@@ -1108,14 +1141,14 @@ class Parser {
     const Token& t = peek();
     if (t.kind == TokKind::kPunct) {
       if (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~") {
-        Token op = next();
+        const Token& op = next();
         Expr u = make(ExprKind::kUnary, op.text, op.loc);
         u.glsl_op = glsl();
         u.args.push_back(unary());
         return u;
       }
       if (t.text == "++" || t.text == "--") {
-        Token op = next();
+        const Token& op = next();
         Expr u = make(ExprKind::kUnary, op.text + "pre", op.loc);
         u.args.push_back(unary());
         return u;
@@ -1167,7 +1200,7 @@ class Parser {
         m.args.push_back(std::move(e));
         e = std::move(m);
       } else if (is("++") || is("--")) {
-        Token op = next();
+        const Token& op = next();
         Expr u = make(ExprKind::kUnary, "post" + op.text, op.loc);
         u.args.push_back(std::move(e));
         e = std::move(u);

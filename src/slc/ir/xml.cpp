@@ -7,9 +7,12 @@
 
 #include <tinyxml2.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <string_view>
+#include <vector>
 
 #include "base/error.h"
 #include "slc/ir/check.h"
@@ -19,7 +22,6 @@ namespace {
 
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
-using tinyxml2::XMLPrinter;
 
 const std::map<std::string, std::string>& unary_names() {
   static const std::map<std::string, std::string> k = {
@@ -101,96 +103,210 @@ std::string dims_text(const Type& t) {
   return s;
 }
 
+// The output of tinyxml2's XMLPrinter (non-compact, entities escaped, declaration first),
+// byte for byte, appended straight to one std::string: the writer runs on every conversion
+// and XMLPrinter's per-call buffer pushes, strlen and entity table walks were most of its time.
+class Printer {
+ public:
+  Printer() { out_.reserve(1 << 16); }
+
+  void push_header() {
+    prepare_for_new_node();
+    out_ += "<?xml version=\"1.0\"?>";
+  }
+
+  void open(std::string_view name) {
+    prepare_for_new_node();
+    stack_.push_back(name);
+    out_ += '<';
+    out_ += name;
+    just_opened_ = true;
+    ++depth_;
+  }
+
+  void attr(const char* name, std::string_view value) {
+    out_ += ' ';
+    out_ += name;
+    out_ += "=\"";
+    escaped(value);
+    out_ += '"';
+  }
+  void attr(const char* name, const std::string& value) { attr(name, std::string_view(value)); }
+  void attr(const char* name, const char* value) { attr(name, std::string_view(value)); }
+  void attr(const char* name, bool v) { attr(name, std::string_view(v ? "true" : "false")); }
+  void attr(const char* name, int v) {
+    char buf[16];
+    int n = std::snprintf(buf, sizeof buf, "%d", v);
+    attr(name, std::string_view(buf, static_cast<size_t>(n)));
+  }
+
+  void close() {
+    --depth_;
+    std::string_view name = stack_.back();
+    stack_.pop_back();
+    if (just_opened_) {
+      out_ += "/>";
+    } else {
+      out_ += '\n';
+      space(depth_);
+      out_ += "</";
+      out_ += name;
+      out_ += '>';
+    }
+    if (depth_ == 0) out_ += '\n';
+    just_opened_ = false;
+  }
+
+  std::string take() { return std::move(out_); }
+
+ private:
+  void prepare_for_new_node() {
+    if (just_opened_) {
+      just_opened_ = false;
+      out_ += '>';
+    }
+    if (first_) {
+      space(depth_);
+    } else {
+      out_ += '\n';
+      space(depth_);
+    }
+    first_ = false;
+  }
+
+  void space(int depth) { out_.append(static_cast<size_t>(depth) * 4, ' '); }
+
+  // Attribute values: the five entities, as XMLPrinter::PrintString(value, false); text ends
+  // at a NUL as there.
+  void escaped(std::string_view v) {
+    size_t nul = v.find('\0');
+    if (nul != std::string_view::npos) v = v.substr(0, nul);
+    size_t from = 0;
+    for (size_t k = 0; k < v.size(); ++k) {
+      const char* entity = nullptr;
+      switch (v[k]) {
+        case '"':
+          entity = "&quot;";
+          break;
+        case '&':
+          entity = "&amp;";
+          break;
+        case '\'':
+          entity = "&apos;";
+          break;
+        case '<':
+          entity = "&lt;";
+          break;
+        case '>':
+          entity = "&gt;";
+          break;
+        default:
+          continue;
+      }
+      out_.append(v.data() + from, k - from);
+      out_ += entity;
+      from = k + 1;
+    }
+    out_.append(v.data() + from, v.size() - from);
+  }
+
+  std::string out_;
+  std::vector<std::string_view> stack_;
+  int depth_ = 0;
+  bool just_opened_ = false;
+  bool first_ = true;
+};
+
 class Writer {
  public:
   std::string run(const Module& m) {
-    p_.PushHeader(false, true);
-    p_.OpenElement("shader");
-    p_.PushAttribute("version", 1);
-    p_.PushAttribute("dialect", dialect_name(m.dialect));
-    p_.PushAttribute("stage", m.stage == StageKind::kVertex ? "vertex" : "fragment");
-    p_.PushAttribute("entry", m.entry.c_str());
+    p_.push_header();
+    p_.open("shader");
+    p_.attr("version", 1);
+    p_.attr("dialect", dialect_name(m.dialect));
+    p_.attr("stage", m.stage == StageKind::kVertex ? "vertex" : "fragment");
+    p_.attr("entry", m.entry);
     if (m.dialect == Dialect::kGlsl) {
-      p_.PushAttribute("glsl-version", m.glsl_version);
-      if (m.glsl_es) p_.PushAttribute("es", true);
+      p_.attr("glsl-version", m.glsl_version);
+      if (m.glsl_es) p_.attr("es", true);
     }
     for (const Decl& d : m.decls) decl(d);
-    p_.CloseElement();
-    return p_.CStr();
+    p_.close();
+    return p_.take();
   }
 
  private:
   void type_attrs(const Type& t) {
-    p_.PushAttribute("type", neutral_name(t).c_str());
-    if (!t.array.empty()) p_.PushAttribute("array", dims_text(t).c_str());
+    p_.attr("type", neutral_name(t));
+    if (!t.array.empty()) p_.attr("array", dims_text(t));
   }
 
   void comment(const std::string& c) {
-    if (!c.empty()) p_.PushAttribute("comment", c.c_str());
+    if (!c.empty()) p_.attr("comment", c);
   }
 
   void var(const VarDecl& v, const char* tag) {
-    p_.OpenElement(tag);
-    p_.PushAttribute("name", v.name.c_str());
+    p_.open(tag);
+    p_.attr("name", v.name);
     type_attrs(v.type);
     const Qualifiers& q = v.qual;
-    if (q.storage != Storage::kNone) p_.PushAttribute("storage", storage_name(q.storage));
-    if (q.is_const && q.storage != Storage::kConst) p_.PushAttribute("const", true);
-    if (q.attribute) p_.PushAttribute("attribute", true);
-    if (q.varying) p_.PushAttribute("varying", true);
-    if (q.flat) p_.PushAttribute("flat", true);
-    if (q.centroid) p_.PushAttribute("centroid", true);
-    if (q.noperspective) p_.PushAttribute("noperspective", true);
-    if (q.invariant) p_.PushAttribute("invariant", true);
-    if (!q.precision.empty()) p_.PushAttribute("precision", q.precision.c_str());
-    if (q.row_major) p_.PushAttribute("row-major", true);
-    if (q.column_major) p_.PushAttribute("column-major", true);
-    if (q.location >= 0) p_.PushAttribute("location", q.location);
-    if (!v.semantic.empty()) p_.PushAttribute("semantic", v.semantic.c_str());
+    if (q.storage != Storage::kNone) p_.attr("storage", storage_name(q.storage));
+    if (q.is_const && q.storage != Storage::kConst) p_.attr("const", true);
+    if (q.attribute) p_.attr("attribute", true);
+    if (q.varying) p_.attr("varying", true);
+    if (q.flat) p_.attr("flat", true);
+    if (q.centroid) p_.attr("centroid", true);
+    if (q.noperspective) p_.attr("noperspective", true);
+    if (q.invariant) p_.attr("invariant", true);
+    if (!q.precision.empty()) p_.attr("precision", q.precision);
+    if (q.row_major) p_.attr("row-major", true);
+    if (q.column_major) p_.attr("column-major", true);
+    if (q.location >= 0) p_.attr("location", q.location);
+    if (!v.semantic.empty()) p_.attr("semantic", v.semantic);
     comment(v.comment);
     if (v.init) {
-      p_.OpenElement("init");
+      p_.open("init");
       expr(*v.init);
-      p_.CloseElement();
+      p_.close();
     }
-    p_.CloseElement();
+    p_.close();
   }
 
   void decl(const Decl& d) {
     switch (d.kind) {
       case DeclKind::kStruct:
-        p_.OpenElement("struct");
-        p_.PushAttribute("name", d.struct_def.name.c_str());
+        p_.open("struct");
+        p_.attr("name", d.struct_def.name);
         comment(d.struct_def.comment);
         for (const VarDecl& m : d.struct_def.members) var(m, "member");
-        p_.CloseElement();
+        p_.close();
         break;
       case DeclKind::kVar:
-        p_.OpenElement("global");
+        p_.open("global");
         for (const VarDecl& v : d.vars) var(v, "variable");
-        p_.CloseElement();
+        p_.close();
         break;
       case DeclKind::kPrecision:
-        p_.OpenElement("precision");
-        p_.PushAttribute("value", d.text.c_str());
-        p_.CloseElement();
+        p_.open("precision");
+        p_.attr("value", d.text);
+        p_.close();
         break;
       case DeclKind::kComment:
-        p_.OpenElement("comment");
-        p_.PushAttribute("text", d.text.c_str());
-        p_.CloseElement();
+        p_.open("comment");
+        p_.attr("text", d.text);
+        p_.close();
         break;
       case DeclKind::kFunction: {
         const Function& f = d.function;
-        p_.OpenElement("function");
-        p_.PushAttribute("name", f.name.c_str());
+        p_.open("function");
+        p_.attr("name", f.name);
         type_attrs(f.return_type);
-        if (!f.return_semantic.empty()) p_.PushAttribute("semantic", f.return_semantic.c_str());
-        if (f.is_inline) p_.PushAttribute("inline", true);
+        if (!f.return_semantic.empty()) p_.attr("semantic", f.return_semantic);
+        if (f.is_inline) p_.attr("inline", true);
         comment(f.comment);
         for (const VarDecl& p : f.params) var(p, "param");
         if (f.has_body) stmt(f.body);
-        p_.CloseElement();
+        p_.close();
         break;
       }
     }
@@ -200,8 +316,8 @@ class Writer {
     static const char* const kNames[] = {"block",   "expr",  "decl",   "if",    "for",
                                          "while",   "do",    "return", "break", "continue",
                                          "discard", "empty", "switch", "case"};
-    p_.OpenElement(kNames[static_cast<int>(s.kind)]);
-    if (!s.attributes.empty()) p_.PushAttribute("attributes", s.attributes.c_str());
+    p_.open(kNames[static_cast<int>(s.kind)]);
+    if (!s.attributes.empty()) p_.attr("attributes", s.attributes);
     comment(s.comment);
     switch (s.kind) {
       case StmtKind::kBlock:
@@ -243,22 +359,23 @@ class Writer {
       default:
         break;
     }
-    p_.CloseElement();
+    p_.close();
   }
 
   void wrap(const char* tag, const Expr& e) {
-    p_.OpenElement(tag);
+    p_.open(tag);
     expr(e);
-    p_.CloseElement();
+    p_.close();
   }
   void wrap_stmt(const char* tag, const Stmt& s) {
-    p_.OpenElement(tag);
+    p_.open(tag);
     stmt(s);
-    p_.CloseElement();
+    p_.close();
   }
 
   void expr(const Expr& e) {
-    std::string tag;
+    std::string_view tag;
+    std::string func;  // func_NAME
     switch (e.kind) {
       case ExprKind::kLiteral:
         tag = "literal";
@@ -280,7 +397,8 @@ class Writer {
         tag = "call";
         break;
       case ExprKind::kBuiltin:
-        tag = "func_" + e.name;
+        func = "func_" + e.name;
+        tag = func;
         break;
       case ExprKind::kConstruct:
         tag = "construct";
@@ -304,38 +422,38 @@ class Writer {
         tag = "list";
         break;
     }
-    p_.OpenElement(tag.c_str());
+    p_.open(tag);
     type_attrs(e.type);
     switch (e.kind) {
       case ExprKind::kLiteral:
-        p_.PushAttribute("value", e.name.c_str());
+        p_.attr("value", e.name);
         break;
       case ExprKind::kVar:
       case ExprKind::kCall:
-        p_.PushAttribute("name", e.name.c_str());
+        p_.attr("name", e.name);
         break;
       case ExprKind::kMember:
-        p_.PushAttribute(e.swizzle ? "components" : "name", e.name.c_str());
+        p_.attr(e.swizzle ? "components" : "name", e.name);
         break;
       case ExprKind::kMatrixElement:
-        p_.PushAttribute("pairs", e.name.c_str());
+        p_.attr("pairs", e.name);
         break;
       default:
         break;
     }
-    if (e.implicit) p_.PushAttribute("implicit", true);
+    if (e.implicit) p_.attr("implicit", true);
     if (e.row_major && e.kind == ExprKind::kConstruct && e.type.matrix) {
-      p_.PushAttribute("row-major", true);
+      p_.attr("row-major", true);
     }
-    if (e.kind == ExprKind::kIndex && e.matrix_row) p_.PushAttribute("row", true);
+    if (e.kind == ExprKind::kIndex && e.matrix_row) p_.attr("row", true);
     if (e.glsl_op && (e.kind == ExprKind::kBinary || e.kind == ExprKind::kAssign)) {
-      p_.PushAttribute("glsl", true);
+      p_.attr("glsl", true);
     }
     for (const Expr& a : e.args) expr(a);
-    p_.CloseElement();
+    p_.close();
   }
 
-  XMLPrinter p_{nullptr, false};
+  Printer p_;
 };
 
 [[noreturn]] void fail(const XMLElement* e, const std::string& message) {
