@@ -69,6 +69,13 @@ bool ShadingTable::any_transparent() const {
                      [](const ElementShading& s) { return s.transparency > 0.0f; });
 }
 
+uint32_t ShadingTable::opaque_classes() const {
+  uint32_t bits = 0;
+  for (size_t c = 0; c < classes.size(); ++c)
+    if (classes[c].transparency <= 0.0f) bits |= 1u << c;
+  return bits;
+}
+
 chem::ElementClass parse_element_class(std::string_view name) {
   for (int i = 0; i < chem::kElementClassCount; ++i) {
     auto c = static_cast<chem::ElementClass>(i);

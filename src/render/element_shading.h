@@ -27,6 +27,8 @@ struct ShadingTable {
   // (chem::element_class_info).
   static ShadingTable defaults();
   bool any_transparent() const;
+  // Bit c set when class c is opaque (transparency 0).
+  uint32_t opaque_classes() const;
 };
 
 // "Carbon" ... "Other" (also the shader ids "Cs".."Xs" and element symbols "C", "N", ...).

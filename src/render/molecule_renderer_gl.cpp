@@ -34,6 +34,7 @@ MoleculeRenderer::~MoleculeRenderer() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
   if (atom_texture_) glDeleteTextures(1, &atom_texture_);
   if (bond_texture_) glDeleteTextures(1, &bond_texture_);
+  if (atom_list_texture_) glDeleteTextures(1, &atom_list_texture_);
 }
 
 bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_source,
@@ -70,10 +71,12 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
   p.loq_params = at("loqParams");
   p.highlight = at("highlightAtom");
   p.bond_radius = at("bondRadius");
+  p.use_atom_list = at("useAtomList");
   // The record textures live on fixed units for every program.
   glUseProgram(p.id);
   glUniform1i(at("atomRecords"), kAtomUnit);
   glUniform1i(at("bondRecords"), kBondUnit);
+  glUniform1i(at("atomList"), kAtomListUnit);
   glUseProgram(0);
   return true;
 }
@@ -87,7 +90,7 @@ bool MoleculeRenderer::init(std::string& error) {
   // Every program pulls its data from the record textures by gl_VertexID, so the one vertex
   // array has no attributes (WebGL2 still wants one bound).
   glGenVertexArrays(1, &vao_);
-  for (unsigned* t : {&atom_texture_, &bond_texture_}) {
+  for (unsigned* t : {&atom_texture_, &bond_texture_, &atom_list_texture_}) {
     glGenTextures(1, t);
     glBindTexture(GL_TEXTURE_2D, *t);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -98,24 +101,35 @@ bool MoleculeRenderer::init(std::string& error) {
   return true;
 }
 
-// Fills a record texture kRecordTextureWidth texels wide: whole rows in one upload, the
-// partial last row in a second, so the records are never copied into a padded array.
-static size_t upload_records(unsigned texture, GLenum internal_format, GLenum format,
-                             const void* records, size_t count, size_t record_bytes) {
+// Writes records 0..count into a texture kRecordTextureWidth texels wide: whole rows in one
+// upload, the partial last row in a second, so the records are never copied into a padded
+// array.
+static void write_rows(unsigned texture, GLenum format, const void* records, size_t count,
+                       size_t record_bytes) {
   const size_t width = shaders::kRecordTextureWidth;
-  size_t rows = std::max<size_t>((count + width - 1) / width, 1);
-  glBindTexture(GL_TEXTURE_2D, texture);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), GLsizei(width), GLsizei(rows), 0, format,
-               GL_UNSIGNED_INT, nullptr);
   size_t full = count / width, rest = count % width;
   const char* bytes = static_cast<const char*>(records);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   if (full)
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(width), GLsizei(full), format, GL_UNSIGNED_INT,
                     bytes);
   if (rest)
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, GLint(full), GLsizei(rest), 1, format, GL_UNSIGNED_INT,
                     bytes + full * width * record_bytes);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+// (Re)allocates a record texture for `count` records and fills it (records may be null:
+// storage only). Returns its size in bytes.
+static size_t upload_records(unsigned texture, GLenum internal_format, GLenum format,
+                             const void* records, size_t count, size_t record_bytes) {
+  const size_t width = shaders::kRecordTextureWidth;
+  size_t rows = std::max<size_t>((count + width - 1) / width, 1);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), GLsizei(width), GLsizei(rows), 0, format,
+               GL_UNSIGNED_INT, nullptr);
+  if (records) write_rows(texture, format, records, count, record_bytes);
   glBindTexture(GL_TEXTURE_2D, 0);
   return width * rows * record_bytes;
 }
@@ -131,7 +145,9 @@ bool MoleculeRenderer::upload(const MoleculeGeometry& g, std::string& error) {
   gpu_bytes_ = upload_records(atom_texture_, GL_RGBA32UI, GL_RGBA_INTEGER, g.atoms.data(),
                               g.atoms.size(), sizeof(AtomRecord)) +
                upload_records(bond_texture_, GL_RG32UI, GL_RG_INTEGER, g.bonds.data(),
-                              g.bonds.size(), sizeof(BondRecord));
+                              g.bonds.size(), sizeof(BondRecord)) +
+               upload_records(atom_list_texture_, GL_R32UI, GL_RED_INTEGER, nullptr, g.atoms.size(),
+                              sizeof(uint32_t));
   atom_count_ = uint32_t(g.atoms.size());
   bond_count_ = uint32_t(g.bonds.size());
   return true;
@@ -181,14 +197,24 @@ void MoleculeRenderer::set_common(const Program& p, const Camera& camera,
 
 FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shading,
                                   const StyleParams& style, int32_t highlight,
+                                  std::span<const uint32_t> only_atoms,
                                   const QualityThresholds& quality) {
   FrameStats stats;
   if (atom_count_ == 0) return stats;
+  bool listed = only_atoms.data() != nullptr;
+  uint32_t sphere_count =
+      listed ? uint32_t(std::min<size_t>(only_atoms.size(), atom_count_)) : atom_count_;
+  glActiveTexture(GL_TEXTURE0);
+  if (listed)
+    write_rows(atom_list_texture_, GL_RED_INTEGER, only_atoms.data(), sphere_count,
+               sizeof(uint32_t));
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0 + kAtomUnit);
   glBindTexture(GL_TEXTURE_2D, atom_texture_);
   glActiveTexture(GL_TEXTURE0 + kBondUnit);
   glBindTexture(GL_TEXTURE_2D, bond_texture_);
+  glActiveTexture(GL_TEXTURE0 + kAtomListUnit);
+  glBindTexture(GL_TEXTURE_2D, atom_list_texture_);
   glActiveTexture(GL_TEXTURE0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -217,11 +243,14 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
     if (atoms) {
       set_common(sphere_, camera, shading, highlight);
       glUniform1i(sphere_.draw_pass, pass);
+      glUniform1i(sphere_.use_atom_list, listed ? 1 : 0);
       glUniform3f(sphere_.radius_params, style.atom_fixed, atom_radius_scale, 1.15f);
       glUniform3f(sphere_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * atom_count_));
-      ++stats.draw_calls;
-      stats.instances += atom_count_;
+      if (sphere_count) {
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * sphere_count));
+        ++stats.draw_calls;
+        stats.instances += sphere_count;
+      }
     }
     if (style.bond_radius > 0.0f && bond_count_) {
       set_common(cylinder_, camera, shading, highlight);

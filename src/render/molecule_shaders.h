@@ -68,7 +68,7 @@ namespace sx3d::render::shaders {
   "uniform vec3 loqParams;\n"    /* full px, diffuse px, viewport height px */  \
   "uniform int highlightAtom;\n"
 
-// One triangle per atom: vertex 3i + k is corner k of atom i.
+// One triangle per atom: vertex 3i + k is corner k of atom i, or of the atom listed i-th.
 inline constexpr const char* kSphereVertex =
     "#version 300 es\n"
     "precision highp float;\n"
@@ -80,9 +80,12 @@ inline constexpr const char* kSphereVertex =
     "flat out vec3 vAmbient;\n"
     "flat out vec3 vDiffuse;\n"
     "flat out vec3 vSpecular;\n" SX3D_CLASS_TERMS
+    "uniform highp usampler2D atomList;\n"
+    "uniform bool useAtomList;\n" /* the occlusion culler's atoms, or all */
     "void main() {\n"
-    "  int atom = gl_VertexID / 3;\n"
-    "  int corner = gl_VertexID - atom * 3;\n"
+    "  int slot = gl_VertexID / 3;\n"
+    "  int corner = gl_VertexID - slot * 3;\n"
+    "  int atom = useAtomList ? int(record(atomList, slot).x) : slot;\n"
     "  uvec4 rec = record(atomRecords, atom);\n"
     "  uint cls = atomClass(rec);\n"
     "  bool highlight = atom == highlightAtom;\n"

@@ -14,6 +14,7 @@
 #include "render/element_shading.h"
 #include "render/molecule_geometry.h"
 #include "render/molecule_renderer.h"
+#include "render/occlusion.h"
 #include "render/pick_grid.h"
 #include "render/scene_renderer.h"
 #include "x3d/molecule_scene.h"
@@ -100,7 +101,9 @@ class Viewer {
   chem::Molecule molecule_;
   render::MoleculeGeometry geometry_;
   render::PickGrid grid_;
-  bool grid_stale_ = false;  // atoms moved since the grid was built: rebuilt on the next pick
+  render::OcclusionCuller culler_;
+  uint32_t drawn_atoms_ = 0;  // spheres in the last frame, after occlusion culling
+  bool grid_stale_ = false;   // atoms moved since the grid was built: rebuilt on the next pick
   std::unique_ptr<render::MoleculeRenderer> molecule_renderer_;
   x3d::Scene scene_;
   std::unique_ptr<render::SceneRenderer> scene_renderer_;
@@ -113,6 +116,7 @@ class Viewer {
   float background_[3] = {0.08f, 0.09f, 0.12f};
   uint64_t frames_ = 0;
   double parse_ms_ = 0, build_ms_ = 0, upload_ms_ = 0, grid_ms_ = 0;
+  double cull_ms_ = 0;  // the last frame's occlusion culling
   size_t input_bytes_ = 0;
 };
 

@@ -360,9 +360,17 @@ int Viewer::draw() {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   int calls = 0;
   if (kind_ == Kind::kMolecule) {
-    calls =
-        int(molecule_renderer_->draw(camera_, shading_, render::style_params(style_), highlight_)
-                .draw_calls);
+    render::StyleParams params = render::style_params(style_);
+    std::span<const uint32_t> only;  // null: every atom
+    drawn_atoms_ = uint32_t(geometry_.atoms.size());
+    if (render::occlusion_pays(params)) {
+      double start = now_ms();
+      drawn_atoms_ =
+          culler_.cull(geometry_.atoms, camera_, params, shading_.opaque_classes(), highlight_);
+      only = std::span<const uint32_t>(culler_.visible.data(), drawn_atoms_);
+      cull_ms_ = now_ms() - start;
+    }
+    calls = int(molecule_renderer_->draw(camera_, shading_, params, highlight_, only).draw_calls);
   } else if (kind_ == Kind::kScene) {
     calls = scene_renderer_->draw(camera_, &shading_, touched_);
   }
@@ -556,6 +564,8 @@ val Viewer::stats() const {
   out.set("chains", double(molecule_.chains.size()));
   out.set("models", double(molecule_.models.size()));
   out.set("frames", double(frames_));
+  out.set("drawnAtoms", double(drawn_atoms_));
+  out.set("cullMs", cull_ms_);
   out.set("style", std::string(render::style_name(style_)));
   out.set("parseMs", parse_ms_);
   out.set("buildMs", build_ms_);
@@ -566,7 +576,8 @@ val Viewer::stats() const {
                molecule_.bonds.capacity() * sizeof(chem::Bond) +
                molecule_.residues.capacity() * sizeof(chem::Residue) +
                geometry_.atoms.capacity() * sizeof(render::AtomRecord) +
-               geometry_.bonds.capacity() * sizeof(render::BondRecord) + grid_.memory_bytes();
+               geometry_.bonds.capacity() * sizeof(render::BondRecord) + grid_.memory_bytes() +
+               culler_.memory_bytes();
   size_t gpu =
       kind_ == Kind::kScene ? scene_renderer_->gpu_bytes() : molecule_renderer_->gpu_bytes();
   out.set("cpuBytes", double(cpu));

@@ -1,0 +1,147 @@
+// Occlusion culling: every atom that owns a pixel when every pixel's ray is cast against every
+// atom (the picture the GPU makes) is among the atoms the culler keeps, for real structures,
+// styles, turned and zoomed-in cameras and transparent classes; and the culler does leave out
+// the atoms a protein hides.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "base/io.h"
+#include "chem/molecule.h"
+#include "render/camera.h"
+#include "render/molecule_geometry.h"
+#include "render/occlusion.h"
+
+namespace sx3d::render {
+namespace {
+
+constexpr uint32_t kAllOpaque = 0x7f;
+
+MoleculeGeometry load(const std::string& name) {
+  std::string path = std::string(SHADERX3D_SHARED_DIR) + "/data/pdb/" + name;
+  return build_geometry(chem::load_molecule(read_input(path), name));
+}
+
+// The atom whose sphere each pixel centre's ray meets first, as the impostors draw it.
+std::set<uint32_t> atoms_owning_pixels(const std::vector<AtomRecord>& atoms, const Camera& cam,
+                                       const StyleParams& style) {
+  glm::mat4 view = cam.view(), projection = cam.projection();
+  float near = cam.near_plane();
+  std::vector<glm::vec3> centres;
+  std::vector<float> radii;
+  for (const AtomRecord& a : atoms) {
+    centres.push_back(glm::vec3(view * glm::vec4(a.x, a.y, a.z, 1.0f)));
+    radii.push_back(atom_radius(style, a.vdw_radius()));
+  }
+  std::set<uint32_t> owners;
+  for (int py = 0; py < cam.height; ++py)
+    for (int px = 0; px < cam.width; ++px) {
+      float nx = (float(px) + 0.5f) / float(cam.width) * 2.0f - 1.0f;
+      float ny = (float(py) + 0.5f) / float(cam.height) * 2.0f - 1.0f;
+      glm::vec3 rd = glm::normalize(glm::vec3(nx / projection[0][0], ny / projection[1][1], -1.0f));
+      float best = std::numeric_limits<float>::infinity();
+      int owner = -1;
+      for (size_t i = 0; i < centres.size(); ++i) {
+        float b = glm::dot(rd, centres[i]);
+        float disc = b * b - (glm::dot(centres[i], centres[i]) - radii[i] * radii[i]);
+        if (disc < 0.0f || radii[i] <= 0.0f) continue;
+        float t = b - std::sqrt(disc);
+        if (t * -rd.z < near) continue;  // clipped by the near plane
+        if (t < best) best = t, owner = int(i);
+      }
+      if (owner >= 0) owners.insert(uint32_t(owner));
+    }
+  return owners;
+}
+
+// One culler per view, as the viewer has: after the first frame, the previous frame's atoms
+// are the occluders.
+void expect_keeps_every_owner(OcclusionCuller& culler, const std::vector<AtomRecord>& atoms,
+                              const Camera& cam, const StyleParams& style,
+                              const std::string& what) {
+  uint32_t kept = culler.cull(atoms, cam, style, kAllOpaque, -1);
+  std::set<uint32_t> visible(culler.visible.begin(), culler.visible.begin() + kept);
+  std::set<uint32_t> owners = atoms_owning_pixels(atoms, cam, style);
+  ASSERT_FALSE(owners.empty()) << what;
+  for (uint32_t o : owners) EXPECT_TRUE(visible.count(o)) << what << ": atom " << o << " culled";
+}
+
+TEST(Occlusion, KeepsEveryAtomThatShowsOnCrambin) {
+  MoleculeGeometry g = load("1CRN.pdb");
+  for (Style style : {Style::kSpacefill, Style::kBallAndStick, Style::kSticks}) {
+    StyleParams p = style_params(style);
+    Camera cam;
+    cam.width = 160;
+    cam.height = 120;
+    cam.reset(g.bounds.center(), g.bounds.radius(p));
+    OcclusionCuller culler;
+    for (int turn = 0; turn < 4; ++turn) {
+      expect_keeps_every_owner(culler, g.atoms, cam, p,
+                               std::string(style_name(style)) + " turn " + std::to_string(turn));
+      cam.orbit(53.0f, 29.0f);
+    }
+    // Zoomed in: atoms off the canvas, atoms large enough to span many cells.
+    cam.zoom(0.3f);
+    expect_keeps_every_owner(culler, g.atoms, cam, p, std::string(style_name(style)) + " zoomed");
+    cam.zoom(3.0f);  // back out: the zoomed frame's few atoms are the occluders now
+    expect_keeps_every_owner(culler, g.atoms, cam, p, std::string(style_name(style)) + " out");
+  }
+}
+
+TEST(Occlusion, KeepsEveryAtomThatShowsOnALargeCanvasOfAnAssembly) {
+  // 4HHB (haemoglobin, 4 chains): large enough for atoms a few pixels wide.
+  MoleculeGeometry g = load("4HHB.pdb");
+  StyleParams p = style_params(Style::kSpacefill);
+  Camera cam;
+  cam.width = 320;
+  cam.height = 200;
+  cam.reset(g.bounds.center(), g.bounds.radius(p));
+  OcclusionCuller culler;
+  for (int turn = 0; turn < 3; ++turn) {
+    cam.orbit(-70.0f, 40.0f);
+    expect_keeps_every_owner(culler, g.atoms, cam, p, "4HHB spacefill " + std::to_string(turn));
+  }
+}
+
+TEST(Occlusion, LeavesOutWhatAProteinHides) {
+  MoleculeGeometry g = load("4HHB.pdb");
+  StyleParams p = style_params(Style::kSpacefill);
+  Camera cam;
+  cam.width = 852;
+  cam.height = 728;
+  cam.reset(g.bounds.center(), g.bounds.radius(p));
+  OcclusionCuller culler;
+  uint32_t first = culler.cull(g.atoms, cam, p, kAllOpaque, -1);
+  cam.orbit(5.0f, 0.0f);  // a frame of a turn: the previous frame's atoms occlude as well
+  uint32_t kept = culler.cull(g.atoms, cam, p, kAllOpaque, -1);
+  EXPECT_LT(kept, first + first / 10);
+  // Measured: about a third of the atoms can show; the rest lie behind them.
+  EXPECT_LT(kept, g.atoms.size() / 2) << kept << " of " << g.atoms.size();
+  EXPECT_GT(kept, g.atoms.size() / 10) << kept << " of " << g.atoms.size();
+}
+
+TEST(Occlusion, TransparentAtomsHideNothingAndTheHighlightIsKept) {
+  // A large sphere in front of a small one on the same line of sight.
+  std::vector<AtomRecord> atoms = {{0, 0, 0, AtomRecord::pack(0, 2.0f)},
+                                   {0, 0, -6, AtomRecord::pack(1, 1.0f)},
+                                   {40, 0, -6, AtomRecord::pack(1, 1.0f)}};
+  StyleParams p = style_params(Style::kSpacefill);
+  Camera cam;
+  cam.width = 200;
+  cam.height = 200;
+  cam.reset({0, 0, -3}, 6.0f);
+  OcclusionCuller culler;
+  ASSERT_EQ(culler.cull(atoms, cam, p, kAllOpaque, -1), 1u);  // the third is off the canvas
+  EXPECT_EQ(culler.visible[0], 0u);
+  ASSERT_EQ(culler.cull(atoms, cam, p, kAllOpaque & ~1u, -1), 2u);  // class 0 transparent
+  EXPECT_EQ(culler.visible[1], 1u);
+  ASSERT_EQ(culler.cull(atoms, cam, p, kAllOpaque, 1), 2u);  // atom 1 highlighted
+  // Moved out from behind, it shows again.
+  atoms[1].x = 4.0f;
+  EXPECT_EQ(culler.cull(atoms, cam, p, kAllOpaque, -1), 2u);
+}
+
+}  // namespace
+}  // namespace sx3d::render
