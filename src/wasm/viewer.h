@@ -58,6 +58,11 @@ class Viewer {
   void fit();
   // Draws one frame into the canvas; returns the number of draw calls.
   int draw();
+  // Runs once, drawing nothing, the CPU work that a frame in another style needs (the
+  // occlusion culling of spacefill), so that V8 has compiled it before a person's first load
+  // in that style. A wasm function's first calls run in V8's baseline tier: measured in
+  // Chromium, the first 1CRN spacefill frame culled for 83 ms, the next one for 1.7 ms.
+  void warmUp();
 
   // Pick at drawing-buffer pixel (x, y): atom index or -1; sets the highlight.
   int pick(float x, float y);

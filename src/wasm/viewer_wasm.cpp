@@ -378,6 +378,13 @@ int Viewer::draw() {
   return calls;
 }
 
+void Viewer::warmUp() {
+  if (kind_ != Kind::kMolecule || geometry_.atoms.empty()) return;
+  render::OcclusionCuller scratch;  // the view's own culler keeps its previous frame
+  scratch.cull(geometry_.atoms, camera_, render::style_params(render::Style::kSpacefill),
+               shading_.opaque_classes(), -1);
+}
+
 int Viewer::pick(float x, float y) {
   if (kind_ != Kind::kMolecule) return -1;
   render::StyleParams p = render::style_params(style_);
