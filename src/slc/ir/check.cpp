@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "base/error.h"
 
@@ -285,8 +286,9 @@ enum class Rule {
   kSpecial,
 };
 
-const std::map<std::string, Rule>& neutral_rules() {
-  static const std::map<std::string, Rule> kRules = {
+const std::unordered_map<std::string, Rule>& neutral_rules() {
+  // Looked up for every call: hashed, not a tree of string compares.
+  static const std::unordered_map<std::string, Rule> kRules = {
       {"abs", Rule::kGen},
       {"sign", Rule::kGen},
       {"min", Rule::kGen},
@@ -1890,7 +1892,7 @@ class Checker {
   bool refined_ = false;
   std::map<std::string, const StructDef*> structs_;
   std::multimap<std::string, Function*> functions_;
-  std::vector<std::map<std::string, Sym>> scopes_;
+  std::vector<std::unordered_map<std::string, Sym>> scopes_;  // looked up for every name
   Function* current_ = nullptr;
 
  public:
