@@ -27,6 +27,13 @@ void projected_range(float x, float d, float r, float& lo, float& hi) {
   hi = std::max((x + r) * near, (x + r) * far);
 }
 
+// A cell coordinate clamped to [0, n - 1] before it becomes an int (callers check first that
+// the range meets the canvas): an atom just past the near plane projects far outside the
+// canvas, and a float beyond int's range has no int value.
+int to_cell(float c, int n) {
+  return int(std::clamp(c, 0.0f, float(n - 1)));
+}
+
 }  // namespace
 
 uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camera& camera,
@@ -62,15 +69,17 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
     float X = f.ax * e.x / d + f.bx, Y = f.ay * e.y / d + f.by, R = f.radius_scale * r / d;
     if (R < 0.7072f) return;  // too small to hold a whole cell
     // The cells wholly inside the projected centre disc get the disc's depth.
-    int j0 = std::max(int(std::ceil(Y - R)), 0);
-    int j1 = std::min(int(std::floor(Y + R)) - 1, f.rows - 1);
+    float top = std::ceil(Y - R), bottom = std::floor(Y + R) - 1.0f;
+    if (bottom < 0.0f || top > float(f.rows - 1)) return;  // off the canvas
+    int j0 = to_cell(top, f.rows), j1 = to_cell(bottom, f.rows);
     for (int j = j0; j <= j1; ++j) {
       // The disc's narrowest width within the row is at the row edge farther from its centre.
       float off = std::max(std::abs(float(j) - Y), std::abs(float(j + 1) - Y));
       if (off >= R) continue;
       float w = std::sqrt(R * R - off * off);
-      int i0 = std::max(int(std::ceil(X - w)), 0);
-      int i1 = std::min(int(std::floor(X + w)) - 1, f.columns - 1);
+      float left = std::ceil(X - w), right = std::floor(X + w) - 1.0f;
+      if (right < 0.0f || left > float(f.columns - 1)) continue;
+      int i0 = to_cell(left, f.columns), i1 = to_cell(right, f.columns);
       float* row = levels_[0].depth.data() + size_t(j) * size_t(f.columns);
       for (int i = i0; i <= i1; ++i) row[i] = std::min(row[i], d);
     }
@@ -95,8 +104,8 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
       float cy0 = std::floor(f.ay * ylo + f.by), cy1 = std::floor(f.ay * yhi + f.by);
       if (cx1 < 0.0f || cy1 < 0.0f || cx0 >= float(f.columns) || cy0 >= float(f.rows))
         continue;  // outside the viewport
-      int i0 = std::max(int(cx0), 0), i1 = std::min(int(cx1), f.columns - 1);
-      int j0 = std::max(int(cy0), 0), j1 = std::min(int(cy1), f.rows - 1);
+      int i0 = to_cell(cx0, f.columns), i1 = to_cell(cx1, f.columns);
+      int j0 = to_cell(cy0, f.rows), j1 = to_cell(cy1, f.rows);
       // A margin for the GPU's depth precision: hidden means clearly behind.
       float front = d - r - (1e-3f + 1e-4f * d);
       if (!hidden(i0, i1, j0, j1, front)) visible[count++] = uint32_t(index);

@@ -143,5 +143,27 @@ TEST(Occlusion, TransparentAtomsHideNothingAndTheHighlightIsKept) {
   EXPECT_EQ(culler.cull(atoms, cam, p, kAllOpaque, -1), 2u);
 }
 
+TEST(Occlusion, AnAtomOffTheCanvasHidesNothingOnIt) {
+  // A large atom just past the left edge, nearer than a small one that shows in column 0.
+  Camera cam;
+  cam.width = 100;
+  cam.height = 100;
+  cam.reset({0, 0, 0}, 10.0f);
+  auto at = [&cam](float x, float y, float t) {
+    Ray ray = cam.ray(x, y);
+    return ray.origin + ray.direction * t;
+  };
+  // Within the scene sphere, so both lie between the near and far planes.
+  float near_t = cam.distance - 4.0f, far_t = cam.distance + 4.0f;
+  float pixel = cam.pixel_size_at_center() / cam.distance;  // world units per pixel per unit t
+  glm::vec3 front = at(-14.0f, 50.0f, near_t), back = at(0.5f, 50.5f, far_t);
+  std::vector<AtomRecord> atoms = {
+      {front.x, front.y, front.z, AtomRecord::pack(0, 10.0f * pixel * near_t)},
+      {back.x, back.y, back.z, AtomRecord::pack(0, 0.3f * pixel * far_t)}};
+  StyleParams p = style_params(Style::kSpacefill);
+  OcclusionCuller culler;
+  expect_keeps_every_owner(culler, atoms, cam, p, "left edge");
+}
+
 }  // namespace
 }  // namespace sx3d::render
