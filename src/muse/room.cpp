@@ -1,6 +1,8 @@
 #include "muse/room.h"
 
 #include <algorithm>
+#include <charconv>
+#include <optional>
 
 namespace sx3d::muse {
 namespace {
@@ -27,6 +29,18 @@ std::string size_text(size_t bytes) {
                               : std::to_string(bytes) + " bytes";
 }
 
+// The atom of a move as the page writes it (JSON.stringify of {op, atom, x, y, z}); anything
+// else is kept as it comes.
+std::optional<uint32_t> moved_atom(std::string_view value) {
+  constexpr std::string_view kMove = R"({"op":"move","atom":)";
+  if (!value.starts_with(kMove)) return std::nullopt;
+  uint32_t atom = 0;
+  const char* end = value.data() + value.size();
+  auto [next, error] = std::from_chars(value.data() + kMove.size(), end, atom);
+  if (error != std::errc() || next == end || *next != ',') return std::nullopt;
+  return atom;
+}
+
 }  // namespace
 
 bool valid_room_name(std::string_view name) {
@@ -48,6 +62,7 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     room.molecule = message.data;
     room.edits.clear();
     room.edit_bytes = 0;
+    room.move_of_atom.clear();
     std::erase_if(room.settings, [](const auto& s) { return s.first == kHighlight; });
     return {};
   }
@@ -64,11 +79,19 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     return why;
   }
   if (key == kEdit) {
-    if (room.edit_bytes + data.size() > limits.max_edit_log_bytes)
+    std::optional<uint32_t> moved = moved_atom(std::string_view(data).substr(newline + 1));
+    auto earlier = moved ? room.move_of_atom.find(*moved) : room.move_of_atom.end();
+    size_t replaced = earlier != room.move_of_atom.end() ? room.edits[earlier->second]->size() : 0;
+    if (room.edit_bytes - replaced + data.size() > limits.max_edit_log_bytes)
       return "edit refused: the room keeps at most " + size_text(limits.max_edit_log_bytes) +
              " of edits per molecule; load the edited molecule again (its CML) to go on";
-    room.edits.push_back(message.data);
-    room.edit_bytes += data.size();
+    room.edit_bytes = room.edit_bytes - replaced + data.size();
+    if (earlier != room.move_of_atom.end()) {
+      room.edits[earlier->second] = message.data;
+    } else {
+      if (moved) room.move_of_atom.emplace(*moved, room.edits.size());
+      room.edits.push_back(message.data);
+    }
     return {};
   }
   auto it = std::find_if(room.settings.begin(), room.settings.end(),

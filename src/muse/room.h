@@ -6,9 +6,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -34,6 +36,8 @@ struct Room {
   // ones before it (an added atom's index is the count before it).
   std::vector<Frame> edits;
   size_t edit_bytes = 0;
+  // atom -> the index in `edits` of its move: a later move of that atom replaces it there.
+  std::unordered_map<uint32_t, size_t> move_of_atom;
   // key -> the whole text frame that set it, in the order keys first appeared.
   std::vector<std::pair<std::string, Frame>> settings;
 };

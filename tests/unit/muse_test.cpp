@@ -60,6 +60,7 @@ TEST(Room, KeepsEveryEditInOrderUntilTheNextMolecule) {
   const std::string add = R"(edit
 {"op":"add","atom":327,"element":"O","bondTo":0,"x":1,"y":2,"z":3})";
   const std::string move = "edit\n{\"op\":\"move\",\"atom\":327,\"x\":4,\"y\":5,\"z\":6}";
+  const std::string move_other = "edit\n{\"op\":\"move\",\"atom\":5,\"x\":4,\"y\":5,\"z\":6}";
   limits.max_edit_log_bytes = add.size() + move.size() + 10;  // room for these two only
   ASSERT_EQ(accept_frame(room, binary("1crn.pdb\nATOM..."), limits), "");
   ASSERT_EQ(accept_frame(room, text("highlight\n327"), limits), "");
@@ -74,13 +75,47 @@ TEST(Room, KeepsEveryEditInOrderUntilTheNextMolecule) {
   EXPECT_EQ(*s[2].data, move);
   EXPECT_EQ(*s[3].data, "highlight\n327");
   // The log is bounded; past it the room refuses with what to do.
-  std::string refused = accept_frame(room, text(move), limits);
+  std::string refused = accept_frame(room, text(move_other), limits);
   EXPECT_NE(refused.find("bytes of edits per molecule"), std::string::npos) << refused;
   EXPECT_EQ(snapshot(room).size(), 4u);
   // A new molecule starts a new log.
   ASSERT_EQ(accept_frame(room, binary("caffeine.cml\n<cml/>"), limits), "");
   EXPECT_TRUE(room.edits.empty());
   ASSERT_EQ(accept_frame(room, text(move), limits), "");
+  EXPECT_EQ(snapshot(room).size(), 2u);
+}
+
+TEST(Room, AMoveOfAnAtomAlreadyMovedReplacesThatMove) {
+  Room room;
+  RoomLimits limits;
+  auto move = [](int atom, int x) {
+    return "edit\n{\"op\":\"move\",\"atom\":" + std::to_string(atom) +
+           ",\"x\":" + std::to_string(x) + ",\"y\":0,\"z\":0}";
+  };
+  const std::string add = R"(edit
+{"op":"add","atom":327,"element":"O","bondTo":3,"x":1,"y":2,"z":3})";
+  ASSERT_EQ(accept_frame(room, binary("1crn.pdb\nATOM..."), limits), "");
+  for (int x = 0; x < 1000; ++x) ASSERT_EQ(accept_frame(room, text(move(3, x)), limits), "");
+  ASSERT_EQ(accept_frame(room, text(add), limits), "");
+  for (int x = 0; x < 10; ++x) {
+    ASSERT_EQ(accept_frame(room, text(move(327, x)), limits), "");
+    ASSERT_EQ(accept_frame(room, text(move(3, 2000 + x)), limits), "");
+  }
+  ASSERT_EQ(accept_frame(room, text("edit\n{\"atom\":3,\"op\":\"move\"}"), limits), "");
+  // Atom 3's last move where its first stood, the add, the added atom's last move, and the
+  // frame in another form, kept as it came.
+  std::vector<RoomMessage> s = snapshot(room);
+  ASSERT_EQ(s.size(), 5u);
+  EXPECT_EQ(*s[1].data, move(3, 2009));
+  EXPECT_EQ(*s[2].data, add);
+  EXPECT_EQ(*s[3].data, move(327, 9));
+  EXPECT_EQ(*s[4].data, "edit\n{\"atom\":3,\"op\":\"move\"}");
+  size_t bytes = 0;
+  for (const Frame& e : room.edits) bytes += e->size();
+  EXPECT_EQ(room.edit_bytes, bytes);
+  // A new molecule forgets them.
+  ASSERT_EQ(accept_frame(room, binary("1crn.pdb\nATOM..."), limits), "");
+  ASSERT_EQ(accept_frame(room, text(move(3, 1)), limits), "");
   EXPECT_EQ(snapshot(room).size(), 2u);
 }
 
