@@ -9,6 +9,9 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
+#include <sys/mman.h>
+#endif
 
 namespace sx3d::x3d {
 namespace {
@@ -322,6 +325,56 @@ char* put_decimal(char* p, uint64_t n, int decimals) {
   return p;
 }
 
+// "00" .. "99".
+constexpr char kTwoDigits[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+// The digits of n (no sign), two at a time from the right.
+char* put_uint(char* p, uint32_t n) {
+  int len = n < 10           ? 1
+            : n < 100        ? 2
+            : n < 1000       ? 3
+            : n < 10000      ? 4
+            : n < 100000     ? 5
+            : n < 1000000    ? 6
+            : n < 10000000   ? 7
+            : n < 100000000  ? 8
+            : n < 1000000000 ? 9
+                             : 10;
+  char* end = p + len;
+  char* q = end;
+  while (n >= 100) {
+    uint32_t k = (n % 100) * 2;
+    n /= 100;
+    *--q = kTwoDigits[k + 1];
+    *--q = kTwoDigits[k];
+  }
+  if (n >= 10) {
+    *--q = kTwoDigits[n * 2 + 1];
+    *--q = kTwoDigits[n * 2];
+  } else {
+    *--q = static_cast<char>('0' + n);
+  }
+  return end;
+}
+
+// n / 1000 as decimal text without trailing zeros (1500 -> "1.5", 2000 -> "2", 7 -> "0.007").
+char* put_milli(char* p, uint32_t n) {
+  uint32_t whole = n / 1000, frac = n % 1000;
+  p = put_uint(p, whole);
+  if (frac == 0) return p;
+  *p++ = '.';
+  *p++ = static_cast<char>('0' + frac / 100);
+  if (frac % 100 == 0) return p;
+  uint32_t k = (frac % 100) * 2;
+  *p++ = kTwoDigits[k];
+  if (frac % 10 == 0) return p;
+  *p++ = kTwoDigits[k + 1];
+  return p;
+}
+
 // The shortest fixed-point text (no exponent) that reads back to v, for |v| < 1e7 with at
 // most 7 decimals: integer arithmetic after one multiply, no library call, no allocation.
 // Molecule scenes are made of such numbers (coordinates rounded to 0.001, colours), and
@@ -356,18 +409,14 @@ char* put_fixed(char* p, float v) {
   // text that reads back, so the shortest is that one with its trailing zeros dropped.
   int first = 0;
   if (a < 8192.0f) {
-    double r = std::nearbyint(d * 1000.0);
-    double back = r / 1000.0;
-    double half_gap = (back < d && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
-    if (std::fabs(back - d) < half_gap) {
-      auto n = static_cast<uint64_t>(r);
-      int decimals = 3;
-      while (decimals > 0 && n % 10 == 0) {
-        n /= 10;
-        --decimals;
-      }
-      return put_decimal(p, n, decimals);
-    }
+    // In thousandths: t = 1000 d is exact in double (24 + 10 bits), so is r - t, and the
+    // test |r - t| < 1000 half_gap is the test |r / 1000 - d| < half_gap without the
+    // division's rounding (the margin stays). r is t rounded half to even (nearbyint's
+    // rounding) by the 2^52 + 2^51 addition, with no library call.
+    double t = d * 1000.0;
+    double r = (t + 6755399441055744.0) - 6755399441055744.0;
+    double half_gap = (r < t && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
+    if (std::fabs(r - t) < 1000.0 * half_gap) return put_milli(p, static_cast<uint32_t>(r));
     first = 4;
   }
   for (int decimals = first; decimals <= 7; ++decimals) {
@@ -439,6 +488,20 @@ size_t text_size_estimate(const Value& v) {
   }
 }
 
+void advise_huge_pages(const void* p, size_t bytes) {
+#if defined(__linux__) && !defined(__EMSCRIPTEN__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  if (bytes < kHuge) return;
+  auto begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  auto end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  // Advice only: where THP is off, or the range is not a mapping of its own, nothing changes.
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 void append_quoted(std::string& out, std::string_view s) {
   out += '"';
   for (char ch : s) {
@@ -462,10 +525,20 @@ void append_value(std::string& out, const Value& v, Encoding enc) {
       break;
     }
     case ScalarKind::kInt32: {
+      // As floats below: a chunk at a time (a million atoms' serials).
       const auto& d = v.as<int32_t>();
-      for (size_t i = 0; i < d.size(); ++i) {
-        sep(i);
-        append_number(out, d[i]);
+      constexpr size_t kChunk = 512;
+      char buf[kChunk * 12];
+      for (size_t begin = 0; begin < d.size(); begin += kChunk) {
+        size_t end = std::min(d.size(), begin + kChunk);
+        char* p = buf;
+        for (size_t i = begin; i < end; ++i) {
+          if (i) *p++ = ' ';
+          int32_t x = d[i];
+          if (x < 0) *p++ = '-';
+          p = put_uint(p, x < 0 ? 0u - static_cast<uint32_t>(x) : static_cast<uint32_t>(x));
+        }
+        out.append(buf, p);
       }
       break;
     }

@@ -6,6 +6,7 @@
 
 #include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"
+#include "x3d/field_text.h"
 #include "x3d/scene_util.h"
 
 namespace sx3d::x3d {
@@ -15,6 +16,9 @@ using chem::ElementClass;
 
 constexpr float kPi = 3.14159265f;
 constexpr float kHalfTurn = 3.1416f;  // rotation angle of half bonds, as written
+// The instanced profile's: three decimals like every other number there (the writer's fast
+// path, one byte less); pi - 3.142 moves a bond end by 0.0003 A.
+constexpr float kInstancedHalfTurn = 3.142f;
 
 struct ShaderDefaults {
   float ka = 0.2f, kd = 0.7f, ks = 0.5f, phong_n = 32, transparency = 0;
@@ -24,6 +28,15 @@ constexpr ShaderDefaults kShader;
 
 float round3(float v) {
   return std::round(v * 1000.0f) / 1000.0f;
+}
+
+// round3 for the instanced profile's millions of numbers: no libm call (the product is exact
+// in double, halves go away from zero as std::round's do), never -0 (one byte less).
+[[gnu::always_inline]] inline float fast_round3(float v) {
+  double t = static_cast<double>(v) * 1000.0;
+  if (!(std::fabs(t) < 1e15)) return round3(v);
+  auto n = static_cast<int64_t>(t + (t < 0 ? -0.5 : 0.5));
+  return static_cast<float>(n) / 1000.0f;
 }
 
 struct Vec {
@@ -477,108 +490,200 @@ struct Builder {
     }
   }
 
+  // Shader parts shared by every InstancedShape (DEF once, USE after): a scene of many
+  // shapes carries each source once.
+  NodeId shared_part(NodeId& slot, const char* def, bool vertex, std::string_view code) {
+    if (slot != kNoNode) return slot;
+    slot = s.add_node("ShaderPart", def);
+    s.set(slot, "type", make_string(vertex ? "VERTEX" : "FRAGMENT"));
+    s.set(slot, "sourceCode", make_string(shader_data_url(vertex, code)));
+    return slot;
+  }
+  NodeId atom_vertex_part = kNoNode, atom_fragment_part = kNoNode;
+  NodeId bond_vertex_part = kNoNode, bond_fragment_part = kNoNode;
+
+  // Appearance { Material; ComposedShader } of an instanced shape: the atom shader with
+  // baseColor, or (bond) the bond shader with baseColorA for the half at y < 0 and
+  // baseColorB for the other (the Material, for browsers without shaders, has colour a).
+  NodeId instanced_appearance(chem::Rgb a, chem::Rgb b, bool bond) {
+    NodeId app = s.add_node("Appearance");
+    NodeId mat = s.add_node("Material");
+    s.set(mat, "diffuseColor", color_value(a));
+    s.add_child(app, "material", mat);
+    NodeId shader = s.add_node("ComposedShader");
+    s.set(shader, "language", make_string("GLSL"));
+    add_shader_fields(shader, false, a);
+    if (bond) {
+      std::vector<FieldDecl>& decls = s.node(shader).decls;
+      decls[0].name = "baseColorA";
+      FieldDecl second = decls[0];
+      second.name = "baseColorB";
+      second.value = color_value(b);
+      decls.insert(decls.begin() + 1, std::move(second));
+    }
+    const AtomShaderSources& src = atom_shader_sources();
+    s.add_child(shader, "parts",
+                bond ? shared_part(bond_vertex_part, "BondVertex", true, src.bond_vertex)
+                     : shared_part(atom_vertex_part, "AtomVertex", true, src.instanced_vertex));
+    s.add_child(shader, "parts",
+                bond ? shared_part(bond_fragment_part, "BondFragment", false, src.bond_fragment)
+                     : shared_part(atom_fragment_part, "AtomFragment", false, src.fragment));
+    s.add_child(app, "shaders", shader);
+    return app;
+  }
+
   void instanced_shapes(NodeId group) {
+    constexpr size_t kClasses = chem::kElementClassCount;
+    // The per-instance arrays are sized first and written through cursors: a million atoms
+    // grown by push_back (or insert, a memmove call per value) spend more time copying and
+    // faulting in pages than building.
     struct PerClass {
       std::vector<float> translations, scales;
       std::vector<int32_t> serials;
+      float* t = nullptr;
+      float* s = nullptr;
+      int32_t* serial = nullptr;
       float radius = -1;
       bool uniform = true;
-      std::vector<float> bond_translations, bond_rotations, bond_scales;
     };
-    std::array<PerClass, chem::kElementClassCount> per;
-    // Sizes first: a million atoms grown by push_back spend more time copying and faulting in
-    // pages than building.
-    std::array<size_t, chem::kElementClassCount> atoms_of{}, halves_of{};
-    for (const chem::Atom& a : mol.atoms) ++atoms_of[static_cast<size_t>(class_of(a))];
-    if (opt.style != Style::kSpacefill)
-      for (const chem::Bond& b : mol.bonds) {
-        size_t k = opt.style == Style::kSticks ? 1 : static_cast<size_t>(strands(b.order));
-        auto c1 = static_cast<size_t>(class_of(mol.atoms[b.a]));
-        auto c2 = static_cast<size_t>(class_of(mol.atoms[b.b]));
-        halves_of[c1] += k;
-        if (c2 != c1) halves_of[c2] += k;
-      }
-    for (size_t c = 0; c < per.size(); ++c) {
-      per[c].translations.reserve(atoms_of[c] * 3);
-      per[c].scales.reserve(atoms_of[c]);
-      per[c].serials.reserve(atoms_of[c]);
-      per[c].bond_translations.reserve(halves_of[c] * 3);
-      per[c].bond_rotations.reserve(halves_of[c] * 4);
-      per[c].bond_scales.reserve(halves_of[c] * 3);
-    }
-    for (const chem::Atom& a : mol.atoms) {
-      PerClass& pc = per[static_cast<size_t>(class_of(a))];
-      float r = round3(atom_radius(mol, a, opt.style));
+    // Bonds by pair of classes (a <= b): one cylinder per strand, from the atom of class a
+    // (cylinder y = -0.5) to the atom of class b (y = +0.5).
+    struct PerPair {
+      std::vector<float> translations, rotations, scales;
+      float* t = nullptr;
+      float* r = nullptr;
+      float* s = nullptr;
+    };
+    std::array<PerClass, kClasses> per;
+    std::array<std::array<PerPair, kClasses>, kClasses> pairs;
+    std::vector<uint8_t> cls(mol.atoms.size());
+    std::vector<float> radius(mol.atoms.size());
+    std::array<size_t, kClasses> atoms_of{};
+    for (size_t i = 0; i < mol.atoms.size(); ++i) {
+      const chem::Atom& a = mol.atoms[i];
+      auto c = static_cast<uint8_t>(class_of(a));
+      cls[i] = c;
+      ++atoms_of[c];
+      PerClass& pc = per[c];
+      float r = fast_round3(atom_radius(mol, a, opt.style));
+      radius[i] = r;
       if (pc.radius < 0) pc.radius = r;
       if (r != pc.radius) pc.uniform = false;
-      push3(pc.translations, position(a));
-      pc.scales.push_back(r);
-      pc.serials.push_back(a.serial);
+    }
+    std::array<std::array<size_t, kClasses>, kClasses> bonds_of{};
+    bool sticks = opt.style == Style::kSticks;
+    if (opt.style != Style::kSpacefill)
+      for (const chem::Bond& b : mol.bonds) {
+        auto [lo, hi] = std::minmax(cls[b.a], cls[b.b]);
+        bonds_of[lo][hi] += sticks ? 1 : static_cast<size_t>(strands(b.order));
+      }
+    auto size = [](auto& v, size_t n) {
+      v.reserve(n);
+      advise_huge_pages(v.data(), n * sizeof(v[0]));
+      v.resize(n);
+      return v.data();
+    };
+    for (size_t c = 0; c < kClasses; ++c) {
+      PerClass& pc = per[c];
+      pc.t = size(pc.translations, atoms_of[c] * 3);
+      pc.serial = size(pc.serials, atoms_of[c]);
+      if (!pc.uniform) pc.s = size(pc.scales, atoms_of[c] * 3);
+      for (size_t d = c; d < kClasses; ++d) {
+        PerPair& pp = pairs[c][d];
+        pp.t = size(pp.translations, bonds_of[c][d] * 3);
+        pp.r = size(pp.rotations, bonds_of[c][d] * 4);
+        pp.s = size(pp.scales, bonds_of[c][d] * 3);
+      }
+    }
+    for (size_t i = 0; i < mol.atoms.size(); ++i) {
+      const chem::Atom& a = mol.atoms[i];
+      PerClass& pc = per[cls[i]];
+      pc.t[0] = fast_round3(a.x);
+      pc.t[1] = fast_round3(a.y);
+      pc.t[2] = fast_round3(a.z);
+      pc.t += 3;
+      *pc.serial++ = a.serial;
+      if (pc.s) {
+        pc.s[0] = pc.s[1] = pc.s[2] = radius[i];
+        pc.s += 3;
+      }
     }
     if (opt.style != Style::kSpacefill) {
+      const float spacing = bond_radius * 1.5f;
       for (const chem::Bond& b : mol.bonds) {
-        const chem::Atom& a1 = mol.atoms[b.a];
-        const chem::Atom& a2 = mol.atoms[b.b];
-        Vec p1 = position(a1), p2 = position(a2);
+        uint32_t ia = b.a, ib = b.b;
+        if (cls[ia] > cls[ib]) std::swap(ia, ib);
+        Vec p1 = position(mol.atoms[ia]), p2 = position(mol.atoms[ib]);
         Vec d = p2 - p1;
         float len = length(d);
         if (len < 1e-4f) continue;
-        int k = opt.style == Style::kSticks ? 1 : strands(b.order);
-        Vec perp = k > 1 ? perpendicular(d * (1.0f / len)) : Vec{0, 0, 0};
-        float spacing = bond_radius * 1.5f;
+        Vec dir = d * (1.0f / len);
+        Vec axis = half_turn_axis(dir);
+        PerPair& pp = pairs[cls[ia]][cls[ib]];
+        int k = sticks ? 1 : strands(b.order);
         float thin = k > 1 ? 0.6f : 1.0f;
+        float l3 = fast_round3(len);
+        float ax = fast_round3(axis.x), ay = fast_round3(axis.y), az = fast_round3(axis.z);
         Vec mid = (p1 + p2) * 0.5f;
-        ElementClass c1 = class_of(a1), c2 = class_of(a2);
+        Vec perp = k > 1 ? perpendicular(dir) : Vec{0, 0, 0};
         for (int j = 0; j < k; ++j) {
-          Vec o = perp * ((static_cast<float>(j) - static_cast<float>(k - 1) * 0.5f) * spacing);
-          auto emit = [&](ElementClass c, Vec from, Vec to) {
-            PerClass& pc = per[static_cast<size_t>(c)];
-            Half h = make_half(from + o, to + o);
-            push3(pc.bond_translations, h.center);
-            pc.bond_rotations.insert(pc.bond_rotations.end(), {round3(h.axis.x), round3(h.axis.y),
-                                                               round3(h.axis.z), kHalfTurn});
-            pc.bond_scales.insert(pc.bond_scales.end(), {thin, round3(h.length), thin});
-          };
-          if (c1 == c2) {
-            emit(c1, p1, p2);  // one cylinder when both halves have the same colour
-          } else {
-            emit(c1, p1, mid);
-            emit(c2, p2, mid);
-          }
+          Vec c = k > 1 ? mid + perp * ((static_cast<float>(j) - static_cast<float>(k - 1) * 0.5f) *
+                                        spacing)
+                        : mid;
+          pp.t[0] = fast_round3(c.x);
+          pp.t[1] = fast_round3(c.y);
+          pp.t[2] = fast_round3(c.z);
+          pp.t += 3;
+          pp.r[0] = ax;
+          pp.r[1] = ay;
+          pp.r[2] = az;
+          pp.r[3] = kInstancedHalfTurn;
+          pp.r += 4;
+          pp.s[0] = thin;
+          pp.s[1] = l3;
+          pp.s[2] = thin;
+          pp.s += 3;
         }
       }
+      // Bonds of (almost) zero length were left out: cut the arrays to what was written.
+      for (size_t c = 0; c < kClasses; ++c)
+        for (size_t e = c; e < kClasses; ++e) {
+          PerPair& pp = pairs[c][e];
+          pp.translations.resize(static_cast<size_t>(pp.t - pp.translations.data()));
+          pp.rotations.resize(static_cast<size_t>(pp.r - pp.rotations.data()));
+          pp.scales.resize(static_cast<size_t>(pp.s - pp.scales.data()));
+        }
     }
-    for (int c = 0; c < chem::kElementClassCount; ++c) {
-      PerClass& pc = per[static_cast<size_t>(c)];
+    for (size_t c = 0; c < kClasses; ++c) {
+      PerClass& pc = per[c];
+      if (pc.translations.empty()) continue;
       const chem::ElementClassInfo& info = chem::element_class_info(static_cast<ElementClass>(c));
-      if (!pc.translations.empty()) {
-        NodeId shape = s.add_node("InstancedShape", std::string(info.name) + "Atoms");
-        NodeId meta = s.add_node("MetadataInteger");
-        s.set(meta, "name", make_string("serial"));
-        s.set(meta, "value", make_ints(std::move(pc.serials)));
-        s.add_child(shape, "metadata", meta);
-        s.set(shape, "translations", make_floats(FieldType::MFVec3f, std::move(pc.translations)));
-        if (!pc.uniform) {
-          std::vector<float> scales;
-          scales.reserve(pc.scales.size() * 3);
-          for (float r : pc.scales) scales.insert(scales.end(), {r, r, r});
-          s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(scales)));
-        }
-        s.add_child(shape, "appearance",
-                    shader_appearance(false, info.colour, atom_instanced_vertex_shader()));
-        NodeId sphere = s.add_node("Sphere");
-        s.set(sphere, "radius", make_float(pc.uniform ? pc.radius : 1.0f));
-        s.add_child(shape, "geometry", sphere);
-        s.add_child(group, "children", shape);
-      }
-      if (!pc.bond_translations.empty()) {
-        NodeId shape = s.add_node("InstancedShape", std::string(info.name) + "Bonds");
-        s.set(shape, "translations",
-              make_floats(FieldType::MFVec3f, std::move(pc.bond_translations)));
-        s.set(shape, "rotations", make_floats(FieldType::MFRotation, std::move(pc.bond_rotations)));
-        s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(pc.bond_scales)));
-        s.add_child(shape, "appearance",
-                    shader_appearance(false, info.colour, atom_instanced_vertex_shader()));
+      NodeId shape = s.add_node("InstancedShape", std::string(info.name) + "Atoms");
+      NodeId meta = s.add_node("MetadataInteger");
+      s.set(meta, "name", make_string("serial"));
+      s.set(meta, "value", make_ints(std::move(pc.serials)));
+      s.add_child(shape, "metadata", meta);
+      s.set(shape, "translations", make_floats(FieldType::MFVec3f, std::move(pc.translations)));
+      if (!pc.uniform)
+        s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(pc.scales)));
+      s.add_child(shape, "appearance", instanced_appearance(info.colour, info.colour, false));
+      NodeId sphere = s.add_node("Sphere");
+      s.set(sphere, "radius", make_float(pc.uniform ? pc.radius : 1.0f));
+      s.add_child(shape, "geometry", sphere);
+      s.add_child(group, "children", shape);
+    }
+    for (size_t a = 0; a < kClasses; ++a)
+      for (size_t b = a; b < kClasses; ++b) {
+        PerPair& pp = pairs[a][b];
+        if (pp.translations.empty()) continue;
+        const chem::ElementClassInfo& ia = chem::element_class_info(static_cast<ElementClass>(a));
+        const chem::ElementClassInfo& ib = chem::element_class_info(static_cast<ElementClass>(b));
+        NodeId shape =
+            s.add_node("InstancedShape", std::string(ia.name) + std::string(ib.name) + "Bonds");
+        s.set(shape, "translations", make_floats(FieldType::MFVec3f, std::move(pp.translations)));
+        s.set(shape, "rotations", make_floats(FieldType::MFRotation, std::move(pp.rotations)));
+        s.set(shape, "scales", make_floats(FieldType::MFVec3f, std::move(pp.scales)));
+        s.add_child(shape, "appearance", instanced_appearance(ia.colour, ib.colour, true));
         NodeId cyl = s.add_node("Cylinder");
         s.set(cyl, "bottom", make_bool(false));
         s.set(cyl, "height", make_float(1));
@@ -587,7 +692,6 @@ struct Builder {
         s.add_child(shape, "geometry", cyl);
         s.add_child(group, "children", shape);
       }
-    }
   }
 
   Scene build() {
@@ -687,6 +791,8 @@ const AtomShaderSources& atom_shader_sources() {
       s.fragment = embedded::kAtomFragment;
     }
     s.instanced_vertex = embedded::kAtomVertexInstanced;
+    s.bond_vertex = embedded::kBondVertexInstanced;
+    s.bond_fragment = embedded::kBondFragmentInstanced;
     return s;
   }();
   return sources;

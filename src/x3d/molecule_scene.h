@@ -10,9 +10,11 @@
 // their atoms' class colours (two or three parallel pairs for double and triple bonds).
 //
 // Instanced profile (large molecules, or on request): one InstancedShape per element class
-// for the atoms and one per class for the half bonds (X_ITE's X3D 4.1 proposal: translations,
-// rotations, scales), with a MetadataInteger "serial" per atom shape in instance order, and
-// the atom shader with an instanced vertex stage.
+// for the atoms (X_ITE's X3D 4.1 proposal: translations, scales), with a MetadataInteger
+// "serial" in instance order and the atom shader with an instanced vertex stage; and one
+// InstancedShape per pair of element classes for the bonds (translations, rotations,
+// scales): one cylinder per bond (per strand for double and triple bonds), whose shader
+// colours the half towards the first class's atom baseColorA, the other half baseColorB.
 // InstancedShape is not in the X3D 4.0 schema: see src/x3d/README.md.
 #pragma once
 
@@ -53,9 +55,12 @@ Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& opti
 // (shaders/atom/atom_vert.cg, atom_frag.cg, the dissertation's language) converted by the
 // SLC. Should the SLC reject it, the hand-written GLSL ES pair (atom.vert, atom.frag) is
 // used and slc_error says why. The instanced vertex stage (src/x3d/atom_instanced.vert)
-// applies X_ITE's per-instance x3d_InstanceMatrix and feeds the same fragment stage.
+// applies X_ITE's per-instance x3d_InstanceMatrix and feeds the same fragment stage. The
+// instanced bond pair (src/x3d/bond_instanced.vert, .frag, GLSL ES 3.00) is that vertex stage
+// plus the cylinder's own y, and the same lighting with the base colour chosen by its sign.
 struct AtomShaderSources {
   std::string vertex, fragment, instanced_vertex;
+  std::string bond_vertex, bond_fragment;  // instanced bonds: baseColorA / baseColorB
   bool from_slc = false;
   std::string slc_error;
 };

@@ -35,6 +35,7 @@ class ClassicWriter {
     for (const Node& n : s_.nodes)
       for (const Field& f : n.fields) estimate += text_size_estimate(f.value);
     out_.reserve(estimate);
+    advise_huge_pages(out_.data(), out_.capacity());
     if (vrml97_) {
       out_ += "#VRML V2.0 utf8\n";
       for (const Meta& m : s_.meta) {

@@ -46,6 +46,7 @@ class XmlWriter {
     for (const Node& n : s_.nodes)
       for (const Field& f : n.fields) estimate += text_size_estimate(f.value);
     out_.reserve(estimate);
+    advise_huge_pages(out_.data(), out_.capacity());
     out_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     const std::string& v = s_.version;
     bool known = v == "3.0" || v == "3.1" || v == "3.2" || v == "3.3" || v == "4.0";

@@ -21,6 +21,10 @@
 //     (the rest lie behind others); at least MIN_AGREE of the centres show a class colour in
 //     each renderer and the same colour in both (a centre may fall on the edge between two
 //     atoms);
+//   - instanced ball-and-stick caffeine, pure ambient: a point on each half of the single bonds,
+//     near the middle and clear of atoms and other bonds, shows its own atom's class colour (the
+//     bond shader's two colours) for at least MIN_BOND_HALVES of them in each renderer (1CRN's
+//     bonds are 3 px wide at its view: too thin to sample);
 //   - with the file's own shading, the covered pixels (differing from the renderer's own
 //     background by more than FOREGROUND levels) overlap: at least MIN_OVERLAP of the covered
 //     pixels of each picture are covered in the other within one pixel (edges differ by sphere
@@ -49,11 +53,13 @@ const MIN_OVERLAP = 0.97;
 const CLOSE = 48;
 const MAX_SHIFT = 1;
 const MIN_CLOSE = 0.98;
+const MIN_BOND_HALVES = 0.9;
 
 const data = path.join(sharedDir, 'data');
 const CASES = [
   { input: 'cml/caffeine.cml', profile: 'classic', style: 'ball-and-stick' },
-  { input: 'cml/caffeine.cml', profile: 'instanced', style: 'ball-and-stick' },
+  // bondHalves: the bond cylinders are wide enough here (about 15 px) to look at both halves.
+  { input: 'cml/caffeine.cml', profile: 'instanced', style: 'ball-and-stick', bondHalves: true },
   { input: 'cml/ferrocene.cml', profile: 'classic', style: 'ball-and-stick' },
   { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'ball-and-stick' },
   // Spacefill buries about half of a protein's atoms behind their neighbours.
@@ -97,16 +103,65 @@ after(async () => {
   if (scratch) rmSync(scratch, { recursive: true, force: true });
 });
 
-// The atoms of the input with their X3D class, from our CML of it (independent of the X3D).
-function atomsOf(input) {
+// The atoms of the input with their X3D class, and its bonds (pairs of atom indices), from our
+// CML of it (independent of the X3D).
+function moleculeOf(input) {
   const cml = path.join(scratch, path.basename(input) + '.cml');
   execFileSync(cli, ['convert', path.join(data, input), '-o', cml]);
   const classOf = { C: 'Carbon', N: 'Nitrogen', O: 'Oxygen', H: 'Hydrogen', P: 'Phosphorus', S: 'Sulphur' };
-  return [...readFileSync(cml, 'utf8').matchAll(/<atom\b[^>]*>/g)].map(([tag]) => {
+  const text = readFileSync(cml, 'utf8');
+  const index = {};
+  const atoms = [...text.matchAll(/<atom\b[^>]*>/g)].map(([tag], i) => {
     const attr = (name) => tag.match(new RegExp(`\\b${name}="([^"]*)"`))?.[1];
+    index[attr('id')] = i;
     return { element: attr('elementType'), cls: classOf[attr('elementType')] ?? 'Other',
              position: ['x3', 'y3', 'z3'].map((a) => Number(attr(a))) };
   });
+  const bonds = [...text.matchAll(/<bond\b[^>]*atomRefs2="([^"]*)"[^>]*>/g)].map(([tag, refs]) => {
+    const [a, b] = refs.trim().split(/\s+/).map((id) => index[id]);
+    return { a, b, single: !/order="(2|3|A|D|T)"/.test(tag) };
+  });
+  return { atoms, bonds };
+}
+const atomsOf = (input) => moleculeOf(input).atoms;
+
+// The bond colours in the pure-ambient pictures (instanced profile: one cylinder per bond, whose
+// shader colours each half in its atom's class colour, baseColorA / baseColorB). Samples a
+// point on each half of single bonds near the middle, only where no atom's disc and no other
+// bond reaching nearer the eye lies over it; returns [checked, alike in X_ITE, alike in ours, first odd one].
+function bondHalves({ atoms, bonds }, colours, radii, project, flat, pxPerUnit) {
+  const proj = atoms.map((a) => project(a.position));
+  const segDistance = (p, q, r) => {
+    const dx = r.x - q.x, dy = r.y - q.y, l2 = dx * dx + dy * dy;
+    const t = l2 ? Math.max(0, Math.min(1, ((p.x - q.x) * dx + (p.y - q.y) * dy) / l2)) : 0;
+    return Math.hypot(p.x - q.x - t * dx, p.y - q.y - t * dy);
+  };
+  let checked = 0, x = 0, o = 0, odd = '';
+  for (const [k, bond] of bonds.entries()) {
+    const A = atoms[bond.a], B = atoms[bond.b];
+    if (!bond.single || !(A.cls in radii) || !(B.cls in radii)) continue;
+    const d = B.position.map((v, i) => v - A.position[i]);
+    const len = Math.hypot(...d);
+    for (const [atom, t] of [[A, 0.5 - 0.1 / len], [B, 0.5 + 0.1 / len]]) {
+      const p = project(A.position.map((v, i) => v + t * d[i]));
+      const scale = pxPerUnit / p.depth;
+      // Clear: no atom disc and no other bond over it, of those that reach nearer the eye.
+      const clear = atoms.every((c, i) => proj[i].depth - (radii[c.cls] ?? 2) > p.depth + 0.2 ||
+          Math.hypot(p.x - proj[i].x, p.y - proj[i].y) > (radii[c.cls] ?? 2) * pxPerUnit / proj[i].depth + 3) &&
+        bonds.every((other, j) => j === k ||
+          Math.min(proj[other.a].depth, proj[other.b].depth) - 0.2 > p.depth + 0.2 ||
+          segDistance(p, proj[other.a], proj[other.b]) > 0.12 * scale + 3);
+      if (!clear || p.x < 2 || p.y < 2 || p.x > flat.ours.width - 2 || p.y > flat.ours.height - 2) continue;
+      checked++;
+      const want = colours[atom.cls];
+      const cx = at(flat.xite, p.x, p.y), co = at(flat.ours, p.x, p.y);
+      if (colourDistance(cx, want) <= COLOUR_TOLERANCE) x++;
+      if (colourDistance(co, want) <= COLOUR_TOLERANCE) o++;
+      else odd ||= `${A.element}-${B.element} ${atom.element} half: ours ${co}, want ${want}`;
+      if (colourDistance(cx, want) > COLOUR_TOLERANCE) odd ||= `${A.element}-${B.element} ${atom.element} half: X_ITE ${cx}, want ${want}`;
+    }
+  }
+  return [checked, x, o, odd];
 }
 
 // The class colours of a scene: the baseColor of each atom class's shader (a ProtoDeclare's
@@ -179,7 +234,8 @@ for (const c of CASES) {
     const ambient = path.join(site, `${base}.ambient.x3d`);
     writeFileSync(ambient, pureAmbient(text));
     const colours = classColours(text);
-    const atoms = atomsOf(c.input);
+    const molecule = moleculeOf(c.input);
+    const atoms = molecule.atoms;
     assert.ok(atoms.length > 5 && Object.keys(colours).length >= 2, `${Object.keys(colours)}`);
 
     const box = await ours.locator('#view').boundingBox();
@@ -216,6 +272,17 @@ for (const c of CASES) {
     assert.ok(classO >= MIN_AGREE * n, `ours: ${classO} of ${n} atom centres in a class colour; ${odd.o}`);
     assert.ok(agree >= MIN_AGREE * n, `${agree} of ${n} alike; ${odd.pair}`);
     assert.ok(own >= (c.minOwnColour ?? MIN_OWN_COLOUR) * centres.length, `${own} of ${centres.length} atoms in their own colour`);
+    if (c.bondHalves) {
+      // Each half of a bond cylinder in its atom's colour, in both renderers.
+      const radii = {};
+      for (const [, cls, r] of text.matchAll(/<InstancedShape DEF='(\w+)Atoms'(?![^>]*scales=)[\s\S]*?<Sphere radius='([^']+)'/g))
+        radii[cls] = Number(r);
+      const [checked, x, o, odd] = bondHalves(molecule, colours, radii, project, flat, height / 2 / Math.tan(fov / 2));
+      t.diagnostic(`${base}: ${checked} bond halves clear of atoms: ${x} X_ITE, ${o} ours in their atom's colour`);
+      assert.ok(checked >= 8, `only ${checked} bond halves to look at`);
+      assert.ok(x >= MIN_BOND_HALVES * checked && o >= MIN_BOND_HALVES * checked,
+                `bond halves in their atom's colour: X_ITE ${x}, ours ${o} of ${checked}; ${odd}`);
+    }
 
     // The file's own shading: same coverage, similar colours.
     const shaded = await drawBoth(x3d, width, height);

@@ -3,6 +3,7 @@
 // the inputs, not from our reader), and the embedded shader is what glslang accepts.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "base/error.h"
@@ -149,13 +150,104 @@ TEST(MoleculeScene, InstancedProfileIsAFewNodesAndValidatesApartFromInstancedSha
         translations += n.find("translations")->value.count();
     EXPECT_EQ(translations, mol.atoms.size());
     std::string text = write_x3d_xml(inst);
-    if (style == Style::kSpacefill) {
-      EXPECT_LE(static_cast<double>(text.size()) / static_cast<double>(mol.atoms.size()), 40.0);
-    }
+    // Bytes per atom (4HHB: 27.6 spacefill; ball-and-stick 99.2: one cylinder per bond, 10
+    // numbers; bench_x3d's 1AON copies took 144 with two half cylinders per bond of two classes).
+    double per_atom = static_cast<double>(text.size()) / static_cast<double>(mol.atoms.size());
+    EXPECT_LE(per_atom, style == Style::kSpacefill ? 40.0 : 105.0);
     EXPECT_NE(testing::validate_x3d(text, "inst.x3d"), "");  // 4.0 does not know InstancedShape
     EXPECT_EQ(testing::validate_x3d(write_x3d_xml(without_instancing(inst)), "inst_rest.x3d"), "");
     // and it reads back the same
     EXPECT_FALSE(compare_scenes(inst, read_x3d_xml(text)));
+  }
+}
+
+// The instanced bonds: one InstancedShape per pair of element classes (A before B in class
+// order), one cylinder per bond strand (counts from xmllint over the CML), the shader's
+// baseColorA / baseColorB the two classes' colours, and each single bond's cylinder, as read
+// back from the text, running from an atom of class A (its y = -0.5 end) to an atom of class
+// B (y = +0.5) within 0.003 A: the written digits (3 decimals, axes included) cost less than
+// that, a hundredth of a pixel at the default view of a protein.
+TEST(MoleculeScene, InstancedBondsAreOneCylinderPerStrandByClassPair) {
+  for (const char* name :
+       {"data/cml/caffeine.cml", "data/pdb/1CRN.pdb", "data/cml/ferrocene.cml"}) {
+    std::string path = shared(name);
+    SCOPED_TRACE(path);
+    bool cml = std::string(name).find(".cml") != std::string::npos;
+    chem::Molecule mol = cml ? load(path) : chem::load_molecule(read_input(path), "1crn.pdb");
+    MoleculeSceneOptions o;
+    o.profile = Profile::kInstanced;
+    Scene s = read_x3d_xml(write_x3d_xml(molecule_scene(mol, o)));
+    if (cml) {
+      std::string bonds = "//*[local-name()='bond']";
+      size_t single =
+          xpath_count(path, bonds + "[normalize-space(@order)='1' or @order='S' or not(@order)]");
+      size_t dbl =
+          xpath_count(path, bonds + "[normalize-space(@order)='2' or @order='D' or @order='A']");
+      size_t triple = xpath_count(path, bonds + "[normalize-space(@order)='3' or @order='T']");
+      size_t cylinders = 0;
+      for (const Node& n : s.nodes)
+        if (n.type == "InstancedShape" && n.def.find("Bonds") != std::string::npos)
+          cylinders += n.find("translations")->value.count();
+      EXPECT_EQ(cylinders, single + 2 * dbl + 3 * triple);
+    }
+    auto colour_of = [](int c) {
+      chem::Rgb k = chem::element_class_info(static_cast<chem::ElementClass>(c)).colour;
+      return std::vector<float>{k.r, k.g, k.b};
+    };
+    std::map<std::string, std::pair<int, int>> pair_of_def;
+    for (int a = 0; a < chem::kElementClassCount; ++a)
+      for (int b = a; b < chem::kElementClassCount; ++b)
+        pair_of_def[std::string(chem::element_class_info(static_cast<chem::ElementClass>(a)).name) +
+                    chem::element_class_info(static_cast<chem::ElementClass>(b)).name + "Bonds"] = {
+            a, b};
+    size_t shapes = 0, checked = 0;
+    double worst = 0;
+    for (const Node& n : s.nodes) {
+      if (n.type != "InstancedShape" || n.def.find("Bonds") == std::string::npos) continue;
+      ++shapes;
+      ASSERT_TRUE(pair_of_def.count(n.def)) << n.def;
+      auto [ca, cb] = pair_of_def[n.def];
+      // Appearance -> ComposedShader fields.
+      const Node& app = s.node(n.find("appearance")->value.nodes()[0]);
+      const Node& shader = s.node(app.find("shaders")->value.nodes()[0]);
+      std::map<std::string, std::vector<float>> fields;
+      for (const FieldDecl& d : shader.decls)
+        if (d.type == FieldType::SFColor) fields[d.name] = d.value.as<float>();
+      EXPECT_EQ(fields["baseColorA"], colour_of(ca)) << n.def;
+      EXPECT_EQ(fields["baseColorB"], colour_of(cb)) << n.def;
+      const auto& t = n.find("translations")->value.as<float>();
+      const auto& r = n.find("rotations")->value.as<float>();
+      const auto& sc = n.find("scales")->value.as<float>();
+      size_t count = t.size() / 3;
+      ASSERT_EQ(r.size(), 4 * count);
+      ASSERT_EQ(sc.size(), 3 * count);
+      for (size_t i = 0; i < count; ++i) {
+        if (sc[3 * i] != 1.0f) continue;  // a strand of a double or triple bond: offset
+        // Rodrigues: the image of (0, h, 0) under the rotation (axis, angle).
+        double x = r[4 * i], y = r[4 * i + 1], z = r[4 * i + 2], angle = r[4 * i + 3];
+        double norm = std::sqrt(x * x + y * y + z * z);
+        x /= norm, y /= norm, z /= norm;
+        double c = std::cos(angle), si = std::sin(angle), h = 0.5 * sc[3 * i + 1];
+        double ex = h * ((1 - c) * x * y - si * z), ey = h * (c + (1 - c) * y * y),
+               ez = h * ((1 - c) * z * y + si * x);
+        for (int side = 0; side < 2; ++side) {
+          double sign = side == 0 ? -1 : 1;
+          double px = t[3 * i] + sign * ex, py = t[3 * i + 1] + sign * ey,
+                 pz = t[3 * i + 2] + sign * ez;
+          double best = 1e9;
+          for (const chem::Atom& a : mol.atoms) {
+            if (static_cast<int>(chem::element_class(a.element)) != (side == 0 ? ca : cb)) continue;
+            best = std::min(best, std::sqrt((a.x - px) * (a.x - px) + (a.y - py) * (a.y - py) +
+                                            (a.z - pz) * (a.z - pz)));
+          }
+          worst = std::max(worst, best);
+          ++checked;
+        }
+      }
+    }
+    EXPECT_GE(shapes, 2u);
+    EXPECT_GT(checked, 20u);
+    EXPECT_LT(worst, 0.003) << "the farthest cylinder end from its atom";
   }
 }
 
@@ -184,18 +276,32 @@ TEST(MoleculeScene, ShaderIsTheLibrarysThroughTheSlcAndGlslangAcceptsIt) {
     EXPECT_EQ(run("glslangValidator -l " + vert_file + " " + frag_file, &out), 0) << out;
   }
   EXPECT_NE(src.instanced_vertex.find("in mat4 x3d_InstanceMatrix;"), std::string::npos);
+  {  // the instanced bond pair
+    std::string vert_file = testing::temp_path("bond.vert");
+    std::string bond_frag_file = testing::temp_path("bond.frag");
+    write_output(vert_file, src.bond_vertex);
+    write_output(bond_frag_file, src.bond_fragment);
+    EXPECT_EQ(run("glslangValidator -l " + vert_file + " " + bond_frag_file, &out), 0) << out;
+    EXPECT_NE(src.bond_vertex.find("in mat4 x3d_InstanceMatrix;"), std::string::npos);
+  }
 
   for (Profile profile : {Profile::kClassic, Profile::kInstanced}) {
     MoleculeSceneOptions o;
     o.profile = profile;
     Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), o);
-    int parts = 0;
+    int parts = 0, shaders = 0;
     for (const Node& n : s.nodes) {
+      bool bond = n.def.find("Bonds") != std::string::npos || n.def.rfind("Bond", 0) == 0;
       if (n.type == "ComposedShader") {
+        ++shaders;
         std::vector<std::string> names;
         for (const FieldDecl& d : n.decls) names.push_back(d.name);
-        EXPECT_EQ(names, (std::vector<std::string>{"baseColor", "Ka", "Kd", "Ks", "phongN",
-                                                   "transparency", "lightPosition"}));
+        const std::vector<std::string> atom = {"baseColor", "Ka",           "Kd",           "Ks",
+                                               "phongN",    "transparency", "lightPosition"};
+        const std::vector<std::string> two = {"baseColorA",   "baseColorB",   "Ka",
+                                              "Kd",           "Ks",           "phongN",
+                                              "transparency", "lightPosition"};
+        EXPECT_TRUE(names == atom || (profile == Profile::kInstanced && names == two));
       }
       if (n.type != "ShaderPart") continue;
       ++parts;
@@ -204,17 +310,25 @@ TEST(MoleculeScene, ShaderIsTheLibrarysThroughTheSlcAndGlslangAcceptsIt) {
       const std::string prefix = vertex ? "data:x-shader/x-vertex," : "data:x-shader/x-fragment,";
       ASSERT_EQ(url.substr(0, prefix.size()), prefix);  // X_ITE reads inline shaders only so
       std::string code = url.substr(prefix.size());
-      const std::string& want = !vertex                        ? src.fragment
-                                : profile == Profile::kClassic ? src.vertex
-                                                               : src.instanced_vertex;
-      EXPECT_EQ(code, want);
+      const std::string& want = profile == Profile::kClassic ? (vertex ? src.vertex : src.fragment)
+                                : bond   ? (vertex ? src.bond_vertex : src.bond_fragment)
+                                : vertex ? src.instanced_vertex
+                                         : src.fragment;
+      EXPECT_EQ(code, want) << n.def;
       std::string file = testing::temp_path(vertex ? "part.vert" : "part.frag");
       write_output(file, code);
       EXPECT_EQ(run("glslangValidator " + file, &out), 0) << out;
     }
-    // Classic: Carbon, Hydrogen, Nitrogen, Oxygen and Bond prototypes. Instanced: the same
-    // four classes' atoms and bonds (caffeine has C-C, C-H, N-C... bonds in all four).
-    EXPECT_EQ(parts, profile == Profile::kClassic ? 10 : 16);
+    if (profile == Profile::kClassic) {
+      // Carbon, Hydrogen, Nitrogen, Oxygen and Bond prototypes, each with its own parts.
+      EXPECT_EQ(parts, 10);
+    } else {
+      // Four parts (atom and bond, vertex and fragment) shared by DEF/USE; the shaders of
+      // four atom classes and of the bond pairs C-C, C-N, C-O, C-H (caffeine has no N-N,
+      // N-O, N-H... bonds: the methyls' H are on C).
+      EXPECT_EQ(parts, 4);
+      EXPECT_EQ(shaders, 4 + 4);
+    }
   }
 }
 
