@@ -360,19 +360,41 @@ char* put_uint(char* p, uint32_t n) {
   return end;
 }
 
-// n / 1000 as decimal text without trailing zeros (1500 -> "1.5", 2000 -> "2", 7 -> "0.007").
+// ".ddd" of each fraction 0..999 in thousandths, and how much of it to keep (no trailing
+// zeros; nothing for 0).
+struct FracTable {
+  char text[1000][4];
+  uint8_t length[1000];
+};
+constexpr FracTable make_frac_table() {
+  FracTable t{};
+  for (int f = 0; f < 1000; ++f) {
+    t.text[f][0] = '.';
+    t.text[f][1] = static_cast<char>('0' + f / 100);
+    t.text[f][2] = static_cast<char>('0' + f / 10 % 10);
+    t.text[f][3] = static_cast<char>('0' + f % 10);
+    t.length[f] = static_cast<uint8_t>(f == 0 ? 0 : f % 100 == 0 ? 2 : f % 10 == 0 ? 3 : 4);
+  }
+  return t;
+}
+constexpr FracTable kFrac = make_frac_table();
+
+// n / 1000 as decimal text without trailing zeros (1500 -> "1.5", 2000 -> "2", 7 -> "0.007"),
+// for n < 10^7: fixed-size copies and table lengths, no branch on the digits (they are
+// random, and mispredicted branches cost more than the copies). Writes up to 8 bytes.
 char* put_milli(char* p, uint32_t n) {
   uint32_t whole = n / 1000, frac = n % 1000;
-  p = put_uint(p, whole);
-  if (frac == 0) return p;
-  *p++ = '.';
-  *p++ = static_cast<char>('0' + frac / 100);
-  if (frac % 100 == 0) return p;
-  uint32_t k = (frac % 100) * 2;
-  *p++ = kTwoDigits[k];
-  if (frac % 10 == 0) return p;
-  *p++ = kTwoDigits[k + 1];
-  return p;
+  if (whole >= 10000) {
+    p = put_uint(p, whole);
+  } else {
+    char w[8] = {kTwoDigits[2 * (whole / 100)], kTwoDigits[2 * (whole / 100) + 1],
+                 kTwoDigits[2 * (whole % 100)], kTwoDigits[2 * (whole % 100) + 1]};
+    int len = 1 + (whole >= 10) + (whole >= 100) + (whole >= 1000);
+    std::memcpy(p, w + 4 - len, 4);
+    p += len;
+  }
+  std::memcpy(p, kFrac.text[frac], 4);
+  return p + kFrac.length[frac];
 }
 
 // The shortest fixed-point text (no exponent) that reads back to v, for |v| < 1e7 with at
@@ -415,7 +437,7 @@ char* put_fixed(char* p, float v) {
     // rounding) by the 2^52 + 2^51 addition, with no library call.
     double t = d * 1000.0;
     double r = (t + 6755399441055744.0) - 6755399441055744.0;
-    double half_gap = (r < t && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
+    double half_gap = ((bits & 0x7fffff) == 0 && r < t ? 0.25 : 0.5) * ulp * (1 - 1e-9);
     if (std::fabs(r - t) < 1000.0 * half_gap) return put_milli(p, static_cast<uint32_t>(r));
     first = 4;
   }
@@ -425,7 +447,7 @@ char* put_fixed(char* p, float v) {
     double back = r / kPow10[decimals];
     // Half the gap to the neighbour on that side (below a power of two the gap halves),
     // less a hair for the rounding of the two double operations above.
-    double half_gap = (back < d && (bits & 0x7fffff) == 0 ? 0.25 : 0.5) * ulp * (1 - 1e-9);
+    double half_gap = ((bits & 0x7fffff) == 0 && back < d ? 0.25 : 0.5) * ulp * (1 - 1e-9);
     if (std::fabs(back - d) >= half_gap) continue;
     return put_decimal(p, static_cast<uint64_t>(r), decimals);
   }

@@ -557,7 +557,6 @@ struct Builder {
     std::array<PerClass, kClasses> per;
     std::array<std::array<PerPair, kClasses>, kClasses> pairs;
     std::vector<uint8_t> cls(mol.atoms.size());
-    std::vector<float> radius(mol.atoms.size());
     std::array<size_t, kClasses> atoms_of{};
     for (size_t i = 0; i < mol.atoms.size(); ++i) {
       const chem::Atom& a = mol.atoms[i];
@@ -566,7 +565,6 @@ struct Builder {
       ++atoms_of[c];
       PerClass& pc = per[c];
       float r = fast_round3(atom_radius(mol, a, opt.style));
-      radius[i] = r;
       if (pc.radius < 0) pc.radius = r;
       if (r != pc.radius) pc.uniform = false;
     }
@@ -604,7 +602,7 @@ struct Builder {
       pc.t += 3;
       *pc.serial++ = a.serial;
       if (pc.s) {
-        pc.s[0] = pc.s[1] = pc.s[2] = radius[i];
+        pc.s[0] = pc.s[1] = pc.s[2] = fast_round3(atom_radius(mol, a, opt.style));
         pc.s += 3;
       }
     }
