@@ -1,14 +1,16 @@
 # Compile and link settings for WebAssembly targets; included by the top CMakeLists.txt
 # when the wasm tree is configured. The browser page and node tests use the same module.
 
-# Exceptions carry parser errors (file, line, column) out to JS; Debian ships only the
-# JS-based exception runtime (libc++-except), so catching is enabled explicitly.
-set(SHADERX3D_WASM_COMPILE_FLAGS -fexceptions)
+# Exceptions carry parser errors (file, line, column) out to JS. WebAssembly's own exception
+# handling (in Chromium since 95, Firefox 100, Safari 15.2, node 17), not Emscripten's
+# JS-based emulation: that one sends every call that may throw, from a function with
+# destructors, through a JS trampoline (invoke_*). Debian's emscripten 3.1.6 names the
+# wasm-EH system libraries libc++-except.a (the JS-based ones have no suffix).
+set(SHADERX3D_WASM_COMPILE_FLAGS -fwasm-exceptions)
 
 # 4 GiB is the wasm32 ceiling; multi-million-atom scenes need well over 2 GiB at peak.
 set(SHADERX3D_WASM_LINK_FLAGS
-  -fexceptions
-  -sDISABLE_EXCEPTION_CATCHING=0
+  -fwasm-exceptions
   -sUSE_WEBGL2=1
   -sMAX_WEBGL_VERSION=2
   -sMIN_WEBGL_VERSION=2
