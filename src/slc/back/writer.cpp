@@ -469,7 +469,27 @@ class Writer {
 
   std::string run() {
     std::string body;
-    for (const Decl& d : m_.decls) body += decl(d);
+    std::map<std::string, size_t> struct_end;  // struct name -> where its declaration ends
+    for (const Decl& d : m_.decls) {
+      body += decl(d);
+      if (d.kind == DeclKind::kStruct) struct_end[d.struct_def.name] = body.size();
+    }
+    // An HLSL helper that builds a struct goes right after that struct's declaration (a struct
+    // may be declared after the first function); inserted from the end so offsets stay valid.
+    std::vector<std::pair<size_t, std::string>> after_structs;
+    for (auto it = helpers_.begin(); it != helpers_.end();) {
+      auto at = it->first.rfind("make_", 0) == 0 ? struct_end.find(it->first.substr(5))
+                                                 : struct_end.end();
+      if (at == struct_end.end()) {
+        ++it;
+        continue;
+      }
+      after_structs.emplace_back(at->second, it->second);
+      it = helpers_.erase(it);
+    }
+    std::stable_sort(after_structs.begin(), after_structs.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [at, text] : after_structs) body.insert(at, text);
     std::string out;
     if (es_) {
       out += "#version 300 es\n";
@@ -507,6 +527,8 @@ class Writer {
     // GLSL 1.x names that GLSL ES 3.00 reserves or gives a built-in function (uniform sampler2D
     // texture; float sample; a user round()): those take a "_" as from Cg/HLSL.
     if (glsl_ == (m_.dialect == Dialect::kGlsl)) {
+      // Cg names that HLSL reserves (a function called line) take a "_" in HLSL.
+      if (!glsl_ && !cg_ && m_.dialect == Dialect::kCg && hlsl_reserved().count(n)) return n + "_";
       if (!(es_ && glsl_ && n.rfind("gl_", 0) != 0 && glsl_reserved().count(n))) return n;
       return n + "_";
     }
@@ -1083,6 +1105,30 @@ class Writer {
                    kAssignP, min);
     }
     if (glsl_ && e.name == "%=" && !l.type.is_integer()) fail(e.loc, "%= on floats");
+    if (l.kind == ExprKind::kIndex && l.args[0].type.matrix && !l.args[0].type.is_array() &&
+        l.matrix_row == column_major_target()) {
+      // m[i] = v on a row of an HLSL matrix (a column of a GLSL one) writes across the
+      // target's columns (rows): transpose(m)[i] is no l-value, so a helper sets each element.
+      const Expr& m = l.args[0];
+      const Type& mt = m.type;
+      int n = glsl_ ? mt.cols : mt.rows;
+      std::string mn = type_name(mt), vn = type_name(l.type);
+      std::string body;
+      for (int k = 0; k < n; ++k) {
+        body += "m[" + std::to_string(k) + "][i] = v[" + std::to_string(k) + "];\n  ";
+      }
+      std::string fn = helper("set_row_" + mn, l.type,
+                              "inout " + mn + " m, int i, " + vn + " v",
+                              body + "return v;");
+      std::string i = expr(l.args[1], kComma);
+      if (l.args[1].type.base != Base::kInt || !l.args[1].type.is_scalar()) i = "int(" + i + ")";
+      std::string v = expr(r, kComma);
+      if (e.name != "=") {
+        v = expr(l, kPostfixP) + " " + e.name.substr(0, e.name.size() - 1) + " " +
+            expr(r, kUnaryP);
+      }
+      return fn + "(" + expr(m, kComma) + ", " + i + ", " + v + ")";
+    }
     return paren(expr(l, kUnaryP) + " " + e.name + " " + expr(r, kAssignP), kAssignP, min);
   }
 

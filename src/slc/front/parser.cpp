@@ -753,6 +753,9 @@ class Parser {
           note(sl, "sampler_state for '" + v.name + "' skipped (texture state is the host's)");
         } else if (skip && is("<")) {
           skip_group();
+        } else if (t.name == "string" && peek().kind == TokKind::kString) {
+          // An effect file's string description = "..." (adjacent literals join).
+          while (peek().kind == TokKind::kString) next();
         } else {
           v.init = std::make_unique<Expr>(initializer());
           if (t.is_scalar() && t.is_integer() &&
