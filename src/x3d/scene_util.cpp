@@ -135,7 +135,14 @@ class Comparer {
       for (size_t i = 0; i < a_.meta.size(); ++i)
         if (a_.meta[i].name != b_.meta[i].name || a_.meta[i].content != b_.meta[i].content)
           return "meta " + a_.meta[i].name + " differs";
+        else if (o_.compare_meta_attributes && a_.meta[i].other != b_.meta[i].other)
+          return "meta " + a_.meta[i].name + ": other attributes differ";
     }
+    if (a_.units.size() != b_.units.size()) return std::string("unit count differs");
+    for (size_t i = 0; i < a_.units.size(); ++i)
+      if (a_.units[i].category != b_.units[i].category || a_.units[i].name != b_.units[i].name ||
+          !near(a_.units[i].conversion_factor, b_.units[i].conversion_factor, 1e-12))
+        return "unit " + a_.units[i].category + " differs";
     if (a_.components.size() != b_.components.size()) return std::string("component count differs");
     for (size_t i = 0; i < a_.components.size(); ++i)
       if (a_.components[i].name != b_.components[i].name ||
@@ -320,6 +327,23 @@ class Comparer {
         }
         if ((!f && fv.type == FieldType::kUnknown) || (!g && gv.type == FieldType::kUnknown))
           return p + ": field " + name + " set in one only";
+      }
+      if (f && g && scalar_kind(fv.type) == ScalarKind::kNode &&
+          scalar_kind(gv.type) == ScalarKind::kNode && fv.type != gv.type &&
+          field_type(a_, n, name) == FieldType::kUnknown &&
+          field_type(b_, m, name) == FieldType::kUnknown) {
+        // A node field nobody declared: neither encoding tells one node from a list of one
+        // (classic MF values may go without brackets, XML has only child elements).
+        Value u(FieldType::MFNode), w(FieldType::MFNode);
+        for (NodeId c : fv.nodes())
+          if (c != kNoNode) u.nodes().push_back(c);
+        for (NodeId c : gv.nodes())
+          if (c != kNoNode) w.nodes().push_back(c);
+        bool null_f = fv.type == FieldType::SFNode && u.nodes().empty();
+        bool null_g = gv.type == FieldType::SFNode && w.nodes().empty();
+        if (null_f != null_g) return p + "." + name + ": NULL in one only";
+        if (auto d = value(u, w, p + "." + name)) return d;
+        continue;
       }
       if (auto d = value(fv, gv, p + "." + name)) return d;
     }

@@ -31,6 +31,9 @@ struct CompareOptions {
   bool compare_def_names = true;
   bool compare_head = true;           // profile, components, meta (VRML97 has none of them)
   bool defaults_equal_absent = true;  // a field set to its default equals the field left out
+  // META's attributes besides name and content (http-equiv, lang, dir, scheme): the XML
+  // encoding has them, the classic encoding's META statement does not.
+  bool compare_meta_attributes = false;
 };
 
 // Nullopt when the scenes are the same (same statements, node types, fields and values within

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <memory>
 #include <unordered_map>
 
 #include "base/error.h"
@@ -38,6 +39,132 @@ bool same_but_case(std::string_view a, std::string_view b) {
   return true;
 }
 
+// tinyxml2 (9.0.0, Debian's, native and wasm) refuses elements nested TINYXML2_MAX_ELEMENT_DEPTH
+// (100) deep while parsing, a compile-time constant of the library. Scenes nest Transforms
+// deeper than that, so a text refused for that reason is cut into pieces: every element
+// that starts kCutDepth levels below the start of its piece becomes a piece of its own,
+// parsed by itself, and leaves in its parent piece a stand-in element of the same name,
+// <Name sx3d-deep='k'/>, with as many line breaks inside the tag as the cut text had (so
+// line numbers after it stay those of the file). The reader follows the stand-ins.
+constexpr int kCutDepth = TINYXML2_MAX_ELEMENT_DEPTH / 2;
+constexpr const char* kStandIn = "sx3d-deep";
+
+struct Piece {
+  size_t begin = 0, end = 0;  // the element's text in the source
+  int parent = -1;
+  size_t base = 0;  // open elements outside it
+  std::vector<int> cuts;
+  std::string text;
+};
+
+// Empty when the text does not scan as XML (tinyxml2 then says what is wrong).
+std::vector<Piece> cut_deep(std::string_view src) {
+  std::vector<Piece> pieces(1);
+  pieces[0].end = src.size();
+  struct Open {
+    size_t start;
+    int piece;  // the piece it starts, or -1
+  };
+  std::vector<Open> open;
+  int cur = 0;
+  size_t i = 0, n = src.size();
+  auto skip_past = [&](std::string_view what) {
+    size_t k = src.find(what, i);
+    if (k == std::string_view::npos) return false;
+    i = k + what.size();
+    return true;
+  };
+  while (i < n) {
+    size_t lt = src.find('<', i);
+    if (lt == std::string_view::npos) break;
+    i = lt;
+    std::string_view rest = src.substr(i);
+    if (rest.rfind("<!--", 0) == 0) {
+      if (!skip_past("-->")) return {};
+    } else if (rest.rfind("<![CDATA[", 0) == 0) {
+      if (!skip_past("]]>")) return {};
+    } else if (rest.rfind("<?", 0) == 0) {
+      if (!skip_past("?>")) return {};
+    } else if (rest.rfind("<!", 0) == 0) {  // DOCTYPE, with an internal subset maybe
+      int brackets = 0;
+      char quote = 0;
+      for (++i; i < n; ++i) {
+        char c = src[i];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '[') {
+          ++brackets;
+        } else if (c == ']') {
+          --brackets;
+        } else if (c == '>' && brackets <= 0) {
+          break;
+        }
+      }
+      if (i >= n) return {};
+      ++i;
+    } else if (rest.rfind("</", 0) == 0) {
+      if (!skip_past(">") || open.empty()) return {};
+      Open o = open.back();
+      open.pop_back();
+      if (o.piece >= 0) {
+        pieces[static_cast<size_t>(o.piece)].end = i;
+        cur = pieces[static_cast<size_t>(o.piece)].parent;
+      }
+    } else {
+      char quote = 0;
+      for (++i; i < n; ++i) {
+        char c = src[i];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '>') {
+          break;
+        }
+      }
+      if (i >= n) return {};
+      bool empty = src[i - 1] == '/';
+      ++i;
+      if (empty) continue;
+      int piece = -1;
+      if (open.size() - pieces[static_cast<size_t>(cur)].base + 1 >= static_cast<size_t>(kCutDepth)) {
+        Piece p;
+        p.begin = lt;
+        p.parent = cur;
+        p.base = open.size();
+        piece = static_cast<int>(pieces.size());
+        pieces[static_cast<size_t>(cur)].cuts.push_back(piece);
+        pieces.push_back(std::move(p));
+        cur = piece;
+      }
+      open.push_back({lt, piece});
+    }
+  }
+  if (!open.empty()) return {};
+  for (Piece& p : pieces) {
+    size_t at = p.begin;
+    for (int c : p.cuts) {
+      const Piece& q = pieces[static_cast<size_t>(c)];
+      p.text.append(src.substr(at, q.begin - at));
+      size_t name_end = q.begin + 1;
+      while (name_end < q.end && !std::strchr(" \t\r\n/>", src[name_end])) ++name_end;
+      p.text.append(src.substr(q.begin, name_end - q.begin));
+      p.text.append(static_cast<size_t>(std::count(src.begin() + static_cast<std::ptrdiff_t>(q.begin),
+                                                   src.begin() + static_cast<std::ptrdiff_t>(q.end),
+                                                   '\n')),
+                    '\n');
+      p.text += ' ';
+      p.text += kStandIn;
+      p.text += "='" + std::to_string(c) + "'/>";
+      at = q.end;
+    }
+    p.text.append(src.substr(at, p.end - at));
+  }
+  return pieces;
+}
+
 class XmlReader {
  public:
   XmlReader(Scene& scene, std::string_view src, const ReadOptions& opt)
@@ -51,14 +178,32 @@ class XmlReader {
   void read() {
     // tinyxml2 needs a terminated buffer; the document keeps its own copy anyway.
     std::string text(src_);
-    tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
-    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-      int line = doc.ErrorLineNum();
-      std::string msg = doc.ErrorStr();
-      // "Error=XML_ERROR_PARSING_TEXT ErrorID=8 (0x8) Line number=3: XMLElement name=Foo"
-      throw ParseError({opt_.name, line, line > 0 ? 1 : 0}, "malformed XML: " + msg);
+    auto whole = std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::PRESERVE_WHITESPACE);
+    tinyxml2::XMLDocument& doc = *whole;
+    doc.Parse(text.c_str(), text.size());
+    if (doc.ErrorID() == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
+      std::vector<Piece> pieces = cut_deep(src_);
+      if (pieces.empty()) {
+        int line = doc.ErrorLineNum();
+        throw ParseError({opt_.name, line, line > 0 ? 1 : 0},
+                         "malformed XML: elements nested deeper than tinyxml2's limit of " +
+                             std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+                             " levels (TINYXML2_MAX_ELEMENT_DEPTH), and the text does not scan "
+                             "as XML to be read in pieces");
+      }
+      for (const Piece& p : pieces) {
+        auto d = std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::PRESERVE_WHITESPACE);
+        int offset = at_offset(p.begin).line - 1;
+        if (d->Parse(p.text.c_str(), p.text.size()) != tinyxml2::XML_SUCCESS) parse_error(*d, offset);
+        line_offset_[d.get()] = offset;
+        pieces_.push_back(std::move(d));
+      }
+    } else if (doc.Error()) {
+      parse_error(doc, 0);
+    } else {
+      pieces_.push_back(std::move(whole));
     }
-    XMLElement* x3d = doc.RootElement();
+    XMLElement* x3d = pieces_[0]->RootElement();
     if (!x3d) throw ParseError({opt_.name, 1, 1}, "no root element");
     if (std::strcmp(x3d->Name(), "X3D") != 0)
       throw ParseError(where(x3d),
@@ -67,7 +212,7 @@ class XmlReader {
     scene_.version = v ? v : "";
     const char* p = x3d->Attribute("profile");
     scene_.profile = p ? p : "";
-    for (XMLElement* e = x3d->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    for (XMLElement* e = first(x3d); e; e = next(e)) {
       std::string_view name = e->Name();
       if (name == "head") {
         read_head(e);
@@ -82,6 +227,42 @@ class XmlReader {
   }
 
  private:
+  [[noreturn]] void parse_error(const tinyxml2::XMLDocument& doc, int line_offset) const {
+    int line = doc.ErrorLineNum() + line_offset;
+    // "Error=XML_ERROR_PARSING_TEXT ErrorID=8 (0x8) Line number=3: XMLElement name=Foo"
+    // (the line number in the text is the piece's when the file was read in pieces)
+    std::string msg = doc.ErrorStr();
+    if (line_offset == 0) throw ParseError({opt_.name, line, line > 0 ? 1 : 0}, "malformed XML: " + msg);
+    throw ParseError({opt_.name, line, 1}, std::string("malformed XML: ") + doc.ErrorName());
+  }
+
+  // The element a stand-in of a deep piece (cut_deep) stands for; e itself otherwise.
+  XMLElement* real(XMLElement* e) {
+    if (!e || pieces_.size() < 2) return e;
+    const char* k = e->Attribute(kStandIn);
+    if (!k || e->GetDocument() == nullptr) return e;
+    size_t index = std::strtoul(k, nullptr, 10);
+    if (index == 0 || index >= pieces_.size()) return e;
+    XMLElement* root = pieces_[index]->RootElement();
+    if (!root) return e;
+    stand_in_[root] = e;
+    return root;
+  }
+  XMLElement* first(XMLElement* parent, const char* name = nullptr) {
+    return real(parent->FirstChildElement(name));
+  }
+  XMLElement* next(XMLElement* e, const char* name = nullptr) {
+    if (pieces_.size() > 1)
+      if (auto it = stand_in_.find(e); it != stand_in_.end()) e = it->second;
+    return real(e->NextSiblingElement(name));
+  }
+  int line_of(const XMLElement* e) const {
+    int line = e->GetLineNum();
+    if (line <= 0 || line_offset_.empty()) return line;
+    auto it = line_offset_.find(e->GetDocument());
+    return it == line_offset_.end() ? line : line + it->second;
+  }
+
   SourceLocation at_offset(size_t off) const {
     auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), off);
     size_t line = static_cast<size_t>(it - line_starts_.begin());
@@ -90,7 +271,7 @@ class XmlReader {
 
   // Offset of "<Name" on the element's line (or after), else the line start.
   size_t element_offset(const XMLElement* e) const {
-    int line = e->GetLineNum();
+    int line = line_of(e);
     if (line <= 0 || static_cast<size_t>(line) > line_starts_.size()) return 0;
     size_t start = line_starts_[static_cast<size_t>(line) - 1];
     std::string needle = std::string("<") + e->Name();
@@ -99,7 +280,7 @@ class XmlReader {
   }
 
   SourceLocation where(const XMLElement* e) const {
-    if (e->GetLineNum() <= 0) return {opt_.name, 0, 0};
+    if (line_of(e) <= 0) return {opt_.name, 0, 0};
     return at_offset(element_offset(e));
   }
 
@@ -139,7 +320,7 @@ class XmlReader {
   }
 
   void read_head(XMLElement* head) {
-    for (XMLElement* e = head->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    for (XMLElement* e = first(head); e; e = next(e)) {
       std::string_view name = e->Name();
       if (name == "component") {
         Component c;
@@ -171,6 +352,13 @@ class XmlReader {
     }
   }
 
+  // The text of a field of unknown type; "NULL" is an SFNode field set to NULL, as the
+  // classic encoding's `field NULL` (the XML writer writes such a field as field='NULL').
+  static Value raw_or_null(const char* text) {
+    if (std::strcmp(text, "NULL") == 0) return make_node(kNoNode);
+    return make_raw(text);
+  }
+
   static std::string attr_or(const XMLElement* e, const char* name, const char* fallback) {
     const char* v = e->Attribute(name);
     return v ? v : fallback;
@@ -185,7 +373,7 @@ class XmlReader {
   }
 
   void read_statements(XMLElement* parent, std::vector<Statement>& out) {
-    for (XMLElement* e = parent->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    for (XMLElement* e = first(parent); e; e = next(e)) {
       std::string_view name = e->Name();
       if (name == "ProtoDeclare" || name == "ExternProtoDeclare") {
         out.push_back({Statement::kProto, read_proto(e)});
@@ -267,7 +455,7 @@ class XmlReader {
   void read_value_content(XMLElement* e, FieldType type, Value& value, bool& has_value) {
     if (scalar_kind(type) == ScalarKind::kNode) {
       value = Value(type);
-      for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      for (XMLElement* c = first(e); c; c = next(c)) {
         if (std::strcmp(c->Name(), "IS") == 0) continue;
         NodeId child = read_node(c);
         if (type == FieldType::SFNode)
@@ -289,23 +477,24 @@ class XmlReader {
   }
 
   int32_t read_proto(XMLElement* e) {
+    DepthGuard guard(*this, e);
     ProtoDeclare p;
     p.name = required(e, "name");
-    p.line = e->GetLineNum();
+    p.line = line_of(e);
     p.appinfo = attr_or(e, "appinfo", "");
     p.documentation = attr_or(e, "documentation", "");
     bool external = std::strcmp(e->Name(), "ExternProtoDeclare") == 0;
     p.external = external;
     if (external) {
       p.url = parse_attr(e, "url", FieldType::MFString, required(e, "url")).as<std::string>();
-      for (XMLElement* f = e->FirstChildElement("field"); f; f = f->NextSiblingElement("field"))
+      for (XMLElement* f = first(e, "field"); f; f = next(f, "field"))
         p.interface.push_back(read_field_decl(f));
       p.resolved = resolve_extern(p, where(e, "url"));
       scene_.protos.push_back(std::move(p));
       return static_cast<int32_t>(scene_.protos.size() - 1);
     }
-    if (XMLElement* iface = e->FirstChildElement("ProtoInterface")) {
-      for (XMLElement* f = iface->FirstChildElement(); f; f = f->NextSiblingElement()) {
+    if (XMLElement* iface = first(e, "ProtoInterface")) {
+      for (XMLElement* f = first(iface); f; f = next(f)) {
         if (std::strcmp(f->Name(), "field") != 0)
           throw ParseError(where(f), std::string("unexpected <") + f->Name() +
                                          "> in <ProtoInterface>, expected <field>");
@@ -318,7 +507,7 @@ class XmlReader {
     scene_.protos.push_back(p);
     auto index = static_cast<int32_t>(scene_.protos.size() - 1);
     scene_.protos[static_cast<size_t>(index)].name.clear();
-    if (XMLElement* body = e->FirstChildElement("ProtoBody")) {
+    if (XMLElement* body = first(e, "ProtoBody")) {
       defs_.emplace_back();  // DEF names inside a body are its own
       std::vector<Statement> statements;
       read_statements(body, statements);
@@ -364,7 +553,22 @@ class XmlReader {
                             tried + ")");
   }
 
+  // As the classic reader: deeper input is refused instead of overflowing the stack.
+  static constexpr int kMaxDepth = 1000;
+  struct DepthGuard {
+    int& depth;
+    DepthGuard(XmlReader& r, const XMLElement* e) : depth(r.depth_) {
+      if (++depth > kMaxDepth) {
+        --depth;
+        throw ParseError(r.where(e),
+                         "nodes nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      }
+    }
+    ~DepthGuard() { --depth; }
+  };
+
   NodeId read_node(XMLElement* e) {
+    DepthGuard guard(*this, e);
     std::string_view name = e->Name();
     if (const char* use = e->Attribute("USE")) {
       const NodeId* id = find_def(use);
@@ -406,7 +610,7 @@ class XmlReader {
     }
     {
       Node& n = scene_.node(id);
-      n.line = e->GetLineNum();
+      n.line = line_of(e);
       n.column = where(e).column;
       if (!n.def.empty()) defs_.back()[n.def] = id;
     }
@@ -428,7 +632,7 @@ class XmlReader {
           warn(where(e, a->Name()),
                "unknown field '" + std::string(an) + "' of " + n.type + " kept");
         if (t != FieldType::kUnknown && std::strcmp(a->Value(), "NULL") == 0) continue;
-        scene_.node(id).fields.push_back({std::string(an), make_raw(a->Value())});
+        scene_.node(id).fields.push_back({std::string(an), raw_or_null(a->Value())});
         continue;
       }
       Value v = parse_attr(e, a->Name(), t, a->Value());
@@ -448,7 +652,7 @@ class XmlReader {
         has_source = true;
         continue;
       }
-      XMLElement* ce = c->ToElement();
+      XMLElement* ce = real(c->ToElement());
       if (!ce) continue;
       std::string_view cn = ce->Name();
       if ((cn == "ROUTE" || cn == "ProtoDeclare" || cn == "ExternProtoDeclare") &&
@@ -483,13 +687,13 @@ class XmlReader {
         if (!v) v = ce->GetText();
         if (!v) v = "";
         if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode)
-          scene_.node(id).fields.push_back({fname, make_raw(v)});
+          scene_.node(id).fields.push_back({fname, raw_or_null(v)});
         else
           scene_.node(id).fields.push_back({fname, parse_attr(ce, "value", t, v)});
         continue;
       }
       if (cn == "IS") {
-        for (XMLElement* k = ce->FirstChildElement(); k; k = k->NextSiblingElement()) {
+        for (XMLElement* k = first(ce); k; k = next(k)) {
           if (std::strcmp(k->Name(), "connect") != 0)
             throw ParseError(where(k), std::string("unexpected <") + k->Name() + "> in <IS>");
           scene_.node(id).is.push_back({required(k, "nodeField"), required(k, "protoField")});
@@ -505,7 +709,7 @@ class XmlReader {
             warn(where(ce), "fieldValue '" + fname + "' is not in prototype " +
                                 scene_.node(id).type + "'s interface; kept");
           if (const char* v = ce->Attribute("value")) {
-            scene_.node(id).fields.push_back({fname, make_raw(v)});
+            scene_.node(id).fields.push_back({fname, raw_or_null(v)});
           } else {
             Value nodes(FieldType::MFNode);
             bool has = false;
@@ -572,6 +776,10 @@ class XmlReader {
   std::vector<size_t> line_starts_;
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
   std::vector<std::vector<Statement>> pending_;
+  std::vector<std::unique_ptr<tinyxml2::XMLDocument>> pieces_;  // [0] the document
+  std::unordered_map<const tinyxml2::XMLDocument*, int> line_offset_;
+  std::unordered_map<const XMLElement*, XMLElement*> stand_in_;
+  int depth_ = 0;
 };
 
 }  // namespace

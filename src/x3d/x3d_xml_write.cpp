@@ -297,6 +297,12 @@ class XmlWriter {
     for (const Field& f : n.fields) {
       if (scalar_kind(f.value.type) == ScalarKind::kNode) {
         children |= has_nodes(f.value) || instance;
+        // An SFNode field of a type nobody declared, set to NULL (classic `field NULL`): no
+        // child says so in XML, and it has no default to fall back on, so it is written as
+        // field='NULL' (read back as an SFNode NULL).
+        if (!instance && f.value.type == FieldType::SFNode && !has_nodes(f.value) &&
+            field_type(s_, n, f.name) == FieldType::kUnknown)
+          attr(f.name, "NULL");
         continue;
       }
       // Script and shader text goes out as CDATA; a ProtoInstance has only fieldValues.
@@ -328,6 +334,9 @@ class XmlWriter {
           value_attr("value", f.value);
           out_ += "/>";
         } else if (!has_nodes(f.value)) {
+          // A NULL for a field the (undeclared) prototype does not say is SFNode: say it.
+          if (f.value.type == FieldType::SFNode && field_type(s_, n, f.name) == FieldType::kUnknown)
+            attr("value", "NULL");
           out_ += "/>";
         } else {
           out_ += '>';

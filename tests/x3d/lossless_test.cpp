@@ -1,0 +1,281 @@
+// "Nothing is lost": unknown nodes and fields, NULL node fields, deep nesting, the field types
+// and statements of the X3D spec, through XML, classic and across the two.
+#include <gtest/gtest.h>
+
+#include "base/error.h"
+#include "x3d/scene_util.h"
+#include "x3d/vrml.h"
+#include "x3d/x3d_xml.h"
+
+namespace sx3d::x3d {
+namespace {
+
+// a -> XML -> a', a -> x3dv -> a'', and the cross chains XML -> x3dv -> XML, x3dv -> XML ->
+// x3dv: all the same scene, and each writer's text stable.
+void expect_lossless(const Scene& a, const std::string& what) {
+  SCOPED_TRACE(what);
+  CompareOptions strict;
+  strict.compare_meta_attributes = true;
+  std::string xml = write_x3d_xml(a);
+  Scene b = read_x3d_xml(xml);
+  auto d = compare_scenes(a, b, strict);
+  EXPECT_FALSE(d) << "XML: " << *d << "\n" << xml;
+  EXPECT_EQ(write_x3d_xml(b), xml);
+  std::string x3dv = write_x3dv(a);
+  Scene c = read_vrml(x3dv);
+  d = compare_scenes(a, c);
+  EXPECT_FALSE(d) << "x3dv: " << *d << "\n" << x3dv;
+  EXPECT_EQ(write_x3dv(c), x3dv);
+  Scene e = read_vrml(write_x3dv(b));  // XML -> classic
+  d = compare_scenes(a, e);
+  EXPECT_FALSE(d) << "XML -> x3dv: " << *d;
+  Scene f = read_x3d_xml(write_x3d_xml(c));  // classic -> XML
+  d = compare_scenes(a, f);
+  EXPECT_FALSE(d) << "x3dv -> XML: " << *d << "\n" << write_x3d_xml(c);
+  // classic -> XML -> classic: the same scene; the text may differ where XML cannot tell
+  // (a node field nobody declared, given one node: `f Box {}` comes back as `f [ Box {} ]`).
+  Scene g = read_vrml(write_x3dv(f));
+  d = compare_scenes(a, g);
+  EXPECT_FALSE(d) << "x3dv -> XML -> x3dv: " << *d;
+}
+
+const Field* field_of(const Scene& s, const std::string& type, const std::string& field) {
+  for (const Node& n : s.nodes)
+    if (n.type == type)
+      if (const Field* f = n.find(field)) return f;
+  return nullptr;
+}
+
+TEST(Lossless, NullNodeFieldOfAnUnknownNodeRoundTrips) {
+  Scene s = read_vrml("#X3D V4.0 utf8\nPROFILE Full\nFooNode { thing NULL other Box { } }\n"
+                      "Transform { children FooNode { thing NULL } }\n");
+  const Field* f = field_of(s, "FooNode", "thing");
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->value.type, FieldType::SFNode);
+  std::string xml = write_x3d_xml(s);
+  EXPECT_NE(xml.find("<FooNode thing='NULL'>"), std::string::npos) << xml;
+  Scene back = read_x3d_xml(xml);
+  const Field* g = field_of(back, "FooNode", "thing");
+  ASSERT_TRUE(g) << xml;
+  EXPECT_EQ(g->value.type, FieldType::SFNode);
+  EXPECT_EQ(g->value.nodes(), std::vector<NodeId>{kNoNode});
+  expect_lossless(s, "unknown node, NULL field");
+  // Unknown fields of known nodes, and of instances of undeclared prototypes.
+  Scene t = read_x3d_xml(
+      "<X3D profile='Full' version='4.0'><Scene><Transform extra='NULL'/>"
+      "<ProtoInstance name='Nowhere'><fieldValue name='n' value='NULL'/>"
+      "<fieldValue name='m'><Box/></fieldValue></ProtoInstance></Scene></X3D>");
+  ASSERT_TRUE(field_of(t, "Transform", "extra"));
+  EXPECT_EQ(field_of(t, "Transform", "extra")->value.type, FieldType::SFNode);
+  Scene t2 = read_x3d_xml(write_x3d_xml(t));
+  EXPECT_EQ(compare_scenes(t, t2), std::nullopt) << write_x3d_xml(t);
+  EXPECT_EQ(field_of(t2, "Nowhere", "n")->value.type, FieldType::SFNode);
+}
+
+TEST(Lossless, HtmlAttributesClassIdStyleKeptInXml) {
+  // X3D 4.0's class, id and style are XML (HTML) attributes; the classic writer leaves them out.
+  Scene s = read_x3d_xml("<X3D profile='Full' version='4.0'><Scene><Transform class='c1' "
+                         "id='t1' style='color: red'/></Scene></X3D>");
+  std::string xml = write_x3d_xml(s);
+  EXPECT_NE(xml.find("class='c1' id='t1' style='color: red'"), std::string::npos) << xml;
+  EXPECT_EQ(compare_scenes(s, read_x3d_xml(xml)), std::nullopt);
+}
+
+TEST(Lossless, OneNodeOrAListOfOneInAnUnknownFieldAreTheSame) {
+  Scene s = read_vrml("#X3D V4.0 utf8\nPROFILE Full\nFooNode { one Box { } list [ Box { } ] }\n");
+  expect_lossless(s, "SF and MF node values of an unknown node");
+}
+
+std::string nested_xml(int depth, const std::string& inner = "<Shape><Box/></Shape>") {
+  std::string t = "<?xml version='1.0' encoding='UTF-8'?>\n<X3D profile='Immersive' "
+                  "version='4.0'>\n<Scene>\n";
+  for (int i = 0; i < depth; ++i) t += "<Transform translation='0 1 0'>\n";
+  t += inner + "\n";
+  for (int i = 0; i < depth; ++i) t += "</Transform>\n";
+  return t + "</Scene>\n</X3D>\n";
+}
+
+TEST(Lossless, XmlNestedDeeperThanTinyxml2sLimitIsRead) {
+  for (int depth : {97, 98, 99, 100, 150, 400, 998}) {
+    SCOPED_TRACE(depth);
+    Scene s = read_x3d_xml(nested_xml(depth));
+    EXPECT_EQ(s.nodes.size(), static_cast<size_t>(depth + 2));
+    // Lines are the file's: the innermost Shape is on line 4 + depth.
+    size_t shape = s.nodes.size() - 2;
+    EXPECT_EQ(s.nodes[shape].type, "Shape");
+    EXPECT_EQ(s.nodes[shape].line, 4 + depth);
+    EXPECT_EQ(s.nodes[shape].column, 1);
+    Scene v = read_vrml(write_x3dv(s));
+    EXPECT_EQ(compare_scenes(s, v), std::nullopt);
+    Scene x = read_x3d_xml(write_x3d_xml(s));
+    EXPECT_EQ(compare_scenes(s, x), std::nullopt);
+  }
+  // Everything inside a deep piece: protos, fields, IS, routes, CDATA, comments, USE.
+  std::string inner =
+      "<!-- a comment with <Transform> in it -->\n"
+      "<ProtoDeclare name='P'><ProtoInterface><field accessType='inputOutput' name='s' "
+      "type='SFVec3f' value='1 2 3'/></ProtoInterface><ProtoBody><Transform DEF='T'><IS><connect "
+      "nodeField='scale' protoField='s'/></IS></Transform></ProtoBody></ProtoDeclare>\n"
+      "<ProtoInstance DEF='I' name='P'><fieldValue name='s' value='4 5 6'/></ProtoInstance>\n"
+      "<Script DEF='S'><field accessType='inputOnly' name='go' type='SFTime'/><![CDATA[\n"
+      "ecmascript: function go(t) { if (a < b) {} }\n]]></Script>\n"
+      "<Group DEF='G'/><Group USE='G'/>\n"
+      "<ROUTE fromField='s' fromNode='I' toField='go' toNode='S'/>";
+  Scene s = read_x3d_xml(nested_xml(260, inner));
+  Scene flat = read_x3d_xml(nested_xml(3, inner));
+  EXPECT_EQ(s.protos.size(), 1u);
+  EXPECT_EQ(s.routes.size(), 1u);
+  EXPECT_EQ(field_of(s, "Script", "sourceCode")->value.as<std::string>(),
+            field_of(flat, "Script", "sourceCode")->value.as<std::string>());
+  Scene back = read_x3d_xml(write_x3d_xml(s));
+  EXPECT_EQ(compare_scenes(s, back), std::nullopt);
+}
+
+TEST(Lossless, DeepXmlErrorsNameTheFileLineAndLimit) {
+  ReadOptions o;
+  o.name = "deep.x3d";
+  try {
+    read_x3d_xml(nested_xml(1001), o);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 1000 levels"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.where().file, "deep.x3d");
+    EXPECT_EQ(e.where().line, 4 + 1000);
+  }
+  // Deep and not XML that can be cut into pieces (a comment never closed): tinyxml2's
+  // refusal, said plainly, with its limit.
+  std::string bad = nested_xml(150);
+  bad.insert(bad.find("<Shape>"), "<!-- never closed");
+  try {
+    read_x3d_xml(bad, o);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("deep.x3d:"), std::string::npos) << m;
+    EXPECT_NE(m.find("nested deeper than tinyxml2's limit of 100 levels"), std::string::npos) << m;
+    EXPECT_GT(e.where().line, 0);
+  }
+  // Deep and malformed further in: the fault, at its line in the file.
+  bad = nested_xml(150);
+  bad.insert(bad.find("<Shape>"), "<Box <");
+  try {
+    read_x3d_xml(bad, o);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("malformed XML: XML_ERROR_PARSING_ELEMENT"), std::string::npos) << m;
+    EXPECT_EQ(e.where().line, 4 + 150) << m;
+  }
+  // A fault inside a deep piece is reported at its line in the file.
+  std::string fault = nested_xml(150, "<Shape><Box size='1 x 1'/></Shape>");
+  try {
+    read_x3d_xml(fault, o);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.where().line, 4 + 150) << e.what();
+    EXPECT_EQ(e.where().column, 21) << e.what();
+  }
+}
+
+TEST(Lossless, FieldTypesStatementsAndCornerCasesOfTheSpec) {
+  const char* text = R"(<?xml version="1.0" encoding="UTF-8"?>
+<X3D profile='Interchange' version='4.0'>
+<head>
+  <component name='Shaders' level='1'/>
+  <component name='Geospatial' level='2'/>
+  <unit category='length' name='millimetres' conversionFactor='0.001'/>
+  <unit category='angle' name='degrees' conversionFactor='0.017453292519943295'/>
+  <meta name='title' content='Lossless &amp; "quoted" &lt;test&gt;'/>
+  <meta http-equiv='refresh' content='30'/>
+  <meta name='description' content='two&#10;lines' lang='en' dir='ltr'/>
+</head>
+<Scene>
+  <WorldInfo info='"back\\slash" "quote \"in\" it" "" "&apos;single&apos;"' title='T'/>
+  <Shape DEF='S'>
+    <MetadataSet containerField='metadata' name='set'>
+      <MetadataString name='s' value='"a" "b"'/>
+      <MetadataFloat containerField='value' name='f' value='1.5 2.5'/>
+      <MetadataInteger containerField='value' name='i' value='1 -2'/>
+      <MetadataDouble containerField='value' name='d' value='1e-300'/>
+      <MetadataBoolean containerField='value' name='b' value='true false'/>
+    </MetadataSet>
+    <Appearance>
+      <PixelTexture image='2 2 4 0xFF0000FF 0x00FF00FF 0x0000FFFF 0xFFFFFF80'/>
+      <Material diffuseColor='1 0 0' emissiveColor='0 0 0.5'/>
+    </Appearance>
+    <IndexedFaceSet coordIndex='0 1 2 -1' solid='false'>
+      <Coordinate point='0 0 0, 1 0 0, 0 1 0'/>
+    </IndexedFaceSet>
+  </Shape>
+  <Transform DEF='T' rotation='0 1 0 1.5708' unknownOne='5 6'>
+    <Shape USE='S'/>
+    <Group containerField='children'><Shape USE='S'/></Group>
+  </Transform>
+  <ProtoDeclare name='Thing' appinfo='app' documentation='doc'>
+    <ProtoInterface>
+      <field accessType='inputOutput' name='size' type='SFFloat' value='2'/>
+      <field accessType='inputOnly' name='set_size' type='SFFloat'/>
+      <field accessType='outputOnly' name='size_changed' type='SFFloat'/>
+      <field accessType='initializeOnly' name='node' type='SFNode'><Box/></field>
+      <field accessType='initializeOnly' name='none' type='SFNode'/>
+      <field accessType='inputOutput' name='nodes' type='MFNode'><Box/><Sphere/></field>
+      <field accessType='initializeOnly' name='img' type='SFImage' value='1 1 3 0xFF8800'/>
+      <field accessType='initializeOnly' name='m' type='SFMatrix4f' value='1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1'/>
+      <field accessType='initializeOnly' name='names' type='MFString' value='"x y" "z"'/>
+    </ProtoInterface>
+    <ProtoBody>
+      <Transform DEF='Body'>
+        <Group><IS><connect nodeField='children' protoField='nodes'/></IS></Group>
+        <Shape><Sphere><IS><connect nodeField='radius' protoField='size'/></IS></Sphere></Shape>
+      </Transform>
+      <Script DEF='Code'>
+        <field accessType='inputOnly' name='set_size' type='SFFloat'/>
+        <field accessType='outputOnly' name='size_changed' type='SFFloat'/>
+        <field accessType='initializeOnly' name='target' type='SFNode'><Group USE='Body'/></field>
+        <IS><connect nodeField='set_size' protoField='set_size'/>
+            <connect nodeField='size_changed' protoField='size_changed'/></IS>
+<![CDATA[
+ecmascript:
+function set_size(v) { size_changed = v * 2; } // "quotes" & <angles>
+]]>
+      </Script>
+      <ROUTE fromField='size_changed' fromNode='Code' toField='set_size' toNode='Code'/>
+    </ProtoBody>
+  </ProtoDeclare>
+  <ProtoInstance DEF='A' name='Thing'>
+    <fieldValue name='size' value='3'/>
+    <fieldValue name='nodes'><Shape USE='S'/><Cone/></fieldValue>
+    <fieldValue name='names' value='"with \"escapes\"" "&amp;"'/>
+  </ProtoInstance>
+  <ProtoInstance DEF='B' name='Thing' containerField='children'/>
+  <TimeSensor DEF='Clock' cycleInterval='2.5' loop='true'/>
+  <ScalarInterpolator DEF='Si' key='0 1' keyValue='1 2'/>
+  <ROUTE fromField='fraction_changed' fromNode='Clock' toField='set_fraction' toNode='Si'/>
+  <ROUTE fromField='value_changed' fromNode='Si' toField='set_size' toNode='A'/>
+  <ROUTE fromField='size_changed' fromNode='A' toField='set_size' toNode='B'/>
+  <Inline DEF='In' url='"other.x3d"'/>
+  <IMPORT inlineDEF='In' importedDEF='Door' AS='MyDoor'/>
+  <EXPORT localDEF='T' AS='Exported'/>
+  <ComposedShader DEF='CS' language='GLSL'>
+    <field accessType='inputOutput' name='tint' type='SFColor' value='1 0.5 0'/>
+    <field accessType='inputOutput' name='tex' type='SFNode'><ImageTexture url='"a.png"'/></field>
+    <ShaderPart containerField='parts' type='FRAGMENT'><![CDATA[void main() { gl_FragColor = vec4(1.0); }]]></ShaderPart>
+  </ComposedShader>
+  <Viewpoint description='view "one"' position='0 0 10' orientation='0 0 1 0'/>
+</Scene>
+</X3D>
+)";
+  Scene s = read_x3d_xml(text);
+  expect_lossless(s, "spec corner cases");
+  // what the XML writer keeps of the head
+  std::string xml = write_x3d_xml(s);
+  for (const char* part :
+       {"<unit category='length' name='millimetres' conversionFactor='0.001'/>",
+        "http-equiv='refresh'", "lang='en'", "<component name='Geospatial' level='2'/>",
+        "unknownOne='5 6'", "AS='MyDoor'", "AS='Exported'", "appinfo='app'"})
+    EXPECT_NE(xml.find(part), std::string::npos) << part << "\n" << xml;
+}
+
+}  // namespace
+}  // namespace sx3d::x3d
