@@ -91,6 +91,21 @@ TEST(RealFiles, RoundTripThroughAllThreeEncodingsLosesNothing) {
     Scene e = read_vrml(write_vrml97(a), o);
     d = compare_scenes(a, e, no_head);
     EXPECT_FALSE(d) << "wrl: " << *d;
+    // Across the encodings: XML -> x3dv -> XML and x3dv -> XML -> x3dv.
+    Scene f = read_x3d_xml(write_x3d_xml(c), o);
+    d = compare_scenes(a, f);
+    EXPECT_FALSE(d) << "x3dv -> XML: " << *d;
+    Scene g = read_vrml(write_x3dv(b), o);
+    d = compare_scenes(a, g);
+    EXPECT_FALSE(d) << "XML -> x3dv: " << *d;
+    Scene h = read_vrml(write_x3dv(f), o);
+    d = compare_scenes(a, h);
+    EXPECT_FALSE(d) << "x3dv -> XML -> x3dv: " << *d;
+    Scene k = read_x3d_xml(write_x3d_xml(e), o);
+    d = compare_scenes(a, k, no_head);
+    EXPECT_FALSE(d) << "wrl -> XML: " << *d;
+    // Units are in the head: the XML and x3dv writers keep them (compare_scenes checks).
+    EXPECT_EQ(b.units.size(), a.units.size());
     ++checked;
   }
   EXPECT_GE(checked, 38);
