@@ -103,4 +103,26 @@ TEST(HeldOutFeatures, CgStructConstructorAndHlslKeywordToHlsl) {
   convert_ok(src, Language::kCg, Language::kGlslEs300, Stage::kFragment, "main_fragment");
 }
 
+// GLSL 1.x vertex shaders that write gl_ClipVertex (user clip planes) or gl_BackColor: Cg and
+// HLSL have no such output, so the writes go to a local and a warning says so.
+TEST(HeldOutFeatures, GlslClipVertexAndBackColorToCgAndHlsl) {
+  std::string src =
+      "void main() {\n"
+      "  gl_Position = ftransform();\n"
+      "  gl_FrontColor = gl_Color;\n"
+      "  gl_BackColor = gl_Color * 0.5;\n"
+      "  gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;\n}\n";
+  for (Language to : {Language::kCg, Language::kHlsl}) {
+    sx3d::slc::Options o;
+    auto r = sx3d::slc::convert(src, Language::kGlsl, to, Stage::kVertex, o);
+    ASSERT_TRUE(r.ok) << slc_test::errors_of(r);
+    EXPECT_NE(r.code.find("static float4 slc_ClipVertex;"), std::string::npos) << r.code;
+    EXPECT_EQ(r.code.find("uniform float4 gl_ClipVertex"), std::string::npos) << r.code;
+    EXPECT_NE(slc_test::errors_of(r).find("gl_ClipVertex has no"), std::string::npos)
+        << slc_test::errors_of(r);
+  }
+  convert_ok(src, Language::kGlsl, Language::kHlsl, Stage::kVertex, "");
+  convert_ok(src, Language::kGlsl, Language::kGlslEs300, Stage::kVertex, "");
+}
+
 }  // namespace

@@ -1151,7 +1151,6 @@ std::string strip_gl(const std::string& n) {
 
 void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>* semantics,
                       std::vector<Diag>* diags) {
-  (void)diags;
   bool vs = m.stage == StageKind::kVertex;
   Function* main_fn = main_function(m);
   if (!main_fn) fail({}, "no main() function");
@@ -1188,6 +1187,7 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
     slots.push_back(s);
     used_semantics.insert(sem);
   };
+  std::vector<std::string> dropped;
   // Fixed-function built-ins.
   for (const std::string& b : builtins) {
     Type t;
@@ -1217,6 +1217,9 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
         add(b, t, false, "FOG");
       else if (b == "gl_TexCoord") {
         for (int k : indices[b]) add(b, v4, false, "TEXCOORD" + std::to_string(k), k);
+      } else if (b == "gl_BackColor" || b == "gl_BackSecondaryColor" || b == "gl_ClipVertex") {
+        // No Cg/HLSL vertex output (two-sided colour, user clip planes): written to a local.
+        dropped.push_back(b);
       }
     } else {
       if (b == "gl_Color")
@@ -1307,6 +1310,18 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
   // Every interface name becomes a static global; built-ins get names without gl_.
   std::vector<Decl> globals;
   std::set<std::string> made;
+  for (const std::string& b : dropped) {
+    Type t;
+    glsl_builtin_variable(b, m.stage, &t);
+    std::string local = unique_name(m, "slc_" + strip_gl(b));
+    rename_refs(m, b, local);
+    globals.push_back(global_decl(local, t, Storage::kStatic));
+    made.insert(b);
+    if (diags) {
+      diags->push_back({1, {}, b + " has no " + std::string(for_cg ? "Cg" : "HLSL") +
+                                   " vertex output; what is written to it is dropped"});
+    }
+  }
   for (Slot& s : slots) {
     if (s.global.rfind("gl_", 0) == 0) {
       std::string local = unique_name(m, strip_gl(s.global));
