@@ -125,4 +125,18 @@ TEST(HeldOutFeatures, GlslClipVertexAndBackColorToCgAndHlsl) {
   convert_ok(src, Language::kGlsl, Language::kGlslEs300, Stage::kVertex, "");
 }
 
+// XNA-style post effects: tex2Dlod / tex2Dbias on a sampler2D in HLSL output; glslang reads
+// the HLSL in its DX9 mode, else it rejects them ("unhandled DX9 texture LoD dimension").
+TEST(HeldOutFeatures, HlslOutputWithTex2DlodValidates) {
+  std::string src =
+      "sampler BaseSampler : register(s1);\n"
+      "float4 ps(float2 uv : TEXCOORD0) : COLOR0 {\n"
+      "  float4 c = tex2Dlod(BaseSampler, float4(uv, 0, 2));\n"
+      "  c += tex2Dbias(BaseSampler, float4(uv, 0, -1));\n"
+      "  return c;\n}\n";
+  std::string h = convert_ok(src, Language::kHlsl, Language::kHlsl, Stage::kFragment, "ps");
+  EXPECT_NE(h.find("tex2Dlod(BaseSampler"), std::string::npos) << h;
+  convert_ok(src, Language::kHlsl, Language::kGlslEs300, Stage::kFragment, "ps");
+}
+
 }  // namespace

@@ -29,7 +29,9 @@ ValidationResult validate(std::string_view code, Language language, Stage stage,
     shader.setEnvInput(glslang::EShSourceHlsl, shader_stage, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_0);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_0);
-    messages = static_cast<EShMessages>(EShMsgReadHlsl | EShMsgSpvRules | EShMsgVulkanRules);
+    // DX9 mode: tex2Dlod / tex2Dbias on a sampler2D (glslang otherwise cannot tell its shape).
+    messages = static_cast<EShMessages>(EShMsgReadHlsl | EShMsgSpvRules | EShMsgVulkanRules |
+                                        EShMsgHlslDX9Compatible);
   } else {
     default_version = language == Language::kGlsl120 ? 120 : 300;
   }
