@@ -194,13 +194,6 @@ export class Viewer extends EventTarget {
     const stats = { ...this.stats(), ok: true, messages: result.messages };
     this._progress({ phase: 'done', name, loaded: bytes.length, total: bytes.length });
     this.dispatchEvent(new CustomEvent('load', { detail: stats }));
-    if (!this._warmedUp) {
-      // Once, when the page is idle: see Viewer::warmUp in src/wasm/viewer.h.
-      this._warmedUp = true;
-      const warm = () => { if (!this._destroyed) this.native.warmUp(); };
-      if (typeof requestIdleCallback === 'function') requestIdleCallback(warm, { timeout: 2000 });
-      else setTimeout(warm, 200);
-    }
     return stats;
   }
 

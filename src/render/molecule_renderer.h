@@ -39,12 +39,12 @@ class MoleculeRenderer {
   void update_atom(uint32_t index, const AtomRecord& record);
   // Draws nothing until the next upload and gives the textures' storage back.
   void clear();
-  // highlight: atom index or -1. only_atoms: the atoms to draw as spheres (the occlusion
-  // culler's list), or a null span for all. Clears nothing: the caller clears and sets the
-  // viewport.
+  // highlight: atom index or -1. only_atoms, only_bonds: the atoms and bonds to draw (the
+  // occlusion culler's lists), or a null span for all. Clears nothing: the caller clears and
+  // sets the viewport.
   FrameStats draw(const Camera& camera, const ShadingTable& shading, const StyleParams& style,
                   int32_t highlight, std::span<const uint32_t> only_atoms = {},
-                  const QualityThresholds& quality = {});
+                  std::span<const uint32_t> only_bonds = {}, const QualityThresholds& quality = {});
   size_t gpu_bytes() const { return gpu_bytes_; }
 
  private:
@@ -53,15 +53,16 @@ class MoleculeRenderer {
     int model_view = -1, projection = -1;
     int base_color = -1, ka = -1, kd = -1, ks = -1, phong_n = -1, transparency = -1;
     int light_position = -1, draw_pass = -1, radius_params = -1, loq_params = -1;
-    int highlight = -1, bond_radius = -1, use_atom_list = -1;
+    int highlight = -1, bond_radius = -1, use_list = -1;
   };
   bool build(Program& p, const char* vs, const char* fs, std::string& error);
   void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
                   int32_t highlight);
-  static constexpr int kAtomUnit = 0, kBondUnit = 1, kAtomListUnit = 2;
+  static constexpr int kAtomUnit = 0, kBondUnit = 1, kAtomListUnit = 2, kBondListUnit = 3;
 
   Program sphere_, cylinder_, line_, point_;
-  unsigned vao_ = 0, atom_texture_ = 0, bond_texture_ = 0, atom_list_texture_ = 0;
+  unsigned vao_ = 0, atom_texture_ = 0, bond_texture_ = 0, atom_list_texture_ = 0,
+           bond_list_texture_ = 0;
   int max_texture_size_ = 0;
   uint32_t atom_count_ = 0, bond_count_ = 0;
   size_t gpu_bytes_ = 0;

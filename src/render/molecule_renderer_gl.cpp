@@ -35,6 +35,7 @@ MoleculeRenderer::~MoleculeRenderer() {
   if (atom_texture_) glDeleteTextures(1, &atom_texture_);
   if (bond_texture_) glDeleteTextures(1, &bond_texture_);
   if (atom_list_texture_) glDeleteTextures(1, &atom_list_texture_);
+  if (bond_list_texture_) glDeleteTextures(1, &bond_list_texture_);
 }
 
 bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_source,
@@ -71,12 +72,13 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
   p.loq_params = at("loqParams");
   p.highlight = at("highlightAtom");
   p.bond_radius = at("bondRadius");
-  p.use_atom_list = at("useAtomList");
+  p.use_list = at("useList");
   // The record textures live on fixed units for every program.
   glUseProgram(p.id);
   glUniform1i(at("atomRecords"), kAtomUnit);
   glUniform1i(at("bondRecords"), kBondUnit);
   glUniform1i(at("atomList"), kAtomListUnit);
+  glUniform1i(at("bondList"), kBondListUnit);
   glUseProgram(0);
   return true;
 }
@@ -90,7 +92,7 @@ bool MoleculeRenderer::init(std::string& error) {
   // Every program pulls its data from the record textures by gl_VertexID, so the one vertex
   // array has no attributes (WebGL2 still wants one bound).
   glGenVertexArrays(1, &vao_);
-  for (unsigned* t : {&atom_texture_, &bond_texture_, &atom_list_texture_}) {
+  for (unsigned* t : {&atom_texture_, &bond_texture_, &atom_list_texture_, &bond_list_texture_}) {
     glGenTextures(1, t);
     glBindTexture(GL_TEXTURE_2D, *t);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -147,6 +149,8 @@ bool MoleculeRenderer::upload(const MoleculeGeometry& g, std::string& error) {
                upload_records(bond_texture_, GL_RG32UI, GL_RG_INTEGER, g.bonds.data(),
                               g.bonds.size(), sizeof(BondRecord)) +
                upload_records(atom_list_texture_, GL_R32UI, GL_RED_INTEGER, nullptr, g.atoms.size(),
+                              sizeof(uint32_t)) +
+               upload_records(bond_list_texture_, GL_R32UI, GL_RED_INTEGER, nullptr, g.bonds.size(),
                               sizeof(uint32_t));
   atom_count_ = uint32_t(g.atoms.size());
   bond_count_ = uint32_t(g.bonds.size());
@@ -198,15 +202,21 @@ void MoleculeRenderer::set_common(const Program& p, const Camera& camera,
 FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shading,
                                   const StyleParams& style, int32_t highlight,
                                   std::span<const uint32_t> only_atoms,
+                                  std::span<const uint32_t> only_bonds,
                                   const QualityThresholds& quality) {
   FrameStats stats;
   if (atom_count_ == 0) return stats;
-  bool listed = only_atoms.data() != nullptr;
+  bool atoms_listed = only_atoms.data() != nullptr, bonds_listed = only_bonds.data() != nullptr;
   uint32_t sphere_count =
-      listed ? uint32_t(std::min<size_t>(only_atoms.size(), atom_count_)) : atom_count_;
+      atoms_listed ? uint32_t(std::min<size_t>(only_atoms.size(), atom_count_)) : atom_count_;
+  uint32_t cylinder_count =
+      bonds_listed ? uint32_t(std::min<size_t>(only_bonds.size(), bond_count_)) : bond_count_;
   glActiveTexture(GL_TEXTURE0);
-  if (listed)
+  if (atoms_listed)
     write_rows(atom_list_texture_, GL_RED_INTEGER, only_atoms.data(), sphere_count,
+               sizeof(uint32_t));
+  if (bonds_listed)
+    write_rows(bond_list_texture_, GL_RED_INTEGER, only_bonds.data(), cylinder_count,
                sizeof(uint32_t));
   glBindVertexArray(vao_);
   glActiveTexture(GL_TEXTURE0 + kAtomUnit);
@@ -215,6 +225,8 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
   glBindTexture(GL_TEXTURE_2D, bond_texture_);
   glActiveTexture(GL_TEXTURE0 + kAtomListUnit);
   glBindTexture(GL_TEXTURE_2D, atom_list_texture_);
+  glActiveTexture(GL_TEXTURE0 + kBondListUnit);
+  glBindTexture(GL_TEXTURE_2D, bond_list_texture_);
   glActiveTexture(GL_TEXTURE0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -243,7 +255,7 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
     if (atoms) {
       set_common(sphere_, camera, shading, highlight);
       glUniform1i(sphere_.draw_pass, pass);
-      glUniform1i(sphere_.use_atom_list, listed ? 1 : 0);
+      glUniform1i(sphere_.use_list, atoms_listed ? 1 : 0);
       glUniform3f(sphere_.radius_params, style.atom_fixed, atom_radius_scale, 1.15f);
       glUniform3f(sphere_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
       if (sphere_count) {
@@ -256,10 +268,13 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
       set_common(cylinder_, camera, shading, highlight);
       glUniform1i(cylinder_.draw_pass, pass);
       glUniform1f(cylinder_.bond_radius, style.bond_radius);
+      glUniform1i(cylinder_.use_list, bonds_listed ? 1 : 0);
       glUniform3f(cylinder_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * bond_count_));
-      ++stats.draw_calls;
-      stats.instances += bond_count_;
+      if (cylinder_count) {
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * cylinder_count));
+        ++stats.draw_calls;
+        stats.instances += cylinder_count;
+      }
     }
   };
   draw_impostors(0);

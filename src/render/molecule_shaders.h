@@ -81,11 +81,11 @@ inline constexpr const char* kSphereVertex =
     "flat out vec3 vDiffuse;\n"
     "flat out vec3 vSpecular;\n" SX3D_CLASS_TERMS
     "uniform highp usampler2D atomList;\n"
-    "uniform bool useAtomList;\n" /* the occlusion culler's atoms, or all */
+    "uniform bool useList;\n" /* the occlusion culler's atoms, or all */
     "void main() {\n"
     "  int slot = gl_VertexID / 3;\n"
     "  int corner = gl_VertexID - slot * 3;\n"
-    "  int atom = useAtomList ? int(record(atomList, slot).x) : slot;\n"
+    "  int atom = useList ? int(record(atomList, slot).x) : slot;\n"
     "  uvec4 rec = record(atomRecords, atom);\n"
     "  uint cls = atomClass(rec);\n"
     "  bool highlight = atom == highlightAtom;\n"
@@ -126,7 +126,7 @@ inline constexpr const char* kSphereFragment =
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
-// One triangle per bond: vertex 3i + k is corner k of bond i.
+// One triangle per bond: vertex 3i + k is corner k of bond i, or of the bond listed i-th.
 inline constexpr const char* kCylinderVertex =
     "#version 300 es\n"
     "precision highp float;\n"
@@ -137,9 +137,12 @@ inline constexpr const char* kCylinderVertex =
     "flat out int vQuality;\n"
     "flat out vec3 vAmbientA, vAmbientB, vDiffuseA, vDiffuseB;\n"
     "flat out vec3 vSpecularA, vSpecularB;\n" SX3D_CLASS_TERMS
+    "uniform highp usampler2D bondList;\n"
+    "uniform bool useList;\n" /* the occlusion culler's bonds, or all */
     "void main() {\n"
-    "  int bond = gl_VertexID / 3;\n"
-    "  int corner = gl_VertexID - bond * 3;\n"
+    "  int slot = gl_VertexID / 3;\n"
+    "  int corner = gl_VertexID - slot * 3;\n"
+    "  int bond = useList ? int(record(bondList, slot).x) : slot;\n"
     "  uvec4 ends = record(bondRecords, bond);\n"
     "  uvec4 atomA = record(atomRecords, int(ends.x)), atomB = record(atomRecords, int(ends.y));\n"
     "  uvec2 classes = uvec2(atomClass(atomA), atomClass(atomB));\n"

@@ -7,24 +7,21 @@
 namespace sx3d::render {
 namespace {
 
-// Eye-space centre and the mapping from eye space to cell coordinates of one frame:
-// cell x = ax * (x / depth) + bx, likewise y; depth = -z (positive in front).
-struct Frame {
-  glm::mat4 view;
-  float ax, bx, ay, by, radius_scale, near;
-  int columns, rows;
+// Lowest and highest of x / depth over the eye-space box [x0, x1] x [d0, d1] (0 < d0 <= d1): a
+// box holds the primitive, so its projection holds the primitive's.
+// near = 1 / d0, far = 1 / d1.
+void projected_range(float x0, float x1, float near, float far, float& lo, float& hi) {
+  lo = std::min(x0 * near, x0 * far);
+  hi = std::max(x1 * near, x1 * far);
+}
 
-  glm::vec3 eye(const AtomRecord& a) const {
-    return glm::vec3(view * glm::vec4(a.x, a.y, a.z, 1.0f));
-  }
-};
-
-// Lowest and highest of x / z over the box [x - r, x + r] x [d - r, d + r] (d > r): the box
-// holds the sphere, so its projection holds the sphere's.
-void projected_range(float x, float d, float r, float& lo, float& hi) {
-  float near = 1.0f / (d - r), far = 1.0f / (d + r);
-  lo = std::min((x - r) * near, (x - r) * far);
-  hi = std::max((x + r) * near, (x + r) * far);
+// Passes run over ranges of a few thousand atoms or bonds, one call per range: V8 runs a wasm
+// call in its baseline tier until the call returns, so one call over a million atoms would
+// never use the optimized code (see src/chem/mmcif.cpp).
+constexpr size_t kPerCall = 4096;
+template <typename Pass>
+void in_ranges(size_t n, Pass&& pass) {
+  for (size_t begin = 0; begin < n; begin += kPerCall) pass(begin, std::min(n, begin + kPerCall));
 }
 
 // A cell coordinate clamped to [0, n - 1] before it becomes an int (callers check first that
@@ -43,7 +40,7 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
   while (int64_t((camera.width + cell - 1) / cell) * ((camera.height + cell - 1) / cell) >
          kMaxCells)
     ++cell;
-  Frame f;
+  Frame& f = frame_;
   f.view = camera.view();
   glm::mat4 projection = camera.projection();
   f.columns = std::max((camera.width + cell - 1) / cell, 1);
@@ -54,6 +51,7 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
   f.by = 0.5f * float(camera.height) / float(cell);
   f.radius_scale = std::min(f.ax, f.ay);  // the disc's projection holds this circle
   f.near = camera.near_plane();
+  f.inset = 0.5f / float(cell);
 
   if (levels_.empty()) levels_.emplace_back();
   levels_[0].columns = f.columns;
@@ -66,18 +64,21 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
     glm::vec3 e = f.eye(a);
     float d = -e.z;
     if (r <= 0.0f || d - r <= f.near) return;
-    float X = f.ax * e.x / d + f.bx, Y = f.ay * e.y / d + f.by, R = f.radius_scale * r / d;
-    if (R < 0.7072f) return;  // too small to hold a whole cell
-    // The cells wholly inside the projected centre disc get the disc's depth.
-    float top = std::ceil(Y - R), bottom = std::floor(Y + R) - 1.0f;
+    // A hair inside the disc: at its rim a ray grazes the sphere, and the GPU's float test may
+    // miss it there.
+    float X = f.ax * e.x / d + f.bx, Y = f.ay * e.y / d + f.by,
+          R = f.radius_scale * r / d * 0.999f - 0.002f;
+    if (R <= 0.0f) return;
+    // Cells whose every pixel centre lies inside the projected centre disc get its depth.
+    float top = std::ceil(Y - R - f.inset), bottom = std::floor(Y + R - 1.0f + f.inset);
     if (bottom < 0.0f || top > float(f.rows - 1)) return;  // off the canvas
     int j0 = to_cell(top, f.rows), j1 = to_cell(bottom, f.rows);
     for (int j = j0; j <= j1; ++j) {
-      // The disc's narrowest width within the row is at the row edge farther from its centre.
-      float off = std::max(std::abs(float(j) - Y), std::abs(float(j + 1) - Y));
+      // The disc's narrowest width over the row's centres is at the one farther from its centre.
+      float off = std::max(std::abs(float(j) + f.inset - Y), std::abs(float(j + 1) - f.inset - Y));
       if (off >= R) continue;
       float w = std::sqrt(R * R - off * off);
-      float left = std::ceil(X - w), right = std::floor(X + w) - 1.0f;
+      float left = std::ceil(X - w - f.inset), right = std::floor(X + w - 1.0f + f.inset);
       if (right < 0.0f || left > float(f.columns - 1)) continue;
       int i0 = to_cell(left, f.columns), i1 = to_cell(right, f.columns);
       float* row = levels_[0].depth.data() + size_t(j) * size_t(f.columns);
@@ -85,9 +86,9 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
     }
   };
   uint32_t count = 0;
-  auto keep_unhidden = [&] {
-    // Every atom: drawn unless its bounding box's cells all hold something nearer than its front.
-    for (size_t index = 0; index < atoms.size(); ++index) {
+  // Every atom: drawn unless its bounding box's cells all hold something nearer than its front.
+  auto keep_unhidden = [&](size_t begin, size_t end) __attribute__((noinline)) {
+    for (size_t index = begin; index < end; ++index) {
       const AtomRecord& a = atoms[index];
       float r = atom_radius(style, a.vdw_radius());
       if (r <= 0.0f) continue;  // the shader draws nothing for it either
@@ -97,46 +98,70 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
         visible[count++] = uint32_t(index);
         continue;
       }
-      float xlo, xhi, ylo, yhi;
-      projected_range(e.x, d, r, xlo, xhi);
-      projected_range(e.y, d, r, ylo, yhi);
-      float cx0 = std::floor(f.ax * xlo + f.bx), cx1 = std::floor(f.ax * xhi + f.bx);
-      float cy0 = std::floor(f.ay * ylo + f.by), cy1 = std::floor(f.ay * yhi + f.by);
-      if (cx1 < 0.0f || cy1 < 0.0f || cx0 >= float(f.columns) || cy0 >= float(f.rows))
-        continue;  // outside the viewport
-      int i0 = to_cell(cx0, f.columns), i1 = to_cell(cx1, f.columns);
-      int j0 = to_cell(cy0, f.rows), j1 = to_cell(cy1, f.rows);
-      // A margin for the GPU's depth precision: hidden means clearly behind.
-      float front = d - r - (1e-3f + 1e-4f * d);
-      if (!hidden(i0, i1, j0, j1, front)) visible[count++] = uint32_t(index);
+      if (!box_hidden(e.x - r, e.x + r, e.y - r, e.y + r, d - r, d + r))
+        visible[count++] = uint32_t(index);
     }
   };
 
-  // Occluders: the atoms drawn in the previous frame, when there was one of a molecule this
-  // size, else every atom. Any set of opaque atoms gives a correct answer; the front moves
-  // little from one frame to the next, and at a million atoms this set is a fifth of them.
-  // When the camera jumped, the old front hides little: then again with every atom.
-  uint32_t previous = previous_atom_count_ == atoms.size() ? visible_count : 0;
-  previous_atom_count_ = atoms.size();
-  for (bool from_previous : {true, false}) {
-    if (from_previous && previous == 0) continue;
-    levels_[0].depth.assign(size_t(f.columns) * size_t(f.rows),
-                            std::numeric_limits<float>::infinity());
-    if (from_previous)
-      for (uint32_t k = 0; k < previous; ++k) occlude(atoms[visible[k]]);
-    else
-      for (const AtomRecord& a : atoms) occlude(a);
-    build_max_levels(f.columns, f.rows);
-    count = 0;
-    keep_unhidden();
-    if (!from_previous || count <= previous + previous / 4) break;
-  }
+  // Every opaque atom occludes. The previous frame's atoms alone would be a fifth as many at
+  // a million, and correct too, but the buffer they leave has gaps deeper down that send more
+  // tests to finer levels: measured, frames took 35-65% longer than with every atom.
+  levels_[0].depth.assign(size_t(f.columns) * size_t(f.rows),
+                          std::numeric_limits<float>::infinity());
+  in_ranges(
+      atoms.size(), [&](size_t begin, size_t end) __attribute__((noinline)) {
+        for (size_t k = begin; k < end; ++k) occlude(atoms[k]);
+      });
+  build_max_levels(f.columns, f.rows);
+  in_ranges(atoms.size(), keep_unhidden);
   visible_count = count;
   return count;
 }
 
+uint32_t OcclusionCuller::cull_bonds(const std::vector<BondRecord>& bonds,
+                                     const std::vector<AtomRecord>& atoms, float radius) {
+  const Frame& f = frame_;
+  if (visible_bonds.size() < bonds.size()) visible_bonds.resize(bonds.size());
+  uint32_t count = 0;
+  in_ranges(
+      bonds.size(), [&](size_t begin, size_t end) __attribute__((noinline)) {
+        for (size_t index = begin; index < end; ++index) {
+          const BondRecord& b = bonds[index];
+          // The cylinder lies in the box around its axis grown by its radius.
+          glm::vec3 p = f.eye(atoms[b.a]), q = f.eye(atoms[b.b]);
+          glm::vec3 lo = glm::min(p, q) - radius, hi = glm::max(p, q) + radius;
+          float d0 = -hi.z, d1 = -lo.z;
+          if (d0 <= f.near || !box_hidden(lo.x, hi.x, lo.y, hi.y, d0, d1))
+            visible_bonds[count++] = uint32_t(index);
+        }
+      });
+  visible_bond_count = count;
+  return count;
+}
+
+bool OcclusionCuller::box_hidden(float x0, float x1, float y0, float y1, float d0, float d1) const {
+  const Frame& f = frame_;
+  float xlo, xhi, ylo, yhi;
+  float near = 1.0f / d0, far = 1.0f / d1;
+  projected_range(x0, x1, near, far, xlo, xhi);
+  projected_range(y0, y1, near, far, ylo, yhi);
+  // The cells with a pixel centre in the box's projection (widened by a hair for the GPU's
+  // float error): the only pixels where the impostor can draw.
+  float cx0 = std::ceil(f.ax * xlo + f.bx - 1.01f + f.inset);
+  float cx1 = std::floor(f.ax * xhi + f.bx + 0.01f - f.inset);
+  float cy0 = std::ceil(f.ay * ylo + f.by - 1.01f + f.inset);
+  float cy1 = std::floor(f.ay * yhi + f.by + 0.01f - f.inset);
+  if (cx0 > cx1 || cy0 > cy1) return true;  // between pixel centres: nothing to draw
+  if (cx1 < 0.0f || cy1 < 0.0f || cx0 > float(f.columns - 1) || cy0 > float(f.rows - 1))
+    return true;  // outside the viewport
+  int i0 = to_cell(cx0, f.columns), i1 = to_cell(cx1, f.columns);
+  int j0 = to_cell(cy0, f.rows), j1 = to_cell(cy1, f.rows);
+  // A margin for the GPU's depth precision: hidden means clearly behind.
+  return hidden(i0, i1, j0, j1, d0 - (1e-3f + 1e-4f * d0));
+}
+
 size_t OcclusionCuller::memory_bytes() const {
-  size_t bytes = visible.capacity() * sizeof(uint32_t);
+  size_t bytes = (visible.capacity() + visible_bonds.capacity()) * sizeof(uint32_t);
   for (const Level& l : levels_) bytes += l.depth.capacity() * sizeof(float);
   return bytes;
 }

@@ -25,13 +25,6 @@
 
 namespace sx3d::render {
 
-// Culling pays when atoms are drawn near their van der Waals size. Ball-and-stick atoms (a
-// quarter of it) hide nothing: measured on 1CRN, 4HHB, 1AON and a 1M-atom tiling, over
-// 99.8% of them stay, for 45 ms a frame at a million.
-inline bool occlusion_pays(const StyleParams& style) {
-  return !style.lines && style.atom_scale >= 0.5f;
-}
-
 struct OcclusionCuller {
   // At most this many depth cells: a large canvas gets cells of several pixels, so a frame's
   // buffer stays a few MiB and its clearing cheap.
@@ -43,10 +36,16 @@ struct OcclusionCuller {
 
   // occluder_classes: bit c set when element class c is opaque (transparent atoms hide
   // nothing). always_drawn: an atom index drawn regardless (the highlight, drawn larger), or -1.
-  // Returns visible_count. Allocates only when the molecule or the canvas grows. The previous
-  // call's list serves as the occluders (see cull()), so one culler serves one view.
+  // Returns visible_count. Allocates only when the molecule or the canvas grows.
   uint32_t cull(const std::vector<AtomRecord>& atoms, const Camera& camera,
                 const StyleParams& style, uint32_t occluder_classes, int32_t always_drawn);
+
+  // Bonds (cylinders of `radius` between their atoms) that may show, tested after cull() for
+  // the same frame against its atoms (bonds, thin, hide nothing). Returns visible_bond_count.
+  std::vector<uint32_t> visible_bonds;
+  uint32_t visible_bond_count = 0;
+  uint32_t cull_bonds(const std::vector<BondRecord>& bonds, const std::vector<AtomRecord>& atoms,
+                      float radius);
 
   size_t memory_bytes() const;
 
@@ -57,11 +56,25 @@ struct OcclusionCuller {
     int columns = 0, rows = 0;
     std::vector<float> depth;
   };
+  // The frame's mapping from eye space to cells: cell x = ax * (x / depth) + bx, likewise y;
+  // depth = -z (positive in front).
+  struct Frame {
+    glm::mat4 view{1.0f};
+    float ax = 0, bx = 0, ay = 0, by = 0, radius_scale = 0, near = 0;
+    float inset = 0;  // from a cell's edge to its outermost pixel centres, in cells
+    int columns = 1, rows = 1;
+    glm::vec3 eye(const AtomRecord& a) const {
+      return glm::vec3(view * glm::vec4(a.x, a.y, a.z, 1.0f));
+    }
+  };
   void build_max_levels(int columns, int rows);
   bool hidden(int i0, int i1, int j0, int j1, float front) const;
+  // True when nothing inside the eye-space box [x0, x1] x [y0, y1] x [d0, d1] (depths, d0
+  // past the near plane) can show: no pixel centre under its projection, or all behind atoms.
+  bool box_hidden(float x0, float x1, float y0, float y1, float d0, float d1) const;
 
+  Frame frame_;
   std::vector<Level> levels_;
-  size_t previous_atom_count_ = 0;  // of the frame that made `visible`
 };
 
 }  // namespace sx3d::render

@@ -32,7 +32,6 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("reset", &Viewer::reset)
       .function("fit", &Viewer::fit)
       .function("draw", &Viewer::draw)
-      .function("warmUp", &Viewer::warmUp)
       .function("pick", &Viewer::pick)
       .function("setHighlight", &Viewer::setHighlight)
       .function("highlight", &Viewer::highlight)

@@ -58,11 +58,6 @@ class Viewer {
   void fit();
   // Draws one frame into the canvas; returns the number of draw calls.
   int draw();
-  // Runs once, drawing nothing, the CPU work that a frame in another style needs (the
-  // occlusion culling of spacefill), so that V8 has compiled it before a person's first load
-  // in that style. A wasm function's first calls run in V8's baseline tier: measured in
-  // Chromium, the first 1CRN spacefill frame culled for 83 ms, the next one for 1.7 ms.
-  void warmUp();
 
   // Pick at drawing-buffer pixel (x, y): atom index or -1; sets the highlight.
   int pick(float x, float y);
@@ -107,8 +102,8 @@ class Viewer {
   render::MoleculeGeometry geometry_;
   render::PickGrid grid_;
   render::OcclusionCuller culler_;
-  uint32_t drawn_atoms_ = 0;  // spheres in the last frame, after occlusion culling
-  bool grid_stale_ = false;   // atoms moved since the grid was built: rebuilt on the next pick
+  uint32_t drawn_atoms_ = 0, drawn_bonds_ = 0;  // in the last frame, after occlusion culling
+  bool grid_stale_ = false;  // atoms moved since the grid was built: rebuilt on the next pick
   std::unique_ptr<render::MoleculeRenderer> molecule_renderer_;
   x3d::Scene scene_;
   std::unique_ptr<render::SceneRenderer> scene_renderer_;

@@ -361,28 +361,27 @@ int Viewer::draw() {
   int calls = 0;
   if (kind_ == Kind::kMolecule) {
     render::StyleParams params = render::style_params(style_);
-    std::span<const uint32_t> only;  // null: every atom
+    std::span<const uint32_t> atoms, bonds;  // null: all of them
     drawn_atoms_ = uint32_t(geometry_.atoms.size());
-    if (render::occlusion_pays(params)) {
+    drawn_bonds_ = uint32_t(geometry_.bonds.size());
+    if (!params.lines) {
       double start = now_ms();
       drawn_atoms_ =
           culler_.cull(geometry_.atoms, camera_, params, shading_.opaque_classes(), highlight_);
-      only = std::span<const uint32_t>(culler_.visible.data(), drawn_atoms_);
+      atoms = std::span<const uint32_t>(culler_.visible.data(), drawn_atoms_);
+      if (params.bond_radius > 0.0f) {
+        drawn_bonds_ = culler_.cull_bonds(geometry_.bonds, geometry_.atoms, params.bond_radius);
+        bonds = std::span<const uint32_t>(culler_.visible_bonds.data(), drawn_bonds_);
+      }
       cull_ms_ = now_ms() - start;
     }
-    calls = int(molecule_renderer_->draw(camera_, shading_, params, highlight_, only).draw_calls);
+    calls = int(
+        molecule_renderer_->draw(camera_, shading_, params, highlight_, atoms, bonds).draw_calls);
   } else if (kind_ == Kind::kScene) {
     calls = scene_renderer_->draw(camera_, &shading_, touched_);
   }
   ++frames_;
   return calls;
-}
-
-void Viewer::warmUp() {
-  if (kind_ != Kind::kMolecule || geometry_.atoms.empty()) return;
-  render::OcclusionCuller scratch;  // the view's own culler keeps its previous frame
-  scratch.cull(geometry_.atoms, camera_, render::style_params(render::Style::kSpacefill),
-               shading_.opaque_classes(), -1);
 }
 
 int Viewer::pick(float x, float y) {
@@ -572,6 +571,7 @@ val Viewer::stats() const {
   out.set("models", double(molecule_.models.size()));
   out.set("frames", double(frames_));
   out.set("drawnAtoms", double(drawn_atoms_));
+  out.set("drawnBonds", double(drawn_bonds_));
   out.set("cullMs", cull_ms_);
   out.set("style", std::string(render::style_name(style_)));
   out.set("parseMs", parse_ms_);

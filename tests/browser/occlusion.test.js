@@ -1,5 +1,5 @@
 // Occlusion culling in the page: in spacefill most of a protein's atoms are left out of the
-// draw (stats().drawnAtoms), and the picture is still the one every atom makes. Over a grid of
+// draw (stats().drawnAtoms, drawnBonds), and the picture is still the one every atom makes. Over a grid of
 // pixels, with pure-ambient shaders, each pixel shows the class colour of the atom that the
 // CPU pick (which tests every atom) finds first there, or the background where it finds none.
 import { test, before, after } from 'node:test';
@@ -68,10 +68,14 @@ test('spacefill draws a fraction of 4HHB and the picture every atom makes', { ti
     }
     assert.ok(onAtoms > owned.length / 4, `turn ${turn}: only ${onAtoms} of ${owned.length} pixels on atoms`);
   }
-  // Ball-and-stick atoms hide nothing: every atom is drawn.
+  // Ball-and-stick: 4HHB's atoms are a few pixels wide, and a few are left out; every bond
+  // count is bounded by the molecule's (the native tests check the bonds kept by ray casting).
   await page.evaluate(() => window.viewer.setStyle('ball-and-stick'));
   await nextFrame(page);
   const stats = await page.evaluate(() => window.viewer.stats());
-  assert.equal(stats.drawnAtoms, stats.atoms);
+  assert.ok(stats.drawnAtoms > stats.atoms / 2 && stats.drawnAtoms <= stats.atoms,
+    `${stats.drawnAtoms} of ${stats.atoms} atoms drawn`);
+  assert.ok(stats.drawnBonds > stats.bonds / 2 && stats.drawnBonds <= stats.bonds,
+    `${stats.drawnBonds} of ${stats.bonds} bonds drawn`);
   assert.deepEqual(errors, []);
 });

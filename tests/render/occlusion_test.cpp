@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <tuple>
 
 #include "base/io.h"
 #include "chem/molecule.h"
@@ -24,9 +25,14 @@ MoleculeGeometry load(const std::string& name) {
   return build_geometry(chem::load_molecule(read_input(path), name));
 }
 
-// The atom whose sphere each pixel centre's ray meets first, as the impostors draw it.
-std::set<uint32_t> atoms_owning_pixels(const std::vector<AtomRecord>& atoms, const Camera& cam,
-                                       const StyleParams& style) {
+struct Owners {
+  std::set<uint32_t> atoms, bonds;
+};
+
+// What each pixel centre's ray meets first, as the impostors draw it: a sphere, or an open
+// tube between two atom centres.
+Owners pixel_owners(const std::vector<AtomRecord>& atoms, const std::vector<BondRecord>& bonds,
+                    const Camera& cam, const StyleParams& style) {
   glm::mat4 view = cam.view(), projection = cam.projection();
   float near = cam.near_plane();
   std::vector<glm::vec3> centres;
@@ -35,37 +41,55 @@ std::set<uint32_t> atoms_owning_pixels(const std::vector<AtomRecord>& atoms, con
     centres.push_back(glm::vec3(view * glm::vec4(a.x, a.y, a.z, 1.0f)));
     radii.push_back(atom_radius(style, a.vdw_radius()));
   }
-  std::set<uint32_t> owners;
+  Owners owners;
   for (int py = 0; py < cam.height; ++py)
     for (int px = 0; px < cam.width; ++px) {
       float nx = (float(px) + 0.5f) / float(cam.width) * 2.0f - 1.0f;
       float ny = (float(py) + 0.5f) / float(cam.height) * 2.0f - 1.0f;
       glm::vec3 rd = glm::normalize(glm::vec3(nx / projection[0][0], ny / projection[1][1], -1.0f));
       float best = std::numeric_limits<float>::infinity();
-      int owner = -1;
+      int atom = -1, bond = -1;
       for (size_t i = 0; i < centres.size(); ++i) {
         float b = glm::dot(rd, centres[i]);
         float disc = b * b - (glm::dot(centres[i], centres[i]) - radii[i] * radii[i]);
         if (disc < 0.0f || radii[i] <= 0.0f) continue;
         float t = b - std::sqrt(disc);
         if (t * -rd.z < near) continue;  // clipped by the near plane
-        if (t < best) best = t, owner = int(i);
+        if (t < best) best = t, atom = int(i), bond = -1;
       }
-      if (owner >= 0) owners.insert(uint32_t(owner));
+      for (size_t i = 0; i < bonds.size() && style.bond_radius > 0.0f; ++i) {
+        glm::vec3 a = centres[bonds[i].a], axis = centres[bonds[i].b] - a;
+        float len = glm::length(axis);
+        if (len <= 0.0f) continue;
+        glm::vec3 A = axis / len, dp = rd - A * glm::dot(rd, A), op = -a - A * glm::dot(-a, A);
+        float qa = glm::dot(dp, dp), qb = glm::dot(op, dp);
+        float qc = glm::dot(op, op) - style.bond_radius * style.bond_radius;
+        float disc = qb * qb - qa * qc;
+        if (disc < 0.0f || qa <= 0.0f) continue;
+        float t = (-qb - std::sqrt(disc)) / qa;
+        float along = glm::dot(rd * t - a, A);
+        if (t * -rd.z < near || along < 0.0f || along > len) continue;
+        if (t < best) best = t, bond = int(i), atom = -1;
+      }
+      if (atom >= 0) owners.atoms.insert(uint32_t(atom));
+      if (bond >= 0) owners.bonds.insert(uint32_t(bond));
     }
   return owners;
 }
 
-// One culler per view, as the viewer has: after the first frame, the previous frame's atoms
-// are the occluders.
-void expect_keeps_every_owner(OcclusionCuller& culler, const std::vector<AtomRecord>& atoms,
-                              const Camera& cam, const StyleParams& style,
-                              const std::string& what) {
-  uint32_t kept = culler.cull(atoms, cam, style, kAllOpaque, -1);
-  std::set<uint32_t> visible(culler.visible.begin(), culler.visible.begin() + kept);
-  std::set<uint32_t> owners = atoms_owning_pixels(atoms, cam, style);
-  ASSERT_FALSE(owners.empty()) << what;
-  for (uint32_t o : owners) EXPECT_TRUE(visible.count(o)) << what << ": atom " << o << " culled";
+// One culler per view, as the viewer has.
+void expect_keeps_every_owner(OcclusionCuller& culler, const MoleculeGeometry& g, const Camera& cam,
+                              const StyleParams& style, const std::string& what) {
+  uint32_t kept = culler.cull(g.atoms, cam, style, kAllOpaque, -1);
+  uint32_t kept_bonds = culler.cull_bonds(g.bonds, g.atoms, style.bond_radius);
+  std::set<uint32_t> atoms(culler.visible.begin(), culler.visible.begin() + kept);
+  std::set<uint32_t> bonds(culler.visible_bonds.begin(), culler.visible_bonds.begin() + kept_bonds);
+  Owners owners = pixel_owners(g.atoms, g.bonds, cam, style);
+  ASSERT_FALSE(owners.atoms.empty()) << what;
+  for (uint32_t o : owners.atoms)
+    EXPECT_TRUE(atoms.count(o)) << what << ": atom " << o << " culled";
+  for (uint32_t o : owners.bonds)
+    EXPECT_TRUE(bonds.count(o)) << what << ": bond " << o << " culled";
 }
 
 TEST(Occlusion, KeepsEveryAtomThatShowsOnCrambin) {
@@ -78,30 +102,35 @@ TEST(Occlusion, KeepsEveryAtomThatShowsOnCrambin) {
     cam.reset(g.bounds.center(), g.bounds.radius(p));
     OcclusionCuller culler;
     for (int turn = 0; turn < 4; ++turn) {
-      expect_keeps_every_owner(culler, g.atoms, cam, p,
+      expect_keeps_every_owner(culler, g, cam, p,
                                std::string(style_name(style)) + " turn " + std::to_string(turn));
       cam.orbit(53.0f, 29.0f);
     }
     // Zoomed in: atoms off the canvas, atoms large enough to span many cells.
     cam.zoom(0.3f);
-    expect_keeps_every_owner(culler, g.atoms, cam, p, std::string(style_name(style)) + " zoomed");
-    cam.zoom(3.0f);  // back out: the zoomed frame's few atoms are the occluders now
-    expect_keeps_every_owner(culler, g.atoms, cam, p, std::string(style_name(style)) + " out");
+    expect_keeps_every_owner(culler, g, cam, p, std::string(style_name(style)) + " zoomed");
+    cam.zoom(3.0f);
+    expect_keeps_every_owner(culler, g, cam, p, std::string(style_name(style)) + " out");
   }
 }
 
 TEST(Occlusion, KeepsEveryAtomThatShowsOnALargeCanvasOfAnAssembly) {
-  // 4HHB (haemoglobin, 4 chains): large enough for atoms a few pixels wide.
+  // 4HHB (haemoglobin, 4 chains): atoms a few pixels wide in spacefill, and ball-and-stick
+  // atoms and bonds about a pixel wide, many between pixel centres.
   MoleculeGeometry g = load("4HHB.pdb");
-  StyleParams p = style_params(Style::kSpacefill);
-  Camera cam;
-  cam.width = 320;
-  cam.height = 200;
-  cam.reset(g.bounds.center(), g.bounds.radius(p));
-  OcclusionCuller culler;
-  for (int turn = 0; turn < 3; ++turn) {
-    cam.orbit(-70.0f, 40.0f);
-    expect_keeps_every_owner(culler, g.atoms, cam, p, "4HHB spacefill " + std::to_string(turn));
+  for (auto [style, width, height] :
+       {std::tuple{Style::kSpacefill, 320, 200}, std::tuple{Style::kBallAndStick, 200, 150}}) {
+    StyleParams p = style_params(style);
+    Camera cam;
+    cam.width = width;
+    cam.height = height;
+    cam.reset(g.bounds.center(), g.bounds.radius(p));
+    OcclusionCuller culler;
+    for (int turn = 0; turn < 3; ++turn) {
+      cam.orbit(-70.0f, 40.0f);
+      expect_keeps_every_owner(culler, g, cam, p,
+                               std::string(style_name(style)) + " " + std::to_string(turn));
+    }
   }
 }
 
@@ -113,13 +142,27 @@ TEST(Occlusion, LeavesOutWhatAProteinHides) {
   cam.height = 728;
   cam.reset(g.bounds.center(), g.bounds.radius(p));
   OcclusionCuller culler;
-  uint32_t first = culler.cull(g.atoms, cam, p, kAllOpaque, -1);
-  cam.orbit(5.0f, 0.0f);  // a frame of a turn: the previous frame's atoms occlude as well
   uint32_t kept = culler.cull(g.atoms, cam, p, kAllOpaque, -1);
-  EXPECT_LT(kept, first + first / 10);
   // Measured: about a third of the atoms can show; the rest lie behind them.
   EXPECT_LT(kept, g.atoms.size() / 2) << kept << " of " << g.atoms.size();
   EXPECT_GT(kept, g.atoms.size() / 10) << kept << " of " << g.atoms.size();
+}
+
+TEST(Occlusion, LeavesOutWhatCannotShowInALargeBallAndStickModel) {
+  // 1AON (GroEL-GroES, 58,870 atoms) on a page-sized canvas: atoms and bonds of a pixel or
+  // less, many of them between pixel centres or behind nearer ones.
+  MoleculeGeometry g = load("1AON.pdb.gz");
+  StyleParams p = style_params(Style::kBallAndStick);
+  Camera cam;
+  cam.width = 852;
+  cam.height = 728;
+  cam.reset(g.bounds.center(), g.bounds.radius(p));
+  OcclusionCuller culler;
+  uint32_t atoms = culler.cull(g.atoms, cam, p, kAllOpaque, -1);
+  uint32_t bonds = culler.cull_bonds(g.bonds, g.atoms, p.bond_radius);
+  EXPECT_LT(atoms, g.atoms.size() * 9 / 10) << atoms << " of " << g.atoms.size();
+  EXPECT_LT(bonds, g.bonds.size() * 9 / 10) << bonds << " of " << g.bonds.size();
+  EXPECT_GT(bonds, g.bonds.size() / 10) << bonds << " of " << g.bonds.size();
 }
 
 TEST(Occlusion, TransparentAtomsHideNothingAndTheHighlightIsKept) {
@@ -157,12 +200,12 @@ TEST(Occlusion, AnAtomOffTheCanvasHidesNothingOnIt) {
   float near_t = cam.distance - 4.0f, far_t = cam.distance + 4.0f;
   float pixel = cam.pixel_size_at_center() / cam.distance;  // world units per pixel per unit t
   glm::vec3 front = at(-14.0f, 50.0f, near_t), back = at(0.5f, 50.5f, far_t);
-  std::vector<AtomRecord> atoms = {
-      {front.x, front.y, front.z, AtomRecord::pack(0, 10.0f * pixel * near_t)},
-      {back.x, back.y, back.z, AtomRecord::pack(0, 0.3f * pixel * far_t)}};
+  MoleculeGeometry g;
+  g.atoms = {{front.x, front.y, front.z, AtomRecord::pack(0, 10.0f * pixel * near_t)},
+             {back.x, back.y, back.z, AtomRecord::pack(0, 0.3f * pixel * far_t)}};
   StyleParams p = style_params(Style::kSpacefill);
   OcclusionCuller culler;
-  expect_keeps_every_owner(culler, atoms, cam, p, "left edge");
+  expect_keeps_every_owner(culler, g, cam, p, "left edge");
 }
 
 }  // namespace
