@@ -130,7 +130,8 @@ std::vector<Piece> cut_deep(std::string_view src) {
       ++i;
       if (empty) continue;
       int piece = -1;
-      if (open.size() - pieces[static_cast<size_t>(cur)].base + 1 >= static_cast<size_t>(kCutDepth)) {
+      if (open.size() - pieces[static_cast<size_t>(cur)].base + 1 >=
+          static_cast<size_t>(kCutDepth)) {
         Piece p;
         p.begin = lt;
         p.parent = cur;
@@ -152,10 +153,10 @@ std::vector<Piece> cut_deep(std::string_view src) {
       size_t name_end = q.begin + 1;
       while (name_end < q.end && !std::strchr(" \t\r\n/>", src[name_end])) ++name_end;
       p.text.append(src.substr(q.begin, name_end - q.begin));
-      p.text.append(static_cast<size_t>(std::count(src.begin() + static_cast<std::ptrdiff_t>(q.begin),
-                                                   src.begin() + static_cast<std::ptrdiff_t>(q.end),
-                                                   '\n')),
-                    '\n');
+      p.text.append(
+          static_cast<size_t>(std::count(src.begin() + static_cast<std::ptrdiff_t>(q.begin),
+                                         src.begin() + static_cast<std::ptrdiff_t>(q.end), '\n')),
+          '\n');
       p.text += ' ';
       p.text += kStandIn;
       p.text += "='" + std::to_string(c) + "'/>";
@@ -195,7 +196,8 @@ class XmlReader {
       for (const Piece& p : pieces) {
         auto d = std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::PRESERVE_WHITESPACE);
         int offset = at_offset(p.begin).line - 1;
-        if (d->Parse(p.text.c_str(), p.text.size()) != tinyxml2::XML_SUCCESS) parse_error(*d, offset);
+        if (d->Parse(p.text.c_str(), p.text.size()) != tinyxml2::XML_SUCCESS)
+          parse_error(*d, offset);
         line_offset_[d.get()] = offset;
         pieces_.push_back(std::move(d));
       }
@@ -233,7 +235,8 @@ class XmlReader {
     // "Error=XML_ERROR_PARSING_TEXT ErrorID=8 (0x8) Line number=3: XMLElement name=Foo"
     // (the line number in the text is the piece's when the file was read in pieces)
     std::string msg = doc.ErrorStr();
-    if (line_offset == 0) throw ParseError({opt_.name, line, line > 0 ? 1 : 0}, "malformed XML: " + msg);
+    if (line_offset == 0)
+      throw ParseError({opt_.name, line, line > 0 ? 1 : 0}, "malformed XML: " + msg);
     throw ParseError({opt_.name, line, 1}, std::string("malformed XML: ") + doc.ErrorName());
   }
 

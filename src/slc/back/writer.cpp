@@ -1117,15 +1117,13 @@ class Writer {
       for (int k = 0; k < n; ++k) {
         body += "m[" + std::to_string(k) + "][i] = v[" + std::to_string(k) + "];\n  ";
       }
-      std::string fn = helper("set_row_" + mn, l.type,
-                              "inout " + mn + " m, int i, " + vn + " v",
+      std::string fn = helper("set_row_" + mn, l.type, "inout " + mn + " m, int i, " + vn + " v",
                               body + "return v;");
       std::string i = expr(l.args[1], kComma);
       if (l.args[1].type.base != Base::kInt || !l.args[1].type.is_scalar()) i = "int(" + i + ")";
       std::string v = expr(r, kComma);
       if (e.name != "=") {
-        v = expr(l, kPostfixP) + " " + e.name.substr(0, e.name.size() - 1) + " " +
-            expr(r, kUnaryP);
+        v = expr(l, kPostfixP) + " " + e.name.substr(0, e.name.size() - 1) + " " + expr(r, kUnaryP);
       }
       return fn + "(" + expr(m, kComma) + ", " + i + ", " + v + ")";
     }

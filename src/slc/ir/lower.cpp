@@ -1318,8 +1318,10 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
     globals.push_back(global_decl(local, t, Storage::kStatic));
     made.insert(b);
     if (diags) {
-      diags->push_back({1, {}, b + " has no " + std::string(for_cg ? "Cg" : "HLSL") +
-                                   " vertex output; what is written to it is dropped"});
+      diags->push_back({1,
+                        {},
+                        b + " has no " + std::string(for_cg ? "Cg" : "HLSL") +
+                            " vertex output; what is written to it is dropped"});
     }
   }
   for (Slot& s : slots) {
