@@ -89,8 +89,7 @@ TEST(HeldOutFeatures, CgStructConstructorAndHlslKeywordToHlsl) {
       "  c = coords(tex, tex.x * 2.0);\n}\n"
       "float4 main_fragment(in coords c, uniform sampler2D s : TEXUNIT0) : COLOR {\n"
       "  return float4(line(c.uv.y, s) * c.k, 1.0);\n}\n";
-  std::string v =
-      convert_ok(src, Language::kCg, Language::kHlsl, Stage::kVertex, "main_vertex");
+  std::string v = convert_ok(src, Language::kCg, Language::kHlsl, Stage::kVertex, "main_vertex");
   size_t s = v.find("struct coords");
   size_t h = v.find("coords slc_make_coords(");
   ASSERT_NE(s, std::string::npos) << v;

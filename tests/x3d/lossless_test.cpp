@@ -47,8 +47,9 @@ const Field* field_of(const Scene& s, const std::string& type, const std::string
 }
 
 TEST(Lossless, NullNodeFieldOfAnUnknownNodeRoundTrips) {
-  Scene s = read_vrml("#X3D V4.0 utf8\nPROFILE Full\nFooNode { thing NULL other Box { } }\n"
-                      "Transform { children FooNode { thing NULL } }\n");
+  Scene s = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Full\nFooNode { thing NULL other Box { } }\n"
+      "Transform { children FooNode { thing NULL } }\n");
   const Field* f = field_of(s, "FooNode", "thing");
   ASSERT_TRUE(f);
   EXPECT_EQ(f->value.type, FieldType::SFNode);
@@ -74,8 +75,9 @@ TEST(Lossless, NullNodeFieldOfAnUnknownNodeRoundTrips) {
 
 TEST(Lossless, HtmlAttributesClassIdStyleKeptInXml) {
   // X3D 4.0's class, id and style are XML (HTML) attributes; the classic writer leaves them out.
-  Scene s = read_x3d_xml("<X3D profile='Full' version='4.0'><Scene><Transform class='c1' "
-                         "id='t1' style='color: red'/></Scene></X3D>");
+  Scene s = read_x3d_xml(
+      "<X3D profile='Full' version='4.0'><Scene><Transform class='c1' "
+      "id='t1' style='color: red'/></Scene></X3D>");
   std::string xml = write_x3d_xml(s);
   EXPECT_NE(xml.find("class='c1' id='t1' style='color: red'"), std::string::npos) << xml;
   EXPECT_EQ(compare_scenes(s, read_x3d_xml(xml)), std::nullopt);
@@ -87,8 +89,9 @@ TEST(Lossless, OneNodeOrAListOfOneInAnUnknownFieldAreTheSame) {
 }
 
 std::string nested_xml(int depth, const std::string& inner = "<Shape><Box/></Shape>") {
-  std::string t = "<?xml version='1.0' encoding='UTF-8'?>\n<X3D profile='Immersive' "
-                  "version='4.0'>\n<Scene>\n";
+  std::string t =
+      "<?xml version='1.0' encoding='UTF-8'?>\n<X3D profile='Immersive' "
+      "version='4.0'>\n<Scene>\n";
   for (int i = 0; i < depth; ++i) t += "<Transform translation='0 1 0'>\n";
   t += inner + "\n";
   for (int i = 0; i < depth; ++i) t += "</Transform>\n";
