@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "base/in_ranges.h"
 #include "chem/molecule.h"
 #include "chem/templates.h"
 
@@ -218,13 +219,7 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
   std::vector<const ResidueTemplate*> res_template(mol.residues.size(), nullptr);
   auto from_file = file_templates(mol);
 
-  // Each pass runs over ranges of a few thousand residues or atoms, one call per range: a
-  // WebAssembly engine (V8) runs a call in its baseline tier until the call returns, so one
-  // call over a million atoms would never use the optimized code (see mmcif.cpp).
-  constexpr size_t kPerCall = 4096;
-  auto in_ranges = [](size_t n, auto&& pass) {
-    for (size_t begin = 0; begin < n; begin += kPerCall) pass(begin, std::min(n, begin + kPerCall));
-  };
+  // Each pass runs over ranges of a few thousand residues or atoms (base/in_ranges.h says why).
 
   // 1. Templates, residue by residue.
   auto templates = [&](size_t r_begin, size_t r_end) __attribute__((noinline)) {

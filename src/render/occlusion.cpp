@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "base/in_ranges.h"
+
 namespace sx3d::render {
 namespace {
 
@@ -13,15 +15,6 @@ namespace {
 void projected_range(float x0, float x1, float near, float far, float& lo, float& hi) {
   lo = std::min(x0 * near, x0 * far);
   hi = std::max(x1 * near, x1 * far);
-}
-
-// Passes run over ranges of a few thousand atoms or bonds, one call per range: V8 runs a wasm
-// call in its baseline tier until the call returns, so one call over a million atoms would
-// never use the optimized code (see src/chem/mmcif.cpp).
-constexpr size_t kPerCall = 4096;
-template <typename Pass>
-void in_ranges(size_t n, Pass&& pass) {
-  for (size_t begin = 0; begin < n; begin += kPerCall) pass(begin, std::min(n, begin + kPerCall));
 }
 
 // A cell coordinate clamped to [0, n - 1] before it becomes an int (callers check first that
