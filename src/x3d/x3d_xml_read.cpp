@@ -75,6 +75,27 @@ std::vector<Piece> cut_deep(std::string_view src) {
     i = k + what.size();
     return true;
   };
+  // From the '<' at i to the tag's closing '>' (quoted values may hold '>'; a DOCTYPE's
+  // internal subset in brackets may too): i is left on it; false when the text ends first.
+  auto to_tag_end = [&](bool subset) {
+    int brackets = 0;
+    char quote = 0;
+    for (++i; i < n; ++i) {
+      char c = src[i];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (subset && c == '[') {
+        ++brackets;
+      } else if (subset && c == ']') {
+        --brackets;
+      } else if (c == '>' && brackets <= 0) {
+        return true;
+      }
+    }
+    return false;
+  };
   while (i < n) {
     size_t lt = src.find('<', i);
     if (lt == std::string_view::npos) break;
@@ -87,23 +108,7 @@ std::vector<Piece> cut_deep(std::string_view src) {
     } else if (rest.rfind("<?", 0) == 0) {
       if (!skip_past("?>")) return {};
     } else if (rest.rfind("<!", 0) == 0) {  // DOCTYPE, with an internal subset maybe
-      int brackets = 0;
-      char quote = 0;
-      for (++i; i < n; ++i) {
-        char c = src[i];
-        if (quote) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '[') {
-          ++brackets;
-        } else if (c == ']') {
-          --brackets;
-        } else if (c == '>' && brackets <= 0) {
-          break;
-        }
-      }
-      if (i >= n) return {};
+      if (!to_tag_end(true)) return {};
       ++i;
     } else if (rest.rfind("</", 0) == 0) {
       if (!skip_past(">") || open.empty()) return {};
@@ -114,18 +119,7 @@ std::vector<Piece> cut_deep(std::string_view src) {
         cur = pieces[static_cast<size_t>(o.piece)].parent;
       }
     } else {
-      char quote = 0;
-      for (++i; i < n; ++i) {
-        char c = src[i];
-        if (quote) {
-          if (c == quote) quote = 0;
-        } else if (c == '"' || c == '\'') {
-          quote = c;
-        } else if (c == '>') {
-          break;
-        }
-      }
-      if (i >= n) return {};
+      if (!to_tag_end(false)) return {};
       bool empty = src[i - 1] == '/';
       ++i;
       if (empty) continue;
