@@ -1,4 +1,5 @@
 shaderx3d_part(sx3d_base)
 if(NOT EMSCRIPTEN)
-  target_link_libraries(sx3d_base PUBLIC ZLIB::ZLIB)
+  find_package(Threads REQUIRED)  # run_together.h
+  target_link_libraries(sx3d_base PUBLIC ZLIB::ZLIB Threads::Threads)
 endif()

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #if defined(__linux__) && !defined(__EMSCRIPTEN__)
 #include <sys/mman.h>
+
+#include "base/run_together.h"
 #endif
 
 namespace sx3d::x3d {
@@ -533,6 +535,45 @@ void append_quoted(std::string& out, std::string_view s) {
   out += '"';
 }
 
+namespace {
+
+// A chunk at a time into a buffer on the stack, then one append: a million atoms are 20
+// million numbers, and an append per number costs a call and a capacity check each.
+// `index` is that of *begin in the whole array (no separator before the first).
+void append_floats_serial(std::string& out, const float* begin, const float* end, size_t index) {
+  constexpr size_t kChunk = 512;  // 12.8 KB of stack
+  char buf[kChunk * (kMaxFloatChars + 1)];
+  for (const float* b = begin; b < end; b += kChunk) {
+    const float* e = std::min(end, b + kChunk);
+    char* p = buf;
+    for (const float* f = b; f < e; ++f, ++index) {
+      if (index) *p++ = ' ';
+      p = put_float(p, *f);
+    }
+    out.append(buf, p);
+  }
+}
+
+// Big arrays (a million atoms' translations) are formatted in two halves at once (natively): the
+// second half into a string of its own, appended after the first. The copy costs a tenth of
+// the formatting.
+void append_floats(std::string& out, const float* begin, const float* end, size_t index) {
+  constexpr size_t kTogetherFrom = size_t{1} << 16;
+  auto n = static_cast<size_t>(end - begin);
+  if (!kRunsTogether || n < kTogetherFrom) return append_floats_serial(out, begin, end, index);
+  const float* middle = begin + n / 2;
+  std::string second;
+  run_together([&] { append_floats_serial(out, begin, middle, index); },
+               [&] {
+                 second.reserve(static_cast<size_t>(end - middle) * (kMaxFloatChars + 1));
+                 advise_huge_pages(second.data(), second.capacity());
+                 append_floats_serial(second, middle, end, index + n / 2);
+               });
+  out += second;
+}
+
+}  // namespace
+
 void append_value(std::string& out, const Value& v, Encoding enc) {
   auto sep = [&](size_t i) {
     if (i) out += ' ';
@@ -565,20 +606,8 @@ void append_value(std::string& out, const Value& v, Encoding enc) {
       break;
     }
     case ScalarKind::kFloat: {
-      // A chunk at a time into a buffer on the stack, then one append: a million atoms are
-      // 20 million numbers, and an append per number costs a call and a capacity check each.
       const auto& d = v.as<float>();
-      constexpr size_t kChunk = 512;  // 12.8 KB of stack
-      char buf[kChunk * (kMaxFloatChars + 1)];
-      for (size_t begin = 0; begin < d.size(); begin += kChunk) {
-        size_t end = std::min(d.size(), begin + kChunk);
-        char* p = buf;
-        for (size_t i = begin; i < end; ++i) {
-          if (i) *p++ = ' ';
-          p = put_float(p, d[i]);
-        }
-        out.append(buf, p);
-      }
+      append_floats(out, d.data(), d.data() + d.size(), 0);
       break;
     }
     case ScalarKind::kDouble: {

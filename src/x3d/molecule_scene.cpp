@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "base/run_together.h"
 #include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"
 #include "x3d/field_text.h"
@@ -86,6 +87,23 @@ Half make_half(Vec from, Vec to) {
 }
 
 // Offsets of the parallel cylinders of a bond of that order.
+// Where the instanced profile writes the next bond cylinder of each pair of element classes.
+struct Cursor {
+  float* t = nullptr;  // translations
+  float* r = nullptr;  // rotations
+  float* s = nullptr;  // scales
+};
+constexpr size_t kClasses = chem::kElementClassCount;
+using PairCursors = std::array<std::array<Cursor, kClasses>, kClasses>;
+using PairCounts = std::array<std::array<size_t, kClasses>, kClasses>;
+// Bonds under 1e-4 A have no direction: left out of the instanced profile. (Squared, so that
+// counting them costs no square root; d and -d give the same answer.)
+bool too_short(Vec d) {
+  return d.x * d.x + d.y * d.y + d.z * d.z < 1e-8f;
+}
+// From this many bonds the instanced profile fills them in two halves at once.
+constexpr size_t kParallelBondsFrom = 32768;
+
 int strands(chem::BondOrder order) {
   switch (order) {
     case chem::BondOrder::Double:
@@ -532,8 +550,48 @@ struct Builder {
     return app;
   }
 
+  // The instanced cylinders of bonds [begin, end), each pair's at its cursor.
+  void fill_bonds(const chem::Bond* begin, const chem::Bond* end, const std::vector<uint8_t>& cls,
+                  bool sticks, PairCursors& at) const {
+    const float spacing = bond_radius * 1.5f;
+    for (const chem::Bond* b = begin; b < end; ++b) {
+      uint32_t ia = b->a, ib = b->b;
+      if (cls[ia] > cls[ib]) std::swap(ia, ib);
+      Vec p1 = position(mol.atoms[ia]), p2 = position(mol.atoms[ib]);
+      Vec d = p2 - p1;
+      if (too_short(d)) continue;
+      float len = length(d);
+      Vec dir = d * (1.0f / len);
+      Vec axis = half_turn_axis(dir);
+      Cursor& c = at[cls[ia]][cls[ib]];
+      int k = sticks ? 1 : strands(b->order);
+      float thin = k > 1 ? 0.6f : 1.0f;
+      float l3 = fast_round3(len);
+      float ax = fast_round3(axis.x), ay = fast_round3(axis.y), az = fast_round3(axis.z);
+      Vec mid = (p1 + p2) * 0.5f;
+      Vec perp = k > 1 ? perpendicular(dir) : Vec{0, 0, 0};
+      for (int j = 0; j < k; ++j) {
+        Vec m = k > 1 ? mid + perp * ((static_cast<float>(j) - static_cast<float>(k - 1) * 0.5f) *
+                                      spacing)
+                      : mid;
+        c.t[0] = fast_round3(m.x);
+        c.t[1] = fast_round3(m.y);
+        c.t[2] = fast_round3(m.z);
+        c.t += 3;
+        c.r[0] = ax;
+        c.r[1] = ay;
+        c.r[2] = az;
+        c.r[3] = kInstancedHalfTurn;
+        c.r += 4;
+        c.s[0] = thin;
+        c.s[1] = l3;
+        c.s[2] = thin;
+        c.s += 3;
+      }
+    }
+  }
+
   void instanced_shapes(NodeId group) {
-    constexpr size_t kClasses = chem::kElementClassCount;
     // The per-instance arrays are sized first and written through cursors: a million atoms
     // grown by push_back (or insert, a memmove call per value) spend more time copying and
     // faulting in pages than building.
@@ -550,9 +608,6 @@ struct Builder {
     // (cylinder y = -0.5) to the atom of class b (y = +0.5).
     struct PerPair {
       std::vector<float> translations, rotations, scales;
-      float* t = nullptr;
-      float* r = nullptr;
-      float* s = nullptr;
     };
     std::array<PerClass, kClasses> per;
     std::array<std::array<PerPair, kClasses>, kClasses> pairs;
@@ -568,12 +623,21 @@ struct Builder {
       if (pc.radius < 0) pc.radius = r;
       if (r != pc.radius) pc.uniform = false;
     }
-    std::array<std::array<size_t, kClasses>, kClasses> bonds_of{};
-    bool sticks = opt.style == Style::kSticks;
-    if (opt.style != Style::kSpacefill)
-      for (const chem::Bond& b : mol.bonds) {
+    const bool sticks = opt.style == Style::kSticks;
+    const bool bonds = opt.style != Style::kSpacefill;
+    // The bonds are filled in two halves at once (natively): each half's cylinders go to
+    // their own stretch of each pair's arrays, so the text is the same as one pass writes.
+    const size_t half = kRunsTogether && bonds && mol.bonds.size() >= kParallelBondsFrom
+                            ? mol.bonds.size() / 2
+                            : mol.bonds.size();
+    std::array<PairCounts, 2> counts{};
+    if (bonds)
+      for (size_t i = 0; i < mol.bonds.size(); ++i) {
+        const chem::Bond& b = mol.bonds[i];
+        // The same test as fill_bonds's, so each stretch is exactly filled.
+        if (too_short(position(mol.atoms[b.b]) - position(mol.atoms[b.a]))) continue;
         auto [lo, hi] = std::minmax(cls[b.a], cls[b.b]);
-        bonds_of[lo][hi] += sticks ? 1 : static_cast<size_t>(strands(b.order));
+        counts[i >= half][lo][hi] += sticks ? 1 : static_cast<size_t>(strands(b.order));
       }
     auto size = [](auto& v, size_t n) {
       v.reserve(n);
@@ -581,6 +645,7 @@ struct Builder {
       v.resize(n);
       return v.data();
     };
+    std::array<PairCursors, 2> cursors{};
     for (size_t c = 0; c < kClasses; ++c) {
       PerClass& pc = per[c];
       pc.t = size(pc.translations, atoms_of[c] * 3);
@@ -588,69 +653,40 @@ struct Builder {
       if (!pc.uniform) pc.s = size(pc.scales, atoms_of[c] * 3);
       for (size_t d = c; d < kClasses; ++d) {
         PerPair& pp = pairs[c][d];
-        pp.t = size(pp.translations, bonds_of[c][d] * 3);
-        pp.r = size(pp.rotations, bonds_of[c][d] * 4);
-        pp.s = size(pp.scales, bonds_of[c][d] * 3);
+        size_t first = counts[0][c][d], n = first + counts[1][c][d];
+        Cursor at{size(pp.translations, n * 3), size(pp.rotations, n * 4), size(pp.scales, n * 3)};
+        cursors[0][c][d] = at;
+        cursors[1][c][d] = {at.t + first * 3, at.r + first * 4, at.s + first * 3};
       }
     }
-    for (size_t i = 0; i < mol.atoms.size(); ++i) {
-      const chem::Atom& a = mol.atoms[i];
-      PerClass& pc = per[cls[i]];
-      pc.t[0] = fast_round3(a.x);
-      pc.t[1] = fast_round3(a.y);
-      pc.t[2] = fast_round3(a.z);
-      pc.t += 3;
-      *pc.serial++ = a.serial;
-      if (pc.s) {
-        pc.s[0] = pc.s[1] = pc.s[2] = fast_round3(atom_radius(mol, a, opt.style));
-        pc.s += 3;
-      }
-    }
-    if (opt.style != Style::kSpacefill) {
-      const float spacing = bond_radius * 1.5f;
-      for (const chem::Bond& b : mol.bonds) {
-        uint32_t ia = b.a, ib = b.b;
-        if (cls[ia] > cls[ib]) std::swap(ia, ib);
-        Vec p1 = position(mol.atoms[ia]), p2 = position(mol.atoms[ib]);
-        Vec d = p2 - p1;
-        float len = length(d);
-        if (len < 1e-4f) continue;
-        Vec dir = d * (1.0f / len);
-        Vec axis = half_turn_axis(dir);
-        PerPair& pp = pairs[cls[ia]][cls[ib]];
-        int k = sticks ? 1 : strands(b.order);
-        float thin = k > 1 ? 0.6f : 1.0f;
-        float l3 = fast_round3(len);
-        float ax = fast_round3(axis.x), ay = fast_round3(axis.y), az = fast_round3(axis.z);
-        Vec mid = (p1 + p2) * 0.5f;
-        Vec perp = k > 1 ? perpendicular(dir) : Vec{0, 0, 0};
-        for (int j = 0; j < k; ++j) {
-          Vec c = k > 1 ? mid + perp * ((static_cast<float>(j) - static_cast<float>(k - 1) * 0.5f) *
-                                        spacing)
-                        : mid;
-          pp.t[0] = fast_round3(c.x);
-          pp.t[1] = fast_round3(c.y);
-          pp.t[2] = fast_round3(c.z);
-          pp.t += 3;
-          pp.r[0] = ax;
-          pp.r[1] = ay;
-          pp.r[2] = az;
-          pp.r[3] = kInstancedHalfTurn;
-          pp.r += 4;
-          pp.s[0] = thin;
-          pp.s[1] = l3;
-          pp.s[2] = thin;
-          pp.s += 3;
+    auto fill_atoms = [&] {
+      for (size_t i = 0; i < mol.atoms.size(); ++i) {
+        const chem::Atom& a = mol.atoms[i];
+        PerClass& pc = per[cls[i]];
+        pc.t[0] = fast_round3(a.x);
+        pc.t[1] = fast_round3(a.y);
+        pc.t[2] = fast_round3(a.z);
+        pc.t += 3;
+        *pc.serial++ = a.serial;
+        if (pc.s) {
+          pc.s[0] = pc.s[1] = pc.s[2] = fast_round3(atom_radius(mol, a, opt.style));
+          pc.s += 3;
         }
       }
-      // Bonds of (almost) zero length were left out: cut the arrays to what was written.
-      for (size_t c = 0; c < kClasses; ++c)
-        for (size_t e = c; e < kClasses; ++e) {
-          PerPair& pp = pairs[c][e];
-          pp.translations.resize(static_cast<size_t>(pp.t - pp.translations.data()));
-          pp.rotations.resize(static_cast<size_t>(pp.r - pp.rotations.data()));
-          pp.scales.resize(static_cast<size_t>(pp.s - pp.scales.data()));
-        }
+    };
+    const chem::Bond* all = mol.bonds.data();
+    auto first_half = [&] {
+      if (bonds) fill_bonds(all, all + half, cls, sticks, cursors[0]);
+    };
+    auto second_half = [&] {
+      if (bonds) fill_bonds(all + half, all + mol.bonds.size(), cls, sticks, cursors[1]);
+      fill_atoms();
+    };
+    if (half < mol.bonds.size()) {
+      run_together(first_half, second_half);
+    } else {
+      first_half();
+      second_half();
     }
     for (size_t c = 0; c < kClasses; ++c) {
       PerClass& pc = per[c];

@@ -2,6 +2,8 @@
 // (GroEL-GroES, 58,870 atoms, bonds perceived) copied side by side until the atom count is
 // reached, so sizes per atom are those of a real protein. Counters: atoms/s, bytes of file
 // per atom (target for the instanced profile: >= 5M atoms/s, about 40 bytes per atom).
+// Rates are per wall-clock second (UseRealTime): natively the big passes run on two threads,
+// and CPU time counts only the main one.
 #include <benchmark/benchmark.h>
 
 #include "base/io.h"
@@ -122,23 +124,29 @@ BENCHMARK_CAPTURE(run, instanced_ball_and_stick, x3d::Profile::kInstanced,
                   x3d::Style::kBallAndStick)
     ->Arg(100000)
     ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(run, instanced_spacefill, x3d::Profile::kInstanced, x3d::Style::kSpacefill)
     ->Arg(100000)
     ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(run, classic_ball_and_stick, x3d::Profile::kClassic, x3d::Style::kBallAndStick)
     ->Arg(100000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(run, classic_spacefill, x3d::Profile::kClassic, x3d::Style::kSpacefill)
     ->Arg(100000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(scene_only, instanced, x3d::Profile::kInstanced)
     ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(write_only, instanced, x3d::Profile::kInstanced)
     ->Arg(1000000)
-    ->Unit(benchmark::kMillisecond);
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 BENCHMARK_MAIN();

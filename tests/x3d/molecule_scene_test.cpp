@@ -167,6 +167,93 @@ TEST(MoleculeScene, InstancedProfileIsAFewNodesAndValidatesApartFromInstancedSha
 // back from the text, running from an atom of class A (its y = -0.5 end) to an atom of class
 // B (y = +0.5) within 0.003 A: the written digits (3 decimals, axes included) cost less than
 // that, a hundredth of a pixel at the default view of a protein.
+// 1AON (58,870 atoms, as many bonds) is above the sizes from which the instanced profile fills
+// bonds, and formats big arrays, in two halves at once. Every pair's cylinders must still be
+// its bonds in file order, every class's atoms in file order, and the text must read back to
+// the very numbers of the scene.
+TEST(MoleculeScene, InstancedBigMoleculeKeepsFileOrderAcrossHalves) {
+  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/1AON.pdb.gz")), "1aon.pdb");
+  ASSERT_GT(mol.bonds.size(), 50000u);
+  MoleculeSceneOptions o;
+  o.profile = Profile::kInstanced;
+  Scene s = molecule_scene(mol, o);
+  auto name_of = [](int c) {
+    return std::string(chem::element_class_info(static_cast<chem::ElementClass>(c)).name);
+  };
+  auto class_of = [](const chem::Atom& a) {
+    return static_cast<int>(chem::element_class(a.element));
+  };
+  std::map<std::string, std::vector<const chem::Bond*>> bonds_of;
+  for (const chem::Bond& b : mol.bonds) {
+    int ca = class_of(mol.atoms[b.a]), cb = class_of(mol.atoms[b.b]);
+    bonds_of[name_of(std::min(ca, cb)) + name_of(std::max(ca, cb)) + "Bonds"].push_back(&b);
+  }
+  std::map<std::string, std::vector<const chem::Atom*>> atoms_of;
+  for (const chem::Atom& a : mol.atoms) atoms_of[name_of(class_of(a)) + "Atoms"].push_back(&a);
+
+  size_t cylinders = 0, atoms = 0;
+  for (const Node& n : s.nodes) {
+    if (n.type != "InstancedShape") continue;
+    SCOPED_TRACE(n.def);
+    const auto& t = n.find("translations")->value.as<float>();
+    if (atoms_of.count(n.def)) {
+      const auto& list = atoms_of[n.def];
+      ASSERT_EQ(t.size(), 3 * list.size());
+      const Node& meta = s.node(n.find("metadata")->value.nodes()[0]);
+      const auto& serials = meta.find("value")->value.as<int32_t>();
+      ASSERT_EQ(serials.size(), list.size());
+      for (size_t i = 0; i < list.size(); ++i) {
+        ASSERT_EQ(serials[i], list[i]->serial) << i;
+        ASSERT_NEAR(t[3 * i], list[i]->x, 6e-4) << i;
+        ASSERT_NEAR(t[3 * i + 2], list[i]->z, 6e-4) << i;
+      }
+      atoms += list.size();
+      continue;
+    }
+    ASSERT_TRUE(bonds_of.count(n.def));
+    const auto& sc = n.find("scales")->value.as<float>();
+    size_t at = 0;  // cylinder index
+    for (const chem::Bond* b : bonds_of[n.def]) {
+      const chem::Atom &p = mol.atoms[b->a], &q = mol.atoms[b->b];
+      float dx = q.x - p.x, dy = q.y - p.y, dz = q.z - p.z;
+      int strands = b->order == chem::BondOrder::Triple ? 3
+                    : b->order == chem::BondOrder::Double || b->order == chem::BondOrder::Aromatic
+                        ? 2
+                        : 1;
+      ASSERT_LE(3 * (at + static_cast<size_t>(strands)), t.size());
+      // The strands' middle is the bond's middle, each strand as long as the bond.
+      float mx = 0, my = 0;
+      for (int k = 0; k < strands; ++k, ++at) {
+        mx += t[3 * at] / static_cast<float>(strands);
+        my += t[3 * at + 1] / static_cast<float>(strands);
+        ASSERT_NEAR(sc[3 * at + 1], std::sqrt(dx * dx + dy * dy + dz * dz), 6e-4) << at;
+      }
+      ASSERT_NEAR(mx, (p.x + q.x) / 2, 2e-3) << at;
+      ASSERT_NEAR(my, (p.y + q.y) / 2, 2e-3) << at;
+    }
+    EXPECT_EQ(3 * at, t.size());
+    cylinders += at;
+  }
+  EXPECT_EQ(atoms, mol.atoms.size());
+  EXPECT_GE(cylinders, mol.bonds.size());
+
+  Scene back = read_x3d_xml(write_x3d_xml(s));
+  std::map<std::string, const Node*> read_shapes;
+  for (const Node& n : back.nodes)
+    if (n.type == "InstancedShape") read_shapes[n.def] = &n;
+  for (const Node& n : s.nodes) {
+    if (n.type != "InstancedShape") continue;
+    ASSERT_TRUE(read_shapes.count(n.def)) << n.def;
+    for (const char* field : {"translations", "rotations", "scales"}) {
+      const Field* mine = n.find(field);
+      if (!mine) continue;
+      const Field* read = read_shapes[n.def]->find(field);
+      ASSERT_TRUE(read) << n.def << "." << field;
+      EXPECT_TRUE(read->value.as<float>() == mine->value.as<float>()) << n.def << "." << field;
+    }
+  }
+}
+
 TEST(MoleculeScene, InstancedBondsAreOneCylinderPerStrandByClassPair) {
   for (const char* name :
        {"data/cml/caffeine.cml", "data/pdb/1CRN.pdb", "data/cml/ferrocene.cml"}) {
