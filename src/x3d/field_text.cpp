@@ -11,9 +11,9 @@
 #include <stdexcept>
 #if defined(__linux__) && !defined(__EMSCRIPTEN__)
 #include <sys/mman.h>
+#endif
 
 #include "base/run_together.h"
-#endif
 
 namespace sx3d::x3d {
 namespace {
