@@ -30,6 +30,10 @@ x3d::MoleculeSceneOptions scene_options(Args& args) {
     o.instanced_threshold = static_cast<size_t>(*t);
   o.labels = args.flag("--labels");
   o.loq = args.flag("--loq");
+  if (o.profile == x3d::Profile::kInstanced && (o.labels || o.loq))
+    throw UsageError(std::string(o.labels ? "--labels" : "--loq") +
+                     " needs the classic profile (per-atom nodes); with --profile instanced "
+                     "there are none");
   if (auto t = args.option("--title")) o.title = *t;
   return o;
 }
@@ -140,8 +144,10 @@ const char* kSceneOptions =
     "  --style S           ball-and-stick (default), spacefill, sticks, wireframe\n"
     "  --profile P         auto (default: instanced above 5000 atoms), classic, instanced\n"
     "  --instanced-above N the atom count above which auto picks instanced\n"
-    "  --labels            element labels (Text) on the atoms (classic profile)\n"
+    "  --labels            element labels (Text) on the atoms (classic profile: auto\n"
+    "                      picks it whatever the size)\n"
     "  --loq               levels of quality: LOD with shader / Material / points\n"
+    "                      (classic profile, as --labels)\n"
     "  --title T           the scene's title\n"
     "  --bs-contact        VRML97 output: shaders as BS Contact ShaderAppearance nodes\n"
     "  --perceive-bonds    CML input without bonds: perceive them (default: the CML's own\n"

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "base/error.h"
 #include "base/run_together.h"
 #include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"
@@ -729,8 +730,14 @@ struct Builder {
   }
 
   Scene build() {
-    instanced = opt.profile == Profile::kInstanced ||
-                (opt.profile == Profile::kAuto && mol.atoms.size() > opt.instanced_threshold);
+    bool classic_only = opt.labels || opt.loq;
+    if (opt.profile == Profile::kInstanced && classic_only)
+      throw Error(std::string(opt.labels ? "labels" : "levels of quality") +
+                  " need the classic profile (they are per-atom nodes): the instanced profile "
+                  "has none");
+    instanced =
+        opt.profile == Profile::kInstanced || (opt.profile == Profile::kAuto && !classic_only &&
+                                               mol.atoms.size() > opt.instanced_threshold);
     bond_radius = opt.style == Style::kSticks ? kSticksRadius : kBallAndStickBondRadius;
     std::string title = !opt.title.empty() ? opt.title : !mol.title.empty() ? mol.title : mol.name;
     header(title);

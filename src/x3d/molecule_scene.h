@@ -36,11 +36,14 @@ std::optional<Profile> parse_profile(std::string_view name);  // "auto", "classi
 
 struct MoleculeSceneOptions {
   Style style = Style::kBallAndStick;
+  // kAuto: instanced above instanced_threshold atoms, unless labels or loq is asked for. Labels
+  // and levels of quality are per-atom nodes, so only the classic profile has them, and
+  // kInstanced with either is an error (sx3d::Error) rather than a scene without them.
   Profile profile = Profile::kAuto;
-  size_t instanced_threshold = 5000;  // kAuto: instanced above this many atoms
-  bool labels = false;                // Text labels (element symbol) per atom; classic profile only
-  bool loq = false;   // levels of quality: LOD near shader / middle Material / far points
-  std::string title;  // WorldInfo and meta title; the molecule's title when empty
+  size_t instanced_threshold = 5000;
+  bool labels = false;  // Text labels (element symbol) per atom
+  bool loq = false;     // levels of quality: LOD near shader / middle Material / far points
+  std::string title;    // WorldInfo and meta title; the molecule's title when empty
 };
 
 // Sizes that depend on the style (Angstrom).

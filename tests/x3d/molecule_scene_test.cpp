@@ -437,6 +437,31 @@ TEST(MoleculeScene, LevelsOfQualityScaleWithTheMolecule) {
   EXPECT_GT(big[0], 3 * small[0]);
 }
 
+// Above the threshold auto picks instanced, unless labels or levels of quality are asked for:
+// those only the classic profile draws, and asking the instanced profile for them is an error.
+TEST(MoleculeScene, LabelsAndLoqKeepTheClassicProfile) {
+  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/1CRN.pdb")), "1crn.pdb");
+  auto count = [](const Scene& s, std::string_view type) {
+    return std::count_if(s.nodes.begin(), s.nodes.end(),
+                         [&](const Node& n) { return n.type == type; });
+  };
+  MoleculeSceneOptions o;
+  o.instanced_threshold = 100;  // 1CRN's 327 atoms are above it
+  EXPECT_GT(count(molecule_scene(mol, o), "InstancedShape"), 0);
+  o.labels = true;
+  Scene labelled = molecule_scene(mol, o);
+  EXPECT_EQ(count(labelled, "InstancedShape"), 0);
+  EXPECT_EQ(count(labelled, "Text"), 4);  // one per atom prototype: C, N, O, S
+  o.labels = false;
+  o.loq = true;
+  EXPECT_EQ(count(molecule_scene(mol, o), "InstancedShape"), 0);
+  o.profile = Profile::kInstanced;
+  EXPECT_THROW(molecule_scene(mol, o), Error);
+  o.loq = false;
+  o.labels = true;
+  EXPECT_THROW(molecule_scene(mol, o), Error);
+}
+
 TEST(MoleculeScene, BsContactVrml97KeepsTheShader) {
   Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), classic());
   std::string wrl = write_vrml97(s, Vrml97Options{true});
@@ -473,6 +498,12 @@ TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
   EXPECT_EQ(
       run(cli + " convert " + shared("data/cml/caffeine.cml") + " --style bogus -o x.x3d", &out),
       2);
+  // Labels and LOQ are per-atom nodes: not silently dropped by the instanced profile.
+  EXPECT_EQ(run(cli + " convert " + shared("data/cml/caffeine.cml") +
+                    " --profile instanced --loq -o " + testing::temp_path("cli_i.x3d"),
+                &out),
+            2);
+  EXPECT_NE(out.find("--loq needs the classic profile"), std::string::npos) << out;
   std::string bad = testing::temp_path("bad.x3d");
   write_output(bad, "<X3D><Scene>\n<Box size='1 2'/></Scene></X3D>");
   EXPECT_EQ(run(cli + " x3d2vrml " + bad, &out), 1);
