@@ -305,8 +305,7 @@ class Comparer {
     std::set<std::string> names;
     for (const Field& f : n.fields) names.insert(f.name);
     for (const Field& f : m.fields) names.insert(f.name);
-    if (n.kind == NodeKind::kBuiltin && n.type == "Script" &&
-        (n.find("sourceCode") || m.find("sourceCode"))) {
+    if (holds_code(n) && (n.find("sourceCode") || m.find("sourceCode"))) {
       // Code as sourceCode (XML CDATA) or as the first url entry (VRML97) is the same code.
       if (script_urls(n) != script_urls(m)) return p + ": script code or url differ";
       names.erase("sourceCode");
@@ -391,6 +390,11 @@ SceneStats stats(const Scene& scene) {
     if (n.kind == NodeKind::kUnknown) ++s.unknown_nodes;
   }
   return s;
+}
+
+bool holds_code(const Node& n) {
+  return n.kind == NodeKind::kBuiltin &&
+         (n.type == "Script" || n.type == "ShaderPart" || n.type == "ShaderProgram");
 }
 
 std::string script_code_url(std::string_view source_code) {

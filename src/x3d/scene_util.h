@@ -54,10 +54,13 @@ SceneStats stats(const Scene& scene);
 // "a % b" in GLSL stays as it is). Nullopt for a plain URL of an external file.
 std::optional<std::string> inline_source(std::string_view url);
 
-// The url entry a Script's sourceCode (the XML encoding's CDATA) stands for, as VRML97 has
-// it: "ecmascript:..." without the white space around it. compare_scenes takes a Script with
-// sourceCode and one with that entry first in its url as the same.
+// The url entry the sourceCode (the XML encoding's CDATA) of a Script, ShaderPart or
+// ShaderProgram stands for, as the classic encodings have it: "ecmascript:...", "data:..."
+// without the white space around it. compare_scenes takes a node with sourceCode and one with
+// that entry first in its url as the same.
 std::string script_code_url(std::string_view source_code);
+// Whether n is one of those three (built in), whose CDATA is code.
+bool holds_code(const Node& n);
 
 // The data: URL our writers put in a ShaderPart (X_ITE reads nothing else inline).
 std::string shader_data_url(bool vertex, std::string_view source);

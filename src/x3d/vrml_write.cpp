@@ -249,11 +249,10 @@ class ClassicWriter {
       out_ += classic_field_name(n, c.node_field);
       out_ += " IS " + c.proto_field;
     }
-    // VRML97 has no sourceCode: a Script's code (the XML encoding's CDATA) is its first url,
-    // as the X3D XML encoding defines it.
-    const Field* code = vrml97_ && n.kind == NodeKind::kBuiltin && n.type == "Script"
-                            ? n.find("sourceCode")
-                            : nullptr;
+    // The code of a Script or shader (the XML encoding's CDATA) is its first url, as the XML
+    // encoding defines it: VRML97 has no sourceCode, and classic X3D readers (X_ITE among
+    // them) take code only from url.
+    const Field* code = holds_code(n) ? n.find("sourceCode") : nullptr;
     if (code && code->value.type != FieldType::SFString) code = nullptr;
     bool url_written = false;
     for (const Field& f : n.fields) {

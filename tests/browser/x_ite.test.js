@@ -61,6 +61,10 @@ const CASES = [
   // bondHalves: the bond cylinders are wide enough here (about 15 px) to look at both halves.
   { input: 'cml/caffeine.cml', profile: 'instanced', style: 'ball-and-stick', bondHalves: true },
   { input: 'cml/ferrocene.cml', profile: 'classic', style: 'ball-and-stick' },
+  // The classic encoding (x3d2vrml --x3dv of the X3D file) and the levels of quality (LOD).
+  // Not VRML97: X_ITE reads a .wrl in the VRML97 profile, which has no ComposedShader.
+  { input: 'cml/caffeine.cml', profile: 'classic', style: 'sticks', encoding: '.x3dv' },
+  { input: 'cml/caffeine.cml', profile: 'classic', style: 'ball-and-stick', options: ['--loq'] },
   { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'ball-and-stick' },
   // Spacefill buries about half of a protein's atoms behind their neighbours.
   { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'spacefill', minOwnColour: 0.4 },
@@ -224,15 +228,25 @@ async function drawBoth(file, width, height) {
 }
 
 for (const c of CASES) {
-  test(`X_ITE: ${c.input} ${c.profile} ${c.style}: no errors, element colours, alike with ours`,
+  test(`X_ITE: ${c.input} ${c.profile} ${c.style}${c.encoding ?? ''}${(c.options ?? []).join(' ')}: no errors, element colours, alike with ours`,
        { timeout: 240000 }, async (t) => {
-    const base = `${path.basename(c.input)}.${c.profile}.${c.style}`;
-    const x3d = path.join(site, `${base}.x3d`);
-    execFileSync(cli, ['convert', path.join(data, c.input), '-o', x3d, '--profile', c.profile,
-                       '--style', c.style]);
-    const text = readFileSync(x3d, 'utf8');
-    const ambient = path.join(site, `${base}.ambient.x3d`);
-    writeFileSync(ambient, pureAmbient(text));
+    const base = `${path.basename(c.input)}.${c.profile}.${c.style}${(c.options ?? []).join('')}`;
+    const x3dFile = path.join(site, `${base}.x3d`);
+    execFileSync(cli, ['convert', path.join(data, c.input), '-o', x3dFile, '--profile', c.profile,
+                       '--style', c.style, ...(c.options ?? [])]);
+    const text = readFileSync(x3dFile, 'utf8');
+    const ambientFile = path.join(site, `${base}.ambient.x3d`);
+    writeFileSync(ambientFile, pureAmbient(text));
+    // The pictures come from the file in the case's encoding (the X3D text above gives the
+    // colours, the viewpoint and the pure-ambient edit).
+    const encoded = (file) => {
+      if (!c.encoding) return file;
+      const out = file.replace(/\.x3d$/, c.encoding);
+      execFileSync(cli, ['x3d2vrml', file, '-o', out, ...(c.encoding === '.x3dv' ? ['--x3dv'] : [])]);
+      assert.match(readFileSync(out, 'utf8'), c.encoding === '.x3dv' ? /^#X3D V/ : /^#VRML V2\.0/);
+      return out;
+    };
+    const x3d = encoded(x3dFile), ambient = encoded(ambientFile);
     const colours = classColours(text);
     const molecule = moleculeOf(c.input);
     const atoms = molecule.atoms;

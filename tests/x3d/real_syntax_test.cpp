@@ -239,9 +239,35 @@ TEST(RealSyntax, ScriptCdataIsTheFirstUrlInVrml97) {
   CompareOptions no_head;
   no_head.compare_head = false;
   EXPECT_EQ(compare_scenes(s, back, no_head), std::nullopt);
-  // The X3D encodings keep sourceCode as it is.
-  EXPECT_NE(write_x3dv(s).find("sourceCode"), std::string::npos);
+  // The classic X3D encoding as well (X_ITE reads code only from url); XML keeps the CDATA.
+  std::string x3dv = write_x3dv(s);
+  EXPECT_EQ(x3dv.find("sourceCode"), std::string::npos) << x3dv;
+  EXPECT_EQ(compare_scenes(s, read_vrml(x3dv)), std::nullopt);
+  EXPECT_NE(write_x3d_xml(s).find("<![CDATA["), std::string::npos);
   expect_round_trips(s);
+}
+
+// Our shaders are ShaderPart CDATA (a data: URL, what X_ITE reads): in the classic encodings
+// the first url entry. X_ITE ignored a sourceCode field there and drew the Material instead.
+TEST(RealSyntax, ShaderPartCdataIsTheFirstUrlInTheClassicEncodings) {
+  Scene s = read_x3d_xml(
+      "<X3D profile='Immersive' version='4.0'><Scene><Shape><Appearance>"
+      "<ComposedShader language='GLSL'><ShaderPart type='FRAGMENT' url='\"backup.glsl\"'>"
+      "<![CDATA[data:x-shader/x-fragment,void main() {}]]></ShaderPart></ComposedShader>"
+      "</Appearance></Shape></Scene></X3D>");
+  for (const std::string& text : {write_x3dv(s), write_vrml97(s)}) {
+    EXPECT_EQ(text.find("sourceCode"), std::string::npos) << text;
+    Scene back = read_vrml(text);
+    const Node* part = first_of(back, "ShaderPart");
+    ASSERT_NE(part, nullptr);
+    const auto& url = part->find("url")->value.as<std::string>();
+    ASSERT_EQ(url.size(), 2u);
+    EXPECT_EQ(url[0], "data:x-shader/x-fragment,void main() {}");
+    EXPECT_EQ(url[1], "backup.glsl");
+    CompareOptions no_head;
+    no_head.compare_head = false;
+    EXPECT_EQ(compare_scenes(s, back, no_head), std::nullopt);
+  }
 }
 
 TEST(RealSyntax, Latin1TextIsKeptAsUtf8) {
