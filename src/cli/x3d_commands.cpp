@@ -102,7 +102,11 @@ int run_x3d2vrml(Args& args) {
   std::string bytes = read_input(in[0]);
   x3d::Scene scene = read_scene(in[0], bytes);
   print_warnings(scene);
-  std::string ext = x3dv || (out != "-" && extension_of(out) == ".x3dv") ? ".x3dv" : ".wrl";
+  std::string out_ext = out == "-" ? "" : extension_of(out);
+  if (!out_ext.empty() && out_ext != ".wrl" && out_ext != ".x3dv")
+    throw UsageError("x3d2vrml writes .wrl or .x3dv, not " + out_ext +
+                     " (convert IN -o OUT picks any format by extension)");
+  std::string ext = x3dv || out_ext == ".x3dv" ? ".x3dv" : ".wrl";
   write_output(out, write_scene(scene, ext, bs));
   return kOk;
 }

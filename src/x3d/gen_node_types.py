@@ -10,7 +10,10 @@ nodes for VRML97) are appended from EXTRA below.
 import sys
 import xml.etree.ElementTree as ET
 
-SKIP = {"DEF", "USE", "class", "id", "style", "IS"}
+SKIP = {"DEF", "USE", "IS"}
+# Every node's (X3DNode) class, id and style: scene.cpp's field_type knows them. FontStyle's and
+# ScreenFontStyle's own style (PLAIN, BOLD, ...) is a field of theirs and stays.
+HTML = {"class", "id", "style"}
 
 # name, containerField, component, [(field, type, access, default)]
 EXTRA = [
@@ -70,6 +73,8 @@ def main():
         fields = []
         for f in iface.findall("field"):
             if f.get("name") in SKIP:
+                continue
+            if f.get("name") in HTML and f.get("inheritedFrom") == "X3DNode":
                 continue
             fields.append((f.get("name"), f.get("type"), f.get("accessType"), f.get("default", "")))
         nodes.append((name, cont.get("default") if cont is not None else "children",

@@ -313,6 +313,10 @@ NodeId Scene::find_def(std::string_view def) const {
   return kNoNode;
 }
 
+bool is_html_field(std::string_view field) {
+  return field == "class" || field == "id" || field == "style";
+}
+
 FieldType field_type(const Scene& scene, const Node& node, std::string_view field) {
   if (node.kind == NodeKind::kBuiltin && node.spec >= 0) {
     if (const FieldSpec* f = find_field_spec(node_specs()[static_cast<size_t>(node.spec)], field))
@@ -325,6 +329,8 @@ FieldType field_type(const Scene& scene, const Node& node, std::string_view fiel
       return d->type;
   }
   if (field == "metadata") return FieldType::SFNode;
+  // Every node's in X3D 4.0 (X3DNode), for HTML and CSS; FontStyle's own style came first.
+  if (node.kind == NodeKind::kBuiltin && is_html_field(field)) return FieldType::SFString;
   return FieldType::kUnknown;
 }
 

@@ -226,8 +226,12 @@ struct Scene {
   NodeId find_def(std::string_view def) const;  // first node with that DEF, kNoNode when none
 };
 
+// X3D 4.0's class, id and style, fields of every node (X3DNode) that VRML97 lacks.
+bool is_html_field(std::string_view field);
+
 // The type of a field of a node: the node type's, a declared field's (decls), the
-// prototype's interface for instances; kUnknown when none of them knows it.
+// prototype's interface for instances, SFString for a built-in node's class, id and style;
+// kUnknown when none of them knows it.
 FieldType field_type(const Scene& scene, const Node& node, std::string_view field);
 // The value a field has when not set: the spec default or the prototype's interface default.
 // Returns an empty Value of kUnknown type when there is none.

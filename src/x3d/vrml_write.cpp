@@ -1,9 +1,15 @@
 #include "x3d/field_text.h"
+#include "x3d/node_types.h"
 #include "x3d/scene_util.h"
 #include "x3d/vrml.h"
 
 namespace sx3d::x3d {
 namespace {
+
+bool is_spec_field(const Node& n, std::string_view field) {
+  return n.kind == NodeKind::kBuiltin && n.spec >= 0 &&
+         find_field_spec(node_specs()[static_cast<size_t>(n.spec)], field);
+}
 
 class ClassicWriter {
  public:
@@ -257,7 +263,8 @@ class ClassicWriter {
     bool url_written = false;
     for (const Field& f : n.fields) {
       if (f.name == skip_field) continue;
-      if (f.name == "class" || f.name == "id" || f.name == "style") continue;  // XML only
+      // VRML97 has no class, id and style (X3D 4.0's, for HTML); FontStyle's style it has.
+      if (vrml97_ && is_html_field(f.name) && !is_spec_field(n, f.name)) continue;
       bool connected = false;
       for (const IsConnect& c : n.is) connected |= c.node_field == f.name;
       if (connected) continue;

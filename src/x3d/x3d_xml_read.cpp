@@ -624,7 +624,7 @@ class XmlReader {
         an = "enabled";
       }
       FieldType t = field_type(scene_, n, an);
-      if (an == "class" || an == "id" || an == "style") t = FieldType::SFString;
+      if (is_html_field(an)) t = FieldType::SFString;  // on prototype instances too
       if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode) {
         if (n.kind != NodeKind::kUnknown && t == FieldType::kUnknown)
           warn(where(e, a->Name()),

@@ -73,14 +73,29 @@ TEST(Lossless, NullNodeFieldOfAnUnknownNodeRoundTrips) {
   EXPECT_EQ(field_of(t2, "Nowhere", "n")->value.type, FieldType::SFNode);
 }
 
-TEST(Lossless, HtmlAttributesClassIdStyleKeptInXml) {
-  // X3D 4.0's class, id and style are XML (HTML) attributes; the classic writer leaves them out.
+TEST(Lossless, HtmlFieldsClassIdStyleKeptInXmlAndX3dv) {
+  // X3D 4.0's class, id and style are fields of every node (for HTML and CSS): kept by XML and
+  // the classic X3D encoding, read without warnings; VRML97 has none of them. FontStyle's own
+  // style (BOLD) is another field, which every encoding keeps (the classic writers dropped
+  // it, as the node table had left it out with the X3DNode ones).
   Scene s = read_x3d_xml(
       "<X3D profile='Full' version='4.0'><Scene><Transform class='c1' "
-      "id='t1' style='color: red'/></Scene></X3D>");
+      "id='t1' style='color: red'><Shape><Text string='\"a\"'><FontStyle style='BOLD'/>"
+      "</Text></Shape></Transform></Scene></X3D>");
+  EXPECT_TRUE(s.warnings.empty());
   std::string xml = write_x3d_xml(s);
   EXPECT_NE(xml.find("class='c1' id='t1' style='color: red'"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<FontStyle style='BOLD'/>"), std::string::npos) << xml;
   EXPECT_EQ(compare_scenes(s, read_x3d_xml(xml)), std::nullopt);
+  std::string x3dv = write_x3dv(s);
+  EXPECT_NE(x3dv.find("class \"c1\""), std::string::npos) << x3dv;
+  Scene classic = read_vrml(x3dv);
+  EXPECT_TRUE(classic.warnings.empty());
+  EXPECT_EQ(compare_scenes(s, classic), std::nullopt);
+  std::string wrl = write_vrml97(s);
+  EXPECT_EQ(wrl.find("class"), std::string::npos) << wrl;
+  EXPECT_EQ(wrl.find("color: red"), std::string::npos) << wrl;
+  EXPECT_NE(wrl.find("style \"BOLD\""), std::string::npos) << wrl;
 }
 
 TEST(Lossless, OneNodeOrAListOfOneInAnUnknownFieldAreTheSame) {
