@@ -74,6 +74,8 @@ chem::Molecule read_cml_file(const std::string& path, std::string_view bytes, bo
 }
 
 std::string write_scene(const x3d::Scene& scene, const std::string& ext, bool bs_contact) {
+  if (bs_contact && ext != ".wrl")
+    throw UsageError("--bs-contact is a VRML97 form of the shaders: the output must be .wrl");
   if (ext == ".x3d") return x3d::write_x3d_xml(scene);
   if (ext == ".x3dv") return x3d::write_x3dv(scene);
   if (ext == ".wrl") return x3d::write_vrml97(scene, {bs_contact});
@@ -106,6 +108,7 @@ int run_x3d2vrml(Args& args) {
   if (!out_ext.empty() && out_ext != ".wrl" && out_ext != ".x3dv")
     throw UsageError("x3d2vrml writes .wrl or .x3dv, not " + out_ext +
                      " (convert IN -o OUT picks any format by extension)");
+  if (x3dv && out_ext == ".wrl") throw UsageError("--x3dv with a .wrl output: pick one");
   std::string ext = x3dv || out_ext == ".x3dv" ? ".x3dv" : ".wrl";
   write_output(out, write_scene(scene, ext, bs));
   return kOk;

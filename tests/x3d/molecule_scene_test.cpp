@@ -500,6 +500,8 @@ TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
       2);
   EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " -o " + testing::temp_path("cli_x.x3d"), &out), 2);
   EXPECT_NE(out.find("writes .wrl or .x3dv, not .x3d"), std::string::npos) << out;
+  EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " --x3dv --bs-contact", &out), 2);
+  EXPECT_NE(out.find("--bs-contact is a VRML97 form"), std::string::npos) << out;
   // Labels and LOQ are per-atom nodes: not silently dropped by the instanced profile.
   EXPECT_EQ(run(cli + " convert " + shared("data/cml/caffeine.cml") +
                     " --profile instanced --loq -o " + testing::temp_path("cli_i.x3d"),
