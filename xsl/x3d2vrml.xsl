@@ -101,7 +101,11 @@
         <xsl:for-each select="IS/connect[not(@nodeField = ../../field/@name)]">
           <xsl:value-of select="concat(@nodeField, ' IS ', @protoField, '&#10;')"/>
         </xsl:for-each>
-        <xsl:for-each select="@*[local-name() != 'DEF' and local-name() != 'containerField']">
+        <!-- X3D 4.0's class, id and style (for HTML) are not VRML97 fields; FontStyle's style is. -->
+        <xsl:for-each select="@*[local-name() != 'DEF' and local-name() != 'containerField' and
+            local-name() != 'class' and local-name() != 'id' and
+            not(local-name() = 'style' and local-name(..) != 'FontStyle' and
+                local-name(..) != 'ScreenFontStyle')]">
           <xsl:value-of select="concat(local-name(), ' ')"/>
           <xsl:call-template name="untyped-value">
             <xsl:with-param name="name" select="local-name()"/>

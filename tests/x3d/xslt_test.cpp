@@ -170,5 +170,32 @@ TEST(Xslt, X3d2vrmlGivesTheScenesOfTheVrml97Writer) {
   EXPECT_GE(compared, 18);  // 15 CML files, 1CRN, 304D, 1ORC
 }
 
+// X3D 4.0's class, id and style are no VRML97 fields (both paths leave them out); FontStyle's
+// own style is one (both keep it).
+TEST(Xslt, X3d2vrmlLeavesOutHtmlFieldsAsTheWriterDoes) {
+  std::string x3d = testing::temp_path("x3d2vrml_html.x3d");
+  write_output(x3d,
+               "<X3D profile='Immersive' version='4.0'><Scene><Transform class='c1' id='t1' "
+               "style='color: red'><Shape><Text string='\"a\"'><FontStyle style='BOLD'/></Text>"
+               "</Shape></Transform></Scene></X3D>");
+  std::string log;
+  std::string wrl =
+      xsltproc(sheet("x3d2vrml.xsl"), x3d, "", testing::temp_path("xslt_html.wrl"), &log);
+  ASSERT_FALSE(wrl.empty()) << log;
+  EXPECT_EQ(wrl.find("class"), std::string::npos) << wrl;
+  EXPECT_EQ(wrl.find("color: red"), std::string::npos) << wrl;
+  Scene from_xslt = read_vrml(wrl);
+  EXPECT_TRUE(from_xslt.warnings.empty());
+  Scene from_cpp = read_vrml(write_vrml97(read_x3d_xml(read_input(x3d))));
+  auto diff = compare_scenes(from_cpp, from_xslt);
+  EXPECT_FALSE(diff) << *diff;
+  const Node* font = nullptr;
+  for (const Node& n : from_xslt.nodes)
+    if (n.type == "FontStyle") font = &n;
+  ASSERT_NE(font, nullptr);
+  ASSERT_NE(font->find("style"), nullptr);
+  EXPECT_EQ(font->find("style")->value.as<std::string>()[0], "BOLD");
+}
+
 }  // namespace
 }  // namespace sx3d::x3d
