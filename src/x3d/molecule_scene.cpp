@@ -646,20 +646,40 @@ struct Builder {
       v.resize(n);
       return v.data();
     };
+    auto cylinders = [&](size_t c, size_t d) { return counts[0][c][d] + counts[1][c][d]; };
+    // Sizing zeroes the arrays, their first touch: at a million atoms as long as filling
+    // them, so the two threads share it as well, about half the bytes each.
+    auto size_atoms_and_translations = [&] {
+      for (size_t c = 0; c < kClasses; ++c) {
+        PerClass& pc = per[c];
+        pc.t = size(pc.translations, atoms_of[c] * 3);
+        pc.serial = size(pc.serials, atoms_of[c]);
+        if (!pc.uniform) pc.s = size(pc.scales, atoms_of[c] * 3);
+        for (size_t d = c; d < kClasses; ++d) size(pairs[c][d].translations, cylinders(c, d) * 3);
+      }
+    };
+    auto size_rotations_and_scales = [&] {
+      for (size_t c = 0; c < kClasses; ++c)
+        for (size_t d = c; d < kClasses; ++d) {
+          size(pairs[c][d].rotations, cylinders(c, d) * 4);
+          size(pairs[c][d].scales, cylinders(c, d) * 3);
+        }
+    };
+    if (half < mol.bonds.size()) {
+      run_together(size_atoms_and_translations, size_rotations_and_scales);
+    } else {
+      size_atoms_and_translations();
+      size_rotations_and_scales();
+    }
     std::array<PairCursors, 2> cursors{};
-    for (size_t c = 0; c < kClasses; ++c) {
-      PerClass& pc = per[c];
-      pc.t = size(pc.translations, atoms_of[c] * 3);
-      pc.serial = size(pc.serials, atoms_of[c]);
-      if (!pc.uniform) pc.s = size(pc.scales, atoms_of[c] * 3);
+    for (size_t c = 0; c < kClasses; ++c)
       for (size_t d = c; d < kClasses; ++d) {
         PerPair& pp = pairs[c][d];
-        size_t first = counts[0][c][d], n = first + counts[1][c][d];
-        Cursor at{size(pp.translations, n * 3), size(pp.rotations, n * 4), size(pp.scales, n * 3)};
+        size_t first = counts[0][c][d];
+        Cursor at{pp.translations.data(), pp.rotations.data(), pp.scales.data()};
         cursors[0][c][d] = at;
         cursors[1][c][d] = {at.t + first * 3, at.r + first * 4, at.s + first * 3};
       }
-    }
     auto fill_atoms = [&] {
       for (size_t i = 0; i < mol.atoms.size(); ++i) {
         const chem::Atom& a = mol.atoms[i];
