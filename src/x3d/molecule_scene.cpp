@@ -87,7 +87,6 @@ Half make_half(Vec from, Vec to) {
   return {(from + to) * 0.5f, half_turn_axis(dir), len};
 }
 
-// Offsets of the parallel cylinders of a bond of that order.
 // Where the instanced profile writes the next bond cylinder of each pair of element classes.
 struct Cursor {
   float* t = nullptr;  // translations
@@ -105,6 +104,7 @@ bool too_short(Vec d) {
 // From this many bonds the instanced profile fills them in two halves at once.
 constexpr size_t kParallelBondsFrom = 32768;
 
+// How many parallel cylinders draw a bond of that order.
 int strands(chem::BondOrder order) {
   switch (order) {
     case chem::BondOrder::Double:
@@ -628,9 +628,13 @@ struct Builder {
     const bool bonds = opt.style != Style::kSpacefill;
     // The bonds are filled in two halves at once (natively): each half's cylinders go to
     // their own stretch of each pair's arrays, so the text is the same as one pass writes.
-    const size_t half = kRunsTogether && bonds && mol.bonds.size() >= kParallelBondsFrom
-                            ? mol.bonds.size() / 2
-                            : mol.bonds.size();
+    const bool together = kRunsTogether && bonds && mol.bonds.size() >= kParallelBondsFrom;
+    const size_t half = together ? mol.bonds.size() / 2 : mol.bonds.size();
+    auto in_two = [together](auto&& a, auto&& b) {
+      if (together) return run_together(a, b);
+      a();
+      b();
+    };
     std::array<PairCounts, 2> counts{};
     if (bonds)
       for (size_t i = 0; i < mol.bonds.size(); ++i) {
@@ -665,12 +669,7 @@ struct Builder {
           size(pairs[c][d].scales, cylinders(c, d) * 3);
         }
     };
-    if (half < mol.bonds.size()) {
-      run_together(size_atoms_and_translations, size_rotations_and_scales);
-    } else {
-      size_atoms_and_translations();
-      size_rotations_and_scales();
-    }
+    in_two(size_atoms_and_translations, size_rotations_and_scales);
     std::array<PairCursors, 2> cursors{};
     for (size_t c = 0; c < kClasses; ++c)
       for (size_t d = c; d < kClasses; ++d) {
@@ -703,12 +702,7 @@ struct Builder {
       if (bonds) fill_bonds(all + half, all + mol.bonds.size(), cls, sticks, cursors[1]);
       fill_atoms();
     };
-    if (half < mol.bonds.size()) {
-      run_together(first_half, second_half);
-    } else {
-      first_half();
-      second_half();
-    }
+    in_two(first_half, second_half);
     for (size_t c = 0; c < kClasses; ++c) {
       PerClass& pc = per[c];
       if (pc.translations.empty()) continue;

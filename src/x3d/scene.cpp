@@ -313,15 +313,17 @@ NodeId Scene::find_def(std::string_view def) const {
   return kNoNode;
 }
 
+const FieldSpec* spec_field(const Node& node, std::string_view field) {
+  if (node.kind != NodeKind::kBuiltin || node.spec < 0) return nullptr;
+  return find_field_spec(node_specs()[static_cast<size_t>(node.spec)], field);
+}
+
 bool is_html_field(std::string_view field) {
   return field == "class" || field == "id" || field == "style";
 }
 
 FieldType field_type(const Scene& scene, const Node& node, std::string_view field) {
-  if (node.kind == NodeKind::kBuiltin && node.spec >= 0) {
-    if (const FieldSpec* f = find_field_spec(node_specs()[static_cast<size_t>(node.spec)], field))
-      return f->type;
-  }
+  if (const FieldSpec* f = spec_field(node, field)) return f->type;
   for (const FieldDecl& d : node.decls)
     if (d.name == field) return d.type;
   if (node.kind == NodeKind::kProtoInstance && node.proto >= 0) {
@@ -335,13 +337,11 @@ FieldType field_type(const Scene& scene, const Node& node, std::string_view fiel
 }
 
 Value default_value(const Scene& scene, const Node& node, std::string_view field) {
-  if (node.kind == NodeKind::kBuiltin && node.spec >= 0) {
-    if (const FieldSpec* f = find_field_spec(node_specs()[static_cast<size_t>(node.spec)], field)) {
-      if (scalar_kind(f->type) == ScalarKind::kNode) return Value(f->type);
-      std::string_view text = f->default_value;
-      // The object model writes string defaults with quotes for MFString, bare for SFString.
-      return parse_value(f->type, text, Encoding::kXml);
-    }
+  if (const FieldSpec* f = spec_field(node, field)) {
+    if (scalar_kind(f->type) == ScalarKind::kNode) return Value(f->type);
+    std::string_view text = f->default_value;
+    // The object model writes string defaults with quotes for MFString, bare for SFString.
+    return parse_value(f->type, text, Encoding::kXml);
   }
   for (const FieldDecl& d : node.decls)
     if (d.name == field) return d.has_value ? d.value : Value(d.type);

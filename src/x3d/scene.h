@@ -226,6 +226,9 @@ struct Scene {
   NodeId find_def(std::string_view def) const;  // first node with that DEF, kNoNode when none
 };
 
+// The node type's own spec of a field (the X3D tables); null for prototype instances, unknown
+// nodes and fields the type lacks.
+const FieldSpec* spec_field(const Node& node, std::string_view field);
 // X3D 4.0's class, id and style, fields of every node (X3DNode) that VRML97 lacks.
 bool is_html_field(std::string_view field);
 

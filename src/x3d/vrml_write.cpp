@@ -1,15 +1,9 @@
 #include "x3d/field_text.h"
-#include "x3d/node_types.h"
 #include "x3d/scene_util.h"
 #include "x3d/vrml.h"
 
 namespace sx3d::x3d {
 namespace {
-
-bool is_spec_field(const Node& n, std::string_view field) {
-  return n.kind == NodeKind::kBuiltin && n.spec >= 0 &&
-         find_field_spec(node_specs()[static_cast<size_t>(n.spec)], field);
-}
 
 class ClassicWriter {
  public:
@@ -264,7 +258,7 @@ class ClassicWriter {
     for (const Field& f : n.fields) {
       if (f.name == skip_field) continue;
       // VRML97 has no class, id and style (X3D 4.0's, for HTML); FontStyle's style it has.
-      if (vrml97_ && is_html_field(f.name) && !is_spec_field(n, f.name)) continue;
+      if (vrml97_ && is_html_field(f.name) && !spec_field(n, f.name)) continue;
       bool connected = false;
       for (const IsConnect& c : n.is) connected |= c.node_field == f.name;
       if (connected) continue;

@@ -624,7 +624,8 @@ class XmlReader {
         an = "enabled";
       }
       FieldType t = field_type(scene_, n, an);
-      if (is_html_field(an)) t = FieldType::SFString;  // on prototype instances too
+      // On prototype instances too, unless the prototype declares a field of that name.
+      if (t == FieldType::kUnknown && is_html_field(an)) t = FieldType::SFString;
       if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode) {
         if (n.kind != NodeKind::kUnknown && t == FieldType::kUnknown)
           warn(where(e, a->Name()),
