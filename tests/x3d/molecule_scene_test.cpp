@@ -44,6 +44,18 @@ size_t xpath_count(const std::string& file, const std::string& xpath) {
   return std::stoul(out);
 }
 
+// The bonds of a CML file by order, counted by xmllint: single (1, S or none), double (2, D,
+// and A, drawn as double), triple (3, T).
+struct CmlBondOrders {
+  size_t single, dbl, triple;
+};
+CmlBondOrders cml_bond_orders(const std::string& path) {
+  std::string bonds = "//*[local-name()='bond']";
+  return {xpath_count(path, bonds + "[normalize-space(@order)='1' or @order='S' or not(@order)]"),
+          xpath_count(path, bonds + "[normalize-space(@order)='2' or @order='D' or @order='A']"),
+          xpath_count(path, bonds + "[normalize-space(@order)='3' or @order='T']")};
+}
+
 std::map<std::string, size_t> instances_by_type(const Scene& s) {
   std::map<std::string, size_t> m;
   for (const Node& n : s.nodes)
@@ -102,12 +114,7 @@ TEST(MoleculeScene, OneInstancePerAtomOfItsElementClass) {
     EXPECT_EQ(by["Oxygen"], count("@elementType='O'"));
     EXPECT_EQ(by["Other"], count("not(contains('|C|H|N|O|P|S|', concat('|', @elementType, '|')))"));
     // Two half bonds per single bond, four per double, six per triple (CML order 1/2/3/S/D/T/A).
-    std::string bonds = "//*[local-name()='bond']";
-    size_t single =
-        xpath_count(path, bonds + "[normalize-space(@order)='1' or @order='S' or not(@order)]");
-    size_t dbl =
-        xpath_count(path, bonds + "[normalize-space(@order)='2' or @order='D' or @order='A']");
-    size_t triple = xpath_count(path, bonds + "[normalize-space(@order)='3' or @order='T']");
+    auto [single, dbl, triple] = cml_bond_orders(path);
     EXPECT_EQ(by["Bond"], 2 * single + 4 * dbl + 6 * triple);
   }
 }
@@ -265,12 +272,7 @@ TEST(MoleculeScene, InstancedBondsAreOneCylinderPerStrandByClassPair) {
     o.profile = Profile::kInstanced;
     Scene s = read_x3d_xml(write_x3d_xml(molecule_scene(mol, o)));
     if (cml) {
-      std::string bonds = "//*[local-name()='bond']";
-      size_t single =
-          xpath_count(path, bonds + "[normalize-space(@order)='1' or @order='S' or not(@order)]");
-      size_t dbl =
-          xpath_count(path, bonds + "[normalize-space(@order)='2' or @order='D' or @order='A']");
-      size_t triple = xpath_count(path, bonds + "[normalize-space(@order)='3' or @order='T']");
+      auto [single, dbl, triple] = cml_bond_orders(path);
       size_t cylinders = 0;
       for (const Node& n : s.nodes)
         if (n.type == "InstancedShape" && n.def.find("Bonds") != std::string::npos)
