@@ -630,7 +630,7 @@ struct Builder {
     // their own stretch of each pair's arrays, so the text is the same as one pass writes.
     const bool together = kRunsTogether && bonds && mol.bonds.size() >= kParallelBondsFrom;
     const size_t half = together ? mol.bonds.size() / 2 : mol.bonds.size();
-    auto in_two = [together](auto&& a, auto&& b) {
+    auto in_two = [&](auto&& a, auto&& b) {
       if (together) return run_together(a, b);
       a();
       b();
