@@ -28,8 +28,17 @@
     <xsl:for-each select="X3D/head/meta">
       <xsl:value-of select="concat('# meta ', @name, ': ', @content, '&#10;')"/>
     </xsl:for-each>
+    <xsl:apply-templates select="comment() | X3D/comment() | X3D/head/comment()"/>
     <xsl:text>&#10;</xsl:text>
-    <xsl:apply-templates select="X3D/Scene/*"/>
+    <xsl:apply-templates select="X3D/Scene/* | X3D/Scene/comment()"/>
+  </xsl:template>
+
+  <!-- A comment as one '#' line (its white space runs made single spaces), after a blank line,
+       so that two comments in a row stay two: the classic reader joins adjacent '#' lines. -->
+  <xsl:template match="comment()">
+    <xsl:if test="normalize-space(.) != ''">
+      <xsl:value-of select="concat('&#10;# ', normalize-space(.), '&#10;')"/>
+    </xsl:if>
   </xsl:template>
 
   <xsl:template match="ROUTE">
@@ -38,11 +47,12 @@
 
   <xsl:template match="ProtoDeclare">
     <xsl:value-of select="concat('PROTO ', @name, ' [&#10;')"/>
+    <xsl:apply-templates select="comment() | ProtoInterface/comment() | ProtoInterface/field/comment()"/>
     <xsl:for-each select="ProtoInterface/field">
       <xsl:call-template name="declaration"/>
     </xsl:for-each>
     <xsl:text>] {&#10;</xsl:text>
-    <xsl:apply-templates select="ProtoBody/*"/>
+    <xsl:apply-templates select="ProtoBody/* | ProtoBody/comment()"/>
     <xsl:text>}&#10;</xsl:text>
   </xsl:template>
 
@@ -67,6 +77,7 @@
   <xsl:template match="ProtoInstance">
     <xsl:if test="@DEF"><xsl:value-of select="concat('DEF ', @DEF, ' ')"/></xsl:if>
     <xsl:value-of select="concat(@name, ' {&#10;')"/>
+    <xsl:apply-templates select="comment() | fieldValue/comment() | IS/comment()"/>
     <xsl:for-each select="fieldValue">
       <xsl:value-of select="concat(@name, ' ')"/>
       <xsl:choose>
@@ -95,6 +106,7 @@
       <xsl:otherwise>
         <xsl:if test="@DEF"><xsl:value-of select="concat('DEF ', @DEF, ' ')"/></xsl:if>
         <xsl:value-of select="concat(local-name(), ' {&#10;')"/>
+        <xsl:apply-templates select="comment() | field/comment() | IS/comment() | fieldValue/comment()"/>
         <xsl:for-each select="field">
           <xsl:call-template name="declaration"/>
         </xsl:for-each>

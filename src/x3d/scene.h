@@ -19,6 +19,10 @@
 //     instantiate() (scene_util.h) expands an instance into plain nodes for a renderer.
 //   * Nodes and fields we do not know are kept (kind kUnknown / FieldType::kUnknown with the
 //     raw text) and written back unchanged, with a warning in Scene::warnings.
+//   * Comments are kept too: between statements in place (kComment), inside a node or a
+//     prototype declaration as a list the writers put first in its body, and those of the
+//     head (and around the X3D element) in Scene::head_comments. The text is without its
+//     markers (<!-- -->, #) and the white space around it; lines are joined by '\n'.
 #pragma once
 
 #include <cstdint>
@@ -135,12 +139,13 @@ struct Node {
   std::string type;  // "Transform"; the prototype's name for an instance
   std::string def;   // DEF name, empty when none
   NodeKind kind = NodeKind::kBuiltin;
-  int32_t spec = -1;             // index into node_specs() for kBuiltin
-  int32_t proto = -1;            // index into Scene::protos for kProtoInstance
-  std::vector<Field> fields;     // set fields, in order met
-  std::vector<FieldDecl> decls;  // <field> declarations (programmable nodes)
-  std::vector<IsConnect> is;     // only inside prototype bodies
-  int line = 0;                  // where it was read (1-based, 0: made in memory)
+  int32_t spec = -1;                  // index into node_specs() for kBuiltin
+  int32_t proto = -1;                 // index into Scene::protos for kProtoInstance
+  std::vector<Field> fields;          // set fields, in order met
+  std::vector<FieldDecl> decls;       // <field> declarations (programmable nodes)
+  std::vector<IsConnect> is;          // only inside prototype bodies
+  std::vector<std::string> comments;  // comments inside the node, in order
+  int line = 0;                       // where it was read (1-based, 0: made in memory)
   int column = 0;
 
   const Field* find(std::string_view name) const;
@@ -151,17 +156,18 @@ struct Route {
   std::string from_node, from_field, to_node, to_field;
 };
 
+// X3D 4.1 gives both a description (classic: DESCRIPTION "text"); empty when none.
 struct Import {  // IMPORT inline.exported AS local
-  std::string inline_def, imported_def, as;
+  std::string inline_def, imported_def, as, description;
 };
 struct Export {  // EXPORT local AS name
-  std::string local_def, as;
+  std::string local_def, as, description;
 };
 
 struct Statement {
-  enum Kind : uint8_t { kNode, kProto, kRoute, kImport, kExport };
+  enum Kind : uint8_t { kNode, kProto, kRoute, kImport, kExport, kComment };
   Kind kind = kNode;
-  int32_t index = 0;  // into Scene::nodes / protos / routes / imports / exports
+  int32_t index = 0;  // into Scene::nodes / protos / routes / imports / exports / comments
 };
 
 struct ProtoDeclare {
@@ -174,6 +180,7 @@ struct ProtoDeclare {
   // there (in Scene::protos, not in any statement list), whose body instances use.
   int32_t resolved = -1;
   std::string appinfo, documentation;
+  std::vector<std::string> comments;  // comments inside the declaration and its interface
   int line = 0;
   const FieldDecl* find(std::string_view field) const;
 };
@@ -198,13 +205,15 @@ struct Scene {
   std::vector<Component> components;
   std::vector<Unit> units;
   std::vector<Meta> meta;
+  std::vector<std::string> head_comments;  // in the head, and before or after the X3D element
 
   std::vector<Node> nodes;
   std::vector<ProtoDeclare> protos;
   std::vector<Route> routes;
   std::vector<Import> imports;
   std::vector<Export> exports;
-  std::vector<Statement> root;  // the Scene element's contents, in order
+  std::vector<std::string> comments;  // the text of kComment statements
+  std::vector<Statement> root;        // the Scene element's contents, in order
 
   // Things kept but not understood ("line 12: unknown node Foo kept").
   std::vector<std::string> warnings;

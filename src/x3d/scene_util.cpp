@@ -22,15 +22,16 @@ void shift_statements(std::vector<Statement>& list, const MergeOffsets& off) {
     if (s.kind == Statement::kNode) s.index += off.nodes;
     if (s.kind == Statement::kProto) s.index += off.protos;
     if (s.kind == Statement::kRoute) s.index += off.routes;
+    if (s.kind == Statement::kComment) s.index += off.comments;
   }
 }
 
 }  // namespace
 
 MergeOffsets merge_scene(Scene& into, Scene other) {
-  MergeOffsets off{static_cast<int32_t>(into.nodes.size()),
-                   static_cast<int32_t>(into.protos.size()),
-                   static_cast<int32_t>(into.routes.size())};
+  MergeOffsets off{
+      static_cast<int32_t>(into.nodes.size()), static_cast<int32_t>(into.protos.size()),
+      static_cast<int32_t>(into.routes.size()), static_cast<int32_t>(into.comments.size())};
   for (Node& n : other.nodes) {
     for (Field& f : n.fields) shift_nodes(f.value, off.nodes);
     for (FieldDecl& d : n.decls) shift_nodes(d.value, off.nodes);
@@ -44,6 +45,7 @@ MergeOffsets merge_scene(Scene& into, Scene other) {
     into.protos.push_back(std::move(p));
   }
   for (Route& r : other.routes) into.routes.push_back(std::move(r));
+  for (std::string& c : other.comments) into.comments.push_back(std::move(c));
   for (std::string& w : other.warnings) into.warnings.push_back(std::move(w));
   return off;
 }
@@ -148,12 +150,49 @@ class Comparer {
       if (a_.components[i].name != b_.components[i].name ||
           a_.components[i].level != b_.components[i].level)
         return "component " + a_.components[i].name + " differs";
+    if (auto d = comments(a_.head_comments, b_.head_comments, "head")) return d;
     return statements(a_.root, b_.root, "Scene");
   }
 
  private:
+  static std::string comment_key(std::string_view text) {
+    std::string safe = xml_comment_text(text), key;
+    for (char c : safe) {
+      bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+      if (!space)
+        key += c;
+      else if (!key.empty() && key.back() != ' ')
+        key += ' ';
+    }
+    if (!key.empty() && key.back() == ' ') key.pop_back();
+    return key;
+  }
+
+  static std::optional<std::string> comments(const std::vector<std::string>& x,
+                                             const std::vector<std::string>& y,
+                                             const std::string& path) {
+    if (x.size() != y.size())
+      return path + ": " + std::to_string(x.size()) + " vs " + std::to_string(y.size()) +
+             " comments";
+    for (size_t i = 0; i < x.size(); ++i)
+      if (comment_key(x[i]) != comment_key(y[i]))
+        return path + ": comment '" + x[i].substr(0, 60) + "' vs '" + y[i].substr(0, 60) + "'";
+    return std::nullopt;
+  }
+
   std::optional<std::string> statements(const std::vector<Statement>& x,
                                         const std::vector<Statement>& y, const std::string& path) {
+    if (!o_.compare_head && &x == &a_.root) {
+      // Without a head (VRML97), the head's comments and META join the scene's comments.
+      auto no_comments = [](const std::vector<Statement>& list) {
+        std::vector<Statement> out;
+        for (const Statement& s : list)
+          if (s.kind != Statement::kComment) out.push_back(s);
+        return out;
+      };
+      std::vector<Statement> u = no_comments(x), v = no_comments(y);
+      if (u.size() != x.size() || v.size() != y.size()) return statements(u, v, path);
+    }
     if (x.size() != y.size())
       return path + ": " + std::to_string(x.size()) + " vs " + std::to_string(y.size()) +
              " statements";
@@ -180,16 +219,22 @@ class Comparer {
         case Statement::kImport: {
           const Import& r = a_.imports[static_cast<size_t>(x[i].index)];
           const Import& s = b_.imports[static_cast<size_t>(y[i].index)];
-          if (r.inline_def != s.inline_def || r.imported_def != s.imported_def || r.as != s.as)
+          if (r.inline_def != s.inline_def || r.imported_def != s.imported_def || r.as != s.as ||
+              r.description != s.description)
             d = p + ": IMPORT differs";
           break;
         }
         case Statement::kExport: {
           const Export& r = a_.exports[static_cast<size_t>(x[i].index)];
           const Export& s = b_.exports[static_cast<size_t>(y[i].index)];
-          if (r.local_def != s.local_def || r.as != s.as) d = p + ": EXPORT differs";
+          if (r.local_def != s.local_def || r.as != s.as || r.description != s.description)
+            d = p + ": EXPORT differs";
           break;
         }
+        case Statement::kComment:
+          d = comments({a_.comments[static_cast<size_t>(x[i].index)]},
+                       {b_.comments[static_cast<size_t>(y[i].index)]}, p);
+          break;
       }
       if (d) return d;
     }
@@ -220,6 +265,7 @@ class Comparer {
     if (p.interface.size() != q.interface.size()) return here + ": interface sizes differ";
     for (size_t i = 0; i < p.interface.size(); ++i)
       if (auto d = decl(p.interface[i], q.interface[i], here)) return d;
+    if (auto d = comments(p.comments, q.comments, here)) return d;
     return statements(p.body, q.body, here + "/body");
   }
 
@@ -354,7 +400,7 @@ class Comparer {
     for (const IsConnect& c : n.is) is1.insert(key(c));
     for (const IsConnect& c : m.is) is2.insert(key(c));
     if (is1 != is2) return p + ": IS connections differ";
-    return std::nullopt;
+    return comments(n.comments, m.comments, p);
   }
 
   static std::vector<std::string> script_urls(const Node& n) {
@@ -373,6 +419,17 @@ class Comparer {
 };
 
 }  // namespace
+
+std::string xml_comment_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+    out += c;
+  }
+  if (!out.empty() && out.back() == '-') out += ' ';
+  return out;
+}
 
 std::optional<std::string> compare_scenes(const Scene& a, const Scene& b,
                                           const CompareOptions& options) {

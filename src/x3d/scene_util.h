@@ -12,10 +12,10 @@
 namespace sx3d::x3d {
 
 struct MergeOffsets {
-  int32_t nodes = 0, protos = 0, routes = 0;
+  int32_t nodes = 0, protos = 0, routes = 0, comments = 0;
 };
 
-// Appends other's nodes, prototypes and routes to into (ids shifted by the offsets
+// Appends other's nodes, prototypes, routes and comments to into (ids shifted by the offsets
 // returned); other's root statements are not added to into's root.
 MergeOffsets merge_scene(Scene& into, Scene other);
 
@@ -29,7 +29,9 @@ std::vector<NodeId> instantiate(Scene& scene, NodeId instance);
 struct CompareOptions {
   double tolerance = 1e-4;  // absolute, and relative for large values
   bool compare_def_names = true;
-  bool compare_head = true;           // profile, components, meta (VRML97 has none of them)
+  // Profile, components, meta and the head's comments. VRML97 has none of them; its writer
+  // puts the head's comments with the scene's, so without the head those go unchecked too.
+  bool compare_head = true;
   bool defaults_equal_absent = true;  // a field set to its default equals the field left out
   // META's attributes besides name and content (http-equiv, lang, dir, scheme): the XML
   // encoding has them, the classic encoding's META statement does not.
@@ -37,7 +39,8 @@ struct CompareOptions {
 };
 
 // Nullopt when the scenes are the same (same statements, node types, fields and values within
-// the tolerance, same DAG shape), else a description of the first difference with its path
+// the tolerance, same DAG shape, same comments as xml_comment_text() and white space runs
+// leave them), else a description of the first difference with its path
 // ("Scene/Transform[2]/children/Shape: field radius 1 vs 1.5").
 std::optional<std::string> compare_scenes(const Scene& a, const Scene& b,
                                           const CompareOptions& options = {});
@@ -61,6 +64,10 @@ std::optional<std::string> inline_source(std::string_view url);
 std::string script_code_url(std::string_view source_code);
 // Whether n is one of those three (built in), whose CDATA is code.
 bool holds_code(const Node& n);
+
+// Comment text as an XML comment can hold it: "--" inside and a '-' at the end are not
+// allowed there, so a classic "#-----" line becomes "- - -". Otherwise unchanged.
+std::string xml_comment_text(std::string_view text);
 
 // The data: URL our writers put in a ShaderPart (X_ITE reads nothing else inline).
 std::string shader_data_url(bool vertex, std::string_view source);

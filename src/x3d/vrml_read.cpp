@@ -61,7 +61,14 @@ class VrmlReader {
       fail(p_, "expected a '#VRML V2.0 utf8' or '#X3D V4.0 utf8' header line");
     }
     p_ = eol == std::string_view::npos ? src_.size() : eol;
-    if (!vrml97_) read_x3d_header();
+    if (!vrml97_) {
+      read_x3d_header();
+      if (scene_.profile.empty()) {
+        // X3D requires the statement; Full asks nothing of a browser that it might lack.
+        warn(p_, "no PROFILE statement; read as PROFILE Full");
+        scene_.profile = "Full";
+      }
+    }
     read_statements(scene_.root, /*until_brace=*/false);
   }
 
@@ -86,11 +93,59 @@ class VrmlReader {
       if (is_space(c)) {
         ++p_;
       } else if (c == '#') {
+        size_t hash = p_;
         while (p_ < src_.size() && src_[p_] != '\n') ++p_;
+        note_comment(hash, p_);
       } else {
         break;
       }
     }
+  }
+
+  // A comment from '#' at hash to the end of its line. Look-ahead scans the same text more
+  // than once, so a comment is noted once, by where it is. A comment on the line right after
+  // another one continues it.
+  void note_comment(size_t hash, size_t eol) {
+    if (hash < noted_up_to_) return;
+    // White space proper: is_space() takes ',' as one, which a comment keeps.
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    std::string_view line = src_.substr(hash + 1, eol - hash - 1);
+    if (!line.empty() && line[0] == ' ') line.remove_prefix(1);
+    while (!line.empty() && blank(line.back())) line.remove_suffix(1);
+    bool continues = !lexed_.empty() && noted_up_to_ <= hash;
+    for (size_t q = noted_up_to_, newlines = 0; continues && q < hash; ++q) {
+      if (src_[q] == '\n') ++newlines;
+      continues = newlines <= 1 && blank(src_[q]);
+    }
+    if (continues) {
+      lexed_.back() += '\n';
+      lexed_.back().append(line);
+    } else {
+      lexed_.emplace_back(line);
+    }
+    noted_up_to_ = eol;
+  }
+
+  // The comments noted since the last call, trimmed, moved into a list or a statement list.
+  void comments_into(std::vector<std::string>& into) {
+    for (std::string& c : lexed_) {
+      size_t b = c.find_first_not_of(" \t\n");
+      if (b == std::string::npos) continue;
+      into.push_back(c.substr(b, c.find_last_not_of(" \t\n") - b + 1));
+    }
+    lexed_.clear();
+  }
+  void comments_into(std::vector<Statement>& out) {
+    std::vector<std::string> texts;
+    comments_into(texts);
+    for (std::string& t : texts) {
+      scene_.comments.push_back(std::move(t));
+      out.push_back({Statement::kComment, static_cast<int32_t>(scene_.comments.size() - 1)});
+    }
+  }
+  // Comments met before a node or prototype starts belong to the node around it, if any.
+  void comments_to_enclosing_node() {
+    if (comment_node_ != kNoNode) comments_into(scene_.node(comment_node_).comments);
   }
 
   bool at_end() {
@@ -167,9 +222,12 @@ class VrmlReader {
     return s;
   }
 
+  // PROFILE, COMPONENT, UNIT, META. Comments before the last of them are the head's.
   void read_x3d_header() {
     while (true) {
       std::string_view w = peek_word();
+      if (w == "PROFILE" || w == "COMPONENT" || w == "UNIT" || w == "META")
+        comments_into(scene_.head_comments);
       if (w == "PROFILE") {
         p_ += w.size();
         scene_.profile = std::string(word("a profile name"));
@@ -224,7 +282,9 @@ class VrmlReader {
 
   void read_statements(std::vector<Statement>& out, bool until_brace) {
     while (true) {
-      if (at_end()) {
+      bool end = at_end();
+      comments_into(out);
+      if (end) {
         if (until_brace) fail(p_, "expected '}' to close the PROTO body");
         return;
       }
@@ -280,6 +340,10 @@ class VrmlReader {
         p_ += 2;
         i.as = std::string(word("a name"));
       }
+      if (peek_word() == "DESCRIPTION") {
+        p_ += 11;
+        i.description = string_token();
+      }
       scene_.imports.push_back(std::move(i));
       out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
     } else if (w == "EXPORT") {
@@ -289,6 +353,10 @@ class VrmlReader {
       if (peek_word() == "AS") {
         p_ += 2;
         e.as = std::string(word("a name"));
+      }
+      if (peek_word() == "DESCRIPTION") {
+        p_ += 11;
+        e.description = string_token();
       }
       scene_.exports.push_back(std::move(e));
       out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
@@ -346,12 +414,18 @@ class VrmlReader {
     size_t off = p_;
     DepthGuard guard(*this, off);
     bool external = word("PROTO") == "EXTERNPROTO";
+    comments_to_enclosing_node();
+    NodeId enclosing = comment_node_;
+    comment_node_ = kNoNode;  // the interface's and the body's comments are the prototype's
     ProtoDeclare p;
     p.name = std::string(word("a prototype name"));
     p.line = at(off).line;
     p.external = external;
     expect('[');
-    while (peek() != ']') {
+    while (true) {
+      bool close = peek() == ']';
+      comments_into(p.comments);
+      if (close) break;
       size_t aoff = p_;
       std::string_view a = word("an interface declaration");
       auto access = parse_access_name(a);
@@ -366,12 +440,14 @@ class VrmlReader {
       size_t uoff = p_;
       p.url = read_value(FieldType::MFString).as<std::string>();
       p.resolved = resolve_extern(p, uoff);
+      comment_node_ = enclosing;
       scene_.protos.push_back(std::move(p));
       return static_cast<int32_t>(scene_.protos.size() - 1);
     }
+    expect('{');
+    comments_into(p.comments);
     scene_.protos.push_back(p);
     auto index = static_cast<int32_t>(scene_.protos.size() - 1);
-    expect('{');
     defs_.emplace_back();
     std::vector<Statement> body;
     // A prototype is not in scope in its own body (recursion is not allowed): a PROTO that
@@ -382,6 +458,7 @@ class VrmlReader {
     --proto_bodies_;
     ++p_;
     defs_.pop_back();
+    comment_node_ = enclosing;
     ProtoDeclare& declared = scene_.protos[static_cast<size_t>(index)];
     declared.name = std::move(p.name);
     declared.body = std::move(body);
@@ -459,8 +536,11 @@ class VrmlReader {
       bool in_string = false;
       for (size_t i = 0; i < copy.size(); ++i) {
         if (copy[i] == '"' && (i == 0 || copy[i - 1] != '\\')) in_string = !in_string;
-        if (!in_string && copy[i] == '#')
+        if (!in_string && copy[i] == '#') {
+          size_t hash = i;
           for (; i < copy.size() && copy[i] != '\n'; ++i) copy[i] = ' ';
+          note_comment(begin + hash, begin + i);
+        }
       }
       return parse_value(type, copy, Encoding::kClassic);
     } catch (const ValueError& e) {
@@ -696,8 +776,13 @@ class VrmlReader {
     }
     if (!def.empty()) defs_.back()[def] = id;
     expect('{');
+    comments_to_enclosing_node();
+    NodeId enclosing = comment_node_;
+    comment_node_ = id;
     while (true) {
-      if (at_end()) fail(off, "'{' of " + type_name_x3d + " not closed by '}'");
+      bool end = at_end();
+      comments_into(scene_.node(id).comments);
+      if (end) fail(off, "'{' of " + type_name_x3d + " not closed by '}'");
       if (peek() == '}') {
         ++p_;
         break;
@@ -717,7 +802,8 @@ class VrmlReader {
       if (auto access = parse_access_name(fname)) {
         // An interface declaration of a Script / shader node (or a BS Contact shader).
         FieldDecl d = read_decl(*access, false, false);
-        if (peek_word() == "IS") {
+        bool connected = peek_word() == "IS";
+        if (connected) {
           check_inside_proto(foff);
           p_ += 2;
           scene_.node(id).is.push_back({d.name, std::string(word("a prototype field"))});
@@ -727,6 +813,22 @@ class VrmlReader {
           d.value = read_value(d.type);
           d.has_value = true;
         }
+        // The same declaration again: X_ITE's way to give a field with an IS a value of its
+        // own (`inputOutput SFFloat in IS userIn` then `inputOutput SFFloat in 1`). One field.
+        FieldDecl* earlier = nullptr;
+        for (FieldDecl& e : scene_.node(id).decls)
+          if (e.name == d.name) earlier = &e;
+        if (earlier && earlier->type == d.type && earlier->access == d.access) {
+          if (d.has_value) {
+            earlier->value = std::move(d.value);
+            earlier->has_value = true;
+          } else if (!connected) {
+            warn(foff, "field '" + d.name + "' declared again; read as one field");
+          }
+          continue;
+        }
+        if (earlier)
+          warn(foff, "field '" + d.name + "' declared again with another type or access");
         scene_.node(id).decls.push_back(std::move(d));
         continue;
       }
@@ -757,6 +859,7 @@ class VrmlReader {
         n.fields.push_back({std::move(field), std::move(v)});
       }
     }
+    comment_node_ = enclosing;
     return id;
   }
 
@@ -786,6 +889,10 @@ class VrmlReader {
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
   // Routes and prototypes met inside node bodies, per statement list being read.
   std::vector<std::vector<Statement>> pending_;
+  // Comments noted and not yet placed, the end of the last one, the innermost node read.
+  std::vector<std::string> lexed_;
+  size_t noted_up_to_ = 0;
+  NodeId comment_node_ = kNoNode;
 };
 
 }  // namespace

@@ -45,10 +45,13 @@ class ClassicWriter {
         for (char c : m.content) out_ += c == '\n' ? ' ' : c;
         out_ += '\n';
       }
+      if (!s_.meta.empty() && !s_.head_comments.empty()) out_ += '\n';  // two comments
+      comments(s_.head_comments, -1);
     } else {
       out_ += "#X3D V";
       out_ += s_.version.empty() ? std::string("4.0") : s_.version;
       out_ += " utf8\n";
+      comments(s_.head_comments, -1);
       out_ += "PROFILE ";
       out_ += s_.profile.empty() ? std::string("Full") : s_.profile;
       out_ += '\n';
@@ -78,6 +81,39 @@ class ClassicWriter {
     out_.append(static_cast<size_t>(depth * 2), ' ');
   }
 
+  void description(const std::string& text) {
+    if (text.empty()) return;
+    out_ += " DESCRIPTION ";
+    append_quoted(out_, text);
+  }
+
+  // Comments one after the other, a blank line between them: the reader takes a '#' line
+  // right after another as the same comment.
+  void comments(const std::vector<std::string>& list, int depth) {
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (i > 0) out_ += '\n';
+      comment(list[i], depth);
+    }
+  }
+
+  // Each line of the text as a '#' line; depth -1: at the start of the current line (the
+  // head), else on lines of their own.
+  void comment(std::string_view text, int depth) {
+    while (true) {
+      size_t eol = text.find('\n');
+      std::string_view piece = text.substr(0, eol);
+      if (depth >= 0) line(depth);
+      out_ += '#';
+      if (!piece.empty()) {
+        out_ += ' ';
+        out_ += piece;
+      }
+      if (depth < 0) out_ += '\n';
+      if (eol == std::string_view::npos) return;
+      text.remove_prefix(eol + 1);
+    }
+  }
+
   std::string_view access(AccessType a) const {
     return vrml97_ ? vrml97_access_name(a) : access_name(a);
   }
@@ -91,7 +127,8 @@ class ClassicWriter {
   }
 
   void statements(const std::vector<Statement>& list, int depth) {
-    for (const Statement& st : list) {
+    for (size_t k = 0; k < list.size(); ++k) {
+      const Statement& st = list[k];
       switch (st.kind) {
         case Statement::kNode:
           line(depth);
@@ -112,6 +149,7 @@ class ClassicWriter {
           line(depth);
           out_ += "IMPORT " + i.inline_def + "." + i.imported_def;
           if (!i.as.empty()) out_ += " AS " + i.as;
+          description(i.description);
           break;
         }
         case Statement::kExport: {
@@ -119,8 +157,13 @@ class ClassicWriter {
           line(depth);
           out_ += "EXPORT " + e.local_def;
           if (!e.as.empty()) out_ += " AS " + e.as;
+          description(e.description);
           break;
         }
+        case Statement::kComment:
+          if (k > 0 && list[k - 1].kind == Statement::kComment) out_ += '\n';
+          comment(s_.comments[static_cast<size_t>(st.index)], depth);
+          break;
       }
     }
     if (depth == 0) out_ += '\n';
@@ -167,6 +210,9 @@ class ClassicWriter {
       for (const IsConnect& c : *is)
         if (c.node_field == d.name) {
           out_ += " IS " + c.proto_field;
+          // A value of its own too (the IS is to an event): the declaration again with the
+          // value, as X_ITE writes it, which the reader takes as the value of the first.
+          if (with_value && d.has_value) decl(d, depth, true, nullptr);
           return;
         }
     bool takes = d.access == AccessType::kInitializeOnly || d.access == AccessType::kInputOutput;
@@ -184,6 +230,7 @@ class ClassicWriter {
     out_ += p.external ? "EXTERNPROTO " : "PROTO ";
     out_ += p.name;
     out_ += " [";
+    comments(p.comments, depth + 1);
     for (const FieldDecl& d : p.interface) decl(d, depth + 1, !p.external, nullptr);
     line(depth);
     out_ += ']';
@@ -240,6 +287,7 @@ class ClassicWriter {
   }
 
   void body(const Node& n, int depth, std::string_view skip_field) {
+    comments(n.comments, depth + 1);
     for (const FieldDecl& d : n.decls) decl(d, depth + 1, true, &n.is);
     for (const IsConnect& c : n.is) {
       bool declared = false;
@@ -259,9 +307,6 @@ class ClassicWriter {
       if (f.name == skip_field) continue;
       // VRML97 has no class, id and style (X3D 4.0's, for HTML); FontStyle's style it has.
       if (vrml97_ && is_html_field(f.name) && !spec_field(n, f.name)) continue;
-      bool connected = false;
-      for (const IsConnect& c : n.is) connected |= c.node_field == f.name;
-      if (connected) continue;
       if (code && (f.name == "sourceCode" || f.name == "url")) {
         if (url_written) continue;
         url_written = true;

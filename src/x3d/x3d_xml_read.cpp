@@ -209,7 +209,15 @@ class XmlReader {
     scene_.version = v ? v : "";
     const char* p = x3d->Attribute("profile");
     scene_.profile = p ? p : "";
-    for (XMLElement* e = first(x3d); e; e = next(e)) {
+    // Comments around the X3D element and between its children belong to the head.
+    comments_of(pieces_[0].get(), scene_.head_comments);
+    for (XMLNode* c = x3d->FirstChild(); c; c = c->NextSibling()) {
+      if (const tinyxml2::XMLComment* k = c->ToComment()) {
+        keep_comment(k, scene_.head_comments);
+        continue;
+      }
+      XMLElement* e = real(c->ToElement());
+      if (!e) continue;
       std::string_view name = e->Name();
       if (name == "head") {
         read_head(e);
@@ -317,7 +325,40 @@ class XmlReader {
     }
   }
 
+  // Appends the comment's text without the white space around it (and without CRs); an
+  // empty comment says nothing and is not kept (as the classic reader does with a bare '#').
+  static bool keep_comment(const tinyxml2::XMLComment* comment, std::vector<std::string>& into) {
+    std::string_view t = comment->Value();
+    size_t b = t.find_first_not_of(" \t\r\n");
+    if (b == std::string_view::npos) return false;
+    t = t.substr(b, t.find_last_not_of(" \t\r\n") - b + 1);
+    std::string& out = into.emplace_back();
+    for (char c : t)
+      if (c != '\r') out += c;
+    return true;
+  }
+
+  // Appends the comments directly inside parent (an element or the document), in order.
+  static void comments_of(const XMLNode* parent, std::vector<std::string>& into) {
+    for (const XMLNode* c = parent->FirstChild(); c; c = c->NextSibling())
+      if (const tinyxml2::XMLComment* k = c->ToComment()) keep_comment(k, into);
+  }
+
+  // The comments of a prototype declaration, its interface and its fields, in document order
+  // (those of the body are statements of it).
+  static void proto_comments(const XMLElement* e, std::vector<std::string>& into) {
+    for (const XMLNode* c = e->FirstChild(); c; c = c->NextSibling()) {
+      if (const tinyxml2::XMLComment* k = c->ToComment()) {
+        keep_comment(k, into);
+      } else if (const XMLElement* ce = c->ToElement()) {
+        std::string_view name = ce->Name();
+        if (name == "ProtoInterface" || name == "field") proto_comments(ce, into);
+      }
+    }
+  }
+
   void read_head(XMLElement* head) {
+    comments_of(head, scene_.head_comments);
     for (XMLElement* e = first(head); e; e = next(e)) {
       std::string_view name = e->Name();
       if (name == "component") {
@@ -371,18 +412,26 @@ class XmlReader {
   }
 
   void read_statements(XMLElement* parent, std::vector<Statement>& out) {
-    for (XMLElement* e = first(parent); e; e = next(e)) {
+    for (XMLNode* c = parent->FirstChild(); c; c = c->NextSibling()) {
+      if (const tinyxml2::XMLComment* k = c->ToComment()) {
+        if (keep_comment(k, scene_.comments))
+          out.push_back({Statement::kComment, static_cast<int32_t>(scene_.comments.size() - 1)});
+        continue;
+      }
+      XMLElement* e = real(c->ToElement());
+      if (!e) continue;
       std::string_view name = e->Name();
       if (name == "ProtoDeclare" || name == "ExternProtoDeclare") {
         out.push_back({Statement::kProto, read_proto(e)});
       } else if (name == "ROUTE") {
         read_route(e, out);
       } else if (name == "IMPORT") {
-        scene_.imports.push_back(
-            {required(e, "inlineDEF"), required(e, "importedDEF"), attr_or(e, "AS", "")});
+        scene_.imports.push_back({required(e, "inlineDEF"), required(e, "importedDEF"),
+                                  attr_or(e, "AS", ""), attr_or(e, "description", "")});
         out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
       } else if (name == "EXPORT") {
-        scene_.exports.push_back({required(e, "localDEF"), attr_or(e, "AS", "")});
+        scene_.exports.push_back(
+            {required(e, "localDEF"), attr_or(e, "AS", ""), attr_or(e, "description", "")});
         out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
       } else {
         // Prototypes declared inside the node go before it, routes after it.
@@ -485,12 +534,14 @@ class XmlReader {
     p.external = external;
     if (external) {
       p.url = parse_attr(e, "url", FieldType::MFString, required(e, "url")).as<std::string>();
+      proto_comments(e, p.comments);
       for (XMLElement* f = first(e, "field"); f; f = next(f, "field"))
         p.interface.push_back(read_field_decl(f));
       p.resolved = resolve_extern(p, where(e, "url"));
       scene_.protos.push_back(std::move(p));
       return static_cast<int32_t>(scene_.protos.size() - 1);
     }
+    proto_comments(e, p.comments);
     if (XMLElement* iface = first(e, "ProtoInterface")) {
       for (XMLElement* f = first(iface); f; f = next(f)) {
         if (std::strcmp(f->Name(), "field") != 0)
@@ -645,6 +696,10 @@ class XmlReader {
     std::string source;
     bool has_source = false;
     for (XMLNode* c = e->FirstChild(); c; c = c->NextSibling()) {
+      if (const tinyxml2::XMLComment* k = c->ToComment()) {
+        keep_comment(k, scene_.node(id).comments);
+        continue;
+      }
       if (tinyxml2::XMLText* text = c->ToText()) {
         if (!text->CData() && is_blank(text->Value())) continue;
         source += text->Value();
@@ -654,6 +709,9 @@ class XmlReader {
       XMLElement* ce = real(c->ToElement());
       if (!ce) continue;
       std::string_view cn = ce->Name();
+      // Comments inside these go with the node's own (the writers put them first in it).
+      if (cn == "IS" || cn == "field" || cn == "fieldValue")
+        comments_of(ce, scene_.node(id).comments);
       if ((cn == "ROUTE" || cn == "ProtoDeclare" || cn == "ExternProtoDeclare") &&
           !pending_.empty()) {
         // Statements inside a node (allowed by X3D): they join the enclosing statement list.

@@ -1,6 +1,7 @@
 #include <unordered_map>
 
 #include "x3d/field_text.h"
+#include "x3d/scene_util.h"
 #include "x3d/x3d_xml.h"
 
 namespace sx3d::x3d {
@@ -60,9 +61,11 @@ class XmlWriter {
     attr("xsd:noNamespaceSchemaLocation",
          "https://www.web3d.org/specifications/x3d-" + (known ? v : std::string("4.0")) + ".xsd");
     out_ += ">";
-    if (!s_.components.empty() || !s_.units.empty() || !s_.meta.empty()) {
+    if (!s_.components.empty() || !s_.units.empty() || !s_.meta.empty() ||
+        !s_.head_comments.empty()) {
       line(1);
       out_ += "<head>";
+      comments(s_.head_comments, 2);
       for (const Component& c : s_.components) {
         line(2);
         out_ += "<component";
@@ -150,6 +153,15 @@ class XmlWriter {
     out_ += '\'';
   }
 
+  void comments(const std::vector<std::string>& list, int depth) {
+    for (const std::string& text : list) {
+      line(depth);
+      out_ += "<!-- ";
+      out_ += xml_comment_text(text);
+      out_ += " -->";
+    }
+  }
+
   void value_attr(std::string_view name, const Value& v) {
     ScalarKind k = scalar_kind(v.type);
     if (k != ScalarKind::kString && k != ScalarKind::kRaw) {
@@ -191,6 +203,7 @@ class XmlWriter {
           line(depth);
           out_ += "<IMPORT";
           if (!i.as.empty()) attr("AS", i.as);
+          if (!i.description.empty()) attr("description", i.description);
           attr("importedDEF", i.imported_def);
           attr("inlineDEF", i.inline_def);
           out_ += "/>";
@@ -201,10 +214,14 @@ class XmlWriter {
           line(depth);
           out_ += "<EXPORT";
           if (!e.as.empty()) attr("AS", e.as);
+          if (!e.description.empty()) attr("description", e.description);
           attr("localDEF", e.local_def);
           out_ += "/>";
           break;
         }
+        case Statement::kComment:
+          comments({s_.comments[static_cast<size_t>(st.index)]}, depth);
+          break;
       }
     }
   }
@@ -245,17 +262,19 @@ class XmlWriter {
     attr("name", p.name);
     if (p.external) {
       value_attr("url", make_strings(p.url));
-      if (p.interface.empty()) {
+      if (p.interface.empty() && p.comments.empty()) {
         out_ += "/>";
         return;
       }
       out_ += '>';
+      comments(p.comments, depth + 1);
       for (const FieldDecl& d : p.interface) decl(d, depth + 1, false);
       line(depth);
       out_ += "</ExternProtoDeclare>";
       return;
     }
     out_ += '>';
+    comments(p.comments, depth + 1);
     if (!p.interface.empty()) {
       line(depth + 1);
       out_ += "<ProtoInterface>";
@@ -293,7 +312,7 @@ class XmlWriter {
     if (instance) attr("name", n.type);
     if (need_container) attr("containerField", container);
     const Field* source = nullptr;
-    bool children = !n.is.empty() || !n.decls.empty();
+    bool children = !n.is.empty() || !n.decls.empty() || !n.comments.empty();
     for (const Field& f : n.fields) {
       if (scalar_kind(f.value.type) == ScalarKind::kNode) {
         children |= has_nodes(f.value) || instance;
@@ -322,6 +341,7 @@ class XmlWriter {
       return;
     }
     out_ += '>';
+    comments(n.comments, depth + 1);
     if (instance) {
       const ProtoDeclare* p = n.proto >= 0 ? &s_.protos[static_cast<size_t>(n.proto)] : nullptr;
       for (const Field& f : n.fields) {
@@ -384,7 +404,7 @@ class XmlWriter {
       }
       out_.append(code, start, std::string::npos);
       out_ += "]]>";
-      if (n.fields.size() == 1 && n.decls.empty() && n.is.empty()) {
+      if (n.fields.size() == 1 && n.decls.empty() && n.is.empty() && n.comments.empty()) {
         out_ += "</";
         out_ += n.type;
         out_ += '>';

@@ -98,6 +98,113 @@ TEST(Lossless, HtmlFieldsClassIdStyleKeptInXmlAndX3dv) {
   EXPECT_NE(wrl.find("style \"BOLD\""), std::string::npos) << wrl;
 }
 
+// Every place a comment can be, in both encodings: the prolog and the head, between
+// statements, inside nodes (their IS and field declarations too), inside a prototype's
+// interface and its body. Multi-line comments stay one comment; "--" (a classic
+// "#-----" line) is made legal XML.
+TEST(Lossless, CommentsKeptThroughBothEncodings) {
+  Scene s = read_x3d_xml(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- before the root -->
+<X3D profile='Immersive' version='4.0'>
+  <head><!-- in the head --><meta name='title' content='t'/></head>
+  <Scene>
+    <!-- first
+         second line -->
+    <ProtoDeclare name='P'>
+      <ProtoInterface><!-- interface --><field accessType='inputOutput' name='s' type='SFVec3f' value='1 2 3'/></ProtoInterface>
+      <ProtoBody><!-- body --><Transform><IS><!-- in IS --><connect nodeField='scale' protoField='s'/></IS></Transform></ProtoBody>
+    </ProtoDeclare>
+    <Transform DEF='T'>
+      <!-- one -->
+      <!-- two -->
+      <Shape><Box/></Shape>
+      <!-- last, after the children -->
+    </Transform>
+    <!---->
+    <Script><field accessType='inputOnly' name='go' type='SFTime'><!-- in field --></field><![CDATA[ecmascript: function go(t) {}]]></Script>
+    <!-- end -->
+  </Scene>
+</X3D>
+)");
+  EXPECT_EQ(s.head_comments, (std::vector<std::string>{"before the root", "in the head"}));
+  EXPECT_EQ(s.comments, (std::vector<std::string>{"first\n         second line", "body", "end"}));
+  ASSERT_EQ(s.root.size(), 5u);  // comment, proto, Transform, Script, comment (<!----> is empty)
+  EXPECT_EQ(s.root[0].kind, Statement::kComment);
+  EXPECT_EQ(s.root[4].kind, Statement::kComment);
+  ASSERT_EQ(s.protos.size(), 1u);
+  EXPECT_EQ(s.protos[0].comments, std::vector<std::string>{"interface"});
+  EXPECT_EQ(s.protos[0].body[0].kind, Statement::kComment);
+  NodeId t = s.find_def("T");
+  EXPECT_EQ(s.node(t).comments,
+            (std::vector<std::string>{"one", "two", "last, after the children"}));
+  for (const Node& n : s.nodes) {
+    if (n.type == "Script") {
+      EXPECT_EQ(n.comments, std::vector<std::string>{"in field"});
+    }
+    if (n.type == "Transform" && n.def.empty()) {
+      EXPECT_EQ(n.comments, std::vector<std::string>{"in IS"});
+    }
+  }
+  expect_lossless(s, "comments");
+  std::string x3dv = write_x3dv(s);
+  EXPECT_NE(x3dv.find("# first\n#          second line\n"), std::string::npos) << x3dv;
+  EXPECT_NE(x3dv.find("  # one\n\n  # two\n"), std::string::npos) << x3dv;
+
+  // Classic comments: a run of '#' lines is one comment, a blank line ends it; those before
+  // PROFILE (and among the head statements) are the head's; inside a value they go with the
+  // node; a separator line of dashes comes out as XML can hold it.
+  Scene c = read_vrml(
+      "#X3D V4.0 utf8\n# made by hand\nPROFILE Immersive\n# scene starts\n"
+      "#-----\n\n# second\nShape { # the shape\n  geometry PointSet { coord Coordinate {\n"
+      "    point [ 0 0 0, # origin, and\n     1 1 1 ] # the corner\n  } }\n}\n");
+  EXPECT_EQ(c.head_comments, std::vector<std::string>{"made by hand"});
+  EXPECT_EQ(c.comments, (std::vector<std::string>{"scene starts\n-----", "second"}));
+  for (const Node& n : c.nodes) {
+    if (n.type == "Shape") {
+      EXPECT_EQ(n.comments, std::vector<std::string>{"the shape"});
+    }
+    if (n.type == "Coordinate") {
+      EXPECT_EQ(n.comments, (std::vector<std::string>{"origin, and", "the corner"}));
+    }
+  }
+  std::string xml = write_x3d_xml(c);
+  EXPECT_NE(xml.find("<!-- scene starts\n- - - - -  -->"), std::string::npos) << xml;
+  for (size_t at = xml.find("<!--"); at != std::string::npos; at = xml.find("<!--", at + 4)) {
+    size_t end = xml.find("-->", at + 4);
+    ASSERT_NE(end, std::string::npos);
+    EXPECT_EQ(xml.substr(at + 4, end - at - 4).find("--"), std::string::npos) << xml;
+  }
+  expect_lossless(c, "classic comments");
+}
+
+// A field connected (IS) to an event of the prototype has its own initial value as well
+// (X_ITE's initializableReference.x3dv): the classic writers wrote only the IS.
+TEST(Lossless, FieldWithAnIsToAnEventKeepsItsValue) {
+  Scene s = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Immersive\nPROTO Test [ inputOnly SFTime preIn outputOnly SFTime "
+      "out inputOnly SFFloat userIn ] {\n"
+      "  TimeSensor { pauseTime IS preIn  pauseTime 1  stopTime IS out  stopTime 2 }\n"
+      "  Script { inputOutput SFFloat in IS userIn  inputOutput SFFloat in 1\n"
+      "           inputOnly SFBool b  inputOnly SFBool b }\n}\nTest { }\n");
+  const Node& sensor = s.node(s.protos[0].body[0].index);
+  ASSERT_NE(sensor.find("pauseTime"), nullptr);
+  EXPECT_EQ(sensor.find("pauseTime")->value.as<double>(), std::vector<double>{1});
+  EXPECT_EQ(sensor.is.size(), 2u);
+  // A Script field the same: declared twice, once with IS and once with the value. A
+  // declaration that only repeats another is one field too, with a warning.
+  const Node& script = s.node(s.protos[0].body[1].index);
+  ASSERT_EQ(script.decls.size(), 2u);
+  EXPECT_TRUE(script.decls[0].has_value);
+  EXPECT_EQ(script.decls[0].value.as<float>(), std::vector<float>{1});
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("field 'b' declared again"), std::string::npos) << s.warnings[0];
+  expect_lossless(s, "IS and a value");
+  Scene wrl = read_vrml(write_vrml97(s));
+  CompareOptions no_head;
+  no_head.compare_head = false;
+  EXPECT_EQ(compare_scenes(s, wrl, no_head), std::nullopt) << write_vrml97(s);
+}
+
 TEST(Lossless, OneNodeOrAListOfOneInAnUnknownFieldAreTheSame) {
   Scene s = read_vrml("#X3D V4.0 utf8\nPROFILE Full\nFooNode { one Box { } list [ Box { } ] }\n");
   expect_lossless(s, "SF and MF node values of an unknown node");

@@ -100,6 +100,32 @@ TEST(RealSyntax, VrmlV4HeaderOfX3dpsailIsX3dClassic) {
   EXPECT_NE(first_of(s, "WorldInfo"), nullptr);
 }
 
+// xj3d's parsetest/error_handling/no_profile.x3dv: X3D requires PROFILE; without one the
+// scene is read as Full (and written so), with a warning.
+TEST(RealSyntax, X3dClassicWithoutProfileIsReadAsFull) {
+  Scene s = read_vrml("#X3D V3.0 utf8\n\nShape { geometry Box { } }\n");
+  EXPECT_EQ(s.profile, "Full");
+  EXPECT_TRUE(has_warning(s, "no PROFILE statement"));
+  EXPECT_EQ(compare_scenes(s, read_vrml(write_x3dv(s))), std::nullopt);
+}
+
+// X3D 4.1's descriptions of IMPORT and EXPORT (X_ITE's import-export-statements.x3dv), in
+// both encodings.
+TEST(RealSyntax, ImportAndExportDescriptionsAreKept) {
+  Scene s = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Interchange\nDEF S Shape { }\nDEF I Inline { }\n"
+      "IMPORT I.N AS IN DESCRIPTION \"Import \\\"one\\\"\"\nEXPORT S DESCRIPTION \"Export\"\n");
+  ASSERT_EQ(s.imports.size(), 1u);
+  EXPECT_EQ(s.imports[0].as, "IN");
+  EXPECT_EQ(s.imports[0].description, "Import \"one\"");
+  ASSERT_EQ(s.exports.size(), 1u);
+  EXPECT_EQ(s.exports[0].description, "Export");
+  std::string xml = write_x3d_xml(s);
+  EXPECT_NE(xml.find("description='Export'"), std::string::npos) << xml;
+  EXPECT_EQ(compare_scenes(s, read_x3d_xml(xml)), std::nullopt);
+  EXPECT_EQ(compare_scenes(s, read_vrml(write_x3dv(s))), std::nullopt) << write_x3dv(s);
+}
+
 TEST(RealSyntax, MetaWithUnescapedQuotesIsOneString) {
   // X3DPSAIL writes META "reference" "https://en.wikipedia.org/wiki/"Hello,_World!"_program".
   ReadOptions o;
