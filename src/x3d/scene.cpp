@@ -336,6 +336,75 @@ FieldType field_type(const Scene& scene, const Node& node, std::string_view fiel
   return FieldType::kUnknown;
 }
 
+namespace {
+
+struct EventEnd {
+  FieldType type;
+  AccessType access;
+};
+
+// The field an event name stands for: itself, or x for set_x / x_changed when x is an
+// inputOutput field (the one only receives, the other only sends). Nullopt when the node has
+// none of them.
+std::optional<EventEnd> event_end(const Scene& scene, const Node& node, std::string_view name) {
+  auto lookup = [&](std::string_view field) -> std::optional<EventEnd> {
+    if (const FieldSpec* f = spec_field(node, field)) return EventEnd{f->type, f->access};
+    for (const FieldDecl& d : node.decls)
+      if (d.name == field) return EventEnd{d.type, d.access};
+    if (node.kind == NodeKind::kProtoInstance && node.proto >= 0)
+      if (const FieldDecl* d = scene.protos[static_cast<size_t>(node.proto)].find(field))
+        return EventEnd{d->type, d->access};
+    if (node.kind == NodeKind::kBuiltin && is_html_field(field))
+      return EventEnd{FieldType::SFString, AccessType::kInputOutput};
+    if (field == "metadata") return EventEnd{FieldType::SFNode, AccessType::kInputOutput};
+    return std::nullopt;
+  };
+  if (auto e = lookup(name)) return e;
+  std::string_view base = name;
+  AccessType direction;
+  if (base.substr(0, 4) == "set_") {
+    base.remove_prefix(4);
+    direction = AccessType::kInputOnly;
+  } else if (base.size() > 8 && base.substr(base.size() - 8) == "_changed") {
+    base.remove_suffix(8);
+    direction = AccessType::kOutputOnly;
+  } else {
+    return std::nullopt;
+  }
+  auto e = lookup(base);
+  if (!e || e->access != AccessType::kInputOutput) return std::nullopt;
+  e->access = direction;
+  return e;
+}
+
+}  // namespace
+
+std::optional<std::string> route_problem(const Scene& scene, NodeId from,
+                                         std::string_view from_field, NodeId to,
+                                         std::string_view to_field) {
+  const Node& a = scene.node(from);
+  const Node& b = scene.node(to);
+  auto judged = [&](const Node& n) {
+    return n.kind == NodeKind::kBuiltin || (n.kind == NodeKind::kProtoInstance && n.proto >= 0);
+  };
+  if (!judged(a) || !judged(b)) return std::nullopt;
+  auto from_end = event_end(scene, a, from_field);
+  if (!from_end) return a.type + " has no field '" + std::string(from_field) + "'";
+  auto to_end = event_end(scene, b, to_field);
+  if (!to_end) return b.type + " has no field '" + std::string(to_field) + "'";
+  if (from_end->access == AccessType::kInputOnly || from_end->access == AccessType::kInitializeOnly)
+    return a.type + "." + std::string(from_field) + " sends no events (" +
+           std::string(access_name(from_end->access)) + ")";
+  if (to_end->access == AccessType::kOutputOnly || to_end->access == AccessType::kInitializeOnly)
+    return b.type + "." + std::string(to_field) + " receives no events (" +
+           std::string(access_name(to_end->access)) + ")";
+  if (from_end->type != to_end->type && from_end->type != FieldType::kUnknown &&
+      to_end->type != FieldType::kUnknown)
+    return "types differ: " + std::string(type_name(from_end->type)) + " to " +
+           std::string(type_name(to_end->type));
+  return std::nullopt;
+}
+
 Value default_value(const Scene& scene, const Node& node, std::string_view field) {
   if (const FieldSpec* f = spec_field(node, field)) {
     if (scalar_kind(f->type) == ScalarKind::kNode) return Value(f->type);

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -245,6 +246,15 @@ bool is_html_field(std::string_view field);
 // prototype's interface for instances, SFString for a built-in node's class, id and style;
 // kUnknown when none of them knows it.
 FieldType field_type(const Scene& scene, const Node& node, std::string_view field);
+// What is wrong with a ROUTE from one node's field to another's, or nullopt when nothing is:
+// a field the node lacks, an event going the wrong way (the source must send: outputOnly or
+// inputOutput; the target must receive: inputOnly or inputOutput) or two types. The names
+// set_x and x_changed of an inputOutput field x are its events. Unknown nodes, undeclared
+// prototypes and the unknown fields of known ones are not judged.
+std::optional<std::string> route_problem(const Scene& scene, NodeId from,
+                                         std::string_view from_field, NodeId to,
+                                         std::string_view to_field);
+
 // The value a field has when not set: the spec default or the prototype's interface default.
 // Returns an empty Value of kUnknown type when there is none.
 Value default_value(const Scene& scene, const Node& node, std::string_view field);

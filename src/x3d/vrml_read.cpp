@@ -329,6 +329,12 @@ class VrmlReader {
       for (const std::string* d : {&r.from_node, &r.to_node})
         if (!defs_.back().count(*d) && !imported(*d))
           warn(off, "ROUTE names '" + *d + "', which no DEF before it defines");
+      auto from = defs_.back().find(r.from_node), to = defs_.back().find(r.to_node);
+      if (from != defs_.back().end() && to != defs_.back().end())
+        if (auto problem =
+                route_problem(scene_, from->second, r.from_field, to->second, r.to_field))
+          warn(off, "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
+                        r.to_field + ": " + *problem + "; kept");
       scene_.routes.push_back(std::move(r));
       out.push_back({Statement::kRoute, static_cast<int32_t>(scene_.routes.size() - 1)});
     } else if (w == "IMPORT") {

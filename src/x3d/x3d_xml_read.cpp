@@ -454,6 +454,11 @@ class XmlReader {
     for (const std::string* d : {&r.from_node, &r.to_node})
       if (!find_def(*d) && !imported(*d))
         warn(where(e), "ROUTE names '" + *d + "', which no DEF before it defines");
+    if (find_def(r.from_node) && find_def(r.to_node))
+      if (auto problem = route_problem(scene_, *find_def(r.from_node), r.from_field,
+                                       *find_def(r.to_node), r.to_field))
+        warn(where(e), "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
+                           r.to_field + ": " + *problem + "; kept");
     scene_.routes.push_back(std::move(r));
     out.push_back({Statement::kRoute, static_cast<int32_t>(scene_.routes.size() - 1)});
   }

@@ -126,6 +126,42 @@ TEST(RealSyntax, ImportAndExportDescriptionsAreKept) {
   EXPECT_EQ(compare_scenes(s, read_vrml(write_x3dv(s))), std::nullopt) << write_x3dv(s);
 }
 
+// ROUTEs are checked against the fields they name (the real case: an H-Anim file routing to
+// HAnimSegment.set_translation, which HAnimSegment lacks); a bad one is kept with a warning.
+TEST(RealSyntax, RoutesToFieldsThatCannotTakeThemAreKeptWithAWarning) {
+  Scene s = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Immersive\n"
+      "PROTO P [ inputOnly SFFloat in outputOnly SFFloat out ] { Group { } }\n"
+      "DEF C TimeSensor { }  DEF T Transform { }  DEF I PositionInterpolator { }\n"
+      "DEF S Script { inputOnly SFVec3f go  outputOnly SFTime done }  DEF Q P { }\n"
+      "ROUTE C.fraction_changed TO I.set_fraction\n"  // fine
+      "ROUTE I.value_changed TO T.translation\n"      // fine: inputOutput by its name
+      "ROUTE I.value_changed TO S.go\n"               // fine: a Script's declared field
+      "ROUTE C.fraction_changed TO Q.in\n"            // fine: a prototype's interface
+      "ROUTE I.value_changed TO T.set_nothing\n"      // no such field
+      "ROUTE T.set_translation TO I.set_fraction\n"   // an input as the source
+      "ROUTE C.fraction_changed TO Q.out\n"           // an output as the target
+      "ROUTE S.done TO T.set_translation\n");         // SFTime to SFVec3f
+  std::vector<std::string> routes;
+  for (const std::string& w : s.warnings)
+    if (w.find("ROUTE") != std::string::npos) routes.push_back(w);
+  ASSERT_EQ(routes.size(), 4u) << ::testing::PrintToString(s.warnings);
+  EXPECT_NE(routes[0].find("10:1: ROUTE I.value_changed TO T.set_nothing: Transform has no "
+                           "field 'set_nothing'; kept"),
+            std::string::npos)
+      << routes[0];
+  EXPECT_NE(routes[1].find("Transform.set_translation sends no events (inputOnly)"),
+            std::string::npos);
+  EXPECT_NE(routes[2].find("P.out receives no events (outputOnly)"), std::string::npos);
+  EXPECT_NE(routes[3].find("types differ: SFTime to SFVec3f"), std::string::npos);
+  EXPECT_EQ(s.routes.size(), 8u);
+  // The XML reader says the same of the same scene.
+  Scene x = read_x3d_xml(write_x3d_xml(s));
+  size_t xml_routes = 0;
+  for (const std::string& w : x.warnings) xml_routes += w.find("ROUTE") != std::string::npos;
+  EXPECT_EQ(xml_routes, 4u) << ::testing::PrintToString(x.warnings);
+}
+
 TEST(RealSyntax, MetaWithUnescapedQuotesIsOneString) {
   // X3DPSAIL writes META "reference" "https://en.wikipedia.org/wiki/"Hello,_World!"_program".
   ReadOptions o;
