@@ -13,6 +13,10 @@ namespace sx3d::x3d {
 // True when the bytes start with "#VRML" or "#X3D" (after a UTF-8 byte order mark).
 bool looks_like_classic(std::string_view bytes);
 
+// The words of the classic encodings that cannot name a node type (DEF, NULL, PROFILE, ...):
+// an unknown node of such a name could not be written back, so both readers refuse it.
+bool is_classic_keyword(std::string_view word);
+
 // Reads .x3dv and VRML97 .wrl (PROTO, EXTERNPROTO, DEF/USE, ROUTE, IS, Script fields, the
 // BS Contact shader nodes). VRML97 names are mapped to X3D ones (LOD level -> children,
 // Switch choice -> children). Throws sx3d::ParseError with line:column. VRML 1.0 is refused.

@@ -16,6 +16,15 @@ bool looks_like_classic(std::string_view b) {
   return b.substr(0, 5) == "#VRML" || b.substr(0, 4) == "#X3D";
 }
 
+bool is_classic_keyword(std::string_view w) {
+  static constexpr std::string_view kWords[] = {
+      "AS",   "COMPONENT", "DEF",   "EXPORT", "EXTERNPROTO", "FALSE", "IMPORT", "IS", "META",
+      "NULL", "PROFILE",   "PROTO", "ROUTE",  "TO",          "TRUE",  "UNIT",   "USE"};
+  for (std::string_view k : kWords)
+    if (w == k) return true;
+  return false;
+}
+
 namespace {
 
 bool is_space(char c) {
@@ -771,8 +780,11 @@ class VrmlReader {
       n.proto = proto;
     } else {
       id = scene_.add_node(type, def);
-      if (scene_.node(id).kind == NodeKind::kUnknown)
+      if (scene_.node(id).kind == NodeKind::kUnknown) {
+        if (is_classic_keyword(type))
+          fail(off, "'" + type_name_x3d + "' is a keyword, not a node type");
         warn(off, "unknown node " + type_name_x3d + " kept");
+      }
     }
     {
       SourceLocation w = at(off);

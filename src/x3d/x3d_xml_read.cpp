@@ -659,8 +659,13 @@ class XmlReader {
           }
       }
       id = scene_.add_node(type, attr_or(e, "DEF", ""));
-      if (scene_.node(id).kind == NodeKind::kUnknown)
+      if (scene_.node(id).kind == NodeKind::kUnknown) {
+        // <NULL/> (in X_ITE's parser tests) and the like could not be written as classic.
+        if (is_classic_keyword(name))
+          throw ParseError(where(e), "<" + std::string(name) +
+                                         "> is a keyword of the classic encoding, not a node type");
         warn(where(e), "unknown node " + std::string(name) + " kept");
+      }
     }
     {
       Node& n = scene_.node(id);

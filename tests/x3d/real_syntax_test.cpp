@@ -162,6 +162,29 @@ TEST(RealSyntax, RoutesToFieldsThatCannotTakeThemAreKeptWithAWarning) {
   EXPECT_EQ(xml_routes, 4u) << ::testing::PrintToString(x.warnings);
 }
 
+// A node type spelled as a classic keyword (X_ITE's <NULL/>, a fuzzed VRML97 COMPONENT {})
+// could not be written back as .x3dv: refused by both readers, with where.
+TEST(RealSyntax, NodeTypesThatAreClassicKeywordsAreRefused) {
+  auto error_of = [](auto read) -> std::string {
+    try {
+      read();
+    } catch (const ParseError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(error_of([] {
+              read_vrml("#VRML V2.0 utf8\n\nCOMPONENT { }\n");
+            }).find("3:1: 'COMPONENT' is a keyword, not a node type"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              read_x3d_xml(
+                  "<X3D profile='Full' version='4.0'><Scene>\n<Group><NULL/></Group>"
+                  "</Scene></X3D>");
+            }).find("2:8: <NULL> is a keyword of the classic encoding"),
+            std::string::npos);
+}
+
 TEST(RealSyntax, MetaWithUnescapedQuotesIsOneString) {
   // X3DPSAIL writes META "reference" "https://en.wikipedia.org/wiki/"Hello,_World!"_program".
   ReadOptions o;
