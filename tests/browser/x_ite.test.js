@@ -352,3 +352,60 @@ for (const c of CASES) {
     assert.deepEqual(ourErrors, []);
   });
 }
+
+// Wireframe: one unlit IndexedLineSet whose segments are bond halves, each in its atom's class
+// colour (a Color per segment). Both renderers draw each half in the colour the other styles
+// give that class, without console errors. Lines are a pixel wide: a half counts when a pixel
+// of its colour lies within 2 px of a point a quarter of the bond in from its atom, and only
+// halves no other bond passes near are looked at.
+test('X_ITE: caffeine.cml wireframe: no errors, each bond half in its atom\'s class colour in both',
+     { timeout: 240000 }, async (t) => {
+  const input = path.join(data, 'cml/caffeine.cml');
+  const file = path.join(site, 'caffeine.wireframe.x3d');
+  execFileSync(cli, ['convert', input, '-o', file, '--style', 'wireframe']);
+  const text = readFileSync(file, 'utf8');
+  assert.match(text, /<IndexedLineSet /);
+  const classic = path.join(scratch, 'caffeine.classic.x3d');
+  execFileSync(cli, ['convert', input, '-o', classic, '--profile', 'classic']);
+  const colours = classColours(readFileSync(classic, 'utf8'));
+  const { atoms, bonds } = moleculeOf('cml/caffeine.cml');
+
+  const box = await ours.locator('#view').boundingBox();
+  const width = Math.round(box.width), height = Math.round(box.height);
+  const vp = text.match(/<Viewpoint [^>]*position='([^']+)'/)[1].trim().split(/\s+/).map(Number);
+  const fov = width >= height ? Math.PI / 4 : 2 * Math.atan(Math.tan(Math.PI / 8) * height / width);
+  const project = projector({ eye: vp, orientation: [0, 0, 0, 1], verticalFieldOfView: fov, width, height }, 1);
+  const pictures = await drawBoth(file, width, height);
+  assert.deepEqual(xiteErrors, [], 'X_ITE console errors');
+  assert.deepEqual(ourErrors, []);
+
+  const proj = atoms.map((a) => project(a.position));
+  const segDistance = (p, q, r) => {
+    const dx = r.x - q.x, dy = r.y - q.y, l2 = dx * dx + dy * dy;
+    const s = l2 ? Math.max(0, Math.min(1, ((p.x - q.x) * dx + (p.y - q.y) * dy) / l2)) : 0;
+    return Math.hypot(p.x - q.x - s * dx, p.y - q.y - s * dy);
+  };
+  const shows = (img, p, want) => {
+    for (let dy = -2; dy <= 2; dy++)
+      for (let dx = -2; dx <= 2; dx++)
+        if (colourDistance(at(img, p.x + dx, p.y + dy), want) <= COLOUR_TOLERANCE) return true;
+    return false;
+  };
+  let checked = 0, x = 0, o = 0, odd = '';
+  for (const [k, bond] of bonds.entries()) {
+    const A = atoms[bond.a], B = atoms[bond.b];
+    for (const [atom, s] of [[A, 0.25], [B, 0.75]]) {
+      const p = project(A.position.map((v, i) => v + s * (B.position[i] - v)));
+      const clear = bonds.every((other, j) => j === k || segDistance(p, proj[other.a], proj[other.b]) > 4);
+      if (!clear || p.x < 3 || p.y < 3 || p.x > width - 3 || p.y > height - 3) continue;
+      checked++;
+      const want = colours[atom.cls];
+      if (shows(pictures.xite, p, want)) x++; else odd ||= `X_ITE: ${A.element}-${B.element}, ${atom.element} half: ${at(pictures.xite, p.x, p.y)}, want ${want}`;
+      if (shows(pictures.ours, p, want)) o++; else odd ||= `ours: ${A.element}-${B.element}, ${atom.element} half: ${at(pictures.ours, p.x, p.y)}, want ${want}`;
+    }
+  }
+  t.diagnostic(`caffeine wireframe: ${checked} clear bond halves: ${x} X_ITE, ${o} ours in their atom's colour`);
+  assert.ok(checked >= 20, `only ${checked} bond halves to look at`);
+  assert.ok(x >= MIN_BOND_HALVES * checked && o >= MIN_BOND_HALVES * checked,
+            `bond halves in their atom's colour: X_ITE ${x}, ours ${o} of ${checked}; ${odd}`);
+});
