@@ -417,12 +417,24 @@ class VrmlReader {
         with_value && !external &&
         (access == AccessType::kInitializeOnly || access == AccessType::kInputOutput);
     if (takes_value) {
-      d.value = read_value(d.type);
+      d.value = read_decl_value(d);
       d.has_value = true;
     } else {
       d.value = Value(d.type);
     }
     return d;
+  }
+
+  // The value of a declared field. Of a type nobody knows, it is kept as text; nodes there
+  // could be kept by neither encoding's declaration (found by fuzz_vrml).
+  Value read_decl_value(const FieldDecl& d) {
+    skip();
+    size_t off = p_;
+    Value v = read_value(d.type);
+    if (d.type == FieldType::kUnknown && scalar_kind(v.type) == ScalarKind::kNode)
+      fail(off, "field '" + d.name + "' of unknown type '" + d.unknown_type +
+                    "' has nodes for its value (node fields are SFNode or MFNode)");
+    return v;
   }
 
   int32_t read_proto() {
@@ -828,7 +840,7 @@ class VrmlReader {
           d.value = Value(d.type);
         } else if (d.access == AccessType::kInitializeOnly ||
                    d.access == AccessType::kInputOutput) {
-          d.value = read_value(d.type);
+          d.value = read_decl_value(d);
           d.has_value = true;
         }
         // The same declaration again: X_ITE's way to give a field with an IS a value of its

@@ -499,6 +499,10 @@ class XmlReader {
     }
     d.appinfo = attr_or(e, "appinfo", "");
     d.documentation = attr_or(e, "documentation", "");
+    if (d.type == FieldType::kUnknown && first(e))
+      throw ParseError(where(first(e)), "field '" + d.name + "' of unknown type '" + type +
+                                            "' has nodes for its value (node fields are SFNode "
+                                            "or MFNode)");
     read_value_content(e, d.type, d.value, d.has_value);
     return d;
   }

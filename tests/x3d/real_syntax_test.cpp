@@ -163,8 +163,9 @@ TEST(RealSyntax, RoutesToFieldsThatCannotTakeThemAreKeptWithAWarning) {
 }
 
 // A node type spelled as a classic keyword (X_ITE's <NULL/>, a fuzzed VRML97 COMPONENT {})
-// could not be written back as .x3dv: refused by both readers, with where.
-TEST(RealSyntax, NodeTypesThatAreClassicKeywordsAreRefused) {
+// could not be written back as .x3dv, nor nodes as the value of a field of unknown type:
+// refused by both readers, with where.
+TEST(RealSyntax, NodeTypesThatAreClassicKeywordsAndNodesOfUnknownTypesAreRefused) {
   auto error_of = [](auto read) -> std::string {
     try {
       read();
@@ -182,6 +183,18 @@ TEST(RealSyntax, NodeTypesThatAreClassicKeywordsAreRefused) {
                   "<X3D profile='Full' version='4.0'><Scene>\n<Group><NULL/></Group>"
                   "</Scene></X3D>");
             }).find("2:8: <NULL> is a keyword of the classic encoding"),
+            std::string::npos);
+  // A declared field of a type nobody knows keeps its value as text; nodes cannot be that.
+  EXPECT_NE(error_of([] {
+              read_vrml("#VRML V2.0 utf8\nScript { field SFWhatever f Group { } }\n");
+            }).find("2:29: field 'f' of unknown type 'SFWhatever' has nodes for its value"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              read_x3d_xml(
+                  "<X3D profile='Full' version='4.0'><Scene><Script><field name='f' "
+                  "type='SFWhatever' accessType='initializeOnly'><Group/></field>"
+                  "</Script></Scene></X3D>");
+            }).find("field 'f' of unknown type 'SFWhatever' has nodes for its value"),
             std::string::npos);
 }
 
