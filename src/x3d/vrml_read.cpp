@@ -804,7 +804,11 @@ class VrmlReader {
       n.line = w.line;
       n.column = w.column;
     }
-    if (!def.empty()) defs_.back()[def] = id;
+    if (!def.empty()) {
+      if (defs_.back().count(def))
+        warn(off, "DEF '" + def + "' again: USE after here means this node");
+      defs_.back()[def] = id;
+    }
     expect('{');
     comments_to_enclosing_node();
     NodeId enclosing = comment_node_;
@@ -871,6 +875,11 @@ class VrmlReader {
         continue;
       }
       field = x3d_field_name(id, field);
+      if (const FieldSpec* spec = spec_field(scene_.node(id), field);
+          spec &&
+          (spec->access == AccessType::kInputOnly || spec->access == AccessType::kOutputOnly))
+        warn(foff, "field '" + field + "' of " + type_name_x3d + " is " +
+                       std::string(access_name(spec->access)) + ": a file gives it no value; kept");
       FieldType t = field_type(scene_, scene_.node(id), field);
       if (t == FieldType::kUnknown) {
         if (scene_.node(id).kind != NodeKind::kUnknown)

@@ -675,7 +675,11 @@ class XmlReader {
       Node& n = scene_.node(id);
       n.line = line_of(e);
       n.column = where(e).column;
-      if (!n.def.empty()) defs_.back()[n.def] = id;
+      if (!n.def.empty()) {
+        if (defs_.back().count(n.def))
+          warn(where(e, "DEF"), "DEF '" + n.def + "' again: USE after here means this node");
+        defs_.back()[n.def] = id;
+      }
     }
     bool instance = scene_.node(id).kind == NodeKind::kProtoInstance;
     for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
@@ -688,6 +692,12 @@ class XmlReader {
         warn(where(e, a->Name()), "Collision field 'collide' (VRML97) read as 'enabled'");
         an = "enabled";
       }
+      if (const FieldSpec* spec = spec_field(n, an);
+          spec &&
+          (spec->access == AccessType::kInputOnly || spec->access == AccessType::kOutputOnly))
+        warn(where(e, a->Name()), "field '" + std::string(an) + "' of " + n.type + " is " +
+                                      std::string(access_name(spec->access)) +
+                                      ": a file gives it no value; kept");
       FieldType t = field_type(scene_, n, an);
       // On prototype instances too, unless the prototype declares a field of that name.
       if (t == FieldType::kUnknown && is_html_field(an)) t = FieldType::SFString;

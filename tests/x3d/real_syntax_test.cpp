@@ -198,6 +198,21 @@ TEST(RealSyntax, NodeTypesThatAreClassicKeywordsAndNodesOfUnknownTypesAreRefused
             std::string::npos);
 }
 
+// xj3d's error_handling/inputOnly_set.x3dv gives an event (inputOnly) a value, which X3D
+// does not allow; a DEF name used twice is not allowed either. Both kept, with a warning.
+TEST(RealSyntax, ValuesOfEventsAndDefNamesUsedTwiceAreKeptWithAWarning) {
+  Scene s = read_vrml(
+      "#X3D V3.0 utf8\nPROFILE Immersive\nDEF A Shape { geometry IndexedFaceSet { "
+      "set_coordIndex [ 0 1 2 ] } }\nDEF A Group { }\nGroup { children USE A }\n");
+  EXPECT_TRUE(has_warning(s, "3:41: field 'set_coordIndex' of IndexedFaceSet is inputOnly"));
+  EXPECT_TRUE(has_warning(s, "4:7: DEF 'A' again: USE after here means this node"));
+  EXPECT_EQ(s.node(s.node(s.root[2].index).find("children")->value.nodes()[0]).type, "Group");
+  Scene x = read_x3d_xml(write_x3d_xml(s));
+  EXPECT_TRUE(has_warning(x, "field 'set_coordIndex' of IndexedFaceSet is inputOnly"));
+  EXPECT_TRUE(has_warning(x, "DEF 'A' again"));
+  EXPECT_EQ(compare_scenes(s, x), std::nullopt);
+}
+
 TEST(RealSyntax, MetaWithUnescapedQuotesIsOneString) {
   // X3DPSAIL writes META "reference" "https://en.wikipedia.org/wiki/"Hello,_World!"_program".
   ReadOptions o;
