@@ -357,6 +357,10 @@ std::optional<EventEnd> event_end(const Scene& scene, const Node& node, std::str
     if (node.kind == NodeKind::kBuiltin && is_html_field(field))
       return EventEnd{FieldType::SFString, AccessType::kInputOutput};
     if (field == "metadata") return EventEnd{FieldType::SFNode, AccessType::kInputOutput};
+    // A field the node was given that its type lacks (kept): not judged.
+    if (const Field* f = node.find(field))
+      return EventEnd{f->value.type == FieldType::kUnknown ? FieldType::kUnknown : f->value.type,
+                      AccessType::kInputOutput};
     return std::nullopt;
   };
   if (auto e = lookup(name)) return e;

@@ -250,7 +250,7 @@ FieldType field_type(const Scene& scene, const Node& node, std::string_view fiel
 // a field the node lacks, an event going the wrong way (the source must send: outputOnly or
 // inputOutput; the target must receive: inputOnly or inputOutput) or two types. The names
 // set_x and x_changed of an inputOutput field x are its events. Unknown nodes, undeclared
-// prototypes and the unknown fields of known ones are not judged.
+// prototypes and the fields a node was given that its type lacks (kept) are not judged.
 std::optional<std::string> route_problem(const Scene& scene, NodeId from,
                                          std::string_view from_field, NodeId to,
                                          std::string_view to_field);

@@ -425,7 +425,9 @@ std::string xml_comment_text(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
-    out += c;
+    // XML 1.0 allows no control characters but tab and line ends, in a comment neither.
+    bool control = static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r';
+    out += control ? ' ' : c;
   }
   if (!out.empty() && out.back() == '-') out += ' ';
   return out;

@@ -66,7 +66,8 @@ std::string script_code_url(std::string_view source_code);
 bool holds_code(const Node& n);
 
 // Comment text as an XML comment can hold it: "--" inside and a '-' at the end are not
-// allowed there, so a classic "#-----" line becomes "- - -". Otherwise unchanged.
+// allowed there, so a classic "#-----" line becomes "- - -"; control characters (but tab
+// and line ends) become spaces. Otherwise unchanged.
 std::string xml_comment_text(std::string_view text);
 
 // The data: URL our writers put in a ShaderPart (X_ITE reads nothing else inline).

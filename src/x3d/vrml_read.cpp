@@ -341,7 +341,8 @@ class VrmlReader {
       auto from = defs_.back().find(r.from_node), to = defs_.back().find(r.to_node);
       if (from != defs_.back().end() && to != defs_.back().end())
         if (auto problem =
-                route_problem(scene_, from->second, r.from_field, to->second, r.to_field))
+                route_problem(scene_, from->second, route_field(from->second, r.from_field),
+                              to->second, route_field(to->second, r.to_field)))
           warn(off, "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
                         r.to_field + ": " + *problem + "; kept");
       scene_.routes.push_back(std::move(r));
@@ -431,6 +432,8 @@ class VrmlReader {
     skip();
     size_t off = p_;
     Value v = read_value(d.type);
+    if (d.type == FieldType::kUnknown && v.type == FieldType::SFNode && v.nodes()[0] == kNoNode)
+      return make_raw("NULL");
     if (d.type == FieldType::kUnknown && scalar_kind(v.type) == ScalarKind::kNode)
       fail(off, "field '" + d.name + "' of unknown type '" + d.unknown_type +
                     "' has nodes for its value (node fields are SFNode or MFNode)");
@@ -688,7 +691,7 @@ class VrmlReader {
       size_t begin = p_;
       size_t end = scan_to_bracket(save);
       p_ = end + 1;
-      return make_raw("[" + std::string(src_.substr(begin, end - begin)) + "]");
+      return make_raw("[" + without_comments(begin, end) + "]");
     }
     std::string_view w = peek_word();
     if (w == "DEF" || w == "USE" || w == "NULL" || looks_like_node_start())
@@ -710,9 +713,34 @@ class VrmlReader {
       p_ += v.size();
     }
     if (p_ == begin) fail(p_, "expected a field value" + found());
-    std::string_view text = src_.substr(begin, p_ - begin);
-    while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
-    return make_raw(std::string(text));
+    std::string text = without_comments(begin, p_);
+    while (!text.empty() && is_space(text.back())) text.pop_back();
+    return make_raw(std::move(text));
+  }
+
+  // The text from begin to end without its comments, which go with the node as the comments
+  // of typed values do (kept in the raw text too, they would come back twice).
+  std::string without_comments(size_t begin, size_t end) {
+    std::string out;
+    bool in_string = false;
+    for (size_t i = begin; i < end; ++i) {
+      char c = src_[i];
+      if (in_string && c == '\\' && i + 1 < end) {
+        out += c;
+        out += src_[++i];
+        continue;
+      }
+      if (c == '"') in_string = !in_string;
+      if (c == '#' && !in_string) {
+        size_t eol = i;
+        while (eol < end && src_[eol] != '\n') ++eol;
+        note_comment(i, eol);
+        i = eol - 1;
+        continue;
+      }
+      out += c;
+    }
+    return out;
   }
 
   char peek_after_bracket() {
@@ -805,7 +833,8 @@ class VrmlReader {
       n.column = w.column;
     }
     if (!def.empty()) {
-      if (defs_.back().count(def))
+      // X3D wants DEF names unique; VRML97 allows them again (a USE means the nearest before).
+      if (!vrml97_ && defs_.back().count(def))
         warn(off, "DEF '" + def + "' again: USE after here means this node");
       defs_.back()[def] = id;
     }
@@ -823,7 +852,8 @@ class VrmlReader {
       }
       // Statements allowed inside node bodies (VRML97 and X3D).
       std::string_view w = peek_word();
-      if ((w == "ROUTE" || w == "PROTO" || w == "EXTERNPROTO") && !pending_.empty()) {
+      if ((w == "ROUTE" || w == "PROTO" || w == "EXTERNPROTO" || w == "IMPORT" || w == "EXPORT") &&
+          !pending_.empty()) {
         // Into a local first: a nested PROTO body grows pending_, which would leave a
         // reference to pending_.back() dangling (found by fuzz_vrml).
         std::vector<Statement> nested;
@@ -853,11 +883,12 @@ class VrmlReader {
         for (FieldDecl& e : scene_.node(id).decls)
           if (e.name == d.name) earlier = &e;
         if (earlier && earlier->type == d.type && earlier->access == d.access) {
+          bool linked = false;  // one of the two has the IS: X_ITE's form, said nothing of
+          for (const IsConnect& c : scene_.node(id).is) linked |= c.node_field == d.name;
+          if (!linked) warn(foff, "field '" + d.name + "' declared again; read as one field");
           if (d.has_value) {
             earlier->value = std::move(d.value);
             earlier->has_value = true;
-          } else if (!connected) {
-            warn(foff, "field '" + d.name + "' declared again; read as one field");
           }
           continue;
         }
@@ -905,6 +936,19 @@ class VrmlReader {
   void check_inside_proto(size_t off) const {
     if (proto_bodies_ == 0)
       fail(off, "IS outside a PROTO body: there is no prototype field to connect");
+  }
+
+  // An event name with the VRML97 field names X3D renamed (set_collide: set_enabled).
+  std::string route_field(NodeId id, const std::string& event) const {
+    std::string base = event, prefix, suffix;
+    if (base.rfind("set_", 0) == 0) {
+      prefix = "set_";
+      base.erase(0, 4);
+    } else if (base.size() > 8 && base.compare(base.size() - 8, 8, "_changed") == 0) {
+      suffix = "_changed";
+      base.erase(base.size() - 8);
+    }
+    return prefix + x3d_field_name(id, base) + suffix;
   }
 
   // VRML97 names that X3D renamed.

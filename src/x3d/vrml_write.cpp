@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "x3d/field_text.h"
 #include "x3d/scene_util.h"
 #include "x3d/vrml.h"
@@ -211,8 +213,15 @@ class ClassicWriter {
         if (c.node_field == d.name) {
           out_ += " IS " + c.proto_field;
           // A value of its own too (the IS is to an event): the declaration again with the
-          // value, as X_ITE writes it, which the reader takes as the value of the first.
-          if (with_value && d.has_value) decl(d, depth, true, nullptr);
+          // value, as X_ITE writes it, which the reader takes as the value of the first. Not
+          // for events, which have no value, nor for node fields without nodes (the XML
+          // reader marks every MFNode declaration as given).
+          bool takes =
+              d.access == AccessType::kInitializeOnly || d.access == AccessType::kInputOutput;
+          bool nodes = scalar_kind(d.value.type) == ScalarKind::kNode;
+          bool empty = nodes && std::all_of(d.value.nodes().begin(), d.value.nodes().end(),
+                                            [](NodeId n) { return n == kNoNode; });
+          if (with_value && d.has_value && takes && !empty) decl(d, depth, true, nullptr);
           return;
         }
     bool takes = d.access == AccessType::kInitializeOnly || d.access == AccessType::kInputOutput;

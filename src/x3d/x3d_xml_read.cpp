@@ -209,8 +209,15 @@ class XmlReader {
     scene_.version = v ? v : "";
     const char* p = x3d->Attribute("profile");
     scene_.profile = p ? p : "";
-    // Comments around the X3D element and between its children belong to the head.
-    comments_of(pieces_[0].get(), scene_.head_comments);
+    // Comments around the X3D element and between its children belong to the head, in
+    // document order: those before it, those in it, those after it.
+    std::vector<std::string> after_root;
+    bool past_root = false;
+    for (const XMLNode* c = pieces_[0]->FirstChild(); c; c = c->NextSibling()) {
+      if (c == x3d) past_root = true;
+      if (const tinyxml2::XMLComment* k = c->ToComment())
+        keep_comment(k, past_root ? after_root : scene_.head_comments);
+    }
     for (XMLNode* c = x3d->FirstChild(); c; c = c->NextSibling()) {
       if (const tinyxml2::XMLComment* k = c->ToComment()) {
         keep_comment(k, scene_.head_comments);
@@ -229,6 +236,7 @@ class XmlReader {
                                        "> in <X3D>, expected <head> or <Scene>");
       }
     }
+    for (std::string& c : after_root) scene_.head_comments.push_back(std::move(c));
   }
 
  private:
@@ -420,32 +428,40 @@ class XmlReader {
       }
       XMLElement* e = real(c->ToElement());
       if (!e) continue;
-      std::string_view name = e->Name();
-      if (name == "ProtoDeclare" || name == "ExternProtoDeclare") {
-        out.push_back({Statement::kProto, read_proto(e)});
-      } else if (name == "ROUTE") {
-        read_route(e, out);
-      } else if (name == "IMPORT") {
-        scene_.imports.push_back({required(e, "inlineDEF"), required(e, "importedDEF"),
-                                  attr_or(e, "AS", ""), attr_or(e, "description", "")});
-        out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
-      } else if (name == "EXPORT") {
-        scene_.exports.push_back(
-            {required(e, "localDEF"), attr_or(e, "AS", ""), attr_or(e, "description", "")});
-        out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
-      } else {
-        // Prototypes declared inside the node go before it, routes after it.
-        pending_.emplace_back();
-        NodeId id = read_node(e);
-        std::vector<Statement> inner = std::move(pending_.back());
-        pending_.pop_back();
-        for (const Statement& s : inner)
-          if (s.kind == Statement::kProto) out.push_back(s);
-        out.push_back({Statement::kNode, id});
-        for (const Statement& s : inner)
-          if (s.kind != Statement::kProto) out.push_back(s);
-      }
+      // Statements inside the node (or inside the nodes of a prototype's interface) go
+      // with this list: prototypes before it, routes and the rest after it.
+      pending_.emplace_back();
+      std::vector<Statement> here;
+      if (!read_statement_element(e, here)) here.push_back({Statement::kNode, read_node(e)});
+      std::vector<Statement> inner = std::move(pending_.back());
+      pending_.pop_back();
+      for (const Statement& s : inner)
+        if (s.kind == Statement::kProto) out.push_back(s);
+      out.insert(out.end(), here.begin(), here.end());
+      for (const Statement& s : inner)
+        if (s.kind != Statement::kProto) out.push_back(s);
     }
+  }
+
+  // ProtoDeclare, ExternProtoDeclare, ROUTE, IMPORT, EXPORT into out; false for a node.
+  bool read_statement_element(XMLElement* e, std::vector<Statement>& out) {
+    std::string_view name = e->Name();
+    if (name == "ProtoDeclare" || name == "ExternProtoDeclare") {
+      out.push_back({Statement::kProto, read_proto(e)});
+    } else if (name == "ROUTE") {
+      read_route(e, out);
+    } else if (name == "IMPORT") {
+      scene_.imports.push_back({required(e, "inlineDEF"), required(e, "importedDEF"),
+                                attr_or(e, "AS", ""), attr_or(e, "description", "")});
+      out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
+    } else if (name == "EXPORT") {
+      scene_.exports.push_back(
+          {required(e, "localDEF"), attr_or(e, "AS", ""), attr_or(e, "description", "")});
+      out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
+    } else {
+      return false;
+    }
+    return true;
   }
 
   void read_route(XMLElement* e, std::vector<Statement>& out) {
@@ -736,19 +752,15 @@ class XmlReader {
       // Comments inside these go with the node's own (the writers put them first in it).
       if (cn == "IS" || cn == "field" || cn == "fieldValue")
         comments_of(ce, scene_.node(id).comments);
-      if ((cn == "ROUTE" || cn == "ProtoDeclare" || cn == "ExternProtoDeclare") &&
-          !pending_.empty()) {
+      if (!pending_.empty()) {
         // Statements inside a node (allowed by X3D): they join the enclosing statement list.
         // Into a local first: a nested ProtoDeclare's body grows pending_, which would leave
         // a reference to pending_.back() dangling (found by fuzz_x3d_xml).
-        XMLElement* next = ce;
         std::vector<Statement> nested;
-        if (cn == "ROUTE")
-          read_route(next, nested);
-        else
-          nested.push_back({Statement::kProto, read_proto(next)});
-        pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
-        continue;
+        if (read_statement_element(ce, nested)) {
+          pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
+          continue;
+        }
       }
       if (cn == "fieldValue" && !instance) {
         // Not X3D, but some old parser tests set node fields this way: value or text.

@@ -137,14 +137,18 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
   NodeId t = s.find_def("T");
   EXPECT_EQ(s.node(t).comments,
             (std::vector<std::string>{"one", "two", "last, after the children"}));
+  int looked_at = 0;
   for (const Node& n : s.nodes) {
     if (n.type == "Script") {
       EXPECT_EQ(n.comments, std::vector<std::string>{"in field"});
+      ++looked_at;
     }
     if (n.type == "Transform" && n.def.empty()) {
       EXPECT_EQ(n.comments, std::vector<std::string>{"in IS"});
+      ++looked_at;
     }
   }
+  EXPECT_EQ(looked_at, 2);
   expect_lossless(s, "comments");
   std::string x3dv = write_x3dv(s);
   EXPECT_NE(x3dv.find("# first\n#          second line\n"), std::string::npos) << x3dv;
@@ -159,14 +163,18 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
       "    point [ 0 0 0, # origin, and\n     1 1 1 ] # the corner\n  } }\n}\n");
   EXPECT_EQ(c.head_comments, std::vector<std::string>{"made by hand"});
   EXPECT_EQ(c.comments, (std::vector<std::string>{"scene starts\n-----", "second"}));
+  looked_at = 0;
   for (const Node& n : c.nodes) {
     if (n.type == "Shape") {
       EXPECT_EQ(n.comments, std::vector<std::string>{"the shape"});
+      ++looked_at;
     }
     if (n.type == "Coordinate") {
       EXPECT_EQ(n.comments, (std::vector<std::string>{"origin, and", "the corner"}));
+      ++looked_at;
     }
   }
+  EXPECT_EQ(looked_at, 2);
   std::string xml = write_x3d_xml(c);
   EXPECT_NE(xml.find("<!-- scene starts\n- - - - -  -->"), std::string::npos) << xml;
   for (size_t at = xml.find("<!--"); at != std::string::npos; at = xml.find("<!--", at + 4)) {
@@ -175,6 +183,19 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
     EXPECT_EQ(xml.substr(at + 4, end - at - 4).find("--"), std::string::npos) << xml;
   }
   expect_lossless(c, "classic comments");
+
+  // Comments inside the raw text of unknown fields go with the node, once: kept in the raw
+  // text as well, they came back twice, then four times.
+  Scene raw = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Full\nFoo { bar [ # c\n 1 2 ] baz 3 # d\n 4 }\n"
+      "Transform { odd 1 # e\n }\n");
+  EXPECT_EQ(raw.nodes[0].comments, (std::vector<std::string>{"c", "d"}));
+  EXPECT_EQ(raw.nodes[1].comments, std::vector<std::string>{"e"});
+  EXPECT_EQ(write_x3d_xml(raw).find("# c"), std::string::npos) << write_x3d_xml(raw);
+  expect_lossless(raw, "comments in raw values");
+  // A control character from a classic comment is no XML: a space there.
+  Scene control = read_vrml("#X3D V4.0 utf8\nPROFILE Full\n# a\fb\nGroup { }\n");
+  EXPECT_NE(write_x3d_xml(control).find("<!-- a b -->"), std::string::npos);
 }
 
 // A field connected (IS) to an event of the prototype has its own initial value as well
@@ -203,6 +224,46 @@ TEST(Lossless, FieldWithAnIsToAnEventKeepsItsValue) {
   CompareOptions no_head;
   no_head.compare_head = false;
   EXPECT_EQ(compare_scenes(s, wrl, no_head), std::nullopt) << write_vrml97(s);
+}
+
+// X3D lets grouping nodes hold IMPORT and EXPORT as well as ROUTE and prototypes, and the
+// nodes of a prototype's interface hold them too: they join the statement list around.
+TEST(Lossless, StatementsInsideNodesJoinTheStatementList) {
+  Scene s = read_x3d_xml(
+      "<X3D profile='Full' version='4.0'><Scene><Group><Inline DEF='I' url='\"o.x3d\"'/>"
+      "<IMPORT inlineDEF='I' importedDEF='X' AS='Y'/><EXPORT localDEF='I'/></Group>"
+      "<ProtoDeclare name='P'><ProtoInterface><field name='n' type='SFNode' "
+      "accessType='initializeOnly'><Group><TimeSensor DEF='C'/><ROUTE fromNode='C' "
+      "fromField='isActive' toNode='C' toField='set_enabled'/></Group></field>"
+      "</ProtoInterface><ProtoBody><Group/></ProtoBody></ProtoDeclare></Scene></X3D>");
+  std::vector<Statement::Kind> kinds;
+  for (const Statement& st : s.root) kinds.push_back(st.kind);
+  EXPECT_EQ(kinds,
+            (std::vector<Statement::Kind>{Statement::kNode, Statement::kImport, Statement::kExport,
+                                          Statement::kProto, Statement::kRoute}));
+  Scene c = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Full\nGroup { children DEF I Inline { } IMPORT I.X AS Y }\n");
+  ASSERT_EQ(c.root.size(), 2u);
+  EXPECT_EQ(c.root[1].kind, Statement::kImport);
+}
+
+// A Script's node field and event with an IS, read from XML (which marks every MFNode
+// declaration as given): the classic writers write each once, with its IS alone.
+TEST(Lossless, DeclarationsWithAnIsAndNoValueOfTheirOwnAreWrittenOnce) {
+  Scene s = read_x3d_xml(
+      "<X3D profile='Full' version='4.0'><Scene><ProtoDeclare name='P'><ProtoInterface>"
+      "<field name='k' type='MFNode' accessType='inputOutput'/><field name='ev' type='MFNode' "
+      "accessType='inputOnly'/></ProtoInterface><ProtoBody><Script><field name='kids' "
+      "type='MFNode' accessType='inputOutput'/><field name='e' type='MFNode' "
+      "accessType='inputOnly'/><IS><connect nodeField='kids' protoField='k'/><connect "
+      "nodeField='e' protoField='ev'/></IS></Script></ProtoBody></ProtoDeclare></Scene></X3D>");
+  std::string wrl = write_vrml97(s);
+  EXPECT_EQ(wrl.find("kids ["), std::string::npos) << wrl;
+  EXPECT_EQ(wrl.find("eventIn MFNode e\n"), std::string::npos) << wrl;
+  Scene back = read_vrml(wrl);
+  EXPECT_TRUE(back.warnings.empty()) << ::testing::PrintToString(back.warnings);
+  EXPECT_EQ(write_vrml97(back), wrl);
+  expect_lossless(s, "IS declarations");
 }
 
 TEST(Lossless, OneNodeOrAListOfOneInAnUnknownFieldAreTheSame) {

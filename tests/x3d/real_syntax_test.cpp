@@ -160,6 +160,13 @@ TEST(RealSyntax, RoutesToFieldsThatCannotTakeThemAreKeptWithAWarning) {
   size_t xml_routes = 0;
   for (const std::string& w : x.warnings) xml_routes += w.find("ROUTE") != std::string::npos;
   EXPECT_EQ(xml_routes, 4u) << ::testing::PrintToString(x.warnings);
+  // VRML97's names of renamed fields are its events too, and a field a node was given that
+  // its type lacks is not judged.
+  Scene v = read_vrml(
+      "#VRML V2.0 utf8\nDEF P ProximitySensor { }  DEF C Collision { }  DEF S Switch { }\n"
+      "DEF T Transform { odd 1 }\nROUTE P.isActive TO C.set_collide\n"
+      "ROUTE C.collide_changed TO P.set_enabled\nROUTE T.odd TO T.set_odd\n");
+  for (const std::string& w : v.warnings) EXPECT_EQ(w.find("ROUTE"), std::string::npos) << w;
 }
 
 // A node type spelled as a classic keyword (X_ITE's <NULL/>, a fuzzed VRML97 COMPONENT {})

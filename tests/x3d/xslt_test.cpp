@@ -203,21 +203,23 @@ TEST(Xslt, X3d2vrmlKeepsCommentsAsTheWriterDoes) {
   std::string x3d = testing::temp_path("x3d2vrml_comments.x3d");
   write_output(x3d,
                "<?xml version='1.0'?>\n<!-- made by hand -->\n<X3D profile='Immersive' "
-               "version='4.0'><head><meta name='title' content='t'/><!-- head --></head><Scene>"
+               "version='4.0'><!-- before head --><head><meta name='title' content='t'/>"
+               "<!-- head --></head><Scene>"
                "<!-- first\n   two lines --><!-- second --><ProtoDeclare name='P'><ProtoInterface>"
                "<!-- iface --><field accessType='inputOutput' name='c' type='SFColor' "
                "value='1 0 0'/></ProtoInterface><ProtoBody><!-- body --><Material><IS><connect "
                "nodeField='diffuseColor' protoField='c'/></IS></Material></ProtoBody>"
                "</ProtoDeclare><Transform><!-- in it --><Shape><!-- shape --><Box/></Shape>"
-               "</Transform><!-- last --></Scene></X3D>");
+               "</Transform><!-- last --></Scene></X3D>\n<!-- after the root -->\n");
   std::string log;
   std::string wrl =
       xsltproc(sheet("x3d2vrml.xsl"), x3d, "", testing::temp_path("xslt_comments.wrl"), &log);
   ASSERT_FALSE(wrl.empty()) << log;
   Scene from_xslt = read_vrml(wrl);
   Scene from_cpp = read_vrml(write_vrml97(read_x3d_xml(read_input(x3d))));
-  // The meta line, 2 of the head, 3 statements, the body's: the VRML97 reader has no head.
-  EXPECT_EQ(from_cpp.comments.size(), 7u);
+  // The meta line, 4 of the head, 3 statements, the body's: the VRML97 reader has no head.
+  EXPECT_EQ(from_cpp.comments.size(), 9u);
+  EXPECT_EQ(from_cpp.comments[4], "after the root");
   auto diff = compare_scenes(from_cpp, from_xslt);
   EXPECT_FALSE(diff) << *diff << "\n" << wrl;
 }
