@@ -448,7 +448,24 @@ class XmlReader {
     std::string_view name = e->Name();
     if (name == "ProtoDeclare" || name == "ExternProtoDeclare") {
       out.push_back({Statement::kProto, read_proto(e)});
-    } else if (name == "ROUTE") {
+      return true;
+    }
+    // The attributes these statements have; any other is said (the model has no place for it).
+    static constexpr std::pair<std::string_view, std::string_view> kAttributes[] = {
+        {"ROUTE", "|fromNode|fromField|toNode|toField|"},
+        {"IMPORT", "|inlineDEF|importedDEF|AS|description|"},
+        {"EXPORT", "|localDEF|AS|description|"}};
+    for (const auto& [statement, known] : kAttributes) {
+      if (name != statement) continue;
+      for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+        std::string bar = "|" + std::string(a->Name()) + "|";
+        if (known.find(bar) == std::string_view::npos &&
+            std::string_view(a->Name()).find(':') == std::string_view::npos)
+          warn(where(e, a->Name()), "attribute '" + std::string(a->Name()) + "' of <" +
+                                        std::string(name) + "> is not X3D's; dropped");
+      }
+    }
+    if (name == "ROUTE") {
       read_route(e, out);
     } else if (name == "IMPORT") {
       scene_.imports.push_back({required(e, "inlineDEF"), required(e, "importedDEF"),

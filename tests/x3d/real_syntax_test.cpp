@@ -167,6 +167,12 @@ TEST(RealSyntax, RoutesToFieldsThatCannotTakeThemAreKeptWithAWarning) {
       "DEF T Transform { odd 1 }\nROUTE P.isActive TO C.set_collide\n"
       "ROUTE C.collide_changed TO P.set_enabled\nROUTE T.odd TO T.set_odd\n");
   for (const std::string& w : v.warnings) EXPECT_EQ(w.find("ROUTE"), std::string::npos) << w;
+  // An attribute a ROUTE does not have (here a misspelt one) is said, not dropped in silence.
+  Scene m = read_x3d_xml(
+      "<X3D profile='Full' version='4.0'><Scene><TimeSensor DEF='C'/><ROUTE fromNode='C' "
+      "fromField='isActive' toNode='C' toField='set_enabled' tofield='x'/></Scene></X3D>");
+  EXPECT_TRUE(has_warning(m, "attribute 'tofield' of <ROUTE> is not X3D's; dropped"))
+      << ::testing::PrintToString(m.warnings);
 }
 
 // A node type spelled as a classic keyword (X_ITE's <NULL/>, a fuzzed VRML97 COMPONENT {})
