@@ -322,45 +322,57 @@ bool is_html_field(std::string_view field) {
   return field == "class" || field == "id" || field == "style";
 }
 
-FieldType field_type(const Scene& scene, const Node& node, std::string_view field) {
-  if (const FieldSpec* f = spec_field(node, field)) return f->type;
-  for (const FieldDecl& d : node.decls)
-    if (d.name == field) return d.type;
-  if (node.kind == NodeKind::kProtoInstance && node.proto >= 0) {
-    if (const FieldDecl* d = scene.protos[static_cast<size_t>(node.proto)].find(field))
-      return d->type;
-  }
-  if (field == "metadata") return FieldType::SFNode;
-  // Every node's in X3D 4.0 (X3DNode), for HTML and CSS; FontStyle's own style came first.
-  if (node.kind == NodeKind::kBuiltin && is_html_field(field)) return FieldType::SFString;
-  return FieldType::kUnknown;
+std::string_view x3d_field_name(const Node& node, std::string_view field) {
+  if (node.kind != NodeKind::kBuiltin) return field;
+  if (node.type == "LOD" && field == "level") return "children";
+  if (node.type == "Switch" && field == "choice") return "children";
+  if (node.type == "Collision" && field == "collide") return "enabled";
+  return field;
 }
 
 namespace {
 
-struct EventEnd {
+struct KnownField {
   FieldType type;
   AccessType access;
 };
 
+// A field of a node as its type, its declarations or its prototype's interface say, with
+// metadata and X3D 4.0's class, id and style (every node's, for HTML and CSS; FontStyle's own
+// style comes first); nullopt when none of them knows it.
+std::optional<KnownField> known_field(const Scene& scene, const Node& node,
+                                      std::string_view field) {
+  if (const FieldSpec* f = spec_field(node, field)) return KnownField{f->type, f->access};
+  for (const FieldDecl& d : node.decls)
+    if (d.name == field) return KnownField{d.type, d.access};
+  if (node.kind == NodeKind::kProtoInstance && node.proto >= 0)
+    if (const FieldDecl* d = scene.protos[static_cast<size_t>(node.proto)].find(field))
+      return KnownField{d->type, d->access};
+  if (field == "metadata") return KnownField{FieldType::SFNode, AccessType::kInputOutput};
+  if (node.kind == NodeKind::kBuiltin && is_html_field(field))
+    return KnownField{FieldType::SFString, AccessType::kInputOutput};
+  return std::nullopt;
+}
+
+}  // namespace
+
+FieldType field_type(const Scene& scene, const Node& node, std::string_view field) {
+  auto known = known_field(scene, node, field);
+  return known ? known->type : FieldType::kUnknown;
+}
+
+namespace {
+
 // The field an event name stands for: itself, or x for set_x / x_changed when x is an
-// inputOutput field (the one only receives, the other only sends). Nullopt when the node has
-// none of them.
-std::optional<EventEnd> event_end(const Scene& scene, const Node& node, std::string_view name) {
-  auto lookup = [&](std::string_view field) -> std::optional<EventEnd> {
-    if (const FieldSpec* f = spec_field(node, field)) return EventEnd{f->type, f->access};
-    for (const FieldDecl& d : node.decls)
-      if (d.name == field) return EventEnd{d.type, d.access};
-    if (node.kind == NodeKind::kProtoInstance && node.proto >= 0)
-      if (const FieldDecl* d = scene.protos[static_cast<size_t>(node.proto)].find(field))
-        return EventEnd{d->type, d->access};
-    if (node.kind == NodeKind::kBuiltin && is_html_field(field))
-      return EventEnd{FieldType::SFString, AccessType::kInputOutput};
-    if (field == "metadata") return EventEnd{FieldType::SFNode, AccessType::kInputOutput};
+// inputOutput field (the one only receives, the other only sends), by X3D's names or
+// VRML97's. Nullopt when the node has none of them.
+std::optional<KnownField> event_end(const Scene& scene, const Node& node, std::string_view name) {
+  auto lookup = [&](std::string_view field) -> std::optional<KnownField> {
+    field = x3d_field_name(node, field);
+    if (auto known = known_field(scene, node, field)) return known;
     // A field the node was given that its type lacks (kept): not judged.
     if (const Field* f = node.find(field))
-      return EventEnd{f->value.type == FieldType::kUnknown ? FieldType::kUnknown : f->value.type,
-                      AccessType::kInputOutput};
+      return KnownField{f->value.type, AccessType::kInputOutput};
     return std::nullopt;
   };
   if (auto e = lookup(name)) return e;

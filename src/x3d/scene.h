@@ -242,6 +242,10 @@ const FieldSpec* spec_field(const Node& node, std::string_view field);
 // X3D 4.0's class, id and style, fields of every node (X3DNode) that VRML97 lacks.
 bool is_html_field(std::string_view field);
 
+// X3D's name of a field VRML97 named otherwise (LOD level and Switch choice: children,
+// Collision collide: enabled); the name itself for every other field.
+std::string_view x3d_field_name(const Node& node, std::string_view field);
+
 // The type of a field of a node: the node type's, a declared field's (decls), the
 // prototype's interface for instances, SFString for a built-in node's class, id and style;
 // kUnknown when none of them knows it.

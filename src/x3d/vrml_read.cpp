@@ -341,8 +341,7 @@ class VrmlReader {
       auto from = defs_.back().find(r.from_node), to = defs_.back().find(r.to_node);
       if (from != defs_.back().end() && to != defs_.back().end())
         if (auto problem =
-                route_problem(scene_, from->second, route_field(from->second, r.from_field),
-                              to->second, route_field(to->second, r.to_field)))
+                route_problem(scene_, from->second, r.from_field, to->second, r.to_field))
           warn(off, "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
                         r.to_field + ": " + *problem + "; kept");
       scene_.routes.push_back(std::move(r));
@@ -901,17 +900,17 @@ class VrmlReader {
       if (peek_word() == "IS") {
         check_inside_proto(foff);
         p_ += 2;
-        scene_.node(id).is.push_back(
-            {x3d_field_name(id, field), std::string(word("a prototype field"))});
+        scene_.node(id).is.push_back({std::string(x3d_field_name(scene_.node(id), field)),
+                                      std::string(word("a prototype field"))});
         continue;
       }
-      field = x3d_field_name(id, field);
-      if (const FieldSpec* spec = spec_field(scene_.node(id), field);
-          spec &&
+      field = std::string(x3d_field_name(scene_.node(id), field));
+      const FieldSpec* spec = spec_field(scene_.node(id), field);
+      if (spec &&
           (spec->access == AccessType::kInputOnly || spec->access == AccessType::kOutputOnly))
         warn(foff, "field '" + field + "' of " + type_name_x3d + " is " +
                        std::string(access_name(spec->access)) + ": a file gives it no value; kept");
-      FieldType t = field_type(scene_, scene_.node(id), field);
+      FieldType t = spec ? spec->type : field_type(scene_, scene_.node(id), field);
       if (t == FieldType::kUnknown) {
         if (scene_.node(id).kind != NodeKind::kUnknown)
           warn(foff, "unknown field '" + field + "' of " + type_name_x3d + " kept");
@@ -936,29 +935,6 @@ class VrmlReader {
   void check_inside_proto(size_t off) const {
     if (proto_bodies_ == 0)
       fail(off, "IS outside a PROTO body: there is no prototype field to connect");
-  }
-
-  // An event name with the VRML97 field names X3D renamed (set_collide: set_enabled).
-  std::string route_field(NodeId id, const std::string& event) const {
-    std::string base = event, prefix, suffix;
-    if (base.rfind("set_", 0) == 0) {
-      prefix = "set_";
-      base.erase(0, 4);
-    } else if (base.size() > 8 && base.compare(base.size() - 8, 8, "_changed") == 0) {
-      suffix = "_changed";
-      base.erase(base.size() - 8);
-    }
-    return prefix + x3d_field_name(id, base) + suffix;
-  }
-
-  // VRML97 names that X3D renamed.
-  std::string x3d_field_name(NodeId id, const std::string& field) const {
-    const Node& n = scene_.node(id);
-    if (n.kind != NodeKind::kBuiltin) return field;
-    if (n.type == "LOD" && field == "level") return "children";
-    if (n.type == "Switch" && field == "choice") return "children";
-    if (n.type == "Collision" && field == "collide") return "enabled";
-    return field;
   }
 
   Scene& scene_;

@@ -725,13 +725,13 @@ class XmlReader {
         warn(where(e, a->Name()), "Collision field 'collide' (VRML97) read as 'enabled'");
         an = "enabled";
       }
-      if (const FieldSpec* spec = spec_field(n, an);
-          spec &&
+      const FieldSpec* spec = spec_field(n, an);
+      if (spec &&
           (spec->access == AccessType::kInputOnly || spec->access == AccessType::kOutputOnly))
         warn(where(e, a->Name()), "field '" + std::string(an) + "' of " + n.type + " is " +
                                       std::string(access_name(spec->access)) +
                                       ": a file gives it no value; kept");
-      FieldType t = field_type(scene_, n, an);
+      FieldType t = spec ? spec->type : field_type(scene_, n, an);
       // On prototype instances too, unless the prototype declares a field of that name.
       if (t == FieldType::kUnknown && is_html_field(an)) t = FieldType::SFString;
       if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode) {

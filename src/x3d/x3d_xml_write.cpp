@@ -153,13 +153,14 @@ class XmlWriter {
     out_ += '\'';
   }
 
+  void comment(std::string_view text, int depth) {
+    line(depth);
+    out_ += "<!-- ";
+    out_ += xml_comment_text(text);
+    out_ += " -->";
+  }
   void comments(const std::vector<std::string>& list, int depth) {
-    for (const std::string& text : list) {
-      line(depth);
-      out_ += "<!-- ";
-      out_ += xml_comment_text(text);
-      out_ += " -->";
-    }
+    for (const std::string& text : list) comment(text, depth);
   }
 
   void value_attr(std::string_view name, const Value& v) {
@@ -220,7 +221,7 @@ class XmlWriter {
           break;
         }
         case Statement::kComment:
-          comments({s_.comments[static_cast<size_t>(st.index)]}, depth);
+          comment(s_.comments[static_cast<size_t>(st.index)], depth);
           break;
       }
     }

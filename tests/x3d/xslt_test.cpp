@@ -170,24 +170,39 @@ TEST(Xslt, X3d2vrmlGivesTheScenesOfTheVrml97Writer) {
   EXPECT_GE(compared, 18);  // 15 CML files, 1CRN, 304D, 1ORC
 }
 
+// An X3D text through both x3d2vrml paths, each read back: the sheet's VRML97 (empty when
+// xsltproc failed; log says why) and the C++ writer's.
+struct BothPaths {
+  std::string wrl, log;
+  Scene from_xslt, from_cpp;
+};
+BothPaths x3d2vrml_both_ways(const std::string& name, const std::string& x3d_text) {
+  BothPaths out;
+  std::string x3d = testing::temp_path("x3d2vrml_" + name + ".x3d");
+  write_output(x3d, x3d_text);
+  out.wrl = xsltproc(sheet("x3d2vrml.xsl"), x3d, "", testing::temp_path("xslt_" + name + ".wrl"),
+                     &out.log);
+  if (out.wrl.empty()) return out;
+  out.from_xslt = read_vrml(out.wrl);
+  out.from_cpp = read_vrml(write_vrml97(read_x3d_xml(x3d_text)));
+  return out;
+}
+
 // X3D 4.0's class, id and style are no VRML97 fields (both paths leave them out); FontStyle's
 // own style is one (both keep it).
 TEST(Xslt, X3d2vrmlLeavesOutHtmlFieldsAsTheWriterDoes) {
-  std::string x3d = testing::temp_path("x3d2vrml_html.x3d");
-  write_output(x3d,
-               "<X3D profile='Immersive' version='4.0'><Scene><Transform class='c1' id='t1' "
-               "style='color: red'><Shape><Text string='\"a\"'><FontStyle style='BOLD'/></Text>"
-               "</Shape></Transform></Scene></X3D>");
-  std::string log;
-  std::string wrl =
-      xsltproc(sheet("x3d2vrml.xsl"), x3d, "", testing::temp_path("xslt_html.wrl"), &log);
-  ASSERT_FALSE(wrl.empty()) << log;
+  BothPaths both = x3d2vrml_both_ways(
+      "html",
+      "<X3D profile='Immersive' version='4.0'><Scene><Transform class='c1' id='t1' "
+      "style='color: red'><Shape><Text string='\"a\"'><FontStyle style='BOLD'/></Text>"
+      "</Shape></Transform></Scene></X3D>");
+  ASSERT_FALSE(both.wrl.empty()) << both.log;
+  const std::string& wrl = both.wrl;
+  const Scene& from_xslt = both.from_xslt;
   EXPECT_EQ(wrl.find("class"), std::string::npos) << wrl;
   EXPECT_EQ(wrl.find("color: red"), std::string::npos) << wrl;
-  Scene from_xslt = read_vrml(wrl);
   EXPECT_TRUE(from_xslt.warnings.empty());
-  Scene from_cpp = read_vrml(write_vrml97(read_x3d_xml(read_input(x3d))));
-  auto diff = compare_scenes(from_cpp, from_xslt);
+  auto diff = compare_scenes(both.from_cpp, from_xslt);
   EXPECT_FALSE(diff) << *diff;
   const Node* font = nullptr;
   for (const Node& n : from_xslt.nodes)
@@ -200,28 +215,23 @@ TEST(Xslt, X3d2vrmlLeavesOutHtmlFieldsAsTheWriterDoes) {
 // Comments: both paths write them as '#' lines in the same places (head, statements, nodes,
 // prototypes), so both read back to the same comments.
 TEST(Xslt, X3d2vrmlKeepsCommentsAsTheWriterDoes) {
-  std::string x3d = testing::temp_path("x3d2vrml_comments.x3d");
-  write_output(x3d,
-               "<?xml version='1.0'?>\n<!-- made by hand -->\n<X3D profile='Immersive' "
-               "version='4.0'><!-- before head --><head><meta name='title' content='t'/>"
-               "<!-- head --></head><Scene>"
-               "<!-- first\n   two lines --><!-- second --><ProtoDeclare name='P'><ProtoInterface>"
-               "<!-- iface --><field accessType='inputOutput' name='c' type='SFColor' "
-               "value='1 0 0'/></ProtoInterface><ProtoBody><!-- body --><Material><IS><connect "
-               "nodeField='diffuseColor' protoField='c'/></IS></Material></ProtoBody>"
-               "</ProtoDeclare><Transform><!-- in it --><Shape><!-- shape --><Box/></Shape>"
-               "</Transform><!-- last --></Scene></X3D>\n<!-- after the root -->\n");
-  std::string log;
-  std::string wrl =
-      xsltproc(sheet("x3d2vrml.xsl"), x3d, "", testing::temp_path("xslt_comments.wrl"), &log);
-  ASSERT_FALSE(wrl.empty()) << log;
-  Scene from_xslt = read_vrml(wrl);
-  Scene from_cpp = read_vrml(write_vrml97(read_x3d_xml(read_input(x3d))));
+  BothPaths both = x3d2vrml_both_ways(
+      "comments",
+      "<?xml version='1.0'?>\n<!-- made by hand -->\n<X3D profile='Immersive' "
+      "version='4.0'><!-- before head --><head><meta name='title' content='t'/>"
+      "<!-- head --></head><Scene>"
+      "<!-- first\n   two lines --><!-- second --><ProtoDeclare name='P'><ProtoInterface>"
+      "<!-- iface --><field accessType='inputOutput' name='c' type='SFColor' "
+      "value='1 0 0'/></ProtoInterface><ProtoBody><!-- body --><Material><IS><connect "
+      "nodeField='diffuseColor' protoField='c'/></IS></Material></ProtoBody>"
+      "</ProtoDeclare><Transform><!-- in it --><Shape><!-- shape --><Box/></Shape>"
+      "</Transform><!-- last --></Scene></X3D>\n<!-- after the root -->\n");
+  ASSERT_FALSE(both.wrl.empty()) << both.log;
   // The meta line, 4 of the head, 3 statements, the body's: the VRML97 reader has no head.
-  EXPECT_EQ(from_cpp.comments.size(), 9u);
-  EXPECT_EQ(from_cpp.comments[4], "after the root");
-  auto diff = compare_scenes(from_cpp, from_xslt);
-  EXPECT_FALSE(diff) << *diff << "\n" << wrl;
+  EXPECT_EQ(both.from_cpp.comments.size(), 9u);
+  EXPECT_EQ(both.from_cpp.comments[4], "after the root");
+  auto diff = compare_scenes(both.from_cpp, both.from_xslt);
+  EXPECT_FALSE(diff) << *diff << "\n" << both.wrl;
 }
 
 }  // namespace
