@@ -114,7 +114,7 @@ function bindEditing(viewer) {
   });
 }
 
-const ACCEPTED = /\.(pdb|ent|cif|mmcif|cml|xml|sdf|sd|mol|x3d|x3dv|wrl)(\.gz)?$/i;
+const ACCEPTED = /\.((pdb|ent|cif|mmcif|cml|xml|sdf|sd|mol|x3d|x3dv|wrl)(\.gz)?|x3dz|x3dvz|wrz)$/i;
 
 async function start() {
   const canvas = $('view');
@@ -158,12 +158,11 @@ async function start() {
     save(await viewer.screenshot(), `${(viewer.stats().file || 'view').replace(/\.[^.]*$/, '')}.png`);
   });
   for (const button of document.querySelectorAll('[data-download]')) {
-    button.addEventListener('click', () => {
+    button.addEventListener('click', async () => {
       const format = button.dataset.download;
       try {
-        const text = viewer.exportText(format);
-        const base = (viewer.stats().file || 'scene').replace(/\.[^.]*$/, '');
-        save(new Blob([text], { type: 'text/plain' }), `${base}.${format}`);
+        const base = (viewer.stats().file || 'scene').replace(/(\.gz)?$/i, '').replace(/\.[^.]*$/, '');
+        save(await viewer.exportBlob(format), `${base}.${format}`);
       } catch (error) {
         showError({ error: error.message, file: viewer.stats().file });
       }
@@ -172,7 +171,7 @@ async function start() {
 
   const openFile = async (file) => {
     if (!ACCEPTED.test(file.name)) {
-      showError({ file: file.name, error: 'not a molecule or X3D file (.pdb .ent .cif .cml .sdf .mol .x3d .x3dv .wrl, or .gz of them)' });
+      showError({ file: file.name, error: 'not a molecule or X3D file (.pdb .ent .cif .cml .sdf .mol .x3d .x3dv .wrl, or .gz of them, .x3dz .x3dvz .wrz)' });
       return;
     }
     status.textContent = `Reading ${file.name}…`;

@@ -330,6 +330,17 @@ export class Viewer extends EventTarget {
     return r.text;
   }
 
+  // A download: exportText's formats, or 'x3dz', 'x3dvz', 'wrz' for the same gzip-compressed
+  // (X3D's standard compressed files, a third of the size).
+  async exportBlob(format) {
+    const compressed = /^(x3d|x3dv|wr)z$/.test(format);
+    const plain = compressed ? (format === 'wrz' ? 'wrl' : format.slice(0, -1)) : format;
+    const blob = new Blob([this.exportText(plain)], { type: 'text/plain' });
+    if (!compressed) return blob;
+    const stream = blob.stream().pipeThrough(new CompressionStream('gzip'));
+    return new Blob([await new Response(stream).arrayBuffer()], { type: 'application/gzip' });
+  }
+
   screenshot() {
     this.renderNow();
     return new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png'));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -12,6 +13,10 @@
 
 #ifndef __EMSCRIPTEN__
 #include <zlib.h>
+
+#include <atomic>
+#include <thread>
+#include <vector>
 #endif
 
 namespace sx3d {
@@ -54,9 +59,103 @@ std::string gunzip(std::string_view bytes, const std::string& name_for_errors) {
   inflateEnd(&zs);
   return out;
 }
+
+namespace {
+
+// The input is deflated in pieces of this size, each on whichever thread is free (pigz's way):
+// a million-atom scene is about 100 MB of text, which one thread deflates in over ten seconds.
+constexpr size_t kGzipPiece = size_t{1} << 20;
+// Each piece starts with the 32 KiB before it as its dictionary, so it compresses as well as
+// one stream would.
+constexpr size_t kDeflateWindow = size_t{1} << 15;
+
+struct DeflatedPiece {
+  std::string bytes;
+  uLong crc = 0;
+  bool failed = false;
+};
+
+// Raw deflate of one piece. Every piece but the last ends with a sync flush, which closes
+// its blocks on a byte boundary without marking the stream's end: the pieces concatenate
+// into one valid deflate stream (one gzip member, which every reader takes).
+DeflatedPiece deflate_piece(std::string_view all, size_t begin, size_t end) {
+  DeflatedPiece out;
+  z_stream zs{};
+  if (deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY) !=
+      Z_OK) {
+    out.failed = true;
+    return out;
+  }
+  if (begin > 0) {
+    size_t from = begin > kDeflateWindow ? begin - kDeflateWindow : 0;
+    deflateSetDictionary(&zs, reinterpret_cast<const Bytef*>(all.data() + from),
+                         static_cast<uInt>(begin - from));
+  }
+  const bool last = end == all.size();
+  out.bytes.resize(deflateBound(&zs, static_cast<uLong>(end - begin)) + 16);
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(all.data() + begin));
+  zs.avail_in = static_cast<uInt>(end - begin);
+  zs.next_out = reinterpret_cast<Bytef*>(out.bytes.data());
+  zs.avail_out = static_cast<uInt>(out.bytes.size());
+  for (;;) {
+    int rc = deflate(&zs, last ? Z_FINISH : Z_SYNC_FLUSH);
+    if (rc == Z_STREAM_ERROR) out.failed = true;
+    // Done once a call leaves room: everything is in and flushed (or the stream ended).
+    if (out.failed || rc == Z_STREAM_END || (!last && zs.avail_out != 0)) break;
+    size_t used = out.bytes.size() - zs.avail_out;
+    out.bytes.resize(out.bytes.size() * 2);
+    zs.next_out = reinterpret_cast<Bytef*>(out.bytes.data() + used);
+    zs.avail_out = static_cast<uInt>(out.bytes.size() - used);
+  }
+  out.bytes.resize(out.bytes.size() - zs.avail_out);
+  deflateEnd(&zs);
+  out.crc =
+      crc32(0L, reinterpret_cast<const Bytef*>(all.data() + begin), static_cast<uInt>(end - begin));
+  return out;
+}
+
+void put_le32(std::string& out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+
+}  // namespace
+
+std::string gzip(std::string_view bytes) {
+  const size_t pieces = std::max<size_t>(1, (bytes.size() + kGzipPiece - 1) / kGzipPiece);
+  std::vector<DeflatedPiece> done(pieces);
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < pieces;)
+      done[i] = deflate_piece(bytes, i * kGzipPiece, std::min(bytes.size(), (i + 1) * kGzipPiece));
+  };
+  size_t helpers = std::min<size_t>(pieces, std::max(1u, std::thread::hardware_concurrency())) - 1;
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+
+  // Header: deflate, no name, no time stamp, "unix".
+  std::string out("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03", 10);
+  uLong crc = crc32(0L, nullptr, 0);
+  size_t total = out.size() + 8;
+  for (const DeflatedPiece& p : done) total += p.bytes.size();
+  out.reserve(total);
+  for (size_t i = 0; i < pieces; ++i) {
+    if (done[i].failed) throw Error("zlib: deflate failed");
+    out += done[i].bytes;
+    size_t length = std::min(bytes.size(), (i + 1) * kGzipPiece) - i * kGzipPiece;
+    crc = crc32_combine(crc, done[i].crc, static_cast<z_off_t>(length));
+  }
+  put_le32(out, static_cast<uint32_t>(crc));
+  put_le32(out, static_cast<uint32_t>(bytes.size()));  // ISIZE is the length modulo 2^32
+  return out;
+}
 #else
 std::string gunzip(std::string_view, const std::string& name_for_errors) {
   throw Error(name_for_errors + ": gzip input must be inflated before it reaches the wasm core");
+}
+std::string gzip(std::string_view) {
+  throw Error("gzip output is compressed by the page (CompressionStream), not the wasm core");
 }
 #endif
 
@@ -81,12 +180,26 @@ std::string read_input(const std::string& path) {
   return bytes;
 }
 
+bool name_says_gzip(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (std::string_view suffix : {".gz", ".x3dz", ".x3dvz", ".wrz"})
+    if (name.size() > suffix.size() && name.ends_with(suffix)) return true;
+  return false;
+}
+
 void write_output(const std::string& path, std::string_view bytes) {
   if (path == "-") {
     std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     std::cout.flush();
     if (!std::cout) throw Error("cannot write to standard output");
     return;
+  }
+  std::string compressed;
+  if (name_says_gzip(path)) {
+    compressed = gzip(bytes);
+    bytes = compressed;
   }
   std::ofstream out(path, std::ios::binary);
   if (!out) throw Error(path + ": cannot open for writing");
@@ -99,6 +212,11 @@ std::string input_name_lower(const std::string& path) {
   std::transform(name.begin(), name.end(), name.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (name.size() > 3 && name.ends_with(".gz")) name.resize(name.size() - 3);
+  // X3D's and VRML's compressed names.
+  for (auto [compressed, plain] :
+       {std::pair{".x3dz", ".x3d"}, {".x3dvz", ".x3dv"}, {".wrz", ".wrl"}})
+    if (name.size() > std::strlen(compressed) && name.ends_with(compressed))
+      return name.replace(name.size() - std::strlen(compressed), std::string::npos, plain);
   return name;
 }
 

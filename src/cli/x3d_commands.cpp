@@ -15,7 +15,7 @@ namespace sx3d::cli {
 namespace {
 
 std::string extension_of(const std::string& path) {
-  std::string name = input_name_lower(path);  // drops folders and .gz, lower case
+  std::string name = input_name_lower(path);  // lower case, as if not compressed
   size_t dot = name.rfind('.');
   return dot == std::string::npos ? "" : name.substr(dot);
 }
@@ -163,14 +163,15 @@ const char* kSceneOptions =
 const CommandRegistration cml2x3d{{
     "cml2x3d",
     "CML to shaded X3D (per-element shader prototypes)",
-    std::string("shaderx3d cml2x3d IN.cml [-o OUT.x3d|.x3dv|.wrl] [options]\n") + kSceneOptions,
+    std::string("shaderx3d cml2x3d IN.cml [-o OUT.x3d|.x3dv|.wrl|.x3dz|.x3dvz|.wrz] [options]\n") +
+        kSceneOptions,
     run_cml2x3d,
 }};
 
 const CommandRegistration x3d2vrml{{
     "x3d2vrml",
     "X3D (XML or classic) to VRML97 (or .x3dv)",
-    "shaderx3d x3d2vrml IN.x3d [-o OUT.wrl|.x3dv] [--bs-contact] [--x3dv]\n"
+    "shaderx3d x3d2vrml IN.x3d [-o OUT.wrl|.x3dv|.wrz|.x3dvz] [--bs-contact] [--x3dv]\n"
     "  --bs-contact  write shaders as BS Contact ShaderAppearance/VertexShader/FragmentShader\n"
     "  --x3dv        write the X3D classic encoding instead of VRML97\n",
     run_x3d2vrml,
@@ -180,8 +181,9 @@ const CommandRegistration convert{{
     "convert",
     "the whole pipeline, formats by extension (.pdb/.ent/.cif/.cml -> .cml/.x3d/.x3dv/.wrl)",
     std::string("shaderx3d convert IN -o OUT [options]\n"
-                "  IN:  .pdb .ent .cif .cml .sdf .mol (.gz allowed), or .x3d .x3dv .wrl\n"
-                "  OUT: .cml .x3d .x3dv .wrl\n") +
+                "  IN:  .pdb .ent .cif .cml .sdf .mol, or .x3d .x3dv .wrl (all also gzip: .gz,\n"
+                "       .x3dz .x3dvz .wrz)\n"
+                "  OUT: .cml .x3d .x3dv .wrl; gzip when named so (.x3dz .x3dvz .wrz .gz)\n") +
         kSceneOptions,
     run_convert,
 }};

@@ -54,7 +54,7 @@ std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_vi
 }
 
 std::string_view mime_type_for(const fs::path& file) {
-  static constexpr std::array<std::pair<std::string_view, std::string_view>, 22> kTypes{{
+  static constexpr std::array<std::pair<std::string_view, std::string_view>, 25> kTypes{{
       {".html", "text/html; charset=utf-8"},
       {".htm", "text/html; charset=utf-8"},
       {".js", "text/javascript; charset=utf-8"},
@@ -76,6 +76,11 @@ std::string_view mime_type_for(const fs::path& file) {
       {".cif", "chemical/x-mmcif"},
       {".cml", "chemical/x-cml"},
       {".gz", "application/gzip"},
+      // Compressed X3D and VRML go as the gzip they are (no Content-Encoding): the page and
+      // X3D browsers inflate them, as they do a file opened from disk.
+      {".x3dz", "application/gzip"},
+      {".x3dvz", "application/gzip"},
+      {".wrz", "application/gzip"},
       {".xsl", "application/xslt+xml"},
   }};
   std::string ext = file.extension().string();

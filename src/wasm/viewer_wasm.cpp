@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "base/error.h"
+#include "base/io.h"
 #include "chem/edit.h"
 #include "wasm/viewer.h"
 #include "x3d/vrml.h"
@@ -57,10 +58,6 @@ std::map<std::string, SharedContext>& contexts() {
   return map;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
@@ -69,8 +66,7 @@ bool ends_with(const std::string& s, std::string_view suffix) {
 enum class InputKind { kMolecule, kX3dXml, kClassic };
 
 InputKind input_kind(std::string_view bytes, const std::string& name) {
-  std::string n = lower(name);
-  if (ends_with(n, ".gz")) n.resize(n.size() - 3);
+  std::string n = input_name_lower(name);  // "a.x3dz" and "a.x3d.gz" as "a.x3d"
   if (ends_with(n, ".x3d")) return InputKind::kX3dXml;
   if (ends_with(n, ".x3dv") || ends_with(n, ".wrl")) return InputKind::kClassic;
   if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".cif") ||

@@ -91,6 +91,25 @@ void run(benchmark::State& state, x3d::Profile profile, x3d::Style style) {
       static_cast<double>(mol.bonds.size()) / static_cast<double>(state.range(0));
 }
 
+// The compressed file (.x3dz): scene, text and gzip, as `convert -o out.x3dz` does.
+void x3dz(benchmark::State& state, x3d::Style style) {
+  chem::Molecule mol = molecule_of(static_cast<size_t>(state.range(0)));
+  x3d::MoleculeSceneOptions o;
+  o.profile = x3d::Profile::kInstanced;
+  o.style = style;
+  size_t bytes = 0;
+  for (auto _ : state) {
+    std::string packed = gzip(x3d::write_x3d_xml(x3d::molecule_scene(mol, o)));
+    bytes = packed.size();
+    benchmark::DoNotOptimize(packed.data());
+  }
+  state.counters["atoms_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0)),
+      benchmark::Counter::kIsRate);
+  state.counters["bytes_per_atom"] =
+      static_cast<double>(bytes) / static_cast<double>(state.range(0));
+}
+
 // Scene building alone (what the page does: no text).
 void scene_only(benchmark::State& state, x3d::Profile profile) {
   chem::Molecule mol = molecule_of(static_cast<size_t>(state.range(0)));
@@ -137,6 +156,15 @@ BENCHMARK_CAPTURE(run, classic_ball_and_stick, x3d::Profile::kClassic, x3d::Styl
     ->UseRealTime();
 BENCHMARK_CAPTURE(run, classic_spacefill, x3d::Profile::kClassic, x3d::Style::kSpacefill)
     ->Arg(100000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(x3dz, instanced_ball_and_stick, x3d::Style::kBallAndStick)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(x3dz, instanced_spacefill, x3d::Style::kSpacefill)
+    ->Arg(1000000)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(scene_only, instanced, x3d::Profile::kInstanced)

@@ -107,5 +107,19 @@ test('drag moves an atom, Add adds one bonded to the picked atom, downloads carr
   assert.match(bad.out[1], /atom 5000 does not exist/);
   assert.match(bad.out[2], /give a position or an atom/);
   assert.equal(bad.atoms, 329);
+
+  // The compressed download (gzip by CompressionStream) opens again as the same scene.
+  const reopened = await page.evaluate(async () => {
+    const v = window.viewer;
+    const bytes = new Uint8Array(await (await v.exportBlob('x3dz')).arrayBuffer());
+    const text = v.exportText('x3d');
+    await v.load(bytes, { name: 'edited.x3dz' });
+    return { magic: [bytes[0], bytes[1]], size: bytes.length, plain: text.length,
+             same: v.exportText('x3d') === text, file: v.stats().file };
+  });
+  assert.deepEqual(reopened.magic, [0x1f, 0x8b]);
+  assert.ok(reopened.size < reopened.plain / 2, `${reopened.size} of ${reopened.plain} bytes`);
+  assert.ok(reopened.same, 'the reopened scene writes the same X3D');
+  assert.equal(reopened.file, 'edited.x3dz');
   assert.deepEqual(errors, []);
 });

@@ -41,6 +41,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
+import { gunzipSync } from 'node:zlib';
 import path from 'node:path';
 import { startServer, launchBrowser, openPage, cli, siteRoot, sharedDir, repoRoot } from './harness.js';
 import { openViewer, dropFile, projector, colourDistance } from './lib/page.js';
@@ -65,7 +66,8 @@ const CASES = [
   // Not VRML97: X_ITE reads a .wrl in the VRML97 profile, which has no ComposedShader.
   { input: 'cml/caffeine.cml', profile: 'classic', style: 'sticks', encoding: '.x3dv' },
   { input: 'cml/caffeine.cml', profile: 'classic', style: 'ball-and-stick', options: ['--loq'] },
-  { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'ball-and-stick' },
+  // Compressed (.x3dz, gzip), as a large instanced scene would be shipped.
+  { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'ball-and-stick', encoding: '.x3dz' },
   // Spacefill buries about half of a protein's atoms behind their neighbours.
   { input: 'pdb/1CRN.pdb', profile: 'instanced', style: 'spacefill', minOwnColour: 0.4 },
 ];
@@ -242,6 +244,11 @@ for (const c of CASES) {
     const encoded = (file) => {
       if (!c.encoding) return file;
       const out = file.replace(/\.x3d$/, c.encoding);
+      if (c.encoding === '.x3dz') {
+        execFileSync(cli, ['convert', file, '-o', out]);
+        assert.equal(gunzipSync(readFileSync(out)).toString('utf8'), readFileSync(file, 'utf8'));
+        return out;
+      }
       execFileSync(cli, ['x3d2vrml', file, '-o', out, ...(c.encoding === '.x3dv' ? ['--x3dv'] : [])]);
       assert.match(readFileSync(out, 'utf8'), c.encoding === '.x3dv' ? /^#X3D V/ : /^#VRML V2\.0/);
       return out;

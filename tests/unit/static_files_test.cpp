@@ -85,6 +85,7 @@ TEST(MimeTypes, WasmAndPage) {
   EXPECT_EQ(mime_type_for("index.HTML"), "text/html; charset=utf-8");
   EXPECT_EQ(mime_type_for("viewer.js"), "text/javascript; charset=utf-8");
   EXPECT_EQ(mime_type_for("scene.x3d"), "model/x3d+xml");
+  EXPECT_EQ(mime_type_for("scene.X3DZ"), "application/gzip");
   EXPECT_EQ(mime_type_for("noext"), "application/octet-stream");
 }
 

@@ -491,6 +491,16 @@ TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
   EXPECT_EQ(testing::validate_x3d(read_input(x3d), "cli_copy.x3d"), "");
   EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " -o " + wrl + " --bs-contact", &out), 0) << out;
   EXPECT_EQ(read_input(wrl).rfind("#VRML V2.0 utf8", 0), 0u);
+  // The compressed names write gzip of the same text, and read back as their plain forms.
+  std::string x3dz = testing::temp_path("cli_1crn.x3dz");
+  std::string wrz = testing::temp_path("cli_1crn.wrz");
+  EXPECT_EQ(run(cli + " convert " + x3d + " -o " + x3dz, &out), 0) << out;
+  EXPECT_EQ(run(cli + " x3d2vrml " + x3dz + " -o " + wrz + " --bs-contact", &out), 0) << out;
+  for (const std::string& packed : {x3dz, wrz}) {
+    std::string raw;
+    ASSERT_EQ(run("gzip -dc " + packed, &raw), 0) << raw;
+    EXPECT_EQ(raw, read_input(packed == x3dz ? x3d : wrl)) << packed;
+  }
   EXPECT_EQ(run(cli + " cml2x3d " + shared("data/cml/caffeine.cml") + " --labels -o " +
                     testing::temp_path("cli_caf.x3dv"),
                 &out),
