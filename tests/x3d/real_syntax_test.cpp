@@ -175,6 +175,28 @@ TEST(RealSyntax, RoutesToFieldsThatCannotTakeThemAreKeptWithAWarning) {
       << ::testing::PrintToString(m.warnings);
 }
 
+// X3D 3.x fields that 4.0 renamed or dropped (Layer's isPickable, now pickable; GeoViewpoint's
+// headlight and navType, 3.0-3.2) are fields of their nodes, typed, routable, no warning.
+TEST(RealSyntax, X3d3FieldsThat4DroppedAreKnown) {
+  Scene s = read_x3d_xml(
+      "<X3D profile='Full' version='3.3'><Scene><LayerSet><Layer DEF='L' isPickable='false'/>"
+      "<LayoutLayer isPickable='true'/></LayerSet>"
+      "<GeoViewpoint DEF='G' headlight='false' navType='\"FLY\" \"ANY\"'/>"
+      "<BooleanToggle DEF='B'/><ROUTE fromNode='B' fromField='toggle_changed' toNode='L' "
+      "toField='set_isPickable'/><ROUTE fromNode='B' fromField='toggle' toNode='G' "
+      "toField='headlight'/></Scene></X3D>");
+  EXPECT_TRUE(s.warnings.empty()) << ::testing::PrintToString(s.warnings);
+  const Field* pickable = first_of(s, "Layer")->find("isPickable");
+  ASSERT_NE(pickable, nullptr);
+  EXPECT_EQ(pickable->value.type, FieldType::SFBool);
+  EXPECT_EQ(pickable->value.as<uint8_t>(), std::vector<uint8_t>{0});
+  const Field* nav = first_of(s, "GeoViewpoint")->find("navType");
+  ASSERT_NE(nav, nullptr);
+  EXPECT_EQ(nav->value.as<std::string>(), (std::vector<std::string>{"FLY", "ANY"}));
+  expect_round_trips(s);
+  EXPECT_TRUE(read_vrml(write_x3dv(s)).warnings.empty());
+}
+
 // A node type spelled as a classic keyword (X_ITE's <NULL/>, a fuzzed VRML97 COMPONENT {})
 // could not be written back as .x3dv, nor nodes as the value of a field of unknown type:
 // refused by both readers, with where.
