@@ -564,8 +564,15 @@ class VrmlReader {
       std::string copy(text);
       bool in_string = false;
       for (size_t i = 0; i < copy.size(); ++i) {
-        if (copy[i] == '"' && (i == 0 || copy[i - 1] != '\\')) in_string = !in_string;
-        if (!in_string && copy[i] == '#') {
+        if (in_string) {
+          if (copy[i] == '\\')
+            ++i;  // an escaped character: "a\\" ends after its escaped backslash
+          else if (copy[i] == '"')
+            in_string = false;
+          continue;
+        }
+        if (copy[i] == '"') in_string = true;
+        if (copy[i] == '#') {
           size_t hash = i;
           for (; i < copy.size() && copy[i] != '\n'; ++i) copy[i] = ' ';
           note_comment(begin + hash, begin + i);
