@@ -77,14 +77,26 @@
   <xsl:template match="ProtoInstance">
     <xsl:if test="@DEF"><xsl:value-of select="concat('DEF ', @DEF, ' ')"/></xsl:if>
     <xsl:value-of select="concat(@name, ' {&#10;')"/>
-    <xsl:apply-templates select="comment() | fieldValue/comment() | IS/comment()"/>
+    <!-- As for a built-in node, with the nodes of the fieldValues as the children: a comment
+         goes before the next of them, wherever it is (the C++ reader's rule). -->
+    <xsl:variable name="instance" select="generate-id()"/>
+    <xsl:variable name="placed" select="comment() | fieldValue/comment()"/>
+    <xsl:apply-templates select="IS/comment() | $placed[not(preceding::*[parent::fieldValue][generate-id(../..) = $instance])]"/>
     <xsl:for-each select="fieldValue">
+      <xsl:for-each select="*[1]">
+        <xsl:call-template name="instance-comments-before"><xsl:with-param name="placed" select="$placed"/><xsl:with-param name="instance" select="$instance"/></xsl:call-template>
+      </xsl:for-each>
       <xsl:value-of select="concat(@name, ' ')"/>
       <xsl:choose>
         <xsl:when test="*">
           <xsl:variable name="type" select="key('interface', concat(../@name, '|', @name))/@type"/>
           <xsl:if test="$type = 'MFNode'">[&#10;</xsl:if>
-          <xsl:apply-templates select="*"/>
+          <xsl:for-each select="*">
+            <xsl:if test="position() > 1">
+              <xsl:call-template name="instance-comments-before"><xsl:with-param name="placed" select="$placed"/><xsl:with-param name="instance" select="$instance"/></xsl:call-template>
+            </xsl:if>
+            <xsl:apply-templates select="."/>
+          </xsl:for-each>
           <xsl:if test="$type = 'MFNode'">]&#10;</xsl:if>
         </xsl:when>
         <xsl:otherwise>
@@ -96,7 +108,18 @@
         </xsl:otherwise>
       </xsl:choose>
     </xsl:for-each>
+    <xsl:apply-templates select="$placed[preceding::*[parent::fieldValue][generate-id(../..) = $instance] and
+        not(following::*[parent::fieldValue][generate-id(../..) = $instance])]"/>
     <xsl:text>}&#10;</xsl:text>
+  </xsl:template>
+
+  <!-- An instance's comments between its node before the current one and it. -->
+  <xsl:template name="instance-comments-before">
+    <xsl:param name="placed"/>
+    <xsl:param name="instance"/>
+    <xsl:variable name="kid" select="generate-id()"/>
+    <xsl:apply-templates select="$placed[preceding::*[parent::fieldValue][generate-id(../..) = $instance]]
+        [generate-id(following::*[parent::fieldValue][generate-id(../..) = $instance][1]) = $kid]"/>
   </xsl:template>
 
   <!-- A built-in (or unknown) node. -->
@@ -106,7 +129,11 @@
       <xsl:otherwise>
         <xsl:if test="@DEF"><xsl:value-of select="concat('DEF ', @DEF, ' ')"/></xsl:if>
         <xsl:value-of select="concat(local-name(), ' {&#10;')"/>
-        <xsl:apply-templates select="comment() | field/comment() | IS/comment() | fieldValue/comment()"/>
+        <!-- Comments go where the C++ writers put them: before the child node they precede;
+             at the start those inside field and IS and those before the first child; at the
+             end those after the last. -->
+        <xsl:apply-templates select="comment()[not(preceding-sibling::*[not(self::field or self::IS)])] |
+            field/comment() | IS/comment() | fieldValue/comment()"/>
         <xsl:for-each select="field">
           <xsl:call-template name="declaration"/>
         </xsl:for-each>
@@ -147,18 +174,31 @@
           </xsl:variable>
           <xsl:if test="$earlier = ''">
             <xsl:variable name="many" select="contains($mf, concat('|', $cf, '|'))"/>
+            <xsl:call-template name="comments-before-child"/>
             <xsl:value-of select="concat($cf, ' ')"/>
             <xsl:if test="$many">[&#10;</xsl:if>
+            <xsl:variable name="first" select="generate-id()"/>
             <xsl:for-each select=". | following-sibling::*[not(self::field or self::IS)]">
               <xsl:variable name="c"><xsl:call-template name="container"/></xsl:variable>
-              <xsl:if test="$c = $cf"><xsl:apply-templates select="."/></xsl:if>
+              <xsl:if test="$c = $cf">
+                <xsl:if test="generate-id() != $first"><xsl:call-template name="comments-before-child"/></xsl:if>
+                <xsl:apply-templates select="."/>
+              </xsl:if>
             </xsl:for-each>
             <xsl:if test="$many">]&#10;</xsl:if>
           </xsl:if>
         </xsl:for-each>
+        <xsl:apply-templates select="comment()[preceding-sibling::*[not(self::field or self::IS)] and
+            not(following-sibling::*[not(self::field or self::IS)])]"/>
         <xsl:text>}&#10;</xsl:text>
       </xsl:otherwise>
     </xsl:choose>
+  </xsl:template>
+
+  <!-- The comments between the child node before the current one and it. -->
+  <xsl:template name="comments-before-child">
+    <xsl:apply-templates select="preceding-sibling::comment()[preceding-sibling::*[not(self::field or self::IS)]]
+        [generate-id(following-sibling::*[not(self::field or self::IS)][1]) = generate-id(current())]"/>
   </xsl:template>
 
   <!-- A writer's indentation after the source (CDATA, then a line break and spaces before

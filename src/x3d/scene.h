@@ -19,9 +19,10 @@
 //     instantiate() (scene_util.h) expands an instance into plain nodes for a renderer.
 //   * Nodes and fields we do not know are kept (kind kUnknown / FieldType::kUnknown with the
 //     raw text) and written back unchanged, with a warning in Scene::warnings.
-//   * Comments are kept too: between statements in place (kComment), inside a node or a
-//     prototype declaration as a list the writers put first in its body, and those of the
-//     head (and around the X3D element) in Scene::head_comments. The text is without its
+//   * Comments are kept too: between statements in place (kComment), inside a node before
+//     the child node they precede (NodeComment), inside a prototype declaration as a list
+//     the writers put first in its body, and those of the head (and around the X3D element)
+//     in Scene::head_comments. The text is without its
 //     markers (<!-- -->, #) and the white space around it; lines are joined by '\n'.
 #pragma once
 
@@ -136,6 +137,16 @@ enum class NodeKind : uint8_t {
   kUnknown,        // a node nobody declared: kept with raw fields
 };
 
+// A comment inside a node, placed by the child node (a node of one of its fields) it comes
+// before. kNoNode: at the start of the body (also where comments among plain fields,
+// declarations and IS go: XML has no place between attributes); kCommentAtEnd: after the
+// last child.
+inline constexpr NodeId kCommentAtEnd = -2;
+struct NodeComment {
+  std::string text;
+  NodeId before = kNoNode;
+};
+
 struct Node {
   std::string type;  // "Transform"; the prototype's name for an instance
   std::string def;   // DEF name, empty when none
@@ -145,7 +156,7 @@ struct Node {
   std::vector<Field> fields;          // set fields, in order met
   std::vector<FieldDecl> decls;       // <field> declarations (programmable nodes)
   std::vector<IsConnect> is;          // only inside prototype bodies
-  std::vector<std::string> comments;  // comments inside the node, in order
+  std::vector<NodeComment> comments;  // comments inside the node, in order
   int line = 0;                       // where it was read (1-based, 0: made in memory)
   int column = 0;
 

@@ -17,6 +17,11 @@ void shift_nodes(Value& v, int32_t by) {
     if (id != kNoNode) id += by;
 }
 
+void shift_comment_places(std::vector<NodeComment>& list, int32_t by) {
+  for (NodeComment& c : list)
+    if (c.before >= 0) c.before += by;
+}
+
 void shift_statements(std::vector<Statement>& list, const MergeOffsets& off) {
   for (Statement& s : list) {
     if (s.kind == Statement::kNode) s.index += off.nodes;
@@ -28,6 +33,68 @@ void shift_statements(std::vector<Statement>& list, const MergeOffsets& off) {
 
 }  // namespace
 
+namespace {
+
+// Calls visit(child) for n's child nodes in comment_places' order; returns their count.
+template <typename Visit>
+int for_each_child(const Node& n, Visit&& visit) {
+  int count = 0;
+  auto field = [&](const Field& f) {
+    for (NodeId child : f.value.nodes())
+      if (child != kNoNode) visit(child, count++);
+  };
+  const Field* metadata = n.find("metadata");
+  if (metadata && scalar_kind(metadata->value.type) != ScalarKind::kNode) metadata = nullptr;
+  if (metadata) field(*metadata);
+  for (const Field& f : n.fields)
+    if (&f != metadata && scalar_kind(f.value.type) == ScalarKind::kNode) field(f);
+  return count;
+}
+
+}  // namespace
+
+std::vector<int> comment_places(const Node& n) {
+  std::vector<int> out(n.comments.size(), -1);
+  if (n.comments.empty()) return out;
+  std::unordered_map<NodeId, int> first;
+  int children = for_each_child(n, [&](NodeId c, int k) { first.emplace(c, k); });
+  for (size_t i = 0; i < n.comments.size(); ++i) {
+    NodeId b = n.comments[i].before;
+    if (b == kCommentAtEnd) {
+      out[i] = children;
+    } else if (auto it = first.find(b); it != first.end()) {
+      out[i] = it->second;
+    }
+    // Before the first child is the start (XML has nothing between them but declarations
+    // and IS, which go first), and so is the end of a node without children.
+    if (out[i] == 0) out[i] = -1;
+  }
+  return out;
+}
+
+ChildComments::ChildComments(const Node& n) {
+  if (n.comments.empty()) return;
+  std::vector<int> places = comment_places(n);
+  for (size_t i = 0; i < places.size(); ++i) {
+    const NodeComment& c = n.comments[i];
+    if (places[i] < 0)
+      start_.push_back(&c.text);
+    else if (c.before == kCommentAtEnd)
+      end_.push_back(&c.text);
+    else
+      before_[c.before].push_back(&c.text);
+  }
+}
+
+std::vector<const std::string*> ChildComments::take(NodeId child) {
+  if (before_.empty()) return {};
+  auto it = before_.find(child);
+  if (it == before_.end()) return {};
+  std::vector<const std::string*> out = std::move(it->second);
+  before_.erase(it);
+  return out;
+}
+
 MergeOffsets merge_scene(Scene& into, Scene other) {
   MergeOffsets off{
       static_cast<int32_t>(into.nodes.size()), static_cast<int32_t>(into.protos.size()),
@@ -35,6 +102,7 @@ MergeOffsets merge_scene(Scene& into, Scene other) {
   for (Node& n : other.nodes) {
     for (Field& f : n.fields) shift_nodes(f.value, off.nodes);
     for (FieldDecl& d : n.decls) shift_nodes(d.value, off.nodes);
+    shift_comment_places(n.comments, off.nodes);
     if (n.proto >= 0) n.proto += off.protos;
     into.nodes.push_back(std::move(n));
   }
@@ -400,7 +468,33 @@ class Comparer {
     for (const IsConnect& c : n.is) is1.insert(key(c));
     for (const IsConnect& c : m.is) is2.insert(key(c));
     if (is1 != is2) return p + ": IS connections differ";
-    return comments(n.comments, m.comments, p);
+    if (auto d = node_comments(n, m, p)) return d;
+    return std::nullopt;
+  }
+
+  static std::optional<std::string> node_comments(const Node& n, const Node& m,
+                                                  const std::string& path) {
+    // In the order written: by place, and in their order at one place.
+    auto placed = [](const Node& x) {
+      std::vector<std::pair<int, std::string>> out;
+      std::vector<int> places = comment_places(x);
+      for (size_t i = 0; i < places.size(); ++i) out.emplace_back(places[i], x.comments[i].text);
+      std::stable_sort(out.begin(), out.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      return out;
+    };
+    auto u = placed(n), w = placed(m);
+    auto texts = [](const std::vector<std::pair<int, std::string>>& list) {
+      std::vector<std::string> out;
+      for (const auto& c : list) out.push_back(c.second);
+      return out;
+    };
+    if (auto d = comments(texts(u), texts(w), path)) return d;
+    for (size_t i = 0; i < u.size(); ++i)
+      if (u[i].first != w[i].first)
+        return path + ": comment '" + u[i].second.substr(0, 60) + "' placed at child " +
+               std::to_string(u[i].first) + " vs " + std::to_string(w[i].first);
+    return std::nullopt;
   }
 
   static std::vector<std::string> script_urls(const Node& n) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "x3d/scene.h"
@@ -25,6 +26,28 @@ MergeOffsets merge_scene(Scene& into, Scene other);
 // the rest are only for their side effects, as X3D says). Extern prototypes use their
 // resolved declaration. Returns {} for an instance of an unknown prototype.
 std::vector<NodeId> instantiate(Scene& scene, NodeId instance);
+
+// Where each comment of n goes, in n.comments' order: -1 at the start of the body (also
+// before the first child, and when the child it names is not one of n's children), else the
+// index, among n's child nodes (metadata first, then the node fields in order, as the XML
+// writer writes them), of the child it comes before (the first time, if it is there twice);
+// the number of children for kCommentAtEnd (-1 when there are none).
+std::vector<int> comment_places(const Node& n);
+
+// n's comments as a writer places them: start() at the start of the body, take(child) before
+// that child (the first time it is asked; a child written twice has them once), end() after
+// the last child. A comment whose child n does not have is at the start.
+class ChildComments {
+ public:
+  explicit ChildComments(const Node& n);
+  const std::vector<const std::string*>& start() const { return start_; }
+  const std::vector<const std::string*>& end() const { return end_; }
+  std::vector<const std::string*> take(NodeId child);
+
+ private:
+  std::vector<const std::string*> start_, end_;
+  std::unordered_map<NodeId, std::vector<const std::string*>> before_;
+};
 
 struct CompareOptions {
   double tolerance = 1e-4;  // absolute, and relative for large values

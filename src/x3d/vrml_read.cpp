@@ -152,9 +152,15 @@ class VrmlReader {
       out.push_back({Statement::kComment, static_cast<int32_t>(scene_.comments.size() - 1)});
     }
   }
-  // Comments met before a node or prototype starts belong to the node around it, if any.
-  void comments_to_enclosing_node() {
-    if (comment_node_ != kNoNode) comments_into(scene_.node(comment_node_).comments);
+  void comments_into(std::vector<NodeComment>& into, NodeId before) {
+    std::vector<std::string> texts;
+    comments_into(texts);
+    for (std::string& t : texts) into.push_back({std::move(t), before});
+  }
+  // Comments met before a node (or a USE of one) belong to the node around it, if any,
+  // placed before that child; those before a prototype at the start.
+  void comments_to_enclosing_node(NodeId before = kNoNode) {
+    if (comment_node_ != kNoNode) comments_into(scene_.node(comment_node_).comments, before);
   }
 
   bool at_end() {
@@ -785,6 +791,7 @@ class VrmlReader {
       std::string name(word("a DEF name"));
       auto it = defs_.back().find(name);
       if (it == defs_.back().end()) fail(noff, "USE '" + name + "' names no DEF before it");
+      comments_to_enclosing_node(it->second);
       return it->second;
     }
     std::string def;
@@ -845,14 +852,16 @@ class VrmlReader {
       defs_.back()[def] = id;
     }
     expect('{');
-    comments_to_enclosing_node();
+    comments_to_enclosing_node(id);
     NodeId enclosing = comment_node_;
     comment_node_ = id;
+    // Comments stay noted until it is known what follows them: a node (they go before it),
+    // a plain field, declaration, IS or statement (at the start), or the end of the body.
+    auto comments_at = [&](NodeId before) { comments_into(scene_.node(id).comments, before); };
     while (true) {
-      bool end = at_end();
-      comments_into(scene_.node(id).comments);
-      if (end) fail(off, "'{' of " + type_name_x3d + " not closed by '}'");
+      if (at_end()) fail(off, "'{' of " + type_name_x3d + " not closed by '}'");
       if (peek() == '}') {
+        comments_at(kCommentAtEnd);
         ++p_;
         break;
       }
@@ -863,6 +872,7 @@ class VrmlReader {
         // Into a local first: a nested PROTO body grows pending_, which would leave a
         // reference to pending_.back() dangling (found by fuzz_vrml).
         std::vector<Statement> nested;
+        comments_at(kNoNode);
         read_statement_keyword(nested);
         pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
         continue;
@@ -870,6 +880,7 @@ class VrmlReader {
       size_t foff = p_;
       std::string_view fname = word("a field name");
       if (auto access = parse_access_name(fname)) {
+        comments_at(kNoNode);
         // An interface declaration of a Script / shader node (or a BS Contact shader).
         FieldDecl d = read_decl(*access, false, false);
         bool connected = peek_word() == "IS";
@@ -905,6 +916,7 @@ class VrmlReader {
       }
       std::string field(fname);
       if (peek_word() == "IS") {
+        comments_at(kNoNode);
         check_inside_proto(foff);
         p_ += 2;
         scene_.node(id).is.push_back({std::string(x3d_field_name(scene_.node(id), field)),
@@ -926,6 +938,7 @@ class VrmlReader {
         scene_.node(id).fields.push_back({field, std::move(v)});
         continue;
       }
+      if (scalar_kind(t) != ScalarKind::kNode) comments_at(kNoNode);
       Value v = read_value(t);
       Node& n = scene_.node(id);
       if (Field* f = n.find(field)) {

@@ -97,10 +97,19 @@ class ClassicWriter {
       comment(list[i], depth);
     }
   }
+  void comments(const std::vector<const std::string*>& list, int depth) {
+    for (const std::string* text : list) comment(*text, depth);
+  }
 
   // Each line of the text as a '#' line; depth -1: at the start of the current line (the
   // head), else on lines of their own.
   void comment(std::string_view text, int depth) {
+    // Right after another comment's '#' line, a blank line keeps the two apart.
+    if (depth >= 0) {
+      size_t last = out_.find_last_of('\n');
+      size_t hash = out_.find_first_not_of(' ', last == std::string::npos ? 0 : last + 1);
+      if (hash != std::string::npos && out_[hash] == '#') out_ += '\n';
+    }
     while (true) {
       size_t eol = text.find('\n');
       std::string_view piece = text.substr(0, eol);
@@ -171,7 +180,8 @@ class ClassicWriter {
     if (depth == 0) out_ += '\n';
   }
 
-  void value(const Value& v, int depth) {
+  // With placed, the comments of a node value's children go before them.
+  void value(const Value& v, int depth, ChildComments* placed = nullptr) {
     ScalarKind k = scalar_kind(v.type);
     if (k == ScalarKind::kNode) {
       if (v.type == FieldType::SFNode) {
@@ -185,6 +195,7 @@ class ClassicWriter {
       out_ += '[';
       for (NodeId c : v.nodes()) {
         if (c == kNoNode) continue;
+        if (placed) comments(placed->take(c), depth + 1);
         line(depth + 1);
         node(c, depth + 1);
       }
@@ -296,7 +307,8 @@ class ClassicWriter {
   }
 
   void body(const Node& n, int depth, std::string_view skip_field) {
-    comments(n.comments, depth + 1);
+    ChildComments placed(n);
+    comments(placed.start(), depth + 1);
     for (const FieldDecl& d : n.decls) decl(d, depth + 1, true, &n.is);
     for (const IsConnect& c : n.is) {
       bool declared = false;
@@ -313,7 +325,12 @@ class ClassicWriter {
     if (code && code->value.type != FieldType::SFString) code = nullptr;
     bool url_written = false;
     for (const Field& f : n.fields) {
-      if (f.name == skip_field) continue;
+      bool nodes = scalar_kind(f.value.type) == ScalarKind::kNode;
+      if (f.name == skip_field) {
+        if (nodes)
+          for (NodeId c : f.value.nodes()) comments(placed.take(c), depth + 1);
+        continue;
+      }
       // VRML97 has no class, id and style (X3D 4.0's, for HTML); FontStyle's style it has.
       if (vrml97_ && is_html_field(f.name) && !spec_field(n, f.name)) continue;
       if (code && (f.name == "sourceCode" || f.name == "url")) {
@@ -327,11 +344,20 @@ class ClassicWriter {
         value(make_strings(urls), depth + 1);
         continue;
       }
+      if (nodes) {
+        // The comments before the first child go before the field's name.
+        for (NodeId c : f.value.nodes())
+          if (c != kNoNode) {
+            comments(placed.take(c), depth + 1);
+            break;
+          }
+      }
       line(depth + 1);
       out_ += classic_field_name(n, f.name);
       out_ += ' ';
-      value(f.value, depth + 1);
+      value(f.value, depth + 1, nodes ? &placed : nullptr);
     }
+    comments(placed.end(), depth + 1);
   }
 
   // BS Contact: Appearance { material M shaders ComposedShader {fields, parts} } becomes

@@ -752,9 +752,31 @@ class XmlReader {
     }
     std::string source;
     bool has_source = false;
+    // Comments among the child elements go before the next child node (or at the end).
+    std::vector<std::string> pending;
+    auto place_pending = [&](NodeId before) {
+      for (std::string& t : pending) scene_.node(id).comments.push_back({std::move(t), before});
+      pending.clear();
+    };
+    auto at_start = [&](const XMLElement* holder) {
+      std::vector<std::string> texts;
+      comments_of(holder, texts);
+      for (std::string& t : texts) scene_.node(id).comments.push_back({std::move(t), kNoNode});
+    };
+    // An instance's fieldValue: its comments go before the node elements after them, as the
+    // node's own do (its nodes are its elements, in order).
+    auto comments_among = [&](const XMLElement* field_value, const Value& v) {
+      size_t element = 0;
+      bool nodes = scalar_kind(v.type) == ScalarKind::kNode;
+      for (const XMLNode* k = field_value->FirstChild(); k; k = k->NextSibling()) {
+        if (const tinyxml2::XMLComment* kc = k->ToComment()) keep_comment(kc, pending);
+        if (k->ToElement() && nodes && element < v.nodes().size())
+          place_pending(v.nodes()[element++]);
+      }
+    };
     for (XMLNode* c = e->FirstChild(); c; c = c->NextSibling()) {
       if (const tinyxml2::XMLComment* k = c->ToComment()) {
-        keep_comment(k, scene_.node(id).comments);
+        keep_comment(k, pending);
         continue;
       }
       if (tinyxml2::XMLText* text = c->ToText()) {
@@ -766,9 +788,8 @@ class XmlReader {
       XMLElement* ce = real(c->ToElement());
       if (!ce) continue;
       std::string_view cn = ce->Name();
-      // Comments inside these go with the node's own (the writers put them first in it).
-      if (cn == "IS" || cn == "field" || cn == "fieldValue")
-        comments_of(ce, scene_.node(id).comments);
+      // Comments inside these go at the start of the node (the writers put them there).
+      if (cn == "IS" || cn == "field" || (cn == "fieldValue" && !instance)) at_start(ce);
       if (!pending_.empty()) {
         // Statements inside a node (allowed by X3D): they join the enclosing statement list.
         // Into a local first: a nested ProtoDeclare's body grows pending_, which would leave
@@ -824,6 +845,7 @@ class XmlReader {
             Value nodes(FieldType::MFNode);
             bool has = false;
             read_value_content(ce, FieldType::MFNode, nodes, has);
+            comments_among(ce, nodes);
             scene_.node(id).fields.push_back({fname, std::move(nodes)});
           }
           continue;
@@ -834,6 +856,7 @@ class XmlReader {
         // An SF value cannot be empty (and would not read back): say so here.
         if (!has && scalar_kind(t) != ScalarKind::kNode && !is_multi(t))
           throw ParseError(where(ce), "fieldValue '" + fname + "' has no value");
+        comments_among(ce, v);
         scene_.node(id).fields.push_back({fname, std::move(v)});
       } else {
         NodeId child = read_node(ce);
@@ -864,8 +887,10 @@ class XmlReader {
           f->value.type = FieldType::MFNode;
         }
         f->value.nodes().push_back(child);
+        place_pending(child);
       }
     }
+    place_pending(kCommentAtEnd);
     if (has_source) {
       Node& n = scene_.node(id);
       if (field_type(scene_, n, "sourceCode") == FieldType::kUnknown &&

@@ -162,6 +162,9 @@ class XmlWriter {
   void comments(const std::vector<std::string>& list, int depth) {
     for (const std::string& text : list) comment(text, depth);
   }
+  void comments(const std::vector<const std::string*>& list, int depth) {
+    for (const std::string* text : list) comment(*text, depth);
+  }
 
   void value_attr(std::string_view name, const Value& v) {
     ScalarKind k = scalar_kind(v.type);
@@ -342,7 +345,8 @@ class XmlWriter {
       return;
     }
     out_ += '>';
-    comments(n.comments, depth + 1);
+    ChildComments placed(n);
+    comments(placed.start(), depth + 1);
     if (instance) {
       const ProtoDeclare* p = n.proto >= 0 ? &s_.protos[static_cast<size_t>(n.proto)] : nullptr;
       for (const Field& f : n.fields) {
@@ -362,7 +366,10 @@ class XmlWriter {
         } else {
           out_ += '>';
           for (NodeId c : f.value.nodes())
-            if (c != kNoNode) node(c, f.name, depth + 2, true);
+            if (c != kNoNode) {
+              comments(placed.take(c), depth + 2);
+              node(c, f.name, depth + 2, true);
+            }
           line(depth + 1);
           out_ += "</fieldValue>";
         }
@@ -387,12 +394,18 @@ class XmlWriter {
         m && scalar_kind(m->value.type) == ScalarKind::kNode &&
         !(instance && n.proto >= 0 && s_.protos[static_cast<size_t>(n.proto)].find("metadata")))
       for (NodeId c : m->value.nodes())
-        if (c != kNoNode) node(c, "metadata", depth + 1);
+        if (c != kNoNode) {
+          comments(placed.take(c), depth + 1);
+          node(c, "metadata", depth + 1);
+        }
     if (!instance)
       for (const Field& f : n.fields) {
         if (scalar_kind(f.value.type) != ScalarKind::kNode || f.name == "metadata") continue;
         for (NodeId c : f.value.nodes())
-          if (c != kNoNode) node(c, f.name, depth + 1);
+          if (c != kNoNode) {
+            comments(placed.take(c), depth + 1);
+            node(c, f.name, depth + 1);
+          }
       }
     if (source) {
       // CDATA cannot hold "]]>": split it across two sections.
@@ -412,6 +425,7 @@ class XmlWriter {
         return;
       }
     }
+    comments(placed.end(), depth + 1);
     line(depth);
     out_ += "</";
     out_ += instance ? std::string_view("ProtoInstance") : std::string_view(n.type);

@@ -98,6 +98,12 @@ TEST(Lossless, HtmlFieldsClassIdStyleKeptInXmlAndX3dv) {
   EXPECT_NE(wrl.find("style \"BOLD\""), std::string::npos) << wrl;
 }
 
+std::vector<std::string> texts(const std::vector<NodeComment>& comments) {
+  std::vector<std::string> out;
+  for (const NodeComment& c : comments) out.push_back(c.text);
+  return out;
+}
+
 // Every place a comment can be, in both encodings: the prolog and the head, between
 // statements, inside nodes (their IS and field declarations too), inside a prototype's
 // interface and its body. Multi-line comments stay one comment; "--" (a classic
@@ -135,16 +141,17 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
   EXPECT_EQ(s.protos[0].comments, std::vector<std::string>{"interface"});
   EXPECT_EQ(s.protos[0].body[0].kind, Statement::kComment);
   NodeId t = s.find_def("T");
-  EXPECT_EQ(s.node(t).comments,
+  EXPECT_EQ(texts(s.node(t).comments),
             (std::vector<std::string>{"one", "two", "last, after the children"}));
+  EXPECT_EQ(comment_places(s.node(t)), (std::vector<int>{-1, -1, 1}));
   int looked_at = 0;
   for (const Node& n : s.nodes) {
     if (n.type == "Script") {
-      EXPECT_EQ(n.comments, std::vector<std::string>{"in field"});
+      EXPECT_EQ(texts(n.comments), std::vector<std::string>{"in field"});
       ++looked_at;
     }
     if (n.type == "Transform" && n.def.empty()) {
-      EXPECT_EQ(n.comments, std::vector<std::string>{"in IS"});
+      EXPECT_EQ(texts(n.comments), std::vector<std::string>{"in IS"});
       ++looked_at;
     }
   }
@@ -166,11 +173,11 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
   looked_at = 0;
   for (const Node& n : c.nodes) {
     if (n.type == "Shape") {
-      EXPECT_EQ(n.comments, std::vector<std::string>{"the shape"});
+      EXPECT_EQ(texts(n.comments), std::vector<std::string>{"the shape"});
       ++looked_at;
     }
     if (n.type == "Coordinate") {
-      EXPECT_EQ(n.comments, (std::vector<std::string>{"origin, and", "the corner"}));
+      EXPECT_EQ(texts(n.comments), (std::vector<std::string>{"origin, and", "the corner"}));
       ++looked_at;
     }
   }
@@ -189,8 +196,8 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
   Scene raw = read_vrml(
       "#X3D V4.0 utf8\nPROFILE Full\nFoo { bar [ # c\n 1 2 ] baz 3 # d\n 4 }\n"
       "Transform { odd 1 # e\n }\n");
-  EXPECT_EQ(raw.nodes[0].comments, (std::vector<std::string>{"c", "d"}));
-  EXPECT_EQ(raw.nodes[1].comments, std::vector<std::string>{"e"});
+  EXPECT_EQ(texts(raw.nodes[0].comments), (std::vector<std::string>{"c", "d"}));
+  EXPECT_EQ(texts(raw.nodes[1].comments), std::vector<std::string>{"e"});
   EXPECT_EQ(write_x3d_xml(raw).find("# c"), std::string::npos) << write_x3d_xml(raw);
   expect_lossless(raw, "comments in raw values");
   // A control character from a classic comment is no XML: a space there.
@@ -200,6 +207,49 @@ TEST(Lossless, CommentsKeptThroughBothEncodings) {
 
 // A field connected (IS) to an event of the prototype has its own initial value as well
 // (X_ITE's initializableReference.x3dv): the classic writers wrote only the IS.
+// A comment between two children stays between them, in both encodings and across them:
+// in an MF list, before a USE, after the last child, between an SFNode field's node and the
+// next, in an instance's fieldValue. Before a plain field (classic) is the start: XML has no
+// place between attributes.
+TEST(Lossless, CommentsBetweenChildrenStayInPlace) {
+  Scene s = read_x3d_xml(R"(<X3D profile='Immersive' version='4.0'><Scene>
+<ProtoDeclare name='P'><ProtoInterface>
+  <field accessType='inputOutput' name='kids' type='MFNode'/>
+</ProtoInterface><ProtoBody><Group/></ProtoBody></ProtoDeclare>
+<Shape DEF='B'/>
+<Group DEF='G'>
+  <!-- first -->
+  <Shape DEF='A'><Appearance/><!-- before the box --><Box/><!-- after the box --></Shape>
+  <!-- second -->
+  <Transform/>
+  <!-- third -->
+  <Shape USE='B'/>
+  <!-- last -->
+</Group>
+<ProtoInstance DEF='I' name='P'><fieldValue name='kids'><Group/><!-- between kids --><Group/></fieldValue></ProtoInstance>
+</Scene></X3D>)");
+  const Node& g = s.node(s.find_def("G"));
+  EXPECT_EQ(texts(g.comments), (std::vector<std::string>{"first", "second", "third", "last"}));
+  EXPECT_EQ(comment_places(g), (std::vector<int>{-1, 1, 2, 3}));
+  EXPECT_EQ(comment_places(s.node(s.find_def("A"))), (std::vector<int>{1, 2}));
+  EXPECT_EQ(comment_places(s.node(s.find_def("I"))), (std::vector<int>{1}));
+  expect_lossless(s, "between children");
+  std::string xml = write_x3d_xml(s);
+  EXPECT_NE(xml.find("<!-- second -->\n      <Transform/>"), std::string::npos) << xml;
+  std::string x3dv = write_x3dv(s);
+  EXPECT_NE(x3dv.find("# third\n    USE B"), std::string::npos) << x3dv;
+  EXPECT_NE(x3dv.find("# before the box\n      geometry Box"), std::string::npos) << x3dv;
+
+  Scene c = read_vrml(
+      "#X3D V4.0 utf8\nPROFILE Immersive\nDEF T Transform { children [ Shape { } # two\n"
+      "  Shape { } ] # before a plain field\n translation 1 2 3 # at the end\n}\n");
+  const Node& t = c.node(c.find_def("T"));
+  EXPECT_EQ(texts(t.comments),
+            (std::vector<std::string>{"two", "before a plain field", "at the end"}));
+  EXPECT_EQ(comment_places(t), (std::vector<int>{1, -1, 2}));
+  expect_lossless(c, "classic between children");
+}
+
 TEST(Lossless, FieldWithAnIsToAnEventKeepsItsValue) {
   Scene s = read_vrml(
       "#X3D V4.0 utf8\nPROFILE Immersive\nPROTO Test [ inputOnly SFTime preIn outputOnly SFTime "

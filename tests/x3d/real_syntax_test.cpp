@@ -200,13 +200,13 @@ TEST(RealSyntax, X3d3FieldsThat4DroppedAreKnown) {
 // A string that ends in an escaped backslash ("a\\") before a comment in the same value: the
 // quote after the backslash ends the string, so the # starts a comment.
 TEST(RealSyntax, EscapedBackslashBeforeACommentInAValue) {
-  Scene s = read_vrml(
-      "#X3D V3.3 utf8\nPROFILE Full\nWorldInfo { info [ \"a\\\\\" # note\n \"b#\" ] }\n");
+  Scene s =
+      read_vrml("#X3D V3.3 utf8\nPROFILE Full\nWorldInfo { info [ \"a\\\\\" # note\n \"b#\" ] }\n");
   const Field* info = first_of(s, "WorldInfo")->find("info");
   ASSERT_NE(info, nullptr);
   EXPECT_EQ(info->value.as<std::string>(), (std::vector<std::string>{"a\\", "b#"}));
   ASSERT_EQ(first_of(s, "WorldInfo")->comments.size(), 1u);
-  EXPECT_EQ(first_of(s, "WorldInfo")->comments[0], "note");
+  EXPECT_EQ(first_of(s, "WorldInfo")->comments[0].text, "note");
   expect_round_trips(s);
 }
 

@@ -224,14 +224,23 @@ TEST(Xslt, X3d2vrmlKeepsCommentsAsTheWriterDoes) {
       "<!-- iface --><field accessType='inputOutput' name='c' type='SFColor' "
       "value='1 0 0'/></ProtoInterface><ProtoBody><!-- body --><Material><IS><connect "
       "nodeField='diffuseColor' protoField='c'/></IS></Material></ProtoBody>"
+      "</ProtoDeclare><ProtoDeclare name='Q'><ProtoInterface><field accessType='inputOutput' "
+      "name='kids' type='MFNode'/></ProtoInterface><ProtoBody><Group/></ProtoBody>"
       "</ProtoDeclare><Transform><!-- in it --><Shape><!-- shape --><Box/></Shape>"
-      "</Transform><!-- last --></Scene></X3D>\n<!-- after the root -->\n");
+      "<!-- between --><Group/><!-- end of it --></Transform><ProtoInstance name='Q'><!-- i0 -->"
+      "<fieldValue name='kids'><Group/><!-- between kids --><Group/><!-- i1 --></fieldValue>"
+      "</ProtoInstance><!-- last --></Scene></X3D>\n<!-- after the root -->\n");
   ASSERT_FALSE(both.wrl.empty()) << both.log;
   // The meta line, 4 of the head, 3 statements, the body's: the VRML97 reader has no head.
   EXPECT_EQ(both.from_cpp.comments.size(), 9u);
   EXPECT_EQ(both.from_cpp.comments[4], "after the root");
   auto diff = compare_scenes(both.from_cpp, both.from_xslt);
   EXPECT_FALSE(diff) << *diff << "\n" << both.wrl;
+  // The comments between children are in place (compare_scenes looks at places too).
+  int placed = 0;
+  for (const Node& n : both.from_xslt.nodes)
+    for (int place : comment_places(n)) placed += place > 0;
+  EXPECT_EQ(placed, 4);  // between, end of it, between kids, i1 (the instance's end)
 }
 
 }  // namespace
