@@ -40,6 +40,84 @@ bool same_but_case(std::string_view a, std::string_view b) {
   return true;
 }
 
+// Where a text that tinyxml2 refused first goes wrong, in words: tinyxml2 says only an error
+// name and a line, and for an element never closed (a file cut short, a misspelt end tag) the
+// line of its start tag. Nullopt when this scan finds nothing (tinyxml2's words are used).
+struct XmlProblem {
+  size_t offset;
+  std::string message;
+};
+std::optional<XmlProblem> find_xml_problem(std::string_view src) {
+  struct Open {
+    std::string_view name;
+    size_t at;
+  };
+  std::vector<Open> open;
+  size_t i = 0, n = src.size();
+  auto line_col = [&](size_t off) {
+    size_t line = 1, start = 0;
+    for (size_t k = 0; k < off && k < n; ++k)
+      if (src[k] == '\n') ++line, start = k + 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(off - start + 1);
+  };
+  auto name_at = [&](size_t k) {
+    size_t e = k;
+    while (e < n && !std::isspace(static_cast<unsigned char>(src[e])) && src[e] != '>' &&
+           src[e] != '/')
+      ++e;
+    return src.substr(k, e - k);
+  };
+  while (i < n) {
+    size_t lt = src.find('<', i);
+    if (lt == std::string_view::npos) break;
+    std::string_view rest = src.substr(lt);
+    auto closed_by = [&](std::string_view end, const char* what) -> std::optional<XmlProblem> {
+      size_t k = src.find(end, lt);
+      if (k == std::string_view::npos)
+        return XmlProblem{lt, std::string(what) + " not closed by '" + std::string(end) + "'"};
+      i = k + end.size();
+      return std::nullopt;
+    };
+    std::optional<XmlProblem> p;
+    if (rest.rfind("<!--", 0) == 0) {
+      p = closed_by("-->", "a comment (<!--)");
+    } else if (rest.rfind("<![CDATA[", 0) == 0) {
+      p = closed_by("]]>", "a CDATA section");
+    } else if (rest.rfind("<?", 0) == 0) {
+      p = closed_by("?>", "a processing instruction (<?)");
+    } else if (rest.rfind("<!", 0) == 0) {
+      p = closed_by(">", "a declaration (<!)");
+    } else {
+      char quote = 0;
+      size_t k = lt + 1;
+      for (; k < n && (quote || src[k] != '>'); ++k)
+        if (quote ? src[k] == quote : (src[k] == '"' || src[k] == '\'')) quote = quote ? 0 : src[k];
+      if (k >= n)
+        return XmlProblem{lt, "the tag <" + std::string(name_at(lt + 1)) + " is not closed by '>'"};
+      i = k + 1;
+      if (src[lt + 1] == '/') {
+        std::string_view name = name_at(lt + 2);
+        if (open.empty())
+          return XmlProblem{lt, "</" + std::string(name) + "> closes no open element"};
+        if (open.back().name != name)
+          return XmlProblem{lt, "</" + std::string(name) + "> where </" +
+                                    std::string(open.back().name) + "> was expected (<" +
+                                    std::string(open.back().name) + "> opened at " +
+                                    line_col(open.back().at) + ")"};
+        open.pop_back();
+      } else if (src[k - 1] != '/') {
+        open.push_back({name_at(lt + 1), lt});
+      }
+    }
+    if (p) return p;
+  }
+  if (!open.empty())
+    return XmlProblem{n, "the text ends inside <" + std::string(open.back().name) +
+                             "> (opened at " + line_col(open.back().at) +
+                             "): the file is cut short, or an end tag is missing"};
+  return std::nullopt;
+}
+
 // tinyxml2 (9.0.0, Debian's, native and wasm) refuses elements nested TINYXML2_MAX_ELEMENT_DEPTH
 // (100) deep while parsing, a compile-time constant of the library. Scenes nest Transforms
 // deeper than that, so a text refused for that reason is cut into pieces: every element
@@ -245,8 +323,36 @@ class XmlReader {
     // "Error=XML_ERROR_PARSING_TEXT ErrorID=8 (0x8) Line number=3: XMLElement name=Foo"
     // (the line number in the text is the piece's when the file was read in pieces)
     std::string msg = doc.ErrorStr();
-    if (line_offset == 0)
-      throw ParseError({opt_.name, line, line > 0 ? 1 : 0}, "malformed XML: " + msg);
+    if (line_offset == 0) {
+      if (std::optional<XmlProblem> p = find_xml_problem(src_))
+        throw ParseError(at_offset(p->offset), "malformed XML: " + p->message);
+      // tinyxml2's error in words, at the element it names when it names one.
+      size_t named = msg.find("XMLElement name=");
+      std::string element = named == std::string::npos ? "" : msg.substr(named + 16);
+      SourceLocation where{opt_.name, line, line > 0 ? 1 : 0};
+      if (!element.empty() && line > 0 && static_cast<size_t>(line) <= line_starts_.size()) {
+        size_t lt = src_.find("<" + element, line_starts_[static_cast<size_t>(line) - 1]);
+        if (lt != std::string_view::npos) where = at_offset(lt);
+      }
+      const char* words = nullptr;
+      switch (doc.ErrorID()) {
+        case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+          words = "an attribute that is not name='value' (values need quotes; a name once)";
+          break;
+        case tinyxml2::XML_ERROR_PARSING_TEXT:
+          words = "text that is not XML (a bare '&' or '<'?)";
+          break;
+        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+          words = "no element at all";
+          break;
+        default:
+          break;
+      }
+      if (words)
+        throw ParseError(where, std::string("malformed XML: ") + words +
+                                    (element.empty() ? "" : " in <" + element + ">"));
+      throw ParseError(where, "malformed XML: " + msg);
+    }
     throw ParseError({opt_.name, line, 1}, std::string("malformed XML: ") + doc.ErrorName());
   }
 

@@ -261,7 +261,15 @@ TEST(BadInput, ErrorsCarryLineAndColumn) {
        29, "expected a number"},
       {"<X3D version='4.0'><Scene>\n<Shape>\n  <Box USE='nothing'/>\n</Shape></Scene></X3D>", false,
        3, 13, "names no DEF"},
-      {"<X3D><Scene><Group>\n</Scene></X3D>", false, 1, 1, "malformed XML"},
+      // Malformed XML, at the fault and in words (tinyxml2 names the start tag's line).
+      {"<X3D><Scene><Group>\n</Scene></X3D>", false, 2, 1,
+       "malformed XML: </Scene> where </Group> was expected (<Group> opened at line 1, column "
+       "13)"},
+      {"<X3D><Scene>\n  <Group>\n", false, 3, 1,
+       "the text ends inside <Group> (opened at line 2, column 3): the file is cut short"},
+      {"<X3D><Scene>\n <!-- a\n", false, 2, 2, "a comment (<!--) not closed by '-->'"},
+      {"<X3D><Scene>\n <Box size=1/></Scene></X3D>", false, 2, 2,
+       "an attribute that is not name='value' (values need quotes; a name once) in <Box>"},
       {"<html/>", false, 1, 1, "expected <X3D>"},
       {"<X3D><Scene>\n<Sphere radius='1 2'/></Scene></X3D>", false, 2, 19, "one value"},
       {"#VRML V2.0 utf8\nTransform {\n  translation 1 2\n}\n", true, 4, 1, "expected 3 numbers"},
