@@ -95,6 +95,14 @@ std::vector<const std::string*> ChildComments::take(NodeId child) {
   return out;
 }
 
+std::string unused_def_name(const std::unordered_map<std::string, NodeId>& defs,
+                            const std::string& name) {
+  for (int k = 2;; ++k) {
+    std::string candidate = name + "_" + std::to_string(k);
+    if (!defs.count(candidate)) return candidate;
+  }
+}
+
 MergeOffsets merge_scene(Scene& into, Scene other) {
   MergeOffsets off{
       static_cast<int32_t>(into.nodes.size()), static_cast<int32_t>(into.protos.size()),

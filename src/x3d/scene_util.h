@@ -49,6 +49,11 @@ class ChildComments {
   std::unordered_map<NodeId, std::vector<const std::string*>> before_;
 };
 
+// For a DEF name given again (VRML97 allows it, X3D not): name_2, name_3, ..., the first
+// that defs (a reader's names in scope) does not hold.
+std::string unused_def_name(const std::unordered_map<std::string, NodeId>& defs,
+                            const std::string& name);
+
 struct CompareOptions {
   double tolerance = 1e-4;  // absolute, and relative for large values
   bool compare_def_names = true;

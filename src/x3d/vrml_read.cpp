@@ -350,6 +350,8 @@ class VrmlReader {
                 route_problem(scene_, from->second, r.from_field, to->second, r.to_field))
           warn(off, "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
                         r.to_field + ": " + *problem + "; kept");
+      r.from_node = current_def_name(r.from_node);
+      r.to_node = current_def_name(r.to_node);
       scene_.routes.push_back(std::move(r));
       out.push_back({Statement::kRoute, static_cast<int32_t>(scene_.routes.size() - 1)});
     } else if (w == "IMPORT") {
@@ -357,6 +359,7 @@ class VrmlReader {
       p_ += w.size();
       Import i;
       split_dotted(word("inline.exportedName"), off, i.inline_def, i.imported_def);
+      i.inline_def = current_def_name(i.inline_def);
       if (peek_word() == "AS") {
         p_ += 2;
         i.as = std::string(word("a name"));
@@ -370,7 +373,7 @@ class VrmlReader {
     } else if (w == "EXPORT") {
       p_ += w.size();
       Export e;
-      e.local_def = std::string(word("a DEF name"));
+      e.local_def = current_def_name(std::string(word("a DEF name")));
       if (peek_word() == "AS") {
         p_ += 2;
         e.as = std::string(word("a name"));
@@ -846,9 +849,15 @@ class VrmlReader {
       n.column = w.column;
     }
     if (!def.empty()) {
-      // X3D wants DEF names unique; VRML97 allows them again (a USE means the nearest before).
-      if (!vrml97_ && defs_.back().count(def))
-        warn(off, "DEF '" + def + "' again: USE after here means this node");
+      // VRML97 allows a name again (a USE or ROUTE means the nearest node before it), X3D
+      // does not: the later node gets a name of its own, which USE and ROUTE after it take.
+      if (defs_.back().count(def)) {
+        std::string own = unused_def_name(defs_.back(), def);
+        warn(off, "DEF '" + def + "' again: this node is '" + own +
+                      "' here (X3D gives a name to one node); USE and ROUTE after here mean it");
+        scene_.node(id).def = own;
+        defs_.back()[own] = id;
+      }
       defs_.back()[def] = id;
     }
     expect('{');
@@ -950,6 +959,12 @@ class VrmlReader {
     }
     comment_node_ = enclosing;
     return id;
+  }
+
+  // The name the node a DEF name means here has in the scene (its own, if it was renamed).
+  std::string current_def_name(const std::string& name) const {
+    auto it = defs_.back().find(name);
+    return it == defs_.back().end() ? name : scene_.node(it->second).def;
   }
 
   void check_inside_proto(size_t off) const {

@@ -574,12 +574,13 @@ class XmlReader {
     if (name == "ROUTE") {
       read_route(e, out);
     } else if (name == "IMPORT") {
-      scene_.imports.push_back({required(e, "inlineDEF"), required(e, "importedDEF"),
-                                attr_or(e, "AS", ""), attr_or(e, "description", "")});
+      scene_.imports.push_back({current_def_name(required(e, "inlineDEF")),
+                                required(e, "importedDEF"), attr_or(e, "AS", ""),
+                                attr_or(e, "description", "")});
       out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
     } else if (name == "EXPORT") {
-      scene_.exports.push_back(
-          {required(e, "localDEF"), attr_or(e, "AS", ""), attr_or(e, "description", "")});
+      scene_.exports.push_back({current_def_name(required(e, "localDEF")), attr_or(e, "AS", ""),
+                                attr_or(e, "description", "")});
       out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
     } else {
       return false;
@@ -598,6 +599,8 @@ class XmlReader {
                                        *find_def(r.to_node), r.to_field))
         warn(where(e), "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
                            r.to_field + ": " + *problem + "; kept");
+    r.from_node = current_def_name(r.from_node);
+    r.to_node = current_def_name(r.to_node);
     scene_.routes.push_back(std::move(r));
     out.push_back({Statement::kRoute, static_cast<int32_t>(scene_.routes.size() - 1)});
   }
@@ -606,6 +609,12 @@ class XmlReader {
     for (const Import& i : scene_.imports)
       if ((i.as.empty() ? i.imported_def : i.as) == name) return true;
     return false;
+  }
+
+  // The name the node a DEF name means here has in the scene (its own, if it was renamed).
+  std::string current_def_name(const std::string& name) const {
+    const NodeId* id = find_def(name);
+    return id ? scene_.node(*id).def : name;
   }
 
   const NodeId* find_def(const std::string& name) const {
@@ -815,9 +824,18 @@ class XmlReader {
       n.line = line_of(e);
       n.column = where(e).column;
       if (!n.def.empty()) {
-        if (defs_.back().count(n.def))
-          warn(where(e, "DEF"), "DEF '" + n.def + "' again: USE after here means this node");
-        defs_.back()[n.def] = id;
+        // X3D gives a name to one node: a later node with it gets one of its own, which USE
+        // and ROUTE after it take (as VRML97 means a name given again).
+        std::string def = n.def;
+        if (defs_.back().count(def)) {
+          std::string own = unused_def_name(defs_.back(), def);
+          warn(where(e, "DEF"), "DEF '" + def + "' again: this node is '" + own +
+                                    "' here (X3D gives a name to one node); USE and ROUTE "
+                                    "after here mean it");
+          n.def = own;
+          defs_.back()[own] = id;
+        }
+        defs_.back()[def] = id;
       }
     }
     bool instance = scene_.node(id).kind == NodeKind::kProtoInstance;

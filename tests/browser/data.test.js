@@ -9,7 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import { gunzipSync } from 'node:zlib';
 import path from 'node:path';
-import { startServer, launchBrowser, sharedDir } from './harness.js';
+import { startServer, launchBrowser, sharedDir, repoRoot } from './harness.js';
 import { openViewer, dropFile, cameraProjector, pixels, colourDistance, nextFrame, clickAndPick } from './lib/page.js';
 
 const data = path.join(sharedDir, 'data');
@@ -185,6 +185,30 @@ for (const file of scenes) {
     assert.ok(colourDistance(before, after) > 20, `${name}: slider left ${before} as ${after}`);
     assert.ok(after[1] > after[0] && after[1] > after[2], `${name}: ${cls} not green: ${after}`);
     await page.evaluate(({ c, rgb }) => window.viewer.setShaderParam(c, 'baseColor', rgb), { c: cls, rgb: defaults[cls] });
+    assert.deepEqual(errors, []);
+  });
+}
+
+// What PyMOL, Jmol, VTK, ASE and MeshLab export (tests/x3d/data/exported/SOURCES.md): each
+// opens as a scene and draws over a good part of the canvas (a grid of samples not the
+// background), without console errors.
+const exported = readdirSync(path.join(repoRoot, 'tests/x3d/data/exported'))
+  .filter((f) => /\.(x3d|wrl)$/.test(f)).sort()
+  .map((f) => path.join(repoRoot, 'tests/x3d/data/exported', f));
+test('the exported files of molecular programs are there', () => assert.equal(exported.length, 6));
+for (const file of exported) {
+  test(`drop exported ${path.basename(file)}: renders`, { timeout: 120000 }, async () => {
+    const loaded = await dropFile(page, file);
+    assert.equal(loaded.event, 'load', `load failed: ${loaded.error}`);
+    assert.equal(loaded.kind, 'scene');
+    await nextFrame(page);
+    const canvas = await page.locator('#view').boundingBox();
+    const grid = [];
+    for (let y = 0.5; y < 30; y++)
+      for (let x = 0.5; x < 40; x++) grid.push({ x: (x * canvas.width) / 40, y: (y * canvas.height) / 30 });
+    const [background] = await pixels(page, [{ x: 1, y: 1 }]);
+    const drawn = (await pixels(page, grid)).filter((p) => colourDistance(p, background) > 6).length;
+    assert.ok(drawn > grid.length * 0.03, `${path.basename(file)}: ${drawn} of ${grid.length} samples drawn`);
     assert.deepEqual(errors, []);
   });
 }

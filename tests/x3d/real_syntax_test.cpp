@@ -253,12 +253,45 @@ TEST(RealSyntax, ValuesOfEventsAndDefNamesUsedTwiceAreKeptWithAWarning) {
       "#X3D V3.0 utf8\nPROFILE Immersive\nDEF A Shape { geometry IndexedFaceSet { "
       "set_coordIndex [ 0 1 2 ] } }\nDEF A Group { }\nGroup { children USE A }\n");
   EXPECT_TRUE(has_warning(s, "3:41: field 'set_coordIndex' of IndexedFaceSet is inputOnly"));
-  EXPECT_TRUE(has_warning(s, "4:7: DEF 'A' again: USE after here means this node"));
+  EXPECT_TRUE(has_warning(s, "4:7: DEF 'A' again: this node is 'A_2' here"));
   EXPECT_EQ(s.node(s.node(s.root[2].index).find("children")->value.nodes()[0]).type, "Group");
+  EXPECT_EQ(s.node(s.root[1].index).def, "A_2");
   Scene x = read_x3d_xml(write_x3d_xml(s));
   EXPECT_TRUE(has_warning(x, "field 'set_coordIndex' of IndexedFaceSet is inputOnly"));
-  EXPECT_TRUE(has_warning(x, "DEF 'A' again"));
+  EXPECT_FALSE(has_warning(x, "DEF 'A' again"));  // the X3D written has one node per name
   EXPECT_EQ(compare_scenes(s, x), std::nullopt);
+}
+
+// VRML97 gives a name again (VTK's exporter: `DEF VTKcoordinates Coordinate` in every Shape):
+// a USE, ROUTE or EXPORT means the nearest node before it, so the later node gets a name of
+// its own and what comes after it takes that; the X3D written is valid, with one node per
+// name, in both readers.
+TEST(RealSyntax, DefNamesGivenAgainBecomeNamesOfTheirOwn) {
+  Scene s = read_vrml(
+      "#VRML V2.0 utf8\nDEF T TimeSensor { }  DEF C Coordinate { }  DEF P PositionInterpolator { "
+      "}\n"
+      "ROUTE T.fraction_changed TO P.set_fraction\n"
+      "DEF T TimeSensor { loop TRUE }  DEF C Coordinate { point [ 1 2 3 ] }\n"
+      "Shape { geometry PointSet { coord USE C } }\nROUTE T.fraction_changed TO P.set_fraction\n");
+  ASSERT_EQ(s.routes.size(), 2u);
+  EXPECT_EQ(s.routes[0].from_node, "T");
+  EXPECT_EQ(s.routes[1].from_node, "T_2");
+  EXPECT_TRUE(has_warning(s, "4:7: DEF 'T' again: this node is 'T_2' here"));
+  const Node* shape = first_of(s, "PointSet");
+  ASSERT_NE(shape, nullptr);
+  EXPECT_EQ(s.node(shape->find("coord")->value.nodes()[0]).def, "C_2");
+  std::string xml = write_x3d_xml(s);
+  EXPECT_NE(xml.find("<Coordinate USE='C_2'/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("fromNode='T_2'"), std::string::npos) << xml;
+  Scene x = read_x3d_xml(xml);
+  for (const std::string& w : x.warnings) EXPECT_EQ(w.find("again"), std::string::npos) << w;
+  EXPECT_EQ(compare_scenes(s, x), std::nullopt);
+  Scene same = read_x3d_xml(
+      "<X3D profile='Full' version='4.0'><Scene><Group DEF='G'/><Group DEF='G'/>"
+      "<Transform><Group USE='G'/></Transform><EXPORT localDEF='G'/></Scene></X3D>");
+  ASSERT_EQ(same.exports.size(), 1u);
+  EXPECT_EQ(same.exports[0].local_def, "G_2");
+  EXPECT_TRUE(has_warning(same, "DEF 'G' again: this node is 'G_2' here"));
 }
 
 TEST(RealSyntax, MetaWithUnescapedQuotesIsOneString) {

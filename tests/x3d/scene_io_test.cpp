@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <regex>
 
 #include "base/error.h"
 #include "x3d/field_text.h"
@@ -48,10 +49,18 @@ bool expected_failure(const std::string& path, std::string* why) {
   return false;
 }
 
+// What molecular-graphics programs export (tests/x3d/data/exported/SOURCES.md).
+std::vector<std::string> exported_files() {
+  return files_under(std::string(SHADERX3D_SOURCE_DIR) + "/tests/x3d/data/exported",
+                     {".x3d", ".wrl"});
+}
+
 std::vector<std::string> real_files() {
   auto a = files_under(shared("data/x3d"), {".x3d"});
   auto b = files_under(shared("data/vrml"), {".wrl"});
   a.insert(a.end(), b.begin(), b.end());
+  auto c = exported_files();
+  a.insert(a.end(), c.begin(), c.end());
   return a;
 }
 
@@ -142,6 +151,33 @@ TEST(RealFiles, FilesThatValidatedStillValidateAfterWriting) {
     s.version = "4.0";
     std::string msg = testing::validate_x3d(write_x3d_xml(s), "revalidate.x3d");
     EXPECT_EQ(msg, "");
+  }
+}
+
+// PyMOL's, Jmol's, VTK's (a DEF name given again in every shape), ASE's and MeshLab's files:
+// our X3D of each is valid X3D 4.0 and has the file's shapes.
+TEST(RealFiles, ExportsOfMolecularProgramsBecomeValidX3d) {
+  std::vector<std::string> files = exported_files();
+  ASSERT_EQ(files.size(), 6u);
+  auto shapes = [](const Scene& s) {
+    return std::count_if(s.nodes.begin(), s.nodes.end(),
+                         [](const Node& n) { return n.type == "Shape"; });
+  };
+  for (const std::string& path : files) {
+    SCOPED_TRACE(path);
+    Scene s = read_any(path);
+    // The file's own count: none of them shares a Shape by USE.
+    std::string text = read_input(path);
+    std::regex shape(path.ends_with(".wrl") ? "Shape\\s*\\{" : "<Shape[\\s/>]");
+    auto in_text = std::distance(std::sregex_iterator(text.begin(), text.end(), shape),
+                                 std::sregex_iterator());
+    EXPECT_EQ(shapes(s), in_text);
+    s.version = "4.0";
+    std::string xml = write_x3d_xml(s);
+    EXPECT_EQ(testing::validate_x3d(xml, "exported.x3d"), "");
+    Scene back = read_x3d_xml(xml);
+    EXPECT_EQ(shapes(back), shapes(s));
+    for (const std::string& w : back.warnings) EXPECT_EQ(w.find("again"), std::string::npos) << w;
   }
 }
 
