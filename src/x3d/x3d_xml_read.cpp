@@ -283,10 +283,14 @@ class XmlReader {
     if (std::strcmp(x3d->Name(), "X3D") != 0)
       throw ParseError(where(x3d),
                        std::string("root element is <") + x3d->Name() + ">, expected <X3D>");
+    // Both are required (x3dom's examples leave them out): what a browser takes then, said,
+    // so that the X3D written has them.
     const char* v = x3d->Attribute("version");
-    scene_.version = v ? v : "";
+    scene_.version = v ? v : "4.0";
+    if (!v) warn(where(x3d), "<X3D> without a version; read as version 4.0");
     const char* p = x3d->Attribute("profile");
-    scene_.profile = p ? p : "";
+    scene_.profile = p ? p : "Full";
+    if (!p) warn(where(x3d), "<X3D> without a profile; read as profile Full");
     // Comments around the X3D element and between its children belong to the head, in
     // document order: those before it, those in it, those after it.
     std::vector<std::string> after_root;

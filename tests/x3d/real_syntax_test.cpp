@@ -107,6 +107,16 @@ TEST(RealSyntax, X3dClassicWithoutProfileIsReadAsFull) {
   EXPECT_EQ(s.profile, "Full");
   EXPECT_TRUE(has_warning(s, "no PROFILE statement"));
   EXPECT_EQ(compare_scenes(s, read_vrml(write_x3dv(s))), std::nullopt);
+  // The XML encoding's <X3D> without profile and version (x3dom's examples): Full and 4.0,
+  // said, and written so (the schema requires both).
+  Scene x = read_x3d_xml("<X3D><Scene><Shape><Box/></Shape></Scene></X3D>");
+  EXPECT_EQ(x.profile, "Full");
+  EXPECT_EQ(x.version, "4.0");
+  EXPECT_TRUE(has_warning(x, "1:1: <X3D> without a version; read as version 4.0"));
+  EXPECT_TRUE(has_warning(x, "1:1: <X3D> without a profile; read as profile Full"));
+  std::string xml = write_x3d_xml(x);
+  EXPECT_NE(xml.find("<X3D profile='Full' version='4.0'"), std::string::npos) << xml;
+  EXPECT_TRUE(read_x3d_xml(xml).warnings.empty());
 }
 
 // X3D 4.1's descriptions of IMPORT and EXPORT (X_ITE's import-export-statements.x3dv), in
