@@ -78,7 +78,20 @@ std::string write_scene(const x3d::Scene& scene, const std::string& ext, bool bs
     throw UsageError("--bs-contact is a VRML97 form of the shaders: the output must be .wrl");
   if (ext == ".x3d") return x3d::write_x3d_xml(scene);
   if (ext == ".x3dv") return x3d::write_x3dv(scene);
-  if (ext == ".wrl") return x3d::write_vrml97(scene, {bs_contact});
+  if (ext == ".wrl") {
+    // Said, not refused: VRML97 browsers that know X3D nodes (BS Contact, X_ITE, FreeWRL)
+    // read them; the others do not.
+    std::vector<std::string> missing = x3d::vrml97_missing_nodes(scene, {bs_contact});
+    if (!missing.empty()) {
+      std::string list;
+      for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+      std::cerr << "warning: VRML97 has no " << list
+                << ": written as X3D has them, which a VRML97-only browser does not read"
+                << (bs_contact ? "" : " (--bs-contact writes the shaders in BS Contact's form)")
+                << "\n";
+    }
+    return x3d::write_vrml97(scene, {bs_contact});
+  }
   throw UsageError("output must end in .x3d, .x3dv or .wrl (or .cml for convert)");
 }
 

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "x3d/scene.h"
 #include "x3d/x3d_xml.h"
@@ -34,5 +35,11 @@ struct Vrml97Options {
 // "#VRML V2.0 utf8". X3D-only nodes are written as they are (VRML97 browsers that know
 // them, like BS Contact for shaders, read them); head meta become comments.
 std::string write_vrml97(const Scene& scene, const Vrml97Options& options = {});
+
+// What of the scene VRML97 lacks, for a warning beside write_vrml97's output: the X3D node
+// types it uses that are not among VRML97's 54 ("MetadataString (12 nodes)"), sorted; the
+// shader nodes not when they go in BS Contact's form. Empty when the file is plain VRML97.
+std::vector<std::string> vrml97_missing_nodes(const Scene& scene,
+                                              const Vrml97Options& options = {});
 
 }  // namespace sx3d::x3d

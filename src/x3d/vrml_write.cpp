@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <map>
 
 #include "x3d/field_text.h"
 #include "x3d/scene_util.h"
@@ -414,6 +415,77 @@ std::string write_x3dv(const Scene& scene) {
 
 std::string write_vrml97(const Scene& scene, const Vrml97Options& options) {
   return ClassicWriter(scene, true, options.bs_contact_shaders).write();
+}
+
+std::vector<std::string> vrml97_missing_nodes(const Scene& scene, const Vrml97Options& options) {
+  // ISO/IEC 14772-1:1997, 6: the node reference.
+  static constexpr std::string_view kVrml97[] = {"Anchor",
+                                                 "Appearance",
+                                                 "AudioClip",
+                                                 "Background",
+                                                 "Billboard",
+                                                 "Box",
+                                                 "Collision",
+                                                 "Color",
+                                                 "ColorInterpolator",
+                                                 "Cone",
+                                                 "Coordinate",
+                                                 "CoordinateInterpolator",
+                                                 "Cylinder",
+                                                 "CylinderSensor",
+                                                 "DirectionalLight",
+                                                 "ElevationGrid",
+                                                 "Extrusion",
+                                                 "Fog",
+                                                 "FontStyle",
+                                                 "Group",
+                                                 "ImageTexture",
+                                                 "IndexedFaceSet",
+                                                 "IndexedLineSet",
+                                                 "Inline",
+                                                 "LOD",
+                                                 "Material",
+                                                 "MovieTexture",
+                                                 "NavigationInfo",
+                                                 "Normal",
+                                                 "NormalInterpolator",
+                                                 "OrientationInterpolator",
+                                                 "PixelTexture",
+                                                 "PlaneSensor",
+                                                 "PointLight",
+                                                 "PointSet",
+                                                 "PositionInterpolator",
+                                                 "ProximitySensor",
+                                                 "ScalarInterpolator",
+                                                 "Script",
+                                                 "Shape",
+                                                 "Sound",
+                                                 "Sphere",
+                                                 "SphereSensor",
+                                                 "SpotLight",
+                                                 "Switch",
+                                                 "Text",
+                                                 "TextureCoordinate",
+                                                 "TextureTransform",
+                                                 "TimeSensor",
+                                                 "TouchSensor",
+                                                 "Transform",
+                                                 "Viewpoint",
+                                                 "VisibilitySensor",
+                                                 "WorldInfo"};
+  std::map<std::string_view, size_t> missing;
+  for (const Node& n : scene.nodes) {
+    if (n.kind != NodeKind::kBuiltin) continue;
+    if (std::find(std::begin(kVrml97), std::end(kVrml97), n.type) != std::end(kVrml97)) continue;
+    if (options.bs_contact_shaders && (n.type == "ComposedShader" || n.type == "ShaderPart"))
+      continue;
+    ++missing[n.type];
+  }
+  std::vector<std::string> out;
+  for (const auto& [type, count] : missing)
+    out.push_back(std::string(type) + " (" + std::to_string(count) +
+                  (count == 1 ? " node)" : " nodes)"));
+  return out;
 }
 
 }  // namespace sx3d::x3d

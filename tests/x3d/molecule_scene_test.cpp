@@ -476,6 +476,15 @@ TEST(MoleculeScene, BsContactVrml97KeepsTheShader) {
   CompareOptions o;
   o.compare_head = false;
   EXPECT_FALSE(compare_scenes(s, plain, o));
+  // What VRML97 lacks is said (the CLI warns with it): the shaders not in BS Contact's form,
+  // the atom prototypes' metadata in both.
+  EXPECT_EQ(vrml97_missing_nodes(s),
+            (std::vector<std::string>{"ComposedShader (5 nodes)", "MetadataString (4 nodes)",
+                                      "ShaderPart (10 nodes)"}));
+  EXPECT_EQ(vrml97_missing_nodes(s, Vrml97Options{true}),
+            std::vector<std::string>{"MetadataString (4 nodes)"});
+  EXPECT_TRUE(
+      vrml97_missing_nodes(read_vrml("#VRML V2.0 utf8\nShape { geometry Box { } }\n")).empty());
 }
 
 TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
@@ -491,6 +500,8 @@ TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
   EXPECT_EQ(testing::validate_x3d(read_input(x3d), "cli_copy.x3d"), "");
   EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " -o " + wrl + " --bs-contact", &out), 0) << out;
   EXPECT_EQ(read_input(wrl).rfind("#VRML V2.0 utf8", 0), 0u);
+  EXPECT_NE(out.find("warning: VRML97 has no MetadataString ("), std::string::npos) << out;
+  EXPECT_EQ(out.find("ComposedShader"), std::string::npos) << out;  // BS Contact's form
   // The compressed names write gzip of the same text, and read back as their plain forms.
   std::string x3dz = testing::temp_path("cli_1crn.x3dz");
   std::string wrz = testing::temp_path("cli_1crn.wrz");
