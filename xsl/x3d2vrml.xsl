@@ -22,6 +22,16 @@
   <xsl:variable name="access" select="'|inputOutput:exposedField|initializeOnly:field|inputOnly:eventIn|outputOnly:eventOut|'"/>
 
   <xsl:key name="interface" match="ProtoDeclare/ProtoInterface/field" use="concat(../../@name, '|', @name)"/>
+  <!-- Where a comment inside a node goes: by the child node after it (keys, so that a node
+       with many children and comments costs no more than a pass over them). -->
+  <xsl:key name="before-child" match="*[not(self::ProtoInstance)]/comment()"
+      use="generate-id(following-sibling::*[not(self::field or self::IS)][1])"/>
+  <!-- An instance's children are the nodes of its fieldValues; its comments, and those in
+       its fieldValues, go before the next of them. -->
+  <xsl:key name="before-instance-child" match="ProtoInstance/comment() | ProtoInstance/fieldValue/comment()"
+      use="generate-id((following-sibling::*[parent::fieldValue] |
+                        ../self::fieldValue/following-sibling::fieldValue/* |
+                        following-sibling::fieldValue/*)[1])"/>
 
   <xsl:template match="/">
     <xsl:text>#VRML V2.0 utf8&#10;</xsl:text>
@@ -79,12 +89,12 @@
     <xsl:value-of select="concat(@name, ' {&#10;')"/>
     <!-- As for a built-in node, with the nodes of the fieldValues as the children: a comment
          goes before the next of them, wherever it is (the C++ reader's rule). -->
-    <xsl:variable name="instance" select="generate-id()"/>
     <xsl:variable name="placed" select="comment() | fieldValue/comment()"/>
-    <xsl:apply-templates select="IS/comment() | $placed[not(preceding::*[parent::fieldValue][generate-id(../..) = $instance])]"/>
+    <xsl:apply-templates select="IS/comment() | $placed[not(preceding-sibling::*[parent::fieldValue] |
+        ../self::fieldValue/preceding-sibling::fieldValue/* | preceding-sibling::fieldValue/*)]"/>
     <xsl:for-each select="fieldValue">
       <xsl:for-each select="*[1]">
-        <xsl:call-template name="instance-comments-before"><xsl:with-param name="placed" select="$placed"/><xsl:with-param name="instance" select="$instance"/></xsl:call-template>
+        <xsl:call-template name="instance-comments-before"/>
       </xsl:for-each>
       <xsl:value-of select="concat(@name, ' ')"/>
       <xsl:choose>
@@ -93,7 +103,7 @@
           <xsl:if test="$type = 'MFNode'">[&#10;</xsl:if>
           <xsl:for-each select="*">
             <xsl:if test="position() > 1">
-              <xsl:call-template name="instance-comments-before"><xsl:with-param name="placed" select="$placed"/><xsl:with-param name="instance" select="$instance"/></xsl:call-template>
+              <xsl:call-template name="instance-comments-before"/>
             </xsl:if>
             <xsl:apply-templates select="."/>
           </xsl:for-each>
@@ -108,18 +118,17 @@
         </xsl:otherwise>
       </xsl:choose>
     </xsl:for-each>
-    <xsl:apply-templates select="$placed[preceding::*[parent::fieldValue][generate-id(../..) = $instance] and
-        not(following::*[parent::fieldValue][generate-id(../..) = $instance])]"/>
+    <xsl:apply-templates select="$placed[(preceding-sibling::*[parent::fieldValue] |
+        ../self::fieldValue/preceding-sibling::fieldValue/* | preceding-sibling::fieldValue/*) and
+        not(following-sibling::*[parent::fieldValue] |
+            ../self::fieldValue/following-sibling::fieldValue/* | following-sibling::fieldValue/*)]"/>
     <xsl:text>}&#10;</xsl:text>
   </xsl:template>
 
   <!-- An instance's comments between its node before the current one and it. -->
   <xsl:template name="instance-comments-before">
-    <xsl:param name="placed"/>
-    <xsl:param name="instance"/>
-    <xsl:variable name="kid" select="generate-id()"/>
-    <xsl:apply-templates select="$placed[preceding::*[parent::fieldValue][generate-id(../..) = $instance]]
-        [generate-id(following::*[parent::fieldValue][generate-id(../..) = $instance][1]) = $kid]"/>
+    <xsl:apply-templates select="key('before-instance-child', generate-id())[preceding-sibling::*[parent::fieldValue] |
+        ../self::fieldValue/preceding-sibling::fieldValue/* | preceding-sibling::fieldValue/*]"/>
   </xsl:template>
 
   <!-- A built-in (or unknown) node. -->
@@ -197,8 +206,7 @@
 
   <!-- The comments between the child node before the current one and it. -->
   <xsl:template name="comments-before-child">
-    <xsl:apply-templates select="preceding-sibling::comment()[preceding-sibling::*[not(self::field or self::IS)]]
-        [generate-id(following-sibling::*[not(self::field or self::IS)][1]) = generate-id(current())]"/>
+    <xsl:apply-templates select="key('before-child', generate-id())[preceding-sibling::*[not(self::field or self::IS)]]"/>
   </xsl:template>
 
   <!-- A writer's indentation after the source (CDATA, then a line break and spaces before

@@ -15,6 +15,7 @@
 #include <zlib.h>
 
 #include <atomic>
+#include <system_error>
 #include <thread>
 #include <vector>
 #endif
@@ -124,13 +125,24 @@ std::string gzip(std::string_view bytes) {
   const size_t pieces = std::max<size_t>(1, (bytes.size() + kGzipPiece - 1) / kGzipPiece);
   std::vector<DeflatedPiece> done(pieces);
   std::atomic<size_t> next{0};
+  // Nothing may escape a helper thread (that would end the process): a failure is noted.
   auto work = [&] {
-    for (size_t i; (i = next.fetch_add(1)) < pieces;)
-      done[i] = deflate_piece(bytes, i * kGzipPiece, std::min(bytes.size(), (i + 1) * kGzipPiece));
+    for (size_t i; (i = next.fetch_add(1)) < pieces;) {
+      try {
+        done[i] =
+            deflate_piece(bytes, i * kGzipPiece, std::min(bytes.size(), (i + 1) * kGzipPiece));
+      } catch (...) {
+        done[i].failed = true;
+      }
+    }
   };
   size_t helpers = std::min<size_t>(pieces, std::max(1u, std::thread::hardware_concurrency())) - 1;
   std::vector<std::thread> threads;
-  for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  try {
+    for (size_t t = 0; t < helpers; ++t) threads.emplace_back(work);
+  } catch (const std::system_error&) {
+    // No more threads to be had: those started and this one do the rest.
+  }
   work();
   for (std::thread& t : threads) t.join();
 

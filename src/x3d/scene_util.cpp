@@ -96,10 +96,15 @@ std::vector<const std::string*> ChildComments::take(NodeId child) {
 }
 
 std::string unused_def_name(const std::unordered_map<std::string, NodeId>& defs,
-                            const std::string& name) {
-  for (int k = 2;; ++k) {
+                            const std::string& name,
+                            std::unordered_map<std::string, int>& next_suffix) {
+  int& k = next_suffix.try_emplace(name, 2).first->second;
+  for (;; ++k) {
     std::string candidate = name + "_" + std::to_string(k);
-    if (!defs.count(candidate)) return candidate;
+    if (!defs.count(candidate)) {
+      ++k;
+      return candidate;
+    }
   }
 }
 

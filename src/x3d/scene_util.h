@@ -50,9 +50,11 @@ class ChildComments {
 };
 
 // For a DEF name given again (VRML97 allows it, X3D not): name_2, name_3, ..., the first
-// that defs (a reader's names in scope) does not hold.
+// that defs (a reader's names in scope) does not hold. next_suffix remembers where each
+// name's search ends, so a name given n times costs n tries, not n^2.
 std::string unused_def_name(const std::unordered_map<std::string, NodeId>& defs,
-                            const std::string& name);
+                            const std::string& name,
+                            std::unordered_map<std::string, int>& next_suffix);
 
 struct CompareOptions {
   double tolerance = 1e-4;  // absolute, and relative for large values

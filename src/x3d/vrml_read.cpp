@@ -373,11 +373,13 @@ class VrmlReader {
     } else if (w == "EXPORT") {
       p_ += w.size();
       Export e;
-      e.local_def = current_def_name(std::string(word("a DEF name")));
+      std::string local(word("a DEF name"));
+      e.local_def = current_def_name(local);
       if (peek_word() == "AS") {
         p_ += 2;
         e.as = std::string(word("a name"));
       }
+      if (e.as.empty() && e.local_def != local) e.as = local;  // the name others import
       if (peek_word() == "DESCRIPTION") {
         p_ += 11;
         e.description = string_token();
@@ -852,7 +854,7 @@ class VrmlReader {
       // VRML97 allows a name again (a USE or ROUTE means the nearest node before it), X3D
       // does not: the later node gets a name of its own, which USE and ROUTE after it take.
       if (defs_.back().count(def)) {
-        std::string own = unused_def_name(defs_.back(), def);
+        std::string own = unused_def_name(defs_.back(), def, next_def_suffix_);
         warn(off, "DEF '" + def + "' again: this node is '" + own +
                       "' here (X3D gives a name to one node); USE and ROUTE after here mean it");
         scene_.node(id).def = own;
@@ -981,6 +983,7 @@ class VrmlReader {
   int proto_bodies_ = 0;  // PROTO bodies being read (IS is allowed only inside one)
   std::vector<size_t> line_starts_;
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
+  std::unordered_map<std::string, int> next_def_suffix_;  // for unused_def_name
   // Routes and prototypes met inside node bodies, per statement list being read.
   std::vector<std::vector<Statement>> pending_;
   // Comments noted and not yet placed, the end of the last one, the innermost node read.

@@ -325,17 +325,17 @@ class ClassicWriter {
     const Field* code = holds_code(n) ? n.find("sourceCode") : nullptr;
     if (code && code->value.type != FieldType::SFString) code = nullptr;
     bool url_written = false;
-    for (const Field& f : n.fields) {
+    auto field = [&](const Field& f) {
       bool nodes = scalar_kind(f.value.type) == ScalarKind::kNode;
       if (f.name == skip_field) {
         if (nodes)
           for (NodeId c : f.value.nodes()) comments(placed.take(c), depth + 1);
-        continue;
+        return;
       }
       // VRML97 has no class, id and style (X3D 4.0's, for HTML); FontStyle's style it has.
-      if (vrml97_ && is_html_field(f.name) && !spec_field(n, f.name)) continue;
+      if (vrml97_ && is_html_field(f.name) && !spec_field(n, f.name)) return;
       if (code && (f.name == "sourceCode" || f.name == "url")) {
-        if (url_written) continue;
+        if (url_written) return;
         url_written = true;
         std::vector<std::string> urls = {script_code_url(code->value.as<std::string>()[0])};
         if (const Field* u = n.find("url"); u && u->value.type == FieldType::MFString)
@@ -343,7 +343,7 @@ class ClassicWriter {
         line(depth + 1);
         out_ += "url ";
         value(make_strings(urls), depth + 1);
-        continue;
+        return;
       }
       if (nodes) {
         // The comments before the first child go before the field's name.
@@ -357,7 +357,13 @@ class ClassicWriter {
       out_ += classic_field_name(n, f.name);
       out_ += ' ';
       value(f.value, depth + 1, nodes ? &placed : nullptr);
-    }
+    };
+    // Metadata first, as the XML encoding has it (and comment_places counts it).
+    const Field* metadata = n.find("metadata");
+    if (metadata && scalar_kind(metadata->value.type) != ScalarKind::kNode) metadata = nullptr;
+    if (metadata) field(*metadata);
+    for (const Field& f : n.fields)
+      if (&f != metadata) field(f);
     comments(placed.end(), depth + 1);
   }
 

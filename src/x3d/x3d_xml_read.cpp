@@ -88,12 +88,28 @@ std::optional<XmlProblem> find_xml_problem(std::string_view src) {
     } else if (rest.rfind("<!", 0) == 0) {
       p = closed_by(">", "a declaration (<!)");
     } else {
+      // An XML name after the '<' (or '</'), or it is a '<' in text ("if (a<b)").
+      std::string_view tag_name = name_at(lt + (lt + 1 < n && src[lt + 1] == '/' ? 2 : 1));
+      bool is_name = !tag_name.empty() && !std::isdigit(static_cast<unsigned char>(tag_name[0])) &&
+                     tag_name[0] != '-' && tag_name[0] != '.';
+      for (char ch : tag_name) {
+        auto u = static_cast<unsigned char>(ch);
+        is_name &= std::isalnum(u) || ch == '_' || ch == ':' || ch == '-' || ch == '.' || u >= 0x80;
+      }
+      if (!is_name)
+        return XmlProblem{lt,
+                          "a '<' that starts no tag (in text write &lt;, or put code in "
+                          "CDATA)"};
+      std::string tag = "the tag <" + std::string(name_at(lt + 1));
       char quote = 0;
       size_t k = lt + 1;
-      for (; k < n && (quote || src[k] != '>'); ++k)
+      for (; k < n && (quote || src[k] != '>'); ++k) {
+        if (!quote && src[k] == '<') return XmlProblem{lt, tag + " is not closed by '>'"};
         if (quote ? src[k] == quote : (src[k] == '"' || src[k] == '\'')) quote = quote ? 0 : src[k];
+      }
       if (k >= n)
-        return XmlProblem{lt, "the tag <" + std::string(name_at(lt + 1)) + " is not closed by '>'"};
+        return XmlProblem{lt, tag + (quote ? " has a quoted value not closed by its quote"
+                                           : " is not closed by '>'")};
       i = k + 1;
       if (src[lt + 1] == '/') {
         std::string_view name = name_at(lt + 2);
@@ -583,8 +599,11 @@ class XmlReader {
                                 attr_or(e, "description", "")});
       out.push_back({Statement::kImport, static_cast<int32_t>(scene_.imports.size() - 1)});
     } else if (name == "EXPORT") {
-      scene_.exports.push_back({current_def_name(required(e, "localDEF")), attr_or(e, "AS", ""),
-                                attr_or(e, "description", "")});
+      // A renamed node keeps the name other files import it by.
+      std::string local = required(e, "localDEF"), as = attr_or(e, "AS", "");
+      std::string current = current_def_name(local);
+      if (as.empty() && current != local) as = local;
+      scene_.exports.push_back({current, as, attr_or(e, "description", "")});
       out.push_back({Statement::kExport, static_cast<int32_t>(scene_.exports.size() - 1)});
     } else {
       return false;
@@ -832,7 +851,7 @@ class XmlReader {
         // and ROUTE after it take (as VRML97 means a name given again).
         std::string def = n.def;
         if (defs_.back().count(def)) {
-          std::string own = unused_def_name(defs_.back(), def);
+          std::string own = unused_def_name(defs_.back(), def, next_def_suffix_);
           warn(where(e, "DEF"), "DEF '" + def + "' again: this node is '" + own +
                                     "' here (X3D gives a name to one node); USE and ROUTE "
                                     "after here mean it");
@@ -968,7 +987,9 @@ class XmlReader {
             warn(where(ce), "fieldValue '" + fname + "' is not in prototype " +
                                 scene_.node(id).type + "'s interface; kept");
           if (const char* v = ce->Attribute("value")) {
-            scene_.node(id).fields.push_back({fname, raw_or_null(v)});
+            Value raw = raw_or_null(v);
+            comments_among(ce, raw);
+            scene_.node(id).fields.push_back({fname, std::move(raw)});
           } else {
             Value nodes(FieldType::MFNode);
             bool has = false;
@@ -1038,6 +1059,7 @@ class XmlReader {
   const ReadOptions& opt_;
   std::vector<size_t> line_starts_;
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
+  std::unordered_map<std::string, int> next_def_suffix_;  // for unused_def_name
   std::vector<std::vector<Statement>> pending_;
   std::vector<std::unique_ptr<tinyxml2::XMLDocument>> pieces_;  // [0] the document
   std::unordered_map<const tinyxml2::XMLDocument*, int> line_offset_;

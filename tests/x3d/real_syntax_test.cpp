@@ -301,6 +301,7 @@ TEST(RealSyntax, DefNamesGivenAgainBecomeNamesOfTheirOwn) {
       "<Transform><Group USE='G'/></Transform><EXPORT localDEF='G'/></Scene></X3D>");
   ASSERT_EQ(same.exports.size(), 1u);
   EXPECT_EQ(same.exports[0].local_def, "G_2");
+  EXPECT_EQ(same.exports[0].as, "G");  // the name other files import it by
   EXPECT_TRUE(has_warning(same, "DEF 'G' again: this node is 'G_2' here"));
 }
 
