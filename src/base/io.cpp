@@ -72,7 +72,8 @@ constexpr size_t kDeflateWindow = size_t{1} << 15;
 
 struct DeflatedPiece {
   std::string bytes;
-  uLong crc = 0;
+  uLong crc = 0;      // of the piece's input
+  size_t length = 0;  // of the piece's input, for crc32_combine
   bool failed = false;
 };
 
@@ -112,6 +113,7 @@ DeflatedPiece deflate_piece(std::string_view all, size_t begin, size_t end) {
   deflateEnd(&zs);
   out.crc =
       crc32(0L, reinterpret_cast<const Bytef*>(all.data() + begin), static_cast<uInt>(end - begin));
+  out.length = end - begin;
   return out;
 }
 
@@ -155,8 +157,7 @@ std::string gzip(std::string_view bytes) {
   for (size_t i = 0; i < pieces; ++i) {
     if (done[i].failed) throw Error("zlib: deflate failed");
     out += done[i].bytes;
-    size_t length = std::min(bytes.size(), (i + 1) * kGzipPiece) - i * kGzipPiece;
-    crc = crc32_combine(crc, done[i].crc, static_cast<z_off_t>(length));
+    crc = crc32_combine(crc, done[i].crc, static_cast<z_off_t>(done[i].length));
   }
   put_le32(out, static_cast<uint32_t>(crc));
   put_le32(out, static_cast<uint32_t>(bytes.size()));  // ISIZE is the length modulo 2^32
@@ -192,13 +193,19 @@ std::string read_input(const std::string& path) {
   return bytes;
 }
 
-bool name_says_gzip(const std::string& path) {
+namespace {
+
+std::string file_name_lower(const std::string& path) {
   std::string name = path.substr(path.find_last_of('/') + 1);
   std::transform(name.begin(), name.end(), name.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  for (std::string_view suffix : {".gz", ".x3dz", ".x3dvz", ".wrz"})
-    if (name.size() > suffix.size() && name.ends_with(suffix)) return true;
-  return false;
+  return name;
+}
+
+}  // namespace
+
+bool name_says_gzip(const std::string& path) {
+  return input_name_lower(path) != file_name_lower(path);  // a compressed name it undid
 }
 
 void write_output(const std::string& path, std::string_view bytes) {
@@ -220,9 +227,7 @@ void write_output(const std::string& path, std::string_view bytes) {
 }
 
 std::string input_name_lower(const std::string& path) {
-  std::string name = path.substr(path.find_last_of('/') + 1);
-  std::transform(name.begin(), name.end(), name.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string name = file_name_lower(path);
   if (name.size() > 3 && name.ends_with(".gz")) name.resize(name.size() - 3);
   // X3D's and VRML's compressed names.
   for (auto [compressed, plain] :

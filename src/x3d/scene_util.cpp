@@ -31,10 +31,6 @@ void shift_statements(std::vector<Statement>& list, const MergeOffsets& off) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Calls visit(child) for n's child nodes in comment_places' order; returns their count.
 template <typename Visit>
 int for_each_child(const Node& n, Visit&& visit) {
@@ -43,8 +39,7 @@ int for_each_child(const Node& n, Visit&& visit) {
     for (NodeId child : f.value.nodes())
       if (child != kNoNode) visit(child, count++);
   };
-  const Field* metadata = n.find("metadata");
-  if (metadata && scalar_kind(metadata->value.type) != ScalarKind::kNode) metadata = nullptr;
+  const Field* metadata = metadata_nodes(n);
   if (metadata) field(*metadata);
   for (const Field& f : n.fields)
     if (&f != metadata && scalar_kind(f.value.type) == ScalarKind::kNode) field(f);
@@ -52,6 +47,11 @@ int for_each_child(const Node& n, Visit&& visit) {
 }
 
 }  // namespace
+
+const Field* metadata_nodes(const Node& n) {
+  const Field* metadata = n.find("metadata");
+  return metadata && scalar_kind(metadata->value.type) == ScalarKind::kNode ? metadata : nullptr;
+}
 
 std::vector<int> comment_places(const Node& n) {
   std::vector<int> out(n.comments.size(), -1);
@@ -95,17 +95,22 @@ std::vector<const std::string*> ChildComments::take(NodeId child) {
   return out;
 }
 
-std::string unused_def_name(const std::unordered_map<std::string, NodeId>& defs,
-                            const std::string& name,
-                            std::unordered_map<std::string, int>& next_suffix) {
-  int& k = next_suffix.try_emplace(name, 2).first->second;
-  for (;; ++k) {
-    std::string candidate = name + "_" + std::to_string(k);
-    if (!defs.count(candidate)) {
-      ++k;
-      return candidate;
-    }
+std::string enter_def_name(Scene& scene, NodeId id, std::unordered_map<std::string, NodeId>& defs,
+                           std::unordered_map<std::string, int>& next_suffix) {
+  std::string def = scene.node(id).def;
+  std::string warning;
+  if (defs.count(def)) {
+    int& k = next_suffix.try_emplace(def, 2).first->second;
+    std::string own;
+    do own = def + "_" + std::to_string(k++);
+    while (defs.count(own));
+    warning = "DEF '" + def + "' again: this node is '" + own +
+              "' here (X3D gives a name to one node); USE and ROUTE after here mean it";
+    scene.node(id).def = own;
+    defs[own] = id;
   }
+  defs[def] = id;
+  return warning;
 }
 
 MergeOffsets merge_scene(Scene& into, Scene other) {

@@ -27,6 +27,9 @@ MergeOffsets merge_scene(Scene& into, Scene other);
 // resolved declaration. Returns {} for an instance of an unknown prototype.
 std::vector<NodeId> instantiate(Scene& scene, NodeId instance);
 
+// n's metadata field when it holds nodes (the writers put it before the other fields).
+const Field* metadata_nodes(const Node& n);
+
 // Where each comment of n goes, in n.comments' order: -1 at the start of the body (also
 // before the first child, and when the child it names is not one of n's children), else the
 // index, among n's child nodes (metadata first, then the node fields in order, as the XML
@@ -49,12 +52,12 @@ class ChildComments {
   std::unordered_map<NodeId, std::vector<const std::string*>> before_;
 };
 
-// For a DEF name given again (VRML97 allows it, X3D not): name_2, name_3, ..., the first
-// that defs (a reader's names in scope) does not hold. next_suffix remembers where each
-// name's search ends, so a name given n times costs n tries, not n^2.
-std::string unused_def_name(const std::unordered_map<std::string, NodeId>& defs,
-                            const std::string& name,
-                            std::unordered_map<std::string, int>& next_suffix);
+// A reader's scope gets node id's DEF name. Given again (VRML97 allows it, X3D not), the
+// node takes a name of its own (name_2, name_3, ..., the first the scope does not hold;
+// next_suffix remembers where each name's search ended, so n repeats cost n tries) and the
+// old name means it from here, as VRML97 has it. Returns the warning to give, or "".
+std::string enter_def_name(Scene& scene, NodeId id, std::unordered_map<std::string, NodeId>& defs,
+                           std::unordered_map<std::string, int>& next_suffix);
 
 struct CompareOptions {
   double tolerance = 1e-4;  // absolute, and relative for large values

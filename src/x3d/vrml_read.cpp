@@ -153,6 +153,7 @@ class VrmlReader {
     }
   }
   void comments_into(std::vector<NodeComment>& into, NodeId before) {
+    if (lexed_.empty()) return;  // the usual case, at every field of every node
     std::vector<std::string> texts;
     comments_into(texts);
     for (std::string& t : texts) into.push_back({std::move(t), before});
@@ -850,18 +851,10 @@ class VrmlReader {
       n.line = w.line;
       n.column = w.column;
     }
-    if (!def.empty()) {
-      // VRML97 allows a name again (a USE or ROUTE means the nearest node before it), X3D
-      // does not: the later node gets a name of its own, which USE and ROUTE after it take.
-      if (defs_.back().count(def)) {
-        std::string own = unused_def_name(defs_.back(), def, next_def_suffix_);
-        warn(off, "DEF '" + def + "' again: this node is '" + own +
-                      "' here (X3D gives a name to one node); USE and ROUTE after here mean it");
-        scene_.node(id).def = own;
-        defs_.back()[own] = id;
-      }
-      defs_.back()[def] = id;
-    }
+    if (!def.empty())
+      if (std::string again = enter_def_name(scene_, id, defs_.back(), next_def_suffix_);
+          !again.empty())
+        warn(off, again);
     expect('{');
     comments_to_enclosing_node(id);
     NodeId enclosing = comment_node_;
@@ -983,7 +976,7 @@ class VrmlReader {
   int proto_bodies_ = 0;  // PROTO bodies being read (IS is allowed only inside one)
   std::vector<size_t> line_starts_;
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
-  std::unordered_map<std::string, int> next_def_suffix_;  // for unused_def_name
+  std::unordered_map<std::string, int> next_def_suffix_;  // for enter_def_name
   // Routes and prototypes met inside node bodies, per statement list being read.
   std::vector<std::vector<Statement>> pending_;
   // Comments noted and not yet placed, the end of the last one, the innermost node read.

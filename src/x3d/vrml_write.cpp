@@ -359,8 +359,7 @@ class ClassicWriter {
       value(f.value, depth + 1, nodes ? &placed : nullptr);
     };
     // Metadata first, as the XML encoding has it (and comment_places counts it).
-    const Field* metadata = n.find("metadata");
-    if (metadata && scalar_kind(metadata->value.type) != ScalarKind::kNode) metadata = nullptr;
+    const Field* metadata = metadata_nodes(n);
     if (metadata) field(*metadata);
     for (const Field& f : n.fields)
       if (&f != metadata) field(f);

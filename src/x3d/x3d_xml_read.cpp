@@ -89,7 +89,8 @@ std::optional<XmlProblem> find_xml_problem(std::string_view src) {
       p = closed_by(">", "a declaration (<!)");
     } else {
       // An XML name after the '<' (or '</'), or it is a '<' in text ("if (a<b)").
-      std::string_view tag_name = name_at(lt + (lt + 1 < n && src[lt + 1] == '/' ? 2 : 1));
+      bool end_tag = lt + 1 < n && src[lt + 1] == '/';
+      std::string_view tag_name = name_at(lt + (end_tag ? 2 : 1));
       bool is_name = !tag_name.empty() && !std::isdigit(static_cast<unsigned char>(tag_name[0])) &&
                      tag_name[0] != '-' && tag_name[0] != '.';
       for (char ch : tag_name) {
@@ -100,7 +101,7 @@ std::optional<XmlProblem> find_xml_problem(std::string_view src) {
         return XmlProblem{lt,
                           "a '<' that starts no tag (in text write &lt;, or put code in "
                           "CDATA)"};
-      std::string tag = "the tag <" + std::string(name_at(lt + 1));
+      std::string tag = std::string("the tag <") + (end_tag ? "/" : "") + std::string(tag_name);
       char quote = 0;
       size_t k = lt + 1;
       for (; k < n && (quote || src[k] != '>'); ++k) {
@@ -111,18 +112,17 @@ std::optional<XmlProblem> find_xml_problem(std::string_view src) {
         return XmlProblem{lt, tag + (quote ? " has a quoted value not closed by its quote"
                                            : " is not closed by '>'")};
       i = k + 1;
-      if (src[lt + 1] == '/') {
-        std::string_view name = name_at(lt + 2);
+      if (end_tag) {
         if (open.empty())
-          return XmlProblem{lt, "</" + std::string(name) + "> closes no open element"};
-        if (open.back().name != name)
-          return XmlProblem{lt, "</" + std::string(name) + "> where </" +
+          return XmlProblem{lt, "</" + std::string(tag_name) + "> closes no open element"};
+        if (open.back().name != tag_name)
+          return XmlProblem{lt, "</" + std::string(tag_name) + "> where </" +
                                     std::string(open.back().name) + "> was expected (<" +
                                     std::string(open.back().name) + "> opened at " +
                                     line_col(open.back().at) + ")"};
         open.pop_back();
       } else if (src[k - 1] != '/') {
-        open.push_back({name_at(lt + 1), lt});
+        open.push_back({tag_name, lt});
       }
     }
     if (p) return p;
@@ -349,10 +349,10 @@ class XmlReader {
       // tinyxml2's error in words, at the element it names when it names one.
       size_t named = msg.find("XMLElement name=");
       std::string element = named == std::string::npos ? "" : msg.substr(named + 16);
-      SourceLocation where{opt_.name, line, line > 0 ? 1 : 0};
+      SourceLocation location{opt_.name, line, line > 0 ? 1 : 0};
       if (!element.empty() && line > 0 && static_cast<size_t>(line) <= line_starts_.size()) {
         size_t lt = src_.find("<" + element, line_starts_[static_cast<size_t>(line) - 1]);
-        if (lt != std::string_view::npos) where = at_offset(lt);
+        if (lt != std::string_view::npos) location = at_offset(lt);
       }
       const char* words = nullptr;
       switch (doc.ErrorID()) {
@@ -369,9 +369,9 @@ class XmlReader {
           break;
       }
       if (words)
-        throw ParseError(where, std::string("malformed XML: ") + words +
-                                    (element.empty() ? "" : " in <" + element + ">"));
-      throw ParseError(where, "malformed XML: " + msg);
+        throw ParseError(location, std::string("malformed XML: ") + words +
+                                       (element.empty() ? "" : " in <" + element + ">"));
+      throw ParseError(location, "malformed XML: " + msg);
     }
     throw ParseError({opt_.name, line, 1}, std::string("malformed XML: ") + doc.ErrorName());
   }
@@ -846,20 +846,10 @@ class XmlReader {
       Node& n = scene_.node(id);
       n.line = line_of(e);
       n.column = where(e).column;
-      if (!n.def.empty()) {
-        // X3D gives a name to one node: a later node with it gets one of its own, which USE
-        // and ROUTE after it take (as VRML97 means a name given again).
-        std::string def = n.def;
-        if (defs_.back().count(def)) {
-          std::string own = unused_def_name(defs_.back(), def, next_def_suffix_);
-          warn(where(e, "DEF"), "DEF '" + def + "' again: this node is '" + own +
-                                    "' here (X3D gives a name to one node); USE and ROUTE "
-                                    "after here mean it");
-          n.def = own;
-          defs_.back()[own] = id;
-        }
-        defs_.back()[def] = id;
-      }
+      if (!n.def.empty())
+        if (std::string again = enter_def_name(scene_, id, defs_.back(), next_def_suffix_);
+            !again.empty())
+          warn(where(e, "DEF"), again);
     }
     bool instance = scene_.node(id).kind == NodeKind::kProtoInstance;
     for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
@@ -1059,7 +1049,7 @@ class XmlReader {
   const ReadOptions& opt_;
   std::vector<size_t> line_starts_;
   std::vector<std::unordered_map<std::string, NodeId>> defs_;
-  std::unordered_map<std::string, int> next_def_suffix_;  // for unused_def_name
+  std::unordered_map<std::string, int> next_def_suffix_;  // for enter_def_name
   std::vector<std::vector<Statement>> pending_;
   std::vector<std::unique_ptr<tinyxml2::XMLDocument>> pieces_;  // [0] the document
   std::unordered_map<const tinyxml2::XMLDocument*, int> line_offset_;

@@ -390,8 +390,8 @@ class XmlWriter {
       out_ += "</IS>";
     }
     // metadata first: the schema wants it before the other child nodes.
-    if (const Field* m = n.find("metadata");
-        m && scalar_kind(m->value.type) == ScalarKind::kNode &&
+    if (const Field* m = metadata_nodes(n);
+        m &&
         !(instance && n.proto >= 0 && s_.protos[static_cast<size_t>(n.proto)].find("metadata")))
       for (NodeId c : m->value.nodes())
         if (c != kNoNode) {

@@ -69,6 +69,16 @@ chem::Molecule molecule_of(size_t atoms) {
   return mol;
 }
 
+// Atoms per wall-clock second, over all iterations (range(0) atoms each).
+void count_atoms(benchmark::State& state) {
+  state.counters["atoms_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0)),
+      benchmark::Counter::kIsRate);
+}
+double per_atom(const benchmark::State& state, size_t count) {
+  return static_cast<double>(count) / static_cast<double>(state.range(0));
+}
+
 void run(benchmark::State& state, x3d::Profile profile, x3d::Style style) {
   chem::Molecule mol = molecule_of(static_cast<size_t>(state.range(0)));
   x3d::MoleculeSceneOptions o;
@@ -82,13 +92,9 @@ void run(benchmark::State& state, x3d::Profile profile, x3d::Style style) {
     benchmark::DoNotOptimize(text.data());
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * state.range(0));
-  state.counters["atoms_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0)),
-      benchmark::Counter::kIsRate);
-  state.counters["bytes_per_atom"] =
-      static_cast<double>(bytes) / static_cast<double>(state.range(0));
-  state.counters["bonds_per_atom"] =
-      static_cast<double>(mol.bonds.size()) / static_cast<double>(state.range(0));
+  count_atoms(state);
+  state.counters["bytes_per_atom"] = per_atom(state, bytes);
+  state.counters["bonds_per_atom"] = per_atom(state, mol.bonds.size());
 }
 
 // The compressed file (.x3dz): scene, text and gzip, as `convert -o out.x3dz` does.
@@ -103,11 +109,8 @@ void x3dz(benchmark::State& state, x3d::Style style) {
     bytes = packed.size();
     benchmark::DoNotOptimize(packed.data());
   }
-  state.counters["atoms_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0)),
-      benchmark::Counter::kIsRate);
-  state.counters["bytes_per_atom"] =
-      static_cast<double>(bytes) / static_cast<double>(state.range(0));
+  count_atoms(state);
+  state.counters["bytes_per_atom"] = per_atom(state, bytes);
 }
 
 // Scene building alone (what the page does: no text).
@@ -119,9 +122,7 @@ void scene_only(benchmark::State& state, x3d::Profile profile) {
     x3d::Scene scene = x3d::molecule_scene(mol, o);
     benchmark::DoNotOptimize(scene.nodes.data());
   }
-  state.counters["atoms_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0)),
-      benchmark::Counter::kIsRate);
+  count_atoms(state);
 }
 
 // Writing alone.
@@ -134,9 +135,7 @@ void write_only(benchmark::State& state, x3d::Profile profile) {
     std::string text = x3d::write_x3d_xml(scene);
     benchmark::DoNotOptimize(text.data());
   }
-  state.counters["atoms_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * static_cast<double>(state.range(0)),
-      benchmark::Counter::kIsRate);
+  count_atoms(state);
 }
 
 BENCHMARK_CAPTURE(run, instanced_ball_and_stick, x3d::Profile::kInstanced,
