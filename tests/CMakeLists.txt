@@ -1,11 +1,8 @@
 # Native tests: every folder tests/<part>/ with .cpp files becomes one GoogleTest program
-# test_<part>, linked against the whole core. Tests find the real data through
-# SHADERX3D_SHARED_DIR (../shared beside the checkout) and the tree through SHADERX3D_SOURCE_DIR.
+# test_<part>, linked against the whole core. Tests find the real data in tests/data through
+# SHADERX3D_DATA_DIR and the tree through SHADERX3D_SOURCE_DIR; nothing outside the checkout.
 find_package(GTest REQUIRED)
 include(GoogleTest)
-
-set(SHADERX3D_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "shared/ data and schemas")
-get_filename_component(SHADERX3D_SHARED_DIR "${SHADERX3D_SHARED_DIR}" ABSOLUTE)
 
 file(GLOB part_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
 foreach(dir ${part_dirs})
@@ -22,7 +19,7 @@ foreach(dir ${part_dirs})
   target_include_directories(test_${part} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_${part} PRIVATE
     SHADERX3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SHADERX3D_SHARED_DIR="${SHADERX3D_SHARED_DIR}"
+    SHADERX3D_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SHADERX3D_CLI="$<TARGET_FILE:shaderx3d>")
   target_link_libraries(test_${part} PRIVATE sx3d_muse sx3d_render sx3d_x3d sx3d_slc sx3d_chem
                         sx3d_base GTest::gtest_main)
@@ -38,3 +35,16 @@ if(CLANG_FORMAT)
            COMMAND sh -c "git ls-files -z -- 'src/*.cpp' 'src/*.h' 'tests/*.cpp' 'tests/*.h' | xargs -0 '${CLANG_FORMAT}' --dry-run -Werror"
            WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 endif()
+
+# node_types_table.cpp is what gen_node_types.py makes of the X3D object model in tests/data.
+find_package(Python3 COMPONENTS Interpreter)
+if(CLANG_FORMAT AND Python3_FOUND)
+  add_test(NAME x3d.node_types_generated
+           COMMAND sh -c "'${Python3_EXECUTABLE}' src/x3d/gen_node_types.py tests/data/schemas/X3dUnifiedObjectModel-4.0.xml | '${CLANG_FORMAT}' --assume-filename=src/x3d/node_types_table.cpp | diff -u src/x3d/node_types_table.cpp -"
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+endif()
+
+# tests/data holds unchanged copies: every file has its SHA-256 in sha256.txt, and no file lacks one.
+add_test(NAME data.unchanged
+         COMMAND sh -c "sha256sum --quiet -c sha256.txt && listed=$(wc -l < sha256.txt) && present=$(find . -type f ! -name SOURCES.md ! -name sha256.txt | wc -l) && [ \"$listed\" = \"$present\" ] || { echo \"tests/data: $present files, $listed in sha256.txt\"; exit 1; }"
+         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/data")

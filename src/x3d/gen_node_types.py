@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Writes node_types_table.cpp from the X3D Unified Object Model (X3dUnifiedObjectModel-4.0.xml).
 
-Run by hand when the model changes; the output is committed so that neither build needs Python:
-  python3 src/x3d/gen_node_types.py /work/shared/schemas/X3dUnifiedObjectModel-4.0.xml \
+Run by hand when the model changes (then clang-format -i); the output is committed so that
+neither build needs Python, and the test x3d.node_types_generated checks that it is current:
+  python3 src/x3d/gen_node_types.py tests/data/schemas/X3dUnifiedObjectModel-4.0.xml \
       > src/x3d/node_types_table.cpp
 Nodes that X3D 4.0 lacks but we read and write (X_ITE's InstancedShape, BS Contact's shader
 nodes for VRML97) are appended from EXTRA below, and X3D 3.x fields that 4.0 dropped from

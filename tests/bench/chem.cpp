@@ -59,7 +59,7 @@ void operator delete[](void* p, size_t) noexcept {
 namespace {
 
 const std::string kTmp = "/tmp/sx3d_bench_chem";
-const std::string kData = std::string(SHADERX3D_SHARED_DIR) + "/data/";
+const std::string kData = std::string(SHADERX3D_DATA_DIR) + "/";
 
 std::string run(const std::string& command) {
   std::string out;

@@ -17,7 +17,7 @@ using namespace sx3d;
 
 const chem::Molecule& base_molecule() {
   static const chem::Molecule mol = [] {
-    std::string bytes = read_input(std::string(SHADERX3D_SHARED_DIR) + "/data/pdb/1AON.pdb.gz");
+    std::string bytes = read_input(std::string(SHADERX3D_DATA_DIR) + "/pdb/1AON.pdb.gz");
     return chem::load_molecule(bytes, "1aon.pdb");
   }();
   return mol;

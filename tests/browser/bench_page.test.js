@@ -5,20 +5,20 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { startServer, repoRoot, sharedDir } from './harness.js';
+import { startServer, repoRoot, dataDir } from './harness.js';
 import { makeData } from './bench/make_data.js';
 import { assembleSite, runCase } from './bench/run.js';
 
-const dataDir = path.join(repoRoot, 'build/bench/test-data');
+const benchData = path.join(repoRoot, 'build/bench/test-data');
 const site = path.join(repoRoot, 'build/bench/test-site');
 // Atoms of 1CRN counted from the file itself, not from any viewer.
-const crnAtoms = readFileSync(path.join(sharedDir, 'data/pdb/1CRN.pdb'), 'latin1').split('\n')
+const crnAtoms = readFileSync(path.join(dataDir, 'pdb/1CRN.pdb'), 'latin1').split('\n')
   .filter((line) => /^(ATOM  |HETATM)/.test(line)).length;
 
 let server, manifest;
 before(async () => {
-  manifest = makeData({ out: dataDir, only: ['1crn'] });
-  assembleSite(manifest, { site, dataDir });
+  manifest = makeData({ out: benchData, only: ['1crn'] });
+  assembleSite(manifest, { site, dataDir: benchData });
   server = await startServer({ root: site });
 });
 after(async () => { await server?.stop(); });

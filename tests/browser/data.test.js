@@ -1,4 +1,4 @@
-// Every molecule and chemistry X3D file of ../shared/data, dropped on the page through a real
+// Every molecule and chemistry X3D file of tests/data, dropped on the page through a real
 // drop event, renders: atom centres (projected here from the camera state with our own math)
 // are not background; with the element shaders set to pure ambient, front atoms show exactly
 // their class colour; a real mouse click on the front-most atom reports it; a slider changes
@@ -9,10 +9,10 @@ import { execFileSync } from 'node:child_process';
 import { readdirSync, readFileSync } from 'node:fs';
 import { gunzipSync } from 'node:zlib';
 import path from 'node:path';
-import { startServer, launchBrowser, sharedDir, repoRoot } from './harness.js';
+import { startServer, launchBrowser, dataDir, repoRoot } from './harness.js';
 import { openViewer, dropFile, cameraProjector, pixels, colourDistance, nextFrame, clickAndPick } from './lib/page.js';
 
-const data = path.join(sharedDir, 'data');
+const data = dataDir;
 const list = (dir, re) => readdirSync(path.join(data, dir)).filter((f) => re.test(f)).sort()
   .map((f) => path.join(data, dir, f));
 const molecules = [

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { mkdtempSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { startServer, launchBrowser, sharedDir, readCanvasPixels } from './harness.js';
+import { startServer, launchBrowser, dataDir, readCanvasPixels } from './harness.js';
 import { openViewer, dropFile } from './lib/page.js';
 
 let server, browser, page, errors, dir;
@@ -28,7 +28,7 @@ async function expectUnchanged(before, pixelsBefore) {
 }
 
 test('a PDB file with a bad coordinate: error with line and column, molecule kept', async () => {
-  const lines = readFileSync(path.join(sharedDir, 'data/pdb/1CRN.pdb'), 'utf8').split('\n');
+  const lines = readFileSync(path.join(dataDir, 'pdb/1CRN.pdb'), 'utf8').split('\n');
   // Corrupt x of the 50th ATOM record (columns 31-38).
   const atomLines = lines.map((l, i) => (l.startsWith('ATOM') ? i : -1)).filter((i) => i >= 0);
   const bad = atomLines[49];

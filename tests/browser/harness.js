@@ -10,7 +10,8 @@ import { chromium } from 'playwright-core';
 export const repoRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const cli = process.env.SHADERX3D_CLI || path.join(repoRoot, 'build/native/shaderx3d');
 export const siteRoot = process.env.SHADERX3D_SITE || path.join(repoRoot, 'build/wasm/site');
-export const sharedDir = process.env.SHADERX3D_SHARED_DIR || path.resolve(repoRoot, '../shared');
+// The real test files (tests/data; SOURCES.md there says where each came from).
+export const dataDir = path.join(repoRoot, 'tests/data');
 
 // Chromium flags for this machine: no GPU, a closed network, root without a sandbox.
 export const chromiumArgs = [

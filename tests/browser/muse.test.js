@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { startServer, launchBrowser, sharedDir } from './harness.js';
+import { startServer, launchBrowser, dataDir } from './harness.js';
 import { openViewer, dropFile, pixels, nextFrame, clickAndPick } from './lib/page.js';
 
 let server, browser;
@@ -34,7 +34,7 @@ test('two pages in a room share molecule, style, shader values and highlight', {
   const loner = await joinPage('elsewhere');
   await until(a.page, () => window.room.members === 2);
 
-  const loaded = await dropFile(a.page, path.join(sharedDir, 'data/cml/caffeine.cml'));
+  const loaded = await dropFile(a.page, path.join(dataDir, 'cml/caffeine.cml'));
   assert.equal(loaded.event, 'load');
   await until(b.page, (n) => window.viewer.stats().file === 'caffeine.cml' && window.viewer.stats().atoms === n, loaded.atoms);
 

@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { startServer, launchBrowser, sharedDir } from './harness.js';
+import { startServer, launchBrowser, dataDir } from './harness.js';
 import { openViewer, dropFile, pixels, colourDistance, nextFrame } from './lib/page.js';
 
 const CLASSES = ['Carbon', 'Nitrogen', 'Oxygen', 'Hydrogen', 'Phosphorus', 'Sulphur', 'Other'];
@@ -37,7 +37,7 @@ async function ownedGrid(columns, rows) {
 }
 
 test('spacefill draws a fraction of 4HHB and the picture every atom makes', { timeout: 120000 }, async () => {
-  const file = path.join(sharedDir, 'data/pdb/4HHB.pdb');
+  const file = path.join(dataDir, 'pdb/4HHB.pdb');
   const loaded = await dropFile(page, file);
   assert.equal(loaded.event, 'load', loaded.error);
   await page.evaluate((classes) => {

@@ -43,7 +43,7 @@ import { cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:f
 import { tmpdir } from 'node:os';
 import { gunzipSync } from 'node:zlib';
 import path from 'node:path';
-import { startServer, launchBrowser, openPage, cli, siteRoot, sharedDir, repoRoot } from './harness.js';
+import { startServer, launchBrowser, openPage, cli, siteRoot, dataDir, repoRoot } from './harness.js';
 import { openViewer, dropFile, projector, colourDistance } from './lib/page.js';
 
 const COLOUR_TOLERANCE = 12;
@@ -56,7 +56,7 @@ const MAX_SHIFT = 1;
 const MIN_CLOSE = 0.98;
 const MIN_BOND_HALVES = 0.9;
 
-const data = path.join(sharedDir, 'data');
+const data = dataDir;
 const CASES = [
   { input: 'cml/caffeine.cml', profile: 'classic', style: 'ball-and-stick' },
   // bondHalves: the bond cylinders are wide enough here (about 15 px) to look at both halves.

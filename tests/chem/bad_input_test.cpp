@@ -143,7 +143,7 @@ TEST(BadInput, UnknownFormatAndEmpty) {
 TEST(BadInput, TruncatedRealFilesNeverCrash) {
   for (const char* f : {"pdb/1CRN.pdb", "mmcif/1CRN.cif", "cml/caffeine.cml",
                         "cml/web3d-examples/Caffeine.xml", "cml/cs2a.cml"}) {
-    std::string path = shared_dir() + "/data/" + f;
+    std::string path = data_root() + "/" + f;
     std::string bytes = read_input(path);
     size_t step = std::max<size_t>(1, bytes.size() / 400);
     for (size_t n = 0; n < bytes.size(); n += step) {

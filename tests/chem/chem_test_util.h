@@ -15,11 +15,12 @@
 
 namespace sx3d::chem::test {
 
-inline std::string shared_dir() {
-  return SHADERX3D_SHARED_DIR;
+// The test data: tests/data (SOURCES.md there says where each file came from).
+inline std::string data_root() {
+  return SHADERX3D_DATA_DIR;
 }
 inline std::string data_dir(const std::string& sub) {
-  return shared_dir() + "/data/" + sub;
+  return data_root() + "/" + sub;
 }
 
 // Every regular file in data/<sub> (not recursive unless asked), sorted.

@@ -69,7 +69,7 @@ TEST(Templates, TemplateBondsMatchRealGeometry) {
   size_t bonds_checked = 0;
   for (const char* name :
        {"pdb/1CRN.pdb", "mmcif/1AON.cif.gz", "pdb/1D66.pdb", "mmcif/1RNA.cif", "pdb/304D.pdb"}) {
-    std::string f = shared_dir() + "/data/" + name;
+    std::string f = data_root() + "/" + name;
     SCOPED_TRACE(f);
     Molecule mol = load_file(f);
     std::set<std::pair<uint32_t, uint32_t>> bonds;

@@ -88,11 +88,10 @@ TEST(RoundTrip, StructureToCmlToMoleculeLosesNoField) {
 }
 
 TEST(RoundTrip, CmlIsValidAgainstTheCmlSchema) {
-  std::string schema = shared_dir() + "/schemas/cml-schema.xsd";
-  if (!std::filesystem::exists(schema)) GTEST_SKIP() << "no CML schema in shared/schemas";
+  std::string schema = data_root() + "/schemas/cml-schema.xsd";
   for (const char* f : {"pdb/1CRN.pdb", "pdb/1ORC.pdb", "pdb/4HHB.pdb", "mmcif/1RNA.cif"}) {
     SCOPED_TRACE(f);
-    Molecule mol = load_file(shared_dir() + "/data/" + f);
+    Molecule mol = load_file(data_root() + "/" + f);
     std::string path = temp_dir() + "/schema_check.cml";
     write_file(path, write_cml(mol));
     int status = -1;

@@ -1,4 +1,4 @@
-// SD files and molfiles (chem/sdf.cpp): every SD file of ../shared/data read with Open Babel's
+// SD files and molfiles (chem/sdf.cpp): every SD file of tests/data read with Open Babel's
 // atom and bond counts record by record; orders and M  CHG charges as the files state them;
 // V3000, as Open Babel writes it, reads as the V2000 it came from; bad input is an error with
 // line and column.

@@ -21,7 +21,7 @@ namespace {
 constexpr uint32_t kAllOpaque = 0x7f;
 
 MoleculeGeometry load(const std::string& name) {
-  std::string path = std::string(SHADERX3D_SHARED_DIR) + "/data/pdb/" + name;
+  std::string path = std::string(SHADERX3D_DATA_DIR) + "/pdb/" + name;
   return build_geometry(chem::load_molecule(read_input(path), name));
 }
 

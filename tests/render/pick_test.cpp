@@ -72,7 +72,7 @@ TEST(PickGrid, EmptyMoleculePicksNothing) {
 }
 
 TEST(PickGrid, FrontAtomOfCrambinPicksItself) {
-  std::string path = std::string(SHADERX3D_SHARED_DIR) + "/data/pdb/1CRN.pdb";
+  std::string path = std::string(SHADERX3D_DATA_DIR) + "/pdb/1CRN.pdb";
   std::string bytes = read_input(path);
   chem::Molecule mol = chem::load_molecule(bytes, "1CRN.pdb");
   MoleculeGeometry g = build_geometry(mol);

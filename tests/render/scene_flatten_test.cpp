@@ -14,8 +14,8 @@
 namespace sx3d::render {
 namespace {
 
-std::string shared(const std::string& rel) {
-  return read_input(std::string(SHADERX3D_SHARED_DIR) + "/data/" + rel);
+std::string data_file(const std::string& rel) {
+  return read_input(std::string(SHADERX3D_DATA_DIR) + "/" + rel);
 }
 
 x3d::Scene parse(const std::string& text, const std::string& name = "test.x3d") {
@@ -32,7 +32,7 @@ std::string wrap(const std::string& body) {
 TEST(SceneFlatten, ChemistryFilesBatchAtomsByPrototype) {
   for (const char* file :
        {"Caffeine.x3d", "Histamine.x3d", "Cholesterol.x3d", "Oxytocin.x3d", "Cortisone.x3d"}) {
-    std::string text = shared(std::string("x3d/chemistry/") + file);
+    std::string text = data_file(std::string("x3d/chemistry/") + file);
     x3d::Scene scene = parse(text, file);
     FlatScene flat = flatten_scene(scene);
     // ProtoInstances per prototype name, counted from the text.

@@ -17,8 +17,8 @@
 namespace sx3d::x3d {
 namespace {
 
+using testing::data_path;
 using testing::run;
-using testing::shared;
 
 MoleculeSceneOptions classic() {
   MoleculeSceneOptions o;
@@ -27,7 +27,7 @@ MoleculeSceneOptions classic() {
 }
 
 std::vector<std::string> cml_files() {
-  auto a = testing::files_under(shared("data/cml"), {".cml", ".xml"});
+  auto a = testing::files_under(data_path("cml"), {".cml", ".xml"});
   return a;
 }
 
@@ -101,7 +101,7 @@ TEST(MoleculeScene, OneInstancePerAtomOfItsElementClass) {
   // Element counts by xmllint over the CML itself (CML 2 elementType attributes).
   for (const char* name :
        {"caffeine.cml", "ethane.cml", "octane.cml", "GLY.cml", "ferrocene.cml"}) {
-    std::string path = shared(std::string("data/cml/") + name);
+    std::string path = data_path(std::string("cml/") + name);
     SCOPED_TRACE(path);
     Scene s = molecule_scene(load(path), classic());
     auto by = instances_by_type(s);
@@ -121,7 +121,7 @@ TEST(MoleculeScene, OneInstancePerAtomOfItsElementClass) {
 
 TEST(MoleculeScene, PdbAtomCountsMatchGemmi) {
   for (const char* name : {"1CRN.pdb", "304D.pdb", "1ORC.pdb"}) {
-    std::string path = shared(std::string("data/pdb/") + name);
+    std::string path = data_path(std::string("pdb/") + name);
     SCOPED_TRACE(path);
     std::string out;
     ASSERT_EQ(
@@ -142,7 +142,7 @@ TEST(MoleculeScene, PdbAtomCountsMatchGemmi) {
 }
 
 TEST(MoleculeScene, InstancedProfileIsAFewNodesAndValidatesApartFromInstancedShape) {
-  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/4HHB.pdb")), "4hhb.pdb");
+  chem::Molecule mol = chem::load_molecule(read_input(data_path("pdb/4HHB.pdb")), "4hhb.pdb");
   for (Style style : {Style::kBallAndStick, Style::kSpacefill}) {
     MoleculeSceneOptions o;
     o.style = style;
@@ -179,7 +179,7 @@ TEST(MoleculeScene, InstancedProfileIsAFewNodesAndValidatesApartFromInstancedSha
 // its bonds in file order, every class's atoms in file order, and the text must read back to
 // the very numbers of the scene.
 TEST(MoleculeScene, InstancedBigMoleculeKeepsFileOrderAcrossHalves) {
-  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/1AON.pdb.gz")), "1aon.pdb");
+  chem::Molecule mol = chem::load_molecule(read_input(data_path("pdb/1AON.pdb.gz")), "1aon.pdb");
   ASSERT_GT(mol.bonds.size(), 50000u);
   MoleculeSceneOptions o;
   o.profile = Profile::kInstanced;
@@ -262,9 +262,8 @@ TEST(MoleculeScene, InstancedBigMoleculeKeepsFileOrderAcrossHalves) {
 }
 
 TEST(MoleculeScene, InstancedBondsAreOneCylinderPerStrandByClassPair) {
-  for (const char* name :
-       {"data/cml/caffeine.cml", "data/pdb/1CRN.pdb", "data/cml/ferrocene.cml"}) {
-    std::string path = shared(name);
+  for (const char* name : {"cml/caffeine.cml", "pdb/1CRN.pdb", "cml/ferrocene.cml"}) {
+    std::string path = data_path(name);
     SCOPED_TRACE(path);
     bool cml = std::string(name).find(".cml") != std::string::npos;
     chem::Molecule mol = cml ? load(path) : chem::load_molecule(read_input(path), "1crn.pdb");
@@ -341,7 +340,7 @@ TEST(MoleculeScene, InstancedBondsAreOneCylinderPerStrandByClassPair) {
 }
 
 TEST(MoleculeScene, AutoProfileSwitchesAboveTheThreshold) {
-  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/1CRN.pdb")), "1crn.pdb");
+  chem::Molecule mol = chem::load_molecule(read_input(data_path("pdb/1CRN.pdb")), "1crn.pdb");
   MoleculeSceneOptions o;
   o.instanced_threshold = 100;
   Scene s = molecule_scene(mol, o);
@@ -377,7 +376,7 @@ TEST(MoleculeScene, ShaderIsTheLibrarysThroughTheSlcAndGlslangAcceptsIt) {
   for (Profile profile : {Profile::kClassic, Profile::kInstanced}) {
     MoleculeSceneOptions o;
     o.profile = profile;
-    Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), o);
+    Scene s = molecule_scene(load(data_path("cml/caffeine.cml")), o);
     int parts = 0, shaders = 0;
     for (const Node& n : s.nodes) {
       bool bond = n.def.find("Bonds") != std::string::npos || n.def.rfind("Bond", 0) == 0;
@@ -430,9 +429,9 @@ TEST(MoleculeScene, LevelsOfQualityScaleWithTheMolecule) {
   MoleculeSceneOptions o;
   o.loq = true;
   o.profile = Profile::kClassic;
-  auto small = range_of(molecule_scene(load(shared("data/cml/ethane.cml")), o));
+  auto small = range_of(molecule_scene(load(data_path("cml/ethane.cml")), o));
   auto big = range_of(
-      molecule_scene(chem::load_molecule(read_input(shared("data/pdb/1CRN.pdb")), "1crn.pdb"), o));
+      molecule_scene(chem::load_molecule(read_input(data_path("pdb/1CRN.pdb")), "1crn.pdb"), o));
   ASSERT_EQ(small.size(), 2u);
   ASSERT_EQ(big.size(), 2u);
   EXPECT_LT(small[0], small[1]);
@@ -442,7 +441,7 @@ TEST(MoleculeScene, LevelsOfQualityScaleWithTheMolecule) {
 // Above the threshold auto picks instanced, unless labels or levels of quality are asked for:
 // those only the classic profile draws, and asking the instanced profile for them is an error.
 TEST(MoleculeScene, LabelsAndLoqKeepTheClassicProfile) {
-  chem::Molecule mol = chem::load_molecule(read_input(shared("data/pdb/1CRN.pdb")), "1crn.pdb");
+  chem::Molecule mol = chem::load_molecule(read_input(data_path("pdb/1CRN.pdb")), "1crn.pdb");
   auto count = [](const Scene& s, std::string_view type) {
     return std::count_if(s.nodes.begin(), s.nodes.end(),
                          [&](const Node& n) { return n.type == type; });
@@ -465,7 +464,7 @@ TEST(MoleculeScene, LabelsAndLoqKeepTheClassicProfile) {
 }
 
 TEST(MoleculeScene, BsContactVrml97KeepsTheShader) {
-  Scene s = molecule_scene(load(shared("data/cml/caffeine.cml")), classic());
+  Scene s = molecule_scene(load(data_path("cml/caffeine.cml")), classic());
   std::string wrl = write_vrml97(s, Vrml97Options{true});
   EXPECT_NE(wrl.find("ShaderAppearance {"), std::string::npos);
   EXPECT_NE(wrl.find("fragmentShader FragmentShader {"), std::string::npos);
@@ -493,7 +492,7 @@ TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
   std::string wrl = testing::temp_path("cli_1crn.wrl");
   std::string out;
   EXPECT_EQ(
-      run(cli + " convert " + shared("data/pdb/1CRN.pdb") + " -o " + x3d + " --style sticks --loq",
+      run(cli + " convert " + data_path("pdb/1CRN.pdb") + " -o " + x3d + " --style sticks --loq",
           &out),
       0)
       << out;
@@ -512,21 +511,20 @@ TEST(Cli, ConvertAndX3d2vrmlWithExitCodes) {
     ASSERT_EQ(run("gzip -dc " + packed, &raw), 0) << raw;
     EXPECT_EQ(raw, read_input(packed == x3dz ? x3d : wrl)) << packed;
   }
-  EXPECT_EQ(run(cli + " cml2x3d " + shared("data/cml/caffeine.cml") + " --labels -o " +
+  EXPECT_EQ(run(cli + " cml2x3d " + data_path("cml/caffeine.cml") + " --labels -o " +
                     testing::temp_path("cli_caf.x3dv"),
                 &out),
             0)
       << out;
-  EXPECT_EQ(run(cli + " convert " + shared("data/cml/caffeine.cml") + " -o x.obj", &out), 2) << out;
+  EXPECT_EQ(run(cli + " convert " + data_path("cml/caffeine.cml") + " -o x.obj", &out), 2) << out;
   EXPECT_EQ(
-      run(cli + " convert " + shared("data/cml/caffeine.cml") + " --style bogus -o x.x3d", &out),
-      2);
+      run(cli + " convert " + data_path("cml/caffeine.cml") + " --style bogus -o x.x3d", &out), 2);
   EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " -o " + testing::temp_path("cli_x.x3d"), &out), 2);
   EXPECT_NE(out.find("writes .wrl or .x3dv, not .x3d"), std::string::npos) << out;
   EXPECT_EQ(run(cli + " x3d2vrml " + x3d + " --x3dv --bs-contact", &out), 2);
   EXPECT_NE(out.find("--bs-contact is a VRML97 form"), std::string::npos) << out;
   // Labels and LOQ are per-atom nodes: not silently dropped by the instanced profile.
-  EXPECT_EQ(run(cli + " convert " + shared("data/cml/caffeine.cml") +
+  EXPECT_EQ(run(cli + " convert " + data_path("cml/caffeine.cml") +
                     " --profile instanced --loq -o " + testing::temp_path("cli_i.x3d"),
                 &out),
             2);

@@ -15,8 +15,8 @@
 namespace sx3d::x3d {
 namespace {
 
+using testing::data_path;
 using testing::files_under;
-using testing::shared;
 
 ReadOptions options_for(const std::string& path) {
   ReadOptions o;
@@ -56,8 +56,8 @@ std::vector<std::string> exported_files() {
 }
 
 std::vector<std::string> real_files() {
-  auto a = files_under(shared("data/x3d"), {".x3d"});
-  auto b = files_under(shared("data/vrml"), {".wrl"});
+  auto a = files_under(data_path("x3d"), {".x3d"});
+  auto b = files_under(data_path("vrml"), {".wrl"});
   a.insert(a.end(), b.begin(), b.end());
   auto c = exported_files();
   a.insert(a.end(), c.begin(), c.end());
@@ -122,7 +122,7 @@ TEST(RealFiles, RoundTripThroughAllThreeEncodingsLosesNothing) {
 
 // Node counts from an independent reader: xmllint's XPath over the same file.
 TEST(RealFiles, XmlNodeCountsMatchXmllint) {
-  for (const std::string& path : files_under(shared("data/x3d/chemistry"), {".x3d"})) {
+  for (const std::string& path : files_under(data_path("x3d/chemistry"), {".x3d"})) {
     SCOPED_TRACE(path);
     std::string out;
     ASSERT_EQ(
@@ -139,12 +139,12 @@ TEST(RealFiles, XmlNodeCountsMatchXmllint) {
 
 TEST(RealFiles, FilesThatValidatedStillValidateAfterWriting) {
   // The seven chemistry examples and the X3D 4.0-valid general files (VALIDATION.txt).
-  std::vector<std::string> ok = files_under(shared("data/x3d/chemistry"), {".x3d"});
+  std::vector<std::string> ok = files_under(data_path("x3d/chemistry"), {".x3d"});
   for (const char* f :
        {"general/cge_container_field_def_use.x3d", "general/cge_test_world.x3d",
         "general/create3000_ShaderPart.x3d", "general/xj3d_Rotor.x3d",
         "general/x3dexamples_SwitchExample.x3d", "general/xj3d_IndexedFaceSetExample.x3d"})
-    ok.push_back(shared(std::string("data/x3d/") + f));
+    ok.push_back(data_path(std::string("x3d/") + f));
   for (const std::string& path : ok) {
     SCOPED_TRACE(path);
     Scene s = read_any(path);
@@ -182,7 +182,7 @@ TEST(RealFiles, ExportsOfMolecularProgramsBecomeValidX3d) {
 }
 
 TEST(RealFiles, ExternProtoResolvesLocally) {
-  Scene s = read_any(shared("data/x3d/general/create3000_PlaneSensor/PlaneSensor.x3d"));
+  Scene s = read_any(data_path("x3d/general/create3000_PlaneSensor/PlaneSensor.x3d"));
   int externs = 0;
   for (const ProtoDeclare& p : s.protos)
     if (p.external) {
@@ -194,7 +194,7 @@ TEST(RealFiles, ExternProtoResolvesLocally) {
 }
 
 TEST(RealFiles, ExternProtoWithoutResolverIsAClearError) {
-  std::string path = shared("data/x3d/general/create3000_PlaneSensor/PlaneSensor.x3d");
+  std::string path = data_path("x3d/general/create3000_PlaneSensor/PlaneSensor.x3d");
   ReadOptions o;
   o.name = "PlaneSensor.x3d";
   try {
@@ -208,9 +208,9 @@ TEST(RealFiles, ExternProtoWithoutResolverIsAClearError) {
 }
 
 TEST(RealFiles, VrmlProtosRoutesAndDefUse) {
-  Scene s = read_any(shared("data/vrml/xj3d_proto_nested.wrl"));
+  Scene s = read_any(data_path("vrml/xj3d_proto_nested.wrl"));
   EXPECT_GE(s.protos.size(), 2u);
-  Scene r = read_any(shared("data/vrml/xj3d_events_spinning_box.wrl"));
+  Scene r = read_any(data_path("vrml/xj3d_events_spinning_box.wrl"));
   EXPECT_GE(r.routes.size(), 1u);
 }
 

@@ -1,4 +1,4 @@
-// Helpers shared by the X3D tests: files of the shared data, xmllint validation.
+// Helpers shared by the X3D tests: files of the test data, xmllint validation.
 #pragma once
 
 #include <unistd.h>
@@ -12,8 +12,9 @@
 
 namespace sx3d::x3d::testing {
 
-inline std::string shared(const std::string& rel) {
-  return std::string(SHADERX3D_SHARED_DIR) + "/" + rel;
+// A file of the test data (tests/data, SOURCES.md there says where each came from).
+inline std::string data_path(const std::string& rel) {
+  return std::string(SHADERX3D_DATA_DIR) + "/" + rel;
 }
 
 inline std::vector<std::string> files_under(const std::string& dir,
@@ -57,8 +58,8 @@ inline std::string validate_x3d(const std::string& text, const std::string& name
   std::string path = temp_path(name);
   write_output(path, text);
   std::string out;
-  int rc =
-      run("xmllint --nonet --noout --schema " + shared("schemas/x3d-4.0.xsd") + " " + path, &out);
+  int rc = run("xmllint --nonet --noout --schema " + data_path("schemas/x3d-4.0.xsd") + " " + path,
+               &out);
   return rc == 0 ? std::string() : out.substr(0, 2000);
 }
 

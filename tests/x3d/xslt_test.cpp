@@ -24,8 +24,8 @@
 namespace sx3d::x3d {
 namespace {
 
+using testing::data_path;
 using testing::run;
-using testing::shared;
 
 ReadOptions named(const std::string& name) {
   ReadOptions o;
@@ -45,8 +45,8 @@ CompareOptions xslt_tolerance() {
 
 // The inputs: every CML of the shared data, and our CML of every PDB file.
 std::vector<std::string> inputs() {
-  std::vector<std::string> out = testing::files_under(shared("data/cml"), {".cml", ".xml"});
-  for (const std::string& pdb : testing::files_under(shared("data/pdb"), {".pdb", ".gz"})) {
+  std::vector<std::string> out = testing::files_under(data_path("cml"), {".cml", ".xml"});
+  for (const std::string& pdb : testing::files_under(data_path("pdb"), {".pdb", ".gz"})) {
     std::string cml = testing::temp_path(input_name_lower(pdb) + ".cml");
     std::string log;
     EXPECT_EQ(run(std::string(SHADERX3D_CLI) + " pdb2cml " + pdb + " -o " + cml, &log), 0) << log;

@@ -1,5 +1,5 @@
 // Writes the benchmark inputs into build/bench/data/ (never into the repository):
-//   1CRN.pdb         a copy of shared/data/pdb/1CRN.pdb (327 atoms)
+//   1CRN.pdb         a copy of tests/data/pdb/1CRN.pdb (327 atoms)
 //   1AON_x2.cif      two translated copies of GroEL-GroES 1AON (117,740 atoms), mmCIF
 //   1AON_x17.cif     seventeen translated copies (1,000,790 atoms), mmCIF: PDB cannot hold >99,999
 //   atoms_10k.x3d    the first 10,000 atoms of 1AON_x2 as per-atom ProtoInstances (classic profile)
@@ -18,7 +18,7 @@ import { fileURLToPath } from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repoRoot = path.resolve(here, '../../..');
-const sharedDir = process.env.SHADERX3D_SHARED_DIR || path.resolve(repoRoot, '../shared');
+const dataDir = path.join(repoRoot, 'tests/data');
 const GENERATOR_VERSION = 5;  // bump when the output format changes, so old files are rewritten
 
 // Reads the atom_site loop of an mmCIF file: the column names and, per atom, its value strings.
@@ -183,13 +183,13 @@ export function makeData({ out = path.join(repoRoot, 'build/bench/data'), force 
     console.error(`bench data: ${file} ${info.atoms} atoms, ${files[key].bytes} bytes`);
   };
 
-  copyFileSync(path.join(sharedDir, 'data/pdb/1CRN.pdb'), path.join(out, '1CRN.pdb'));
+  copyFileSync(path.join(dataDir, 'pdb/1CRN.pdb'), path.join(out, '1CRN.pdb'));
   const crnAtoms = readFileSync(path.join(out, '1CRN.pdb'), 'utf8').split('\n')
     .filter((l) => l.startsWith('ATOM  ') || l.startsWith('HETATM')).length;
-  note('1crn', '1CRN.pdb', { atoms: crnAtoms, format: 'pdb' }, 'shared/data/pdb/1CRN.pdb');
+  note('1crn', '1CRN.pdb', { atoms: crnAtoms, format: 'pdb' }, 'tests/data/pdb/1CRN.pdb');
   if (only && only.length === 1 && only[0] === '1crn') return { generatorVersion: GENERATOR_VERSION, files };
 
-  const source = gunzipSync(readFileSync(path.join(sharedDir, 'data/mmcif/1AON.cif.gz'))).toString('latin1');
+  const source = gunzipSync(readFileSync(path.join(dataDir, 'mmcif/1AON.cif.gz'))).toString('latin1');
   const site = readAtomSite(source);
   // _entity and _chem_comp name no chain, so they hold for every copy (NGL needs _chem_comp);
   // categories that list chains (_struct_asym, _entity_poly, ...) would contradict the new IDs.
@@ -197,7 +197,7 @@ export function makeData({ out = path.join(repoRoot, 'build/bench/data'), force 
   for (const [key, copies] of [['100k', 2], ['1m', 17]]) {
     const file = `1AON_x${copies}.cif`;
     const info = writeTiledCif(path.join(out, file), `1AON_X${copies}`, site, copies, categories);
-    note(key, file, { ...info, format: 'mmcif', copies }, `shared/data/mmcif/1AON.cif.gz x${copies}`);
+    note(key, file, { ...info, format: 'mmcif', copies }, `tests/data/mmcif/1AON.cif.gz x${copies}`);
   }
 
   // The X3D files take their atoms from 1AON_x2.cif, as written above.
