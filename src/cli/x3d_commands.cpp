@@ -57,7 +57,7 @@ x3d::ReadOptions x3d_read_options(const std::string& path) {
 
 x3d::Scene read_scene(const std::string& path, std::string_view bytes) {
   x3d::ReadOptions o = x3d_read_options(path);
-  return x3d::looks_like_classic(bytes) ? x3d::read_vrml(bytes, o) : x3d::read_x3d_xml(bytes, o);
+  return x3d::read_scene(bytes, o);
 }
 
 void print_warnings(const x3d::Scene& scene) {

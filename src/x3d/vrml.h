@@ -14,6 +14,12 @@ namespace sx3d::x3d {
 // True when the bytes start with "#VRML" or "#X3D" (after a UTF-8 byte order mark).
 bool looks_like_classic(std::string_view bytes);
 
+// Either encoding, read by the reader its bytes call for: classic when they start with
+// "#VRML" or "#X3D", XML when they start with '<' (after a byte order mark and white space);
+// anything else by options.name (.wrl, .x3dv and their compressed names: classic, which then
+// says its header line is missing; otherwise XML). So garbage named .wrl is not "malformed XML".
+Scene read_scene(std::string_view bytes, const ReadOptions& options = {});
+
 // The words of the classic encodings that cannot name a node type (DEF, NULL, PROFILE, ...):
 // an unknown node of such a name could not be written back, so both readers refuse it.
 bool is_classic_keyword(std::string_view word);

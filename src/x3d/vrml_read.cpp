@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "base/error.h"
+#include "base/io.h"
 #include "x3d/field_text.h"
 #include "x3d/scene_util.h"
 #include "x3d/vrml.h"
@@ -14,6 +15,19 @@ namespace sx3d::x3d {
 bool looks_like_classic(std::string_view b) {
   if (b.substr(0, 3) == "\xEF\xBB\xBF") b.remove_prefix(3);
   return b.substr(0, 5) == "#VRML" || b.substr(0, 4) == "#X3D";
+}
+
+Scene read_scene(std::string_view bytes, const ReadOptions& options) {
+  if (looks_like_classic(bytes)) return read_vrml(bytes, options);
+  std::string_view b = bytes;
+  if (b.substr(0, 3) == "\xEF\xBB\xBF") b.remove_prefix(3);
+  size_t first = b.find_first_not_of(" \t\r\n");
+  if (first != std::string_view::npos && b[first] == '<') return read_x3d_xml(bytes, options);
+  std::string name = input_name_lower(options.name);  // "a.wrz" as "a.wrl"
+  for (std::string_view ext : {".wrl", ".x3dv"})
+    if (name.size() >= ext.size() && name.compare(name.size() - ext.size(), ext.size(), ext) == 0)
+      return read_vrml(bytes, options);
+  return read_x3d_xml(bytes, options);
 }
 
 bool is_classic_keyword(std::string_view w) {
@@ -521,7 +535,7 @@ class VrmlReader {
       ReadOptions sub = opt_;
       sub.name = file;
       sub.max_extern_depth = opt_.max_extern_depth - 1;
-      Scene other = looks_like_classic(*bytes) ? read_vrml(*bytes, sub) : read_x3d_xml(*bytes, sub);
+      Scene other = read_scene(*bytes, sub);
       int found = -1;
       for (const Statement& s : other.root)
         if (s.kind == Statement::kProto && !other.protos[static_cast<size_t>(s.index)].external &&

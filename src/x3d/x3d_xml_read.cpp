@@ -142,6 +142,13 @@ std::optional<XmlProblem> find_xml_problem(std::string_view src) {
 // <Name sx3d-deep='k'/>, with as many line breaks inside the tag as the cut text had (so
 // line numbers after it stay those of the file). The reader follows the stand-ins.
 constexpr int kCutDepth = TINYXML2_MAX_ELEMENT_DEPTH / 2;
+// Elements nested deeper than this are refused while cutting, before any piece is parsed:
+// twice the reader's node depth limit leaves room for field, ProtoBody and IS elements
+// between nodes, and keeps the cut linear in the text (at most kMaxElementDepth / kCutDepth
+// pieces inside one another). 1e6 nested Groups took 44 s and 363 MiB to be refused when
+// every level was cut and parsed first.
+constexpr int kMaxNodeDepth = 1000;
+constexpr size_t kMaxElementDepth = 2 * kMaxNodeDepth;
 constexpr const char* kStandIn = "sx3d-deep";
 
 struct Piece {
@@ -152,8 +159,10 @@ struct Piece {
   std::string text;
 };
 
-// Empty when the text does not scan as XML (tinyxml2 then says what is wrong).
-std::vector<Piece> cut_deep(std::string_view src) {
+// Empty when the text does not scan as XML (tinyxml2 then says what is wrong), or when its
+// elements nest deeper than kMaxElementDepth: then *too_deep is the offset of the first
+// element past that depth.
+std::vector<Piece> cut_deep(std::string_view src, size_t* too_deep) {
   std::vector<Piece> pieces(1);
   pieces[0].end = src.size();
   struct Open {
@@ -217,6 +226,10 @@ std::vector<Piece> cut_deep(std::string_view src) {
       bool empty = src[i - 1] == '/';
       ++i;
       if (empty) continue;
+      if (open.size() >= kMaxElementDepth) {
+        *too_deep = lt;
+        return {};
+      }
       int piece = -1;
       if (open.size() - pieces[static_cast<size_t>(cur)].base + 1 >=
           static_cast<size_t>(kCutDepth)) {
@@ -272,7 +285,11 @@ class XmlReader {
     tinyxml2::XMLDocument& doc = *whole;
     doc.Parse(text.c_str(), text.size());
     if (doc.ErrorID() == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
-      std::vector<Piece> pieces = cut_deep(src_);
+      size_t too_deep = std::string_view::npos;
+      std::vector<Piece> pieces = cut_deep(src_, &too_deep);
+      if (too_deep != std::string_view::npos)
+        throw ParseError(at_offset(too_deep), "elements nested deeper than " +
+                                                  std::to_string(kMaxElementDepth) + " levels");
       if (pieces.empty()) {
         int line = doc.ErrorLineNum();
         throw ParseError({opt_.name, line, line > 0 ? 1 : 0},
@@ -764,7 +781,7 @@ class XmlReader {
       ReadOptions sub = opt_;
       sub.name = file;
       sub.max_extern_depth = opt_.max_extern_depth - 1;
-      Scene other = looks_like_classic(*bytes) ? read_vrml(*bytes, sub) : read_x3d_xml(*bytes, sub);
+      Scene other = read_scene(*bytes, sub);
       int found = -1;
       for (const Statement& s : other.root)
         if (s.kind == Statement::kProto && !other.protos[static_cast<size_t>(s.index)].external &&
@@ -783,7 +800,7 @@ class XmlReader {
   }
 
   // As the classic reader: deeper input is refused instead of overflowing the stack.
-  static constexpr int kMaxDepth = 1000;
+  static constexpr int kMaxDepth = kMaxNodeDepth;
   struct DepthGuard {
     int& depth;
     DepthGuard(XmlReader& r, const XMLElement* e) : depth(r.depth_) {
