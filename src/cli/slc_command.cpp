@@ -2,10 +2,12 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <new>
 
 #include "base/error.h"
 #include "base/io.h"
 #include "cli/command.h"
+#include "slc/limits.h"
 #include "slc/slc.h"
 #include "slc/validate/validate.h"
 
@@ -19,8 +21,23 @@ slc::Language language(Args& args, const char* name, const char* fallback) {
   return *slc::parse_language(v.value_or(fallback ? fallback : ""));
 }
 
+// The whole file, refused before it is read when it is over the SLC's input limit (a file
+// of garbage named .cg must not be read into memory to be refused).
 std::string read_text(const std::string& path) {
-  return read_input(path);
+  std::error_code ec;
+  if (path != "-" && std::filesystem::is_regular_file(path, ec)) {
+    uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec && size > slc::kMaxInputBytes) {
+      throw Error(path + ": the file is " + std::to_string(size) +
+                  " bytes, over the SLC's input limit of " + std::to_string(slc::kMaxInputBytes) +
+                  " bytes (" + std::to_string(slc::kMaxInputBytes >> 20) + " MiB)");
+    }
+  }
+  try {
+    return read_input(path);
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": out of memory reading the file");
+  }
 }
 
 // Prints diagnostics; returns true when none is an error.
@@ -58,7 +75,7 @@ std::function<std::optional<std::string>(std::string_view)> include_resolver(
     for (const std::filesystem::path& dir : dirs) {
       std::filesystem::path file = dir / std::filesystem::path(std::string(name));
       std::error_code ec;
-      if (std::filesystem::is_regular_file(file, ec)) return read_input(file.string());
+      if (std::filesystem::is_regular_file(file, ec)) return read_text(file.string());
     }
     return std::nullopt;
   };

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <new>
 #include <set>
 
 #include "base/error.h"
@@ -17,6 +18,7 @@
 #include "slc/ir/check.h"
 #include "slc/ir/lower.h"
 #include "slc/ir/xml.h"
+#include "slc/limits.h"
 
 namespace sx3d::slc {
 namespace {
@@ -260,6 +262,40 @@ void record_error(const ParseError& e, ConvertResult* r) {
   r->diagnostics.push_back(diagnostic(2, e.where().line, e.where().column, e.message()));
 }
 
+// Runs one step of a conversion; false, with the error recorded in words, when it throws.
+// Bad input throws ParseError; running out of memory (std::bad_alloc, which the size limit
+// and the nesting limits should make rare) and any other failure are said as such too:
+// convert() never throws.
+template <typename F>
+bool guarded(ConvertResult* r, size_t input_bytes, F&& step) {
+  try {
+    step();
+    return true;
+  } catch (const ParseError& e) {
+    record_error(e, r);
+  } catch (const std::bad_alloc&) {
+    r->ok = false;
+    r->diagnostics.push_back(diagnostic(
+        2, 0, 0, "out of memory converting a shader of " + std::to_string(input_bytes) + " bytes"));
+  } catch (const std::exception& e) {
+    r->ok = false;
+    r->diagnostics.push_back(diagnostic(2, 0, 0, std::string("internal error: ") + e.what()));
+  }
+  return false;
+}
+
+// The input size limit, checked before any work.
+bool within_size(std::string_view source, ConvertResult* r) {
+  if (source.size() <= kMaxInputBytes) return true;
+  r->ok = false;
+  r->diagnostics.push_back(diagnostic(2, 0, 0,
+                                      "the input is " + std::to_string(source.size()) +
+                                          " bytes, over the SLC's limit of " +
+                                          std::to_string(kMaxInputBytes) + " bytes (" +
+                                          std::to_string(kMaxInputBytes >> 20) + " MiB)"));
+  return false;
+}
+
 }  // namespace
 
 std::optional<Language> parse_language(std::string_view name) {
@@ -348,24 +384,27 @@ const std::vector<std::pair<std::string, std::string>>& default_bindings() {
 ConvertResult convert(std::string_view source, Language from, Language to, Stage stage,
                       const Options& options) {
   ConvertResult r;
-  try {
-    Module m = front_end(source, from, stage, options, &r);
-    r.xml = ir::write_xml(m);
-    if (to == Language::kXml) {
-      r.code = r.xml;
+  if (!within_size(source, &r)) return r;
+  guarded(&r, source.size(), [&] {
+    try {
+      Module m = front_end(source, from, stage, options, &r);
+      r.xml = ir::write_xml(m);
+      if (to == Language::kXml) {
+        r.code = r.xml;
+        r.ok = true;
+        return;
+      }
+      Language shown = from == Language::kXml ? Language::kXml : from;
+      lower(m, to, options, &r, nullptr);
+      r.code = emit(m, shown, to, options, &r);
       r.ok = true;
-      return r;
+    } catch (const ParseError&) {
+      throw;
+    } catch (const Error& e) {
+      r.ok = false;
+      r.diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
     }
-    Language shown = from == Language::kXml ? Language::kXml : from;
-    lower(m, to, options, &r, nullptr);
-    r.code = emit(m, shown, to, options, &r);
-    r.ok = true;
-  } catch (const ParseError& e) {
-    record_error(e, &r);
-  } catch (const Error& e) {
-    r.ok = false;
-    r.diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
-  }
+  });
   return r;
 }
 
@@ -378,23 +417,22 @@ ProgramResult convert_program(std::string_view vertex_source, std::string_view f
   Module vm, fm;
   bool vs_ok = false, fs_ok = false;
   std::map<std::string, std::string> semantics;
-  try {
-    vm = front_end(vertex_source, from, Stage::kVertex, vo, &p.vertex);
-    p.vertex.xml = ir::write_xml(vm);
-    if (to != Language::kXml) lower(vm, to, vo, &p.vertex, &semantics);
-    vs_ok = true;
-  } catch (const ParseError& e) {
-    record_error(e, &p.vertex);
+  if (within_size(vertex_source, &p.vertex)) {
+    vs_ok = guarded(&p.vertex, vertex_source.size(), [&] {
+      vm = front_end(vertex_source, from, Stage::kVertex, vo, &p.vertex);
+      p.vertex.xml = ir::write_xml(vm);
+      if (to != Language::kXml) lower(vm, to, vo, &p.vertex, &semantics);
+    });
   }
-  try {
-    fm = front_end(fragment_source, from, Stage::kFragment, fo, &p.fragment);
-    p.fragment.xml = ir::write_xml(fm);
-    if (to != Language::kXml) lower(fm, to, fo, &p.fragment, &semantics);
-    fs_ok = true;
-  } catch (const ParseError& e) {
-    record_error(e, &p.fragment);
+  if (within_size(fragment_source, &p.fragment)) {
+    fs_ok = guarded(&p.fragment, fragment_source.size(), [&] {
+      fm = front_end(fragment_source, from, Stage::kFragment, fo, &p.fragment);
+      p.fragment.xml = ir::write_xml(fm);
+      if (to != Language::kXml) lower(fm, to, fo, &p.fragment, &semantics);
+    });
   }
-  try {
+  ConvertResult failed;  // the error of the steps below, given to the stage it belongs to
+  bool linked = guarded(&failed, vertex_source.size() + fragment_source.size(), [&] {
     if (vs_ok && fs_ok && is_glsl_target(to)) {
       std::vector<std::string> outs = ir::interface_names(vm, ir::Storage::kOut);
       std::set<std::string> written(outs.begin(), outs.end());
@@ -421,8 +459,11 @@ ProgramResult convert_program(std::string_view vertex_source, std::string_view f
       p.fragment.code = to == Language::kXml ? p.fragment.xml : emit(fm, from, to, fo, &p.fragment);
       p.fragment.ok = true;
     }
-  } catch (const ParseError& e) {
-    record_error(e, vs_ok && !p.vertex.ok ? &p.vertex : &p.fragment);
+  });
+  if (!linked) {
+    ConvertResult* r = vs_ok && !p.vertex.ok ? &p.vertex : &p.fragment;
+    r->ok = false;
+    for (Diagnostic& d : failed.diagnostics) r->diagnostics.push_back(std::move(d));
   }
   p.ok = p.vertex.ok && p.fragment.ok;
   return p;

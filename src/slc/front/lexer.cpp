@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "base/error.h"
+#include "slc/limits.h"
 
 namespace sx3d::slc::front {
 namespace {
@@ -194,6 +195,7 @@ class Preprocessor {
       size_t eq = d.find('=');
       define_simple(d.substr(0, eq), eq == std::string::npos ? "1" : d.substr(eq + 1));
     }
+    input_bytes_ = source.size();
     std::vector<RawTok> raw = tokenize(source);
     out_.tokens.reserve(raw.size() + 1);  // exact unless macros expand
     process(std::move(raw), 0);
@@ -260,6 +262,12 @@ class Preprocessor {
 
   // Appends expanded tokens of [b, e) to the output.
   std::function<void(RawTok&&)> emit_ = [this](RawTok&& t) {
+    // As many tokens as the largest input could hold without macros: past that, macros
+    // multiply text (each token costs about a hundred bytes from here on).
+    if (out_.tokens.size() >= kMaxInputBytes / 2) {
+      fail(t.tok.loc, "macro expansion too large: more than " + std::to_string(kMaxInputBytes / 2) +
+                          " tokens");
+    }
     if (!pending_comment_.empty()) {
       t.tok.comment = pending_comment_ + t.tok.comment;
       pending_comment_.clear();
@@ -287,9 +295,11 @@ class Preprocessor {
     }
     std::deque<RawTok> work;
     for (size_t k = b; k < e; ++k) work.push_back(std::move(toks[k]));
-    size_t budget = 2000000;
     while (!work.empty()) {
-      if (--budget == 0) fail(work.front().tok.loc, "macro expansion too large");
+      // One budget for the whole input, nested argument expansions included: a call nested
+      // 20,000 deep in its own arguments (F(F(F(...)))) rescans all of them at each of the
+      // 64 levels allowed.
+      if (++steps_ > kMaxSteps) fail(work.front().tok.loc, "macro expansion too large");
       RawTok t = std::move(work.front());
       work.pop_front();
       auto it = t.tok.kind == TokKind::kIdent ? macros_.find(t.tok.text) : macros_.end();
@@ -360,6 +370,8 @@ class Preprocessor {
           if (pasted) {
             result.insert(result.end(), param_arg.begin(), param_arg.end());
           } else {
+            copied_ += param_arg.size();
+            if (copied_ > kMaxInputBytes / 2) fail(t.tok.loc, "macro expansion too large");
             std::vector<RawTok> arg = param_arg;  // expand consumes its input
             expand(
                 arg, 0, arg.size(), [&](RawTok&& x) { result.push_back(std::move(x)); }, depth + 1);
@@ -426,6 +438,8 @@ class Preprocessor {
           if (d == "ifndef") value = !value;
         }
       }
+      if (conds_.size() >= static_cast<size_t>(kMaxNesting))
+        fail(dloc, too_deep_message("#if groups", ""));
       conds_.push_back({parent && value, value, parent, loc});
       return;
     }
@@ -525,6 +539,11 @@ class Preprocessor {
       if (depth > 20) fail(dloc, "#include nested too deeply");
       std::optional<std::string> text = options_.include_resolver(name);
       if (!text) fail(dloc, "cannot include \"" + name + "\"");
+      input_bytes_ += text->size();
+      if (input_bytes_ > kMaxInputBytes) {
+        fail(dloc, "#include \"" + name + "\" makes the input " + std::to_string(input_bytes_) +
+                       " bytes, over the SLC's limit of " + std::to_string(kMaxInputBytes));
+      }
       std::vector<RawTok> inc = tokenize(*text);
       for (auto& t : inc) t.tok.loc = dloc;  // positions inside includes report the #include
       process(std::move(inc), depth + 1);
@@ -563,6 +582,7 @@ class Preprocessor {
     expand(pre, 0, pre.size(), [&](RawTok&& t) { toks.push_back(std::move(t.tok)); });
     if (toks.empty()) fail(loc, "#if needs an expression");
     size_t pos = 0;
+    eval_depth_ = 0;
     long long v = eval_expr(toks, pos, 0, loc);
     if (pos != toks.size()) fail(toks[pos].loc, "unexpected '" + toks[pos].text + "' in #if");
     return v;
@@ -577,8 +597,34 @@ class Preprocessor {
     return it == kPrec.end() ? -1 : it->second;
   }
 
+  // Counts the recursion of eval_primary (a guard while one runs), which every level of
+  // parentheses and unary operators goes through, and of ?: branches.
+  struct EvalNest {
+    EvalNest(Preprocessor* p, ir::Loc loc) : p_(p) {
+      if (++p_->eval_depth_ > kMaxNesting) fail(loc, too_deep_message("#if expression", ""));
+    }
+    ~EvalNest() { --p_->eval_depth_; }
+    EvalNest(const EvalNest&) = delete;
+    EvalNest& operator=(const EvalNest&) = delete;
+    Preprocessor* p_;
+  };
+
+  // The #if arithmetic in 64 bits with wrap-around, as a C preprocessor's (no signed
+  // overflow: -LLONG_MIN, LLONG_MAX + 1, LLONG_MIN / -1).
+  static long long wrap(unsigned long long v) {
+    long long r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+  }
+  static unsigned long long bits(long long v) {
+    unsigned long long r;
+    std::memcpy(&r, &v, sizeof r);
+    return r;
+  }
+
   long long eval_primary(std::vector<Token>& t, size_t& pos, ir::Loc loc) {
     if (pos >= t.size()) fail(loc, "incomplete #if expression");
+    EvalNest nest(this, t[pos].loc);
     Token& x = t[pos++];
     if (x.text == "(") {
       long long v = eval_expr(t, pos, 0, loc);
@@ -587,10 +633,10 @@ class Preprocessor {
       return v;
     }
     if (x.text == "!") return !eval_primary(t, pos, loc);
-    if (x.text == "-") return -eval_primary(t, pos, loc);
+    if (x.text == "-") return wrap(0ull - bits(eval_primary(t, pos, loc)));
     if (x.text == "+") return eval_primary(t, pos, loc);
     if (x.text == "~") return ~eval_primary(t, pos, loc);
-    if (x.kind == TokKind::kInt) return std::strtoll(x.text.c_str(), nullptr, 0);
+    if (x.kind == TokKind::kInt) return wrap(std::strtoull(x.text.c_str(), nullptr, 0));
     if (x.kind == TokKind::kIdent) return 0;  // undefined macros are 0
     fail(x.loc, "unexpected '" + x.text + "' in #if");
   }
@@ -599,6 +645,7 @@ class Preprocessor {
     long long lhs = eval_primary(t, pos, loc);
     while (pos < t.size()) {
       if (t[pos].text == "?" && min_prec == 0) {
+        EvalNest nest(this, t[pos].loc);
         ++pos;
         long long a = eval_expr(t, pos, 0, loc);
         if (pos >= t.size() || t[pos].text != ":") fail(loc, "missing ':' in #if");
@@ -634,18 +681,21 @@ class Preprocessor {
       else if (op == ">=")
         lhs = lhs >= rhs;
       else if (op == "<<")
-        lhs = rhs >= 0 && rhs < 63 ? lhs << rhs : 0;
+        lhs = rhs >= 0 && rhs < 63 ? wrap(bits(lhs) << rhs) : 0;
       else if (op == ">>")
         lhs = rhs >= 0 && rhs < 63 ? lhs >> rhs : 0;
       else if (op == "+")
-        lhs += rhs;
+        lhs = wrap(bits(lhs) + bits(rhs));
       else if (op == "-")
-        lhs -= rhs;
+        lhs = wrap(bits(lhs) - bits(rhs));
       else if (op == "*")
-        lhs *= rhs;
+        lhs = wrap(bits(lhs) * bits(rhs));
       else if (op == "/" || op == "%") {
         if (rhs == 0) fail(loc, "division by zero in #if");
-        lhs = op == "/" ? lhs / rhs : lhs % rhs;
+        if (rhs == -1)  // LLONG_MIN / -1 overflows (and traps on x86)
+          lhs = op == "/" ? wrap(0ull - bits(lhs)) : 0;
+        else
+          lhs = op == "/" ? lhs / rhs : lhs % rhs;
       }
     }
     return lhs;
@@ -657,6 +707,13 @@ class Preprocessor {
   Preprocessed out_;
   std::string pending_comment_;
   ir::Loc last_loc_;
+  // Tokens that macro expansion may look at in one input: eight times the most that the
+  // largest input holds; and copy for arguments to expand: as many as it holds (the copies
+  // stay while the expansions nested in arguments run).
+  static constexpr size_t kMaxSteps = 8 * (kMaxInputBytes / 2);
+  size_t steps_ = 0, copied_ = 0;
+  int eval_depth_ = 0;      // EvalNest
+  size_t input_bytes_ = 0;  // the source and what it #includes
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "slc/front/parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include <unordered_set>
 
 #include "base/error.h"
+#include "slc/limits.h"
 
 namespace sx3d::slc::front {
 namespace {
@@ -198,6 +200,38 @@ class Parser {
     next();
     return true;
   }
+  // Recursion and tree height are bounded (slc/limits.h): every recursive parse function
+  // holds a Nest while it runs, and every expression function leaves in height_ the height
+  // of the tree it returns, so that a long operator chain, which is parsed in a loop, is
+  // refused as soon as its tree passes the limit.
+  struct Nest {
+    explicit Nest(Parser* p, bool statement = false) : p_(p), statement_(statement) {
+      ++p_->nest_;
+      if (statement) ++p_->stmt_depth_;
+      // Said as statements when they are most of the depth.
+      if (p_->nest_ > kMaxNesting) p_->too_deep(2 * p_->stmt_depth_ > p_->nest_);
+    }
+    ~Nest() {
+      --p_->nest_;
+      if (statement_) --p_->stmt_depth_;
+    }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+    Parser* p_;
+    bool statement_;
+  };
+  [[noreturn]] void too_deep(bool statement, Loc loc = {}) const {
+    fail(statement ? too_deep_message("statements", "blocks and control statements")
+                   : too_deep_message("expression", "parentheses, operators, calls"),
+         loc);
+  }
+  // Sets the height of the expression just built (a leaf: 1), which sits stmt_depth_
+  // statements deep.
+  void set_height(int h, Loc loc) {
+    height_ = h;
+    if (stmt_depth_ + h > kMaxNesting) too_deep(/*statement=*/stmt_depth_ > h, loc);
+  }
+
   [[noreturn]] void fail(const std::string& message, Loc loc = {}) const {
     if (loc.line == 0) loc = peek().loc;
     throw ParseError(SourceLocation{"", loc.line, loc.column}, message);
@@ -627,6 +661,7 @@ class Parser {
   }
 
   Type parse_struct(const std::string& comment) {
+    Nest nest(this);
     Loc loc = peek().loc;
     expect("struct");
     std::string name;
@@ -788,16 +823,20 @@ class Parser {
 
   Expr initializer() {
     if (is("{")) {
+      Nest nest(this);
       Expr list;
       list.kind = ExprKind::kInitList;
       list.loc = next().loc;
+      int h = 0;
       while (!accept("}")) {
         list.args.push_back(initializer());
+        h = std::max(h, height_);
         if (!accept(",")) {
           expect("}", "to close the initialiser list");
           break;
         }
       }
+      set_height(1 + h, list.loc);
       return list;
     }
     return assignment();
@@ -882,6 +921,7 @@ class Parser {
   }
 
   Stmt statement() {
+    Nest nest(this, /*statement=*/true);
     Stmt s;
     s.loc = peek().loc;
     s.comment = peek().comment;
@@ -1049,9 +1089,14 @@ class Parser {
   Expr expression() {
     Expr e = assignment();
     if (is(",")) {
+      int h = height_;
       Expr c = make(ExprKind::kComma, ",", e.loc);
       c.args.push_back(std::move(e));
-      while (accept(",")) c.args.push_back(assignment());
+      while (accept(",")) {
+        c.args.push_back(assignment());
+        h = std::max(h, height_);
+      }
+      set_height(1 + h, c.loc);
       return c;
     }
     return e;
@@ -1067,11 +1112,16 @@ class Parser {
   Expr assignment() {
     Expr lhs = conditional();
     if (peek().kind == TokKind::kPunct && is_assign_op(peek().text)) {
+      int h = height_;
       const Token& op = next();
       Expr a = make(ExprKind::kAssign, op.text, op.loc);
       a.glsl_op = glsl();
       a.args.push_back(std::move(lhs));
-      a.args.push_back(assignment());
+      {
+        Nest nest(this);  // a = b = c ...: the right side recurses
+        a.args.push_back(assignment());
+      }
+      set_height(1 + std::max(h, height_), a.loc);
       return a;
     }
     return lhs;
@@ -1080,12 +1130,16 @@ class Parser {
   Expr conditional() {
     Expr c = binary(0);
     if (is("?")) {
+      Nest nest(this);  // a ? b : c ? d : e ...: the branches recurse
+      int h = height_;
       const Token& q = next();
       Expr t = make(ExprKind::kTernary, "?", q.loc);
       t.args.push_back(std::move(c));
       t.args.push_back(assignment());
+      h = std::max(h, height_);
       expect(":", "in the ?: expression");
       t.args.push_back(assignment());
+      set_height(1 + std::max(h, height_), t.loc);
       return t;
     }
     return c;
@@ -1123,6 +1177,7 @@ class Parser {
 
   Expr binary(int min_prec) {
     Expr lhs = unary();
+    int h = height_;
     while (peek().kind == TokKind::kPunct) {
       std::string op = peek().text;
       if (op == "^" && is("^", 1)) op = "^^";
@@ -1136,11 +1191,15 @@ class Parser {
       b.args.push_back(std::move(lhs));
       b.args.push_back(std::move(rhs));
       lhs = std::move(b);
+      h = 1 + std::max(h, height_);
+      set_height(h, t.loc);
     }
+    height_ = h;
     return lhs;
   }
 
   Expr unary() {
+    Nest nest(this);
     const Token& t = peek();
     if (t.kind == TokKind::kPunct) {
       if (t.text == "-" || t.text == "+" || t.text == "!" || t.text == "~") {
@@ -1148,12 +1207,14 @@ class Parser {
         Expr u = make(ExprKind::kUnary, op.text, op.loc);
         u.glsl_op = glsl();
         u.args.push_back(unary());
+        set_height(1 + height_, u.loc);
         return u;
       }
       if (t.text == "++" || t.text == "--") {
         const Token& op = next();
         Expr u = make(ExprKind::kUnary, op.text + "pre", op.loc);
         u.args.push_back(unary());
+        set_height(1 + height_, u.loc);
         return u;
       }
       // C-style cast (Cg/HLSL; GLSL has none): (float3)v, (float3x3)m, (int)x
@@ -1172,6 +1233,7 @@ class Parser {
           Expr c = make(ExprKind::kCast, "", loc);
           c.type = ty;
           c.args.push_back(unary());
+          set_height(1 + height_, c.loc);
           return c;
         }
       }
@@ -1180,6 +1242,7 @@ class Parser {
   }
 
   Expr postfix(Expr e) {
+    int h = height_;
     while (true) {
       if (is("[")) {
         Loc loc = next().loc;
@@ -1189,40 +1252,50 @@ class Parser {
         idx.args.push_back(expression());
         expect("]");
         e = std::move(idx);
+        h = 1 + std::max(h, height_);
+        set_height(h, loc);
       } else if (is(".")) {
         Loc loc = next().loc;
         std::string name = identifier("a member name after '.'");
         if (is("(")) {  // method: tex.Sample(s, uv), arr.length()
           Expr call = make(ExprKind::kCall, "." + name, loc);
           call.args.push_back(std::move(e));
-          call_arguments(&call);
+          h = 1 + std::max(h, call_arguments(&call));
+          set_height(h, loc);
           e = std::move(call);
           continue;
         }
         Expr m = make(ExprKind::kMember, name, loc);
         m.args.push_back(std::move(e));
         e = std::move(m);
+        set_height(++h, loc);
       } else if (is("++") || is("--")) {
         const Token& op = next();
         Expr u = make(ExprKind::kUnary, "post" + op.text, op.loc);
         u.args.push_back(std::move(e));
         e = std::move(u);
+        set_height(++h, op.loc);
       } else {
+        height_ = h;
         return e;
       }
     }
   }
 
-  void call_arguments(Expr* call) {
+  // Returns the height of the tallest argument (0 for none).
+  int call_arguments(Expr* call) {
     expect("(");
     if (is("void") && peek(1).text == ")") next();
+    int h = 0;
     while (!accept(")")) {
       call->args.push_back(assignment());
+      h = std::max(h, height_);
       if (!accept(",")) {
         expect(")", "to close the argument list");
         break;
       }
     }
+    return h;
   }
 
   Expr primary() {
@@ -1245,6 +1318,7 @@ class Parser {
       if (e.type.is_floating() && s.find_first_of(".eE") == std::string::npos) s += ".0";
       if (e.type.is_floating() && s.back() == '.') s += "0";
       if (e.type.is_floating() && s.front() == '.') s = "0" + s;
+      set_height(1, loc);
       return e;
     }
     if (t.kind == TokKind::kIdent && !glsl() && t.text == "glstate" && peek(1).text == ".") {
@@ -1282,6 +1356,7 @@ class Parser {
         d.vars.push_back(std::move(v));
         module_.decls.insert(module_.decls.begin(), std::move(d));
       }
+      set_height(1, loc);
       return make(ExprKind::kVar, name, loc);
     }
     if (t.kind == TokKind::kIdent) {
@@ -1289,6 +1364,7 @@ class Parser {
         next();
         Expr e = make(ExprKind::kLiteral, t.text, loc);
         e.type = ir::scalar(Base::kBool);
+        set_height(1, loc);
         return e;
       }
       size_t n = type_length(0);
@@ -1300,15 +1376,16 @@ class Parser {
         Expr c = make(ExprKind::kConstruct, "", loc);
         c.type = ty;
         c.row_major = !glsl();
-        call_arguments(&c);
+        set_height(1 + call_arguments(&c), loc);
         return c;
       }
       std::string name = next().text;
       if (is("(")) {
         Expr call = make(ExprKind::kCall, name, loc);
-        call_arguments(&call);
+        set_height(1 + call_arguments(&call), loc);
         return call;
       }
+      set_height(1, loc);
       return make(ExprKind::kVar, name, loc);
     }
     if (accept("(")) {
@@ -1331,6 +1408,9 @@ class Parser {
   std::map<std::string, Type> typedefs_;
   std::map<std::string, int> int_consts_;
   int anon_ = 0;
+  int nest_ = 0;        // recursive parse functions running (Nest)
+  int stmt_depth_ = 0;  // statements open around the current token
+  int height_ = 0;      // of the expression the last expression function returned
 };
 
 }  // namespace

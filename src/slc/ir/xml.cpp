@@ -7,15 +7,19 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "base/error.h"
 #include "slc/ir/check.h"
+#include "slc/limits.h"
 
 namespace sx3d::slc::ir {
 namespace {
@@ -456,18 +460,105 @@ class Writer {
   Printer p_;
 };
 
-[[noreturn]] void fail(const XMLElement* e, const std::string& message) {
-  throw ParseError(SourceLocation{"", e ? e->GetLineNum() : 0, 0}, "XML: " + message);
+// Where a text that tinyxml2 refused first goes wrong, in words, at its offset; nullopt when
+// this scan finds nothing (the caller then words tinyxml2's error). A copy of find_xml_problem
+// in src/x3d/x3d_xml_read.cpp (private there): the two belong in src/base once shared.
+struct XmlProblem {
+  size_t offset;
+  std::string message;
+};
+std::string line_column(std::string_view src, size_t off) {
+  size_t line = 1, start = 0;
+  for (size_t k = 0; k < off && k < src.size(); ++k)
+    if (src[k] == '\n') ++line, start = k + 1;
+  return "line " + std::to_string(line) + ", column " + std::to_string(off - start + 1);
+}
+std::optional<XmlProblem> find_xml_problem(std::string_view src) {
+  struct Open {
+    std::string_view name;
+    size_t at;
+  };
+  std::vector<Open> open;
+  size_t i = 0, n = src.size();
+  auto name_at = [&](size_t k) {
+    size_t e = k;
+    while (e < n && !std::isspace(static_cast<unsigned char>(src[e])) && src[e] != '>' &&
+           src[e] != '/')
+      ++e;
+    return src.substr(k, e - k);
+  };
+  while (i < n) {
+    size_t lt = src.find('<', i);
+    if (lt == std::string_view::npos) break;
+    std::string_view rest = src.substr(lt);
+    auto closed_by = [&](std::string_view end, const char* what) -> std::optional<XmlProblem> {
+      size_t k = src.find(end, lt);
+      if (k == std::string_view::npos)
+        return XmlProblem{lt, std::string(what) + " not closed by '" + std::string(end) + "'"};
+      i = k + end.size();
+      return std::nullopt;
+    };
+    std::optional<XmlProblem> p;
+    if (rest.rfind("<!--", 0) == 0) {
+      p = closed_by("-->", "a comment (<!--)");
+    } else if (rest.rfind("<![CDATA[", 0) == 0) {
+      p = closed_by("]]>", "a CDATA section");
+    } else if (rest.rfind("<?", 0) == 0) {
+      p = closed_by("?>", "a processing instruction (<?)");
+    } else if (rest.rfind("<!", 0) == 0) {
+      p = closed_by(">", "a declaration (<!)");
+    } else {
+      bool end_tag = lt + 1 < n && src[lt + 1] == '/';
+      std::string_view tag_name = name_at(lt + (end_tag ? 2 : 1));
+      bool is_name = !tag_name.empty() && !std::isdigit(static_cast<unsigned char>(tag_name[0])) &&
+                     tag_name[0] != '-' && tag_name[0] != '.';
+      for (char ch : tag_name) {
+        auto u = static_cast<unsigned char>(ch);
+        is_name &= std::isalnum(u) || ch == '_' || ch == ':' || ch == '-' || ch == '.' || u >= 0x80;
+      }
+      if (!is_name) return XmlProblem{lt, "a '<' that starts no tag (in an attribute write &lt;)"};
+      std::string tag = std::string("the tag <") + (end_tag ? "/" : "") + std::string(tag_name);
+      char quote = 0;
+      size_t k = lt + 1;
+      for (; k < n && (quote || src[k] != '>'); ++k) {
+        if (!quote && src[k] == '<') return XmlProblem{lt, tag + " is not closed by '>'"};
+        if (quote ? src[k] == quote : (src[k] == '"' || src[k] == '\'')) quote = quote ? 0 : src[k];
+      }
+      if (k >= n)
+        return XmlProblem{lt, tag + (quote ? " has a quoted value not closed by its quote"
+                                           : " is not closed by '>'")};
+      i = k + 1;
+      if (end_tag) {
+        if (open.empty())
+          return XmlProblem{lt, "</" + std::string(tag_name) + "> closes no open element"};
+        if (open.back().name != tag_name)
+          return XmlProblem{lt, "</" + std::string(tag_name) + "> where </" +
+                                    std::string(open.back().name) + "> was expected (<" +
+                                    std::string(open.back().name) + "> opened at " +
+                                    line_column(src, open.back().at) + ")"};
+        open.pop_back();
+      } else if (src[k - 1] != '/') {
+        open.push_back({tag_name, lt});
+      }
+    }
+    if (p) return p;
+  }
+  if (!open.empty())
+    return XmlProblem{n, "the text ends inside <" + std::string(open.back().name) +
+                             "> (opened at " + line_column(src, open.back().at) +
+                             "): the text is cut short, or an end tag is missing"};
+  return std::nullopt;
 }
 
 class Reader {
  public:
   Module run(std::string_view text) {
+    src_ = text;
+    line_starts_.push_back(0);
+    for (size_t k = 0; k < text.size(); ++k)
+      if (text[k] == '\n') line_starts_.push_back(k + 1);
     XMLDocument doc;
-    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      throw ParseError(SourceLocation{"", doc.ErrorLineNum(), 0},
-                       std::string("XML: ") + doc.ErrorStr());
-    }
+    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) parse_error(doc);
     const XMLElement* root = doc.RootElement();
     if (!root || std::strcmp(root->Name(), "shader") != 0)
       fail(root, "root element must be <shader>");
@@ -490,7 +581,93 @@ class Reader {
   }
 
  private:
-  static std::string attr(const XMLElement* e, const char* name) {
+  SourceLocation at_offset(size_t off) const {
+    size_t line = static_cast<size_t>(
+        std::upper_bound(line_starts_.begin(), line_starts_.end(), off) - line_starts_.begin());
+    return {"", static_cast<int>(line), static_cast<int>(off - line_starts_[line - 1] + 1)};
+  }
+
+  // tinyxml2 refused the text: say where and what in words.
+  [[noreturn]] void parse_error(const XMLDocument& doc) const {
+    if (doc.ErrorID() == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED) {
+      // Before the scan: tinyxml2 stops at its depth, the scan would look on to the end.
+      throw ParseError(SourceLocation{"", doc.ErrorLineNum(), doc.ErrorLineNum() > 0 ? 1 : 0},
+                       "XML: elements nested deeper than " +
+                           std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) +
+                           " levels (the XML reader's limit)");
+    }
+    if (std::optional<XmlProblem> p = find_xml_problem(src_))
+      throw ParseError(at_offset(p->offset), "malformed XML: " + p->message);
+    int line = doc.ErrorLineNum();
+    // "Error=XML_ERROR_PARSING_ATTRIBUTE ErrorID=7 (0x7) Line number=3: XMLElement name=var"
+    std::string msg = doc.ErrorStr();
+    size_t named = msg.find("XMLElement name=");
+    std::string element = named == std::string::npos ? "" : msg.substr(named + 16);
+    SourceLocation where{"", line, line > 0 ? 1 : 0};
+    if (!element.empty() && line > 0 && static_cast<size_t>(line) <= line_starts_.size()) {
+      size_t lt = src_.find("<" + element, line_starts_[static_cast<size_t>(line) - 1]);
+      if (lt != std::string_view::npos) where = at_offset(lt);
+    }
+    const char* words = nullptr;
+    switch (doc.ErrorID()) {
+      case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+        words = "an attribute that is not name=\"value\" (values need quotes; a name once)";
+        break;
+      case tinyxml2::XML_ERROR_PARSING_TEXT:
+        words = "text that is not XML (a bare '&' or '<'?)";
+        break;
+      case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+        words = "no element at all";
+        break;
+      case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+        words = "a tag that is not well-formed";
+        break;
+      case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+        words = "an end tag that does not match its start tag";
+        break;
+      case tinyxml2::XML_ERROR_PARSING_CDATA:
+        words = "a CDATA section that is not closed";
+        break;
+      case tinyxml2::XML_ERROR_PARSING_COMMENT:
+        words = "a comment that is not closed";
+        break;
+      case tinyxml2::XML_ERROR_PARSING_DECLARATION:
+        words = "a declaration (<?xml ...?>) that is not well-formed";
+        break;
+      default:
+        words = "text that is not XML";
+        break;
+    }
+    throw ParseError(where, std::string("malformed XML: ") + words +
+                                (element.empty() ? "" : " in <" + element + ">"));
+  }
+
+  // An element's start tag: tinyxml2 gives its line; the column is that of the first '<name'
+  // on the line (the writer puts one element on a line).
+  Loc loc(const XMLElement* e) const {
+    int line = e->GetLineNum();
+    if (line <= 0 || static_cast<size_t>(line) > line_starts_.size()) return Loc{line, 0};
+    size_t start = line_starts_[static_cast<size_t>(line) - 1];
+    size_t end = static_cast<size_t>(line) < line_starts_.size()
+                     ? line_starts_[static_cast<size_t>(line)]
+                     : src_.size();
+    std::string_view text = src_.substr(start, end - start);
+    std::string_view name = e->Name();
+    for (size_t k = text.find('<'); k != std::string_view::npos; k = text.find('<', k + 1)) {
+      if (text.substr(k + 1, name.size()) == name &&
+          (k + 1 + name.size() >= text.size() ||
+           std::strchr(" \t\r\n/>", text[k + 1 + name.size()]) != nullptr)) {
+        return Loc{line, static_cast<int>(k + 1)};
+      }
+    }
+    return Loc{line, 1};
+  }
+  [[noreturn]] void fail(const XMLElement* e, const std::string& message) const {
+    Loc l = e ? loc(e) : Loc{};
+    throw ParseError(SourceLocation{"", l.line, l.column}, "XML: " + message);
+  }
+
+  std::string attr(const XMLElement* e, const char* name) const {
     const char* v = e->Attribute(name);
     if (!v) fail(e, std::string("<") + e->Name() + "> needs attribute '" + name + "'");
     return v;
@@ -499,9 +676,8 @@ class Reader {
     const char* v = e->Attribute(name);
     return v ? v : def;
   }
-  static Loc loc(const XMLElement* e) { return Loc{e->GetLineNum(), 0}; }
 
-  static Type type(const XMLElement* e) {
+  Type type(const XMLElement* e) const {
     Type t;
     std::string name = attr(e, "type");
     if (!parse_neutral_name(name, &t)) {
@@ -559,7 +735,7 @@ class Reader {
     return v;
   }
 
-  static const XMLElement* child(const XMLElement* e) {
+  const XMLElement* child(const XMLElement* e) const {
     const XMLElement* c = e->FirstChildElement();
     if (!c) fail(e, std::string("<") + e->Name() + "> needs a child element");
     return c;
@@ -620,8 +796,15 @@ class Reader {
     return c;
   }
 
+  // Statements and expressions nest at most kMaxNesting deep together, as from the parser
+  // (tinyxml2's own element limit is lower today; this holds should it be raised).
+  void enter(const XMLElement* e) {
+    if (++depth_ > kMaxNesting)
+      fail(e, too_deep_message("statements and expressions", "elements in <function>"));
+  }
+
   Stmt stmt(const XMLElement* e) {
-    if (++depth_ > 500) fail(e, "nesting too deep");
+    enter(e);
     static const std::map<std::string, StmtKind> kKinds = {
         {"block", StmtKind::kBlock},     {"expr", StmtKind::kExpr},
         {"decl", StmtKind::kDecl},       {"if", StmtKind::kIf},
@@ -706,7 +889,7 @@ class Reader {
   }
 
   Expr expr(const XMLElement* e) {
-    if (++depth_ > 500) fail(e, "nesting too deep");
+    enter(e);
     static const auto kUnary = invert(unary_names());
     static const auto kBinary = invert(binary_names());
     Expr x;
@@ -789,6 +972,8 @@ class Reader {
   }
 
   int depth_ = 0;
+  std::string_view src_;
+  std::vector<size_t> line_starts_;  // offset of each line's first byte
 };
 
 }  // namespace
