@@ -261,7 +261,7 @@ void main()
     <xsl:choose>
       <xsl:when test="$style = 'spacefill'"><xsl:value-of select="$v"/></xsl:when>
       <xsl:when test="$style = 'sticks'">0.18</xsl:when>
-      <xsl:otherwise><xsl:value-of select="0.3 * $v"/></xsl:otherwise>
+      <xsl:otherwise><xsl:value-of select="0.25 * $v"/></xsl:otherwise>
     </xsl:choose>
   </xsl:template>
 

@@ -8,44 +8,6 @@
 
 namespace sx3d::render {
 
-Style parse_style(std::string_view name) {
-  if (name == "ball-and-stick" || name == "ballandstick" || name == "balls")
-    return Style::kBallAndStick;
-  if (name == "spacefill" || name == "cpk" || name == "spheres") return Style::kSpacefill;
-  if (name == "sticks" || name == "licorice") return Style::kSticks;
-  if (name == "wireframe" || name == "lines") return Style::kWireframe;
-  throw Error("unknown style '" + std::string(name) +
-              "' (ball-and-stick, spacefill, sticks, wireframe)");
-}
-
-const char* style_name(Style style) {
-  switch (style) {
-    case Style::kBallAndStick:
-      return "ball-and-stick";
-    case Style::kSpacefill:
-      return "spacefill";
-    case Style::kSticks:
-      return "sticks";
-    case Style::kWireframe:
-      return "wireframe";
-  }
-  return "ball-and-stick";
-}
-
-StyleParams style_params(Style style) {
-  switch (style) {
-    case Style::kBallAndStick:
-      return {0.0f, 0.25f, 0.12f, false};
-    case Style::kSpacefill:
-      return {0.0f, 1.0f, 0.0f, false};
-    case Style::kSticks:
-      return {0.18f, 0.0f, 0.18f, false};
-    case Style::kWireframe:
-      return {0.0f, 0.0f, 0.0f, true};
-  }
-  return {};
-}
-
 float Bounds::radius(const StyleParams& p) const {
   float r = atom_radius(p, max_vdw);
   return center_radius + std::max(r, p.bond_radius);

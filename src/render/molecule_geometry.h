@@ -15,6 +15,7 @@
 #include <glm/glm.hpp>
 
 #include "chem/molecule.h"
+#include "chem/style.h"
 
 namespace sx3d::render {
 
@@ -40,24 +41,13 @@ struct BondRecord {
 };
 static_assert(sizeof(BondRecord) == 8);
 
-enum class Style : uint8_t { kBallAndStick, kSpacefill, kSticks, kWireframe };
-
-struct StyleParams {
-  float atom_fixed = 0.0f;   // Angstrom
-  float atom_scale = 0.0f;   // times the van der Waals radius
-  float bond_radius = 0.0f;  // Angstrom; 0: no cylinders
-  bool lines = false;        // bonds as lines, atoms as points
-};
-
-// "ball-and-stick" (also "ballandstick", "balls"), "spacefill" ("cpk", "spheres"), "sticks"
-// ("licorice"), "wireframe" ("lines"). Throws sx3d::Error for anything else.
-Style parse_style(std::string_view name);
-const char* style_name(Style style);
-StyleParams style_params(Style style);
-// The radius an atom is drawn (and picked) with.
-inline float atom_radius(const StyleParams& p, float vdw) {
-  return p.lines ? 0.3f : p.atom_fixed + p.atom_scale * vdw;
-}
+// The styles and their radii: chem/style.h, shared with the X3D export.
+using chem::atom_radius;
+using chem::parse_style;
+using chem::Style;
+using chem::style_name;
+using chem::style_params;
+using chem::StyleParams;
 
 struct Bounds {
   glm::vec3 lo{0.0f}, hi{0.0f};

@@ -138,7 +138,7 @@ struct Builder {
   const MoleculeSceneOptions& opt;
   Scene s;
   bool instanced = false;
-  float bond_radius = kBallAndStickBondRadius;
+  float bond_radius = chem::style_params(Style::kBallAndStick).bond_radius;
   float lod_near = 0, lod_far = 0;
   std::array<int, chem::kElementClassCount> atom_proto{};
   int bond_proto = -1;
@@ -752,7 +752,11 @@ struct Builder {
     instanced =
         opt.profile == Profile::kInstanced || (opt.profile == Profile::kAuto && !classic_only &&
                                                mol.atoms.size() > opt.instanced_threshold);
-    bond_radius = opt.style == Style::kSticks ? kSticksRadius : kBallAndStickBondRadius;
+    // Spacefill draws no bonds and wireframe draws lines: a bond prototype of theirs keeps
+    // ball-and-stick's cylinder radius.
+    bond_radius =
+        chem::style_params(opt.style == Style::kSticks ? Style::kSticks : Style::kBallAndStick)
+            .bond_radius;
     std::string title = !opt.title.empty() ? opt.title : !mol.title.empty() ? mol.title : mol.name;
     header(title);
     Vec lo{0, 0, 0}, hi{0, 0, 0};
@@ -780,28 +784,6 @@ struct Builder {
 
 }  // namespace
 
-std::optional<Style> parse_style(std::string_view n) {
-  if (n == "ball-and-stick" || n == "ballandstick" || n == "balls") return Style::kBallAndStick;
-  if (n == "spacefill" || n == "cpk") return Style::kSpacefill;
-  if (n == "sticks" || n == "licorice") return Style::kSticks;
-  if (n == "wireframe" || n == "lines") return Style::kWireframe;
-  return std::nullopt;
-}
-
-std::string_view style_name(Style s) {
-  switch (s) {
-    case Style::kBallAndStick:
-      return "ball-and-stick";
-    case Style::kSpacefill:
-      return "spacefill";
-    case Style::kSticks:
-      return "sticks";
-    case Style::kWireframe:
-      return "wireframe";
-  }
-  return "";
-}
-
 std::optional<Profile> parse_profile(std::string_view n) {
   if (n == "auto") return Profile::kAuto;
   if (n == "classic") return Profile::kClassic;
@@ -810,18 +792,8 @@ std::optional<Profile> parse_profile(std::string_view n) {
 }
 
 float atom_radius(const chem::Molecule&, const chem::Atom& atom, Style style) {
-  const chem::ElementInfo& e = chem::element_info(atom.element);
-  switch (style) {
-    case Style::kSpacefill:
-      return e.vdw_radius;
-    case Style::kSticks:
-      return kSticksRadius;
-    case Style::kWireframe:
-      return 0;
-    case Style::kBallAndStick:
-      break;
-  }
-  return 0.3f * e.vdw_radius;
+  chem::StyleParams p = chem::style_params(style);
+  return p.lines ? 0.0f : chem::atom_radius(p, chem::element_info(atom.element).vdw_radius);
 }
 
 Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& options) {
@@ -835,16 +807,14 @@ const AtomShaderSources& atom_shader_sources() {
     AtomShaderSources s;
     slc::ProgramResult r = slc::convert_program(embedded::kAtomVertexCg, embedded::kAtomFragmentCg,
                                                 slc::Language::kCg, slc::Language::kGlslEs300);
-    if (r.ok) {
-      s.vertex = std::move(r.vertex.code);
-      s.fragment = std::move(r.fragment.code);
-      s.from_slc = true;
-    } else {
-      s.slc_error = !r.vertex.ok ? "vertex: " + r.vertex.first_error()
-                                 : "fragment: " + r.fragment.first_error();
-      s.vertex = embedded::kAtomVertex;
-      s.fragment = embedded::kAtomFragment;
-    }
+    // The library's own shader: tests/slc converts it in every direction, so a refusal here
+    // is a bug of the SLC, said as such rather than hidden behind a hand-written copy.
+    if (!r.ok)
+      throw Error("the SLC refused the library's atom shader (shaders/atom, Cg): " +
+                  (!r.vertex.ok ? "vertex: " + r.vertex.first_error()
+                                : "fragment: " + r.fragment.first_error()));
+    s.vertex = std::move(r.vertex.code);
+    s.fragment = std::move(r.fragment.code);
     s.instanced_vertex = embedded::kAtomVertexInstanced;
     s.bond_vertex = embedded::kBondVertexInstanced;
     s.bond_fragment = embedded::kBondFragmentInstanced;
@@ -858,9 +828,6 @@ std::string_view atom_vertex_shader() {
 }
 std::string_view atom_fragment_shader() {
   return atom_shader_sources().fragment;
-}
-std::string_view atom_instanced_vertex_shader() {
-  return atom_shader_sources().instanced_vertex;
 }
 
 }  // namespace sx3d::x3d

@@ -23,15 +23,18 @@
 #include <string_view>
 
 #include "chem/molecule.h"
+#include "chem/style.h"
 #include "x3d/scene.h"
 
 namespace sx3d::x3d {
 
-enum class Style : uint8_t { kBallAndStick, kSpacefill, kSticks, kWireframe };
+using chem::Style;  // chem/style.h: the one table of styles and radii, the page's too
 enum class Profile : uint8_t { kAuto, kClassic, kInstanced };
 
-std::optional<Style> parse_style(std::string_view name);  // "ball-and-stick", "spacefill", ...
-std::string_view style_name(Style style);
+using chem::style_name;
+inline std::optional<Style> parse_style(std::string_view name) {
+  return chem::find_style(name);
+}
 std::optional<Profile> parse_profile(std::string_view name);  // "auto", "classic", "instanced"
 
 struct MoleculeSceneOptions {
@@ -46,30 +49,26 @@ struct MoleculeSceneOptions {
   std::string title;    // WorldInfo and meta title; the molecule's title when empty
 };
 
-// Sizes that depend on the style (Angstrom).
+// The radius an atom is exported with in the style (Angstrom): chem::atom_radius, except that
+// wireframe exports no spheres (0).
 float atom_radius(const chem::Molecule& mol, const chem::Atom& atom, Style style);
-inline constexpr float kBallAndStickBondRadius = 0.12f;
-inline constexpr float kSticksRadius = 0.18f;
 
 // The scene, in memory (the page renders it without going through text).
 Scene molecule_scene(const chem::Molecule& mol, const MoleculeSceneOptions& options = {});
 
 // The atom shader that goes into ShaderPart nodes (GLSL ES 3.00): the library's Cg pair
 // (shaders/atom/atom_vert.cg, atom_frag.cg, the dissertation's language) converted by the
-// SLC. Should the SLC reject it, the hand-written GLSL ES pair (atom.vert, atom.frag) is
-// used and slc_error says why. The instanced vertex stage (src/x3d/atom_instanced.vert)
-// applies X_ITE's per-instance x3d_InstanceMatrix and feeds the same fragment stage. The
-// instanced bond pair (src/x3d/bond_instanced.vert, .frag, GLSL ES 3.00) is that vertex stage
-// plus the cylinder's own y, and the same lighting with the base colour chosen by its sign.
+// SLC (which throws sx3d::Error should the SLC refuse it). The instanced vertex stage
+// (src/x3d/atom_instanced.vert) applies X_ITE's per-instance x3d_InstanceMatrix and feeds the same
+// fragment stage. The instanced bond pair (src/x3d/bond_instanced.vert, .frag, GLSL ES 3.00) is
+// that vertex stage plus the cylinder's own y, and the same lighting with the base colour chosen by
+// its sign.
 struct AtomShaderSources {
   std::string vertex, fragment, instanced_vertex;
   std::string bond_vertex, bond_fragment;  // instanced bonds: baseColorA / baseColorB
-  bool from_slc = false;
-  std::string slc_error;
 };
 const AtomShaderSources& atom_shader_sources();
 std::string_view atom_vertex_shader();
 std::string_view atom_fragment_shader();
-std::string_view atom_instanced_vertex_shader();
 
 }  // namespace sx3d::x3d
