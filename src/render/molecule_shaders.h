@@ -10,7 +10,17 @@
 // binding. The projection must be a symmetric perspective (glm::perspective).
 #pragma once
 
+#include "chem/elements.h"
 #include "render/impostor_glsl.h"
+
+// The uniform arrays are indexed by element class: their length is chem::kElementClassCount,
+// spelt as a literal for the GLSL text and tied to it here.
+#define SX3D_CLASSES_LITERAL 7
+#define SX3D_STRINGIFY2(x) #x
+#define SX3D_STRINGIFY(x) SX3D_STRINGIFY2(x)
+#define SX3D_CLASSES "[" SX3D_STRINGIFY(SX3D_CLASSES_LITERAL) "]"
+static_assert(SX3D_CLASSES_LITERAL == sx3d::chem::kElementClassCount,
+              "the shaders' per-class uniform arrays must have one entry per element class");
 
 namespace sx3d::render::shaders {
 
@@ -20,11 +30,16 @@ namespace sx3d::render::shaders {
 // fragment stage lights with them. Terms: ambient = baseColor * Ka, diffuse = baseColor * Kd,
 // specular = (Ks, phongN, alpha).
 #define SX3D_CLASS_TERMS                                                               \
-  "uniform vec3 baseColor[7];\n"                                                       \
-  "uniform float Ka[7];\n"                                                             \
-  "uniform float Kd[7];\n"                                                             \
-  "uniform float Ks[7];\n"                                                             \
-  "uniform float phongN[7];\n"                                                         \
+  "uniform vec3 baseColor" SX3D_CLASSES                                                \
+  ";\n"                                                                                \
+  "uniform float Ka" SX3D_CLASSES                                                      \
+  ";\n"                                                                                \
+  "uniform float Kd" SX3D_CLASSES                                                      \
+  ";\n"                                                                                \
+  "uniform float Ks" SX3D_CLASSES                                                      \
+  ";\n"                                                                                \
+  "uniform float phongN" SX3D_CLASSES                                                  \
+  ";\n"                                                                                \
   "void classTerms(uint c, out vec3 ambient, out vec3 diffuse, out vec3 specular) {\n" \
   "  ambient = baseColor[c] * Ka[c];\n"                                                \
   "  diffuse = baseColor[c] * Kd[c];\n"                                                \
@@ -63,7 +78,8 @@ namespace sx3d::render::shaders {
 // transparent ones (first into depth only, then colour over the opaque image).
 #define SX3D_PASS_UNIFORMS                                                      \
   "uniform int drawPass;\n"                                                     \
-  "uniform float transparency[7];\n"                                            \
+  "uniform float transparency" SX3D_CLASSES                                     \
+  ";\n"                                                                         \
   "uniform vec3 radiusParams;\n" /* fixed, scale times vdW, highlight factor */ \
   "uniform vec3 loqParams;\n"    /* full px, diffuse px, viewport height px */  \
   "uniform int highlightAtom;\n"
@@ -233,10 +249,14 @@ inline constexpr const char* kFlatFragment =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform vec3 baseColor[7];\n"
-    "uniform float Ka[7];\n"
-    "uniform float Kd[7];\n"
-    "uniform float transparency[7];\n"
+    "uniform vec3 baseColor" SX3D_CLASSES
+    ";\n"
+    "uniform float Ka" SX3D_CLASSES
+    ";\n"
+    "uniform float Kd" SX3D_CLASSES
+    ";\n"
+    "uniform float transparency" SX3D_CLASSES
+    ";\n"
     "flat in uint vClass;\n"
     "out vec4 fragColor;\n"
     "void main() {\n"
@@ -248,10 +268,14 @@ inline constexpr const char* kPointFragment =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform vec3 baseColor[7];\n"
-    "uniform float Ka[7];\n"
-    "uniform float Kd[7];\n"
-    "uniform float transparency[7];\n"
+    "uniform vec3 baseColor" SX3D_CLASSES
+    ";\n"
+    "uniform float Ka" SX3D_CLASSES
+    ";\n"
+    "uniform float Kd" SX3D_CLASSES
+    ";\n"
+    "uniform float transparency" SX3D_CLASSES
+    ";\n"
     "flat in uint vClass;\n"
     "flat in int vHighlight;\n"
     "out vec4 fragColor;\n"

@@ -9,7 +9,7 @@ add_custom_command(
           -DINSTANCED=${CMAKE_CURRENT_SOURCE_DIR}/atom_instanced.vert
           -DBOND_DIR=${CMAKE_CURRENT_SOURCE_DIR}
           -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
-  DEPENDS "${atom_dir}/atom.vert" "${atom_dir}/atom.frag" "${atom_dir}/atom_vert.cg"
+  DEPENDS "${atom_dir}/atom_vert.cg"
           "${atom_dir}/atom_frag.cg" "${CMAKE_CURRENT_SOURCE_DIR}/atom_instanced.vert"
           "${CMAKE_CURRENT_SOURCE_DIR}/bond_instanced.vert"
           "${CMAKE_CURRENT_SOURCE_DIR}/bond_instanced.frag"

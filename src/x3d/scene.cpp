@@ -95,10 +95,6 @@ bool is_multi(FieldType t) {
 FieldType single_of(FieldType t) {
   return is_multi(t) ? static_cast<FieldType>(static_cast<int>(t) - 1) : t;
 }
-FieldType multi_of(FieldType t) {
-  return t == FieldType::kUnknown || is_multi(t) ? t
-                                                 : static_cast<FieldType>(static_cast<int>(t) + 1);
-}
 
 Value::Value(FieldType t) : type(t) {
   switch (scalar_kind(t)) {
@@ -181,19 +177,9 @@ Value make_bool(bool v) {
   r.as<uint8_t>().push_back(v);
   return r;
 }
-Value make_int(int32_t v) {
-  Value r(FieldType::SFInt32);
-  r.as<int32_t>().push_back(v);
-  return r;
-}
 Value make_float(float v) {
   Value r(FieldType::SFFloat);
   r.as<float>().push_back(v);
-  return r;
-}
-Value make_double(FieldType type, double v) {
-  Value r(type);
-  r.as<double>().push_back(v);
   return r;
 }
 Value make_string(std::string v) {
@@ -294,11 +280,6 @@ int32_t Scene::add_proto(ProtoDeclare proto) {
   auto i = static_cast<int32_t>(protos.size() - 1);
   root.push_back({Statement::kProto, i});
   return i;
-}
-
-void Scene::add_route(Route route) {
-  routes.push_back(std::move(route));
-  root.push_back({Statement::kRoute, static_cast<int32_t>(routes.size() - 1)});
 }
 
 int Scene::find_proto(std::string_view name) const {

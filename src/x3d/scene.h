@@ -50,7 +50,6 @@ ScalarKind scalar_kind(FieldType type);
 int components(FieldType type);
 bool is_multi(FieldType type);        // MF*
 FieldType single_of(FieldType type);  // MFVec3f -> SFVec3f
-FieldType multi_of(FieldType type);   // SFVec3f -> MFVec3f
 
 // A typed field value. data holds one of the vectors, chosen by scalar_kind(type):
 // kBool: uint8_t (0/1), kInt32: int32_t (also SFImage words), kFloat: float, kDouble: double
@@ -96,9 +95,7 @@ Value zero_value(FieldType type);
 
 // Convenience constructors.
 Value make_bool(bool v);
-Value make_int(int32_t v);
 Value make_float(float v);
-Value make_double(FieldType type, double v);  // SFDouble or SFTime
 Value make_string(std::string v);
 Value make_strings(std::vector<std::string> v);           // MFString
 Value make_floats(FieldType type, std::vector<float> v);  // SFVec3f, MFFloat, SFColor ...
@@ -241,8 +238,7 @@ struct Scene {
   Field& set(NodeId id, std::string_view field, Value value);
   // Appends a child to an MFNode field (creating it), or sets an SFNode field.
   void add_child(NodeId parent, std::string_view field, NodeId child);
-  int32_t add_proto(ProtoDeclare proto);  // appends it and a root statement
-  void add_route(Route route);
+  int32_t add_proto(ProtoDeclare proto);        // appends it and a root statement
   int find_proto(std::string_view name) const;  // -1 when none
   NodeId find_def(std::string_view def) const;  // first node with that DEF, kNoNode when none
 };
