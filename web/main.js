@@ -120,7 +120,8 @@ async function start() {
   const canvas = $('view');
   const viewer = await Viewer.create(canvas);
   window.viewer = viewer;
-  window.shaderx3d = { core: viewer.core, ready: true, version: viewer.version };
+  // viewer.core changes when a failed core is replaced (viewer.js, replaceCore).
+  window.shaderx3d = { get core() { return viewer.core; }, ready: true, version: viewer.version };
 
   viewer.addEventListener('load', (e) => {
     const s = e.detail;

@@ -23,6 +23,22 @@ export function loadCore() {
   return corePromise;
 }
 
+// Every viewer not destroyed: when the core fails, each one on it moves to a fresh instance.
+const liveViewers = new Set();
+
+// A trap in the core (WebAssembly.RuntimeError: "memory access out of bounds", "unreachable")
+// or a C++ exception that escaped it leaves that instance's memory and stack pointer in no
+// known state: every later call could fail or, worse, draw nonsense. The instance is given up
+// and a fresh one made (once, however many viewers noticed); every viewer on the broken one
+// moves to it with what it showed (Viewer._reattach).
+async function replaceCore(broken) {
+  const current = await corePromise;
+  if (current === broken) corePromise = createShaderX3D();
+  return corePromise;
+}
+
+const faultText = (fault) => String(fault?.message || fault || 'unknown fault');
+
 export const STYLES = ['ball-and-stick', 'spacefill', 'sticks', 'wireframe'];
 export const ELEMENT_CLASSES = ['Carbon', 'Nitrogen', 'Oxygen', 'Hydrogen', 'Phosphorus', 'Sulphur', 'Other'];
 export const SHADER_PARAMS = ['baseColor', 'Ka', 'Kd', 'Ks', 'phongN', 'transparency', 'lightPosition'];
@@ -76,6 +92,15 @@ export class Viewer extends EventTarget {
     this._raf = 0;
     this._spin = 0;
     this._destroyed = false;
+    // What this viewer shows, kept in JS so that it outlives a core that fails: the last file
+    // loaded (its bytes, inflated), the edits since, the style and the shader values set.
+    this._shown = null;
+    this._edits = [];
+    this._styleSet = null;
+    this._paramsSet = new Map();
+    this._recovering = null;
+    this._lastView = null;
+    liveViewers.add(this);
     if (autoResize) {
       this._resizeObserver = new ResizeObserver(() => this.resize());
       this._resizeObserver.observe(canvas);
@@ -88,10 +113,67 @@ export class Viewer extends EventTarget {
 
   destroy() {
     this._destroyed = true;
+    liveViewers.delete(this);
     cancelAnimationFrame(this._raf);
     this._resizeObserver?.disconnect();
     this._unbind?.();
-    this.native.delete();
+    try { this.native.delete(); } catch { /* a core that failed */ }
+  }
+
+  // After a fault in the core (see replaceCore): a fresh instance for every viewer on the
+  // broken one, and this viewer's content put back on it. `view`: the camera and highlight
+  // read before the call that failed (read from the broken instance otherwise, if it still
+  // answers). Resolves when done; the viewer draws again.
+  async _recoverFrom(fault, view = null) {
+    const broken = this.core;
+    if (this._recovering) return this._recovering;
+    console.warn(`Shader-X3D: the WebAssembly core failed (${faultText(fault)}); restarting it`);
+    const core = await replaceCore(broken);
+    const moving = [...liveViewers].filter((v) => v.core === broken);
+    const done = Promise.all(moving.map((v) => {
+      v._recovering = v._reattach(core, v === this ? view : null).finally(() => { v._recovering = null; });
+      return v._recovering;
+    }));
+    await done;
+  }
+
+  // The camera and highlight now, or as of the last frame drawn when the core fails to say.
+  _view() {
+    try {
+      return { camera: this.native.camera(), highlight: this.native.highlight() };
+    } catch {
+      return this._lastView;
+    }
+  }
+
+  async _reattach(core, view) {
+    view = view || this._view();
+    this.core = core;
+    this.native = new core.Viewer(`#${this.glCanvas.id}`);
+    if (!this.native.ok()) throw new Error(this.native.error());
+    this.version = core.version();
+    this._fitShared();
+    this.native.resize(this.canvas.width, this.canvas.height);
+    if (this._styleSet) this.native.setStyle(this._styleSet);
+    for (const [key, value] of this._paramsSet) {
+      const [elementClass, name] = key.split('\n');
+      this.native.setShaderParam(elementClass, name, value);
+    }
+    if (this._shown) {
+      const { bytes, name } = this._shown;
+      this.native.input(bytes.length).set(bytes);
+      const result = this.native.load(name);
+      if (!result.ok) this._shown = null;
+      for (const e of result.ok ? this._edits : []) {
+        if (e.op === 'add') this.native.addAtom(e.element, e.bondTo, e.x, e.y, e.z);
+        else this.native.moveAtom(e.atom, e.x, e.y, e.z);
+      }
+    }
+    if (view) {
+      this.native.setCamera(view.camera);
+      this.native.setHighlight(view.highlight);
+    }
+    this.invalidate();
   }
 
   // Drawing-buffer size follows the canvas's CSS size times devicePixelRatio.
@@ -122,8 +204,14 @@ export class Viewer extends EventTarget {
 
   _loop() {
     if (this._destroyed) return;
-    if (this._spin) { this.native.orbit(this._spin, 0); this._dirty = true; }
-    if (this._dirty) this.renderNow();
+    if (this._recovering) { this._raf = requestAnimationFrame(this._loop); return; }
+    try {
+      if (this._spin) { this.native.orbit(this._spin, 0); this._dirty = true; }
+      if (this._dirty) this.renderNow();
+    } catch (fault) {
+      // A frame that failed in the core: restart it rather than fail every frame after.
+      this._recoverFrom(fault).catch((e) => console.error(e));
+    }
     this._raf = requestAnimationFrame(this._loop);
   }
 
@@ -135,6 +223,7 @@ export class Viewer extends EventTarget {
       this.native.resize(this.canvas.width, this.canvas.height);
     }
     this.native.draw();
+    this._lastView = { camera: this.native.camera(), highlight: this.native.highlight() };
     if (this._view2d) {
       // The frame is the bottom-left corner of the shared drawing buffer.
       const { width: w, height: h } = this.canvas;
@@ -182,14 +271,30 @@ export class Viewer extends EventTarget {
       bytes = await gunzip(bytes);
       if (name.toLowerCase().endsWith('.gz')) name = name.slice(0, -3);
     }
-    const input = this.native.input(bytes.length);
-    input.set(bytes);  // one copy, into wasm memory; the core parses it in place
-    const result = this.native.load(name);
+    if (this._recovering) await this._recovering;
+    const view = this._view();
+    let result;
+    try {
+      const input = this.native.input(bytes.length);
+      input.set(bytes);  // one copy, into wasm memory; the core parses it in place
+      result = this.native.load(name);
+      if (result.ok) {
+        this._lastPick = null;
+        this.resize();
+        this.renderNow();
+        this._finish();
+      }
+    } catch (fault) {
+      // The core failed reading this file (a trap, or an exception it did not catch): what
+      // was shown before comes back on a fresh core, and the load is an error.
+      await this._recoverFrom(fault, view);
+      this._progress({ phase: 'done', name, loaded: bytes.length, total: bytes.length });
+      const error = `the viewer's core failed reading this file (${faultText(fault)}); it was restarted with what it showed before`;
+      return this._fail({ ok: false, error, message: error, file: name });
+    }
     if (!result.ok) return this._fail(result);
-    this._lastPick = null;
-    this.resize();
-    this.renderNow();
-    this._finish();
+    this._shown = { bytes, name };  // only once its first frame is drawn
+    this._edits = [];
     this._firstFrameMs = performance.now() - t0;
     const stats = { ...this.stats(), ok: true, messages: result.messages };
     this._progress({ phase: 'done', name, loaded: bytes.length, total: bytes.length });
@@ -244,6 +349,7 @@ export class Viewer extends EventTarget {
   setStyle(name) {
     const r = this.native.setStyle(name);
     if (!r.ok) throw new Error(r.error);
+    this._styleSet = name;
     this.invalidate();
     this.dispatchEvent(new CustomEvent('style', { detail: name }));
     return this.native.style();
@@ -253,6 +359,7 @@ export class Viewer extends EventTarget {
   setShaderParam(elementClass, name, value) {
     const r = this.native.setShaderParam(elementClass, name, value);
     if (!r.ok) throw new Error(r.error);
+    this._paramsSet.set(`${elementClass}\n${name}`, Array.isArray(value) ? [...value] : value);
     this.invalidate();
     this.dispatchEvent(new CustomEvent('shaderparam', { detail: { elementClass, name, value } }));
   }
@@ -317,6 +424,7 @@ export class Viewer extends EventTarget {
   _edited(detail, result) {
     if (!result.ok) throw new Error(result.error);
     Object.assign(detail, { atom: result.atom, x: result.x, y: result.y, z: result.z });
+    this._edits.push({ ...detail });  // replayed, at the positions reached, after a core fault
     if (this._lastPick && this._lastPick.index === detail.atom) this._lastPick = this.atom(detail.atom);
     this.invalidate();
     this.dispatchEvent(new CustomEvent('edit', { detail }));

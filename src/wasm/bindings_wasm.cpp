@@ -43,5 +43,6 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("addAtom", &Viewer::addAtom)
       .function("stats", &Viewer::stats)
       .function("camera", &Viewer::camera)
+      .function("setCamera", &Viewer::setCamera)
       .function("exportText", &Viewer::exportText);
 }

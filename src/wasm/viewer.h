@@ -82,6 +82,9 @@ class Viewer {
 
   emscripten::val stats() const;
   emscripten::val camera() const;
+  // Puts back a view that camera() returned (center, distance, orientation, fieldOfView): the
+  // page restores it after rebuilding a core that failed.
+  void setCamera(emscripten::val camera);
   // The molecule as text: "x3d", "x3dv", "wrl" (scene) or "cml". {ok, text} or {ok:false, error}.
   emscripten::val exportText(std::string format) const;
 

@@ -616,6 +616,23 @@ val Viewer::camera() const {
   return out;
 }
 
+void Viewer::setCamera(val c) {
+  auto number = [&](val v, float fallback) { return v.isNumber() ? v.as<float>() : fallback; };
+  val center = c["center"], orientation = c["orientation"];
+  if (center.isArray() && center["length"].as<unsigned>() == 3) {
+    for (int k = 0; k < 3; ++k) camera_.center[k] = number(center[k], camera_.center[k]);
+  }
+  if (orientation.isArray() && orientation["length"].as<unsigned>() == 4) {
+    glm::quat q(number(orientation[3], 1), number(orientation[0], 0), number(orientation[1], 0),
+                number(orientation[2], 0));
+    if (glm::length(q) > 0) camera_.orientation = glm::normalize(q);
+  }
+  float distance = number(c["distance"], camera_.distance);
+  if (std::isfinite(distance) && distance > 0) camera_.distance = distance;
+  float fov = number(c["fieldOfView"], camera_.field_of_view);
+  if (std::isfinite(fov)) camera_.field_of_view = std::clamp(fov, 0.05f, 3.0f);
+}
+
 val Viewer::exportText(std::string format) const {
   val out = val::object();
   try {
