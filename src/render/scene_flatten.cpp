@@ -9,7 +9,8 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "render/element_shading.h"
-#include "x3d/scene_util.h"
+#include "x3d/prototypes.h"
+#include "x3d/source_code.h"
 
 namespace sx3d::render {
 namespace {

@@ -9,7 +9,7 @@
 #include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"
 #include "x3d/field_text.h"
-#include "x3d/scene_util.h"
+#include "x3d/source_code.h"
 
 namespace sx3d::x3d {
 namespace {

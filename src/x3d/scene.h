@@ -16,7 +16,7 @@
 //   * Prototypes: ProtoDeclare holds the interface (with defaults) and a body of its own
 //     nodes (in the same Scene::nodes vector). An instance is a Node of kind kProtoInstance
 //     whose fields are the fieldValues; IS/connect lives on the body nodes (Node::is).
-//     instantiate() (scene_util.h) expands an instance into plain nodes for a renderer.
+//     instantiate() (prototypes.h) expands an instance into plain nodes for a renderer.
 //   * Nodes and fields we do not know are kept (kind kUnknown / FieldType::kUnknown with the
 //     raw text) and written back unchanged, with a warning in Scene::warnings.
 //   * Comments are kept too: between statements in place (kComment), inside a node before

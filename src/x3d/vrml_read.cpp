@@ -6,8 +6,10 @@
 
 #include "base/error.h"
 #include "base/io.h"
+#include "x3d/def_names.h"
+#include "x3d/extern_proto.h"
 #include "x3d/field_text.h"
-#include "x3d/scene_util.h"
+#include "x3d/prototypes.h"
 #include "x3d/vrml.h"
 
 namespace sx3d::x3d {
@@ -522,34 +524,12 @@ class VrmlReader {
 
   int32_t resolve_extern(const ProtoDeclare& p, size_t off) {
     std::string tried;
-    for (const std::string& url : p.url) {
-      size_t hash = url.find('#');
-      std::string file = url.substr(0, hash);
-      std::string wanted = hash == std::string::npos ? "" : url.substr(hash + 1);
-      if (!tried.empty()) tried += ", ";
-      tried += url;
-      if (file.empty() || !opt_.resolve || opt_.max_extern_depth <= 0) continue;
-      if (file.find("://") != std::string::npos && file.rfind("file://", 0) != 0) continue;
-      std::optional<std::string> bytes = opt_.resolve(file);
-      if (!bytes) continue;
-      ReadOptions sub = opt_;
-      sub.name = file;
-      sub.max_extern_depth = opt_.max_extern_depth - 1;
-      Scene other = read_scene(*bytes, sub);
-      int found = -1;
-      for (const Statement& s : other.root)
-        if (s.kind == Statement::kProto && !other.protos[static_cast<size_t>(s.index)].external &&
-            (wanted.empty() || other.protos[static_cast<size_t>(s.index)].name == wanted)) {
-          found = s.index;
-          if (wanted.empty()) break;
-        }
-      if (found < 0) continue;
-      MergeOffsets o = merge_scene(scene_, std::move(other));
-      return found + o.protos;
-    }
-    // The rule: an EXTERNPROTO must resolve locally, or the file is refused with
-    // where and what (its instances could be neither drawn nor expanded).
-    fail(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried + ")");
+    int32_t index = resolve_extern_proto(scene_, p, opt_, tried);
+    // An EXTERNPROTO must resolve locally, or the file is refused with where and what (its
+    // instances could be neither drawn nor expanded).
+    if (index < 0)
+      fail(off, "EXTERNPROTO '" + p.name + "': none of its urls resolves locally (" + tried + ")");
+    return index;
   }
 
   // Values ------------------------------------------------------------------------------

@@ -1,8 +1,9 @@
 #include <algorithm>
 #include <map>
 
+#include "x3d/comments.h"
 #include "x3d/field_text.h"
-#include "x3d/scene_util.h"
+#include "x3d/source_code.h"
 #include "x3d/vrml.h"
 
 namespace sx3d::x3d {

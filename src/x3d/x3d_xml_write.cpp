@@ -1,7 +1,7 @@
 #include <unordered_map>
 
+#include "x3d/comments.h"
 #include "x3d/field_text.h"
-#include "x3d/scene_util.h"
 #include "x3d/x3d_xml.h"
 
 namespace sx3d::x3d {

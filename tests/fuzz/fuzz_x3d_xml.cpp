@@ -5,7 +5,6 @@
 #include <string_view>
 
 #include "base/error.h"
-#include "x3d/scene_util.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_xml.h"
 

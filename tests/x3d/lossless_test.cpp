@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
-#include "x3d/scene_util.h"
+#include "x3d/comments.h"
+#include "x3d/scene_compare.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_xml.h"
 

@@ -10,7 +10,7 @@
 #include "chem/molecule.h"
 #include "render/molecule_geometry.h"
 #include "x3d/molecule_scene.h"
-#include "x3d/scene_util.h"
+#include "x3d/scene_compare.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_test_util.h"
 #include "x3d/x3d_xml.h"

@@ -7,7 +7,9 @@
 
 #include "base/error.h"
 #include "x3d/field_text.h"
-#include "x3d/scene_util.h"
+#include "x3d/prototypes.h"
+#include "x3d/scene_compare.h"
+#include "x3d/source_code.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_test_util.h"
 #include "x3d/x3d_xml.h"
