@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(ShaderX3D VERSION 0.1.0 LANGUAGES C CXX)
 
-# One core, two trees: build/native (g++: CLI, tests, benchmarks; clang: fuzzers)
-# and build/wasm (Emscripten, via emsdk-config/toolchain.cmake).
+# One core, three trees: build/native (g++: CLI, tests, benchmarks), build/fuzz (clang with
+# ASan and UBSan: the fuzzers, and the native tests again) and build/wasm (Emscripten, via
+# emsdk-config/toolchain.cmake).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -32,7 +33,7 @@ if(SHADERX3D_FUZZ)
   set(SHADERX3D_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
   add_compile_options(${SHADERX3D_FUZZ_FLAGS} -g)
   add_link_options(-fsanitize=address,undefined)
-  set(SHADERX3D_TESTS OFF)
+  # The same tree runs the native tests under ASan and UBSan (.ci/test); no benchmarks.
   set(SHADERX3D_BENCHMARKS OFF)
 endif()
 

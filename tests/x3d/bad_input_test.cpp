@@ -34,12 +34,22 @@ std::string message_of(std::string_view bytes, const std::string& name) {
   return "read without error";
 }
 
-// The CLI on a file, with at most `seconds` of CPU and `mib` of address space.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+constexpr bool kAddressSanitizer = __has_feature(address_sanitizer);
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// The CLI on a file, with at most `seconds` of CPU and `mib` of address space (CPU only under
+// ASan, whose shadow memory is terabytes of address space).
 int capped_cli(const std::string& file, int seconds, int mib, std::string* out) {
-  return run("ulimit -t " + std::to_string(seconds) + " && ulimit -v " +
-                 std::to_string(mib * 1024) + " && '" SHADERX3D_CLI "' x3d2vrml '" + file +
-                 "' -o '" + temp_path("o.wrl") + "'",
-             out);
+  std::string caps = "ulimit -t " + std::to_string(seconds * (kAddressSanitizer ? 4 : 1));
+  if (!kAddressSanitizer) caps += " && ulimit -v " + std::to_string(mib * 1024);
+  return run(
+      caps + " && '" SHADERX3D_CLI "' x3d2vrml '" + file + "' -o '" + temp_path("o.wrl") + "'",
+      out);
 }
 
 TEST(BadInput, XmlNestedAMillionDeepIsRefusedAtTheFirstElementTooDeep) {
