@@ -4,29 +4,11 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/gl_program.h"
 #include "render/molecule_renderer.h"
 #include "render/molecule_shaders.h"
 
 namespace sx3d::render {
-namespace {
-
-unsigned compile(GLenum stage, const char* source, std::string& error) {
-  unsigned shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error += std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
-}  // namespace
 
 MoleculeRenderer::~MoleculeRenderer() {
   for (Program* p : {&sphere_, &cylinder_, &line_, &point_})
@@ -40,23 +22,8 @@ MoleculeRenderer::~MoleculeRenderer() {
 
 bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_source,
                              std::string& error) {
-  unsigned vs = compile(GL_VERTEX_SHADER, vs_source, error);
-  unsigned fs = compile(GL_FRAGMENT_SHADER, fs_source, error);
-  if (!vs || !fs) return false;
-  p.id = glCreateProgram();
-  glAttachShader(p.id, vs);
-  glAttachShader(p.id, fs);
-  glLinkProgram(p.id);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint linked = 0;
-  glGetProgramiv(p.id, GL_LINK_STATUS, &linked);
-  if (!linked) {
-    char log[2048] = {};
-    glGetProgramInfoLog(p.id, sizeof log, nullptr, log);
-    error += std::string("link: ") + log;
-    return false;
-  }
+  p.id = link_program(vs_source, fs_source, {}, error);
+  if (!p.id) return false;
   auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
   p.model_view = at("x3d_ModelViewMatrix");
   p.projection = at("x3d_ProjectionMatrix");

@@ -18,7 +18,8 @@
 #define SX3D_CLASSES_LITERAL 7
 #define SX3D_STRINGIFY2(x) #x
 #define SX3D_STRINGIFY(x) SX3D_STRINGIFY2(x)
-#define SX3D_CLASSES "[" SX3D_STRINGIFY(SX3D_CLASSES_LITERAL) "]"
+// A uniform array with one entry per element class: SX3D_PER_CLASS("float Ka").
+#define SX3D_PER_CLASS(decl) "uniform " decl "[" SX3D_STRINGIFY(SX3D_CLASSES_LITERAL) "];\n"
 static_assert(SX3D_CLASSES_LITERAL == sx3d::chem::kElementClassCount,
               "the shaders' per-class uniform arrays must have one entry per element class");
 
@@ -30,16 +31,11 @@ namespace sx3d::render::shaders {
 // fragment stage lights with them. Terms: ambient = baseColor * Ka, diffuse = baseColor * Kd,
 // specular = (Ks, phongN, alpha).
 #define SX3D_CLASS_TERMS                                                               \
-  "uniform vec3 baseColor" SX3D_CLASSES                                                \
-  ";\n"                                                                                \
-  "uniform float Ka" SX3D_CLASSES                                                      \
-  ";\n"                                                                                \
-  "uniform float Kd" SX3D_CLASSES                                                      \
-  ";\n"                                                                                \
-  "uniform float Ks" SX3D_CLASSES                                                      \
-  ";\n"                                                                                \
-  "uniform float phongN" SX3D_CLASSES                                                  \
-  ";\n"                                                                                \
+  SX3D_PER_CLASS("vec3 baseColor")                                                     \
+  SX3D_PER_CLASS("float Ka")                                                           \
+  SX3D_PER_CLASS("float Kd")                                                           \
+  SX3D_PER_CLASS("float Ks")                                                           \
+  SX3D_PER_CLASS("float phongN")                                                       \
   "void classTerms(uint c, out vec3 ambient, out vec3 diffuse, out vec3 specular) {\n" \
   "  ambient = baseColor[c] * Ka[c];\n"                                                \
   "  diffuse = baseColor[c] * Kd[c];\n"                                                \
@@ -76,10 +72,9 @@ namespace sx3d::render::shaders {
 
 // Per-pass gating shared by spheres and cylinders: pass 0 draws opaque classes, pass 1
 // transparent ones (first into depth only, then colour over the opaque image).
-#define SX3D_PASS_UNIFORMS                                                      \
+#define SX3D_PASS_UNIFORMS \
   "uniform int drawPass;\n"                                                     \
-  "uniform float transparency" SX3D_CLASSES                                     \
-  ";\n"                                                                         \
+  SX3D_PER_CLASS("float transparency")                                          \
   "uniform vec3 radiusParams;\n" /* fixed, scale times vdW, highlight factor */ \
   "uniform vec3 loqParams;\n"    /* full px, diffuse px, viewport height px */  \
   "uniform int highlightAtom;\n"
@@ -245,38 +240,21 @@ inline constexpr const char* kPointVertex =
     "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0);\n"
     "}\n";
 
-inline constexpr const char* kFlatFragment =
-    "#version 300 es\n"
-    "precision highp float;\n"
-    "precision highp int;\n"
-    "uniform vec3 baseColor" SX3D_CLASSES
-    ";\n"
-    "uniform float Ka" SX3D_CLASSES
-    ";\n"
-    "uniform float Kd" SX3D_CLASSES
-    ";\n"
-    "uniform float transparency" SX3D_CLASSES
-    ";\n"
-    "flat in uint vClass;\n"
+// Unlit colour by class (ambient plus diffuse, clamped), for lines and points.
+#define SX3D_FLAT_HEAD                                                                 \
+  "#version 300 es\n"                                                                  \
+  "precision highp float;\n"                                                           \
+  "precision highp int;\n" SX3D_PER_CLASS("vec3 baseColor") SX3D_PER_CLASS("float Ka") \
+      SX3D_PER_CLASS("float Kd") SX3D_PER_CLASS("float transparency") "flat in uint vClass;\n"
+
+inline constexpr const char* kFlatFragment = SX3D_FLAT_HEAD
     "out vec4 fragColor;\n"
     "void main() {\n"
     "  vec3 color = baseColor[vClass] * min(Ka[vClass] + Kd[vClass], 1.0);\n"
     "  fragColor = vec4(color, 1.0 - transparency[vClass]);\n"
     "}\n";
 
-inline constexpr const char* kPointFragment =
-    "#version 300 es\n"
-    "precision highp float;\n"
-    "precision highp int;\n"
-    "uniform vec3 baseColor" SX3D_CLASSES
-    ";\n"
-    "uniform float Ka" SX3D_CLASSES
-    ";\n"
-    "uniform float Kd" SX3D_CLASSES
-    ";\n"
-    "uniform float transparency" SX3D_CLASSES
-    ";\n"
-    "flat in uint vClass;\n"
+inline constexpr const char* kPointFragment = SX3D_FLAT_HEAD
     "flat in int vHighlight;\n"
     "out vec4 fragColor;\n"
     "void main() {\n"
@@ -285,9 +263,14 @@ inline constexpr const char* kPointFragment =
     "  fragColor = vec4(color, 1.0 - transparency[vClass]);\n"
     "}\n";
 
+#undef SX3D_FLAT_HEAD
 #undef SX3D_CLASS_TERMS
 #undef SX3D_SHADE
 #undef SX3D_RECORDS
 #undef SX3D_PASS_UNIFORMS
+#undef SX3D_PER_CLASS
+#undef SX3D_STRINGIFY
+#undef SX3D_STRINGIFY2
+#undef SX3D_CLASSES_LITERAL
 
 }  // namespace sx3d::render::shaders

@@ -5,6 +5,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/gl_program.h"
 #include "render/scene_renderer.h"
 #include "render/scene_shaders.h"
 #include "slc/slc.h"
@@ -12,52 +13,10 @@
 namespace sx3d::render {
 namespace {
 
-unsigned compile(GLenum stage, const char* source, std::string& error) {
-  unsigned shader = glCreateShader(stage);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error += std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
 unsigned link(const char* vs_source, const char* fs_source, std::string& error) {
-  unsigned vs = compile(GL_VERTEX_SHADER, vs_source, error);
-  unsigned fs = compile(GL_FRAGMENT_SHADER, fs_source, error);
-  if (!vs || !fs) {
-    if (vs) glDeleteShader(vs);
-    if (fs) glDeleteShader(fs);
-    return 0;
-  }
-  unsigned p = glCreateProgram();
-  glAttachShader(p, vs);
-  glAttachShader(p, fs);
-  // User shaders name the X3D attributes without layout qualifiers.
-  glBindAttribLocation(p, 0, "x3d_Vertex");
-  glBindAttribLocation(p, 1, "x3d_Normal");
-  glBindAttribLocation(p, 2, "x3d_Color");
-  glBindAttribLocation(p, 3, "x3d_TexCoord0");
-  glBindAttribLocation(p, 4, "sx3d_InstanceMatrix");
-  glLinkProgram(p);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    error += std::string("link: ") + log;
-    glDeleteProgram(p);
-    return 0;
-  }
-  return p;
+  return link_program(
+      vs_source, fs_source,
+      {"x3d_Vertex", "x3d_Normal", "x3d_Color", "x3d_TexCoord0", "sx3d_InstanceMatrix"}, error);
 }
 
 struct ProgramInfo {
