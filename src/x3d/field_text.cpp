@@ -9,10 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
-#if defined(__linux__) && !defined(__EMSCRIPTEN__)
-#include <sys/mman.h>
-#endif
-
+#include "base/huge_pages.h"
 #include "base/run_together.h"
 
 namespace sx3d::x3d {
@@ -512,18 +509,12 @@ size_t text_size_estimate(const Value& v) {
   }
 }
 
-void advise_huge_pages(const void* p, size_t bytes) {
-#if defined(__linux__) && !defined(__EMSCRIPTEN__) && defined(MADV_HUGEPAGE)
-  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
-  if (bytes < kHuge) return;
-  auto begin = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  auto end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
-  // Advice only: where THP is off, or the range is not a mapping of its own, nothing changes.
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
+void reserve_scene_text(std::string& out, const Scene& scene) {
+  size_t estimate = scene.nodes.size() * 64 + 1024;
+  for (const Node& n : scene.nodes)
+    for (const Field& f : n.fields) estimate += text_size_estimate(f.value);
+  out.reserve(estimate);
+  advise_huge_pages(out.data(), out.capacity());
 }
 
 void append_quoted(std::string& out, std::string_view s) {

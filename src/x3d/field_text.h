@@ -36,13 +36,9 @@ void append_number(std::string& out, float v);
 void append_number(std::string& out, double v);
 void append_number(std::string& out, int32_t v);
 
-// Asks the kernel to back the whole 2 MiB pages inside [p, p + bytes) with transparent huge
-// pages (Linux, where THP is in "madvise" mode; elsewhere nothing), for buffers of many
-// megabytes that are written once: the output text of a million atoms (about 100 MB) and the
-// instanced profile's per-instance arrays. First touches of 4 KiB pages dominate writing such
-// a buffer (on the machines here 3.4 ns a byte, against 0.15 with huge pages). Below 2 MiB it
-// does nothing.
-void advise_huge_pages(const void* p, size_t bytes);
+// Reserves out for the text of the whole scene, once (a million-atom InstancedShape is one
+// field), with huge pages for a large one: the writers' first step.
+void reserve_scene_text(std::string& out, const Scene& scene);
 
 // "a \"b\"" -> "\"a \\\"b\\\"\"": a string in double quotes with \" and \\ escaped.
 void append_quoted(std::string& out, std::string_view s);

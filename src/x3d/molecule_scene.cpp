@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "base/error.h"
+#include "base/huge_pages.h"
 #include "base/run_together.h"
 #include "slc/slc.h"
 #include "x3d/atom_shader_sources.h"

@@ -34,12 +34,7 @@ class ClassicWriter {
   }
 
   std::string write() {
-    // One reservation for the whole text: a million-atom InstancedShape is one field.
-    size_t estimate = s_.nodes.size() * 64 + 1024;
-    for (const Node& n : s_.nodes)
-      for (const Field& f : n.fields) estimate += text_size_estimate(f.value);
-    out_.reserve(estimate);
-    advise_huge_pages(out_.data(), out_.capacity());
+    reserve_scene_text(out_, s_);
     if (vrml97_) {
       out_ += "#VRML V2.0 utf8\n";
       for (const Meta& m : s_.meta) {

@@ -42,12 +42,7 @@ class XmlWriter {
   }
 
   std::string write() {
-    // One reservation for the whole text: a million-atom InstancedShape is one field.
-    size_t estimate = s_.nodes.size() * 64 + 1024;
-    for (const Node& n : s_.nodes)
-      for (const Field& f : n.fields) estimate += text_size_estimate(f.value);
-    out_.reserve(estimate);
-    advise_huge_pages(out_.data(), out_.capacity());
+    reserve_scene_text(out_, s_);
     out_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     const std::string& v = s_.version;
     bool known = v == "3.0" || v == "3.1" || v == "3.2" || v == "3.3" || v == "4.0";
