@@ -164,6 +164,19 @@ class Comparer {
     return std::fabs(x - y) <= tol * scale;
   }
 
+  // Two lists of numbers: the same length and each pair near.
+  template <typename T>
+  std::optional<std::string> numbers(const std::string& p, const std::vector<T>& u,
+                                     const std::vector<T>& v) const {
+    if (u.size() != v.size())
+      return p + ": " + std::to_string(u.size()) + " vs " + std::to_string(v.size()) + " numbers";
+    for (size_t i = 0; i < u.size(); ++i)
+      if (!near(u[i], v[i], o_.tolerance))
+        return p + ": value " + std::to_string(i) + ": " + std::to_string(u[i]) + " vs " +
+               std::to_string(v[i]);
+    return std::nullopt;
+  }
+
   static std::string text(const Value& v) {
     std::string s;
     if (scalar_kind(v.type) == ScalarKind::kNode) return "<nodes>";
@@ -188,30 +201,10 @@ class Comparer {
              std::string(type_name(y.type));
     }
     switch (scalar_kind(x.type)) {
-      case ScalarKind::kFloat: {
-        const auto& u = x.as<float>();
-        const auto& v = y.as<float>();
-        if (u.size() != v.size())
-          return p + ": " + std::to_string(u.size()) + " vs " + std::to_string(v.size()) +
-                 " numbers";
-        for (size_t i = 0; i < u.size(); ++i)
-          if (!near(u[i], v[i], o_.tolerance))
-            return p + ": value " + std::to_string(i) + ": " + std::to_string(u[i]) + " vs " +
-                   std::to_string(v[i]);
-        return std::nullopt;
-      }
-      case ScalarKind::kDouble: {
-        const auto& u = x.as<double>();
-        const auto& v = y.as<double>();
-        if (u.size() != v.size())
-          return p + ": " + std::to_string(u.size()) + " vs " + std::to_string(v.size()) +
-                 " numbers";
-        for (size_t i = 0; i < u.size(); ++i)
-          if (!near(u[i], v[i], o_.tolerance))
-            return p + ": value " + std::to_string(i) + ": " + std::to_string(u[i]) + " vs " +
-                   std::to_string(v[i]);
-        return std::nullopt;
-      }
+      case ScalarKind::kFloat:
+        return numbers(p, x.as<float>(), y.as<float>());
+      case ScalarKind::kDouble:
+        return numbers(p, x.as<double>(), y.as<double>());
       case ScalarKind::kNode: {
         const auto& u = x.nodes();
         const auto& v = y.nodes();
