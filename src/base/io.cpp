@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <new>
 #include <sstream>
 
 #include "base/error.h"
@@ -27,23 +29,84 @@ bool is_gzip(std::string_view bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
+std::string byte_size_text(size_t bytes) {
+  if (bytes < 1024) return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");
+  const char* units[] = {"KiB", "MiB", "GiB", "TiB"};
+  int u = 0;
+  double v = static_cast<double>(bytes) / 1024;
+  while (u < 3 && v >= 1024) v /= 1024, ++u;
+  char buf[32];
+  if (v == static_cast<double>(static_cast<uint64_t>(v)))
+    std::snprintf(buf, sizeof buf, "%llu %s", static_cast<unsigned long long>(v), units[u]);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f %s", v, units[u]);
+  return buf;
+}
+
 #ifndef __EMSCRIPTEN__
-std::string gunzip(std::string_view bytes, const std::string& name_for_errors) {
+std::string gunzip(std::string_view bytes, const std::string& name_for_errors,
+                   const InputLimits& limits) {
+  // The most it may inflate to: the size limit, and the ratio limit past its floor.
+  size_t limit = limits.max_bytes;
+  bool by_ratio = false;
+  if (limits.max_ratio > 0) {
+    double r = limits.max_ratio * static_cast<double>(bytes.size());
+    size_t ratio_limit = std::max(limits.ratio_floor, r < 1e18 ? static_cast<size_t>(r) : SIZE_MAX);
+    if (ratio_limit < limit) limit = ratio_limit, by_ratio = true;
+  }
   std::string out;
-  out.reserve(bytes.size() * 4);
+  // Room for what the trailer says a lone member inflates to (ISIZE, the size modulo 2^32;
+  // only a hint: more members may follow, or it may lie), then doubled up to the limit and
+  // never past it: less than twice the limit is held while growing (the old buffer and the
+  // new).
+  size_t hint = bytes.size() * 4 + 4096;
+  if (bytes.size() >= 18) {
+    const unsigned char* t =
+        reinterpret_cast<const unsigned char*>(bytes.data() + bytes.size() - 4);
+    size_t isize = t[0] | size_t{t[1]} << 8 | size_t{t[2]} << 16 | size_t{t[3]} << 24;
+    if (isize > 0) hint = isize;
+  }
+  out.reserve(std::min(limit, hint));
   z_stream zs{};
   // 16 + MAX_WBITS: expect a gzip header; members are restarted below.
   if (inflateInit2(&zs, 16 + MAX_WBITS) != Z_OK) throw Error("zlib: cannot initialise");
   zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data()));
-  zs.avail_in = static_cast<uInt>(bytes.size());
+  zs.avail_in = static_cast<uInt>(std::min<size_t>(bytes.size(), UINT32_MAX));
+  size_t fed = zs.avail_in;
   char buffer[1 << 16];
   for (;;) {
+    if (zs.avail_in == 0 && fed < bytes.size()) {
+      size_t more = std::min<size_t>(bytes.size() - fed, UINT32_MAX);
+      zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.data() + fed));
+      zs.avail_in = static_cast<uInt>(more);
+      fed += more;
+    }
     zs.next_out = reinterpret_cast<Bytef*>(buffer);
     zs.avail_out = sizeof buffer;
     int rc = inflate(&zs, Z_NO_FLUSH);
-    out.append(buffer, sizeof buffer - zs.avail_out);
+    size_t got = sizeof buffer - zs.avail_out;
+    if (out.size() + got > limit) {
+      inflateEnd(&zs);
+      std::string what = by_ratio
+                             ? std::to_string(static_cast<long long>(limits.max_ratio)) +
+                                   " times its compressed size of " + byte_size_text(bytes.size()) +
+                                   " (" + byte_size_text(limit) + ")"
+                             : "the input limit of " + byte_size_text(limit);
+      throw Error(name_for_errors + ": gzip data inflates to more than " + what +
+                  "; refused before reading it all (a larger limit can be given: shaderx3d " +
+                  (by_ratio ? "--max-ratio" : "--max-input") + ")");
+    }
+    if (out.capacity() < out.size() + got) {
+      // A fresh string takes exactly the capacity asked for (reserve on a full one would at
+      // least double it, past the limit).
+      std::string bigger;
+      bigger.reserve(std::min(limit, std::max(out.capacity() * 2, out.size() + got)));
+      bigger.append(out);
+      out.swap(bigger);
+    }
+    out.append(buffer, got);
     if (rc == Z_STREAM_END) {
-      if (zs.avail_in == 0) break;
+      if (zs.avail_in == 0 && fed == bytes.size()) break;
       inflateReset(&zs);  // concatenated gzip members
       continue;
     }
@@ -52,7 +115,7 @@ std::string gunzip(std::string_view bytes, const std::string& name_for_errors) {
       throw Error(name_for_errors + ": corrupt gzip data (" + (zs.msg ? zs.msg : "truncated") +
                   ")");
     }
-    if (zs.avail_in == 0 && zs.avail_out != 0) {
+    if (zs.avail_in == 0 && fed == bytes.size() && zs.avail_out != 0) {
       inflateEnd(&zs);
       throw Error(name_for_errors + ": gzip data ends early");
     }
@@ -164,7 +227,7 @@ std::string gzip(std::string_view bytes) {
   return out;
 }
 #else
-std::string gunzip(std::string_view, const std::string& name_for_errors) {
+std::string gunzip(std::string_view, const std::string& name_for_errors, const InputLimits&) {
   throw Error(name_for_errors + ": gzip input must be inflated before it reaches the wasm core");
 }
 std::string gzip(std::string_view) {
@@ -172,24 +235,46 @@ std::string gzip(std::string_view) {
 }
 #endif
 
-std::string read_input(const std::string& path) {
+std::string read_input(const std::string& path, const InputLimits& limits) {
+  auto too_big = [&](const std::string& size) {
+    return Error(path + ": the input is " + size + ", over the input limit of " +
+                 byte_size_text(limits.max_bytes) +
+                 " (a larger limit can be given: shaderx3d --max-input)");
+  };
   std::string bytes;
   if (path == "-") {
-    std::ostringstream ss;
-    ss << std::cin.rdbuf();
-    bytes = std::move(ss).str();
+    char buffer[1 << 16];
+    while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+      size_t n = static_cast<size_t>(std::cin.gcount());
+      if (bytes.size() + n > limits.max_bytes) throw too_big("more than that");
+      bytes.append(buffer, n);
+    }
   } else {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path + ": cannot open for reading");
     in.seekg(0, std::ios::end);
     auto size = in.tellg();
     if (size < 0) throw Error(path + ": cannot read (not a regular file?)");
-    bytes.resize(static_cast<size_t>(size));
+    if (static_cast<unsigned long long>(size) > limits.max_bytes)
+      throw too_big(byte_size_text(static_cast<size_t>(size)));
+    try {
+      bytes.resize(static_cast<size_t>(size));
+    } catch (const std::bad_alloc&) {
+      throw Error(path + ": not enough memory to read its " +
+                  byte_size_text(static_cast<size_t>(size)));
+    }
     in.seekg(0);
     in.read(bytes.data(), size);
     if (!in) throw Error(path + ": read failed");
   }
-  if (is_gzip(bytes)) return gunzip(bytes, path);
+  if (is_gzip(bytes)) {
+    try {
+      return gunzip(bytes, path, limits);
+    } catch (const std::bad_alloc&) {
+      throw Error(path + ": not enough memory to inflate its " + byte_size_text(bytes.size()) +
+                  " of gzip data");
+    }
+  }
   return bytes;
 }
 
