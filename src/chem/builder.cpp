@@ -1,11 +1,35 @@
 #include "chem/builder.h"
 
+#include "base/utf8.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
+#include <unordered_map>
 
 namespace sx3d::chem::detail {
+
+bool is_decimal(std::string_view s) {
+  size_t i = 0, n = s.size();
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  size_t digits = 0;
+  while (i < n && is_digit(s[i])) ++i, ++digits;
+  if (i < n && s[i] == '.') {
+    ++i;
+    while (i < n && is_digit(s[i])) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    size_t exponent = 0;
+    while (i < n && is_digit(s[i])) ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  return i == n;
+}
 
 bool parse_float(std::string_view s, float& out) {
   s = trim(s);
@@ -44,9 +68,11 @@ bool parse_float(std::string_view s, float& out) {
     out = static_cast<float>(negative ? -v : v);
     return true;
   }
-  // Exponents and anything unusual: strtod on a NUL-terminated copy.
+  // Exponents and anything unusual: strtod on a NUL-terminated copy, of an exact decimal
+  // only ([+-] digits [. digits] [e [+-] digits]): strtod also takes hex floats ("0x1p10"),
+  // "inf" and "nan", which are no coordinates.
   char buf[64];
-  if (s.size() >= sizeof buf) return false;
+  if (s.size() >= sizeof buf || !is_decimal(s)) return false;
   std::memcpy(buf, s.data(), s.size());
   buf[s.size()] = '\0';
   char* end = nullptr;
@@ -64,6 +90,123 @@ bool parse_int(std::string_view s, int& out) {
   if (s[0] == '+') s.remove_prefix(1);
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+float conect_limit(ElementId a, ElementId b) {
+  return element_info(a).covalent_radius + element_info(b).covalent_radius + 1.0f;
+}
+
+std::string far_coordinate(const char* what, std::string_view text) {
+  return std::string("expected ") + what + " within 1e6 A of the origin, found '" +
+         std::string(trim(text)) + "'";
+}
+
+void no_atoms(const std::string& name, const std::string& what, const std::string& hint) {
+  throw ParseError(SourceLocation{name, 1, 1},
+                   "expected " + what + ", found none" + (hint.empty() ? "" : " (" + hint + ")"));
+}
+
+std::string what_it_looks_like(std::string_view bytes) {
+  size_t control = 0, n = std::min<size_t>(bytes.size(), 4096);
+  for (size_t i = 0; i < n; ++i) {
+    unsigned char c = static_cast<unsigned char>(bytes[i]);
+    control += c == 0 || (c < 0x20 && c != '\n' && c != '\r' && c != '\t');
+  }
+  if (n == 0) return "the file is empty";
+  if (control * 100 > n) return "the file is not text";
+  std::string_view head = trim(bytes.substr(0, 256));
+  if (head.substr(0, 5) == "data_" || head.substr(0, 1) == "#")
+    return "it looks like a CIF file: it starts with " +
+           std::string(head.substr(0, 1) == "#" ? "a # comment" : "a data_ block");
+  if (head.substr(0, 1) == "<") return "it looks like XML";
+  return "";
+}
+
+std::string not_utf8_warning(std::string_view text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x80) continue;
+    size_t n = utf8_sequence(text, i);
+    char where[64];
+    if (n == 0) {
+      std::snprintf(where, sizeof where, "0x%02X at column %zu", c, i + 1);
+      return std::string("a byte that is not UTF-8 (") + where +
+             ") and any like it read as Latin-1 characters";
+    }
+    if (n == 1 && c != '\t') {
+      std::snprintf(where, sizeof where, "0x%02X at column %zu", c, i + 1);
+      return std::string("a control character (") + where +
+             ") and any like it replaced by U+FFFD: XML cannot hold them";
+    }
+    i += n - 1;
+  }
+  return "a character XML cannot hold (U+FFFE or U+FFFF) replaced by U+FFFD";
+}
+
+void warn(Molecule& mol, int line, const std::string& message) {
+  if (mol.warnings.size() > kMaxWarnings) return;
+  if (mol.warnings.size() == kMaxWarnings) {
+    mol.warnings.push_back(mol.name + ": more warnings, not shown");
+    return;
+  }
+  mol.warnings.push_back(format_location(SourceLocation{mol.name, line, 0}) + message);
+}
+
+void resolve_links(Molecule& mol, const std::vector<StatedLink>& links) {
+  if (links.empty()) return;
+  std::unordered_map<std::string, std::vector<uint32_t>> residues;
+  auto key = [](std::string_view chain, int seq, std::string_view icode) {
+    std::string k(chain);
+    k += '|';
+    k += std::to_string(seq);
+    k += '|';
+    k += icode;
+    return k;
+  };
+  for (size_t r = 0; r < mol.residues.size(); ++r) {
+    const Residue& res = mol.residues[r];
+    char ic[2] = {res.icode, 0};
+    residues[key(mol.chains[res.chain].name, res.seqnum, ic)].push_back(uint32_t(r));
+  }
+  for (const StatedLink& c : links) {
+    std::vector<uint32_t> found[2];
+    for (int k = 0; k < 2; ++k) {
+      auto it = residues.find(key(c.chain[k], c.seq[k], c.icode[k]));
+      if (it == residues.end()) continue;
+      for (uint32_t r : it->second) {
+        const Residue& res = mol.residues[r];
+        for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
+          const Atom& a = mol.atoms[i];
+          if (std::string_view(a.name) != c.atom[k]) continue;
+          if (!c.alt[k].empty() && a.altloc && a.altloc != c.alt[k][0]) continue;
+          found[k].push_back(i);
+        }
+      }
+    }
+    for (uint32_t i : found[0])
+      for (uint32_t j : found[1]) {
+        const Atom& x = mol.atoms[i];
+        const Atom& y = mol.atoms[j];
+        if (i == j || (x.altloc && y.altloc && x.altloc != y.altloc)) continue;
+        if (mol.model_of(x).number != mol.model_of(y).number) continue;
+        Bond b;
+        b.a = std::min(i, j);
+        b.b = std::max(i, j);
+        b.source = BondSource::File;
+        mol.bonds.push_back(b);
+      }
+  }
+}
+
+void fractional_to_cartesian(const Cell& c, float& x, float& y, float& z) {
+  const double d2r = 3.14159265358979323846 / 180.0;
+  double ca = std::cos(c.alpha * d2r), cb = std::cos(c.beta * d2r);
+  double cg = std::cos(c.gamma * d2r), sg = std::sin(c.gamma * d2r);
+  double v = std::sqrt(std::max(0.0, 1 - ca * ca - cb * cb - cg * cg + 2 * ca * cb * cg));
+  double fx = x, fy = y, fz = z;
+  x = static_cast<float>(c.a * fx + c.b * cg * fy + c.c * cb * fz);
+  y = static_cast<float>(c.b * sg * fy + c.c * (ca - cb * cg) / sg * fz);
+  z = static_cast<float>(c.c * v / sg * fz);
 }
 
 SourceLocation locate(std::string_view bytes, size_t offset, const std::string& name) {
@@ -175,6 +318,8 @@ void Builder::select_altlocs() {
   std::vector<char> keep(atoms.size(), 1);
   // Residue atom ranges are not final yet: recompute them from atom.residue.
   for (size_t i = 0; i < atoms.size(); ++i) residues[atoms[i].residue].atom_end = uint32_t(i + 1);
+  std::vector<std::pair<uint64_t, uint32_t>> named;  // (name, atom) of one residue
+  static_assert(sizeof(Atom::name) == sizeof(uint64_t));
   size_t r = 0;
   while (r < residues.size()) {
     size_t end = r + 1;
@@ -202,6 +347,29 @@ void Builder::select_altlocs() {
       for (size_t q = r; q < end; ++q)
         for (uint32_t i = residues[q].atom_begin; i < residues[q].atom_end; ++i)
           if (atoms[i].altloc && (atoms[i].altloc & 127) != best) keep[i] = 0;
+    }
+    // One atom per name: an atom without altloc and the chosen altloc's atom of the same
+    // name (Biopython's disordered.pdb: CZ and CZ B) keep the first in the file, as gemmi.
+    if (n > 0) {
+      for (size_t q = r; q < end; ++q) {
+        named.clear();
+        for (uint32_t i = residues[q].atom_begin; i < residues[q].atom_end; ++i)
+          if (keep[i]) {
+            uint64_t key;
+            std::memcpy(&key, atoms[i].name, sizeof key);
+            named.emplace_back(key, i);
+          }
+        std::sort(named.begin(), named.end());
+        for (size_t k = 1; k < named.size(); ++k) {
+          if (named[k].first != named[k - 1].first) continue;
+          uint32_t first = named[k - 1].second, later = named[k].second;
+          // Only a blank altloc beside an altloc: two blank atoms of one name stay as read.
+          if ((atoms[first].altloc == '\0') != (atoms[later].altloc == '\0')) {
+            keep[later] = 0;
+            named[k] = named[k - 1];
+          }
+        }
+      }
     }
     r = end;
   }
@@ -274,6 +442,11 @@ void Builder::finish(const std::vector<PendingBond>& pending) {
     mol_.models[m].chain_end = uint32_t(c + 1);
   }
 
+  if (atoms.empty() && options_.model > 0)
+    throw ParseError(SourceLocation{mol_.name, 1, 1},
+                     "expected model " + std::to_string(options_.model) +
+                         ", found no model of that number (" + std::to_string(models_seen_) +
+                         (models_seen_ == 1 ? " model" : " models") + " in the file)");
   if (pending.empty()) return;
   // Serials to indices, model by model (NMR files restart serials in every model).
   std::vector<std::pair<int32_t, uint32_t>> by_serial;
@@ -295,6 +468,24 @@ void Builder::finish(const std::vector<PendingBond>& pending) {
     for (const PendingBond& p : pending) {
       int64_t a = find(p.serial_a), b = find(p.serial_b);
       if (a < 0 || b < 0 || a == b) continue;
+      if (p.line > 0) {
+        const Atom& x = atoms[a];
+        const Atom& y = atoms[b];
+        float dx = x.x - y.x, dy = x.y - y.y, dz = x.z - y.z;
+        float d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        float limit = conect_limit(x.element, y.element);
+        if (!(d <= limit)) {
+          char text[160];
+          std::snprintf(text, sizeof text,
+                        "CONECT bond %d-%d (%s-%s) is %.2f A long, over the %.2f A a bond "
+                        "can have; not made",
+                        p.serial_a, p.serial_b, element_info(x.element).symbol,
+                        element_info(y.element).symbol, static_cast<double>(d),
+                        static_cast<double>(limit));
+          warn(mol_, p.line, text);
+          continue;
+        }
+      }
       Bond bond;
       bond.a = static_cast<uint32_t>(std::min(a, b));
       bond.b = static_cast<uint32_t>(std::max(a, b));

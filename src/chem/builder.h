@@ -64,6 +64,20 @@ inline bool is_digit(char c) {
   return static_cast<unsigned char>(c - '0') < 10;
 }
 
+// [+-] digits [. digits] [e|E [+-] digits], at least one mantissa digit: what parse_float
+// accepts (no hex floats, inf, nan).
+bool is_decimal(std::string_view s);
+
+// The largest coordinate magnitude a reader takes (Angstrom): a structure is at most some
+// thousands of Angstrom across (PDB's columns hold -999.999 to 9999.999); 3.4e38 is a float
+// but no position, and would break the bond grid's arithmetic.
+inline constexpr float kMaxCoordinate = 1e6f;
+inline bool is_coordinate(float v) {
+  return v >= -kMaxCoordinate && v <= kMaxCoordinate;
+}
+// "expected x within 1e6 A of the origin, found '3.4e38'" (`what`: "x", "Cartn_x", ...).
+std::string far_coordinate(const char* what, std::string_view text);
+
 // A fixed-column PDB number as printf("%W.Df") writes it (x, y, z are %8.3f, occupancy and
 // tempFactor %6.2f): right-justified, blanks, an optional '-', digits, '.', exactly D
 // digits, filling the field. Read as an integer mantissa over 10^D: both are exact doubles,
@@ -134,7 +148,20 @@ struct PendingBond {
   int32_t serial_a, serial_b;
   BondSource source;
   BondOrder order = BondOrder::Single;
+  int32_t line = 0;  // PDB CONECT: the record's line; its length is checked (conect_limit)
 };
+
+// The longest bond a CONECT record may state between two elements: the covalent radii
+// (Cordero) plus 1 A, so that metal coordination (K-O 2.7-3.1 A against 3.7 A) passes and a
+// misread serial (46.8 A) does not. C-C 2.52 A, C-O 2.42 A, S-S 3.10 A.
+float conect_limit(ElementId a, ElementId b);
+
+// Adds "file:line: message" (line 0: "file: message") to mol.warnings; past kMaxWarnings
+// one last "more warnings, not shown".
+void warn(Molecule& mol, int line, const std::string& message);
+// "bytes that are not UTF-8 (0xC5 at column 30) read as Latin-1", or about controls: the
+// warning for text that is not is_xml_text (base/utf8.h).
+std::string not_utf8_warning(std::string_view text);
 
 class Builder {
  public:
@@ -170,6 +197,28 @@ class Builder {
   int models_seen_ = 0;
   std::string last_chain_key_;
 };
+
+// Every reader's answer to a file without atoms: throws ParseError "expected WHAT, found
+// none" at line 1 of `name`, with `hint` (what the file seems to be instead) when not empty.
+[[noreturn]] void no_atoms(const std::string& name, const std::string& what,
+                           const std::string& hint = {});
+// What the bytes look like when they are not the format named: "" or a short phrase
+// ("a CIF file (data_ block)", "not text").
+std::string what_it_looks_like(std::string_view bytes);
+
+// A bond stated between named atoms of residues (PDB LINK, mmCIF _struct_conn); views into
+// the input, which must outlive resolve_links.
+struct StatedLink {
+  std::string_view chain[2], icode[2], atom[2], alt[2];
+  int seq[2] = {0, 0};
+};
+// Adds each link as a bond (source File) in every model that has both atoms, never between
+// two different altlocs. Call after Builder::finish.
+void resolve_links(Molecule& mol, const std::vector<StatedLink>& links);
+
+// Fractional to Cartesian coordinates in place, by the PDB convention (a along x, b in the
+// xy plane).
+void fractional_to_cartesian(const Cell& cell, float& x, float& y, float& z);
 
 // Maps (line offset) to line and column for messages: only computed on error.
 SourceLocation locate(std::string_view bytes, size_t offset, const std::string& name);

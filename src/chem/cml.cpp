@@ -8,6 +8,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "base/utf8.h"
 #include "chem/builder.h"
 #include "chem/molecule.h"
 
@@ -20,6 +21,12 @@ constexpr const char* kOurNamespace = "http://shaderx3d.org/ns/pdb";
 // ---------------------------------------------------------------- writing
 
 void append_escaped(std::string& out, std::string_view s) {
+  // Bytes that are not UTF-8 are Latin-1 characters; controls XML cannot hold are U+FFFD.
+  std::string fixed;
+  if (!is_xml_text(s)) [[unlikely]] {
+    fixed = to_xml_text(s);
+    s = fixed;
+  }
   for (char c : s) {
     switch (c) {
       case '&':
@@ -38,7 +45,7 @@ void append_escaped(std::string& out, std::string_view s) {
         out += "&#9;";
         break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) {
+        if (static_cast<unsigned char>(c) < 0x20) {  // \n and \r, kept in attributes
           out += "&#";
           out += std::to_string(static_cast<unsigned char>(c));
           out += ';';
@@ -295,6 +302,156 @@ struct Cart {
   float x = 0, y = 0, z = 0;
 };
 
+// Deeper than this, elements are refused (CML needs four levels; tinyxml2 stops at 100).
+constexpr size_t kMaxDepth = 100;
+
+// Where XML stops being well-formed, and why, in words: one linear pass with a stack of open
+// tags, for tinyxml2's failures (it gives a line and an error code, no column).
+struct XmlProblem {
+  size_t offset = std::string_view::npos;
+  std::string message;
+};
+
+bool name_start(char c) {
+  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':' ||
+         static_cast<unsigned char>(c) >= 0x80;
+}
+bool name_char(char c) {
+  return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
+}
+
+XmlProblem find_xml_problem(std::string_view s) {
+  struct Open {
+    std::string_view name;
+    size_t offset;
+  };
+  std::vector<Open> open;
+  bool root_seen = false;
+  auto at = [](size_t offset, std::string message) {
+    return XmlProblem{offset, std::move(message)};
+  };
+  auto ends = [&](size_t from, std::string_view end) { return s.find(end, from); };
+  size_t i = 0;
+  while (i < s.size()) {
+    size_t lt = s.find('<', i);
+    if (lt == std::string_view::npos) break;
+    i = lt;
+    if (s.compare(i, 4, "<!--") == 0) {
+      size_t e = ends(i + 4, "-->");
+      if (e == std::string_view::npos) return at(i, "a comment that is never closed (no -->)");
+      i = e + 3;
+    } else if (s.compare(i, 9, "<![CDATA[") == 0) {
+      size_t e = ends(i + 9, "]]>");
+      if (e == std::string_view::npos)
+        return at(i, "a CDATA section that is never closed (no ]]>)");
+      i = e + 3;
+    } else if (s.compare(i, 2, "<?") == 0) {
+      size_t e = ends(i + 2, "?>");
+      if (e == std::string_view::npos)
+        return at(i, "a processing instruction that is never closed (no ?>)");
+      i = e + 2;
+    } else if (s.compare(i, 2, "<!") == 0) {
+      size_t gt = s.find('>', i), bracket = s.find('[', i);
+      size_t e = bracket < gt ? ends(bracket, "]>") : gt;
+      if (e == std::string_view::npos) return at(i, "a <! declaration that is never closed");
+      i = e + (bracket < gt ? 2 : 1);
+    } else if (s.compare(i, 2, "</") == 0) {
+      size_t n = i + 2;
+      while (n < s.size() && name_char(s[n])) ++n;
+      std::string_view name = s.substr(i + 2, n - i - 2);
+      while (n < s.size() && detail::is_blank(s[n])) ++n;
+      if (n >= s.size() || s[n] != '>')
+        return at(i, "an end tag </" + std::string(name) + "> cut short (no '>')");
+      if (open.empty())
+        return at(i, "an end tag </" + std::string(name) + "> with no element open");
+      if (open.back().name != name) {
+        SourceLocation w = detail::locate(s, open.back().offset, "");
+        return at(i, "expected </" + std::string(open.back().name) + "> to close the <" +
+                         std::string(open.back().name) + "> of line " + std::to_string(w.line) +
+                         ", column " + std::to_string(w.column) + ", found </" + std::string(name) +
+                         ">");
+      }
+      open.pop_back();
+      i = n + 1;
+    } else {
+      size_t n = i + 1;
+      if (n >= s.size() || !name_start(s[n]))
+        return at(i, "a '<' that starts no tag (write &lt; in text)");
+      while (n < s.size() && name_char(s[n])) ++n;
+      std::string_view name = s.substr(i + 1, n - i - 1);
+      if (open.empty() && root_seen)
+        return at(i, "a second root element <" + std::string(name) + ">");
+      bool empty = false;
+      for (;;) {
+        while (n < s.size() && detail::is_blank(s[n])) ++n;
+        if (n >= s.size())
+          return at(i, "a start tag <" + std::string(name) + "> cut short (no '>')");
+        if (s[n] == '>') break;
+        if (s.compare(n, 2, "/>") == 0) {
+          empty = true;
+          ++n;
+          break;
+        }
+        if (!name_start(s[n]))
+          return at(n, std::string("expected an attribute, '>' or '/>' in the start tag <") +
+                           std::string(name) + ">, found '" + s[n] + "'");
+        size_t a = n;
+        while (n < s.size() && name_char(s[n])) ++n;
+        std::string attr(s.substr(a, n - a));
+        while (n < s.size() && detail::is_blank(s[n])) ++n;
+        if (n >= s.size() || s[n] != '=')
+          return at(a, "expected '=' and a quoted value after the attribute " + attr);
+        ++n;
+        while (n < s.size() && detail::is_blank(s[n])) ++n;
+        if (n >= s.size() || (s[n] != '"' && s[n] != '\''))
+          return at(n, "expected a quoted value for the attribute " + attr);
+        size_t close = s.find(s[n], n + 1);
+        if (close == std::string_view::npos)
+          return at(n, "the value of the attribute " + attr + " is never closed");
+        size_t lt_in = s.find('<', n + 1);
+        if (lt_in < close) return at(lt_in, "a '<' in the value of the attribute " + attr);
+        n = close + 1;
+      }
+      root_seen = true;
+      if (!empty) {
+        if (open.size() >= kMaxDepth)
+          return at(i, "elements nested deeper than " + std::to_string(kMaxDepth) +
+                           " levels (a CML file needs four)");
+        open.push_back({name, i});
+      }
+      i = n + 1;
+    }
+  }
+  if (!open.empty()) {
+    SourceLocation w = detail::locate(s, open.back().offset, "");
+    return at(s.size(), "expected </" + std::string(open.back().name) + "> to close the <" +
+                            std::string(open.back().name) + "> of line " + std::to_string(w.line) +
+                            ", column " + std::to_string(w.column) + ", found the end of the file");
+  }
+  if (!root_seen) return at(0, "expected an element, found none");
+  return {};
+}
+
+// tinyxml2's error codes in words, for what the scan above does not find.
+const char* xml_error_words(tinyxml2::XMLError e) {
+  switch (e) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "the document is empty";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "an element that is not well-formed";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "an attribute that is not well-formed";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "text that is not well-formed (an entity or a '<'?)";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "an end tag that does not match its start tag";
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+      return "elements nested too deep";
+    default:
+      return "the XML is not well-formed";
+  }
+}
+
 class CmlReader {
  public:
   CmlReader(std::string_view bytes, const std::string& name, const ReadOptions& options,
@@ -303,17 +460,23 @@ class CmlReader {
 
   void run() {
     tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
-    if (doc.Parse(bytes_.data(), bytes_.size()) != tinyxml2::XML_SUCCESS) {
-      // tinyxml2 knows the line but not the column.
-      const char* detail = doc.ErrorStr();
-      throw ParseError(SourceLocation{name_, doc.ErrorLineNum(), 0},
-                       std::string("expected well-formed XML: ") + (detail ? detail : "error"));
+    // tinyxml2 takes some ill-formed XML ('<' in a value) and knows only the line of what it
+    // refuses: the scan finds where and what, and bounds the nesting first.
+    XmlProblem p = find_xml_problem(bytes_);
+    if (p.offset != std::string_view::npos)
+      throw ParseError(detail::locate(bytes_, p.offset, name_),
+                       "expected well-formed XML: " + p.message);
+    tinyxml2::XMLError rc = doc.Parse(bytes_.data(), bytes_.size());
+    if (rc != tinyxml2::XML_SUCCESS) {
+      throw ParseError(SourceLocation{name_, doc.ErrorLineNum(), 1},
+                       std::string("expected well-formed XML: ") + xml_error_words(rc));
     }
     const XMLElement* root = doc.RootElement();
     if (!root) fail(nullptr, nullptr, "expected a <cml> or <molecule> root element");
     find_molecules(root);
     if (molecules_ == 0)
       fail(root, nullptr, "expected a <molecule> with an <atomArray>, found none");
+    if (serials_.empty()) fail(root, nullptr, "expected atoms in the <atomArray>, found none");
     builder_.finish(pending_);
     for (Atom& a : mol_.atoms) a.serial = serials_[static_cast<size_t>(a.serial)];
   }
@@ -369,6 +532,12 @@ class CmlReader {
     if (!detail::parse_float(text, v))
       fail(e, attr,
            std::string("expected a number for ") + attr + ", found '" + std::string(text) + "'");
+    return v;
+  }
+
+  float coordinate(const XMLElement* e, const char* attr, std::string_view text) {
+    float v = number(e, attr, text);
+    if (!detail::is_coordinate(v)) fail(e, attr, detail::far_coordinate(attr, text));
     return v;
   }
 
@@ -453,13 +622,13 @@ class CmlReader {
     if (a.element == kUnknownElement && el != "Du" && el != "X" && el != "R" && el != "Dummy")
       fail(e, "elementType", "expected an element symbol, found '" + std::string(el) + "'");
     if (x3 && y3 && z3) {
-      a.x = number(e, "x3", x3);
-      a.y = number(e, "y3", y3);
-      a.z = number(e, "z3", z3);
+      a.x = coordinate(e, "x3", x3);
+      a.y = coordinate(e, "y3", y3);
+      a.z = coordinate(e, "z3", z3);
     } else if (!coords_.empty()) {
-      a.x = number(e, "xyz3", coords_[0]);
-      a.y = number(e, "xyz3", coords_[1]);
-      a.z = number(e, "xyz3", coords_[2]);
+      a.x = coordinate(e, "xyz3", coords_[0]);
+      a.y = coordinate(e, "xyz3", coords_[1]);
+      a.z = coordinate(e, "xyz3", coords_[2]);
       coords_.clear();
     } else if (xf && yf && zf) {
       Cart p = fractional_to_cartesian(e, number(e, "xFract", xf), number(e, "yFract", yf),
@@ -468,8 +637,8 @@ class CmlReader {
       a.y = p.y;
       a.z = p.z;
     } else if (x2 && y2) {
-      a.x = number(e, "x2", x2);
-      a.y = number(e, "y2", y2);
+      a.x = coordinate(e, "x2", x2);
+      a.y = coordinate(e, "y2", y2);
     } else {
       fail(e, nullptr, "expected coordinates (x3 y3 z3, x2 y2 or xFract yFract zFract)");
     }
@@ -577,9 +746,9 @@ class CmlReader {
         if (a.element == kUnknownElement && el[i] != "Du" && el[i] != "X" && el[i] != "R")
           fail(arr, "elementType",
                "expected an element symbol, found '" + std::string(el[i]) + "'");
-        a.x = number(arr, "x3", three ? x3[i] : x2[i]);
-        a.y = number(arr, "y3", three ? y3[i] : y2[i]);
-        a.z = three ? number(arr, "z3", z3[i]) : 0;
+        a.x = coordinate(arr, "x3", three ? x3[i] : x2[i]);
+        a.y = coordinate(arr, "y3", three ? y3[i] : y2[i]);
+        a.z = three ? coordinate(arr, "z3", z3[i]) : 0;
         if (!q.empty()) {
           int v;
           if (!detail::parse_int(q[i], v)) fail(arr, "formalCharge", "expected integer charges");

@@ -8,6 +8,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "base/utf8.h"
 #include "chem/builder.h"
 #include "chem/molecule.h"
 
@@ -137,19 +138,21 @@ bool iequal(std::string_view a, std::string_view b) {
   return true;
 }
 
-struct Conn {
-  std::string_view chain[2], seq[2], icode[2], atom[2], alt[2], comp[2];
-};
-
 class MmcifReader {
  public:
   MmcifReader(std::string_view bytes, const std::string& name, const ReadOptions& options,
               Molecule& mol)
-      : lex_(bytes, name), mol_(mol), builder_(mol, options), bytes_size_(bytes.size()) {}
+      : lex_(bytes, name),
+        mol_(mol),
+        builder_(mol, options),
+        bytes_size_(bytes.size()),
+        lex_name_(name),
+        bytes_(bytes) {}
 
   void run() {
     // Rows are 80-130 bytes: reserve for the longer kind so that capacity stays near size.
-    mol_.atoms.reserve(bytes_size_ / 130 + 16);
+    // At most a million atoms before any is read (see pdb.cpp).
+    mol_.atoms.reserve(std::min<size_t>(bytes_size_ / 130, size_t{1} << 20) + 16);
     Token t = lex_.next();
     while (t.kind != Tok::End && t.kind != Tok::Data) {
       if (t.kind != Tok::Reserved)
@@ -180,9 +183,29 @@ class MmcifReader {
                     "expected a tag or loop_, found the value '" + std::string(t.text) + "'");
       }
     }
-    if (!saw_atoms_)
-      lex_.fail(0, "expected an _atom_site loop in the first data block, found none");
+    if (!saw_atoms_) {
+      // What kind of CIF it is instead, from the categories it has.
+      std::string hint = saw_refln_            ? "a structure-factor file: its _refln loop lists "
+                                                 "reflections, not atoms"
+                         : saw_chem_comp_atom_ ? "a chemical component file: its atoms are "
+                                                 "_chem_comp_atom, ideal coordinates not read"
+                                               : "";
+      detail::no_atoms(lex_name_, "an _atom_site loop in the first data block", hint);
+    }
+    if (atom_rows_ == 0) detail::no_atoms(lex_name_, "rows in the _atom_site loop");
     builder_.finish();
+    if (small_fractional_) {
+      const Cell& c = mol_.cell;
+      if (!c.present)
+        lex_.fail(0, "expected the cell (_cell_length_a, _b, _c) for the fractional coordinates");
+      for (Atom& a : mol_.atoms) detail::fractional_to_cartesian(c, a.x, a.y, a.z);
+    }
+    if (symops_ > 1)
+      detail::warn(mol_, 0,
+                   "a small-molecule CIF: its asymmetric unit is read, the " +
+                       std::to_string(symops_) + " symmetry operations of " +
+                       std::string(mol_.cell.space_group[0] ? mol_.cell.space_group : "its group") +
+                       " are not applied");
     resolve_conns();
   }
 
@@ -193,6 +216,11 @@ class MmcifReader {
     float f;
     auto number = [&](float& out) {
       if (!detail::parse_float(v.text, f))
+        lex_.fail(v.offset, "expected a number for " + std::string(tag));
+      out = f;
+    };
+    auto small = [&](float& out) {
+      if (!detail::parse_float(without_su(v.text), f))
         lex_.fail(v.offset, "expected a number for " + std::string(tag));
       out = f;
     };
@@ -208,16 +236,42 @@ class MmcifReader {
       number(c.beta);
     } else if (iequal(tag, "_cell.angle_gamma")) {
       number(c.gamma);
+    } else if (iequal(tag, "_cell_length_a")) {
+      small(c.a);
+    } else if (iequal(tag, "_cell_length_b")) {
+      small(c.b);
+    } else if (iequal(tag, "_cell_length_c")) {
+      small(c.c);
+    } else if (iequal(tag, "_cell_angle_alpha")) {
+      small(c.alpha);
+    } else if (iequal(tag, "_cell_angle_beta")) {
+      small(c.beta);
+    } else if (iequal(tag, "_cell_angle_gamma")) {
+      small(c.gamma);
+    } else if (iequal(tag, "_symmetry_space_group_name_H-M") ||
+               iequal(tag, "_space_group_name_H-M_alt")) {
+      set_name(c.space_group, detail::trim(v.text));
+    } else if (iequal(tag, "_chemical_name_systematic") ||
+               (iequal(tag, "_chemical_name_common") && mol_.title.empty())) {
+      mol_.title = text(v, detail::trim(v.text));
     } else if (iequal(tag, "_symmetry.space_group_name_H-M")) {
       set_name(c.space_group, detail::trim(v.text));
     } else if (iequal(tag, "_entry.id")) {
-      mol_.id_code = std::string(v.text);
+      mol_.id_code = text(v, v.text);
     } else if (iequal(tag, "_struct.title")) {
-      mol_.title = std::string(detail::trim(v.text));
+      mol_.title = text(v, detail::trim(v.text));
     } else if (iequal(category_of(tag), "_atom_site")) {
       lex_.fail(v.offset, "expected _atom_site as a loop_, found a single item");
     }
     c.present = c.a > 0 && c.b > 0 && c.c > 0;
+  }
+
+  // A value as UTF-8: bytes that are not are Latin-1 characters, with a warning.
+  std::string text(const Token& v, std::string_view s) {
+    if (is_xml_text(s)) return std::string(s);
+    detail::warn(mol_, detail::locate(bytes_, v.offset, lex_name_).line,
+                 detail::not_utf8_warning(s));
+    return to_xml_text(s);
   }
 
   enum LoopKind { kSkip, kAtoms, kConn, kCompBond };
@@ -253,14 +307,20 @@ class MmcifReader {
     }
     if (tags.empty()) lex_.fail(t.offset, "expected tags after loop_");
     std::string_view cat = category_of(tags[0]);
+    // DDL1 (CIF 1.1 core, small-molecule files): tags without a '.', whose loops need not
+    // keep to one category.
+    const bool ddl1 = tags[0].find('.') == std::string_view::npos;
     for (std::string_view tag : tags)
-      if (!iequal(category_of(tag), cat))
+      if (!ddl1 && !iequal(category_of(tag), cat))
         lex_.fail(loop_token.offset, "expected every tag of this loop in category " +
                                          std::string(cat) + ", found " + std::string(tag));
+    if (ddl1) return small_loop(t, tags, loop_token.offset);
     LoopKind what = kSkip;
     if (iequal(cat, "_atom_site")) what = kAtoms;
     if (iequal(cat, "_struct_conn")) what = kConn;
     if (iequal(cat, "_chem_comp_bond")) what = kCompBond;
+    saw_refln_ = saw_refln_ || iequal(cat, "_refln");
+    saw_chem_comp_atom_ = saw_chem_comp_atom_ || iequal(cat, "_chem_comp_atom");
     if (what == kAtoms) {
       if (saw_atoms_) lex_.fail(loop_token.offset, "expected one _atom_site loop, found two");
       saw_atoms_ = true;
@@ -274,6 +334,108 @@ class MmcifReader {
                               " values per row in this loop of " + std::string(cat) +
                               ", the last row has " + std::to_string(column));
     return t;
+  }
+
+  // A loop of a small-molecule CIF (DDL1 names, as the COD writes them): the atom sites
+  // (fractional or Cartesian), the symmetry operations (counted: the asymmetric unit is
+  // read, with a warning that they were not applied); others are read past.
+  Token small_loop(Token t, const std::vector<std::string_view>& tags, size_t offset) {
+    auto find = [&](const char* name) {
+      for (size_t i = 0; i < tags.size(); ++i)
+        if (iequal(tags[i], name)) return static_cast<int>(i);
+      return -1;
+    };
+    int fx = find("_atom_site_fract_x"), fy = find("_atom_site_fract_y"),
+        fz = find("_atom_site_fract_z");
+    int cx = find("_atom_site_Cartn_x"), cy = find("_atom_site_Cartn_y"),
+        cz = find("_atom_site_Cartn_z");
+    bool symops =
+        find("_symmetry_equiv_pos_as_xyz") >= 0 || find("_space_group_symop_operation_xyz") >= 0;
+    for (std::string_view tag : tags) saw_refln_ = saw_refln_ || iequals_prefix(tag, "_refln_");
+    bool fractional = fx >= 0 && fy >= 0 && fz >= 0;
+    bool atoms = fractional || (cx >= 0 && cy >= 0 && cz >= 0);
+    if (atoms) {
+      if (saw_atoms_) lex_.fail(offset, "expected one atom site loop, found two");
+      saw_atoms_ = true;
+      small_fractional_ = fractional;
+    }
+    int label = find("_atom_site_label"), type = find("_atom_site_type_symbol"),
+        occ = find("_atom_site_occupancy"), u = find("_atom_site_U_iso_or_equiv"),
+        b = find("_atom_site_B_iso_or_equiv");
+    std::vector<Token> row(tags.size());
+    size_t column = 0, rows = 0;
+    int serial = 0;
+    for (; t.kind == Tok::Value; t = lex_.next()) {
+      row[column] = t;
+      if (++column < tags.size()) continue;
+      column = 0;
+      ++rows;
+      if (!atoms) continue;
+      ++atom_rows_;
+      if (!model_started_) {
+        builder_.begin_model(1);
+        model_started_ = true;
+      }
+      Atom a;
+      a.serial = ++serial;
+      a.flags = kHetatm;
+      std::string_view name = label >= 0 && !row[label].null ? row[label].text : "";
+      if (name.size() > 7)
+        lex_.fail(row[label].offset,
+                  "expected an _atom_site_label of at most 7 characters, found '" +
+                      std::string(name) + "'");
+      set_name(a.name, name);
+      // "O2-", "Cu2+": the element is the letters before the charge; no type: the label's.
+      std::string_view symbol = type >= 0 && !row[type].null ? row[type].text : name;
+      size_t letters = 0;
+      while (letters < symbol.size() && letters < 2 &&
+             ((symbol[letters] | 32) >= 'a' && (symbol[letters] | 32) <= 'z'))
+        ++letters;
+      a.element = element_from_symbol(symbol.substr(0, letters));
+      if (a.element == kUnknownElement && letters == 2)
+        a.element = element_from_symbol(symbol.substr(0, 1));
+      auto value = [&](int c, const char* what, bool required, float fallback) {
+        if (c < 0 || row[c].null) {
+          if (required)
+            lex_.fail(row[c < 0 ? 0 : c].offset, std::string("expected a number for ") + what);
+          return fallback;
+        }
+        float v;
+        if (!detail::parse_float(without_su(row[c].text), v))
+          lex_.fail(row[c].offset, std::string("expected a number for ") + what + ", found '" +
+                                       std::string(row[c].text) + "'");
+        return v;
+      };
+      a.x = value(fractional ? fx : cx, fractional ? "_atom_site_fract_x" : "_atom_site_Cartn_x",
+                  true, 0);
+      a.y = value(fractional ? fy : cy, fractional ? "_atom_site_fract_y" : "_atom_site_Cartn_y",
+                  true, 0);
+      a.z = value(fractional ? fz : cz, fractional ? "_atom_site_fract_z" : "_atom_site_Cartn_z",
+                  true, 0);
+      if (!detail::is_coordinate(a.x) || !detail::is_coordinate(a.y) || !detail::is_coordinate(a.z))
+        lex_.fail(row[fractional ? fx : cx].offset,
+                  detail::far_coordinate("the atom site", row[fractional ? fx : cx].text));
+      a.occupancy = value(occ, "_atom_site_occupancy", false, 1);
+      constexpr float k8pi2 = 78.9568352f;  // B = 8 pi^2 U
+      a.b_iso = u >= 0 ? value(u, "_atom_site_U_iso_or_equiv", false, 0) * k8pi2
+                       : value(b, "_atom_site_B_iso_or_equiv", false, 0);
+      builder_.add_atom(a, "A", "UNL", 1, '\0');
+    }
+    if (column != 0)
+      lex_.fail(t.offset, "expected " + std::to_string(tags.size()) +
+                              " values per row in this loop, the last row has " +
+                              std::to_string(column));
+    if (symops) symops_ = rows;
+    return t;
+  }
+
+  // "0.2345(3)": the value without its standard uncertainty.
+  static std::string_view without_su(std::string_view v) {
+    if (!v.empty() && v.back() == ')') {
+      size_t open = v.rfind('(');
+      if (open != std::string_view::npos && open > 0) return v.substr(0, open);
+    }
+    return v;
   }
 
   int col(const std::vector<std::string_view>& tags, const char* name) {
@@ -344,6 +506,7 @@ class MmcifReader {
   }
 
   void atom_row() {
+    ++atom_rows_;
     int model = 1;
     if (c_model_ >= 0 && !row_[c_model_].null && !detail::parse_int(row_[c_model_].text, model))
       lex_.fail(row_[c_model_].offset, "expected an integer model number, found '" +
@@ -367,6 +530,14 @@ class MmcifReader {
     a.x = number(c_x_, "Cartn_x", true, 0);
     a.y = number(c_y_, "Cartn_y", true, 0);
     a.z = number(c_z_, "Cartn_z", true, 0);
+    if (!detail::is_coordinate(a.x) || !detail::is_coordinate(a.y) || !detail::is_coordinate(a.z))
+        [[unlikely]] {
+      int c = !detail::is_coordinate(a.x) ? c_x_ : !detail::is_coordinate(a.y) ? c_y_ : c_z_;
+      const char* what = c == c_x_   ? "_atom_site.Cartn_x"
+                         : c == c_y_ ? "_atom_site.Cartn_y"
+                                     : "_atom_site.Cartn_z";
+      lex_.fail(row_[c].offset, detail::far_coordinate(what, row_[c].text));
+    }
     a.occupancy = number(c_occ_, "occupancy", false, 1);
     a.b_iso = number(c_b_, "B_iso_or_equiv", false, 0);
     std::string_view type = value(c_type_);
@@ -402,24 +573,25 @@ class MmcifReader {
       return c < 0 || row_[c].null ? std::string_view() : row_[c].text;
     };
     std::string_view type = get("conn_type_id");
-    bool covalent = iequal(type, "disulf") || iequals_prefix(type, "covale");
+    // Metal coordination too: wwPDB writes CONECT records for metalc links in the PDB
+    // format, so both formats of one entry give the same bonds (1LCD's Na-O).
+    bool covalent =
+        iequal(type, "disulf") || iequals_prefix(type, "covale") || iequal(type, "metalc");
     if (!covalent) return;
     std::string_view sym1 = get("ptnr1_symmetry"), sym2 = get("ptnr2_symmetry");
     if ((!sym1.empty() && sym1 != "1_555") || (!sym2.empty() && sym2 != "1_555")) return;
-    Conn c;
+    detail::StatedLink c;
     const char* chain[2] = {"ptnr1_auth_asym_id", "ptnr2_auth_asym_id"};
     const char* seq[2] = {"ptnr1_auth_seq_id", "ptnr2_auth_seq_id"};
     const char* icode[2] = {"pdbx_ptnr1_PDB_ins_code", "pdbx_ptnr2_PDB_ins_code"};
     const char* atom[2] = {"ptnr1_label_atom_id", "ptnr2_label_atom_id"};
     const char* alt[2] = {"pdbx_ptnr1_label_alt_id", "pdbx_ptnr2_label_alt_id"};
-    const char* comp[2] = {"ptnr1_auth_comp_id", "ptnr2_auth_comp_id"};
     for (int k = 0; k < 2; ++k) {
       c.chain[k] = get(chain[k]);
-      c.seq[k] = get(seq[k]);
+      detail::parse_int(get(seq[k]), c.seq[k]);
       c.icode[k] = get(icode[k]);
       c.atom[k] = get(atom[k]);
       c.alt[k] = get(alt[k]);
-      c.comp[k] = get(comp[k]);
     }
     conns_.push_back(c);
   }
@@ -445,59 +617,21 @@ class MmcifReader {
   }
 
   // _struct_conn partners to atom indices, in every kept model.
-  void resolve_conns() {
-    if (conns_.empty()) return;
-    std::unordered_map<std::string, std::vector<uint32_t>> residues;
-    auto key = [](std::string_view chain, int seq, std::string_view icode) {
-      std::string k(chain);
-      k += '|';
-      k += std::to_string(seq);
-      k += '|';
-      k += icode;
-      return k;
-    };
-    for (size_t r = 0; r < mol_.residues.size(); ++r) {
-      const Residue& res = mol_.residues[r];
-      char ic[2] = {res.icode, 0};
-      residues[key(mol_.chains[res.chain].name, res.seqnum, ic)].push_back(uint32_t(r));
-    }
-    for (const Conn& c : conns_) {
-      std::vector<uint32_t> found[2];
-      for (int k = 0; k < 2; ++k) {
-        int seq = 0;
-        detail::parse_int(c.seq[k], seq);
-        auto it = residues.find(key(c.chain[k], seq, c.icode[k]));
-        if (it == residues.end()) continue;
-        for (uint32_t r : it->second) {
-          const Residue& res = mol_.residues[r];
-          for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
-            const Atom& a = mol_.atoms[i];
-            if (std::string_view(a.name) != c.atom[k]) continue;
-            if (!c.alt[k].empty() && a.altloc && a.altloc != c.alt[k][0]) continue;
-            found[k].push_back(i);
-          }
-        }
-      }
-      for (uint32_t i : found[0])
-        for (uint32_t j : found[1]) {
-          if (i == j) continue;
-          if (mol_.model_of(mol_.atoms[i]).number != mol_.model_of(mol_.atoms[j]).number) continue;
-          Bond b;
-          b.a = std::min(i, j);
-          b.b = std::max(i, j);
-          b.source = BondSource::File;
-          mol_.bonds.push_back(b);
-        }
-    }
-  }
+  void resolve_conns() { detail::resolve_links(mol_, conns_); }
 
   Lexer lex_;
   Molecule& mol_;
   detail::Builder builder_;
   size_t bytes_size_;
   std::vector<Token> row_;
-  std::vector<Conn> conns_;
+  std::vector<detail::StatedLink> conns_;
   bool saw_atoms_ = false;
+  bool saw_refln_ = false, saw_chem_comp_atom_ = false;
+  size_t atom_rows_ = 0;
+  size_t symops_ = 0;
+  bool small_fractional_ = false;
+  std::string lex_name_;
+  std::string_view bytes_;
   bool model_started_ = false;
   int current_model_ = 0;
   int c_group_ = -1, c_id_ = -1, c_type_ = -1, c_name_ = -1, c_alt_ = -1, c_comp_ = -1,

@@ -89,7 +89,13 @@ Summary summarize(const Molecule& mol) {
   Summary s;
   s.atoms = mol.atoms.size();
   s.residues = mol.residues.size();
-  s.chains = mol.chains.size();
+  s.segments = mol.chains.size();
+  for (const Model& m : mol.models) {
+    std::vector<std::string_view> names;
+    for (uint32_t c = m.chain_begin; c < m.chain_end; ++c) names.emplace_back(mol.chains[c].name);
+    std::sort(names.begin(), names.end());
+    s.chains += static_cast<size_t>(std::unique(names.begin(), names.end()) - names.begin());
+  }
   s.models = mol.models.size();
   s.bonds = mol.bonds.size();
   size_t counts[kElementCount] = {};

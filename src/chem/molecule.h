@@ -161,6 +161,10 @@ struct Molecule {
   std::string kept_text;
   std::vector<KeptRecord> kept;
   std::vector<ComponentBond> component_bonds;
+  // What the reader read past or changed and the user should know ("file:line: what"): a
+  // CONECT record it could not read, a bond too long to be one, bytes that were not UTF-8.
+  // The CLI prints them to stderr; at most kMaxWarnings, then one saying more were left out.
+  std::vector<std::string> warnings;
 
   const Residue& residue_of(const Atom& atom) const { return residues[atom.residue]; }
   const Chain& chain_of(const Atom& atom) const { return chains[residues[atom.residue].chain]; }
@@ -171,6 +175,8 @@ struct Molecule {
     return std::string_view(kept_text).substr(r.offset, r.length);
   }
 };
+
+inline constexpr size_t kMaxWarnings = 20;
 
 inline constexpr int kFirstModel = -1;  // ReadOptions::model: the first model in the file
 inline constexpr int kAllModels = 0;    // ReadOptions::model: every model
@@ -236,7 +242,11 @@ std::string write_cml(const Molecule& mol, const CmlOptions& options = {});
 
 // Counts for `shaderx3d info` and the tests.
 struct Summary {
-  size_t atoms = 0, heavy_atoms = 0, hydrogens = 0, residues = 0, chains = 0, models = 0;
+  size_t atoms = 0, heavy_atoms = 0, hydrogens = 0, residues = 0, models = 0;
+  // Chains by chain ID (distinct names per model, summed over models), and the chain
+  // entries of the model ("segments": one chain ID's polymer, ligands and waters are often
+  // separate runs, and mmCIF starts one per label_asym_id).
+  size_t chains = 0, segments = 0;
   size_t bonds = 0;
   size_t bonds_by_source[5] = {};                        // indexed by BondSource
   size_t bonds_by_order[5] = {};                         // indexed by BondOrder (0 unused)

@@ -8,9 +8,17 @@
 // Open Babel writes serials past 99,999 as six plain digits with "%5d", which pushes every
 // later column one to the right (gemmi and Open Babel then read wrong coordinates). Such a
 // line is recognised by its digits running into column 12 and its decimal points sitting
-// one (or two) columns late; it is read with that shift.
+// one (or two) columns late; it is read with that shift. Its CONECT records run together
+// ("CONECT10000010000199999": 100000 bonded to 100001 and 99999): in such a file they are
+// split into fields of 5 to 7 digits (or a blank-padded 5), and the one split whose serials
+// all exist and whose bonds all have a bond's length is taken; a record with none or several
+// is read past with a warning naming its line. Every CONECT bond longer than conect_limit
+// (covalent radii + 1 A) is not made, with a warning.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
+#include "base/utf8.h"
 #include "chem/builder.h"
 #include "chem/molecule.h"
 
@@ -84,6 +92,30 @@ ElementId element_from_name(std::string_view name4, bool hetatm) {
   return element_from_symbol(std::string_view(&c13, 1));
 }
 
+// "2+", "+2", "1-", "-", "+", "0" (columns 79-80); false for anything else.
+bool parse_charge(std::string_view charge, int8_t& out) {
+  char d = 0, sign = 0;
+  if (charge.size() == 2 && is_digit(charge[0]) && (charge[1] == '+' || charge[1] == '-')) {
+    d = charge[0];
+    sign = charge[1];
+  } else if (charge.size() == 2 && is_digit(charge[1]) && (charge[0] == '+' || charge[0] == '-')) {
+    d = charge[1];
+    sign = charge[0];
+  } else if (charge.size() == 1 && (charge[0] == '+' || charge[0] == '-')) {
+    d = '1';
+    sign = charge[0];
+  } else if (charge.size() == 1 && charge[0] == '0') {
+    d = '0';
+    sign = '+';
+  } else {
+    return false;
+  }
+  out = static_cast<int8_t>(sign == '-' ? -(d - '0') : (d - '0'));
+  return true;
+}
+
+constexpr size_t kReserveAtoms = size_t{1} << 20;
+
 class PdbReader {
  public:
   PdbReader(std::string_view bytes, const std::string& name, const ReadOptions& options,
@@ -91,12 +123,18 @@ class PdbReader {
       : bytes_(bytes), name_(name), mol_(mol), builder_(mol, options) {}
 
   void run() {
-    // ATOM lines are 81 bytes with their newline: one allocation for typical files.
-    mol_.atoms.reserve(bytes_.size() / 81 + 16);
-    mol_.residues.reserve(bytes_.size() / 81 / 8 + 16);
+    // ATOM lines are 81 bytes with their newline: one allocation for typical files, up to a
+    // million atoms (40 MB) before any is read: past that the vectors grow as atoms come, so
+    // that a large file of anything else does not take memory for atoms it lacks.
+    mol_.atoms.reserve(std::min<size_t>(bytes_.size() / 81, kReserveAtoms) + 16);
+    mol_.residues.reserve(std::min<size_t>(bytes_.size() / 81, kReserveAtoms) / 8 + 16);
     size_t pos = 0;
     while (pos < bytes_.size()) pos = lines(pos);
+    if (atom_records_ == 0)
+      detail::no_atoms(name_, "ATOM or HETATM records", detail::what_it_looks_like(bytes_));
+    resolve_wide_conects();
     builder_.finish(pending_);
+    detail::resolve_links(mol_, links_);
   }
 
  private:
@@ -127,6 +165,11 @@ class PdbReader {
 
   void keep(std::string_view line) {
     if (!builder_.wanted() && in_model_) return;  // records of a model we skip
+    std::string fixed;
+    if (!is_xml_text(line)) [[unlikely]] {
+      fixed = text(line);
+      line = fixed;
+    }
     KeptRecord k;
     k.offset = static_cast<uint32_t>(mol_.kept_text.size());
     k.length = static_cast<uint32_t>(line.size());
@@ -135,12 +178,19 @@ class PdbReader {
     mol_.kept.push_back(k);
   }
 
+  // A line that is not UTF-8 text: its other bytes as Latin-1, controls as U+FFFD (warned).
+  [[gnu::noinline]] std::string text(std::string_view line) {
+    detail::warn(mol_, line_no_, detail::not_utf8_warning(line));
+    return to_xml_text(line);
+  }
+
   void record(std::string_view line) {
     char c0 = line[0];
     if (c0 == 'A' && is_record(line, "ATOM")) return atom(line, false);
     if (c0 == 'H' && is_record(line, "HETATM")) return atom(line, true);
     if (c0 == 'C' && is_record(line, "CONECT")) return conect(line);
     if (c0 == 'M' && is_record(line, "MODEL")) return model(line);
+    if (c0 == 'L' && is_record(line, "LINK")) link(line);  // and kept
     if (c0 == 'E' && is_record(line, "ENDMDL")) {
       builder_.end_model();
       in_model_ = false;
@@ -153,7 +203,7 @@ class PdbReader {
     } else if (c0 == 'T' && is_record(line, "TITLE")) {
       std::string_view t = line.size() > 10 ? trim(line.substr(10)) : std::string_view();
       if (!mol_.title.empty() && !t.empty()) mol_.title += ' ';
-      mol_.title += t;
+      mol_.title += is_xml_text(t) ? std::string(t) : to_xml_text(t);  // warned by keep()
     } else if (c0 == 'C' && is_record(line, "CRYST1")) {
       cryst1(line);
     }
@@ -204,6 +254,7 @@ class PdbReader {
   }
 
   void atom(std::string_view line, bool hetatm) {
+    ++atom_records_;
     if (!builder_.wanted() && in_model_) return;
     if (builder_.done()) return;  // past the one model wanted; CONECT may still follow
     if (line.size() < 54) {
@@ -214,6 +265,7 @@ class PdbReader {
                  std::to_string(line.size()));
     }
     size_t k = serial_shift(line);
+    wide_ = wide_ || k > 0;
     Atom a;
     int serial = 0;
     std::string_view serial_field = field(line, 6, 11 + k);
@@ -239,10 +291,35 @@ class PdbReader {
     a.x = number<8, 3>(line, 30 + k, 38 + k, "x", true, 0);
     a.y = number<8, 3>(line, 38 + k, 46 + k, "y", true, 0);
     a.z = number<8, 3>(line, 46 + k, 54 + k, "z", true, 0);
+    if (!detail::is_coordinate(a.x) || !detail::is_coordinate(a.y) || !detail::is_coordinate(a.z))
+        [[unlikely]]
+      far(line, k, a);
     a.occupancy = number<6, 2>(line, 54 + k, 60 + k, "occupancy", false, 1.0f);
     a.b_iso = number<6, 2>(line, 60 + k, 66 + k, "tempFactor", false, 0.0f);
     std::string_view segid = trim(field(line, 72 + k, 76 + k));
     std::string_view element = trim(field(line, 76 + k, 78 + k));
+    std::string_view charge = trim(field(line, 78 + k, 80 + k));
+    int8_t q = 0;
+    if (!old_style_ && !charge.empty() && !parse_charge(charge, q)) [[unlikely]] {
+      // Old-style files carry their ID and a line number in columns 73-80 ("1GDR  80"),
+      // which the format lets programs ignore: digits there are no charge.
+      std::string_view tail = field(line, 76 + k, 80 + k);
+      bool line_number = true;
+      for (char c : tail) line_number = line_number && (c == ' ' || is_digit(c));
+      if (!line_number)
+        fail(static_cast<int>(79 + k),
+             "expected a charge like '2+' or '1-' in columns 79-80, found '" + std::string(charge) +
+                 "'");
+      old_style_ = true;
+      detail::warn(mol_, line_no_,
+                   "columns 73-80 hold '" + std::string(trim(field(line, 72 + k, 80 + k))) +
+                       "', an old-style ID and line number, not a segID, element and charge: "
+                       "they are ignored in this file");
+    }
+    if (old_style_) {
+      segid = element = {};
+      q = 0;
+    }
     if (element.empty()) {
       a.element = kUnknownElement;
     } else if (element == std::string_view(last_symbol_, last_symbol_size_)) {
@@ -254,35 +331,24 @@ class PdbReader {
       last_element_ = a.element;
     }
     if (a.element == kUnknownElement) a.element = element_from_name(name4, hetatm);
-    std::string_view charge = trim(field(line, 78 + k, 80 + k));
-    if (!charge.empty()) {
-      char d = 0, sign = 0;
-      if (charge.size() == 2 && is_digit(charge[0]) && (charge[1] == '+' || charge[1] == '-')) {
-        d = charge[0];
-        sign = charge[1];
-      } else if (charge.size() == 2 && is_digit(charge[1]) &&
-                 (charge[0] == '+' || charge[0] == '-')) {
-        d = charge[1];
-        sign = charge[0];
-      } else if (charge.size() == 1 && (charge[0] == '+' || charge[0] == '-')) {
-        d = '1';
-        sign = charge[0];
-      } else if (charge.size() == 1 && charge[0] == '0') {
-        d = '0';
-        sign = '+';
-      } else {
-        fail(static_cast<int>(79 + k),
-             "expected a charge like '2+' or '1-' in columns 79-80, found '" + std::string(charge) +
-                 "'");
-      }
-      a.charge = static_cast<int8_t>(sign == '-' ? -(d - '0') : (d - '0'));
-    }
+    a.charge = q;
     if (hetatm) a.flags |= kHetatm;
     builder_.add_atom(a, std::string_view(&chain, chain == ' ' ? 0 : 1), resname, seqnum,
                       icode == ' ' ? '\0' : icode, {}, segid);
   }
 
+  [[gnu::noinline, noreturn]] void far(std::string_view line, size_t k, const Atom& a) {
+    size_t c = !detail::is_coordinate(a.x) ? 0 : !detail::is_coordinate(a.y) ? 1 : 2;
+    const char* what[] = {"x", "y", "z"};
+    fail(static_cast<int>(31 + k + 8 * c),
+         detail::far_coordinate(what[c], field(line, 30 + k + 8 * c, 38 + k + 8 * c)));
+  }
+
   void conect(std::string_view line) {
+    if (wide_) {
+      wide_conects_.push_back({line_no_, line});
+      return;
+    }
     int from = 0;
     std::string_view f0 = field(line, 6, 11);
     bool fixed = decode_hybrid36(f0, 5, from);
@@ -323,7 +389,119 @@ class PdbReader {
       from = values[0];
       to.assign(values.begin() + 1, values.end());
     }
-    for (int t : to) pending_.push_back({from, t, BondSource::Conect});
+    for (int t : to) pending_.push_back({from, t, BondSource::Conect, BondOrder::Single, line_no_});
+  }
+
+  // The ways a CONECT record of a file with six-digit serials splits into "%5d" fields: a
+  // blank-padded field of 5, or 5, 6 or 7 digits not starting with 0 (a 5-digit one is
+  // 10000 or more: less would be padded). At most kMaxSplits.
+  static constexpr size_t kMaxSplits = 256;
+  static void splits(std::string_view s, size_t p, std::vector<int>& fields,
+                     std::vector<std::vector<int>>& out) {
+    if (out.size() >= kMaxSplits) return;
+    if (p == s.size()) {
+      if (fields.size() >= 2) out.push_back(fields);
+      return;
+    }
+    if (fields.size() >= 8) return;
+    if (s[p] == ' ') {
+      if (p + 5 > s.size()) return;
+      int v;
+      if (!detail::parse_fixed_int(s.substr(p, 5), v) || s[p + 4] == ' ') return;
+      fields.push_back(v);
+      splits(s, p + 5, fields, out);
+      fields.pop_back();
+      return;
+    }
+    if (s[p] == '0') return;
+    for (size_t w = 5; w <= 7 && p + w <= s.size(); ++w) {
+      bool digits = true;
+      int v = 0;
+      for (size_t i = p; i < p + w; ++i) {
+        digits = digits && is_digit(s[i]);
+        v = v * 10 + (s[i] - '0');
+      }
+      if (!digits) break;
+      fields.push_back(v);
+      splits(s, p + w, fields, out);
+      fields.pop_back();
+    }
+  }
+
+  // The CONECT records of a file with six-digit serials, now that every atom is read.
+  void resolve_wide_conects() {
+    if (wide_conects_.empty()) return;
+    std::vector<std::pair<int32_t, uint32_t>> by_serial;
+    by_serial.reserve(mol_.atoms.size());
+    for (uint32_t i = 0; i < mol_.atoms.size(); ++i)
+      by_serial.emplace_back(mol_.atoms[i].serial, i);
+    std::sort(by_serial.begin(), by_serial.end());
+    auto find = [&](int32_t serial) -> const Atom* {
+      auto it =
+          std::lower_bound(by_serial.begin(), by_serial.end(), std::make_pair(serial, uint32_t(0)));
+      return it == by_serial.end() || it->first != serial ? nullptr : &mol_.atoms[it->second];
+    };
+    std::vector<std::vector<int>> found;
+    std::vector<int> fields;
+    for (const auto& [line_no, line] : wide_conects_) {
+      std::string_view rest = line.substr(6);
+      while (!rest.empty() && detail::is_blank(rest.back())) rest.remove_suffix(1);
+      found.clear();
+      splits(rest, 0, fields, found);
+      const std::vector<int>* valid = nullptr;
+      const std::vector<int>* good = nullptr;
+      size_t n_valid = 0, n_good = 0;
+      for (const std::vector<int>& f : found) {
+        const Atom* from = find(f[0]);
+        bool exist = from != nullptr, near = true;
+        for (size_t i = 1; i < f.size() && exist; ++i) {
+          const Atom* to = find(f[i]);
+          exist = to && to != from;
+          if (!exist) break;
+          float dx = from->x - to->x, dy = from->y - to->y, dz = from->z - to->z;
+          near = near && std::sqrt(dx * dx + dy * dy + dz * dz) <=
+                             detail::conect_limit(from->element, to->element);
+        }
+        if (!exist) continue;
+        if (!valid || *valid != f) ++n_valid, valid = &f;
+        if (near && (!good || *good != f)) ++n_good, good = &f;
+      }
+      const std::vector<int>* take = n_good == 1                   ? good
+                                     : n_good == 0 && n_valid == 1 ? valid
+                                                                   : nullptr;
+      if (!take) {
+        detail::warn(
+            mol_, line_no,
+            std::string("CONECT record with serials run together (six-digit serials "
+                        "written as %5d) ") +
+                (n_valid == 0 ? "names atoms this file does not have"
+                              : "can be read in " + std::to_string(n_good > 1 ? n_good : n_valid) +
+                                    " ways") +
+                "; its bonds are not made");
+        continue;
+      }
+      for (size_t i = 1; i < take->size(); ++i)
+        pending_.push_back(
+            {(*take)[0], (*take)[i], BondSource::Conect, BondOrder::Single, line_no});
+    }
+  }
+
+  // LINK: a bond between named atoms (metal coordination, covalent links), as mmCIF's
+  // _struct_conn; only within the asymmetric unit (both symmetry operators 1555 or blank).
+  void link(std::string_view line) {
+    if (line.size() < 57) return;
+    std::string_view sym1 = trim(field(line, 59, 65)), sym2 = trim(field(line, 66, 72));
+    if ((!sym1.empty() && sym1 != "1555") || (!sym2.empty() && sym2 != "1555")) return;
+    detail::StatedLink l;
+    for (int k = 0; k < 2; ++k) {
+      size_t o = k == 0 ? 0 : 30;
+      l.atom[k] = trim(field(line, 12 + o, 16 + o));
+      l.alt[k] = trim(field(line, 16 + o, 17 + o));
+      l.chain[k] = trim(field(line, 21 + o, 22 + o));
+      if (!decode_serial(field(line, 22 + o, 26 + o), 4, l.seq[k])) return;
+      l.icode[k] = trim(field(line, 26 + o, 27 + o));
+    }
+    links_.push_back(l);
   }
 
   void model(std::string_view line) {
@@ -352,8 +530,13 @@ class PdbReader {
   Molecule& mol_;
   detail::Builder builder_;
   std::vector<detail::PendingBond> pending_;
+  std::vector<std::pair<int, std::string_view>> wide_conects_;
+  std::vector<detail::StatedLink> links_;  // line number, record
   int line_no_ = 0;
   bool in_model_ = false;
+  bool wide_ = false;
+  bool old_style_ = false;    // columns 73-80 hold an ID and line number: ignored
+  size_t atom_records_ = 0;   // an ATOM/HETATM record had Open Babel's six-digit serial
   char last_symbol_[2] = {};  // columns 77-78 of the previous atom, trimmed
   size_t last_symbol_size_ = 0;
   ElementId last_element_ = kUnknownElement;

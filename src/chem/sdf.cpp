@@ -35,6 +35,10 @@ class SdfReader {
     if (record == 0) line_no_ = 1;
     if (record == 0)
       fail(1, "expected a molfile: a name line, two header lines, then the counts line");
+    if (atoms_read_ == 0)
+      detail::no_atoms(
+          name_, "atoms in the molfile's atom block",
+          record == 1 ? "its counts line says 0" : "every record's counts line says 0");
     builder_.finish(pending_);
     mol_.format = Format::Sdf;
   }
@@ -74,6 +78,7 @@ class SdfReader {
       fail(int(begin) + 1, std::string("expected the ") + what + " (columns " +
                                std::to_string(begin + 1) + "-" + std::to_string(end) +
                                "), found '" + std::string(f) + "'");
+    if (!detail::is_coordinate(v)) fail(int(begin) + 1, detail::far_coordinate(what, f));
     return v;
   }
   int integer(std::string_view field, int column, const char* what) {
@@ -129,6 +134,7 @@ class SdfReader {
 
   void add(float x, float y, float z, std::string_view symbol, int charge, int serial,
            bool wanted) {
+    ++atoms_read_;
     if (!wanted) return;
     Atom a;
     a.x = x, a.y = y, a.z = z;
@@ -259,11 +265,14 @@ class SdfReader {
           if (!detail::parse_float(f[2], x) || !detail::parse_float(f[3], y) ||
               !detail::parse_float(f[4], z))
             fail(8, "expected the atom's x, y and z after its type");
+          if (!detail::is_coordinate(x) || !detail::is_coordinate(y) || !detail::is_coordinate(z))
+            fail(8, detail::far_coordinate("the atom's x, y and z", a));
           int charge = 0;
           for (size_t k = 5; k < f.size(); ++k)
             if (f[k].substr(0, 4) == "CHG=")
               charge = integer(f[k].substr(4), 8, "a charge after CHG=");
-          if (id < 1 || id > 10000000)
+          // The index sizes a table: no more than the file's bytes (an atom line is longer).
+          if (id < 1 || id > 10000000 || size_t(id) > bytes_.size())
             fail(8, "atom index " + std::to_string(id) + " is out of range");
           if (size_t(id) >= index_of_id.size()) index_of_id.resize(size_t(id) + 1, 0);
           index_of_id[size_t(id)] = ++atoms;
@@ -304,6 +313,7 @@ class SdfReader {
   size_t first_atom_ = 0;
   int first_serial_ = 1, next_serial_ = 1;
   int element_counts_[kElementCount] = {};
+  size_t atoms_read_ = 0;
 };
 
 }  // namespace

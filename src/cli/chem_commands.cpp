@@ -1,9 +1,12 @@
 // shaderx3d pdb2cml and info: read a molecule (PDB, mmCIF or CML, optionally gzip), find its
 // bonds, then write CML or print what it holds.
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
 
+#include "base/error.h"
 #include "base/io.h"
 #include "chem/molecule.h"
 #include "cli/command.h"
@@ -32,24 +35,80 @@ chem::ReadOptions read_options(Args& args) {
   return options;
 }
 
-chem::Molecule load(const std::string& path, const chem::ReadOptions& options) {
-  std::string bytes = read_input(path);
-  // The format comes from the name (".gz" ignored); stdin is recognised by its content.
-  chem::Molecule mol = chem::read_molecule(bytes, path, options);
-  chem::perceive_bonds(mol);
-  return mol;
+// "512", "64K", "200M", "2G" (binary units) to bytes.
+size_t parse_size(const std::string& text, const char* option) {
+  size_t used = 0;
+  unsigned long long n = 0;
+  try {
+    n = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  std::string unit = used > 0 ? text.substr(used) : "";
+  int shift = unit.empty()                 ? 0
+              : unit == "K" || unit == "k" ? 10
+              : unit == "M" || unit == "m" ? 20
+              : unit == "G" || unit == "g" ? 30
+                                           : -1;
+  if (used == 0 || shift < 0 || text[0] == '-' || n > (SIZE_MAX >> shift))
+    throw UsageError(std::string(option) + " expects a size in bytes (512, 64K, 200M, 2G), got '" +
+                     text + "'");
+  return static_cast<size_t>(n) << shift;
+}
+
+InputLimits input_limits(Args& args) {
+  InputLimits limits;
+  if (auto v = args.option("--max-input")) limits.max_bytes = parse_size(*v, "--max-input");
+  if (auto v = args.option("--max-ratio")) {
+    size_t used = 0;
+    double r = -1;
+    try {
+      r = std::stod(*v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != v->size() || !(r >= 0) || r > 1e9)
+      throw UsageError("--max-ratio expects a number, 0 for no limit, got '" + *v + "'");
+    limits.max_ratio = r;
+  }
+  return limits;
+}
+
+chem::Molecule load(const std::string& path, const chem::ReadOptions& options,
+                    const InputLimits& limits) {
+  try {
+    std::string bytes = read_input(path, limits);
+    // The format comes from the name (".gz" ignored); stdin is recognised by its content.
+    chem::Molecule mol = chem::read_molecule(bytes, path, options);
+    chem::perceive_bonds(mol);
+    for (const std::string& w : mol.warnings) std::cerr << "warning: " << w << "\n";
+    return mol;
+  } catch (const std::bad_alloc&) {
+    throw Error(path + ": not enough memory to read this molecule");
+  }
 }
 
 constexpr const char* kReadUsage =
     "  --model N      read model N (default: the first); --model all reads every model\n"
-    "  --all-altlocs  keep every alternate location (default: the highest-occupancy one)\n";
+    "  --all-altlocs  keep every alternate location (default: the highest-occupancy one)\n"
+    "  --max-input S  refuse input larger than S bytes, on disk or inflated from gzip\n"
+    "                 (512, 64K, 200M, 2G; default 2G)\n"
+    "  --max-ratio R  refuse gzip that inflates past R times its size once past 64M\n"
+    "                 (default 20; 0: no ratio limit)\n";
 
 int run_pdb2cml(Args& args) {
   std::string out = args.option("-o").value_or("-");
   chem::ReadOptions options = read_options(args);
+  InputLimits limits = input_limits(args);
   auto in = args.positionals(1, 1);
-  chem::Molecule mol = load(in[0], options);
-  write_output(out, chem::write_cml(mol));
+  chem::Molecule mol = load(in[0], options, limits);
+  std::string cml;
+  try {
+    cml = chem::write_cml(mol);
+  } catch (const std::bad_alloc&) {
+    throw Error(in[0] + ": not enough memory to write its CML");
+  }
+  write_output(out, cml);
   return kOk;
 }
 
@@ -73,8 +132,9 @@ std::string json_string(std::string_view s) {
 int run_info(Args& args) {
   bool json = args.flag("--json");
   chem::ReadOptions options = read_options(args);
+  InputLimits limits = input_limits(args);
   auto in = args.positionals(1, 1);
-  chem::Molecule mol = load(in[0], options);
+  chem::Molecule mol = load(in[0], options, limits);
   chem::Summary s = chem::summarize(mol);
   const chem::BondSource sources[] = {chem::BondSource::Conect, chem::BondSource::Template,
                                       chem::BondSource::Link, chem::BondSource::Distance,
@@ -90,6 +150,7 @@ int run_info(Args& args) {
     o += ", \"hydrogens\": " + std::to_string(s.hydrogens);
     o += ", \"residues\": " + std::to_string(s.residues);
     o += ", \"chains\": " + std::to_string(s.chains);
+    o += ", \"segments\": " + std::to_string(s.segments);
     o += ", \"models\": " + std::to_string(s.models);
     o += ", \"bonds\": " + std::to_string(s.bonds);
     o += ", \"bonds_by_source\": {";
@@ -115,7 +176,9 @@ int run_info(Args& args) {
     o += "atoms       " + std::to_string(s.atoms) + " (" + std::to_string(s.heavy_atoms) +
          " heavy, " + std::to_string(s.hydrogens) + " hydrogens)\n";
     o += "residues    " + std::to_string(s.residues) + "\n";
-    o += "chains      " + std::to_string(s.chains) + "\n";
+    o += "chains      " + std::to_string(s.chains) + " by chain ID (" + std::to_string(s.segments) +
+         (s.segments == 1 ? " segment" : " segments") +
+         ": a chain's polymer, ligands and waters may be separate)\n";
     o += "models      " + std::to_string(s.models) + "\n";
     o += "bonds       " + std::to_string(s.bonds) + "\n";
     o += "  by source";
@@ -137,7 +200,8 @@ int run_info(Args& args) {
 const CommandRegistration pdb2cml_registration{{
     "pdb2cml",
     "convert PDB or mmCIF (optionally .gz) to CML with perceived bonds",
-    std::string("shaderx3d pdb2cml IN [-o OUT] [--model N|all] [--all-altlocs]\n"
+    std::string("shaderx3d pdb2cml IN [-o OUT] [--model N|all] [--all-altlocs] [--max-input S]\n"
+                "                  [--max-ratio R]\n"
                 "  IN      .pdb .ent .cif .mmcif .sdf .mol (.gz too), or - for stdin\n"
                 "  -o OUT  output file (default: - for stdout)\n") +
         kReadUsage,
@@ -147,10 +211,13 @@ const CommandRegistration pdb2cml_registration{{
 const CommandRegistration info_registration{{
     "info",
     "print atoms, residues, chains, models, bonds and elements of a molecule file",
-    std::string("shaderx3d info IN [--json] [--model N|all] [--all-altlocs]\n"
+    std::string("shaderx3d info IN [--json] [--model N|all] [--all-altlocs] [--max-input S]\n"
+                "               [--max-ratio R]\n"
                 "  IN      .pdb .ent .cif .mmcif .cml .sdf .mol (.gz too), or - for stdin\n"
-                "  --json  one JSON object: atoms, heavy_atoms, hydrogens, residues, chains,\n"
-                "          models, bonds (numbers), bonds_by_source, bonds_by_order, elements\n") +
+                "  --json  one JSON object: atoms, heavy_atoms, hydrogens, residues, chains (by\n"
+                "          chain ID), segments (chain entries: a chain's polymer, ligands and\n"
+                "          waters may be separate), models, bonds (numbers), bonds_by_source,\n"
+                "          bonds_by_order, elements\n") +
         kReadUsage,
     run_info,
 }};
