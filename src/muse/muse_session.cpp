@@ -1,21 +1,298 @@
 #include "muse/muse_session.h"
 
 #include <algorithm>
+#include <boost/asio/write.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <charconv>
 #include <deque>
-#include <memory>
+#include <functional>
 
 namespace sx3d::muse {
 
+namespace net = boost::asio;
 namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
 
 namespace {
-// A member that falls this far behind (a stalled browser tab) is dropped rather than letting
-// the server hold every frame for it.
-constexpr size_t kMaxQueuedFrames = 4096;
+
+// The socket under the WebSocket. It passes everything through, except one thing: when Beast
+// fails a connection itself (a text frame that is not UTF-8: close code 1007; a frame whose
+// header says it is over read_message_max: 1009) it writes a bare close frame, and this writes
+// an error frame that says why just before it, so that every refusal comes with words.
+class WordyStream {
+ public:
+  using executor_type = beast::tcp_stream::executor_type;
+  using next_layer_type = beast::tcp_stream;
+
+  explicit WordyStream(beast::tcp_stream stream) : next_(std::move(stream)) {}
+  executor_type get_executor() { return next_.get_executor(); }
+  next_layer_type& next_layer() { return next_; }
+
+  // The error frame's text for a close code Beast sends on its own; "" for none.
+  std::function<std::string(uint16_t code)> words;
+
+  template <class Buffers, class Handler>
+  void async_read_some(const Buffers& buffers, Handler&& handler) {
+    next_.async_read_some(buffers, std::forward<Handler>(handler));
+  }
+
+  template <class Buffers, class Handler>
+  void async_write_some(const Buffers& buffers, Handler&& handler) {
+    // A server's close frame carrying only a code: 0x88, length 2, the code (unmasked).
+    unsigned char head[5];
+    const size_t size = net::buffer_size(buffers);
+    std::string text;
+    if (words && size == 4 && net::buffer_copy(net::buffer(head), buffers) == 4 &&
+        head[0] == 0x88 && head[1] == 2)
+      text = words(uint16_t(head[2] << 8 | head[3]));
+    if (text.empty()) return next_.async_write_some(buffers, std::forward<Handler>(handler));
+    words = nullptr;  // once
+    // An unmasked text frame with the words, then the close frame, in one write.
+    auto bytes = std::make_shared<std::string>();
+    bytes->push_back(char(0x81));
+    if (text.size() < 126) {
+      bytes->push_back(char(text.size()));
+    } else {
+      text.resize(std::min<size_t>(text.size(), 65535));
+      bytes->push_back(char(126));
+      bytes->push_back(char(text.size() >> 8));
+      bytes->push_back(char(text.size() & 0xff));
+    }
+    *bytes += text;
+    bytes->append(reinterpret_cast<const char*>(head), 4);
+    net::async_write(next_, net::buffer(*bytes),
+                     [bytes, size, handler = std::forward<Handler>(handler)](
+                         beast::error_code ec, size_t) mutable { handler(ec, ec ? 0 : size); });
+  }
+
+ private:
+  beast::tcp_stream next_;
+};
+
+[[maybe_unused]] void teardown(beast::role_type role, WordyStream& stream, beast::error_code& ec) {
+  beast::teardown(role, stream.next_layer(), ec);
+}
+
+template <class Handler>
+void async_teardown(beast::role_type role, WordyStream& stream, Handler&& handler) {
+  beast::async_teardown(role, stream.next_layer(), std::forward<Handler>(handler));
+}
+
+std::string size_words(size_t bytes) {
+  return bytes >= (1 << 20) && bytes % (1 << 20) == 0 ? std::to_string(bytes >> 20) + " MiB"
+                                                      : std::to_string(bytes) + " bytes";
+}
+
+bool hex_or_word(std::string_view value, size_t max) {
+  return !value.empty() && value.size() <= max &&
+         std::all_of(value.begin(), value.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                  c == '-' || c == '_';
+         });
+}
+
+class MuseSession : public Member, public std::enable_shared_from_this<MuseSession> {
+ public:
+  MuseSession(beast::tcp_stream stream, Hub& hub, std::shared_ptr<void> slot)
+      : ws_(std::move(stream)), hub_(hub), slot_(std::move(slot)) {
+    const HubLimits& limits = hub_.limits();
+    tokens_ = limits.frame_burst;
+    ws_.next_layer().words = [max = std::max(limits.room.max_molecule_bytes,
+                                             limits.room.max_text_bytes)](uint16_t code) {
+      if (code == uint16_t(websocket::close_code::bad_payload))
+        return std::string(
+            "error\na text frame was not UTF-8 and was refused; send settings as UTF-8 text "
+            "(JSON.stringify makes it); the connection closes");
+      if (code == uint16_t(websocket::close_code::too_big))
+        return "error\na frame over " + size_words(max) +
+               " (the largest molecule this server takes) was refused from its header; load a "
+               "smaller file; the connection closes";
+      return std::string();
+    };
+  }
+
+  void start(http::request<http::string_body> request, std::string room, JoinRequest join) {
+    room_ = std::move(room);
+    join_ = std::move(join);
+    beast::get_lowest_layer(ws_).expires_never();  // the websocket's own timeouts take over
+    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+    const RoomLimits& limits = hub_.limits().room;
+    ws_.read_message_max(std::max(limits.max_molecule_bytes, limits.max_text_bytes));
+    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+      if (!ec) self->join();
+    });
+  }
+
+  bool offer(const RoomMessage& message) override {
+    if (closing_) return true;  // on its way out: nothing more is sent to it
+    const HubLimits& limits = hub_.limits();
+    if (queue_.size() >= limits.max_queued_frames ||
+        queued_bytes_ + reading_bytes_ + message.data->size() > limits.max_queued_bytes)
+      return false;
+    push(message);
+    return true;
+  }
+
+  void dropped(std::string_view why) override {
+    joined_ = false;
+    refuse(why);
+  }
+
+ private:
+  void join() {
+    std::string why = hub_.join(room_, shared_from_this(), join_);
+    if (!why.empty()) return refuse(why);
+    if (closing_) return;  // it stalled at once
+    joined_ = true;
+    read_next();
+  }
+
+  void leave() {
+    if (!joined_) return;
+    joined_ = false;
+    hub_.leave(room_, this);
+  }
+
+  void read_next() {
+    stop_reading();
+    buffer_.clear();
+    read_more();
+  }
+
+  // What was being read no longer counts against the server's bound.
+  void stop_reading() {
+    hub_.release_reading(reading_bytes_);
+    reading_bytes_ = 0;
+  }
+
+  // Reads the message in pieces, so that each bound is checked as its bytes come: a text
+  // frame over the setting limit is refused once one byte more than it has come, not read whole.
+  void read_more() {
+    const RoomLimits& limits = hub_.limits().room;
+    size_t max =
+        buffer_.size() == 0 || ws_.got_text() ? limits.max_text_bytes : limits.max_molecule_bytes;
+    size_t want = std::min<size_t>(max + 1 - std::min(max, buffer_.size()), 1 << 20);
+    ws_.async_read_some(buffer_, want, [self = shared_from_this()](beast::error_code ec, size_t) {
+      self->on_read(ec);
+    });
+  }
+
+  void on_read(beast::error_code ec) {
+    if (ec) {
+      // Closed, failed or timed out: a refusal Beast made itself got its words (WordyStream).
+      closing_ = true;
+      queue_.clear();
+      queued_bytes_ = 0;
+      stop_reading();
+      return leave();
+    }
+    if (!joined_) return;  // dropped meanwhile
+    const HubLimits& limits = hub_.limits();
+    const bool text = ws_.got_text();
+    const size_t size = buffer_.size();
+    if (text && size > limits.room.max_text_bytes)
+      return refuse("a setting frame over " + size_words(limits.room.max_text_bytes) +
+                    " was refused before it was read whole; send smaller values; the connection "
+                    "closes");
+    if (queued_bytes_ + size > limits.max_queued_bytes)
+      return refuse("this connection would hold over " + size_words(limits.max_queued_bytes) +
+                    " (frames to it and from it); read what the room sends, or send smaller "
+                    "frames; the connection closes");
+    if (size > reading_bytes_) {
+      if (!hub_.take_reading(size - reading_bytes_))
+        return refuse(
+            "the server is holding as much as it may; try again later; the connection "
+            "closes");
+      reading_bytes_ = size;
+    }
+    if (!ws_.is_message_done()) return read_more();
+
+    auto now = Clock::now();
+    tokens_ = std::min(limits.frame_burst,
+                       tokens_ + limits.frames_per_second *
+                                     std::chrono::duration<double>(now - last_refill_).count());
+    last_refill_ = now;
+    if (tokens_ < 1) {
+      push({false, error_frame("too many frames: at most " +
+                               std::to_string(int(limits.frames_per_second)) +
+                               " a second (bursts of " + std::to_string(int(limits.frame_burst)) +
+                               "); this one was not shared, send it again more slowly")});
+    } else {
+      tokens_ -= 1;
+      RoomMessage message{
+          !text, std::make_shared<const std::string>(beast::buffers_to_string(buffer_.data()))};
+      buffer_.clear();
+      std::string why = hub_.relay(room_, this, message, now);
+      if (!why.empty()) push({false, error_frame(why)});
+    }
+    if (!joined_) return;  // the relay found this member stalled
+    read_next();
+  }
+
+  void push(RoomMessage message) {
+    queued_bytes_ += message.data->size();
+    queue_.push_back(std::move(message));
+    if (!writing_) write_next();
+  }
+
+  void write_next() {
+    writing_ = true;
+    const RoomMessage& m = queue_.front();
+    ws_.binary(m.binary);
+    ws_.async_write(
+        net::buffer(*m.data),
+        [self = shared_from_this()](beast::error_code ec, size_t) { self->on_write(ec); });
+  }
+
+  void on_write(beast::error_code ec) {
+    writing_ = false;
+    if (ec) {
+      closing_ = true;
+      queue_.clear();
+      queued_bytes_ = 0;
+      return leave();
+    }
+    queued_bytes_ -= queue_.front().data->size();
+    queue_.pop_front();
+    if (!queue_.empty()) return write_next();
+    if (closing_) close();
+  }
+
+  // Says why, out of the room, then closes once that is written. What was queued and not yet
+  // being written is dropped: the error frame goes next.
+  void refuse(std::string_view why) {
+    leave();
+    stop_reading();
+    if (closing_) return;
+    closing_ = true;
+    while (queue_.size() > (writing_ ? 1u : 0u)) {
+      queued_bytes_ -= queue_.back().data->size();
+      queue_.pop_back();
+    }
+    push({false, error_frame(why)});
+  }
+
+  void close() {
+    ws_.next_layer().words = nullptr;  // our own close, after our own words
+    ws_.async_close(websocket::close_code::policy_error,
+                    [self = shared_from_this()](beast::error_code) {});
+  }
+
+  websocket::stream<WordyStream> ws_;
+  Hub& hub_;
+  std::shared_ptr<void> slot_;
+  std::string room_;
+  JoinRequest join_;
+  beast::flat_buffer buffer_;
+  std::deque<RoomMessage> queue_;
+  size_t queued_bytes_ = 0, reading_bytes_ = 0;
+  double tokens_ = 0;
+  Clock::time_point last_refill_ = Clock::now();
+  bool joined_ = false, closing_ = false, writing_ = false;
+};
+
 }  // namespace
 
 std::string muse_room_of(std::string_view target) {
@@ -26,128 +303,37 @@ std::string muse_room_of(std::string_view target) {
   return valid_room_name(name) ? std::string(name) : std::string();
 }
 
-class MuseSession : public std::enable_shared_from_this<MuseSession> {
- public:
-  MuseSession(beast::tcp_stream stream, MuseHub& hub) : ws_(std::move(stream)), hub_(hub) {}
-
-  void start(http::request<http::string_body> request, std::string room) {
-    room_ = std::move(room);
-    beast::get_lowest_layer(ws_).expires_never();  // the websocket's own timeouts take over
-    ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-    ws_.read_message_max(std::max(hub_.limits.max_molecule_bytes, hub_.limits.max_text_bytes) + 1);
-    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
-      if (!ec) self->join();
-    });
-  }
-
-  void send(RoomMessage message) {
-    if (closing_) return;
-    if (queue_.size() >= kMaxQueuedFrames) return drop();
-    queue_.push_back(std::move(message));
-    if (queue_.size() == 1) write_next();
-  }
-
- private:
-  void join() {
-    auto& members = hub_.rooms[room_];
-    members.sessions.push_back(this);
-    joined_ = true;
-    for (RoomMessage& m : snapshot(members.room)) send(std::move(m));
-    announce_members(members);
-    read_next();
-  }
-
-  void leave() {
-    if (!joined_) return;
-    joined_ = false;
-    auto it = hub_.rooms.find(room_);
-    if (it == hub_.rooms.end()) return;
-    std::erase(it->second.sessions, this);
-    if (it->second.sessions.empty())
-      hub_.rooms.erase(it);
-    else
-      announce_members(it->second);
-  }
-
-  static void announce_members(MuseHub::Members& members) {
-    Frame frame = members_frame(members.sessions.size());
-    for (MuseSession* s : members.sessions) s->send({false, frame});
-  }
-
-  void read_next() {
-    buffer_.clear();
-    ws_.async_read(
-        buffer_, [self = shared_from_this()](beast::error_code ec, size_t) { self->on_read(ec); });
-  }
-
-  void on_read(beast::error_code ec) {
-    if (ec == websocket::error::message_too_big) {
-      send({false, error_frame("frame over " + std::to_string(ws_.read_message_max() - 1) +
-                               " bytes refused; the connection closes")});
-      return drop();
+JoinRequest join_request_of(std::string_view target) {
+  JoinRequest request;
+  size_t q = target.find('?');
+  if (q == std::string_view::npos) return request;
+  std::string_view query = target.substr(q + 1);
+  query = query.substr(0, query.find('#'));
+  while (!query.empty()) {
+    std::string_view pair = query.substr(0, query.find('&'));
+    query.remove_prefix(std::min(query.size(), pair.size() + 1));
+    size_t eq = pair.find('=');
+    if (eq == std::string_view::npos) continue;
+    std::string_view key = pair.substr(0, eq), value = pair.substr(eq + 1);
+    if (key == "invite" && hex_or_word(value, 64)) request.invite = value;
+    if (key == "epoch" && hex_or_word(value, 64)) request.epoch = value;
+    if (key == "client" && hex_or_word(value, 64)) request.client = value;
+    if (key == "since") {
+      uint64_t n = 0;
+      auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+      if (ec == std::errc() && end == value.data() + value.size()) request.since = n;
     }
-    if (ec) {
-      leave();
-      return;
-    }
-    RoomMessage message{!ws_.got_text(), std::make_shared<const std::string>(
-                                             beast::buffers_to_string(buffer_.data()))};
-    auto it = hub_.rooms.find(room_);
-    if (it == hub_.rooms.end()) return;  // cannot happen while joined
-    std::string error = accept_frame(it->second.room, message, hub_.limits);
-    if (!error.empty()) {
-      send({false, error_frame(error)});
-    } else {
-      for (MuseSession* s : it->second.sessions)
-        if (s != this) s->send(message);
-    }
-    read_next();
   }
-
-  void write_next() {
-    const RoomMessage& m = queue_.front();
-    ws_.binary(m.binary);
-    ws_.async_write(
-        boost::asio::buffer(*m.data),
-        [self = shared_from_this()](beast::error_code ec, size_t) { self->on_write(ec); });
-  }
-
-  void on_write(beast::error_code ec) {
-    if (ec) {
-      queue_.clear();
-      leave();
-      return;
-    }
-    queue_.pop_front();
-    if (!queue_.empty()) write_next();
-    if (closing_ && queue_.empty()) close();
-  }
-
-  // Leaves the room now; the socket closes once what is queued (an error frame) is written.
-  void drop() {
-    leave();
-    closing_ = true;
-    if (queue_.empty()) close();
-  }
-
-  void close() {
-    ws_.async_close(websocket::close_code::policy_error,
-                    [self = shared_from_this()](beast::error_code) {});
-  }
-
-  websocket::stream<beast::tcp_stream> ws_;
-  MuseHub& hub_;
-  std::string room_;
-  beast::flat_buffer buffer_;
-  std::deque<RoomMessage> queue_;
-  bool joined_ = false, closing_ = false;
-};
+  return request;
+}
 
 void start_muse_session(beast::tcp_stream stream, http::request<http::string_body> request,
-                        MuseHub& hub) {
-  std::string room =
-      muse_room_of(std::string_view(request.target().data(), request.target().size()));
-  std::make_shared<MuseSession>(std::move(stream), hub)->start(std::move(request), std::move(room));
+                        Hub& hub, std::shared_ptr<void> slot) {
+  std::string_view target(request.target().data(), request.target().size());
+  std::string room = muse_room_of(target);
+  JoinRequest join = join_request_of(target);
+  std::make_shared<MuseSession>(std::move(stream), hub, std::move(slot))
+      ->start(std::move(request), std::move(room), std::move(join));
 }
 
 }  // namespace sx3d::muse

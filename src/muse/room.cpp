@@ -47,9 +47,21 @@ bool valid_room_name(std::string_view name) {
   return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), is_name_char);
 }
 
-std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits) {
+std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits,
+                         size_t server_room_bytes) {
   const std::string& data = *message.data;
   size_t newline = data.find('\n');
+  // The room's size once this frame is in it is checked against both bounds.
+  auto too_big = [&](size_t after) -> std::string {
+    if (after > limits.max_room_bytes)
+      return " refused: the room would hold " + size_text(after) + ", over its " +
+             size_text(limits.max_room_bytes) +
+             "; load a smaller molecule or fewer settings, or open a new room";
+    if (after > server_room_bytes)
+      return " refused: the server is holding as much as it may for all rooms; try again when "
+             "other rooms have closed, or open the room on another server";
+    return {};
+  };
   if (message.binary) {
     if (data.size() > limits.max_molecule_bytes)
       return "molecule of " + size_text(data.size()) + " refused: the room takes at most " +
@@ -59,11 +71,17 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     if (std::any_of(data.begin(), data.begin() + std::ptrdiff_t(newline),
                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == '/'; }))
       return "the file name of a molecule frame has a control character or a '/'";
+    size_t highlight_bytes = 0;
+    for (const auto& [key, frame] : room.settings)
+      if (key == kHighlight) highlight_bytes = frame->size();
+    if (std::string why = too_big(data.size() + room.setting_bytes - highlight_bytes); !why.empty())
+      return "molecule of " + size_text(data.size()) + why;
     room.molecule = message.data;
     room.edits.clear();
     room.edit_bytes = 0;
     room.move_of_atom.clear();
     std::erase_if(room.settings, [](const auto& s) { return s.first == kHighlight; });
+    room.setting_bytes -= highlight_bytes;
     return {};
   }
   if (data.size() > limits.max_text_bytes)
@@ -85,6 +103,8 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     if (room.edit_bytes - replaced + data.size() > limits.max_edit_log_bytes)
       return "edit refused: the room keeps at most " + size_text(limits.max_edit_log_bytes) +
              " of edits per molecule; load the edited molecule again (its CML) to go on";
+    if (std::string why = too_big(room.bytes() - replaced + data.size()); !why.empty())
+      return "edit" + why;
     room.edit_bytes = room.edit_bytes - replaced + data.size();
     if (earlier != room.move_of_atom.end()) {
       room.edits[earlier->second] = message.data;
@@ -96,6 +116,13 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
   }
   auto it = std::find_if(room.settings.begin(), room.settings.end(),
                          [&](const auto& s) { return s.first == key; });
+  size_t replaced = it != room.settings.end() ? it->second->size() : 0;
+  if (it == room.settings.end() && room.settings.size() >= limits.max_keys)
+    return "setting " + std::string(key) + " refused: the room keeps at most " +
+           std::to_string(limits.max_keys) + " keys; reuse a key or open a new room";
+  if (std::string why = too_big(room.bytes() - replaced + data.size()); !why.empty())
+    return "setting " + std::string(key) + why;
+  room.setting_bytes = room.setting_bytes - replaced + data.size();
   if (it != room.settings.end())
     it->second = message.data;
   else
@@ -110,6 +137,44 @@ std::vector<RoomMessage> snapshot(const Room& room) {
   for (const Frame& edit : room.edits) out.push_back({false, edit});
   for (const auto& [key, frame] : room.settings) out.push_back({false, frame});
   return out;
+}
+
+std::vector<RoomMessage> compact_snapshot(const Room& room) {
+  std::vector<RoomMessage> out;
+  if (room.molecule) out.push_back({true, room.molecule});
+  std::string state = "state\n[";
+  bool first = true;
+  auto add = [&](const Frame& frame) {
+    if (!first) state += ',';
+    first = false;
+    append_json_string(state, *frame);
+  };
+  for (const Frame& edit : room.edits) add(edit);
+  for (const auto& [key, frame] : room.settings) add(frame);
+  state += ']';
+  out.push_back({false, std::make_shared<const std::string>(std::move(state))});
+  return out;
+}
+
+void append_json_string(std::string& out, std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  out += '"';
+  for (char c : text) {
+    auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (u < 0x20) {
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;  // UTF-8 passes as it is: text frames are valid UTF-8 (the WebSocket checks)
+    }
+  }
+  out += '"';
 }
 
 Frame members_frame(size_t count) {

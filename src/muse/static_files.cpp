@@ -36,7 +36,8 @@ std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_vi
     std::string_view segment(decoded->data() + start, end - start);
     start = end + 1;
     if (segment.empty() || segment == ".") continue;
-    if (segment == ".." || segment.find('\\') != std::string_view::npos ||
+    // ".." leaves the root; any other dot name is a dotfile (.env, .git): never served.
+    if (segment.front() == '.' || segment.find('\\') != std::string_view::npos ||
         segment.find(':') != std::string_view::npos)
       return std::nullopt;
     relative /= std::string(segment);
@@ -49,6 +50,9 @@ std::optional<fs::path> resolve_static_path(const fs::path& root, std::string_vi
   if (ec) return std::nullopt;
   auto [root_end, real_it] = std::mismatch(root.begin(), root.end(), real.begin(), real.end());
   if (root_end != root.end()) return std::nullopt;
+  // Nor a dotfile a symlink inside the root leads to.
+  for (auto it = real_it; it != real.end(); ++it)
+    if (it->string().starts_with('.')) return std::nullopt;
   if (!fs::is_regular_file(real, ec)) return std::nullopt;
   return real;
 }

@@ -15,8 +15,9 @@ std::optional<std::string> percent_decode(std::string_view text);
 
 // The file a request target names, or nullopt when the target must be refused: it leaves
 // the root (.. segments, encoded or not; absolute forms; backslashes; symlinks pointing
-// out of the root) or is malformed. Query and fragment are ignored; "/" means index.html.
-// `root` must be canonical (std::filesystem::canonical).
+// out of the root), names a dotfile or dot folder (.env, .git/config), or is malformed. Query and
+// fragment are ignored; "/" means index.html. `root` must be canonical
+// (std::filesystem::canonical).
 std::optional<std::filesystem::path> resolve_static_path(const std::filesystem::path& root,
                                                          std::string_view target);
 

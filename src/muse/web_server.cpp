@@ -3,14 +3,19 @@
 #include <array>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/version.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
+#include <fstream>
 #include <iostream>
+#include <sstream>
+#include <unordered_map>
 
 #include "base/error.h"
+#include "muse/access.h"
 #include "muse/muse_session.h"
 #include "muse/static_files.h"
 
@@ -27,11 +32,43 @@ namespace {
 constexpr auto kIdleTimeout = std::chrono::seconds(30);
 constexpr auto kLingerTimeout = std::chrono::seconds(2);
 constexpr size_t kLingerBytes = 1 << 20;
+constexpr size_t kMaxInlineHtml = 1 << 20;  // pages read whole to hash their inline scripts
+// With no descriptor left, accepting again at once would spin: wait this long first.
+constexpr auto kAcceptPause = std::chrono::milliseconds(100);
+
+// Connections at once, in all and per address. A slot is held by a connection (HTTP, then
+// WebSocket) and given back when it goes; it keeps the counts alive past the server.
+struct ConnectionCounts {
+  size_t total = 0;
+  std::unordered_map<std::string, size_t> per_address;
+};
+
+std::shared_ptr<void> take_slot(const std::shared_ptr<ConnectionCounts>& counts,
+                                std::string address) {
+  ++counts->total;
+  ++counts->per_address[address];
+  return std::shared_ptr<void>(nullptr, [counts, address](void*) {
+    --counts->total;
+    if (--counts->per_address[address] == 0) counts->per_address.erase(address);
+  });
+}
+
+// Headers every answer carries: no sniffing, and the page's policy.
+template <class Body>
+void secure(http::response<Body>& res, const ServerOptions& options, std::string_view host,
+            const std::vector<std::string>& script_hashes = {}) {
+  res.set(http::field::server, "shaderx3d");
+  res.set("X-Content-Type-Options", "nosniff");
+  res.set("Referrer-Policy", "no-referrer");
+  res.set("Content-Security-Policy",
+          content_security_policy(host, options.frame_ancestors, script_hashes));
+}
 
 http::response<http::string_body> text_response(http::status status, unsigned version,
                                                 bool keep_alive, std::string text) {
   http::response<http::string_body> res{status, version};
   res.set(http::field::server, "shaderx3d");
+  res.set("X-Content-Type-Options", "nosniff");
   res.set(http::field::content_type, "text/plain; charset=utf-8");
   res.keep_alive(keep_alive);
   res.body() = std::move(text);
@@ -42,8 +79,9 @@ http::response<http::string_body> text_response(http::status status, unsigned ve
 // One HTTP/1.1 connection: read a request, answer it, repeat while keep-alive.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, const ServerOptions& options, MuseHub& hub)
-      : stream_(std::move(socket)), options_(options), hub_(hub) {}
+  HttpSession(tcp::socket socket, const ServerOptions& options, Hub& hub,
+              std::shared_ptr<void> slot)
+      : stream_(std::move(socket)), options_(options), hub_(hub), slot_(std::move(slot)) {}
 
   void start() { read_request(); }
 
@@ -79,25 +117,55 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return send(text_response(http::status::method_not_allowed, version, keep_alive,
                                 "only GET and HEAD are served\n"));
     auto target = req.target();
+    const std::string host(req[http::field::host]);
+    if (!host_allowed(host, options_.server_names))
+      return send(text_response(
+          http::status::misdirected_request, version, false,
+          "this server does not answer to the host '" + host.substr(0, 200) +
+              "': it serves IP addresses and localhost, and the names given with --server-name "
+              "(a name it was not given is how DNS rebinding reaches it)\n"));
     if (beast::websocket::is_upgrade(req)) {
       if (muse_room_of(std::string_view(target.data(), target.size())).empty())
         return send(text_response(http::status::not_found, version, false,
                                   "WebSocket rooms are /muse/<room>: letters, digits, '-', '_'\n"));
-      return start_muse_session(std::move(stream_), std::move(req), hub_);
+      const std::string origin(req[http::field::origin]);
+      if (!origin_allowed(origin, host, options_.allow_origins))
+        return send(text_response(http::status::forbidden, version, false,
+                                  "pages from " + origin.substr(0, 200) +
+                                      " may not join rooms here: the server takes its own pages, "
+                                      "and origins given with --allow-origin\n"));
+      return start_muse_session(std::move(stream_), std::move(req), hub_, std::move(slot_));
     }
     auto file = resolve_static_path(options_.root, std::string_view(target.data(), target.size()));
     if (!file)
       return send(text_response(http::status::not_found, version, keep_alive, "not found\n"));
+    const auto type = mime_type_for(*file);
+    std::error_code size_ec;
+    if (type.starts_with("text/html") && fs::file_size(*file, size_ec) <= kMaxInlineHtml &&
+        !size_ec) {
+      // Pages are read whole: their inline scripts' hashes go into the policy.
+      std::ifstream in(*file, std::ios::binary);
+      std::ostringstream page;
+      page << in.rdbuf();
+      http::response<http::string_body> res{http::status::ok, version};
+      secure(res, options_, host, inline_script_hashes(page.str()));
+      res.set(http::field::content_type, beast::string_view(type.data(), type.size()));
+      res.set(http::field::cache_control, "no-cache");
+      res.keep_alive(keep_alive);
+      res.body() = page.str();
+      res.prepare_payload();
+      if (req.method() == http::verb::head) res.body().clear();
+      return send(std::move(res));
+    }
 
     http::file_body::value_type body;
     beast::error_code ec;
     body.open(file->c_str(), beast::file_mode::scan, ec);
     if (ec) return send(text_response(http::status::not_found, version, keep_alive, "not found\n"));
     const auto size = body.size();
-    const auto type = mime_type_for(*file);
     if (req.method() == http::verb::head) {
       http::response<http::empty_body> res{http::status::ok, version};
-      res.set(http::field::server, "shaderx3d");
+      secure(res, options_, host);
       res.set(http::field::content_type, beast::string_view(type.data(), type.size()));
       res.content_length(size);
       res.keep_alive(keep_alive);
@@ -105,7 +173,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     }
     http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
                                         std::make_tuple(http::status::ok, version)};
-    res.set(http::field::server, "shaderx3d");
+    secure(res, options_, host);
     res.set(http::field::content_type, beast::string_view(type.data(), type.size()));
     // The page is developed against this server: never let a browser keep a stale wasm.
     res.set(http::field::cache_control, "no-cache");
@@ -146,7 +214,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_;
   const ServerOptions& options_;
-  MuseHub& hub_;
+  Hub& hub_;
+  std::shared_ptr<void> slot_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::array<char, 4096> discard_;
 };
@@ -154,16 +223,67 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 }  // namespace
 
 struct WebServer::Impl {
-  ServerOptions options;
-  MuseHub hub;
+  // The io_context goes last: sessions the hub still holds close their sockets before it.
   asio::io_context io{1};
+  ServerOptions options;
+  Hub hub;
   tcp::acceptor acceptor{io};
+  asio::steady_timer pause{io}, sweeper{io};
+  std::shared_ptr<ConnectionCounts> counts = std::make_shared<ConnectionCounts>();
 
   void accept() {
     acceptor.async_accept(asio::make_strand(io), [this](beast::error_code ec, tcp::socket socket) {
       if (!acceptor.is_open()) return;
-      if (!ec) std::make_shared<HttpSession>(std::move(socket), options, hub)->start();
+      if (ec == asio::error::no_descriptors || ec == boost::system::errc::too_many_files_open ||
+          ec == boost::system::errc::too_many_files_open_in_system ||
+          ec == asio::error::no_buffer_space || ec == asio::error::no_memory) {
+        // Out of descriptors: what is queued stays queued until some close.
+        pause.expires_after(kAcceptPause);
+        pause.async_wait([this](beast::error_code wait_ec) {
+          if (!wait_ec) accept();
+        });
+        return;
+      }
+      if (!ec) admit(std::move(socket));
       accept();
+    });
+  }
+
+  void admit(tcp::socket socket) {
+    beast::error_code ec;
+    socket.set_option(tcp::no_delay(true), ec);  // a frame goes when written (Nagle off)
+    auto peer = socket.remote_endpoint(ec);
+    if (ec) return;
+    std::string address = peer.address().to_string();
+    std::string refused;
+    if (counts->total >= options.max_connections)
+      refused = "the server has " + std::to_string(counts->total) +
+                " connections, as many as it takes; try again later";
+    else if (auto it = counts->per_address.find(address);
+             it != counts->per_address.end() && it->second >= options.max_connections_per_address)
+      refused = "your address has " + std::to_string(it->second) +
+                " connections to this server, as many as it takes; close some tabs";
+    if (!refused.empty()) {
+      // A short answer fits the socket's buffer: written at once, without waiting for it.
+      std::string answer =
+          "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain; "
+          "charset=utf-8\r\nRetry-After: 5\r\nConnection: close\r\nContent-Length: " +
+          std::to_string(refused.size() + 1) + "\r\n\r\n" + refused + "\n";
+      socket.non_blocking(true, ec);
+      socket.write_some(asio::buffer(answer), ec);
+      socket.shutdown(tcp::socket::shutdown_send, ec);
+      return;
+    }
+    std::make_shared<HttpSession>(std::move(socket), options, hub, take_slot(counts, address))
+        ->start();
+  }
+
+  void sweep() {
+    sweeper.expires_after(std::chrono::seconds(1));
+    sweeper.async_wait([this](beast::error_code ec) {
+      if (ec) return;
+      hub.sweep();
+      sweep();
     });
   }
 };
@@ -174,7 +294,7 @@ WebServer::WebServer(ServerOptions options) : impl_(std::make_unique<Impl>()) {
   if (fs_ec || !fs::is_directory(options.root))
     throw Error("web root '" + options.root.string() + "' is not a folder");
   impl_->options = std::move(options);
-  impl_->hub.limits = impl_->options.rooms;
+  impl_->hub = Hub(impl_->options.muse);
 
   beast::error_code ec;
   auto address = asio::ip::make_address(impl_->options.host, ec);
@@ -206,6 +326,7 @@ void WebServer::run(bool stop_on_signals) {
     });
   }
   impl_->accept();
+  impl_->sweep();
   impl_->io.run();
 }
 
@@ -213,6 +334,8 @@ void WebServer::stop() {
   asio::post(impl_->io, [this] {
     beast::error_code ignored;
     impl_->acceptor.close(ignored);
+    impl_->pause.cancel();
+    impl_->sweeper.cancel();
     impl_->io.stop();
   });
 }

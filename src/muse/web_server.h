@@ -6,8 +6,9 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "muse/room.h"
+#include "muse/hub.h"
 
 namespace sx3d::muse {
 
@@ -18,7 +19,14 @@ struct ServerOptions {
   // Static requests carry no body; a small limit keeps a client from holding memory.
   size_t max_header_bytes = 16 * 1024;
   size_t max_body_bytes = 64 * 1024;
-  RoomLimits rooms;
+  HubLimits muse;  // the rooms' bounds, and whether they are public
+  // Names (DNS) the server answers to besides IP literals and "localhost" (the Host check).
+  std::vector<std::string> server_names;
+  // Origins whose pages may open a room's WebSocket besides the server's own ("*": any).
+  std::vector<std::string> allow_origins;
+  std::string frame_ancestors = "'self'";  // who may frame the pages (CSP source list)
+  size_t max_connections = 1024;           // at once, in all
+  size_t max_connections_per_address = 64;
 };
 
 class WebServer {

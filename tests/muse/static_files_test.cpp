@@ -24,6 +24,10 @@ class StaticRoot : public ::testing::Test {
     std::ofstream(base_ / "secret.txt") << "secret";
     fs::create_symlink(base_ / "secret.txt", base_ / "root" / "leak.txt");
     fs::create_symlink(base_ / "root" / "sub" / "a.wasm", base_ / "root" / "alias.wasm");
+    fs::create_directories(base_ / "root" / ".git");
+    std::ofstream(base_ / "root" / ".git" / "config") << "[core]";
+    std::ofstream(base_ / "root" / ".env") << "SECRET=1";
+    fs::create_symlink(base_ / "root" / ".env", base_ / "root" / "env.txt");
     root_ = fs::canonical(base_ / "root");
   }
   void TearDown() override { fs::remove_all(base_); }
@@ -66,7 +70,13 @@ TEST_F(StaticRoot, RefusesTraversal) {
                              "/%zz",
                              "/%2",
                              "/C:/x",
-                             "/missing.html"}) {
+                             "/missing.html",
+                             "/.env",
+                             "/.git/config",
+                             "/%2egit/config",
+                             "/sub/../.env",
+                             "/.git/",
+                             "/env.txt"}) {
     EXPECT_EQ(resolve(target), std::nullopt) << target;
   }
 }
