@@ -161,6 +161,31 @@ TEST(Limits, EveryKindOfNestingIsBounded) {
             "1:");
 }
 
+TEST(Limits, TypesAndArraysAreBounded) {
+  auto cg = [](const std::string& src) { return error_of(src, Language::kCg); };
+  // Struct types nested in struct types: the passes that follow types recurse.
+  std::string chain = "struct S0 { float x; };\n";
+  for (int k = 1; k < 20000; ++k)
+    chain += "struct S" + std::to_string(k) + " { S" + std::to_string(k - 1) + " a; };\n";
+  EXPECT_EQ(cg(chain + "float4 main() : COLOR { S19999 v = {1}; return 1; }\n"),
+            "257:1: struct types nested deeper than 256 levels (members of struct types)");
+  // Array sizes (an entry parameter of 2e9 elements was flattened into as many varyings).
+  EXPECT_EQ(cg("float4 main(float4 a[2000000000] : TEXCOORD0) : COLOR { return a[0]; }"),
+            "1:22: array size 2000000000: 1 to 65536 elements");
+  EXPECT_EQ(cg("float a[0 - 4];\nfloat4 main() : COLOR { return 1; }"),
+            "1:9: array size -4: 1 to 65536 elements");
+  EXPECT_EQ(cg("float a[2147483647 * 2];\nfloat4 main() : COLOR { return 1; }"),
+            "1:20: array size 4294967294 is out of range");
+  EXPECT_EQ(cg("float4 main(float4 a[100] : TEXCOORD0) : COLOR { return a[0]; }"),
+            "1:20: an input array of 100 elements: at most 64, one by one (parameter 'a')");
+  EXPECT_EQ(cg("void main(out float4 a[100] : TEXCOORD0, out float4 p : POSITION) { p = 0; }"),
+            "1:22: an output array of 100 elements: at most 64, one by one (parameter 'a')");
+  EXPECT_EQ(error_of("uniform sampler2D s[100];\nuniform int i;\n"
+                     "void main() { gl_FragColor = texture2D(s[i], vec2(0.0)); }\n",
+                     Language::kGlsl),
+            "3:30: a sampler array indexed by a variable of 100 elements: at most 64, one by one");
+}
+
 TEST(Limits, ThePreprocessorIsBounded) {
   auto glsl = [](const std::string& src) { return error_of(src, Language::kGlsl); };
   EXPECT_EQ(glsl(repeat("#if 1\n", 20000) + repeat("#endif\n", 20000) + "void main() {}\n"),
@@ -172,11 +197,17 @@ TEST(Limits, ThePreprocessorIsBounded) {
   EXPECT_NE(glsl("#if " + repeat("1 ? 1 : ", 20000) + "1\n#endif\n")
                 .find("#if expression nested deeper than 256 levels"),
             std::string::npos);
-  // Macros that call themselves through their arguments stop at the expansion depth.
-  EXPECT_NE(glsl("#define F(x) x\nvoid main() { float y = " + repeat("F(", 2000) + "1.0" +
-                 repeat(")", 2000) + "; }\n")
-                .find("macro expansion too deep"),
-            std::string::npos);
+  // Macro calls nested in their arguments stop at the expansion depth (64), or, when long,
+  // at the tokens copied for the arguments.
+  auto nested_calls = [](int n) {
+    return "#define F(x) x\nvoid main() { float y = " + repeat("F(", n) + "1.0" + repeat(")", n) +
+           "; }\n";
+  };
+  EXPECT_NE(glsl(nested_calls(100)).find("macro expansion too deep"), std::string::npos);
+  EXPECT_NE(glsl(nested_calls(20000)).find("macro expansion too large"), std::string::npos);
+  EXPECT_TRUE(sx3d::slc::convert(nested_calls(60), Language::kGlsl, Language::kGlslEs300,
+                                 Stage::kFragment, {})
+                  .ok);
   // Macros that multiply text stop at a token count.
   std::string bomb = "#define A0 x x x x x x x x x x\n";
   for (int k = 1; k < 8; ++k) {

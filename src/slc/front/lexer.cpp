@@ -197,6 +197,7 @@ class Preprocessor {
     }
     input_bytes_ = source.size();
     std::vector<RawTok> raw = tokenize(source);
+    source_tokens_ = raw.size();
     out_.tokens.reserve(raw.size() + 1);  // exact unless macros expand
     process(std::move(raw), 0);
     if (!conds_.empty()) fail(conds_.back().loc, "#if without #endif");
@@ -262,10 +263,10 @@ class Preprocessor {
 
   // Appends expanded tokens of [b, e) to the output.
   std::function<void(RawTok&&)> emit_ = [this](RawTok&& t) {
-    // As many tokens as the largest input could hold without macros: past that, macros
-    // multiply text (each token costs about a hundred bytes from here on).
-    if (out_.tokens.size() >= kMaxInputBytes / 2) {
-      fail(t.tok.loc, "macro expansion too large: more than " + std::to_string(kMaxInputBytes / 2) +
+    // Macros may multiply the text, within bounds (each token costs about a hundred bytes
+    // from here on): see expansion_bound().
+    if (out_.tokens.size() >= expansion_bound(4)) {
+      fail(t.tok.loc, "macro expansion too large: more than " + std::to_string(expansion_bound(4)) +
                           " tokens");
     }
     if (!pending_comment_.empty()) {
@@ -371,7 +372,7 @@ class Preprocessor {
             result.insert(result.end(), param_arg.begin(), param_arg.end());
           } else {
             copied_ += param_arg.size();
-            if (copied_ > kMaxInputBytes / 2) fail(t.tok.loc, "macro expansion too large");
+            if (copied_ > expansion_bound(8)) fail(t.tok.loc, "macro expansion too large");
             std::vector<RawTok> arg = param_arg;  // expand consumes its input
             expand(
                 arg, 0, arg.size(), [&](RawTok&& x) { result.push_back(std::move(x)); }, depth + 1);
@@ -545,6 +546,7 @@ class Preprocessor {
                        " bytes, over the SLC's limit of " + std::to_string(kMaxInputBytes));
       }
       std::vector<RawTok> inc = tokenize(*text);
+      source_tokens_ += inc.size();
       for (auto& t : inc) t.tok.loc = dloc;  // positions inside includes report the #include
       process(std::move(inc), depth + 1);
       return;
@@ -708,9 +710,13 @@ class Preprocessor {
   std::string pending_comment_;
   ir::Loc last_loc_;
   // Tokens that macro expansion may look at in one input: eight times the most that the
-  // largest input holds; and copy for arguments to expand: as many as it holds (the copies
-  // stay while the expansions nested in arguments run).
+  // largest input holds.
   static constexpr size_t kMaxSteps = 8 * (kMaxInputBytes / 2);
+  // What macro expansion may make of the input's tokens (its #includes' too): `times` as many,
+  // and 65536 more, for the output (4) and for the argument copies that expansions nested in
+  // arguments keep while they run (8). A macro bomb stops in a few milliseconds.
+  size_t expansion_bound(size_t times) const { return 65536 + times * source_tokens_; }
+  size_t source_tokens_ = 0;
   size_t steps_ = 0, copied_ = 0;
   int eval_depth_ = 0;      // EvalNest
   size_t input_bytes_ = 0;  // the source and what it #includes

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -439,28 +440,43 @@ class Parser {
         t->array.push_back(-1);
         continue;
       }
+      Loc loc = peek().loc;
       Expr size = expression();
       expect("]");
-      t->array.push_back(eval_int(size));
+      int n = eval_int(size);
+      // As the XML reader: arrays of 1 to 65536 elements (a GPU takes far fewer).
+      if (n < 1 || n > 65536)
+        fail("array size " + std::to_string(n) + ": 1 to 65536 elements", loc);
+      t->array.push_back(n);
     }
   }
 
+  // In 64 bits, every step within int's range: no signed overflow, no INT_MIN / -1.
   int eval_int(const Expr& e) {
+    long long v = eval_wide(e);
+    if (v < INT_MIN || v > INT_MAX)
+      fail("array size " + std::to_string(v) + " is out of range", e.loc);
+    return static_cast<int>(v);
+  }
+  long long eval_wide(const Expr& e) {
     switch (e.kind) {
-      case ExprKind::kLiteral:
-        return static_cast<int>(std::strtol(e.name.c_str(), nullptr, 0));
+      case ExprKind::kLiteral: {
+        long long v = std::strtoll(e.name.c_str(), nullptr, 0);
+        return std::clamp(v, static_cast<long long>(INT_MIN) - 1,
+                          static_cast<long long>(INT_MAX) + 1);
+      }
       case ExprKind::kVar: {
         auto it = int_consts_.find(e.name);
         if (it != int_consts_.end()) return it->second;
         fail("array size '" + e.name + "' is not a constant integer", e.loc);
       }
       case ExprKind::kBinary: {
-        int a = eval_int(e.args[0]), b = eval_int(e.args[1]);
+        long long a = eval_int(e.args[0]), b = eval_int(e.args[1]);
         if (e.name == "+") return a + b;
         if (e.name == "-") return a - b;
         if (e.name == "*") return a * b;
         if ((e.name == "/" || e.name == "%") && b != 0) return e.name == "/" ? a / b : a % b;
-        if (e.name == "<<") return b >= 0 && b < 31 ? a << b : 0;
+        if (e.name == "<<") return b >= 0 && b < 31 ? a * (1ll << b) : 0;
         if (e.name == ">>") return b >= 0 && b < 31 ? a >> b : 0;
         break;
       }
@@ -631,7 +647,7 @@ class Parser {
       t.name = block;
       parse_array_dims(&t);
       expect(";");
-      structs_.insert(block);
+      define_struct(s);
       ir::Decl sd;
       sd.kind = ir::DeclKind::kStruct;
       sd.struct_def = s;
@@ -658,6 +674,22 @@ class Parser {
     }
     vd.vars[0].comment = comment;
     module_.decls.push_back(std::move(vd));
+  }
+
+  // A struct type's name is known from here on. Struct types nest too (a member of a struct
+  // type), and the passes that follow types recurse (initialiser lists, flattened varyings):
+  // at most kMaxNesting deep.
+  void define_struct(const ir::StructDef& s) {
+    int depth = 1;
+    for (const VarDecl& m : s.members) {
+      auto it =
+          m.type.base == Base::kStruct ? struct_depth_.find(m.type.name) : struct_depth_.end();
+      if (it != struct_depth_.end()) depth = std::max(depth, it->second + 1);
+    }
+    if (depth > kMaxNesting)
+      fail(too_deep_message("struct types", "members of struct types"), s.loc);
+    struct_depth_[s.name] = depth;
+    structs_.insert(s.name);
   }
 
   Type parse_struct(const std::string& comment) {
@@ -693,7 +725,7 @@ class Parser {
       } while (accept(","));
       expect(";", "after the struct member");
     }
-    structs_.insert(name);
+    define_struct(s);
     ir::Decl d;
     d.kind = ir::DeclKind::kStruct;
     d.struct_def = std::move(s);
@@ -1408,9 +1440,10 @@ class Parser {
   std::map<std::string, Type> typedefs_;
   std::map<std::string, int> int_consts_;
   int anon_ = 0;
-  int nest_ = 0;        // recursive parse functions running (Nest)
-  int stmt_depth_ = 0;  // statements open around the current token
-  int height_ = 0;      // of the expression the last expression function returned
+  std::map<std::string, int> struct_depth_;  // 1: only members of other types
+  int nest_ = 0;                             // recursive parse functions running (Nest)
+  int stmt_depth_ = 0;                       // statements open around the current token
+  int height_ = 0;  // of the expression the last expression function returned
 };
 
 }  // namespace

@@ -22,6 +22,18 @@ namespace {
   throw ParseError(SourceLocation{"", loc.line, loc.column}, message);
 }
 
+// An array in a stage's interface (out float4 c[2] : COLOR0) becomes one varying per element,
+// and a sampler array indexed by a variable a ?: chain of its elements: both are written out
+// element by element, so their sizes are bounded (far above what a GPU takes: 16 to 32
+// texture units, 15 to 31 varyings).
+constexpr int kMaxExpandedArray = 64;
+void expanded_array(int n, const char* what, Loc loc = {}) {
+  if (n > kMaxExpandedArray) {
+    fail(loc, std::string(what) + " of " + std::to_string(n) + " elements: at most " +
+                  std::to_string(kMaxExpandedArray) + ", one by one");
+  }
+}
+
 Expr var_ref(const std::string& name, const Type& t) {
   Expr e;
   e.kind = ExprKind::kVar;
@@ -505,6 +517,7 @@ class EntryToGlobals {
         }
         if (mem.type.is_array()) {
           auto [stem, n] = split_semantic(mem.semantic);
+          expanded_array(mem.type.array[0], "an input array", mem.loc);
           for (int k = 0; k < mem.type.array[0]; ++k) {
             Expr el = index(field, k);
             body->body.push_back(expr_stmt(assign(
@@ -521,6 +534,7 @@ class EntryToGlobals {
     }
     if (t.is_array()) {
       auto [stem, n] = split_semantic(semantic);
+      expanded_array(t.array[0], "an input array");
       for (int k = 0; k < t.array[0]; ++k) {
         Expr el = index(target, k);
         body->body.push_back(expr_stmt(assign(
@@ -545,6 +559,7 @@ class EntryToGlobals {
         if (mem.semantic.empty()) continue;
         if (mem.type.is_array()) {
           auto [stem, n] = split_semantic(mem.semantic);
+          expanded_array(mem.type.array[0], "an output array", mem.loc);
           for (int k = 0; k < mem.type.array[0]; ++k) {
             Expr el = index(field, k);
             Expr dst = slot(stem + std::to_string(n + k), el.type, vs, false, mem.qual.flat);
@@ -562,6 +577,7 @@ class EntryToGlobals {
     if (semantic.empty()) fail({}, "output without a semantic");
     if (t.is_array()) {  // out float4 oColor[2] : COLOR0 -> COLOR0, COLOR1
       auto [stem, n] = split_semantic(semantic);
+      expanded_array(t.array[0], "an output array");
       for (int k = 0; k < t.array[0]; ++k) {
         write_interface(index(source, k), stem + std::to_string(n + k), element_type(t), vs, out);
       }
@@ -1473,6 +1489,7 @@ void constant_sampler_indexes(Module& m) {
     const Type& at = ix.args[0].type;
     if (!at.is_array() || at.array[0] <= 0) return;
     int n = at.array[0];
+    expanded_array(n, "a sampler array indexed by a variable", e.loc);
     auto lookup = [&](int k) {
       Expr c = e;
       Expr lit;

@@ -749,10 +749,16 @@ class Reader {
       d.struct_def.name = attr(e, "name");
       d.struct_def.comment = opt(e, "comment");
       d.struct_def.loc = loc(e);
+      int depth = 1;  // struct types nest at most kMaxNesting deep, as from the parser
       for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         if (std::strcmp(c->Name(), "member") != 0) fail(c, "<struct> holds <member>s");
         d.struct_def.members.push_back(var(c));
+        const Type& t = d.struct_def.members.back().type;
+        auto it = t.base == Base::kStruct ? struct_depth_.find(t.name) : struct_depth_.end();
+        if (it != struct_depth_.end()) depth = std::max(depth, it->second + 1);
       }
+      if (depth > kMaxNesting) fail(e, too_deep_message("struct types", "members of struct types"));
+      struct_depth_[d.struct_def.name] = depth;
     } else if (n == "global") {
       d.kind = DeclKind::kVar;
       for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -972,6 +978,7 @@ class Reader {
   }
 
   int depth_ = 0;
+  std::map<std::string, int> struct_depth_;
   std::string_view src_;
   std::vector<size_t> line_starts_;  // offset of each line's first byte
 };
