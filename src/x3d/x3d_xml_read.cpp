@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "base/error.h"
+#include "base/xml_scan.h"
 #include "x3d/def_names.h"
 #include "x3d/extern_proto.h"
 #include "x3d/field_text.h"
@@ -40,100 +41,6 @@ bool same_but_case(std::string_view a, std::string_view b) {
     if (x != y) return false;
   }
   return true;
-}
-
-// Where a text that tinyxml2 refused first goes wrong, in words: tinyxml2 says only an error
-// name and a line, and for an element never closed (a file cut short, a misspelt end tag) the
-// line of its start tag. Nullopt when this scan finds nothing (tinyxml2's words are used).
-struct XmlProblem {
-  size_t offset;
-  std::string message;
-};
-std::optional<XmlProblem> find_xml_problem(std::string_view src) {
-  struct Open {
-    std::string_view name;
-    size_t at;
-  };
-  std::vector<Open> open;
-  size_t i = 0, n = src.size();
-  auto line_col = [&](size_t off) {
-    size_t line = 1, start = 0;
-    for (size_t k = 0; k < off && k < n; ++k)
-      if (src[k] == '\n') ++line, start = k + 1;
-    return "line " + std::to_string(line) + ", column " + std::to_string(off - start + 1);
-  };
-  auto name_at = [&](size_t k) {
-    size_t e = k;
-    while (e < n && !std::isspace(static_cast<unsigned char>(src[e])) && src[e] != '>' &&
-           src[e] != '/')
-      ++e;
-    return src.substr(k, e - k);
-  };
-  while (i < n) {
-    size_t lt = src.find('<', i);
-    if (lt == std::string_view::npos) break;
-    std::string_view rest = src.substr(lt);
-    auto closed_by = [&](std::string_view end, const char* what) -> std::optional<XmlProblem> {
-      size_t k = src.find(end, lt);
-      if (k == std::string_view::npos)
-        return XmlProblem{lt, std::string(what) + " not closed by '" + std::string(end) + "'"};
-      i = k + end.size();
-      return std::nullopt;
-    };
-    std::optional<XmlProblem> p;
-    if (rest.rfind("<!--", 0) == 0) {
-      p = closed_by("-->", "a comment (<!--)");
-    } else if (rest.rfind("<![CDATA[", 0) == 0) {
-      p = closed_by("]]>", "a CDATA section");
-    } else if (rest.rfind("<?", 0) == 0) {
-      p = closed_by("?>", "a processing instruction (<?)");
-    } else if (rest.rfind("<!", 0) == 0) {
-      p = closed_by(">", "a declaration (<!)");
-    } else {
-      // An XML name after the '<' (or '</'), or it is a '<' in text ("if (a<b)").
-      bool end_tag = lt + 1 < n && src[lt + 1] == '/';
-      std::string_view tag_name = name_at(lt + (end_tag ? 2 : 1));
-      bool is_name = !tag_name.empty() && !std::isdigit(static_cast<unsigned char>(tag_name[0])) &&
-                     tag_name[0] != '-' && tag_name[0] != '.';
-      for (char ch : tag_name) {
-        auto u = static_cast<unsigned char>(ch);
-        is_name &= std::isalnum(u) || ch == '_' || ch == ':' || ch == '-' || ch == '.' || u >= 0x80;
-      }
-      if (!is_name)
-        return XmlProblem{lt,
-                          "a '<' that starts no tag (in text write &lt;, or put code in "
-                          "CDATA)"};
-      std::string tag = std::string("the tag <") + (end_tag ? "/" : "") + std::string(tag_name);
-      char quote = 0;
-      size_t k = lt + 1;
-      for (; k < n && (quote || src[k] != '>'); ++k) {
-        if (!quote && src[k] == '<') return XmlProblem{lt, tag + " is not closed by '>'"};
-        if (quote ? src[k] == quote : (src[k] == '"' || src[k] == '\'')) quote = quote ? 0 : src[k];
-      }
-      if (k >= n)
-        return XmlProblem{lt, tag + (quote ? " has a quoted value not closed by its quote"
-                                           : " is not closed by '>'")};
-      i = k + 1;
-      if (end_tag) {
-        if (open.empty())
-          return XmlProblem{lt, "</" + std::string(tag_name) + "> closes no open element"};
-        if (open.back().name != tag_name)
-          return XmlProblem{lt, "</" + std::string(tag_name) + "> where </" +
-                                    std::string(open.back().name) + "> was expected (<" +
-                                    std::string(open.back().name) + "> opened at " +
-                                    line_col(open.back().at) + ")"};
-        open.pop_back();
-      } else if (src[k - 1] != '/') {
-        open.push_back({tag_name, lt});
-      }
-    }
-    if (p) return p;
-  }
-  if (!open.empty())
-    return XmlProblem{n, "the text ends inside <" + std::string(open.back().name) +
-                             "> (opened at " + line_col(open.back().at) +
-                             "): the file is cut short, or an end tag is missing"};
-  return std::nullopt;
 }
 
 // tinyxml2 (9.0.0, Debian's, native and wasm) refuses elements nested TINYXML2_MAX_ELEMENT_DEPTH
@@ -173,80 +80,38 @@ std::vector<Piece> cut_deep(std::string_view src, size_t* too_deep) {
   };
   std::vector<Open> open;
   int cur = 0;
-  size_t i = 0, n = src.size();
-  auto skip_past = [&](std::string_view what) {
-    size_t k = src.find(what, i);
-    if (k == std::string_view::npos) return false;
-    i = k + what.size();
-    return true;
-  };
-  // From the '<' at i to the tag's closing '>' (quoted values may hold '>'; a DOCTYPE's
-  // internal subset in brackets may too): i is left on it; false when the text ends first.
-  auto to_tag_end = [&](bool subset) {
-    int brackets = 0;
-    char quote = 0;
-    for (++i; i < n; ++i) {
-      char c = src[i];
-      if (quote) {
-        if (c == quote) quote = 0;
-      } else if (c == '"' || c == '\'') {
-        quote = c;
-      } else if (subset && c == '[') {
-        ++brackets;
-      } else if (subset && c == ']') {
-        --brackets;
-      } else if (c == '>' && brackets <= 0) {
-        return true;
-      }
-    }
-    return false;
-  };
-  while (i < n) {
-    size_t lt = src.find('<', i);
-    if (lt == std::string_view::npos) break;
-    i = lt;
-    std::string_view rest = src.substr(i);
-    if (rest.rfind("<!--", 0) == 0) {
-      if (!skip_past("-->")) return {};
-    } else if (rest.rfind("<![CDATA[", 0) == 0) {
-      if (!skip_past("]]>")) return {};
-    } else if (rest.rfind("<?", 0) == 0) {
-      if (!skip_past("?>")) return {};
-    } else if (rest.rfind("<!", 0) == 0) {  // DOCTYPE, with an internal subset maybe
-      if (!to_tag_end(true)) return {};
-      ++i;
-    } else if (rest.rfind("</", 0) == 0) {
-      if (!skip_past(">") || open.empty()) return {};
+  bool nested = true;
+  std::optional<XmlProblem> markup = scan_xml(src, [&](const XmlTag& t) {
+    if (t.kind == XmlTag::kEmpty) return true;
+    if (t.kind == XmlTag::kEnd) {
+      if (open.empty()) return nested = false;
       Open o = open.back();
       open.pop_back();
       if (o.piece >= 0) {
-        pieces[static_cast<size_t>(o.piece)].end = i;
+        pieces[static_cast<size_t>(o.piece)].end = t.end;
         cur = pieces[static_cast<size_t>(o.piece)].parent;
       }
-    } else {
-      if (!to_tag_end(false)) return {};
-      bool empty = src[i - 1] == '/';
-      ++i;
-      if (empty) continue;
-      if (open.size() >= kMaxElementDepth) {
-        *too_deep = lt;
-        return {};
-      }
-      int piece = -1;
-      if (open.size() - pieces[static_cast<size_t>(cur)].base + 1 >=
-          static_cast<size_t>(kCutDepth)) {
-        Piece p;
-        p.begin = lt;
-        p.parent = cur;
-        p.base = open.size();
-        piece = static_cast<int>(pieces.size());
-        pieces[static_cast<size_t>(cur)].cuts.push_back(piece);
-        pieces.push_back(std::move(p));
-        cur = piece;
-      }
-      open.push_back({lt, piece});
+      return true;
     }
-  }
+    if (open.size() >= kMaxElementDepth) {
+      *too_deep = t.begin;
+      return nested = false;
+    }
+    int piece = -1;
+    if (open.size() - pieces[static_cast<size_t>(cur)].base + 1 >= static_cast<size_t>(kCutDepth)) {
+      Piece p;
+      p.begin = t.begin;
+      p.parent = cur;
+      p.base = open.size();
+      piece = static_cast<int>(pieces.size());
+      pieces[static_cast<size_t>(cur)].cuts.push_back(piece);
+      pieces.push_back(std::move(p));
+      cur = piece;
+    }
+    open.push_back({t.begin, piece});
+    return true;
+  });
+  if (markup || !nested) return {};
   if (!open.empty()) return {};
   for (Piece& p : pieces) {
     size_t at = p.begin;
@@ -293,6 +158,9 @@ class XmlReader {
         throw ParseError(at_offset(too_deep), "elements nested deeper than " +
                                                   std::to_string(kMaxElementDepth) + " levels");
       if (pieces.empty()) {
+        // The scan that cuts found the fault: say it where it is.
+        if (std::optional<XmlProblem> p = find_xml_problem(src_))
+          throw ParseError(at_offset(p->offset), "malformed XML: " + p->message);
         int line = doc.ErrorLineNum();
         throw ParseError({opt_.name, line, line > 0 ? 1 : 0},
                          "malformed XML: elements nested deeper than tinyxml2's limit of " +

@@ -380,8 +380,8 @@ TEST(Lossless, DeepXmlErrorsNameTheFileLineAndLimit) {
     EXPECT_EQ(e.where().file, "deep.x3d");
     EXPECT_EQ(e.where().line, 4 + 1000);
   }
-  // Deep and not XML that can be cut into pieces (a comment never closed): tinyxml2's
-  // refusal, said plainly, with its limit.
+  // Deep and not XML that can be cut into pieces (a comment never closed): said where the
+  // comment starts.
   std::string bad = nested_xml(150);
   bad.insert(bad.find("<Shape>"), "<!-- never closed");
   try {
@@ -390,8 +390,9 @@ TEST(Lossless, DeepXmlErrorsNameTheFileLineAndLimit) {
   } catch (const ParseError& e) {
     std::string m = e.what();
     EXPECT_NE(m.find("deep.x3d:"), std::string::npos) << m;
-    EXPECT_NE(m.find("nested deeper than tinyxml2's limit of 100 levels"), std::string::npos) << m;
-    EXPECT_GT(e.where().line, 0);
+    EXPECT_NE(m.find("malformed XML: a comment (<!--) not closed by '-->'"), std::string::npos)
+        << m;
+    EXPECT_EQ(e.where().line, 4 + 150) << m;
   }
   // Deep and malformed further in: the fault, at its line in the file.
   bad = nested_xml(150);
@@ -401,7 +402,7 @@ TEST(Lossless, DeepXmlErrorsNameTheFileLineAndLimit) {
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
     std::string m = e.what();
-    EXPECT_NE(m.find("malformed XML: XML_ERROR_PARSING_ELEMENT"), std::string::npos) << m;
+    EXPECT_NE(m.find("malformed XML: the tag <Box is not closed by '>'"), std::string::npos) << m;
     EXPECT_EQ(e.where().line, 4 + 150) << m;
   }
   // A fault inside a deep piece is reported at its line in the file.
