@@ -53,6 +53,14 @@ test('a Cg shader nested 1,000 deep is refused by the SLC in words; the viewer g
   assert.equal(refused.length, 1, String(result.messages));
   assert.match(refused[0], /fragment: 1:\d+: expression nested deeper than 256 levels \(parentheses, operators, calls\)/);
   assert.match(await page.locator('#status').getAttribute('title'), /nested deeper than 256 levels/);
+  // Just inside the limit (the return statement is a level too), the SLC converts it in the
+  // page's 1 MiB of WebAssembly stack and the shader draws.
+  const inside = await page.evaluate(async (text) => {
+    const r = await window.viewer.load(new TextEncoder().encode(text), { name: 'inside.x3d' });
+    return { ok: r.ok, error: r.error, messages: r.messages };
+  }, deepCgScene(253));
+  assert.ok(inside.ok, inside.error);
+  assert.deepEqual(inside.messages.filter((m) => /ComposedShader/.test(m)), []);
   // Every later call works: the molecule of before loads and draws as it did.
   const again = await page.evaluate(async () => {
     const r = await window.viewer.load('data/1crn.pdb');
