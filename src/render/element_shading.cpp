@@ -2,33 +2,24 @@
 
 #include <algorithm>
 #include <cctype>
+#include <span>
 
 #include "base/error.h"
+#include "render/atom_manifest.h"
 
 namespace sx3d::render {
 namespace {
 
-struct Range {
-  const char* name;
-  size_t count;
-  float lo, hi;
-};
-// shaders/atom/manifest.json "uniforms".
-constexpr Range kRanges[] = {
-    {"baseColor", 3, 0.0f, 1.0f},
-    {"Ka", 1, 0.0f, 1.0f},
-    {"Kd", 1, 0.0f, 1.0f},
-    {"Ks", 1, 0.0f, 1.0f},
-    {"phongN", 1, 1.0f, 256.0f},
-    {"transparency", 1, 0.0f, 1.0f},
-    {"lightPosition", 3, -20.0f, 20.0f},
-};
+// The atom shader's uniforms, from shaders/atom/manifest.json at build time.
+constexpr std::span<const ManifestUniform> kUniforms = manifest::kAtomUniforms;
 
-const Range& range_of(std::string_view name) {
-  for (const Range& r : kRanges)
-    if (name == r.name) return r;
-  throw Error("unknown shader parameter '" + std::string(name) +
-              "' (baseColor, Ka, Kd, Ks, phongN, transparency, lightPosition)");
+const ManifestUniform& uniform_of(std::string_view name) {
+  for (const ManifestUniform& u : kUniforms)
+    if (name == u.name) return u;
+  std::string names;
+  for (const ManifestUniform& u : kUniforms)
+    names += std::string(names.empty() ? "" : ", ") + u.name;
+  throw Error("unknown shader parameter '" + std::string(name) + "' (" + names + ")");
 }
 
 bool equal_nocase(std::string_view a, std::string_view b) {
@@ -56,10 +47,17 @@ float* slot(ShadingTable& t, chem::ElementClass c, std::string_view name) {
 ShadingTable ShadingTable::defaults() {
   ShadingTable t;
   for (int i = 0; i < chem::kElementClassCount; ++i) {
-    const chem::Rgb& c = chem::element_class_info(static_cast<chem::ElementClass>(i)).colour;
-    t.classes[i].base_color[0] = c.r;
-    t.classes[i].base_color[1] = c.g;
-    t.classes[i].base_color[2] = c.b;
+    auto c = static_cast<chem::ElementClass>(i);
+    for (const ManifestUniform& u : kUniforms) {
+      float* dst = slot(t, c, u.name);
+      for (size_t k = 0; k < u.count; ++k) dst[k] = static_cast<float>(u.default_value[k]);
+    }
+    // baseColor's default is per class: the dissertation's Table 4-1.
+    const chem::Rgb& rgb = chem::element_class_info(c).colour;
+    float* base = slot(t, c, "baseColor");
+    base[0] = rgb.r;
+    base[1] = rgb.g;
+    base[2] = rgb.b;
   }
   return t;
 }
@@ -91,28 +89,33 @@ chem::ElementClass parse_element_class(std::string_view name) {
 
 void set_shader_param(ShadingTable& table, chem::ElementClass c, std::string_view name,
                       const std::vector<float>& value) {
-  const Range& r = range_of(name);
-  if (value.size() != r.count)
-    throw Error(std::string(r.name) + " takes " + std::to_string(r.count) + " value(s), got " +
+  const ManifestUniform& u = uniform_of(name);
+  if (value.size() != u.count)
+    throw Error(std::string(u.name) + " takes " + std::to_string(u.count) + " value(s), got " +
                 std::to_string(value.size()));
   float* dst = slot(table, c, name);
-  for (size_t i = 0; i < r.count; ++i) dst[i] = std::clamp(value[i], r.lo, r.hi);
+  for (size_t i = 0; i < u.count; ++i)
+    dst[i] = std::clamp(value[i], static_cast<float>(u.min), static_cast<float>(u.max));
 }
 
 std::vector<float> get_shader_param(const ShadingTable& table, chem::ElementClass c,
                                     std::string_view name) {
-  const Range& r = range_of(name);
+  const ManifestUniform& u = uniform_of(name);
   const float* src = slot(const_cast<ShadingTable&>(table), c, name);
-  return std::vector<float>(src, src + r.count);
+  return std::vector<float>(src, src + u.count);
 }
 
 const std::vector<std::string>& shader_param_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> v;
-    for (const Range& r : kRanges) v.emplace_back(r.name);
+    for (const ManifestUniform& u : kUniforms) v.emplace_back(u.name);
     return v;
   }();
   return names;
+}
+
+std::span<const ManifestUniform> shader_params() {
+  return kUniforms;
 }
 
 }  // namespace sx3d::render

@@ -4,27 +4,30 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "chem/elements.h"
+#include "render/shader_manifest.h"
 
 namespace sx3d::render {
 
+// Values only: their defaults and ranges are the manifest's (ShadingTable::defaults).
 struct ElementShading {
-  float base_color[3] = {0.5f, 0.5f, 0.5f};
-  float ka = 0.2f, kd = 0.7f, ks = 0.5f;
-  float phong_n = 32.0f;
-  float transparency = 0.0f;
+  float base_color[3] = {};
+  float ka = 0, kd = 0, ks = 0;
+  float phong_n = 0;
+  float transparency = 0;
 };
 
 struct ShadingTable {
   std::array<ElementShading, chem::kElementClassCount> classes;
-  float light_position[3] = {5.0f, 5.0f, 10.0f};  // eye space, shared by all classes
+  float light_position[3] = {};  // eye space, shared by all classes
 
-  // Defaults of the manifest, baseColor from the dissertation's Table 4-1
-  // (chem::element_class_info).
+  // The manifest's defaults (shaders/atom/manifest.json, embedded at build time), baseColor
+  // the dissertation's Table 4-1 per class (chem::element_class_info).
   static ShadingTable defaults();
   bool any_transparent() const;
   // Bit c set when class c is opaque (transparency 0).
@@ -44,5 +47,7 @@ std::vector<float> get_shader_param(const ShadingTable& table, chem::ElementClas
                                     std::string_view name);
 // The parameter names, in manifest order.
 const std::vector<std::string>& shader_param_names();
+// The manifest's declarations of them (range, step, default, widget), in the same order.
+std::span<const ManifestUniform> shader_params();
 
 }  // namespace sx3d::render

@@ -1,7 +1,13 @@
 // Molecule geometry, styles, levels of quality and the shading table.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <vector>
+
 #include "base/error.h"
+#include "base/io.h"
 #include "chem/elements.h"
 #include "render/element_shading.h"
 #include "render/molecule_geometry.h"
@@ -108,6 +114,41 @@ TEST(Shading, DefaultsFollowTheManifestAndTable41) {
   EXPECT_FLOAT_EQ(o.ks, 0.5f);
   EXPECT_FLOAT_EQ(o.phong_n, 32.0f);
   EXPECT_FALSE(t.any_transparent());
+}
+
+TEST(Shading, ParametersAreTheManifestsRangesAndDefaults) {
+  // Read here with a JSON parser of its own, against the table embedded at build time.
+  nlohmann::json m = nlohmann::json::parse(
+      sx3d::read_input(std::string(SHADERX3D_SOURCE_DIR) + "/shaders/atom/manifest.json"));
+  const nlohmann::json& uniforms = m.at("uniforms");
+  std::span<const ManifestUniform> params = shader_params();
+  ASSERT_EQ(params.size(), uniforms.size());
+  ShadingTable t = ShadingTable::defaults();
+  for (size_t i = 0; i < params.size(); ++i) {
+    const nlohmann::json& u = uniforms[i];
+    const ManifestUniform& p = params[i];
+    SCOPED_TRACE(p.name);
+    EXPECT_EQ(p.name, u.at("name").get<std::string>());
+    EXPECT_EQ(shader_param_names()[i], p.name);
+    EXPECT_DOUBLE_EQ(p.min, u.at("min").get<double>());
+    EXPECT_DOUBLE_EQ(p.max, u.at("max").get<double>());
+    EXPECT_DOUBLE_EQ(p.step, u.value("step", 0.0));
+    EXPECT_EQ(std::string(p.widget), u.value("widget", std::string("slider")));
+    std::vector<double> def = u.at("default").is_array()
+                                  ? u.at("default").get<std::vector<double>>()
+                                  : std::vector<double>{u.at("default").get<double>()};
+    ASSERT_EQ(p.count, def.size());
+    // Every class starts at the manifest's default (baseColor: Table 4-1 per class).
+    if (p.name != std::string("baseColor")) {
+      std::vector<float> got = get_shader_param(t, chem::ElementClass::Nitrogen, p.name);
+      for (size_t k = 0; k < def.size(); ++k) EXPECT_FLOAT_EQ(got[k], float(def[k]));
+    }
+    // Values are clamped to the manifest's range.
+    std::vector<float> high(p.count, float(p.max) + 100.0f);
+    set_shader_param(t, chem::ElementClass::Carbon, p.name, high);
+    for (float v : get_shader_param(t, chem::ElementClass::Carbon, p.name))
+      EXPECT_FLOAT_EQ(v, float(u.at("max").get<double>()));
+  }
 }
 
 TEST(Shading, SetGetClampAndErrors) {
