@@ -284,7 +284,7 @@ TEST(Limits, MalformedXmlIsSaidInWordsWithLineAndColumn) {
   };
   EXPECT_EQ(xml_error("<shader dialect=\"cg\" stage=\"vertex\">\n<global>\n"),
             "3:1: malformed XML: the text ends inside <global> (opened at line 2, column 1): the "
-            "text is cut short, or an end tag is missing");
+            "file is cut short, or an end tag is missing");
   EXPECT_EQ(xml_error("<shader dialect=\"cg\" stage=\"vertex\">\n  <global a=1/>\n</shader>"),
             "2:3: malformed XML: an attribute that is not name=\"value\" (values need quotes; a "
             "name once) in <global>");

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "base/error.h"
+#include "base/xml_scan.h"
 #include "slc/ir/check.h"
 #include "slc/limits.h"
 
@@ -459,96 +460,6 @@ class Writer {
 
   Printer p_;
 };
-
-// Where a text that tinyxml2 refused first goes wrong, in words, at its offset; nullopt when
-// this scan finds nothing (the caller then words tinyxml2's error). A copy of find_xml_problem
-// in src/x3d/x3d_xml_read.cpp (private there): the two belong in src/base once shared.
-struct XmlProblem {
-  size_t offset;
-  std::string message;
-};
-std::string line_column(std::string_view src, size_t off) {
-  size_t line = 1, start = 0;
-  for (size_t k = 0; k < off && k < src.size(); ++k)
-    if (src[k] == '\n') ++line, start = k + 1;
-  return "line " + std::to_string(line) + ", column " + std::to_string(off - start + 1);
-}
-std::optional<XmlProblem> find_xml_problem(std::string_view src) {
-  struct Open {
-    std::string_view name;
-    size_t at;
-  };
-  std::vector<Open> open;
-  size_t i = 0, n = src.size();
-  auto name_at = [&](size_t k) {
-    size_t e = k;
-    while (e < n && !std::isspace(static_cast<unsigned char>(src[e])) && src[e] != '>' &&
-           src[e] != '/')
-      ++e;
-    return src.substr(k, e - k);
-  };
-  while (i < n) {
-    size_t lt = src.find('<', i);
-    if (lt == std::string_view::npos) break;
-    std::string_view rest = src.substr(lt);
-    auto closed_by = [&](std::string_view end, const char* what) -> std::optional<XmlProblem> {
-      size_t k = src.find(end, lt);
-      if (k == std::string_view::npos)
-        return XmlProblem{lt, std::string(what) + " not closed by '" + std::string(end) + "'"};
-      i = k + end.size();
-      return std::nullopt;
-    };
-    std::optional<XmlProblem> p;
-    if (rest.rfind("<!--", 0) == 0) {
-      p = closed_by("-->", "a comment (<!--)");
-    } else if (rest.rfind("<![CDATA[", 0) == 0) {
-      p = closed_by("]]>", "a CDATA section");
-    } else if (rest.rfind("<?", 0) == 0) {
-      p = closed_by("?>", "a processing instruction (<?)");
-    } else if (rest.rfind("<!", 0) == 0) {
-      p = closed_by(">", "a declaration (<!)");
-    } else {
-      bool end_tag = lt + 1 < n && src[lt + 1] == '/';
-      std::string_view tag_name = name_at(lt + (end_tag ? 2 : 1));
-      bool is_name = !tag_name.empty() && !std::isdigit(static_cast<unsigned char>(tag_name[0])) &&
-                     tag_name[0] != '-' && tag_name[0] != '.';
-      for (char ch : tag_name) {
-        auto u = static_cast<unsigned char>(ch);
-        is_name &= std::isalnum(u) || ch == '_' || ch == ':' || ch == '-' || ch == '.' || u >= 0x80;
-      }
-      if (!is_name) return XmlProblem{lt, "a '<' that starts no tag (in an attribute write &lt;)"};
-      std::string tag = std::string("the tag <") + (end_tag ? "/" : "") + std::string(tag_name);
-      char quote = 0;
-      size_t k = lt + 1;
-      for (; k < n && (quote || src[k] != '>'); ++k) {
-        if (!quote && src[k] == '<') return XmlProblem{lt, tag + " is not closed by '>'"};
-        if (quote ? src[k] == quote : (src[k] == '"' || src[k] == '\'')) quote = quote ? 0 : src[k];
-      }
-      if (k >= n)
-        return XmlProblem{lt, tag + (quote ? " has a quoted value not closed by its quote"
-                                           : " is not closed by '>'")};
-      i = k + 1;
-      if (end_tag) {
-        if (open.empty())
-          return XmlProblem{lt, "</" + std::string(tag_name) + "> closes no open element"};
-        if (open.back().name != tag_name)
-          return XmlProblem{lt, "</" + std::string(tag_name) + "> where </" +
-                                    std::string(open.back().name) + "> was expected (<" +
-                                    std::string(open.back().name) + "> opened at " +
-                                    line_column(src, open.back().at) + ")"};
-        open.pop_back();
-      } else if (src[k - 1] != '/') {
-        open.push_back({tag_name, lt});
-      }
-    }
-    if (p) return p;
-  }
-  if (!open.empty())
-    return XmlProblem{n, "the text ends inside <" + std::string(open.back().name) +
-                             "> (opened at " + line_column(src, open.back().at) +
-                             "): the text is cut short, or an end tag is missing"};
-  return std::nullopt;
-}
 
 class Reader {
  public:
