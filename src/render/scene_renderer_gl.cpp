@@ -95,6 +95,14 @@ struct SceneRenderer::Impl {
   std::vector<uint8_t> lod_visible;
   size_t bytes = 0;
 
+  // load's steps: each appends to meshes or batches.
+  void upload_mesh(const Mesh& m);
+  void upload_batch(const FlatScene& f, const Batch& b);
+  // draw's steps.
+  struct Frame;
+  void choose_lod_levels(const FlatScene& f, glm::vec3 eye);
+  void draw_batch(Frame& frame, size_t batch);
+
   void clear() {
     for (GpuMesh& m : meshes)
       for (unsigned b : {m.position, m.normal, m.color, m.texcoord})
@@ -144,184 +152,131 @@ bool SceneRenderer::init(std::string& error) {
   return true;
 }
 
-void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) {
-  Impl& im = *impl_;
-  im.clear();
-  flat_ = flatten_scene(scene);
-  messages.insert(messages.end(), flat_.messages.begin(), flat_.messages.end());
-  // ComposedShaders: compile with the instancing rewrite; a failure is reported and the
-  // shapes fall back to the Material program.
-  for (const ShaderDesc& d : flat_.shaders) {
-    ProgramInfo p;
-    std::string lang = d.language;
-    std::transform(lang.begin(), lang.end(), lang.begin(), ::toupper);
-    std::string where = d.line > 0 ? "line " + std::to_string(d.line) + ": " : "";
-    std::string vertex = d.vertex, fragment = d.fragment;
-    if (lang == "CG" || lang == "HLSL") {
-      // Cg and HLSL parts are converted to GLSL ES 3.00 by the SLC at load time.
-      slc::ProgramResult r = slc::convert_program(
-          d.vertex, d.fragment, lang == "CG" ? slc::Language::kCg : slc::Language::kHlsl,
-          slc::Language::kGlslEs300);
-      if (!r.ok) {
-        std::string e = !r.vertex.ok ? "vertex: " + r.vertex.first_error()
-                                     : "fragment: " + r.fragment.first_error();
-        messages.push_back(where + "ComposedShader (" + d.language + "): " + e);
-        im.user.push_back(p);
-        continue;
-      }
-      vertex = r.vertex.code;
-      fragment = r.fragment.code;
-    } else if (!lang.empty() && lang != "GLSL") {
-      messages.push_back(where + "ComposedShader language " + d.language + " is not supported");
-      im.user.push_back(p);
-      continue;
+namespace {
+
+// A ComposedShader's program: Cg and HLSL through the SLC; GLSL as written, or through the
+// SLC when desktop GLSL fails as written. id 0 when it fails (the reason goes to messages).
+ProgramInfo user_program(const ShaderDesc& d, std::vector<std::string>& messages) {
+  ProgramInfo p;
+  std::string lang = d.language;
+  std::transform(lang.begin(), lang.end(), lang.begin(), ::toupper);
+  std::string where = d.line > 0 ? "line " + std::to_string(d.line) + ": " : "";
+  std::string vertex = d.vertex, fragment = d.fragment;
+  if (lang == "CG" || lang == "HLSL") {
+    // Cg and HLSL parts are converted to GLSL ES 3.00 by the SLC at load time.
+    slc::ProgramResult r = slc::convert_program(
+        d.vertex, d.fragment, lang == "CG" ? slc::Language::kCg : slc::Language::kHlsl,
+        slc::Language::kGlslEs300);
+    if (!r.ok) {
+      std::string e = !r.vertex.ok ? "vertex: " + r.vertex.first_error()
+                                   : "fragment: " + r.fragment.first_error();
+      messages.push_back(where + "ComposedShader (" + d.language + "): " + e);
+      return p;
     }
-    std::string error;
-    std::string vs = instance_vertex_shader(vertex);
-    p.id = link(vs.c_str(), fragment.c_str(), error);
-    if (!p.id && lang != "CG" && lang != "HLSL") {
-      // X3D files of the 2000s carry desktop GLSL 1.10/1.20 (gl_Vertex, gl_ModelViewMatrix,
-      // varying, gl_FragColor), which WebGL2 refuses: through the SLC from GLSL it becomes
-      // GLSL ES 3.00 on X_ITE's x3d_ names. Only when the part fails as written, so GLSL ES
-      // parts reach the GPU untouched.
-      slc::ProgramResult r = slc::convert_program(d.vertex, d.fragment, slc::Language::kGlsl,
-                                                  slc::Language::kGlslEs300);
-      std::string converted_error;
-      if (r.ok) {
-        std::string converted_vs = instance_vertex_shader(r.vertex.code);
-        p.id = link(converted_vs.c_str(), r.fragment.code.c_str(), converted_error);
-      }
-      if (p.id)
-        messages.push_back(where + "ComposedShader: desktop GLSL converted to GLSL ES 3.00");
-    }
-    if (!p.id) {
-      messages.push_back(where + "ComposedShader: " + error);
-    } else {
-      locate(p);
-      p.x3d_projection = glGetUniformLocation(p.id, "x3d_ProjectionMatrix");
-      for (const UniformValue& u : d.uniforms) {
-        int location = glGetUniformLocation(p.id, u.name.c_str());
-        // The SLC appends '_' to names GLSL ES reserves (a uniform named `texture`).
-        if (location < 0) location = glGetUniformLocation(p.id, (u.name + "_").c_str());
-        p.uniform_locations.push_back(location);
-      }
-    }
-    im.user.push_back(p);
+    vertex = r.vertex.code;
+    fragment = r.fragment.code;
+  } else if (!lang.empty() && lang != "GLSL") {
+    messages.push_back(where + "ComposedShader language " + d.language + " is not supported");
+    return p;
   }
-  for (const Mesh& m : flat_.meshes) {
-    Impl::GpuMesh g;
-    auto buffer = [&](const std::vector<float>& data) {
-      unsigned b = 0;
-      if (data.empty()) return b;
-      glGenBuffers(1, &b);
-      glBindBuffer(GL_ARRAY_BUFFER, b);
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
-                   GL_STATIC_DRAW);
-      im.bytes += data.size() * sizeof(float);
-      return b;
-    };
-    g.position = buffer(m.positions);
-    g.normal = buffer(m.normals);
-    g.color = buffer(m.colors);
-    g.texcoord = buffer(m.texcoords);
-    g.count = GLsizei(m.vertex_count());
-    g.mode = m.primitive == Mesh::kTriangles ? GL_TRIANGLES
-             : m.primitive == Mesh::kLines   ? GL_LINES
-                                             : GL_POINTS;
-    g.solid = m.solid;
-    g.has_color = !m.colors.empty();
-    im.meshes.push_back(g);
+  std::string error;
+  std::string vs = instance_vertex_shader(vertex);
+  p.id = link(vs.c_str(), fragment.c_str(), error);
+  if (!p.id && lang != "CG" && lang != "HLSL") {
+    // X3D files of the 2000s carry desktop GLSL 1.10/1.20 (gl_Vertex, gl_ModelViewMatrix,
+    // varying, gl_FragColor), which WebGL2 refuses: through the SLC from GLSL it becomes
+    // GLSL ES 3.00 on X_ITE's x3d_ names. Only when the part fails as written, so GLSL ES
+    // parts reach the GPU untouched.
+    slc::ProgramResult r =
+        slc::convert_program(d.vertex, d.fragment, slc::Language::kGlsl, slc::Language::kGlslEs300);
+    std::string converted_error;
+    if (r.ok) {
+      std::string converted_vs = instance_vertex_shader(r.vertex.code);
+      p.id = link(converted_vs.c_str(), r.fragment.code.c_str(), converted_error);
+    }
+    if (p.id) messages.push_back(where + "ComposedShader: desktop GLSL converted to GLSL ES 3.00");
   }
-  for (const Batch& b : flat_.batches) {
-    Impl::GpuBatch g;
-    g.count = GLsizei(b.matrices.size());
-    const AppearanceDesc& appearance = flat_.appearances[size_t(b.appearance)];
-    g.transparent = appearance.material.transparency > 0.0f;
-    bool user_shader = appearance.shader >= 0 && im.user[size_t(appearance.shader)].id;
-    std::vector<glm::vec4> spheres =
-        user_shader ? std::vector<glm::vec4>() : sphere_instances(flat_.meshes[size_t(b.mesh)], b);
-    if (!spheres.empty()) {
-      size_t rows =
-          (spheres.size() + shaders::kRecordTextureWidth - 1) / shaders::kRecordTextureWidth;
-      spheres.resize(rows * shaders::kRecordTextureWidth, glm::vec4(0.0f));
-      glGenTextures(1, &g.sphere_texture);
-      glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, shaders::kRecordTextureWidth, GLsizei(rows), 0,
-                   GL_RGBA, GL_FLOAT, spheres.data());
-      glBindTexture(GL_TEXTURE_2D, 0);
-      im.bytes += spheres.size() * sizeof(glm::vec4);
-      im.batches.push_back(g);
-      continue;
-    }
-    const Impl::GpuMesh& m = im.meshes[size_t(b.mesh)];
-    glGenVertexArrays(1, &g.vao);
-    glBindVertexArray(g.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, m.position);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    if (m.normal) {
-      glBindBuffer(GL_ARRAY_BUFFER, m.normal);
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    } else {
-      glDisableVertexAttribArray(1);
-      glVertexAttrib3f(1, 0.0f, 0.0f, 1.0f);
-    }
-    if (m.color) {
-      glBindBuffer(GL_ARRAY_BUFFER, m.color);
-      glEnableVertexAttribArray(2);
-      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    } else {
-      glDisableVertexAttribArray(2);
-      glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
-    }
-    if (m.texcoord) {
-      glBindBuffer(GL_ARRAY_BUFFER, m.texcoord);
-      glEnableVertexAttribArray(3);
-      glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    }
-    glGenBuffers(1, &g.instances);
-    glBindBuffer(GL_ARRAY_BUFFER, g.instances);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.matrices.size() * sizeof(glm::mat4)),
-                 b.matrices.data(), GL_STATIC_DRAW);
-    im.bytes += b.matrices.size() * sizeof(glm::mat4);
-    for (int k = 0; k < 4; ++k) {
-      glEnableVertexAttribArray(GLuint(4 + k));
-      glVertexAttribPointer(GLuint(4 + k), 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
-                            reinterpret_cast<void*>(sizeof(glm::vec4) * size_t(k)));
-      glVertexAttribDivisor(GLuint(4 + k), 1);
-    }
-    im.batches.push_back(g);
+  if (!p.id) {
+    messages.push_back(where + "ComposedShader: " + error);
+    return p;
   }
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-  im.lod_levels.assign(flat_.lods.size(), 0);
-  im.lod_visible.assign(flat_.lods.size(), 1);
+  locate(p);
+  p.x3d_projection = glGetUniformLocation(p.id, "x3d_ProjectionMatrix");
+  for (const UniformValue& u : d.uniforms) {
+    int location = glGetUniformLocation(p.id, u.name.c_str());
+    // The SLC appends '_' to names GLSL ES reserves (a uniform named `texture`).
+    if (location < 0) location = glGetUniformLocation(p.id, (u.name + "_").c_str());
+    p.uniform_locations.push_back(location);
+  }
+  return p;
 }
 
-int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
-                        const uint8_t* touched) {
-  Impl& im = *impl_;
-  const FlatScene& f = flat_;
-  glm::mat4 view = camera.view(), projection = camera.projection();
-  glm::vec3 eye = camera.eye();
-  // LOD levels for this frame (parents come before children in the list).
-  for (size_t i = 0; i < f.lods.size(); ++i) {
-    const LodDesc& l = f.lods[i];
-    glm::vec3 c = glm::vec3(l.matrix * glm::vec4(l.center, 1.0f));
-    im.lod_levels[i] = lod_level(glm::length(eye - c), l.range, std::max(l.children, 1));
-    im.lod_visible[i] = l.parent < 0 || (im.lod_visible[size_t(l.parent)] &&
-                                         im.lod_levels[size_t(l.parent)] == l.parent_level);
+// A ComposedShader field's value, by its X3D type.
+void set_user_uniform(int loc, const UniformValue& v) {
+  const float* fl = v.floats.data();
+  GLsizei n = GLsizei(v.floats.size());
+  switch (v.type) {
+    case x3d::FieldType::SFFloat:
+    case x3d::FieldType::SFTime:
+    case x3d::FieldType::SFDouble:
+      if (n >= 1) glUniform1f(loc, fl[0]);
+      break;
+    case x3d::FieldType::MFFloat:
+      glUniform1fv(loc, n, fl);
+      break;
+    case x3d::FieldType::SFVec2f:
+      if (n >= 2) glUniform2fv(loc, 1, fl);
+      break;
+    case x3d::FieldType::MFVec2f:
+      glUniform2fv(loc, n / 2, fl);
+      break;
+    case x3d::FieldType::SFColor:
+    case x3d::FieldType::SFVec3f:
+    case x3d::FieldType::SFVec3d:
+      if (n >= 3) glUniform3fv(loc, 1, fl);
+      break;
+    case x3d::FieldType::MFColor:
+    case x3d::FieldType::MFVec3f:
+      glUniform3fv(loc, n / 3, fl);
+      break;
+    case x3d::FieldType::SFColorRGBA:
+    case x3d::FieldType::SFVec4f:
+    case x3d::FieldType::SFRotation:
+      if (n >= 4) glUniform4fv(loc, 1, fl);
+      break;
+    case x3d::FieldType::MFColorRGBA:
+    case x3d::FieldType::MFVec4f:
+      glUniform4fv(loc, n / 4, fl);
+      break;
+    case x3d::FieldType::SFMatrix3f:
+      if (n >= 9) glUniformMatrix3fv(loc, 1, GL_FALSE, fl);
+      break;
+    case x3d::FieldType::SFMatrix4f:
+      if (n >= 16) glUniformMatrix4fv(loc, 1, GL_FALSE, fl);
+      break;
+    case x3d::FieldType::SFInt32:
+    case x3d::FieldType::SFBool:
+      if (!v.ints.empty()) glUniform1i(loc, v.ints[0]);
+      break;
+    case x3d::FieldType::MFInt32:
+    case x3d::FieldType::MFBool:
+      glUniform1iv(loc, GLsizei(v.ints.size()), v.ints.data());
+      break;
+    default:
+      break;
   }
-  // Lights in eye space; the headlight is a directional light along the view.
-  int light_count = 0;
+}
+
+// The lights of a frame in eye space, at most 8; the headlight is a directional light
+// along the view.
+struct FrameLights {
+  int count = 0;
   int types[9];
   float colors[27], terms[27], pos[27], dir[27], att[27];
-  auto add_light = [&](const LightDesc& l) {
-    if (light_count >= 8) return;
-    int i = light_count++;
+
+  void add(const LightDesc& l, const glm::mat4& view) {
+    if (count >= 8) return;
+    int i = count++;
     types[i] = l.kind == LightDesc::kDirectional ? 0 : (l.kind == LightDesc::kPoint ? 1 : 2);
     glm::vec3 p = glm::vec3(view * glm::vec4(l.position, 1.0f));
     glm::vec3 d = glm::normalize(glm::mat3(view) * l.direction);
@@ -334,139 +289,217 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
     terms[i * 3] = l.intensity;
     terms[i * 3 + 1] = l.ambient_intensity;
     terms[i * 3 + 2] = l.radius;
-  };
+  }
+
+  void set(const ProgramInfo& p) const {
+    if (p.light_count < 0) return;
+    glUniform1i(p.light_count, count);
+    glUniform1iv(p.light_type, count, types);
+    glUniform3fv(p.light_color, count, colors);
+    glUniform3fv(p.light_terms, count, terms);
+    glUniform3fv(p.light_pos, count, pos);
+    glUniform3fv(p.light_dir, count, dir);
+    glUniform3fv(p.light_att, count, att);
+  }
+};
+
+FrameLights frame_lights(const FlatScene& f, const glm::mat4& view) {
+  FrameLights lights;
   if (f.headlight) {
     LightDesc head;
     head.direction = glm::inverse(glm::mat3(view)) * glm::vec3(0, 0, -1);
-    add_light(head);
+    lights.add(head, view);
   }
-  for (const LightDesc& l : f.lights) add_light(l);
+  for (const LightDesc& l : f.lights) lights.add(l, view);
+  return lights;
+}
 
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+}  // namespace
+
+void SceneRenderer::Impl::upload_mesh(const Mesh& m) {
+  GpuMesh g;
+  auto buffer = [&](const std::vector<float>& data) {
+    unsigned b = 0;
+    if (data.empty()) return b;
+    glGenBuffers(1, &b);
+    glBindBuffer(GL_ARRAY_BUFFER, b);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(),
+                 GL_STATIC_DRAW);
+    bytes += data.size() * sizeof(float);
+    return b;
+  };
+  g.position = buffer(m.positions);
+  g.normal = buffer(m.normals);
+  g.color = buffer(m.colors);
+  g.texcoord = buffer(m.texcoords);
+  g.count = GLsizei(m.vertex_count());
+  g.mode = m.primitive == Mesh::kTriangles ? GL_TRIANGLES
+           : m.primitive == Mesh::kLines   ? GL_LINES
+                                           : GL_POINTS;
+  g.solid = m.solid;
+  g.has_color = !m.colors.empty();
+  meshes.push_back(g);
+}
+
+void SceneRenderer::Impl::upload_batch(const FlatScene& f, const Batch& b) {
+  GpuBatch g;
+  g.count = GLsizei(b.matrices.size());
+  const AppearanceDesc& appearance = f.appearances[size_t(b.appearance)];
+  g.transparent = appearance.material.transparency > 0.0f;
+  bool user_shader = appearance.shader >= 0 && user[size_t(appearance.shader)].id;
+  std::vector<glm::vec4> spheres =
+      user_shader ? std::vector<glm::vec4>() : sphere_instances(f.meshes[size_t(b.mesh)], b);
+  if (!spheres.empty()) {
+    // Instances that are spheres: ray-cast impostors pulling centre and radius from a texture.
+    size_t rows =
+        (spheres.size() + shaders::kRecordTextureWidth - 1) / shaders::kRecordTextureWidth;
+    spheres.resize(rows * shaders::kRecordTextureWidth, glm::vec4(0.0f));
+    glGenTextures(1, &g.sphere_texture);
+    glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, shaders::kRecordTextureWidth, GLsizei(rows), 0,
+                 GL_RGBA, GL_FLOAT, spheres.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    bytes += spheres.size() * sizeof(glm::vec4);
+    batches.push_back(g);
+    return;
+  }
+  const GpuMesh& m = meshes[size_t(b.mesh)];
+  glGenVertexArrays(1, &g.vao);
+  glBindVertexArray(g.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.position);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  if (m.normal) {
+    glBindBuffer(GL_ARRAY_BUFFER, m.normal);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  } else {
+    glDisableVertexAttribArray(1);
+    glVertexAttrib3f(1, 0.0f, 0.0f, 1.0f);
+  }
+  if (m.color) {
+    glBindBuffer(GL_ARRAY_BUFFER, m.color);
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+  } else {
+    glDisableVertexAttribArray(2);
+    glVertexAttrib4f(2, 1.0f, 1.0f, 1.0f, 1.0f);
+  }
+  if (m.texcoord) {
+    glBindBuffer(GL_ARRAY_BUFFER, m.texcoord);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  }
+  glGenBuffers(1, &g.instances);
+  glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.matrices.size() * sizeof(glm::mat4)),
+               b.matrices.data(), GL_STATIC_DRAW);
+  bytes += b.matrices.size() * sizeof(glm::mat4);
+  for (int k = 0; k < 4; ++k) {
+    glEnableVertexAttribArray(GLuint(4 + k));
+    glVertexAttribPointer(GLuint(4 + k), 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
+                          reinterpret_cast<void*>(sizeof(glm::vec4) * size_t(k)));
+    glVertexAttribDivisor(GLuint(4 + k), 1);
+  }
+  batches.push_back(g);
+}
+
+void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) {
+  Impl& im = *impl_;
+  im.clear();
+  flat_ = flatten_scene(scene);
+  messages.insert(messages.end(), flat_.messages.begin(), flat_.messages.end());
+  // A ComposedShader that fails is reported, and its shapes fall back to the Material program.
+  for (const ShaderDesc& d : flat_.shaders) im.user.push_back(user_program(d, messages));
+  for (const Mesh& m : flat_.meshes) im.upload_mesh(m);
+  for (const Batch& b : flat_.batches) im.upload_batch(flat_, b);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  im.lod_levels.assign(flat_.lods.size(), 0);
+  im.lod_visible.assign(flat_.lods.size(), 1);
+}
+
+void SceneRenderer::Impl::choose_lod_levels(const FlatScene& f, glm::vec3 eye) {
+  // Parents come before children in the list.
+  for (size_t i = 0; i < f.lods.size(); ++i) {
+    const LodDesc& l = f.lods[i];
+    glm::vec3 c = glm::vec3(l.matrix * glm::vec4(l.center, 1.0f));
+    lod_levels[i] = lod_level(glm::length(eye - c), l.range, std::max(l.children, 1));
+    lod_visible[i] = l.parent < 0 || (lod_visible[size_t(l.parent)] &&
+                                      lod_levels[size_t(l.parent)] == l.parent_level);
+  }
+}
+
+// What one frame draws with: its camera, lights and the page's per-class overrides.
+struct SceneRenderer::Impl::Frame {
+  const FlatScene& f;
+  const Camera& camera;
+  glm::mat4 view, projection;
+  glm::vec3 eye;
+  FrameLights lights;
+  const ShadingTable* overrides;
+  const uint8_t* touched;
   int calls = 0;
-  auto draw_batch = [&](size_t bi) {
-    const Batch& b = f.batches[bi];
-    const Impl::GpuBatch& g = im.batches[bi];
-    const Impl::GpuMesh& m = im.meshes[size_t(b.mesh)];
-    if (b.lod >= 0 &&
-        (!im.lod_visible[size_t(b.lod)] || im.lod_levels[size_t(b.lod)] != b.lod_level))
-      return;
-    const AppearanceDesc& a = f.appearances[size_t(b.appearance)];
-    const ProgramInfo* p = &im.phong;
-    const ShaderDesc* user = nullptr;
-    if (g.sphere_texture) {
-      p = &im.sphere_impostor;
-    } else if (a.shader >= 0 && im.user[size_t(a.shader)].id) {
-      p = &im.user[size_t(a.shader)];
-      user = &f.shaders[size_t(a.shader)];
-    } else if (a.gouraud) {
-      p = &im.gouraud;
-    }
-    glUseProgram(p->id);
-    glm::mat4 batch_view = view;
-    if (b.billboard >= 0) {
-      const BillboardDesc& bb = f.billboards[size_t(b.billboard)];
-      glm::mat4 inv = glm::inverse(bb.matrix);
-      glm::vec3 local_eye = glm::vec3(inv * glm::vec4(eye, 1.0f));
-      glm::vec3 up = glm::normalize(glm::mat3(inv) * (camera.orientation * glm::vec3(0, 1, 0)));
-      batch_view = view * bb.matrix * billboard_rotation(local_eye, bb.axis, up);
-    }
-    glUniformMatrix4fv(p->view, 1, GL_FALSE, glm::value_ptr(batch_view));
-    glUniformMatrix4fv(p->projection, 1, GL_FALSE, glm::value_ptr(projection));
-    if (p->has_color >= 0) glUniform1i(p->has_color, m.has_color ? 1 : 0);
-    if (p->point_size >= 0) glUniform1f(p->point_size, 2.0f);
-    if (p->light_count >= 0) {
-      glUniform1i(p->light_count, light_count);
-      glUniform1iv(p->light_type, light_count, types);
-      glUniform3fv(p->light_color, light_count, colors);
-      glUniform3fv(p->light_terms, light_count, terms);
-      glUniform3fv(p->light_pos, light_count, pos);
-      glUniform3fv(p->light_dir, light_count, dir);
-      glUniform3fv(p->light_att, light_count, att);
-    }
-    MaterialDesc mat = a.material;
-    uint8_t changed = 0;
-    const ElementShading* o = nullptr;
-    if (overrides && touched && b.element_class >= 0) {
-      changed = touched[b.element_class];
-      o = &overrides->classes[size_t(b.element_class)];
-      if (changed & 1)
-        mat.diffuse = glm::vec3(o->base_color[0], o->base_color[1], o->base_color[2]);
-      if (changed & 16) mat.shininess = std::clamp(o->phong_n / 128.0f, 0.0f, 1.0f);
-      if (changed & 32) mat.transparency = o->transparency;
-    }
-    bool lit = mat.lit && m.mode == GL_TRIANGLES;
-    if (p->diffuse >= 0) glUniform3fv(p->diffuse, 1, glm::value_ptr(mat.diffuse));
-    if (p->emissive >= 0) {
-      // Lines and points are unlit: X3D draws them in the emissive colour.
-      glm::vec3 e = mat.emissive;
-      glUniform3fv(p->emissive, 1, glm::value_ptr(e));
-    }
-    if (p->specular >= 0) glUniform3fv(p->specular, 1, glm::value_ptr(mat.specular));
-    if (p->material_terms >= 0)
-      glUniform3f(p->material_terms, mat.ambient_intensity, mat.shininess, mat.transparency);
-    if (p->lit >= 0) glUniform1i(p->lit, lit ? 1 : 0);
-    if (user) {
-      for (size_t u = 0; u < user->uniforms.size(); ++u) {
-        int loc = p->uniform_locations[u];
-        if (loc < 0) continue;
-        const UniformValue& v = user->uniforms[u];
-        const float* fl = v.floats.data();
-        GLsizei n = GLsizei(v.floats.size());
-        switch (v.type) {
-          case x3d::FieldType::SFFloat:
-          case x3d::FieldType::SFTime:
-          case x3d::FieldType::SFDouble:
-            if (n >= 1) glUniform1f(loc, fl[0]);
-            break;
-          case x3d::FieldType::MFFloat:
-            glUniform1fv(loc, n, fl);
-            break;
-          case x3d::FieldType::SFVec2f:
-            if (n >= 2) glUniform2fv(loc, 1, fl);
-            break;
-          case x3d::FieldType::MFVec2f:
-            glUniform2fv(loc, n / 2, fl);
-            break;
-          case x3d::FieldType::SFColor:
-          case x3d::FieldType::SFVec3f:
-          case x3d::FieldType::SFVec3d:
-            if (n >= 3) glUniform3fv(loc, 1, fl);
-            break;
-          case x3d::FieldType::MFColor:
-          case x3d::FieldType::MFVec3f:
-            glUniform3fv(loc, n / 3, fl);
-            break;
-          case x3d::FieldType::SFColorRGBA:
-          case x3d::FieldType::SFVec4f:
-          case x3d::FieldType::SFRotation:
-            if (n >= 4) glUniform4fv(loc, 1, fl);
-            break;
-          case x3d::FieldType::MFColorRGBA:
-          case x3d::FieldType::MFVec4f:
-            glUniform4fv(loc, n / 4, fl);
-            break;
-          case x3d::FieldType::SFMatrix3f:
-            if (n >= 9) glUniformMatrix3fv(loc, 1, GL_FALSE, fl);
-            break;
-          case x3d::FieldType::SFMatrix4f:
-            if (n >= 16) glUniformMatrix4fv(loc, 1, GL_FALSE, fl);
-            break;
-          case x3d::FieldType::SFInt32:
-          case x3d::FieldType::SFBool:
-            if (!v.ints.empty()) glUniform1i(loc, v.ints[0]);
-            break;
-          case x3d::FieldType::MFInt32:
-          case x3d::FieldType::MFBool:
-            glUniform1iv(loc, GLsizei(v.ints.size()), v.ints.data());
-            break;
-          default:
-            break;
-        }
-      }
-    }
-    if (user && o && changed) {
+};
+
+void SceneRenderer::Impl::draw_batch(Frame& fr, size_t bi) {
+  const FlatScene& f = fr.f;
+  const Batch& b = f.batches[bi];
+  const GpuBatch& g = batches[bi];
+  const GpuMesh& m = meshes[size_t(b.mesh)];
+  if (b.lod >= 0 && (!lod_visible[size_t(b.lod)] || lod_levels[size_t(b.lod)] != b.lod_level))
+    return;
+  const AppearanceDesc& a = f.appearances[size_t(b.appearance)];
+  const ProgramInfo* p = &phong;
+  const ShaderDesc* shader = nullptr;
+  if (g.sphere_texture) {
+    p = &sphere_impostor;
+  } else if (a.shader >= 0 && user[size_t(a.shader)].id) {
+    p = &user[size_t(a.shader)];
+    shader = &f.shaders[size_t(a.shader)];
+  } else if (a.gouraud) {
+    p = &gouraud;
+  }
+  glUseProgram(p->id);
+  glm::mat4 batch_view = fr.view;
+  if (b.billboard >= 0) {
+    const BillboardDesc& bb = f.billboards[size_t(b.billboard)];
+    glm::mat4 inv = glm::inverse(bb.matrix);
+    glm::vec3 local_eye = glm::vec3(inv * glm::vec4(fr.eye, 1.0f));
+    glm::vec3 up = glm::normalize(glm::mat3(inv) * (fr.camera.orientation * glm::vec3(0, 1, 0)));
+    batch_view = fr.view * bb.matrix * billboard_rotation(local_eye, bb.axis, up);
+  }
+  glUniformMatrix4fv(p->view, 1, GL_FALSE, glm::value_ptr(batch_view));
+  glUniformMatrix4fv(p->projection, 1, GL_FALSE, glm::value_ptr(fr.projection));
+  if (p->has_color >= 0) glUniform1i(p->has_color, m.has_color ? 1 : 0);
+  if (p->point_size >= 0) glUniform1f(p->point_size, 2.0f);
+  fr.lights.set(*p);
+  // The page's per-class changes, on batches from atom prototypes.
+  MaterialDesc mat = a.material;
+  uint8_t changed = 0;
+  const ElementShading* o = nullptr;
+  if (fr.overrides && fr.touched && b.element_class >= 0) {
+    changed = fr.touched[b.element_class];
+    o = &fr.overrides->classes[size_t(b.element_class)];
+    if (changed & 1) mat.diffuse = glm::vec3(o->base_color[0], o->base_color[1], o->base_color[2]);
+    if (changed & 16) mat.shininess = std::clamp(o->phong_n / 128.0f, 0.0f, 1.0f);
+    if (changed & 32) mat.transparency = o->transparency;
+  }
+  bool lit = mat.lit && m.mode == GL_TRIANGLES;
+  if (p->diffuse >= 0) glUniform3fv(p->diffuse, 1, glm::value_ptr(mat.diffuse));
+  // Lines and points are unlit: X3D draws them in the emissive colour.
+  if (p->emissive >= 0) glUniform3fv(p->emissive, 1, glm::value_ptr(mat.emissive));
+  if (p->specular >= 0) glUniform3fv(p->specular, 1, glm::value_ptr(mat.specular));
+  if (p->material_terms >= 0)
+    glUniform3f(p->material_terms, mat.ambient_intensity, mat.shininess, mat.transparency);
+  if (p->lit >= 0) glUniform1i(p->lit, lit ? 1 : 0);
+  if (shader) {
+    for (size_t u = 0; u < shader->uniforms.size(); ++u)
+      if (p->uniform_locations[u] >= 0)
+        set_user_uniform(p->uniform_locations[u], shader->uniforms[u]);
+    if (o && changed) {
       const float* values[6] = {o->base_color, &o->ka,      &o->kd,
                                 &o->ks,        &o->phong_n, &o->transparency};
       const char* names[6] = {"baseColor", "Ka", "Kd", "Ks", "phongN", "transparency"};
@@ -480,25 +513,36 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
           glUniform1f(loc, *values[k]);
       }
     }
-    if (g.sphere_texture) {
-      glDisable(GL_CULL_FACE);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
-      glBindVertexArray(im.empty_vao);
-      glDrawArrays(GL_TRIANGLES, 0, 3 * g.count);
-      ++calls;
-      return;
-    }
-    if (m.solid && m.mode == GL_TRIANGLES) {
-      glEnable(GL_CULL_FACE);
-      glCullFace(GL_BACK);
-    } else {
-      glDisable(GL_CULL_FACE);
-    }
-    glBindVertexArray(g.vao);
-    glDrawArraysInstanced(m.mode, 0, m.count, g.count);
-    ++calls;
-  };
+  }
+  ++fr.calls;
+  if (g.sphere_texture) {
+    glDisable(GL_CULL_FACE);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, g.sphere_texture);
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3 * g.count);
+    return;
+  }
+  if (m.solid && m.mode == GL_TRIANGLES) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glBindVertexArray(g.vao);
+  glDrawArraysInstanced(m.mode, 0, m.count, g.count);
+}
+
+int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
+                        const uint8_t* touched) {
+  Impl& im = *impl_;
+  const FlatScene& f = flat_;
+  glm::mat4 view = camera.view();
+  Impl::Frame fr{f,         camera, view, camera.projection(), camera.eye(), frame_lights(f, view),
+                 overrides, touched};
+  im.choose_lod_levels(f, fr.eye);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
   bool any_transparent = false;
@@ -512,28 +556,28 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
       any_transparent = true;
       continue;
     }
-    draw_batch(i);
+    im.draw_batch(fr, i);
   }
   if (any_transparent) {
     // The nearest transparent layer only, blended over the opaque image: independent of
     // the order of shapes and instances, so no per-frame sorting.
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     for (size_t i = 0; i < im.batches.size(); ++i)
-      if (im.batches[i].transparent) draw_batch(i);
+      if (im.batches[i].transparent) im.draw_batch(fr, i);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     for (size_t i = 0; i < im.batches.size(); ++i)
-      if (im.batches[i].transparent) draw_batch(i);
+      if (im.batches[i].transparent) im.draw_batch(fr, i);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
   }
   glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
-  return calls;
+  return fr.calls;
 }
 
 }  // namespace sx3d::render
