@@ -276,11 +276,18 @@ void perceive_bonds(Molecule& mol, const PerceiveOptions& options) {
                 BondSource::Template);
           continue;
         }
+        // Names given twice: altlocs, or two residues run together (Open Babel writes every
+        // resSeq past 9999 as 0): only pairs near enough to be bonded (covalent radii + 1 A,
+        // as a CONECT bond may be) are, never one copy's atom to the other's.
         for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
           if (tidx[i] != tb.a) continue;
-          for (uint32_t j = res.atom_begin; j < res.atom_end; ++j)
-            if (tidx[j] == tb.b && compatible(atoms[i], atoms[j]))
+          for (uint32_t j = res.atom_begin; j < res.atom_end; ++j) {
+            if (tidx[j] != tb.b || !compatible(atoms[i], atoms[j])) continue;
+            float limit = element_info(atoms[i].element).covalent_radius +
+                          element_info(atoms[j].element).covalent_radius + 1.0f;
+            if (dist2(atoms[i], atoms[j]) <= limit * limit)
               add(bonds, i, j, tb.order, BondSource::Template);
+          }
         }
       }
     }

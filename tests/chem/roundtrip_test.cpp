@@ -2,6 +2,7 @@
 // six-digit serials read right on files tiled from a real structure past 99,999 atoms.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "chem_test_util.h"
@@ -202,6 +203,20 @@ TEST(LargeFiles, OpenBabelShiftedSerialsAreDetectedAndReadRight) {
     ASSERT_EQ(a.occupancy, b.occupancy) << i;
   }
   EXPECT_EQ(ob.atoms.back().serial, static_cast<int>(ob.atoms.size()));
+  // Open Babel wrote every resSeq past 9999 as 0, so neighbours of one name run together into
+  // one residue: the template still bonds no atom of one to an atom of the other.
+  perceive_bonds(ob);
+  float longest = 0;
+  for (const Bond& bond : ob.bonds) {
+    const Atom& x = ob.atoms[bond.a];
+    const Atom& y = ob.atoms[bond.b];
+    if (ob.residue_of(x).kind != uint8_t(ResidueKind::AminoAcid) ||
+        ob.residue_of(y).kind != uint8_t(ResidueKind::AminoAcid))
+      continue;
+    longest = std::max(longest, std::sqrt((x.x - y.x) * (x.x - y.x) + (x.y - y.y) * (x.y - y.y) +
+                                          (x.z - y.z) * (x.z - y.z)));
+  }
+  EXPECT_LT(longest, 2.6f);
   // For the record: gemmi's reading of the same file, compared to the reference.
   std::string gemmi_x = run(std::string(kGemmiPython) +
                             " -c \"import gemmi,sys; st=gemmi.read_structure(sys.argv[1]); "
