@@ -123,11 +123,6 @@ class PdbReader {
       : bytes_(bytes), name_(name), mol_(mol), builder_(mol, options) {}
 
   void run() {
-    // ATOM lines are 81 bytes with their newline: one allocation for typical files, up to a
-    // million atoms (40 MB) before any is read: past that the vectors grow as atoms come, so
-    // that a large file of anything else does not take memory for atoms it lacks.
-    mol_.atoms.reserve(std::min<size_t>(bytes_.size() / 81, kReserveAtoms) + 16);
-    mol_.residues.reserve(std::min<size_t>(bytes_.size() / 81, kReserveAtoms) / 8 + 16);
     size_t pos = 0;
     while (pos < bytes_.size()) pos = lines(pos);
     if (atom_records_ == 0)
@@ -179,10 +174,21 @@ class PdbReader {
   }
 
   // A line that is not UTF-8 text: its other bytes as Latin-1, controls as U+FFFD (warned).
+  // Binary bytes and no atom yet after kMaxBinaryLines such lines: not a PDB file, refused
+  // before more is read (and kept).
   [[gnu::noinline]] std::string text(std::string_view line) {
-    detail::warn(mol_, line_no_, detail::not_utf8_warning(line));
+    if (mol_.warnings.size() <= kMaxWarnings)
+      detail::warn(mol_, line_no_, detail::not_utf8_warning(line));
+    bool binary = false;
+    for (char c : line)
+      binary = binary || c == '\0' || (static_cast<unsigned char>(c) < 0x20 && c != '\t');
+    if (binary && ++binary_lines_ > kMaxBinaryLines && atom_records_ == 0)
+      throw ParseError(SourceLocation{name_, 1, 1},
+                       "expected ATOM or HETATM records, found none in the first " +
+                           std::to_string(line_no_) + " lines (the file is not text)");
     return to_xml_text(line);
   }
+  static constexpr size_t kMaxBinaryLines = 1000;
 
   void record(std::string_view line) {
     char c0 = line[0];
@@ -254,7 +260,15 @@ class PdbReader {
   }
 
   void atom(std::string_view line, bool hetatm) {
-    ++atom_records_;
+    if (++atom_records_ == 1) [[unlikely]] {
+      // ATOM lines are 81 bytes with their newline: one allocation for typical files, up to
+      // a million atoms (40 MB), once the first atom is seen: past that the vectors grow as
+      // atoms come, and a large file of anything else takes no memory for atoms it lacks.
+      size_t atoms = std::min<size_t>(
+          (bytes_.size() - static_cast<size_t>(line.data() - bytes_.data())) / 81, kReserveAtoms);
+      mol_.atoms.reserve(atoms + 16);
+      mol_.residues.reserve(atoms / 8 + 16);
+    }
     if (!builder_.wanted() && in_model_) return;
     if (builder_.done()) return;  // past the one model wanted; CONECT may still follow
     if (line.size() < 54) {
@@ -535,8 +549,10 @@ class PdbReader {
   int line_no_ = 0;
   bool in_model_ = false;
   bool wide_ = false;
-  bool old_style_ = false;    // columns 73-80 hold an ID and line number: ignored
-  size_t atom_records_ = 0;   // an ATOM/HETATM record had Open Babel's six-digit serial
+  bool old_style_ = false;  // columns 73-80 hold an ID and line number: ignored
+  size_t atom_records_ = 0;
+  size_t binary_lines_ = 0;   // kept lines with control bytes   // an ATOM/HETATM record had Open
+                              // Babel's six-digit serial
   char last_symbol_[2] = {};  // columns 77-78 of the previous atom, trimmed
   size_t last_symbol_size_ = 0;
   ElementId last_element_ = kUnknownElement;
