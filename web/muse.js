@@ -1,20 +1,58 @@
 // MUSE, the page's side: joins a room of `shaderx3d serve` (ws://<host>/muse/<room>) and keeps
 // one viewer in step with everyone else in it: the molecule loaded, the style, every shader
-// parameter, the highlighted atom and every edit (atoms moved and added). The frames are those of src/muse/README.md: a molecule is
-// a binary frame "name\n<file bytes>", a setting a text frame "key\n<JSON value>".
+// parameter, the highlighted atom and every edit (atoms moved and added). The frames are those
+// of src/muse/README.md: a molecule is a binary frame "name\n<file bytes>", a setting a text
+// frame "key\n<JSON value>".
 //
-//   const room = joinRoom(viewer, 'lab');   // room.members, room.close(); events on room:
-//   room.addEventListener('members' | 'error' | 'open' | 'close', e => e.detail)
+// Rooms are private unless the server runs with --public: the first page in a room gets its
+// invite token, which this keeps in the page's address (#invite=...) and shows as a link to
+// share; a page opened on that link joins. A lost connection is retried with backoff and
+// resumed from the last change this page has (the server replays what it missed, or sends a
+// fresh snapshot); what was changed meanwhile is sent once it is back.
+//
+//   const room = joinRoom(viewer, 'lab');   // room.members, room.state, room.invite, room.close()
+//   room.addEventListener('members' | 'error' | 'state' | 'invite' | 'reset' | 'open' | 'close',
+//                         e => e.detail)
+// `state` is 'connecting', 'connected', 'reconnecting' or 'offline'.
 
-export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
+const MAX_BACKOFF_MS = 10000;
+const OFFLINE_AFTER = 5;  // failed tries in a row before the page says it is offline
+
+export function joinRoom(viewer, name, { url = roomUrl(name), invite = inviteInAddress(), ui = true } = {}) {
   const room = new EventTarget();
-  room.members = 0;
-  const socket = new WebSocket(url);
-  socket.binaryType = 'arraybuffer';
-  let applying = false;  // a change that came from the room is not sent back to it
+  Object.assign(room, { members: 0, state: 'connecting', invite, epoch: null, seq: 0, name });
+  const client = randomHex(16);
+  let socket = null;
+  let welcomed = false;     // the room's state has come: changes are counted and sent
+  let closed = false;       // room.close() was called
+  let failures = 0, retryTimer = null;
+  let applying = false;     // a change that came from the room is not sent back to it
   let pending = Promise.resolve();  // room frames are applied one after another, in order
-  const send = (frame) => { if (!applying && socket.readyState === WebSocket.OPEN) socket.send(frame); };
-  const setting = (key, value) => send(`${key}\n${JSON.stringify(value)}`);
+  // Frames sent and not yet answered (each is answered, in order, by an ack or an error), and
+  // changes made while not connected (a setting's last value, edits and molecules in order).
+  let unacked = [], offline = [];
+  let errorAnswers = 0;     // an error answers the oldest unacked frame unless a close follows
+
+  const emit = (type, detail) => room.dispatchEvent(new CustomEvent(type, { detail }));
+  const setState = (state) => {
+    if (room.state === state) return;
+    room.state = state;
+    emit('state', state);
+  };
+
+  const send = (frame, key) => {
+    if (applying) return;
+    if (welcomed && socket.readyState === WebSocket.OPEN) {
+      socket.send(frame);
+      unacked.push({ frame, key });
+      return;
+    }
+    // Away: keep it for when the room is back.
+    if (key === '') offline = offline.filter((c) => c.key !== 'edit' && c.key !== 'highlight');
+    else if (key !== 'edit') offline = offline.filter((c) => c.key !== key);
+    offline.push({ frame, key });
+  };
+  const setting = (key, value) => send(`${key}\n${JSON.stringify(value)}`, key);
 
   // Local changes go out: wrap the viewer's own calls, so the page's controls, the element and
   // scripts all share through the one path.
@@ -25,7 +63,7 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
       const frame = new Uint8Array(head.length + bytes.length);
       frame.set(head);
       frame.set(bytes, head.length);
-      send(frame);
+      send(frame, '');
     }
     return loadBytes.call(this, bytes, options);
   };
@@ -50,12 +88,22 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
     applying = true;
     try { await action(); } finally { applying = false; }
   };
-  socket.addEventListener('open', () => room.dispatchEvent(new CustomEvent('open', { detail: url })));
-  socket.addEventListener('message', (e) => {
+  const applyText = (key, body) => {
+    pending = pending.then(() => apply(() => applySetting(viewer, key, JSON.parse(body))))
+      .catch((error) => emit('error', String(error.message || error)));
+  };
+  const answered = () => { unacked.shift(); };
+
+  const onMessage = (e) => {
+    if (errorAnswers > 0) {  // no close came after that error: it answered a frame
+      errorAnswers = 0;
+      answered();
+    }
     if (e.data instanceof ArrayBuffer) {
       const bytes = new Uint8Array(e.data);
       const newline = bytes.indexOf(10);
       const fileName = new TextDecoder().decode(bytes.subarray(0, newline));
+      if (welcomed) room.seq += 1;
       // Settings that follow wait for the molecule, whose load replaces the scene.
       pending = pending.then(() => apply(() => viewer.loadBytes(bytes.slice(newline + 1), { name: fileName })));
       return;
@@ -65,32 +113,174 @@ export function joinRoom(viewer, name, { url = roomUrl(name) } = {}) {
     const key = text.slice(0, newline), body = text.slice(newline + 1);
     if (key === 'members') {
       room.members = Number(body);
-      room.dispatchEvent(new CustomEvent('members', { detail: room.members }));
-      return;
+      emit('members', room.members);
+    } else if (key === 'error') {
+      errorAnswers = 1;
+      room.lastError = body;
+      emit('error', body);
+    } else if (key === 'ack') {
+      room.seq = Number(body);
+      answered();
+    } else if (key === 'state') {
+      // The room's edits and settings in one frame (a snapshot), each as it was sent.
+      for (const frame of JSON.parse(body)) {
+        const at = frame.indexOf('\n');
+        applyText(frame.slice(0, at), frame.slice(at + 1));
+      }
+    } else if (key === 'welcome') {
+      welcome(JSON.parse(body));
+    } else {
+      if (welcomed) room.seq += 1;
+      applyText(key, body);
     }
-    if (key === 'error') {
-      room.dispatchEvent(new CustomEvent('error', { detail: body }));
-      return;
+  };
+
+  const welcome = (w) => {
+    const reset = room.epoch !== null && w.epoch !== room.epoch;
+    Object.assign(room, { epoch: w.epoch, seq: w.seq });
+    if (w.invite && w.invite !== room.invite) {
+      room.invite = w.invite;
+      keepInviteInAddress(w.invite);
+      emit('invite', room.invite);
     }
-    pending = pending.then(() => apply(() => applySetting(viewer, key, JSON.parse(body))))
-      .catch((error) => room.dispatchEvent(new CustomEvent('error', { detail: String(error.message || error) })));
-  });
-  socket.addEventListener('close', () => room.dispatchEvent(new CustomEvent('close', { detail: url })));
+    welcomed = true;
+    failures = 0;
+    room.lastError = null;
+    setState('connected');
+    if (reset) emit('reset', 'the room was reset (its server restarted or forgot it): what it held is gone');
+    // What was sent and not answered, then what changed while away, goes (again) now. An edit
+    // that adds an atom is not sent twice: after a snapshot it may be in it already.
+    const again = unacked.filter((c) => w.resumed || !c.frame.startsWith?.('edit\n{"op":"add"'));
+    const out = [...again, ...offline];
+    unacked = [];
+    offline = [];
+    for (const c of out) send(c.frame, c.key);
+  };
+
+  const connect = () => {
+    retryTimer = null;
+    const target = new URL(url, typeof location === 'undefined' ? undefined : location.href);
+    if (room.invite) target.searchParams.set('invite', room.invite);
+    target.searchParams.set('client', client);
+    if (room.epoch) {
+      target.searchParams.set('epoch', room.epoch);
+      target.searchParams.set('since', String(room.seq));
+    }
+    const ws = new WebSocket(target);
+    socket = ws;
+    ws.binaryType = 'arraybuffer';
+    welcomed = false;
+    errorAnswers = 0;
+    ws.addEventListener('open', () => emit('open', url));
+    ws.addEventListener('message', onMessage);
+    ws.addEventListener('close', () => {
+      if (socket !== ws) return;
+      welcomed = false;
+      errorAnswers = 0;  // an error before a close is the connection's, not a frame's
+      if (closed) return;
+      // A room that will not have this page (it is private and the invite is wrong) is not
+      // tried again: the page is offline until it is opened with the room's invite link.
+      if (/invite/.test(room.lastError || '')) {
+        setState('offline');
+        return;
+      }
+      failures += 1;
+      setState(failures > OFFLINE_AFTER ? 'offline' : 'reconnecting');
+      const backoff = Math.min(MAX_BACKOFF_MS, 250 * 2 ** Math.min(failures, 10));
+      retryTimer = setTimeout(connect, backoff / 2 + Math.random() * backoff / 2);
+    });
+  };
 
   room.close = () => {
+    closed = true;
+    clearTimeout(retryTimer);
     socket.close();
     viewer.removeEventListener('pick', onPick);
     viewer.removeEventListener('edit', onEdit);
     Object.assign(viewer, { loadBytes, setStyle, setShaderParam });
+    setState('offline');
+    emit('close', url);
   };
+  // Loses the connection as a network would (tests): the page reconnects and resumes.
+  room.dropConnection = () => socket.close();
   // Resolves once every frame received so far has been applied (tests wait on it).
   room.settled = () => pending;
+  // The link that lets someone else in: this page, the room, the invite (in the fragment, which
+  // browsers never send to a server or in a Referer).
+  room.inviteLink = () => {
+    if (typeof location === 'undefined') return null;
+    const link = new URL(location.href);
+    link.hash = room.invite ? `invite=${room.invite}` : '';
+    return link.href;
+  };
+  if (ui && typeof document !== 'undefined') showRoom(room);
+  connect();
   return room;
 }
 
 function roomUrl(name) {
   const scheme = location.protocol === 'https:' ? 'wss:' : 'ws:';
   return `${scheme}//${location.host}/muse/${encodeURIComponent(name)}`;
+}
+
+function inviteInAddress() {
+  if (typeof location === 'undefined') return null;
+  const fromHash = new URLSearchParams(location.hash.slice(1)).get('invite');
+  return fromHash || new URLSearchParams(location.search).get('invite');
+}
+
+function keepInviteInAddress(invite) {
+  if (typeof location === 'undefined' || typeof history === 'undefined') return;
+  const here = new URL(location.href);
+  here.searchParams.delete('invite');
+  const hash = new URLSearchParams(here.hash.slice(1));
+  hash.set('invite', invite);
+  here.hash = hash.toString();
+  history.replaceState(history.state, '', here.href);
+}
+
+function randomHex(bytes) {
+  const a = new Uint8Array(bytes);
+  crypto.getRandomValues(a);
+  return Array.from(a, (b) => b.toString(16).padStart(2, '0')).join('');
+}
+
+// The room's line in the page: its state and, in a private room, the invite link to share.
+function showRoom(room) {
+  const status = document.getElementById('status');
+  if (!status) return;
+  const line = document.createElement('span');
+  line.id = 'muse';
+  const state = document.createElement('span');
+  state.id = 'muse-state';
+  const link = document.createElement('a');
+  link.id = 'muse-invite';
+  link.textContent = 'invite link';
+  link.hidden = true;
+  const copy = document.createElement('button');
+  copy.type = 'button';
+  copy.id = 'muse-copy';
+  copy.textContent = 'Copy';
+  copy.hidden = true;
+  copy.addEventListener('click', () => navigator.clipboard?.writeText(room.inviteLink()));
+  line.append(' ', state, ' ', link, ' ', copy);
+  status.after(line);
+  const words = { connecting: 'connecting…', connected: 'connected', reconnecting: 'reconnecting…', offline: 'offline' };
+  let note = '';  // the last reset, said until the connection is lost again
+  const update = () => {
+    if (room.state !== 'connected') note = '';
+    state.textContent = `Room ${room.name}: ${words[room.state]}${note ? `; ${note}` : ''}`;
+    state.dataset.state = room.state;
+    const href = room.invite ? room.inviteLink() : null;
+    link.hidden = copy.hidden = !href;
+    if (href) {
+      link.href = href;
+      link.title = 'Anyone with this link can join the room';
+    }
+  };
+  for (const type of ['state', 'invite', 'members']) room.addEventListener(type, update);
+  room.addEventListener('reset', (e) => { note = e.detail; update(); });
+  update();
 }
 
 function applySetting(viewer, key, value) {
