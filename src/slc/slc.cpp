@@ -198,8 +198,10 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
       ir::entry_to_globals(m, to != Language::kGlsl120, &diags);
       ir::check(m, nullptr);
     }
-    auto table = binding_table(options);
-    for (const ir::Decl& d : m.decls) {  // Cg state bindings
+    // Cg state bindings first (gathered, then put before the table once: one insert at the
+    // front each was quadratic in their number).
+    std::vector<std::pair<std::string, std::string>> table;
+    for (const ir::Decl& d : m.decls) {
       for (const ir::VarDecl& v : d.vars) {
         if (v.qual.storage != ir::Storage::kUniform || v.semantic.rfind("STATE.", 0) != 0) continue;
         std::string x = gl_state_expression(v.semantic);
@@ -207,9 +209,11 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
           throw ParseError(SourceLocation{"", v.loc.line, v.loc.column},
                            "OpenGL state '" + v.semantic + "' has no GLSL equivalent");
         }
-        table.insert(table.begin(), {v.name, x});
+        table.push_back({v.name, x});
       }
     }
+    std::reverse(table.begin(), table.end());  // as inserted at the front one by one
+    for (auto& b : binding_table(options)) table.push_back(std::move(b));
     ir::bind_uniforms(m, table, &diags);
     ir::constant_sampler_indexes(m);
     ir::global_initializers_to_main(m);

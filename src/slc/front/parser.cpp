@@ -170,6 +170,10 @@ class Parser {
 
   ir::Module run() {
     while (!at_end()) top_level();
+    // The uniforms that glstate.* names stand for, at the top, newest first (one insert at
+    // the front each was quadratic in their number).
+    module_.decls.insert(module_.decls.begin(), std::make_move_iterator(glstate_decls_.rbegin()),
+                         std::make_move_iterator(glstate_decls_.rend()));
     return std::move(module_);
   }
 
@@ -1372,11 +1376,7 @@ class Parser {
       for (char c : path.substr(5)) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       Type ty = path.rfind("state.matrix.", 0) == 0 ? ir::matrix(Base::kFloat, 4, 4)
                                                     : ir::vector(Base::kFloat, 4);
-      bool known = false;
-      for (const ir::Decl& d : module_.decls) {
-        for (const VarDecl& v : d.vars) known |= v.name == name;
-      }
-      if (!known) {
+      if (glstate_names_.insert(name).second) {
         ir::Decl d;
         d.kind = ir::DeclKind::kVar;
         VarDecl v;
@@ -1386,7 +1386,7 @@ class Parser {
         v.semantic = upper(path);
         v.loc = loc;
         d.vars.push_back(std::move(v));
-        module_.decls.insert(module_.decls.begin(), std::move(d));
+        glstate_decls_.push_back(std::move(d));  // go first, newest first (run)
       }
       set_height(1, loc);
       return make(ExprKind::kVar, name, loc);
@@ -1441,9 +1441,11 @@ class Parser {
   std::map<std::string, int> int_consts_;
   int anon_ = 0;
   std::map<std::string, int> struct_depth_;  // 1: only members of other types
-  int nest_ = 0;                             // recursive parse functions running (Nest)
-  int stmt_depth_ = 0;                       // statements open around the current token
-  int height_ = 0;  // of the expression the last expression function returned
+  std::set<std::string> glstate_names_;      // the uniforms made for glstate.* names
+  std::vector<ir::Decl> glstate_decls_;
+  int nest_ = 0;        // recursive parse functions running (Nest)
+  int stmt_depth_ = 0;  // statements open around the current token
+  int height_ = 0;      // of the expression the last expression function returned
 };
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "base/error.h"
 #include "slc/front/parser.h"
@@ -277,7 +279,7 @@ void prune(Module& m, const std::string& entry) {
   m.decls = std::move(kept);
 }
 
-std::string unique_name(Module& m, const std::string& base) {
+std::set<std::string> used_names(Module& m) {
   std::set<std::string> used;
   walk_module(m, [&](Expr& e) {
     if (e.kind == ExprKind::kVar) used.insert(e.name);
@@ -287,9 +289,20 @@ std::string unique_name(Module& m, const std::string& base) {
     if (d.kind == DeclKind::kFunction) used.insert(d.function.name);
     if (d.kind == DeclKind::kStruct) used.insert(d.struct_def.name);
   }
+  return used;
+}
+
+// base, or base_2, base_3 ... the first not in used (which then holds it).
+std::string unique_in(std::set<std::string>& used, const std::string& base) {
   std::string n = base;
   for (int k = 2; used.count(n); ++k) n = base + "_" + std::to_string(k);
+  used.insert(n);
   return n;
+}
+
+std::string unique_name(Module& m, const std::string& base) {
+  std::set<std::string> used = used_names(m);
+  return unique_in(used, base);
 }
 
 void insert_globals(Module& m, std::vector<Decl> globals);
@@ -797,13 +810,20 @@ void declare_x3d(Module& m, bool vertex) {
 }  // namespace
 
 void copy_written_uniforms(Module& m, const std::string& entry, std::vector<Diag>* diags) {
-  // Uniforms the shader writes to (Cg and old HLSL allow it) get a private copy.
+  // Uniforms the shader writes to (Cg and old HLSL allow it) get a private copy. The globals
+  // are looked up in an index, the names made and the references renamed in one walk each
+  // (a search and a walk per write or uniform was quadratic in their number).
+  std::unordered_map<std::string, VarDecl*> globals;
+  for (Decl& d : m.decls) {
+    for (VarDecl& v : d.vars) globals.emplace(v.name, &v);
+  }
   std::set<std::string> written;
   auto note_write = [&](const Expr& lhs) {
     const Expr* r = root_var(lhs);
     if (!r) return;
-    VarDecl* g = find_global(m, r->name);
-    if (g && g->qual.storage == Storage::kUniform) written.insert(r->name);
+    auto it = globals.find(r->name);
+    if (it != globals.end() && it->second->qual.storage == Storage::kUniform)
+      written.insert(r->name);
   };
   walk_module(m, [&](Expr& e) {
     if (e.kind == ExprKind::kAssign) note_write(e.args[0]);
@@ -812,20 +832,31 @@ void copy_written_uniforms(Module& m, const std::string& entry, std::vector<Diag
       note_write(e.args[0]);
     }
   });
+  if (written.empty()) return;
   Function* main_fn = find_function(m, entry);
+  std::set<std::string> used = used_names(m);
+  std::unordered_map<std::string, std::string> copy_of;
   std::vector<Decl> copies;
+  std::vector<Stmt> inits;  // at the top of main, the last name's first
   for (const std::string& name : written) {
-    VarDecl* g = find_global(m, name);
-    std::string copy = unique_name(m, name + "_");
-    rename_refs(m, name, copy);
+    VarDecl* g = globals.at(name);
+    std::string copy = unique_in(used, name + "_");
+    copy_of[name] = copy;
     copies.push_back(global_decl(copy, g->type, Storage::kStatic));
-    if (main_fn) {
-      main_fn->body.body.insert(main_fn->body.body.begin(),
-                                expr_stmt(assign(var_ref(copy, g->type), var_ref(name, g->type))));
-    }
+    inits.push_back(expr_stmt(assign(var_ref(copy, g->type), var_ref(name, g->type))));
     if (diags)
       diags->push_back(
           {1, g->loc, "uniform '" + name + "' is written; the shader uses a private copy"});
+  }
+  walk_module(m, [&](Expr& e) {
+    if (e.kind != ExprKind::kVar) return;
+    auto it = copy_of.find(e.name);
+    if (it != copy_of.end()) e.name = it->second;
+  });
+  if (main_fn) {
+    std::vector<Stmt>& body = main_fn->body.body;
+    body.insert(body.begin(), std::make_move_iterator(inits.rbegin()),
+                std::make_move_iterator(inits.rend()));
   }
   insert_globals(m, std::move(copies));
 }
@@ -833,11 +864,21 @@ void copy_written_uniforms(Module& m, const std::string& entry, std::vector<Diag
 void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::string>>& table,
                    std::vector<Diag>* diags) {
   copy_written_uniforms(m, "main", diags);
+  // One index of the globals and one walk of the module for all the bindings (a walk and a
+  // search per binding made 30,000 Cg glstate uses take minutes). The first of two bindings
+  // of one name wins; a bound expression is put in as it is, not walked again.
+  std::unordered_map<std::string, VarDecl*> globals;
+  for (Decl& d : m.decls) {
+    for (VarDecl& v : d.vars) globals.emplace(v.name, &v);
+  }
+  std::unordered_map<std::string, Expr> bound_to;
+  std::unordered_set<const VarDecl*> dropped;
   for (const auto& binding : table) {
     const std::string& name = binding.first;
     const std::string& text = binding.second;
-    VarDecl* g = find_global(m, name);
-    if (!g || g->qual.storage != Storage::kUniform) continue;
+    auto found = globals.find(name);
+    VarDecl* g = found == globals.end() ? nullptr : found->second;
+    if (!g || g->qual.storage != Storage::kUniform || bound_to.count(name)) continue;
     Expr bound;
     try {
       bound = front::parse_glsl_expression(text);
@@ -846,10 +887,12 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
     }
     if (bound.kind == ExprKind::kVar && bound.name.rfind("gl_", 0) != 0) {
       // A plain rename: keep the declaration under the new name.
-      if (!find_global(m, bound.name)) {
+      if (!globals.count(bound.name)) {
         rename_refs(m, name, bound.name);
         g->name = bound.name;
         g->init.reset();
+        globals.erase(found);
+        globals.emplace(g->name, g);
       }
       continue;
     }
@@ -874,20 +917,37 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
         continue;
       }
     }
-    walk_module(m, [&](Expr& e) {
-      if (e.kind == ExprKind::kVar && e.name == name) e = bound;
-    });
-    // Drop the declaration.
-    for (auto it = m.decls.begin(); it != m.decls.end(); ++it) {
-      auto& vars = it->vars;
-      auto v =
-          std::find_if(vars.begin(), vars.end(), [&](const VarDecl& x) { return x.name == name; });
-      if (v != vars.end()) {
-        vars.erase(v);
-        if (vars.empty() && it->kind == DeclKind::kVar) m.decls.erase(it);
-        break;
+    bound_to.emplace(name, std::move(bound));
+    dropped.insert(g);
+    globals.erase(found);  // a later binding of the name finds no uniform, as once dropped
+  }
+  if (!bound_to.empty()) {
+    std::function<void(Expr&)> substitute = [&](Expr& e) {
+      if (e.kind == ExprKind::kVar) {
+        auto it = bound_to.find(e.name);
+        if (it != bound_to.end()) {
+          e = it->second;
+          return;
+        }
       }
+      for (Expr& a : e.args) substitute(a);
+    };
+    walk_module_roots(m, substitute);
+    // Drop the declarations.
+    std::vector<Decl> kept;
+    kept.reserve(m.decls.size());
+    for (Decl& d : m.decls) {
+      size_t before = d.vars.size();
+      std::vector<VarDecl> vars;
+      vars.reserve(before);
+      for (VarDecl& v : d.vars) {
+        if (!dropped.count(&v)) vars.push_back(std::move(v));
+      }
+      d.vars = std::move(vars);
+      if (d.vars.empty() && before > 0 && d.kind == DeclKind::kVar) continue;
+      kept.push_back(std::move(d));
     }
+    m.decls = std::move(kept);
   }
   declare_x3d(m, m.stage == StageKind::kVertex);
 }
