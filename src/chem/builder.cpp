@@ -92,8 +92,22 @@ bool parse_int(std::string_view s, int& out) {
   return ec == std::errc() && ptr == s.data() + s.size();
 }
 
+namespace {
+// Metals (and the unknown element): everything but H, D, the noble gases, B C N O F, Si P S
+// Cl, As Se Br, Te I, At.
+bool is_metal(ElementId e) {
+  static constexpr ElementId kNonmetals[] = {1,  2,  5,  6,  7,  8,  9,  10, 14, 15, 16,        17,
+                                             18, 33, 34, 35, 36, 52, 53, 54, 85, 86, kDeuterium};
+  if (e == kUnknownElement) return false;
+  for (ElementId n : kNonmetals)
+    if (n == e) return false;
+  return true;
+}
+}  // namespace
+
 float conect_limit(ElementId a, ElementId b) {
-  return element_info(a).covalent_radius + element_info(b).covalent_radius + 1.0f;
+  float slack = is_metal(a) || is_metal(b) ? 1.5f : 1.0f;
+  return element_info(a).covalent_radius + element_info(b).covalent_radius + slack;
 }
 
 std::string far_coordinate(const char* what, std::string_view text) {

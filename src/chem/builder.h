@@ -152,8 +152,8 @@ struct PendingBond {
 };
 
 // The longest bond a CONECT record may state between two elements: the covalent radii
-// (Cordero) plus 1 A, so that metal coordination (K-O 2.7-3.1 A against 3.7 A) passes and a
-// misread serial (46.8 A) does not. C-C 2.52 A, C-O 2.42 A, S-S 3.10 A.
+// (Cordero) plus 1 A, 1.5 A where one is a metal (wwPDB's metal links reach 3.1 A for Mg-O,
+// allowed 3.57 A), so that a misread serial (46.8 A) is caught. C-C 2.52 A, C-O 2.42 A.
 float conect_limit(ElementId a, ElementId b);
 
 // Adds "file:line: message" (line 0: "file: message") to mol.warnings; past kMaxWarnings

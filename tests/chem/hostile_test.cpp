@@ -305,7 +305,9 @@ TEST(Hostile, MetalLinksAreTheSameFromPdbAndMmcif) {
     }
     return out;
   };
-  std::set<std::string> pdb = metal_bonds(load_file(data_dir("pdb") + "/1AON.pdb.gz"));
+  Molecule from_pdb = load_file(data_dir("pdb") + "/1AON.pdb.gz");
+  EXPECT_EQ(from_pdb.warnings, std::vector<std::string>());  // Mg-O CONECT up to 3.11 A: bonds
+  std::set<std::string> pdb = metal_bonds(from_pdb);
   std::set<std::string> cif = metal_bonds(load_file(data_dir("mmcif") + "/1AON.cif.gz"));
   EXPECT_GT(pdb.size(), 0u);
   EXPECT_EQ(pdb, cif);
