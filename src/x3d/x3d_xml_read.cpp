@@ -661,6 +661,34 @@ class XmlReader {
     ~DepthGuard() { --depth; }
   };
 
+  // Comments among a node's child elements, each placed before the next child node (or at
+  // the end), as the writers put them back.
+  struct ChildComments {
+    Scene& scene;
+    NodeId id;
+    std::vector<std::string> pending;
+
+    void place(NodeId before) {
+      for (std::string& t : pending) scene.node(id).comments.push_back({std::move(t), before});
+      pending.clear();
+    }
+    void at_start(const XMLElement* holder) {
+      std::vector<std::string> texts;
+      comments_of(holder, texts);
+      for (std::string& t : texts) scene.node(id).comments.push_back({std::move(t), kNoNode});
+    }
+    // An instance's fieldValue: its comments go before the node elements after them, as the
+    // node's own do (its nodes are its elements, in order).
+    void among(const XMLElement* field_value, const Value& v) {
+      size_t element = 0;
+      bool nodes = scalar_kind(v.type) == ScalarKind::kNode;
+      for (const XMLNode* k = field_value->FirstChild(); k; k = k->NextSibling()) {
+        if (const tinyxml2::XMLComment* kc = k->ToComment()) keep_comment(kc, pending);
+        if (k->ToElement() && nodes && element < v.nodes().size()) place(v.nodes()[element++]);
+      }
+    }
+  };
+
   NodeId read_node(XMLElement* e) {
     DepthGuard guard(*this, e);
     std::string_view name = e->Name();
@@ -674,6 +702,74 @@ class XmlReader {
     if (name == "IS" || name == "field" || name == "fieldValue" || name == "connect" ||
         name == "ProtoInterface" || name == "ProtoBody")
       throw ParseError(where(e), "<" + std::string(name) + "> is not allowed here");
+    NodeId id = new_node(e);
+    bool instance = scene_.node(id).kind == NodeKind::kProtoInstance;
+    read_attributes(e, id, instance);
+    std::string source;
+    bool has_source = false;
+    ChildComments comments{scene_, id, {}};
+    for (XMLNode* c = e->FirstChild(); c; c = c->NextSibling()) {
+      if (const tinyxml2::XMLComment* k = c->ToComment()) {
+        keep_comment(k, comments.pending);
+        continue;
+      }
+      if (tinyxml2::XMLText* text = c->ToText()) {
+        if (!text->CData() && is_blank(text->Value())) continue;
+        source += text->Value();
+        has_source = true;
+        continue;
+      }
+      XMLElement* ce = real(c->ToElement());
+      if (!ce) continue;
+      std::string_view cn = ce->Name();
+      // Comments inside these go at the start of the node (the writers put them there).
+      if (cn == "IS" || cn == "field" || (cn == "fieldValue" && !instance)) comments.at_start(ce);
+      if (!pending_.empty()) {
+        // Statements inside a node (allowed by X3D): they join the enclosing statement list.
+        // Into a local first: a nested ProtoDeclare's body grows pending_, which would leave
+        // a reference to pending_.back() dangling (found by fuzz_x3d_xml).
+        std::vector<Statement> nested;
+        if (read_statement_element(ce, nested)) {
+          pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
+          continue;
+        }
+      }
+      if (cn == "fieldValue" && !instance) {
+        read_node_field_value(ce, id);
+      } else if (cn == "IS") {
+        for (XMLElement* k = first(ce); k; k = next(k)) {
+          if (std::strcmp(k->Name(), "connect") != 0)
+            throw ParseError(where(k), std::string("unexpected <") + k->Name() + "> in <IS>");
+          scene_.node(id).is.push_back({required(k, "nodeField"), required(k, "protoField")});
+        }
+      } else if (cn == "field") {
+        FieldDecl d = read_field_decl(ce);
+        scene_.node(id).decls.push_back(std::move(d));
+      } else if (cn == "fieldValue") {
+        read_instance_field_value(ce, id, comments);
+      } else {
+        comments.place(add_child_node(ce, id, instance));
+      }
+    }
+    comments.place(kCommentAtEnd);
+    if (has_source) {
+      Node& n = scene_.node(id);
+      if (field_type(scene_, n, "sourceCode") == FieldType::kUnknown &&
+          n.kind != NodeKind::kUnknown)
+        warn(where(e), "text content of " + n.type + " kept as sourceCode");
+      n.fields.push_back({"sourceCode", make_string(std::move(source))});
+    }
+    // SFNode fields that stayed without a node (only via odd input) become NULL.
+    for (Field& f : scene_.node(id).fields)
+      if (f.value.type == FieldType::SFNode && f.value.nodes().empty())
+        f.value.nodes().push_back(kNoNode);
+    return id;
+  }
+
+  // The node an element makes: a ProtoInstance, or a node of the element's type (an HTML
+  // spelling read as the type it matches but for case), with its place and DEF name.
+  NodeId new_node(XMLElement* e) {
+    std::string_view name = e->Name();
     NodeId id;
     if (name == "ProtoInstance") {
       const char* pname = required(e, "name");
@@ -707,16 +803,18 @@ class XmlReader {
         warn(where(e), "unknown node " + std::string(name) + " kept");
       }
     }
-    {
-      Node& n = scene_.node(id);
-      n.line = line_of(e);
-      n.column = where(e).column;
-      if (!n.def.empty())
-        if (std::string again = enter_def_name(scene_, id, defs_.back(), next_def_suffix_);
-            !again.empty())
-          warn(where(e, "DEF"), again);
-    }
-    bool instance = scene_.node(id).kind == NodeKind::kProtoInstance;
+    Node& n = scene_.node(id);
+    n.line = line_of(e);
+    n.column = where(e).column;
+    if (!n.def.empty())
+      if (std::string again = enter_def_name(scene_, id, defs_.back(), next_def_suffix_);
+          !again.empty())
+        warn(where(e, "DEF"), again);
+    return id;
+  }
+
+  // The element's attributes as the node's fields, typed by the node's spec or prototype.
+  void read_attributes(XMLElement* e, NodeId id, bool instance) {
     for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
       std::string_view an = a->Name();
       if (an == "DEF" || an == "containerField" || (instance && an == "name")) continue;
@@ -752,161 +850,94 @@ class XmlReader {
       }
       target.fields.push_back({std::string(an), std::move(v)});
     }
-    std::string source;
-    bool has_source = false;
-    // Comments among the child elements go before the next child node (or at the end).
-    std::vector<std::string> pending;
-    auto place_pending = [&](NodeId before) {
-      for (std::string& t : pending) scene_.node(id).comments.push_back({std::move(t), before});
-      pending.clear();
-    };
-    auto at_start = [&](const XMLElement* holder) {
-      std::vector<std::string> texts;
-      comments_of(holder, texts);
-      for (std::string& t : texts) scene_.node(id).comments.push_back({std::move(t), kNoNode});
-    };
-    // An instance's fieldValue: its comments go before the node elements after them, as the
-    // node's own do (its nodes are its elements, in order).
-    auto comments_among = [&](const XMLElement* field_value, const Value& v) {
-      size_t element = 0;
-      bool nodes = scalar_kind(v.type) == ScalarKind::kNode;
-      for (const XMLNode* k = field_value->FirstChild(); k; k = k->NextSibling()) {
-        if (const tinyxml2::XMLComment* kc = k->ToComment()) keep_comment(kc, pending);
-        if (k->ToElement() && nodes && element < v.nodes().size())
-          place_pending(v.nodes()[element++]);
-      }
-    };
-    for (XMLNode* c = e->FirstChild(); c; c = c->NextSibling()) {
-      if (const tinyxml2::XMLComment* k = c->ToComment()) {
-        keep_comment(k, pending);
-        continue;
-      }
-      if (tinyxml2::XMLText* text = c->ToText()) {
-        if (!text->CData() && is_blank(text->Value())) continue;
-        source += text->Value();
-        has_source = true;
-        continue;
-      }
-      XMLElement* ce = real(c->ToElement());
-      if (!ce) continue;
-      std::string_view cn = ce->Name();
-      // Comments inside these go at the start of the node (the writers put them there).
-      if (cn == "IS" || cn == "field" || (cn == "fieldValue" && !instance)) at_start(ce);
-      if (!pending_.empty()) {
-        // Statements inside a node (allowed by X3D): they join the enclosing statement list.
-        // Into a local first: a nested ProtoDeclare's body grows pending_, which would leave
-        // a reference to pending_.back() dangling (found by fuzz_x3d_xml).
-        std::vector<Statement> nested;
-        if (read_statement_element(ce, nested)) {
-          pending_.back().insert(pending_.back().end(), nested.begin(), nested.end());
-          continue;
-        }
-      }
-      if (cn == "fieldValue" && !instance) {
-        // Not X3D, but some old parser tests set node fields this way: value or text.
-        std::string fname = required(ce, "name");
-        // The field becomes an attribute when written back, so its name must be one.
-        bool xml_name = !fname.empty() &&
-                        (std::isalpha(static_cast<unsigned char>(fname[0])) || fname[0] == '_');
-        for (char c : fname)
-          xml_name &= std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ||
-                      c == '.' || c == ':';
-        if (!xml_name)
-          throw ParseError(where(ce), "field name '" + fname + "' is not an X3D field name");
-        warn(where(ce),
-             "<fieldValue> inside " + scene_.node(id).type + " read as field '" + fname + "'");
-        FieldType t = field_type(scene_, scene_.node(id), fname);
-        const char* v = ce->Attribute("value");
-        if (!v) v = ce->GetText();
-        if (!v) v = "";
-        if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode)
-          scene_.node(id).fields.push_back({fname, raw_or_null(v)});
-        else
-          scene_.node(id).fields.push_back({fname, parse_attr(ce, "value", t, v)});
-        continue;
-      }
-      if (cn == "IS") {
-        for (XMLElement* k = first(ce); k; k = next(k)) {
-          if (std::strcmp(k->Name(), "connect") != 0)
-            throw ParseError(where(k), std::string("unexpected <") + k->Name() + "> in <IS>");
-          scene_.node(id).is.push_back({required(k, "nodeField"), required(k, "protoField")});
-        }
-      } else if (cn == "field") {
-        FieldDecl d = read_field_decl(ce);
-        scene_.node(id).decls.push_back(std::move(d));
-      } else if (cn == "fieldValue" && instance) {
-        std::string fname = required(ce, "name");
-        FieldType t = field_type(scene_, scene_.node(id), fname);
-        if (t == FieldType::kUnknown) {
-          if (scene_.node(id).proto >= 0)
-            warn(where(ce), "fieldValue '" + fname + "' is not in prototype " +
-                                scene_.node(id).type + "'s interface; kept");
-          if (const char* v = ce->Attribute("value")) {
-            Value raw = raw_or_null(v);
-            comments_among(ce, raw);
-            scene_.node(id).fields.push_back({fname, std::move(raw)});
-          } else {
-            Value nodes(FieldType::MFNode);
-            bool has = false;
-            read_value_content(ce, FieldType::MFNode, nodes, has);
-            comments_among(ce, nodes);
-            scene_.node(id).fields.push_back({fname, std::move(nodes)});
-          }
-          continue;
-        }
-        Value v;
-        bool has = false;
-        read_value_content(ce, t, v, has);
-        // An SF value cannot be empty (and would not read back): say so here.
-        if (!has && scalar_kind(t) != ScalarKind::kNode && !is_multi(t))
-          throw ParseError(where(ce), "fieldValue '" + fname + "' has no value");
-        comments_among(ce, v);
-        scene_.node(id).fields.push_back({fname, std::move(v)});
+  }
+
+  // <fieldValue> inside a built-in node: not X3D, but some old parser tests set node fields
+  // this way (value or text).
+  void read_node_field_value(XMLElement* ce, NodeId id) {
+    std::string fname = required(ce, "name");
+    // The field becomes an attribute when written back, so its name must be one.
+    bool xml_name =
+        !fname.empty() && (std::isalpha(static_cast<unsigned char>(fname[0])) || fname[0] == '_');
+    for (char c : fname)
+      xml_name &= std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+                  c == ':';
+    if (!xml_name)
+      throw ParseError(where(ce), "field name '" + fname + "' is not an X3D field name");
+    warn(where(ce),
+         "<fieldValue> inside " + scene_.node(id).type + " read as field '" + fname + "'");
+    FieldType t = field_type(scene_, scene_.node(id), fname);
+    const char* v = ce->Attribute("value");
+    if (!v) v = ce->GetText();
+    if (!v) v = "";
+    if (t == FieldType::kUnknown || scalar_kind(t) == ScalarKind::kNode)
+      scene_.node(id).fields.push_back({fname, raw_or_null(v)});
+    else
+      scene_.node(id).fields.push_back({fname, parse_attr(ce, "value", t, v)});
+  }
+
+  // A ProtoInstance's <fieldValue>, typed by the prototype's interface (kept raw, with a
+  // warning, when the interface lacks it).
+  void read_instance_field_value(XMLElement* ce, NodeId id, ChildComments& comments) {
+    std::string fname = required(ce, "name");
+    FieldType t = field_type(scene_, scene_.node(id), fname);
+    if (t == FieldType::kUnknown) {
+      if (scene_.node(id).proto >= 0)
+        warn(where(ce), "fieldValue '" + fname + "' is not in prototype " + scene_.node(id).type +
+                            "'s interface; kept");
+      if (const char* v = ce->Attribute("value")) {
+        Value raw = raw_or_null(v);
+        comments.among(ce, raw);
+        scene_.node(id).fields.push_back({fname, std::move(raw)});
       } else {
-        NodeId child = read_node(ce);
-        std::string container = attr_or(ce, "containerField", "");
-        if (container.empty()) container = default_container_field(scene_, scene_.node(child));
-        Node& n = scene_.node(id);
-        if (instance && container == "children" &&
-            scene_.node(child).type.rfind("Metadata", 0) == 0)
-          container = "metadata";
-        FieldType t = field_type(scene_, n, container);
-        if (scalar_kind(t) != ScalarKind::kNode) {
-          if (n.kind != NodeKind::kUnknown)
-            warn(where(ce), "<" + std::string(cn) + "> in field '" + container + "', which " +
-                                n.type + " does not have as a node field; kept");
-          t = FieldType::MFNode;
-        }
-        Field* f = n.find(container);
-        if (!f) {
-          n.fields.push_back({container, Value(t)});
-          f = &n.fields.back();
-          if (t == FieldType::SFNode) f->value.nodes().clear();
-        } else if (scalar_kind(f->value.type) != ScalarKind::kNode) {
-          throw ParseError(where(ce), "field '" + container + "' set twice");
-        }
-        if (f->value.type == FieldType::SFNode && !f->value.nodes().empty()) {
-          // A second node for an SFNode field: keep both rather than lose one.
-          warn(where(ce), "more than one node for SFNode field '" + container + "'; kept");
-          f->value.type = FieldType::MFNode;
-        }
-        f->value.nodes().push_back(child);
-        place_pending(child);
+        Value nodes(FieldType::MFNode);
+        bool has = false;
+        read_value_content(ce, FieldType::MFNode, nodes, has);
+        comments.among(ce, nodes);
+        scene_.node(id).fields.push_back({fname, std::move(nodes)});
       }
+      return;
     }
-    place_pending(kCommentAtEnd);
-    if (has_source) {
-      Node& n = scene_.node(id);
-      if (field_type(scene_, n, "sourceCode") == FieldType::kUnknown &&
-          n.kind != NodeKind::kUnknown)
-        warn(where(e), "text content of " + n.type + " kept as sourceCode");
-      n.fields.push_back({"sourceCode", make_string(std::move(source))});
+    Value v;
+    bool has = false;
+    read_value_content(ce, t, v, has);
+    // An SF value cannot be empty (and would not read back): say so here.
+    if (!has && scalar_kind(t) != ScalarKind::kNode && !is_multi(t))
+      throw ParseError(where(ce), "fieldValue '" + fname + "' has no value");
+    comments.among(ce, v);
+    scene_.node(id).fields.push_back({fname, std::move(v)});
+  }
+
+  // A child node element, into the node field its containerField (or its default) names.
+  NodeId add_child_node(XMLElement* ce, NodeId id, bool instance) {
+    NodeId child = read_node(ce);
+    std::string container = attr_or(ce, "containerField", "");
+    if (container.empty()) container = default_container_field(scene_, scene_.node(child));
+    Node& n = scene_.node(id);
+    if (instance && container == "children" && scene_.node(child).type.rfind("Metadata", 0) == 0)
+      container = "metadata";
+    FieldType t = field_type(scene_, n, container);
+    if (scalar_kind(t) != ScalarKind::kNode) {
+      if (n.kind != NodeKind::kUnknown)
+        warn(where(ce), "<" + std::string(ce->Name()) + "> in field '" + container + "', which " +
+                            n.type + " does not have as a node field; kept");
+      t = FieldType::MFNode;
     }
-    // SFNode fields that stayed without a node (only via odd input) become NULL.
-    for (Field& f : scene_.node(id).fields)
-      if (f.value.type == FieldType::SFNode && f.value.nodes().empty())
-        f.value.nodes().push_back(kNoNode);
-    return id;
+    Field* f = n.find(container);
+    if (!f) {
+      n.fields.push_back({container, Value(t)});
+      f = &n.fields.back();
+      if (t == FieldType::SFNode) f->value.nodes().clear();
+    } else if (scalar_kind(f->value.type) != ScalarKind::kNode) {
+      throw ParseError(where(ce), "field '" + container + "' set twice");
+    }
+    if (f->value.type == FieldType::SFNode && !f->value.nodes().empty()) {
+      // A second node for an SFNode field: keep both rather than lose one.
+      warn(where(ce), "more than one node for SFNode field '" + container + "'; kept");
+      f->value.type = FieldType::MFNode;
+    }
+    f->value.nodes().push_back(child);
+    return child;
   }
 
   Scene& scene_;
