@@ -1,4 +1,4 @@
-// The 200-line Cg fragment program of the SLC benchmarks (the size for its WASM target),
+// The 200-line Cg fragment program of the SLC benchmarks (the size of the WASM target),
 // shared by the native (slc.cpp) and the WebAssembly (slc_wasm/) benchmarks.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Issue 4, browser check: every library program converts from its Cg, HLSL and GLSL sources to
+// Every library program converts from its Cg, HLSL and GLSL sources to
 // GLSL ES 3.00 (the native CLI, `shaderx3d slc --pair`), compiles and links in headless Chromium
 // (WebGL2 on SwiftShader), and the three versions draw the same images on a UV sphere and the
 // Utah teapot, pixel by pixel, within the tolerance stated below.

@@ -1,7 +1,7 @@
 // Our X3D in X_ITE (npm x_ite, a second X3D browser nobody here wrote), and X_ITE against our
-// renderer on the same files (issue 5: our X3D, shaders included, loads and renders in X_ITE
-// without console errors and shows the atoms in their element colours; issue 6: for small
-// molecules our renderer and X_ITE draw alike from the same viewpoint).
+// renderer on the same files: our X3D, shaders included, loads and renders in X_ITE without
+// console errors and shows the atoms in their element colours, and for small molecules our
+// renderer and X_ITE draw alike from the same viewpoint.
 //
 // Files: `shaderx3d convert` of real molecules, in the classic profile (a ProtoInstance per atom,
 // each with the atom ComposedShader) and the instanced profile (InstancedShape per class). X_ITE

@@ -54,7 +54,7 @@ TEST(RealSyntax, SFImageOfWidthOneOrZeroIsReadWhole) {
 
 TEST(RealSyntax, UnresolvedExternProtoIsAnErrorNamingIt) {
   // Archive files name prototypes on servers ("https://savage.nps.edu/...#Name") or "urn:"s;
-  // none resolves here, and the file is refused with where and which (the rule).
+  // none resolves here, and the file is refused with where and which.
   for (bool classic : {true, false}) {
     SCOPED_TRACE(classic);
     ReadOptions o;

@@ -1,4 +1,4 @@
-// Read + perceive in WebAssembly: the target is a million atoms in under 2.5 s.
+// Read + perceive in WebAssembly: the target is a million atoms in under 2.5 s.
 // Usage (node, through emsdk-config/node): bench_chem_wasm.js FILE [REPEATS]
 // Prints one JSON line per repetition and a summary line with the best and median times,
 // the atom and bond counts, and the wasm memory size at the end. Times are wall clock

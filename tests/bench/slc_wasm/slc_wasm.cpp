@@ -1,4 +1,4 @@
-// SLC conversion time in WebAssembly (the target: under 2 ms for a 200-line shader),
+// SLC conversion time in WebAssembly (the target: under 2 ms for a 200-line shader),
 // run by node: bench_slc_wasm.js [FILE LANGUAGE STAGE] [REPEATS]. Without a file it converts
 // the 200-line Cg program of the native benchmark; with one (e.g. the corpus's FXAA HLSL) that
 // file. Prints the best and median wall-clock time per conversion to GLSL ES 3.00.

@@ -1,4 +1,4 @@
-// The browser benchmark of issue 6 (not a test: nothing here passes or fails on speed).
+// The browser benchmark (not a test: nothing here passes or fails on speed).
 // Assembles build/bench/site/ (the built page, web/bench/, the peers' dist files, the data),
 // serves it with the real `shaderx3d serve`, and for every (size, style, viewer) opens that
 // viewer's page in a fresh headless Chromium (SwiftShader) and measures, on the same files:
@@ -193,7 +193,7 @@ export async function runCase({ url, viewer, size, style, manifest, rotateMs, lo
     const format = file.format;
     let loadStyle = style;
     if (viewer === '3dmol' && size === '1m' && style === 'ball-and-stick' && runCase.linesFallback)
-      loadStyle = 'lines';  // the issue's 3Dmol.js 1M figures are for lines
+      loadStyle = 'lines';  // 3Dmol.js's 1M figures are compared for lines
     log(`  loading ${file.file} in ${viewer} (${loadStyle})`);
     try {
       Object.assign(result, await withTimeout(
@@ -301,7 +301,7 @@ export function table(rows) {
   }).join('\n');
 }
 
-// The issue's targets, each judged on this run's figures (a missing figure is "not measured").
+// The speed targets, each judged on this run's figures (a missing figure is "not measured").
 export function targets(rows) {
   const groups = [...new Set(rows.map((r) => `${r.size}|${r.style}`))].map((k) => k.split('|'));
   const ours = (size, style) => rows.find((r) => r.viewer === 'ours' && r.size === size && r.style === style);
@@ -388,7 +388,7 @@ async function main() {
   console.log(table(rows));
   if (rows.some((r) => r.fpsCapped))
     console.log('* fewer than 3 frames in the rotation window: frames over the whole window (a frame can take longer than the window)');
-  console.log('\nTargets (issue 6), judged on this run:');
+  console.log('\nTargets, judged on this run:');
   for (const t of report.targets) console.log(`  ${t.status.padEnd(10)} ${t.target}${t.detail ? `: ${t.detail}` : ''}`);
   rmSync(`${opts.out}.partial`, { force: true });
   console.log(`\n${rows.length} cases in ${((Date.now() - t0) / 60000).toFixed(1)} min; JSON: ${path.relative(process.cwd(), opts.out)}`);
