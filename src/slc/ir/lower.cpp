@@ -334,7 +334,13 @@ class EntryToGlobals {
     if (!f) fail({}, "entry function '" + m_.entry + "' not found");
     bool vs = m_.stage == StageKind::kVertex;
     Loc loc = f->loc;
-    std::string callee = f->name == "main" ? unique_name(m_, "main_entry") : f->name;
+    // The module's names, once: m_ changes only at the end (a walk per parameter made 20,000
+    // out parameters take minutes); the names made here are added as they are made.
+    used_ = used_names(m_);
+    for (Decl& d : m_.decls) {
+      for (VarDecl& v : d.vars) globals_.insert(v.name);
+    }
+    std::string callee = f->name == "main" ? unique_in(used_, "main_entry") : f->name;
     Stmt body;
     body.kind = StmtKind::kBlock;
     std::vector<Stmt> after;
@@ -371,7 +377,7 @@ class EntryToGlobals {
       }
       bool in = st == Storage::kNone || st == Storage::kIn || st == Storage::kInOut;
       bool out = st == Storage::kOut || st == Storage::kInOut;
-      std::string local = unique_name(m_, p.name.empty() ? "arg" : p.name + "_");
+      std::string local = unique_in(used_, p.name.empty() ? "arg" : p.name + "_");
       Expr init;
       body.body.push_back(local_decl(local, p.type));
       Expr ref = var_ref(local, p.type);
@@ -387,7 +393,7 @@ class EntryToGlobals {
       if (p.qual.storage == Storage::kNone) p.qual.storage = Storage::kIn;
     }
     if (f->return_type.base != Base::kVoid) {
-      std::string r = unique_name(m_, "result");
+      std::string r = unique_in(used_, "result");
       body.body.push_back(local_decl(r, f->return_type, &call));
       write_interface(var_ref(r, f->return_type), f->return_semantic, f->return_type, vs, &body);
       f->return_semantic.clear();
@@ -424,12 +430,7 @@ class EntryToGlobals {
 
   void add_global(const std::string& name, const Type& t, Storage st, const Expr* init,
                   bool flat = false) {
-    if (declared_.count(name)) return;
-    for (Decl& d : m_.decls) {
-      for (VarDecl& v : d.vars) {
-        if (v.name == name) return;
-      }
-    }
+    if (declared_.count(name) || globals_.count(name)) return;
     declared_.insert(name);
     Decl d;
     d.kind = DeclKind::kVar;
@@ -612,6 +613,8 @@ class EntryToGlobals {
   std::vector<Diag>* diags_;
   std::vector<Decl> new_globals_;
   std::set<std::string> declared_;
+  std::set<std::string> used_;     // names in the module and made here (unique_in)
+  std::set<std::string> globals_;  // the module's globals when run() began
   bool int_varyings_ = true;
 };
 
@@ -1400,6 +1403,11 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
                             " vertex output; what is written to it is dropped"});
     }
   }
+  // The globals by name, once (a search per varying was quadratic in their number).
+  std::unordered_map<std::string, VarDecl*> global_of;
+  for (Decl& d : m.decls) {
+    for (VarDecl& v : d.vars) global_of.emplace(v.name, &v);
+  }
   for (Slot& s : slots) {
     if (s.global.rfind("gl_", 0) == 0) {
       std::string local = unique_name(m, strip_gl(s.global));
@@ -1417,7 +1425,7 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
       }
     } else {
       s.local = s.global;
-      VarDecl* g = find_global(m, s.global);
+      VarDecl* g = global_of.at(s.global);
       g->qual.storage = Storage::kStatic;
       g->qual.attribute = g->qual.varying = g->qual.flat = false;
       g->qual.location = -1;
@@ -1450,10 +1458,11 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
   entry.has_body = true;
   entry.body.kind = StmtKind::kBlock;
   std::vector<Stmt> after;
+  std::set<std::string> used = used_names(m);  // once: a walk per parameter was quadratic
   for (Slot& s : slots) {
     VarDecl p;
     std::string base = s.element >= 0 ? s.local + std::to_string(s.element) : s.local;
-    p.name = unique_name(m, base + (s.input ? "_in" : "_out"));
+    p.name = unique_in(used, base + (s.input ? "_in" : "_out"));
     p.type = s.element >= 0 ? v4 : s.type;
     p.semantic = s.semantic;
     p.qual.storage = s.input ? Storage::kIn : Storage::kOut;
