@@ -1,5 +1,8 @@
 #include "base/utf8.h"
 
+#include <cstdint>
+#include <cstring>
+
 namespace sx3d {
 
 size_t utf8_sequence(std::string_view s, size_t i) {
@@ -34,7 +37,16 @@ bool xml_refuses(std::string_view s, size_t i, size_t n) {
 }  // namespace
 
 bool is_xml_text(std::string_view s) {
-  for (size_t i = 0; i < s.size();) {
+  // Eight bytes at a time while all are printable ASCII (0x20..0x7F): no high bit, and no
+  // byte that borrows when 0x20 is taken from it.
+  size_t i = 0;
+  constexpr uint64_t kHigh = 0x8080808080808080ull, kSpace = 0x2020202020202020ull;
+  for (; i + 8 <= s.size(); i += 8) {
+    uint64_t w;
+    std::memcpy(&w, s.data() + i, 8);
+    if (((w | ((w - kSpace) & ~w)) & kHigh) != 0) break;
+  }
+  for (; i < s.size();) {
     unsigned char c = static_cast<unsigned char>(s[i]);
     if (c >= 0x20 && c < 0x80) {
       ++i;

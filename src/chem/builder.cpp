@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
-#include <unordered_map>
 
 namespace sx3d::chem::detail {
 
@@ -168,37 +167,59 @@ void warn(Molecule& mol, int line, const std::string& message) {
 
 void resolve_links(Molecule& mol, const std::vector<StatedLink>& links) {
   if (links.empty()) return;
-  std::unordered_map<std::string, std::vector<uint32_t>> residues;
-  auto key = [](std::string_view chain, int seq, std::string_view icode) {
-    std::string k(chain);
-    k += '|';
-    k += std::to_string(seq);
-    k += '|';
-    k += icode;
-    return k;
+  // The residues the links name, sorted, looked up once per residue of the molecule (no
+  // allocation per residue: a file has tens of links and thousands of residues).
+  struct Key {
+    uint64_t chain;  // the NUL-padded name's bytes
+    int32_t seq;
+    char icode;
+    bool operator<(const Key& o) const {
+      return chain != o.chain ? chain < o.chain : seq != o.seq ? seq < o.seq : icode < o.icode;
+    }
   };
-  for (size_t r = 0; r < mol.residues.size(); ++r) {
-    const Residue& res = mol.residues[r];
-    char ic[2] = {res.icode, 0};
-    residues[key(mol.chains[res.chain].name, res.seqnum, ic)].push_back(uint32_t(r));
-  }
-  for (const StatedLink& c : links) {
-    std::vector<uint32_t> found[2];
+  static_assert(sizeof(Chain::name) == sizeof(uint64_t));
+  struct Wanted {
+    Key key;
+    uint32_t link;
+    int partner;
+  };
+  std::vector<Wanted> wanted;
+  for (uint32_t l = 0; l < links.size(); ++l)
     for (int k = 0; k < 2; ++k) {
-      auto it = residues.find(key(c.chain[k], c.seq[k], c.icode[k]));
-      if (it == residues.end()) continue;
-      for (uint32_t r : it->second) {
-        const Residue& res = mol.residues[r];
-        for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
-          const Atom& a = mol.atoms[i];
-          if (std::string_view(a.name) != c.atom[k]) continue;
-          if (!c.alt[k].empty() && a.altloc && a.altloc != c.alt[k][0]) continue;
-          found[k].push_back(i);
-        }
+      Wanted w{};
+      char name[sizeof(Chain::name)];
+      set_name(name, links[l].chain[k].substr(0, sizeof name - 1));
+      std::memcpy(&w.key.chain, name, sizeof name);
+      w.key.seq = links[l].seq[k];
+      w.key.icode = links[l].icode[k].empty() ? '\0' : links[l].icode[k][0];
+      w.link = l;
+      w.partner = k;
+      wanted.push_back(w);
+    }
+  std::sort(wanted.begin(), wanted.end(),
+            [](const Wanted& x, const Wanted& y) { return x.key < y.key; });
+  std::vector<std::vector<uint32_t>> found(links.size() * 2);
+  for (const Residue& res : mol.residues) {
+    Key key{};
+    std::memcpy(&key.chain, mol.chains[res.chain].name, sizeof key.chain);
+    key.seq = res.seqnum;
+    key.icode = res.icode;
+    auto it = std::lower_bound(wanted.begin(), wanted.end(), key,
+                               [](const Wanted& w, const Key& k) { return w.key < k; });
+    for (; it != wanted.end() && !(key < it->key); ++it) {
+      const StatedLink& c = links[it->link];
+      int k = it->partner;
+      for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
+        const Atom& a = mol.atoms[i];
+        if (std::string_view(a.name) != c.atom[k]) continue;
+        if (!c.alt[k].empty() && a.altloc && a.altloc != c.alt[k][0]) continue;
+        found[it->link * 2 + k].push_back(i);
       }
     }
-    for (uint32_t i : found[0])
-      for (uint32_t j : found[1]) {
+  }
+  for (uint32_t l = 0; l < links.size(); ++l)
+    for (uint32_t i : found[l * 2])
+      for (uint32_t j : found[l * 2 + 1]) {
         const Atom& x = mol.atoms[i];
         const Atom& y = mol.atoms[j];
         if (i == j || (x.altloc && y.altloc && x.altloc != y.altloc)) continue;
@@ -209,7 +230,6 @@ void resolve_links(Molecule& mol, const std::vector<StatedLink>& links) {
         b.source = BondSource::File;
         mol.bonds.push_back(b);
       }
-  }
 }
 
 void fractional_to_cartesian(const Cell& c, float& x, float& y, float& z) {

@@ -190,7 +190,7 @@ class PdbReader {
   }
   static constexpr size_t kMaxBinaryLines = 1000;
 
-  void record(std::string_view line) {
+  [[gnu::always_inline]] void record(std::string_view line) {
     char c0 = line[0];
     if (c0 == 'A' && is_record(line, "ATOM")) return atom(line, false);
     if (c0 == 'H' && is_record(line, "HETATM")) return atom(line, true);
@@ -264,8 +264,7 @@ class PdbReader {
       // ATOM lines are 81 bytes with their newline: one allocation for typical files, up to
       // a million atoms (40 MB), once the first atom is seen: past that the vectors grow as
       // atoms come, and a large file of anything else takes no memory for atoms it lacks.
-      size_t atoms = std::min<size_t>(
-          (bytes_.size() - static_cast<size_t>(line.data() - bytes_.data())) / 81, kReserveAtoms);
+      size_t atoms = std::min<size_t>(bytes_.size() / 81, kReserveAtoms);
       mol_.atoms.reserve(atoms + 16);
       mol_.residues.reserve(atoms / 8 + 16);
     }
@@ -279,7 +278,8 @@ class PdbReader {
                  std::to_string(line.size()));
     }
     size_t k = serial_shift(line);
-    wide_ = wide_ || k > 0;
+    if (k) [[unlikely]]
+      wide_ = true;
     Atom a;
     int serial = 0;
     std::string_view serial_field = field(line, 6, 11 + k);
@@ -305,7 +305,8 @@ class PdbReader {
     a.x = number<8, 3>(line, 30 + k, 38 + k, "x", true, 0);
     a.y = number<8, 3>(line, 38 + k, 46 + k, "y", true, 0);
     a.z = number<8, 3>(line, 46 + k, 54 + k, "z", true, 0);
-    if (!detail::is_coordinate(a.x) || !detail::is_coordinate(a.y) || !detail::is_coordinate(a.z))
+    // One test for the three (the fixed columns cannot exceed it; only the general parser can).
+    if (std::max(std::max(std::fabs(a.x), std::fabs(a.y)), std::fabs(a.z)) > detail::kMaxCoordinate)
         [[unlikely]]
       far(line, k, a);
     a.occupancy = number<6, 2>(line, 54 + k, 60 + k, "occupancy", false, 1.0f);
@@ -502,7 +503,7 @@ class PdbReader {
 
   // LINK: a bond between named atoms (metal coordination, covalent links), as mmCIF's
   // _struct_conn; only within the asymmetric unit (both symmetry operators 1555 or blank).
-  void link(std::string_view line) {
+  [[gnu::noinline]] void link(std::string_view line) {
     if (line.size() < 57) return;
     std::string_view sym1 = trim(field(line, 59, 65)), sym2 = trim(field(line, 66, 72));
     if ((!sym1.empty() && sym1 != "1555") || (!sym2.empty() && sym2 != "1555")) return;
