@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 
 #include "base/utf8.h"
+#include "base/xml_scan.h"
 #include "chem/builder.h"
 #include "chem/molecule.h"
 
@@ -305,131 +307,24 @@ struct Cart {
 // Deeper than this, elements are refused (CML needs four levels; tinyxml2 stops at 100).
 constexpr size_t kMaxDepth = 100;
 
-// Where XML stops being well-formed, and why, in words: one linear pass with a stack of open
-// tags, for tinyxml2's failures (it gives a line and an error code, no column).
-struct XmlProblem {
-  size_t offset = std::string_view::npos;
-  std::string message;
-};
-
-bool name_start(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':' ||
-         static_cast<unsigned char>(c) >= 0x80;
-}
-bool name_char(char c) {
-  return name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
-}
-
-XmlProblem find_xml_problem(std::string_view s) {
-  struct Open {
-    std::string_view name;
-    size_t offset;
-  };
-  std::vector<Open> open;
-  bool root_seen = false;
-  auto at = [](size_t offset, std::string message) {
-    return XmlProblem{offset, std::move(message)};
-  };
-  auto ends = [&](size_t from, std::string_view end) { return s.find(end, from); };
-  size_t i = 0;
-  while (i < s.size()) {
-    size_t lt = s.find('<', i);
-    if (lt == std::string_view::npos) break;
-    i = lt;
-    if (s.compare(i, 4, "<!--") == 0) {
-      size_t e = ends(i + 4, "-->");
-      if (e == std::string_view::npos) return at(i, "a comment that is never closed (no -->)");
-      i = e + 3;
-    } else if (s.compare(i, 9, "<![CDATA[") == 0) {
-      size_t e = ends(i + 9, "]]>");
-      if (e == std::string_view::npos)
-        return at(i, "a CDATA section that is never closed (no ]]>)");
-      i = e + 3;
-    } else if (s.compare(i, 2, "<?") == 0) {
-      size_t e = ends(i + 2, "?>");
-      if (e == std::string_view::npos)
-        return at(i, "a processing instruction that is never closed (no ?>)");
-      i = e + 2;
-    } else if (s.compare(i, 2, "<!") == 0) {
-      size_t gt = s.find('>', i), bracket = s.find('[', i);
-      size_t e = bracket < gt ? ends(bracket, "]>") : gt;
-      if (e == std::string_view::npos) return at(i, "a <! declaration that is never closed");
-      i = e + (bracket < gt ? 2 : 1);
-    } else if (s.compare(i, 2, "</") == 0) {
-      size_t n = i + 2;
-      while (n < s.size() && name_char(s[n])) ++n;
-      std::string_view name = s.substr(i + 2, n - i - 2);
-      while (n < s.size() && detail::is_blank(s[n])) ++n;
-      if (n >= s.size() || s[n] != '>')
-        return at(i, "an end tag </" + std::string(name) + "> cut short (no '>')");
-      if (open.empty())
-        return at(i, "an end tag </" + std::string(name) + "> with no element open");
-      if (open.back().name != name) {
-        SourceLocation w = detail::locate(s, open.back().offset, "");
-        return at(i, "expected </" + std::string(open.back().name) + "> to close the <" +
-                         std::string(open.back().name) + "> of line " + std::to_string(w.line) +
-                         ", column " + std::to_string(w.column) + ", found </" + std::string(name) +
-                         ">");
-      }
-      open.pop_back();
-      i = n + 1;
-    } else {
-      size_t n = i + 1;
-      if (n >= s.size() || !name_start(s[n]))
-        return at(i, "a '<' that starts no tag (write &lt; in text)");
-      while (n < s.size() && name_char(s[n])) ++n;
-      std::string_view name = s.substr(i + 1, n - i - 1);
-      if (open.empty() && root_seen)
-        return at(i, "a second root element <" + std::string(name) + ">");
-      bool empty = false;
-      for (;;) {
-        while (n < s.size() && detail::is_blank(s[n])) ++n;
-        if (n >= s.size())
-          return at(i, "a start tag <" + std::string(name) + "> cut short (no '>')");
-        if (s[n] == '>') break;
-        if (s.compare(n, 2, "/>") == 0) {
-          empty = true;
-          ++n;
-          break;
-        }
-        if (!name_start(s[n]))
-          return at(n, std::string("expected an attribute, '>' or '/>' in the start tag <") +
-                           std::string(name) + ">, found '" + s[n] + "'");
-        size_t a = n;
-        while (n < s.size() && name_char(s[n])) ++n;
-        std::string attr(s.substr(a, n - a));
-        while (n < s.size() && detail::is_blank(s[n])) ++n;
-        if (n >= s.size() || s[n] != '=')
-          return at(a, "expected '=' and a quoted value after the attribute " + attr);
-        ++n;
-        while (n < s.size() && detail::is_blank(s[n])) ++n;
-        if (n >= s.size() || (s[n] != '"' && s[n] != '\''))
-          return at(n, "expected a quoted value for the attribute " + attr);
-        size_t close = s.find(s[n], n + 1);
-        if (close == std::string_view::npos)
-          return at(n, "the value of the attribute " + attr + " is never closed");
-        size_t lt_in = s.find('<', n + 1);
-        if (lt_in < close) return at(lt_in, "a '<' in the value of the attribute " + attr);
-        n = close + 1;
-      }
-      root_seen = true;
-      if (!empty) {
-        if (open.size() >= kMaxDepth)
-          return at(i, "elements nested deeper than " + std::to_string(kMaxDepth) +
-                           " levels (a CML file needs four)");
-        open.push_back({name, i});
-      }
-      i = n + 1;
+// Where the XML stops being well-formed, in words (base/xml_scan.h), or nesting past
+// kMaxDepth: the first found, scanning no further than the fault.
+std::optional<XmlProblem> xml_problem(std::string_view s) {
+  size_t depth = 0;
+  std::optional<XmlProblem> deep;
+  std::optional<XmlProblem> markup = scan_xml(s, [&](const XmlTag& t) {
+    if (t.kind == XmlTag::kEnd) {
+      depth -= depth > 0;
+    } else if (t.kind == XmlTag::kStart && ++depth > kMaxDepth) {
+      deep = XmlProblem{t.begin, "elements nested deeper than " + std::to_string(kMaxDepth) +
+                                     " levels (a CML file needs four)"};
+      return false;
     }
-  }
-  if (!open.empty()) {
-    SourceLocation w = detail::locate(s, open.back().offset, "");
-    return at(s.size(), "expected </" + std::string(open.back().name) + "> to close the <" +
-                            std::string(open.back().name) + "> of line " + std::to_string(w.line) +
-                            ", column " + std::to_string(w.column) + ", found the end of the file");
-  }
-  if (!root_seen) return at(0, "expected an element, found none");
-  return {};
+    return true;
+  });
+  if (markup) return markup;
+  if (deep) return deep;
+  return find_xml_problem(s);
 }
 
 // tinyxml2's error codes in words, for what the scan above does not find.
@@ -460,12 +355,11 @@ class CmlReader {
 
   void run() {
     tinyxml2::XMLDocument doc(true, tinyxml2::PRESERVE_WHITESPACE);
-    // tinyxml2 takes some ill-formed XML ('<' in a value) and knows only the line of what it
-    // refuses: the scan finds where and what, and bounds the nesting first.
-    XmlProblem p = find_xml_problem(bytes_);
-    if (p.offset != std::string_view::npos)
-      throw ParseError(detail::locate(bytes_, p.offset, name_),
-                       "expected well-formed XML: " + p.message);
+    // tinyxml2 knows only the line of what it refuses: the scan finds where and what, and
+    // bounds the nesting first.
+    if (std::optional<XmlProblem> p = xml_problem(bytes_))
+      throw ParseError(detail::locate(bytes_, p->offset, name_),
+                       "expected well-formed XML: " + p->message);
     tinyxml2::XMLError rc = doc.Parse(bytes_.data(), bytes_.size());
     if (rc != tinyxml2::XML_SUCCESS) {
       throw ParseError(SourceLocation{name_, doc.ErrorLineNum(), 1},

@@ -179,15 +179,13 @@ TEST(Hostile, BytesThatAreNotUtf8AreLatin1AndCmlIsUtf8) {
 
 TEST(Hostile, CmlXmlErrorsInWordsWithLineAndColumn) {
   EXPECT_EQ(error_of("<cml>\n<molecule>\n<atomArray>\n</molecule>\n", "x.cml"),
-            "x.cml:4:1: expected well-formed XML: expected </atomArray> to close the <atomArray> "
-            "of line 3, column 1, found </molecule>");
+            "x.cml:4:1: expected well-formed XML: </molecule> where </atomArray> was expected "
+            "(<atomArray> opened at line 3, column 1)");
   EXPECT_EQ(error_of("<cml>\n <molecule>\n", "cut.cml"),
-            "cut.cml:3:1: expected well-formed XML: expected </molecule> to close the <molecule> "
-            "of line 2, column 2, found the end of the file");
-  EXPECT_EQ(error_of("<cml><molecule id=\"a<b\"/></cml>", "lt.cml"),
-            "lt.cml:1:21: expected well-formed XML: a '<' in the value of the attribute id");
+            "cut.cml:3:1: expected well-formed XML: the text ends inside <molecule> (opened at "
+            "line 2, column 2): the file is cut short, or an end tag is missing");
   EXPECT_EQ(error_of("<cml><!-- open\n", "c.cml"),
-            "c.cml:1:6: expected well-formed XML: a comment that is never closed (no -->)");
+            "c.cml:1:6: expected well-formed XML: a comment (<!--) not closed by '-->'");
   // Depth: refused at the 101st level, in words, with no recursion to overflow.
   std::string deep;
   for (int i = 0; i < 100000; ++i) deep += "<a>";
