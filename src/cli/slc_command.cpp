@@ -161,7 +161,9 @@ const CommandRegistration registration{{
     "  --no-x3d    no default binding table (keep the source's uniform names)\n"
     "  --xml       write the XML middle layer of the input instead of the target\n"
     "  --validate  run glslang on GLSL/HLSL output and print its log (exit 1 on rejection)\n"
-    "  -I DIR      where #include \"name\" is looked for after the input file's own folder\n",
+    "  -I DIR      where #include \"name\" is looked for after the input file's own folder\n"
+    "Inputs of over 1 MiB, and statements and expressions nested over 256 levels deep, are\n"
+    "refused (src/slc/limits.h).\n",
     run_slc,
 }};
 

@@ -7,6 +7,9 @@
 //   back/   GLSL and Cg/HLSL writers (they read the IR only, never source text)
 //
 // Bytes in, text out: no file system, no threads, so the same core runs in WebAssembly.
+// Hostile input is bounded (limits.h): inputs over kMaxInputBytes, statements and expressions
+// nested over kMaxNesting deep (and #if groups, struct types, macro growth, arrays) are
+// refused with line:column and words before any pass recurses over them.
 #pragma once
 
 #include <functional>
