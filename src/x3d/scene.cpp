@@ -177,6 +177,16 @@ Value make_bool(bool v) {
   r.as<uint8_t>().push_back(v);
   return r;
 }
+Value make_int(int32_t v) {
+  Value r(FieldType::SFInt32);
+  r.as<int32_t>().push_back(v);
+  return r;
+}
+Value make_double(FieldType type, double v) {
+  Value r(type);
+  r.as<double>().push_back(v);
+  return r;
+}
 Value make_float(float v) {
   Value r(FieldType::SFFloat);
   r.as<float>().push_back(v);

@@ -95,7 +95,9 @@ Value zero_value(FieldType type);
 
 // Convenience constructors.
 Value make_bool(bool v);
+Value make_int(int32_t v);
 Value make_float(float v);
+Value make_double(FieldType type, double v);  // SFDouble or SFTime
 Value make_string(std::string v);
 Value make_strings(std::vector<std::string> v);           // MFString
 Value make_floats(FieldType type, std::vector<float> v);  // SFVec3f, MFFloat, SFColor ...

@@ -1,0 +1,88 @@
+// The X3D event model over a scene (ISO/IEC 19775-1, clause 4.4.8): ROUTEs carry the events
+// one node sends to others; time-dependent and event-utility nodes compute new ones. Native
+// and driven by the caller's clock, so the page and the tests run it alike.
+//
+// Rules, as the specification gives them:
+//   * an event cascade (one send or one tick) has one timestamp;
+//   * each output field sends at most one event per cascade, so routes in a loop end;
+//   * an inputOutput field x takes set_x and sends x_changed; an inputOnly field only takes,
+//     an outputOnly only sends, an initializeOnly does neither;
+//   * a route between fields of different types, or the wrong way, is not made (and said).
+// Nodes computed here: TimeSensor; Scalar, Position, Position2D, Color (in HSV), Orientation
+// (shortest-arc slerp), Coordinate and Normal interpolators; BooleanFilter, BooleanToggle,
+// BooleanTrigger, IntegerSequencer, IntegerTrigger, TimeTrigger. Any other node stores what
+// it receives and sends it on (so a Transform, Switch, Material or a shader's field can be
+// driven). ROUTEs at the top of the scene are followed; those inside prototype bodies,
+// Scripts and pointer sensors are not (yet).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "x3d/scene.h"
+
+namespace sx3d::x3d {
+
+class EventGraph {
+ public:
+  // Resolves the scene's ROUTEs (the scene must outlive the graph; nodes are not added).
+  explicit EventGraph(Scene& scene);
+
+  // An event from outside (the page, a test) into node.field at time `now` (seconds), then
+  // its cascade. field may be the event's name (set_translation) or the field's.
+  void send(NodeId node, std::string_view field, const Value& value, double now);
+  // Advances the clock to `now`: every TimeSensor sends what it should, in one cascade.
+  void tick(double now);
+
+  // The nodes whose fields changed since the last call, each once: what to redraw.
+  std::vector<NodeId> take_changed();
+  // Routes that could not be made and events that were dropped, in words.
+  const std::vector<std::string>& messages() const { return messages_; }
+  // How many routes were made.
+  size_t route_count() const { return route_count_; }
+
+ private:
+  struct Target {
+    NodeId node;
+    std::string field;
+  };
+  struct Output {
+    NodeId node;
+    std::string field;
+    Value value;
+  };
+  struct TimerState {
+    bool active = false;
+    double cycle_start = 0;
+  };
+
+  void cascade(std::vector<Output> outputs, double now);
+  // What node does with an event on field: outputs it sends in reply go to `out`.
+  void receive(NodeId node, const std::string& field, const Value& value, double now,
+               std::vector<Output>& out);
+  void timer(NodeId node, double now, std::vector<Output>& out);
+  Value field_value(NodeId node, std::string_view field) const;
+  void store(NodeId node, const std::string& field, const Value& value);
+
+  Scene& scene_;
+  std::unordered_map<uint64_t, std::vector<Target>> routes_;  // (node, output field) key
+  std::vector<std::string> output_names_;                     // field names for the keys
+  std::vector<NodeId> timers_;
+  std::unordered_map<NodeId, TimerState> timer_state_;
+  std::vector<uint8_t> changed_;
+  std::vector<NodeId> changed_list_;
+  std::vector<std::string> messages_;
+  size_t route_count_ = 0;
+
+  uint64_t key(NodeId node, const std::string& field);
+  bool find_key(NodeId node, const std::string& field, uint64_t& out) const;
+};
+
+// The field an event name means on a node: "set_x" and "x_changed" are x's when x is an
+// inputOutput field of its type; otherwise the name itself.
+std::string event_field(const Node& node, std::string_view event);
+
+}  // namespace sx3d::x3d
