@@ -31,10 +31,13 @@ const liveViewers = new Set();
 // known state: every later call could fail or, worse, draw nonsense. The instance is given up
 // and a fresh one made (once, however many viewers noticed); every viewer on the broken one
 // moves to it with what it showed (Viewer._reattach).
-async function replaceCore(broken) {
-  const current = await corePromise;
-  if (current === broken) corePromise = createShaderX3D();
-  return corePromise;
+const replacements = new WeakMap();  // broken instance -> promise of the one replacing it
+function replaceCore(broken) {
+  if (!replacements.has(broken)) {
+    corePromise = createShaderX3D();
+    replacements.set(broken, corePromise);
+  }
+  return replacements.get(broken);
 }
 
 const faultText = (fault) => String(fault?.message || fault || 'unknown fault');
@@ -124,17 +127,18 @@ export class Viewer extends EventTarget {
   // broken one, and this viewer's content put back on it. `view`: the camera and highlight
   // read before the call that failed (read from the broken instance otherwise, if it still
   // answers). Resolves when done; the viewer draws again.
-  async _recoverFrom(fault, view = null) {
-    const broken = this.core;
+  _recoverFrom(fault, view = null) {
     if (this._recovering) return this._recovering;
+    const broken = this.core;
     console.warn(`Shader-X3D: the WebAssembly core failed (${faultText(fault)}); restarting it`);
-    const core = await replaceCore(broken);
-    const moving = [...liveViewers].filter((v) => v.core === broken);
-    const done = Promise.all(moving.map((v) => {
-      v._recovering = v._reattach(core, v === this ? view : null).finally(() => { v._recovering = null; });
-      return v._recovering;
-    }));
-    await done;
+    // Synchronously up to here, so that viewers failing at once share one replacement.
+    const replacement = replaceCore(broken);
+    for (const v of liveViewers) {
+      if (v.core !== broken || v._recovering) continue;
+      v._recovering = replacement.then((core) => v._reattach(core, v === this ? view : null))
+        .finally(() => { v._recovering = null; });
+    }
+    return this._recovering;
   }
 
   // The camera and highlight now, or as of the last frame drawn when the core fails to say.
