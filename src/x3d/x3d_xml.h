@@ -23,8 +23,8 @@ struct ReadOptions {
 
 // Throws sx3d::ParseError ("name:line:column: what") for malformed XML, a root that is not
 // <X3D>, bad field values and USE of an unknown DEF. Unknown nodes and fields are kept, with
-// a warning in Scene::warnings; so is an ExternProtoDeclare whose url does not resolve (its
-// instances stay unexpanded: instantiate() gives nothing for them).
+// a warning in Scene::warnings; so is an ExternProtoDeclare none of whose urls resolves (its
+// instances stay unexpanded: instantiate() gives nothing for them, and nothing is drawn).
 Scene read_x3d_xml(std::string_view bytes, const ReadOptions& options = {});
 
 struct XmlWriteOptions {

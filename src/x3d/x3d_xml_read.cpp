@@ -639,11 +639,11 @@ class XmlReader {
   int32_t resolve_extern(const ProtoDeclare& p, const SourceLocation& w) {
     std::string tried;
     int32_t index = resolve_extern_proto(scene_, p, opt_, tried);
-    // An ExternProtoDeclare must resolve locally, or the file is refused with where and what
-    // (its instances could be neither drawn nor expanded).
+    // As X3D browsers do, the rest of the scene stays: the declaration and its instances are
+    // kept (and written back), unexpanded, with a warning that says which and why.
     if (index < 0)
-      throw ParseError(w, "ExternProtoDeclare '" + p.name +
-                              "': none of its urls resolves locally (" + tried + ")");
+      warn(w, "ExternProtoDeclare '" + p.name + "': none of its urls resolves locally (" + tried +
+                  "); kept, its instances are not drawn");
     return index;
   }
 

@@ -52,40 +52,48 @@ TEST(RealSyntax, SFImageOfWidthOneOrZeroIsReadWhole) {
   expect_round_trips(s);
 }
 
-TEST(RealSyntax, UnresolvedExternProtoIsAnErrorNamingIt) {
+TEST(RealSyntax, UnresolvedExternProtoIsKeptWithAWarningNamingIt) {
   // Archive files name prototypes on servers ("https://savage.nps.edu/...#Name") or "urn:"s;
-  // none resolves here, and the file is refused with where and which.
+  // none resolves here. As X3D browsers do, the rest of the scene is read; the declaration
+  // and its instance are kept, and the warning says where and which.
   for (bool classic : {true, false}) {
     SCOPED_TRACE(classic);
     ReadOptions o;
     o.name = "ext";
-    try {
-      if (classic)
-        read_vrml(
-            "#VRML V2.0 utf8\n"
-            "EXTERNPROTO Refractive [ exposedField SFColor diffuseColor\n"
-            "  exposedField SFFloat indexOfRefraction ]\n"
-            "[ \"urn:inet:foo.com:types:Refractive\", \"Refractive.wrl\", ]\n"
-            "Shape { appearance Appearance { material Refractive {\n"
-            "  diffuseColor 1 0 0 indexOfRefraction 0.3 } } }\n",
-            o);
-      else
-        read_x3d_xml(
-            "<X3D profile='Immersive' version='3.3'><Scene>\n"
-            "<ExternProtoDeclare name='Refractive' url='\"https://example."
-            "org/r.x3d#Refractive\"'>\n"
-            "<field accessType='inputOutput' name='diffuseColor' "
-            "type='SFColor'/></ExternProtoDeclare>\n"
-            "<ProtoInstance name='Refractive'><fieldValue name='diffuseColor'"
-            " value='1 0 0'/></ProtoInstance></Scene></X3D>",
-            o);
-      ADD_FAILURE() << "no error";
-    } catch (const ParseError& e) {
-      EXPECT_NE(std::string(e.what()).find("'Refractive': none of its urls resolves locally"),
-                std::string::npos)
-          << e.what();
-      EXPECT_EQ(e.where().line, classic ? 4 : 2) << e.what();
-    }
+    Scene s;
+    if (classic)
+      s = read_vrml(
+          "#VRML V2.0 utf8\n"
+          "EXTERNPROTO Refractive [ exposedField SFColor diffuseColor\n"
+          "  exposedField SFFloat indexOfRefraction ]\n"
+          "[ \"urn:inet:foo.com:types:Refractive\", \"Refractive.wrl\", ]\n"
+          "Shape { appearance Appearance { material Refractive {\n"
+          "  diffuseColor 1 0 0 indexOfRefraction 0.3 } } }\n",
+          o);
+    else
+      s = read_x3d_xml(
+          "<X3D profile='Immersive' version='3.3'><Scene>\n"
+          "<ExternProtoDeclare name='Refractive' url='\"https://example."
+          "org/r.x3d#Refractive\"'>\n"
+          "<field accessType='inputOutput' name='diffuseColor' "
+          "type='SFColor'/></ExternProtoDeclare>\n"
+          "<ProtoInstance name='Refractive'><fieldValue name='diffuseColor'"
+          " value='1 0 0'/></ProtoInstance></Scene></X3D>",
+          o);
+    ASSERT_EQ(s.warnings.size(), 1u);
+    EXPECT_NE(s.warnings[0].find("'Refractive': none of its urls resolves locally"),
+              std::string::npos)
+        << s.warnings[0];
+    EXPECT_EQ(s.warnings[0].rfind(classic ? "ext:4:" : "ext:2:", 0), 0u) << s.warnings[0];
+    ASSERT_EQ(s.protos.size(), 1u);
+    EXPECT_TRUE(s.protos[0].external);
+    EXPECT_EQ(s.protos[0].resolved, -1);
+    const Node* instance = nullptr;
+    for (const Node& n : s.nodes)
+      if (n.kind == NodeKind::kProtoInstance) instance = &n;
+    ASSERT_NE(instance, nullptr);
+    EXPECT_EQ(instance->type, "Refractive");
+    expect_round_trips(s);
   }
 }
 

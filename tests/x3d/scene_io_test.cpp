@@ -35,15 +35,12 @@ ReadOptions options_for(const std::string& path) {
 Scene read_any(const std::string& path) {
   std::string bytes = read_input(path);
   ReadOptions o = options_for(path);
-  return looks_like_classic(bytes) ? read_vrml(bytes, o) : read_x3d_xml(bytes, o);
+  o.name = path;
+  return read_scene(bytes, o);
 }
 
 // Files that must fail, with the reason: not every parser test file is valid X3D.
 bool expected_failure(const std::string& path, std::string* why) {
-  if (path.find("xite_statements.x3d") != std::string::npos) {
-    *why = "none of its urls resolves locally";  // ExternProtoDeclare url proto.x3d is absent
-    return true;
-  }
   if (path.find("xj3d_dvdcontroller.x3d") != std::string::npos) {
     *why = "string not closed";  // url="&quot;Controllable...x3dv" lacks its closing quote
     return true;
@@ -195,18 +192,23 @@ TEST(RealFiles, ExternProtoResolvesLocally) {
   EXPECT_EQ(externs, 1);
 }
 
-TEST(RealFiles, ExternProtoWithoutResolverIsAClearError) {
+TEST(RealFiles, ExternProtoWithoutResolverIsKeptWithAClearWarning) {
   std::string path = data_path("x3d/general/create3000_PlaneSensor/PlaneSensor.x3d");
   ReadOptions o;
   o.name = "PlaneSensor.x3d";
-  try {
-    read_x3d_xml(read_input(path), o);
-    FAIL();
-  } catch (const ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("ExternProtoDeclare 'Grid'"), std::string::npos)
-        << e.what();
-    EXPECT_GT(e.where().line, 0);
-  }
+  Scene s = read_x3d_xml(read_input(path), o);
+  bool said = false;
+  for (const std::string& w : s.warnings)
+    said |=
+        w.rfind("PlaneSensor.x3d:", 0) == 0 &&
+        w.find("ExternProtoDeclare 'Grid': none of its urls resolves locally") != std::string::npos;
+  EXPECT_TRUE(said);
+  // xite_statements.x3d names proto.x3d, which is not there: read, with the same warning.
+  Scene statements = read_any(data_path("x3d/general/xite_statements.x3d"));
+  bool warned = false;
+  for (const std::string& w : statements.warnings)
+    warned |= w.find("none of its urls resolves locally") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 TEST(RealFiles, VrmlProtosRoutesAndDefUse) {
@@ -320,8 +322,6 @@ TEST(BadInput, ErrorsCarryLineAndColumn) {
       {"#VRML V2.0 utf8\nGroup { children [ Shape { } \n", true, 3, 1, "not closed"},
       {"#VRML V1.0 ascii\nSeparator { }\n", true, 1, 1, "VRML 1.0"},
       {"#VRML V2.0 utf8\nWorldInfo { title \"open\n", true, 2, 19, "string not closed"},
-      {"#X3D V4.0 utf8\nPROFILE Immersive\nEXTERNPROTO X [ ] \"missing.x3dv#X\"\n", true, 3, 19,
-       "resolves locally"},
       // A float field value past FLT_MAX is refused, not kept as an infinity (fuzz_vrml).
       {"<X3D><Scene>\n<Material diffuseColor='0 0 1e39'/></Scene></X3D>", false, 2, 29,
        "out of range for a 32-bit float"},
