@@ -147,6 +147,31 @@ std::optional<int32_t> to_int(std::string_view s) {
   return v;
 }
 
+// A plain decimal distance: digits with at most one '.' (no sign, exponent or hex). Parsed by
+// hand: Emscripten 3.1.6's libc++ has no floating-point from_chars.
+std::optional<float> distance(std::string_view s) {
+  double v = 0, scale = 0;
+  bool digits = false;
+  for (char c : s) {
+    if (c == '.' && scale == 0) {
+      scale = 1;
+    } else if (c >= '0' && c <= '9') {
+      digits = true;
+      if (scale == 0) {
+        v = v * 10 + (c - '0');
+      } else {
+        scale /= 10;
+        v += (c - '0') * scale;
+      }
+    } else {
+      return std::nullopt;
+    }
+    if (v > 1e6) return std::nullopt;
+  }
+  if (!digits) return std::nullopt;
+  return static_cast<float>(v);
+}
+
 // "10-20", "-3:5", "100": the two ends of a range (one number: both ends).
 std::optional<std::pair<std::string_view, std::string_view>> split_range(std::string_view s) {
   size_t sep = s.find(':');
@@ -263,14 +288,11 @@ class Parser {
       ++pos_;
       auto n = node(Op::kWithin);
       int col = here();
-      std::string_view d = peek();
-      float v = 0;
-      auto [end, ec] = std::from_chars(d.data(), d.data() + d.size(), v);
-      if (pos_ >= tokens_.size() || ec != std::errc() || end != d.data() + d.size() || !(v >= 0) ||
-          v > 50)
+      std::optional<float> v = distance(peek());
+      if (pos_ >= tokens_.size() || !v || *v > 50)
         fail(col, "expected a distance in Angstrom (0 to 50) after 'within', found " + found());
       ++pos_;
-      n->distance = v;
+      n->distance = *v;
       expect("of", "'within D'");
       n->children.push_back(unary(depth));
       return n;
