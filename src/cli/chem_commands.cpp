@@ -4,11 +4,17 @@
 #include <cstdio>
 #include <iostream>
 #include <new>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include <nlohmann/json.hpp>
 #include "base/error.h"
 #include "base/io.h"
+
 #include "chem/molecule.h"
+#include "chem/secondary.h"
+#include "chem/selection.h"
 #include "cli/command.h"
 
 namespace sx3d::cli {
@@ -112,30 +118,53 @@ int run_pdb2cml(Args& args) {
   return kOk;
 }
 
+// A JSON string; bytes that are not UTF-8 become U+FFFD.
 std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
+  return nlohmann::json(std::string(s))
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// Residues in a helix and in a strand: the file's HELIX/SHEET records, else DSSP.
+struct SecondaryCounts {
+  size_t helix = 0, strand = 0;
+  bool from_records = false;
+};
+SecondaryCounts secondary_counts(const chem::Molecule& mol) {
+  SecondaryCounts c;
+  std::vector<chem::Secondary> ss = chem::secondary_from_records(mol);
+  c.from_records = !ss.empty();
+  if (ss.empty()) ss = chem::compute_dssp(mol);
+  for (chem::Secondary x : ss) {
+    c.helix += chem::is_helix(x);
+    c.strand += chem::is_strand(x);
   }
-  return out + "\"";
+  return c;
 }
 
 int run_info(Args& args) {
   bool json = args.flag("--json");
+  std::optional<std::string> query = args.option("--select");
   chem::ReadOptions options = read_options(args);
   InputLimits limits = input_limits(args);
   auto in = args.positionals(1, 1);
+  // A query that does not parse is bad usage: said before the file is read.
+  std::optional<chem::Selection> selection;
+  if (query) {
+    try {
+      selection = chem::parse_selection(*query);
+    } catch (const chem::SelectionError& e) {
+      throw UsageError("--select: " + std::string(e.what()));
+    }
+  }
   chem::Molecule mol = load(in[0], options, limits);
   chem::Summary s = chem::summarize(mol);
+  SecondaryCounts ss = secondary_counts(mol);
+  std::vector<uint32_t> picked;
+  if (selection) {
+    std::vector<uint8_t> mask = chem::select_mask(mol, *selection);
+    for (uint32_t i = 0; i < mask.size(); ++i)
+      if (mask[i]) picked.push_back(i);
+  }
   const chem::BondSource sources[] = {chem::BondSource::Conect, chem::BondSource::Template,
                                       chem::BondSource::Link, chem::BondSource::Distance,
                                       chem::BondSource::File};
@@ -170,7 +199,16 @@ int run_info(Args& args) {
       if (i) o += ", ";
       o += json_string(s.elements[i].first) + ": " + std::to_string(s.elements[i].second);
     }
-    o += "}}\n";
+    o += "}, \"secondary\": {\"source\": " + json_string(ss.from_records ? "records" : "dssp") +
+         ", \"helix_residues\": " + std::to_string(ss.helix) +
+         ", \"strand_residues\": " + std::to_string(ss.strand) + "}";
+    if (selection) {
+      o += ", \"selection\": {\"query\": " + json_string(*query) +
+           ", \"count\": " + std::to_string(picked.size()) + ", \"atoms\": [";
+      for (size_t i = 0; i < picked.size(); ++i) o += (i ? ", " : "") + std::to_string(picked[i]);
+      o += "]}";
+    }
+    o += "}\n";
   } else {
     o += "name        " + mol.name + (mol.id_code.empty() ? "" : " (" + mol.id_code + ")") + "\n";
     o += "atoms       " + std::to_string(s.atoms) + " (" + std::to_string(s.heavy_atoms) +
@@ -191,7 +229,9 @@ int run_info(Args& args) {
            std::to_string(s.bonds_by_order[static_cast<int>(ord)]);
     o += "\nelements   ";
     for (const auto& [symbol, count] : s.elements) o += " " + symbol + " " + std::to_string(count);
-    o += "\n";
+    o += "\nsecondary   " + std::to_string(ss.helix) + " helix, " + std::to_string(ss.strand) +
+         " strand residues (" + (ss.from_records ? "HELIX/SHEET records" : "DSSP") + ")\n";
+    if (selection) o += "selected    " + std::to_string(picked.size()) + " atoms\n";
   }
   std::cout << o;
   return kOk;
@@ -211,13 +251,17 @@ const CommandRegistration pdb2cml_registration{{
 const CommandRegistration info_registration{{
     "info",
     "print atoms, residues, chains, models, bonds and elements of a molecule file",
-    std::string("shaderx3d info IN [--json] [--model N|all] [--all-altlocs] [--max-input S]\n"
-                "               [--max-ratio R]\n"
+    std::string("shaderx3d info IN [--json] [--select QUERY] [--model N|all] [--all-altlocs]\n"
+                "               [--max-input S] [--max-ratio R]\n"
                 "  IN      .pdb .ent .cif .mmcif .cml .sdf .mol (.gz too), or - for stdin\n"
                 "  --json  one JSON object: atoms, heavy_atoms, hydrogens, residues, chains (by\n"
                 "          chain ID), segments (chain entries: a chain's polymer, ligands and\n"
                 "          waters may be separate), models, bonds (numbers), bonds_by_source,\n"
-                "          bonds_by_order, elements\n") +
+                "          bonds_by_order, elements, secondary (helix and strand residues, from\n"
+                "          HELIX/SHEET records or DSSP), selection (with --select)\n"
+                "  --select QUERY  count the atoms a selection names, e.g. 'chain A and resi\n"
+                "          10-20', 'within 5 of resname HEM', 'protein and not hydrogen';\n"
+                "          with --json also their indices (the language: src/chem/selection.h)\n") +
         kReadUsage,
     run_info,
 }};

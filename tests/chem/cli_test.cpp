@@ -3,6 +3,8 @@
 
 #include <regex>
 
+#include "chem/secondary.h"
+#include "chem/selection.h"
 #include "chem_test_util.h"
 
 namespace sx3d::chem::test {
@@ -73,6 +75,35 @@ TEST(Cli, ErrorsNameFileLineColumnAndExitCodes) {
   EXPECT_EQ(status, 2);
   run(cli() + " info --model x '" + bad + "' 2>/dev/null", &status);
   EXPECT_EQ(status, 2);
+}
+
+TEST(Cli, InfoSelectCountsAndListsTheSelection) {
+  std::string path = data_dir("pdb") + "/4HHB.pdb";
+  Molecule mol = load_file(path);
+  std::vector<uint32_t> expected = select_atoms(mol, "within 5 of resname HEM and not water");
+  int status = -1;
+  std::string json =
+      run(cli() + " info --json --select 'within 5 of resname HEM and not water' '" + path + "'",
+          &status);
+  ASSERT_EQ(status, 0) << json;
+  EXPECT_EQ(json_number(json, "count"), expected.size());
+  std::string list;
+  for (size_t i = 0; i < expected.size(); ++i)
+    list += (i ? ", " : "") + std::to_string(expected[i]);
+  EXPECT_NE(json.find("\"atoms\": [" + list + "]"), std::string::npos);
+  // The file's HELIX records: 4HHB's globins are all helix.
+  size_t helix = 0;
+  for (Secondary x : secondary_from_records(mol)) helix += is_helix(x);
+  EXPECT_NE(json.find("\"secondary\": {\"source\": \"records\", \"helix_residues\": " +
+                      std::to_string(helix) + ", \"strand_residues\": 0}"),
+            std::string::npos)
+      << json;
+  std::string text = run(cli() + " info --select 'element FE' '" + path + "'", &status);
+  EXPECT_NE(text.find("selected    4 atoms\n"), std::string::npos) << text;
+  // A query that does not parse: bad usage (2), with its column, before the file is read.
+  std::string bad = run(cli() + " info --select 'chain A and' /nonexistent.pdb 2>&1", &status);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(bad.find("--select: column 12: expected a selection"), std::string::npos) << bad;
 }
 
 }  // namespace
