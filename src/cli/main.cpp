@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "base/error.h"
 #include "cli/command.h"
@@ -81,6 +82,11 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "shaderx3d " << name << ": " << e.what() << "\nusage:\n" << it->usage;
     return kBadUsage;
+  } catch (const std::bad_alloc&) {
+    // What a command did not word itself: never "std::bad_alloc" alone.
+    std::cerr << "shaderx3d " << name
+              << ": not enough memory for this input (a smaller file, or a larger machine)\n";
+    return kFailed;
   } catch (const std::exception& e) {
     std::cerr << "shaderx3d " << name << ": " << e.what() << "\n";
     return kFailed;
