@@ -1,6 +1,6 @@
 // The page: one Viewer on #view (window.viewer), the drop zone, file picker, ?src=URL, the
 // style selector, per-element shader sliders, picking info, screenshot and downloads; ?room=NAME joins a MUSE room.
-import { Viewer, ELEMENT_CLASSES } from './viewer.js';
+import { Viewer } from './viewer.js';
 import { joinRoom } from './muse.js';
 
 const $ = (id) => document.getElementById(id);
@@ -27,11 +27,17 @@ function fromHex(hex) {
 function buildShaderRows(viewer) {
   const rows = $('shader-rows');
   rows.textContent = '';
-  for (const cls of ELEMENT_CLASSES) {
+  // Ranges and steps are the manifest's (shaders/atom/manifest.json, through the core).
+  const param = Object.fromEntries(viewer.shaderParams().map((p) => [p.name, p]));
+  const slider = (cls, name) => Object.assign(document.createElement('input'), {
+    type: 'range', min: param[name].min, max: param[name].max, step: param[name].step || 'any',
+    value: viewer.getShaderParam(cls, name),
+  });
+  for (const cls of viewer.elementClasses()) {
     const tr = document.createElement('tr');
     const colour = Object.assign(document.createElement('input'), { type: 'color', value: toHex(viewer.getShaderParam(cls, 'baseColor')) });
-    const phong = Object.assign(document.createElement('input'), { type: 'range', min: 1, max: 256, step: 1, value: viewer.getShaderParam(cls, 'phongN') });
-    const transparency = Object.assign(document.createElement('input'), { type: 'range', min: 0, max: 1, step: 0.01, value: viewer.getShaderParam(cls, 'transparency') });
+    const phong = slider(cls, 'phongN');
+    const transparency = slider(cls, 'transparency');
     for (const [input, param] of [[colour, 'baseColor'], [phong, 'phongN'], [transparency, 'transparency']]) {
       input.dataset.class = cls;
       input.dataset.param = param;
@@ -114,7 +120,16 @@ function bindEditing(viewer) {
   });
 }
 
-const ACCEPTED = /\.((pdb|ent|cif|mmcif|cml|xml|sdf|sd|mol|x3d|x3dv|wrl)(\.gz)?|x3dz|x3dvz|wrz)$/i;
+// What the core reads (base/file_kinds.h): a plain extension, its .gz, or X3D's compressed ones.
+function acceptedNames(viewer) {
+  const { plain, compressed } = viewer.fileExtensions();
+  const test = (name) => {
+    const n = name.toLowerCase().replace(/\.gz$/, '');
+    return [...plain, ...compressed].some((e) => n.endsWith(e));
+  };
+  const words = `${plain.join(' ')}, or ${compressed.join(' ')}`;
+  return { test, words, accept: [...plain, ...compressed].join(',') };
+}
 
 async function start() {
   const canvas = $('view');
@@ -131,8 +146,7 @@ async function start() {
       : `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds, first frame ${s.firstFrameMs.toFixed(0)} ms`;
     if (s.messages?.length) status.title = s.messages.join('\n');
     // Models or records not shown are said, not dropped silently.
-    const more = (s.messages || []).find((m) => /showing the first/.test(m));
-    if (more) status.textContent += ` (${more.slice(more.indexOf(': ') + 2)})`;
+    if (s.modelsInFile > 1) status.textContent += ` (model 1 of ${s.modelsInFile} shown)`;
     showAtom(null);
     document.body.dataset.loaded = s.file;
   });
@@ -151,6 +165,7 @@ async function start() {
   buildShaderRows(viewer);
   bindEditing(viewer);
   const styleSelect = $('style');
+  styleSelect.replaceChildren(...viewer.styles().map((s) => new Option(s, s)));
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
   $('reset').addEventListener('click', () => viewer.resetView());
@@ -170,9 +185,12 @@ async function start() {
     });
   }
 
+  const accepted = acceptedNames(viewer);
+  $('file').accept = accepted.accept;
+  $('drop-hint').textContent = `Drop a molecule or X3D file (${accepted.words})`;
   const openFile = async (file) => {
-    if (!ACCEPTED.test(file.name)) {
-      showError({ file: file.name, error: 'not a molecule or X3D file (.pdb .ent .cif .cml .sdf .mol .x3d .x3dv .wrl, or .gz of them, .x3dz .x3dvz .wrz)' });
+    if (!accepted.test(file.name)) {
+      showError({ file: file.name, error: `not a molecule or X3D file (${accepted.words})` });
       return;
     }
     status.textContent = `Reading ${file.name}…`;

@@ -9,6 +9,9 @@
 //   viewer.setStyle('spacefill')                         // ball-and-stick, spacefill, sticks, wireframe
 //   viewer.setShaderParam('Oxygen', 'phongN', 80)        // baseColor, Ka, Kd, Ks, phongN, transparency
 //   viewer.getShaderParam('Oxygen', 'phongN')
+//   viewer.styles(), viewer.elementClasses()             // the core's lists
+//   viewer.shaderParams() -> [{ name, type, count, default, min, max, step, widget }]  // the manifest
+//   viewer.fileExtensions() -> { plain: ['.pdb', ...], compressed: ['.gz', '.x3dz', ...] }
 //   viewer.pick(x, y)    -> atom info or null (CSS pixels from the canvas's top left)
 //   viewer.moveAtom(i, x, y, z), viewer.addAtom('O', { bondTo: i })   // edits
 //   viewer.moveAtoms = true                              // dragging an atom moves it
@@ -42,9 +45,6 @@ function replaceCore(broken) {
 
 const faultText = (fault) => String(fault?.message || fault || 'unknown fault');
 
-export const STYLES = ['ball-and-stick', 'spacefill', 'sticks', 'wireframe'];
-export const ELEMENT_CLASSES = ['Carbon', 'Nitrogen', 'Oxygen', 'Hydrogen', 'Phosphorus', 'Sulphur', 'Other'];
-export const SHADER_PARAMS = ['baseColor', 'Ka', 'Kd', 'Ks', 'phongN', 'transparency', 'lightPosition'];
 
 const isGzip = (b) => b.length >= 2 && b[0] === 0x1f && b[1] === 0x8b;
 
@@ -368,6 +368,12 @@ export class Viewer extends EventTarget {
     this.dispatchEvent(new CustomEvent('shaderparam', { detail: { elementClass, name, value } }));
   }
   getShaderParam(elementClass, name) { return this.native.getShaderParam(elementClass, name); }
+  // Lists defined once in the core (chem/style.h, chem/elements.h, shaders/atom/manifest.json,
+  // base/file_kinds.h), for the page's controls.
+  styles() { return this.core.styles(); }
+  elementClasses() { return this.core.elementClasses(); }
+  shaderParams() { return this.core.shaderParams(); }
+  fileExtensions() { return this.core.fileExtensions(); }
 
   // Camera controls; pixel amounts are CSS pixels.
   orbit(dx, dy) { const s = this._scale(); this.native.orbit(dx * s, dy * s); this.invalidate(); }

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "base/error.h"
+#include "base/file_kinds.h"
 
 namespace sx3d::chem {
 
@@ -11,28 +12,19 @@ static_assert(sizeof(Atom) == 40, "Atom layout: see the byte budget in molecule.
 static_assert(sizeof(Residue) == 32, "Residue layout: see the byte budget in molecule.h");
 static_assert(sizeof(Bond) == 12, "Bond layout: see the byte budget in molecule.h");
 
-namespace {
-
-bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix.data(), suffix.size()) == 0;
-}
-
-std::string lower(std::string s) {
-  for (char& c : s)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c + 32);
-  return s;
-}
-
-}  // namespace
-
 Format guess_format(std::string_view bytes, const std::string& name) {
-  std::string n = lower(name);
-  if (ends_with(n, ".gz")) n.resize(n.size() - 3);
-  if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".pdb1")) return Format::Pdb;
-  if (ends_with(n, ".cif") || ends_with(n, ".mmcif")) return Format::Mmcif;
-  if (ends_with(n, ".cml") || ends_with(n, ".xml")) return Format::Cml;
-  if (ends_with(n, ".sdf") || ends_with(n, ".sd") || ends_with(n, ".mol")) return Format::Sdf;
+  switch (file_kind(name)) {
+    case FileKind::kPdb:
+      return Format::Pdb;
+    case FileKind::kMmcif:
+      return Format::Mmcif;
+    case FileKind::kCml:
+      return Format::Cml;
+    case FileKind::kSdf:
+      return Format::Sdf;
+    default:
+      break;
+  }
   // By content: skip leading blanks and comments.
   size_t i = 0;
   while (i < bytes.size() &&

@@ -165,6 +165,9 @@ struct Molecule {
   // CONECT record it could not read, a bond too long to be one, bytes that were not UTF-8.
   // The CLI prints them to stderr; at most kMaxWarnings, then one saying more were left out.
   std::vector<std::string> warnings;
+  // Models the file holds, read or not (PDB MODEL records, SD records); 0 for files without
+  // models (mmCIF, CML, a PDB file without MODEL). The page says when it shows one of many.
+  size_t models_in_file = 0;
 
   const Residue& residue_of(const Atom& atom) const { return residues[atom.residue]; }
   const Chain& chain_of(const Atom& atom) const { return chains[residues[atom.residue].chain]; }

@@ -525,6 +525,7 @@ class PdbReader {
     if (!detail::parse_int(f, number))
       fail(11, "expected a model serial number after MODEL, found '" + std::string(f) + "'");
     in_model_ = true;
+    ++mol_.models_in_file;
     builder_.begin_model(number);
   }
 

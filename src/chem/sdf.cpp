@@ -41,6 +41,22 @@ class SdfReader {
           record == 1 ? "its counts line says 0" : "every record's counts line says 0");
     builder_.finish(pending_);
     mol_.format = Format::Sdf;
+    mol_.models_in_file = size_t(record) + records_after(pos_);
+  }
+
+  // Records left unread once the wanted ones are in: each ends with a $$$$ line, the last
+  // one may lack it.
+  size_t records_after(size_t from) const {
+    std::string_view rest = bytes_.substr(std::min(from, bytes_.size()));
+    size_t n = 0, at = 0;
+    for (size_t k = rest.find("$$$$"); k != std::string_view::npos; k = rest.find("$$$$", at)) {
+      if (rest.substr(at, k - at).find_first_not_of(" \t\r\n") != std::string_view::npos) ++n;
+      at = k + 4;
+    }
+    if (rest.substr(std::min(at, rest.size())).find_first_not_of(" \t\r\n") !=
+        std::string_view::npos)
+      ++n;
+    return n;
   }
 
  private:

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "base/error.h"
+#include "base/file_kinds.h"
 #include "base/io.h"
 #include "chem/molecule.h"
 #include "cli/command.h"
@@ -134,21 +135,19 @@ int run_convert(Args& args) {
   bool bs = args.flag("--bs-contact");
   auto in = args.positionals(1, 1);
   bool perceive = args.flag("--perceive-bonds");
-  std::string in_ext = extension_of(in[0]);
   std::string out_ext = extension_of(*out);
   std::string bytes = read_input(in[0]);
-  if (in_ext == ".x3d" || in_ext == ".x3dv" || in_ext == ".wrl") {
+  FileKind in_kind = file_kind(in[0]);
+  if (in_kind == FileKind::kX3d || in_kind == FileKind::kX3dClassic) {
     if (out_ext == ".cml") throw UsageError("X3D and VRML cannot be converted to CML");
     x3d::Scene scene = read_scene(in[0], bytes);
     print_warnings(scene);
     write_output(*out, write_scene(scene, out_ext, bs));
     return kOk;
   }
-  if (in_ext != ".pdb" && in_ext != ".ent" && in_ext != ".cif" && in_ext != ".mmcif" &&
-      in_ext != ".cml" && in_ext != ".xml" && in_ext != ".sdf" && in_ext != ".sd" &&
-      in_ext != ".mol")
-    throw UsageError("input must end in .pdb, .ent, .cif, .cml, .sdf, .mol (or .x3d, .x3dv, .wrl)");
-  chem::Molecule mol = in_ext == ".cml" || in_ext == ".xml"
+  if (!is_molecule(in_kind))
+    throw UsageError("input must end in one of " + extension_list() + " (or .gz of them)");
+  chem::Molecule mol = in_kind == FileKind::kCml
                            ? read_cml_file(in[0], bytes, perceive)
                            : chem::load_molecule(bytes, input_name_lower(in[0]));
   if (out_ext == ".cml") {

@@ -2,19 +2,76 @@
 // listed here.
 #include <emscripten/bind.h>
 
+#include <emscripten/val.h>
+
 #include <string>
 
+#include "base/file_kinds.h"
+#include "chem/elements.h"
+#include "chem/style.h"
+#include "render/element_shading.h"
 #include "wasm/viewer.h"
 
 namespace {
+using emscripten::val;
+
 std::string core_version() {
   return SHADERX3D_VERSION_STRING;
+}
+
+// The facts the page shows in its controls, from the one place each is defined.
+val styles() {
+  val out = val::array();
+  for (sx3d::chem::Style s : sx3d::chem::kStyles)
+    out.call<void>("push", std::string(style_name(s)));
+  return out;
+}
+val element_classes() {
+  val out = val::array();
+  for (int c = 0; c < sx3d::chem::kElementClassCount; ++c)
+    out.call<void>(
+        "push",
+        std::string(sx3d::chem::element_class_info(static_cast<sx3d::chem::ElementClass>(c)).name));
+  return out;
+}
+// shaders/atom/manifest.json's uniforms: [{name, type, count, default, min, max, step, widget}].
+val shader_params() {
+  val out = val::array();
+  for (const sx3d::render::ManifestUniform& u : sx3d::render::shader_params()) {
+    val p = val::object();
+    p.set("name", std::string(u.name));
+    p.set("type", std::string(u.type));
+    p.set("count", u.count);
+    val def = val::array();
+    for (size_t k = 0; k < u.count; ++k) def.call<void>("push", u.default_value[k]);
+    p.set("default", u.count == 1 ? def[0] : def);
+    p.set("min", u.min);
+    p.set("max", u.max);
+    p.set("step", u.step);
+    p.set("widget", std::string(u.widget));
+    out.call<void>("push", p);
+  }
+  return out;
+}
+// {plain: ['.pdb', ...], compressed: ['.gz', '.x3dz', ...]}
+val file_extensions() {
+  val out = val::object(), plain = val::array(), compressed = val::array();
+  for (const sx3d::FileExtension& e : sx3d::file_extensions())
+    plain.call<void>("push", std::string(e.extension));
+  for (const char* c : sx3d::compressed_extensions()) compressed.call<void>("push", std::string(c));
+  out.set("plain", plain);
+  out.set("compressed", compressed);
+  return out;
 }
 }  // namespace
 
 EMSCRIPTEN_BINDINGS(shaderx3d) {
   using sx3d::wasm::Viewer;
   emscripten::function("version", &core_version);
+  emscripten::function("styles", &styles);
+  emscripten::function("elementClasses", &element_classes);
+  emscripten::function("shaderParams", &shader_params);
+  emscripten::function("fileExtensions", &file_extensions);
   emscripten::class_<Viewer>("Viewer")
       .constructor<std::string>()
       .function("ok", &Viewer::ok)

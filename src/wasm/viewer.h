@@ -121,6 +121,7 @@ class Viewer {
   double parse_ms_ = 0, build_ms_ = 0, upload_ms_ = 0, grid_ms_ = 0;
   double cull_ms_ = 0;  // the last frame's occlusion culling
   size_t input_bytes_ = 0;
+  size_t models_in_file_ = 0;  // of the molecule shown (chem::Molecule::models_in_file)
 };
 
 }  // namespace sx3d::wasm

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "base/error.h"
+#include "base/file_kinds.h"
 #include "base/io.h"
 #include "chem/edit.h"
 #include "wasm/viewer.h"
@@ -19,25 +20,6 @@ namespace sx3d::wasm {
 namespace {
 
 using emscripten::val;
-
-// How many models a PDB file (MODEL records) or SD file (records ended by $$$$) holds: the
-// page shows the first, as the readers do by default, and says so. Other formats: 0.
-size_t model_count(std::string_view bytes, chem::Format format) {
-  std::string_view mark = format == chem::Format::Pdb   ? "\nMODEL "
-                          : format == chem::Format::Sdf ? "\n$$$$"
-                                                        : "";
-  if (mark.empty()) return 0;
-  size_t n = bytes.substr(0, mark.size() - 1) == mark.substr(1) ? 1 : 0;
-  for (size_t at = bytes.find(mark); at != std::string_view::npos; at = bytes.find(mark, at + 1))
-    ++n;
-  // An SD file's last record may lack its $$$$.
-  if (format == chem::Format::Sdf) {
-    size_t last = bytes.rfind("$$$$");
-    std::string_view rest = last == std::string_view::npos ? bytes : bytes.substr(last + 4);
-    if (rest.find_first_not_of(" \t\r\n") != std::string_view::npos) ++n;
-  }
-  return n;
-}
 
 // The pick grid's cell: two of the largest atoms drawn, 1.15 times for the highlight.
 float pick_cell(const render::MoleculeGeometry& g) {
@@ -58,21 +40,13 @@ std::map<std::string, SharedContext>& contexts() {
   return map;
 }
 
-bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 enum class InputKind { kMolecule, kX3dXml, kClassic };
 
 InputKind input_kind(std::string_view bytes, const std::string& name) {
-  std::string n = input_name_lower(name);  // "a.x3dz" and "a.x3d.gz" as "a.x3d"
-  if (ends_with(n, ".x3d")) return InputKind::kX3dXml;
-  if (ends_with(n, ".x3dv") || ends_with(n, ".wrl")) return InputKind::kClassic;
-  if (ends_with(n, ".pdb") || ends_with(n, ".ent") || ends_with(n, ".cif") ||
-      ends_with(n, ".mmcif") || ends_with(n, ".cml") || ends_with(n, ".sdf") ||
-      ends_with(n, ".sd") || ends_with(n, ".mol"))
-    return InputKind::kMolecule;
+  FileKind kind = file_kind(name);  // "a.x3dz" and "a.x3d.gz" as "a.x3d"
+  if (kind == FileKind::kX3d) return InputKind::kX3dXml;
+  if (kind == FileKind::kX3dClassic) return InputKind::kClassic;
+  if (is_molecule(kind)) return InputKind::kMolecule;
   if (x3d::looks_like_classic(bytes)) return InputKind::kClassic;
   std::string_view head = bytes.substr(0, 4096);
   if (head.find("<X3D") != std::string_view::npos) return InputKind::kX3dXml;
@@ -257,8 +231,9 @@ val Viewer::load(std::string name) {
   file_ = name;
   input_bytes_ = input_.size();
   val msgs = val::array();
-  if (size_t n = model_count(input_, molecule_.format); n > 1)
-    msgs.set(0, name + ": " + std::to_string(n) +
+  models_in_file_ = molecule_.models_in_file;
+  if (models_in_file_ > 1)
+    msgs.set(0, name + ": " + std::to_string(models_in_file_) +
                     (molecule_.format == chem::Format::Sdf ? " records" : " models") +
                     "; showing the first (shaderx3d info --model all reads them all)");
   input_.clear();
@@ -561,6 +536,7 @@ val Viewer::stats() const {
                               : kind_ == Kind::kScene  ? "scene"
                                                        : "none"));
   out.set("atoms", double(molecule_.atoms.size()));
+  out.set("modelsInFile", double(models_in_file_));
   out.set("bonds", double(molecule_.bonds.size()));
   out.set("residues", double(molecule_.residues.size()));
   out.set("chains", double(molecule_.chains.size()));

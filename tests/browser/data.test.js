@@ -67,8 +67,8 @@ for (const file of molecules) {
     const models = /\.(sdf|mol)$/.test(file) ? (text.match(/^\$\$\$\$/gm) || []).length
       : /\.(pdb|ent)(\.gz)?$/.test(file) ? (text.match(/^MODEL /gm) || []).length : 0;
     const status = await page.locator('#status').textContent();
-    if (models > 1) assert.match(status, new RegExp(`${models} (models|records); showing the first`), status);
-    else assert.doesNotMatch(status, /showing the first/, status);
+    if (models > 1) assert.match(status, new RegExp(`\\(model 1 of ${models} shown\\)`), status);
+    else assert.doesNotMatch(status, /shown\)/, status);
     // Pure ambient (Ka 1, Kd 0, Ks 0): every drawn pixel is its atom's (or half bond's) class
     // colour, so coverage does not depend on where the light is.
     await setAll('Ka', 1); await setAll('Kd', 0); await setAll('Ks', 0);

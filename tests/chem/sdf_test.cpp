@@ -149,3 +149,28 @@ TEST(Sdf, BadInputIsAnErrorWithLineAndColumn) {
 
 }  // namespace
 }  // namespace sx3d::chem::test
+
+namespace sx3d::chem::test {
+namespace {
+
+TEST(ModelsInFile, EveryReaderCountsWhatItDidNotRead) {
+  // Counted from the text here: MODEL records, $$$$ lines of a file whose every record ends so.
+  std::string nmr = read_input(data_dir("pdb") + "/1LVZ.pdb");
+  size_t models = 0;
+  for (size_t at = nmr.find("\nMODEL "); at != std::string::npos; at = nmr.find("\nMODEL ", at + 1))
+    ++models;
+  ASSERT_GT(models, 1u);
+  EXPECT_EQ(load_file(data_dir("pdb") + "/1LVZ.pdb").models_in_file, models);
+  std::string sd = read_input(data_dir("sdf") + "/pubchem3.sdf");
+  size_t records = 0;
+  for (size_t at = sd.find("$$$$"); at != std::string::npos; at = sd.find("$$$$", at + 1))
+    ++records;
+  EXPECT_EQ(load_file(data_dir("sdf") + "/pubchem3.sdf").models_in_file, records);
+  EXPECT_EQ(load_file(data_dir("pdb") + "/1CRN.pdb").models_in_file, 0u);  // no MODEL records
+  // The last record without its $$$$ still counts.
+  std::string cut = sd.substr(0, sd.rfind("$$$$"));
+  EXPECT_EQ(read_sdf(cut, "cut.sdf").models_in_file, records);
+}
+
+}  // namespace
+}  // namespace sx3d::chem::test
