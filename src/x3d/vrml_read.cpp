@@ -808,7 +808,7 @@ class VrmlReader {
 
   // Deeper input is refused instead of overflowing the stack (100000 nested Groups did);
   // real scenes (H-Anim skeletons included) nest a few dozen levels.
-  static constexpr int kMaxDepth = 1000;
+  static constexpr int kMaxDepth = kMaxNodeDepth;
   struct DepthGuard {
     int& depth;
     DepthGuard(VrmlReader& r, size_t off) : depth(r.depth_) {

@@ -15,6 +15,12 @@ namespace sx3d::x3d {
 // when it does not resolve locally. The CLI gives one that reads files; the page none.
 using UrlResolver = std::function<std::optional<std::string>(const std::string& url)>;
 
+// Both readers refuse nodes nested deeper than this, with line:column: the readers, the
+// writers and compare_scenes recurse once per level, and the page's WebAssembly stack is
+// 1 MiB (emsdk-config/wasm.cmake), which ASan's larger frames natively also must fit in 8.
+// Real scenes nest a few dozen levels (H-Anim skeletons included).
+inline constexpr int kMaxNodeDepth = 256;
+
 struct ReadOptions {
   std::string name;     // for error messages: "1CRN.x3d"
   UrlResolver resolve;  // for ExternProtoDeclare and EXTERNPROTO; empty: none resolves

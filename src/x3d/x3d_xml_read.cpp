@@ -56,7 +56,6 @@ constexpr int kCutDepth = TINYXML2_MAX_ELEMENT_DEPTH / 2;
 // between nodes, and keeps the cut linear in the text (at most kMaxElementDepth / kCutDepth
 // pieces inside one another). 1e6 nested Groups took 44 s and 363 MiB to be refused when
 // every level was cut and parsed first.
-constexpr int kMaxNodeDepth = 1000;
 constexpr size_t kMaxElementDepth = 2 * kMaxNodeDepth;
 constexpr const char* kStandIn = "sx3d-deep";
 

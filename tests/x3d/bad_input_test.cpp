@@ -55,36 +55,36 @@ int capped_cli(const std::string& file, int seconds, int mib, std::string* out) 
 TEST(BadInput, XmlNestedAMillionDeepIsRefusedAtTheFirstElementTooDeep) {
   // Refused while the text is scanned: before, every level was cut and parsed (44 s, 363 MiB).
   std::string text = nested_x3d(1000000);
-  // X3D and Scene, then Groups: the 2001st open element is the 1999th Group.
-  size_t column = 1 + 7 * 1998;
+  // X3D and Scene, then Groups: the 513th open element is the 511th Group.
+  size_t column = 1 + 7 * 510;
   EXPECT_EQ(message_of(text, "deep.x3d"),
-            "deep.x3d:3:" + std::to_string(column) + ": elements nested deeper than 2000 levels");
+            "deep.x3d:3:" + std::to_string(column) + ": elements nested deeper than 512 levels");
   std::string file = temp_path("deep.x3d");
   write_output(file, text);
   std::string out;
   // 14 MB of input: 5 s of CPU and 512 MiB are ample for a linear refusal.
   EXPECT_EQ(capped_cli(file, 5, 512, &out), 1) << out;
-  EXPECT_NE(out.find("elements nested deeper than 2000 levels"), std::string::npos) << out;
+  EXPECT_NE(out.find("elements nested deeper than 512 levels"), std::string::npos) << out;
 }
 
 TEST(BadInput, XmlNodesNestedPastTheNodeLimitAreRefused) {
-  std::string text = nested_x3d(1500);  // under the element limit, over the node limit
-  EXPECT_NE(message_of(text, "deep.x3d").find("nodes nested deeper than 1000 levels"),
+  std::string text = nested_x3d(300);  // under the element limit, over the node limit
+  EXPECT_NE(message_of(text, "deep.x3d").find("nodes nested deeper than 256 levels"),
             std::string::npos);
-  // Real depths still read: 900 nested Groups (tinyxml2 alone stops at 100).
-  EXPECT_EQ(message_of(nested_x3d(900), "ok.x3d"), "read without error");
+  // Real depths still read: 250 nested Groups (tinyxml2 alone stops at 100).
+  EXPECT_EQ(message_of(nested_x3d(250), "ok.x3d"), "read without error");
 }
 
 TEST(BadInput, ClassicNestedDeepIsRefusedInBoundedTime) {
   std::string text = "#VRML V2.0 utf8\n";
   for (int i = 0; i < 400000; ++i) text += "Group { children [ ";
-  EXPECT_NE(message_of(text, "deep.wrl").find("nodes nested deeper than 1000 levels"),
+  EXPECT_NE(message_of(text, "deep.wrl").find("nodes nested deeper than 256 levels"),
             std::string::npos);
   std::string file = temp_path("deep.wrl");
   write_output(file, text);
   std::string out;
   EXPECT_EQ(capped_cli(file, 5, 512, &out), 1) << out;
-  EXPECT_NE(out.find("nodes nested deeper than 1000 levels"), std::string::npos) << out;
+  EXPECT_NE(out.find("nodes nested deeper than 256 levels"), std::string::npos) << out;
 }
 
 TEST(BadInput, GarbageNamedClassicLacksItsHeaderAndIsNotCalledXml) {

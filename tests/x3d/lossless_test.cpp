@@ -333,7 +333,7 @@ std::string nested_xml(int depth, const std::string& inner = "<Shape><Box/></Sha
 }
 
 TEST(Lossless, XmlNestedDeeperThanTinyxml2sLimitIsRead) {
-  for (int depth : {97, 98, 99, 100, 150, 400, 998}) {
+  for (int depth : {97, 98, 99, 100, 150, 200, kMaxNodeDepth - 2}) {
     SCOPED_TRACE(depth);
     Scene s = read_x3d_xml(nested_xml(depth));
     EXPECT_EQ(s.nodes.size(), static_cast<size_t>(depth + 2));
@@ -358,7 +358,7 @@ TEST(Lossless, XmlNestedDeeperThanTinyxml2sLimitIsRead) {
       "ecmascript: function go(t) { if (a < b) {} }\n]]></Script>\n"
       "<Group DEF='G'/><Group USE='G'/>\n"
       "<ROUTE fromField='s' fromNode='I' toField='go' toNode='S'/>";
-  Scene s = read_x3d_xml(nested_xml(260, inner));
+  Scene s = read_x3d_xml(nested_xml(kMaxNodeDepth - 10, inner));
   Scene flat = read_x3d_xml(nested_xml(3, inner));
   EXPECT_EQ(s.protos.size(), 1u);
   EXPECT_EQ(s.routes.size(), 1u);
@@ -372,13 +372,13 @@ TEST(Lossless, DeepXmlErrorsNameTheFileLineAndLimit) {
   ReadOptions o;
   o.name = "deep.x3d";
   try {
-    read_x3d_xml(nested_xml(1001), o);
+    read_x3d_xml(nested_xml(kMaxNodeDepth + 1), o);
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("nested deeper than 1000 levels"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 256 levels"), std::string::npos)
         << e.what();
     EXPECT_EQ(e.where().file, "deep.x3d");
-    EXPECT_EQ(e.where().line, 4 + 1000);
+    EXPECT_EQ(e.where().line, 4 + kMaxNodeDepth);
   }
   // Deep and not XML that can be cut into pieces (a comment never closed): said where the
   // comment starts.

@@ -428,8 +428,8 @@ TEST(RealSyntax, VeryDeepNestingIsAnErrorNotACrash) {
       EXPECT_EQ(e.where().line, 2);
     }
   }
-  Scene ok = read_vrml(nested("Transform { children [ ", " ] }", 500));
-  EXPECT_EQ(ok.nodes.size(), 501u);
+  Scene ok = read_vrml(nested("Transform { children [ ", " ] }", kMaxNodeDepth - 1));
+  EXPECT_EQ(ok.nodes.size(), size_t(kMaxNodeDepth));
   EXPECT_EQ(compare_scenes(ok, read_vrml(write_x3dv(ok))), std::nullopt);
 }
 
