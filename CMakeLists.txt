@@ -80,4 +80,8 @@ if(NOT EMSCRIPTEN)
   if(SHADERX3D_BENCHMARKS)
     add_subdirectory(tests/bench)
   endif()
+else()
+  # The WebAssembly benchmarks (run by node): the wasm tree's only programs besides the page.
+  add_subdirectory(tests/bench/chem_wasm)
+  add_subdirectory(tests/bench/slc_wasm)
 endif()

@@ -195,8 +195,4 @@ PackedName normalize_atom_name(const ResidueTemplate& t, std::string_view n) {
   return pack_name(s);
 }
 
-const std::vector<ResidueTemplate>& all_templates() {
-  return library().templates;
-}
-
 }  // namespace sx3d::chem

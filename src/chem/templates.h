@@ -42,7 +42,4 @@ struct ResidueTemplate {
 const ResidueTemplate* find_template(std::string_view residue_name);
 PackedName normalize_atom_name(const ResidueTemplate& t, std::string_view atom_name);
 
-// All templates, for the tests.
-const std::vector<ResidueTemplate>& all_templates();
-
 }  // namespace sx3d::chem

@@ -23,12 +23,7 @@ if(NOT EMSCRIPTEN)
   if(SHADERX3D_FUZZ)
     target_compile_options(sx3d_slc_validate PRIVATE -fno-sanitize=vptr)
   endif()
-  # The CLI and the tests link sx3d_slc only; the validator rides along with it natively.
-  target_link_libraries(sx3d_slc INTERFACE sx3d_slc_validate)
+  # Only what validates links it (the CLI's slc --validate, test_slc): glslang does not
+  # ride into every consumer of the converter.
 endif()
 
-# The WebAssembly conversion benchmark (node), only in the wasm tree.
-if(EMSCRIPTEN)
-  add_subdirectory("${PROJECT_SOURCE_DIR}/tests/bench/slc_wasm"
-                   "${CMAKE_BINARY_DIR}/tests/bench/slc_wasm")
-endif()

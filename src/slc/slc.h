@@ -109,10 +109,4 @@ ProgramResult convert_program(std::string_view vertex_source, std::string_view f
 // x3d_ModelViewMatrix).
 const std::vector<std::pair<std::string, std::string>>& default_bindings();
 
-// For the page (embind): convert() with names ("cg", "glsl-es-300", "vertex") and the
-// result as JSON {"ok", "code", "xml", "diagnostics": [{"severity", "line", "column",
-// "message"}]}.
-std::string convert_json(const std::string& source, const std::string& from, const std::string& to,
-                         const std::string& stage);
-
 }  // namespace sx3d::slc

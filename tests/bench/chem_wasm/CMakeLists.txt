@@ -1,5 +1,5 @@
 # bench_chem_wasm: read + perceive of a molecule file in WebAssembly, run by node (wasm tree
-# only; added from src/chem/CMakeLists.txt), linked by shaderx3d_node_program
+# only; added from the top CMakeLists.txt), linked by shaderx3d_node_program
 # (emsdk-config/wasm.cmake).
 shaderx3d_node_program(bench_chem_wasm "${CMAKE_CURRENT_SOURCE_DIR}/chem_wasm.cpp"
                        sx3d_chem sx3d_base)
