@@ -153,7 +153,8 @@ async function litFraction(page) {
   const clip = await page.evaluate(() => window.bench.canvasRect());
   const png = await page.screenshot({ clip, timeout: 60000 });
   return page.evaluate(async (b64) => {
-    const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
+    // Decoded here, not fetched as a data: URL, which the server's CSP (connect-src) refuses.
+    const blob = new Blob([Uint8Array.from(atob(b64), (ch) => ch.charCodeAt(0))], { type: 'image/png' });
     const image = await createImageBitmap(blob);
     const c = new OffscreenCanvas(image.width, image.height), g = c.getContext('2d');
     g.drawImage(image, 0, 0);
