@@ -73,6 +73,11 @@ struct Token {
   int column;  // 1-based
 };
 
+// White space and parentheses end a word; every other byte (a NUL too) is part of one.
+bool is_break(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '(' || c == ')';
+}
+
 std::vector<Token> tokenize(std::string_view q) {
   std::vector<Token> out;
   size_t i = 0;
@@ -85,7 +90,7 @@ std::vector<Token> tokenize(std::string_view q) {
       ++i;
     } else {
       size_t j = i;
-      while (j < q.size() && !std::strchr(" \t\n\r()", q[j])) ++j;
+      while (j < q.size() && !is_break(q[j])) ++j;
       out.push_back({q.substr(i, j - i), static_cast<int>(i) + 1});
       i = j;
     }
@@ -196,7 +201,10 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void fail(int column, const std::string& what) const {
+  // Control bytes of the query (a NUL, an escape) are shown as '?' in the message.
+  [[noreturn]] void fail(int column, std::string what) const {
+    for (char& c : what)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
     throw SelectionError(column, what);
   }
   int here() const {

@@ -198,6 +198,10 @@ TEST(Selection, ErrorsNameTheColumnAndWhatWasExpected) {
   EXPECT_EQ(error_of(std::string(64, '(') + "all" + std::string(64, ')')), "parsed");
   EXPECT_EQ(error_of(std::string(4097, ' ')),
             "column 4097: a selection of at most 4096 characters was expected");
+  // Bytes that are no word's end stay in the word (fuzz_selection: a NUL looped forever).
+  EXPECT_EQ(error_of(std::string("protei\0n", 8)),
+            "column 1: expected a selection keyword (all, protein, water, element, name, "
+            "resname, resi, chain, ...), found 'protei?n'");
   // Long but flat: an or-chain of 300 terms is one node, not 300 levels.
   std::string chain = "name CA";
   for (int i = 0; i < 300; ++i) chain += " or name CB";
