@@ -8,6 +8,8 @@
 #include <optional>
 #include <unordered_map>
 
+#include "base/text.h"
+
 namespace sx3d::chem {
 
 // ---------------------------------------------------------------- the parsed query
@@ -98,15 +100,6 @@ std::vector<Token> tokenize(std::string_view q) {
   return out;
 }
 
-bool same_word(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
-}
-
 struct Keyword {
   const char* word;
   Op op;
@@ -135,14 +128,15 @@ constexpr Keyword kKeywords[] = {
 
 const Keyword* keyword(std::string_view w) {
   for (const Keyword& k : kKeywords)
-    if (same_word(w, k.word)) return &k;
+    if (equal_nocase(w, k.word)) return &k;
   return nullptr;
 }
 
 // Words that end a keyword's list of values.
 bool ends_values(std::string_view w) {
-  return w == "(" || w == ")" || same_word(w, "and") || same_word(w, "or") || same_word(w, "not") ||
-         same_word(w, "within") || same_word(w, "bonded") || same_word(w, "same") || keyword(w);
+  return w == "(" || w == ")" || equal_nocase(w, "and") || equal_nocase(w, "or") ||
+         equal_nocase(w, "not") || equal_nocase(w, "within") || equal_nocase(w, "bonded") ||
+         equal_nocase(w, "same") || keyword(w);
 }
 
 std::optional<int32_t> to_int(std::string_view s) {
@@ -211,7 +205,7 @@ class Parser {
     return pos_ < tokens_.size() ? tokens_[pos_].column : static_cast<int>(query_.size()) + 1;
   }
   std::string_view peek() const { return pos_ < tokens_.size() ? tokens_[pos_].text : ""; }
-  bool at(const char* w) const { return pos_ < tokens_.size() && same_word(peek(), w); }
+  bool at(const char* w) const { return pos_ < tokens_.size() && equal_nocase(peek(), w); }
   std::string found() const {
     if (pos_ >= tokens_.size()) return "the end";
     std::string out = "'";
@@ -280,8 +274,8 @@ class Parser {
            "expected a selection (a keyword such as 'protein', 'chain A', or '('), "
            "found the end");
     Token t = tokens_[pos_];
-    bool nests = t.text == "(" || same_word(t.text, "within") || same_word(t.text, "bonded") ||
-                 same_word(t.text, "same");
+    bool nests = t.text == "(" || equal_nocase(t.text, "within") ||
+                 equal_nocase(t.text, "bonded") || equal_nocase(t.text, "same");
     if (nests) deeper(++depth, t.column);
     if (t.text == "(") {
       ++pos_;
@@ -292,7 +286,7 @@ class Parser {
       ++pos_;
       return inner;
     }
-    if (same_word(t.text, "within")) {
+    if (equal_nocase(t.text, "within")) {
       ++pos_;
       auto n = node(Op::kWithin);
       int col = here();
@@ -305,14 +299,14 @@ class Parser {
       n->children.push_back(unary(depth));
       return n;
     }
-    if (same_word(t.text, "bonded")) {
+    if (equal_nocase(t.text, "bonded")) {
       ++pos_;
       expect("to", "'bonded'");
       auto n = node(Op::kBondedTo);
       n->children.push_back(unary(depth));
       return n;
     }
-    if (same_word(t.text, "same")) {
+    if (equal_nocase(t.text, "same")) {
       ++pos_;
       expect("residue", "'same'");
       expect("as", "'same residue'");
@@ -340,7 +334,7 @@ class Parser {
     switch (n.op) {
       case Op::kElement: {
         ElementId e = element_from_symbol(t.text);
-        if (e == kUnknownElement && !same_word(t.text, "X"))
+        if (e == kUnknownElement && !equal_nocase(t.text, "X"))
           fail(t.column, "expected an element symbol, found '" + std::string(t.text) + "'");
         n.elements.push_back(e);
         return;

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "render/atom_manifest.h"
 
 namespace sx3d::render {
@@ -20,15 +21,6 @@ const ManifestUniform& uniform_of(std::string_view name) {
   for (const ManifestUniform& u : kUniforms)
     names += std::string(names.empty() ? "" : ", ") + u.name;
   throw Error("unknown shader parameter '" + std::string(name) + "' (" + names + ")");
-}
-
-bool equal_nocase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  return true;
 }
 
 float* slot(ShadingTable& t, chem::ElementClass c, std::string_view name) {

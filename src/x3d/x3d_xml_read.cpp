@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "base/error.h"
+#include "base/text.h"
 #include "base/xml_scan.h"
 #include "x3d/def_names.h"
 #include "x3d/extern_proto.h"
@@ -28,18 +29,6 @@ using tinyxml2::XMLNode;
 bool is_blank(const char* s) {
   for (; s && *s; ++s)
     if (*s != ' ' && *s != '\t' && *s != '\n' && *s != '\r') return false;
-  return true;
-}
-
-// "group" and "Group".
-bool same_but_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
   return true;
 }
 
@@ -212,7 +201,7 @@ class XmlReader {
       std::string_view name = e->Name();
       if (name == "head") {
         read_head(e);
-      } else if (name == "Scene" || same_but_case(name, "Scene")) {
+      } else if (name == "Scene" || equal_nocase(name, "Scene")) {
         if (name != "Scene") warn(where(e), "<" + std::string(name) + "> read as <Scene>");
         read_statements(e, scene_.root);
       } else {
@@ -786,7 +775,7 @@ class XmlReader {
         // x3dom pages and the files made for them are HTML, case-insensitive: <group>,
         // <timeSensor>. A name that matches one node type but for case is read as that type.
         for (const NodeSpec& spec : node_specs())
-          if (same_but_case(spec.name, name)) {
+          if (equal_nocase(spec.name, name)) {
             warn(where(e), "<" + std::string(name) + "> read as <" + spec.name +
                                "> (X3D XML names are case-sensitive)");
             type = spec.name;
