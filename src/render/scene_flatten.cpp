@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
+#include <unordered_set>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -107,9 +108,13 @@ std::string where(const Node& n) {
 
 // FNV-1a over a node's type and field contents (children by content too), so identical
 // geometry copied by prototype expansion is recognised as one mesh.
+// A routed node (dynamic) hashes as itself, so what holds it is never shared with a copy
+// that events do not change; `tainted` says which nodes hold one.
 struct Hasher {
   const Scene& scene;
+  const std::vector<uint8_t>& dynamic;
   std::unordered_map<NodeId, uint64_t> memo;
+  std::unordered_map<NodeId, bool> tainted;
   static uint64_t mix(uint64_t h, const void* data, size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
@@ -120,6 +125,8 @@ struct Hasher {
     if (auto it = memo.find(id); it != memo.end()) return it->second;
     const Node& n = scene.node(id);
     uint64_t h = mix(14695981039346656037ull, n.type.data(), n.type.size());
+    bool taint = size_t(id) < dynamic.size() && dynamic[size_t(id)];
+    if (taint) h = mix(h, &id, sizeof id);
     for (const x3d::Field& f : n.fields) {
       h = mix(h, f.name.data(), f.name.size());
       std::visit(
@@ -138,6 +145,7 @@ struct Hasher {
         for (NodeId c : f.value.nodes()) {
           uint64_t ch = (*this)(c);
           h = mix(h, &ch, sizeof ch);
+          if (c != x3d::kNoNode && tainted[c]) taint = true;
         }
     }
     for (const x3d::FieldDecl& d : n.decls) {
@@ -154,6 +162,7 @@ struct Hasher {
           d.value.data);
     }
     memo.emplace(id, h);
+    tainted[id] = taint;
     return h;
   }
 };
@@ -465,7 +474,9 @@ Mesh point_set(const Scene& s, const Node& n) {
   return m;
 }
 
-MaterialDesc material_of(const Scene& s, NodeId appearance) {
+}  // namespace
+
+MaterialDesc material_desc(const Scene& s, NodeId appearance) {
   MaterialDesc d;
   if (appearance == x3d::kNoNode) {
     d.lit = false;
@@ -497,6 +508,35 @@ MaterialDesc material_of(const Scene& s, NodeId appearance) {
   return d;
 }
 
+std::vector<UniformValue> shader_uniforms(const Scene& scene, const Node& node) {
+  std::vector<UniformValue> out;
+  for (const x3d::FieldDecl& f : node.decls) {
+    UniformValue u;
+    u.name = f.name;
+    u.type = f.value.type;
+    x3d::ScalarKind k = x3d::scalar_kind(f.value.type);
+    const x3d::Field* set = node.find(f.name);
+    // One uniform per declaration, in order: the GL side keeps their locations by position.
+    const Value& v = set && x3d::scalar_kind(set->value.type) == k ? set->value : f.value;
+    if (k == x3d::ScalarKind::kFloat) {
+      u.floats = v.as<float>();
+    } else if (k == x3d::ScalarKind::kDouble) {
+      for (double x : v.as<double>()) u.floats.push_back(float(x));
+    } else if (k == x3d::ScalarKind::kInt32) {
+      u.ints = v.as<int32_t>();
+    } else if (k == x3d::ScalarKind::kBool) {
+      for (uint8_t b : v.as<uint8_t>()) u.ints.push_back(b);
+    } else {
+      continue;  // textures and strings are not uniforms we set
+    }
+    out.push_back(std::move(u));
+  }
+  (void)scene;
+  return out;
+}
+
+namespace {
+
 // ShaderPart source: a data: URL or bare text, in the CDATA (which the X3D reader keeps in
 // sourceCode, as X_ITE does) or in url; external files are not fetched by the page.
 std::string part_source(const Scene& s, const Node& part, std::string& message) {
@@ -512,6 +552,11 @@ struct Context {
   int32_t lod = -1, lod_level = 0, billboard = -1;
   int32_t element_class = -1;
   NodeId source = x3d::kNoNode;  // outermost ProtoInstance
+  // The nearest dynamic Transform and the static matrices since it (matrix = its world * since).
+  int32_t transform = -1;
+  glm::mat4 since{1.0f};
+  int32_t switch_index = -1, switch_choice = 0;
+  int32_t sensors = -1;
 };
 
 int32_t class_of_proto(const std::string& name) {
@@ -523,26 +568,63 @@ int32_t class_of_proto(const std::string& name) {
 }
 
 struct Walker {
-  Walker(Scene& s, FlatScene& o) : scene(s), out(o), hasher{s, {}} {}
+  Walker(Scene& s, FlatScene& o) : scene(s), out(o), hasher{s, dynamic, {}, {}} {}
   Scene& scene;
   FlatScene& out;
+  std::vector<uint8_t> dynamic;            // per node: events may change it
+  std::unordered_set<std::string> routed;  // DEF names ROUTEs send to
   Hasher hasher;
+  std::unordered_map<NodeId, std::vector<NodeId>> roots_of_instance;  // a USEd instance is one
   std::unordered_map<uint64_t, int32_t> mesh_of_hash, appearance_of_hash;
   std::unordered_map<NodeId, int32_t> shader_of_node;
+  using Key = std::array<int32_t, 9>;
   struct KeyHash {
-    size_t operator()(const std::array<int32_t, 6>& k) const {
+    size_t operator()(const Key& k) const {
       uint64_t h = 1469598103934665603ull;
       for (int32_t v : k) h = (h ^ uint32_t(v)) * 1099511628211ull;
       return size_t(h);
     }
   };
-  std::unordered_map<std::array<int32_t, 6>, int32_t, KeyHash> batch_of_key;
+  std::unordered_map<Key, int32_t, KeyHash> batch_of_key;
   std::unordered_map<std::string, int> warned;
   bool have_bounds = false;
   int depth = 0;
 
   void warn(const Node& n, const std::string& what) {
     if (warned[what]++ == 0) out.messages.push_back(where(n) + what);
+  }
+
+  bool is_dynamic(NodeId id) const { return size_t(id) < dynamic.size() && dynamic[size_t(id)]; }
+  // Marks the nodes from `first` on whose DEF a ROUTE names (all of them when `all`).
+  void mark(size_t first, bool all) {
+    dynamic.resize(scene.nodes.size(), 0);
+    for (size_t i = first; i < scene.nodes.size(); ++i)
+      if (all || (!scene.nodes[i].def.empty() && routed.count(scene.nodes[i].def))) dynamic[i] = 1;
+  }
+  // The routed nodes in a subtree (what a rebuilt mesh or appearance depends on).
+  void inputs_of(NodeId id, std::vector<NodeId>& acc, int level = 0) {
+    if (id == x3d::kNoNode || level > 256) return;
+    if (is_dynamic(id) && std::find(acc.begin(), acc.end(), id) == acc.end()) acc.push_back(id);
+    for (const x3d::Field& f : scene.node(id).fields)
+      if (x3d::scalar_kind(f.value.type) == x3d::ScalarKind::kNode)
+        for (NodeId c : f.value.nodes()) inputs_of(c, acc, level + 1);
+  }
+  bool tainted(NodeId id) {
+    hasher(id);
+    return id != x3d::kNoNode && hasher.tainted[id];
+  }
+
+  // The pointer sensors among a group's children: a new group for the context, if any.
+  void sensors_of(const std::vector<NodeId>& kids, Context& c) {
+    SensorGroup g;
+    for (NodeId k : kids)
+      if (is_pointer_sensor(scene.node(k).type)) g.sensors.push_back(k);
+    if (g.sensors.empty()) return;
+    g.parent = c.sensors;
+    g.transform = c.transform;
+    g.below = c.since;
+    c.sensors = int32_t(out.sensor_groups.size());
+    out.sensor_groups.push_back(std::move(g));
   }
 
   int32_t shader_of(NodeId appearance) {
@@ -569,26 +651,7 @@ struct Walker {
           d.vertex = src;
       }
       if (!msg.empty()) out.messages.push_back(msg);
-      for (const x3d::FieldDecl& f : node.decls) {
-        UniformValue u;
-        u.name = f.name;
-        u.type = f.value.type;
-        x3d::ScalarKind k = x3d::scalar_kind(f.value.type);
-        const x3d::Field* set = node.find(f.name);
-        const Value& v = set ? set->value : f.value;
-        if (k == x3d::ScalarKind::kFloat) {
-          u.floats = v.as<float>();
-        } else if (k == x3d::ScalarKind::kDouble) {
-          for (double x : v.as<double>()) u.floats.push_back(float(x));
-        } else if (k == x3d::ScalarKind::kInt32) {
-          u.ints = v.as<int32_t>();
-        } else if (k == x3d::ScalarKind::kBool) {
-          for (uint8_t b : v.as<uint8_t>()) u.ints.push_back(b);
-        } else {
-          continue;  // textures and strings are not uniforms we set
-        }
-        d.uniforms.push_back(std::move(u));
-      }
+      d.uniforms = shader_uniforms(scene, node);
       if (d.vertex.empty() || d.fragment.empty()) {
         out.messages.push_back(where(node) + "ComposedShader needs a VERTEX and a FRAGMENT part");
         shader_of_node[sh] = -1;
@@ -597,6 +660,7 @@ struct Walker {
       int32_t idx = int32_t(out.shaders.size());
       out.shaders.push_back(std::move(d));
       shader_of_node[sh] = idx;
+      if (is_dynamic(sh)) out.dynamic_shaders.push_back({sh, idx, {sh}});
       return idx;
     }
     return -1;
@@ -606,11 +670,16 @@ struct Walker {
     uint64_t h = hasher(appearance);
     if (auto it = appearance_of_hash.find(h); it != appearance_of_hash.end()) return it->second;
     AppearanceDesc a;
-    a.material = material_of(scene, appearance);
+    a.material = material_desc(scene, appearance);
     a.shader = shader_of(appearance);
     int32_t idx = int32_t(out.appearances.size());
     out.appearances.push_back(a);
     appearance_of_hash.emplace(h, idx);
+    if (tainted(appearance)) {
+      DynamicSource d{appearance, idx, {}};
+      inputs_of(appearance, d.inputs);
+      out.dynamic_appearances.push_back(std::move(d));
+    }
     return idx;
   }
 
@@ -624,14 +693,21 @@ struct Walker {
     if (m && m->vertex_count() > 0) {
       idx = int32_t(out.meshes.size());
       out.meshes.push_back(std::move(*m));
+      if (tainted(geometry)) {
+        DynamicSource d{geometry, idx, {}};
+        inputs_of(geometry, d.inputs);
+        out.dynamic_meshes.push_back(std::move(d));
+      }
     }
     mesh_of_hash.emplace(h, idx);
     return idx;
   }
 
-  void add_instance(int32_t mesh, int32_t appearance, const Context& ctx, const glm::mat4& m) {
-    std::array<int32_t, 6> key{mesh,          appearance,    ctx.lod,
-                               ctx.lod_level, ctx.billboard, ctx.element_class};
+  // below: the instance's matrix within its context (InstancedShape's per-instance one).
+  void add_instance(int32_t mesh, int32_t appearance, const Context& ctx, const glm::mat4& below) {
+    Key key{mesh,          appearance,        ctx.lod,          ctx.lod_level,
+            ctx.billboard, ctx.element_class, ctx.switch_index, ctx.switch_choice,
+            ctx.sensors};
     auto [it, fresh] = batch_of_key.emplace(key, int32_t(out.batches.size()));
     if (fresh) {
       Batch b;
@@ -641,10 +717,20 @@ struct Walker {
       b.lod_level = ctx.lod_level;
       b.billboard = ctx.billboard;
       b.element_class = ctx.element_class;
+      b.switch_index = ctx.switch_index;
+      b.switch_choice = ctx.switch_choice;
+      b.sensors = ctx.sensors;
       out.batches.push_back(std::move(b));
     }
-    out.batches[size_t(it->second)].matrices.push_back(m);
-    out.batches[size_t(it->second)].sources.push_back(ctx.source);
+    glm::mat4 m = ctx.matrix * below;
+    Batch& batch = out.batches[size_t(it->second)];
+    if (ctx.transform >= 0) {
+      batch.dynamic = true;
+      out.dynamic_instances.push_back(
+          {it->second, int32_t(batch.matrices.size()), ctx.transform, ctx.since * below});
+    }
+    batch.matrices.push_back(m);
+    batch.sources.push_back(ctx.source);
     // World bounds from the mesh box corners (billboards: their origin).
     const Mesh& mesh_ref = out.meshes[size_t(mesh)];
     glm::mat4 world = ctx.billboard >= 0 ? out.billboards[size_t(ctx.billboard)].matrix * m : m;
@@ -670,7 +756,7 @@ struct Walker {
     int32_t app = appearance_index(appearance);
     Context c = ctx;
     if (c.source == x3d::kNoNode) c.source = id;
-    add_instance(mesh, app, c, ctx.matrix);
+    add_instance(mesh, app, c, glm::mat4(1.0f));
   }
 
   void instanced_shape(NodeId id, const Context& ctx) {
@@ -703,7 +789,7 @@ struct Walker {
         si = glm::vec3(s[k], s[k + 1], s[k + 2]);
       }
       add_instance(mesh, app, ictx,
-                   ctx.matrix * transform_matrix(ti, ri, si, glm::vec4(0, 0, 1, 0), glm::vec3(0)));
+                   transform_matrix(ti, ri, si, glm::vec4(0, 0, 1, 0), glm::vec3(0)));
     }
   }
 
@@ -723,7 +809,17 @@ struct Walker {
     const std::string type = scene.node(id).type;
     const x3d::NodeKind kind = scene.node(id).kind;
     if (kind == x3d::NodeKind::kProtoInstance) {
-      std::vector<NodeId> roots = x3d::instantiate(scene, id);
+      auto known = roots_of_instance.find(id);
+      if (known == roots_of_instance.end()) {
+        size_t before = scene.nodes.size();
+        std::vector<NodeId> made = x3d::instantiate(scene, id);
+        // A routed instance's copies all follow its interface; otherwise, those routed to.
+        mark(before, is_dynamic(id));
+        if (!made.empty())
+          out.expanded.push_back({id, NodeId(before), int32_t(scene.nodes.size() - before)});
+        known = roots_of_instance.emplace(id, std::move(made)).first;
+      }
+      const std::vector<NodeId> roots = known->second;
       if (roots.empty()) {
         warn(scene.node(id), "ProtoInstance of unknown prototype " + type + " not drawn");
         return;
@@ -737,25 +833,45 @@ struct Walker {
     const Node& n = scene.node(id);
     if (type == "Transform") {
       Context c = ctx;
-      c.matrix =
-          ctx.matrix * transform_matrix(vec3(scene, n, "translation", glm::vec3(0)),
-                                        vec4(scene, n, "rotation", glm::vec4(0, 0, 1, 0)),
-                                        vec3(scene, n, "scale", glm::vec3(1)),
-                                        vec4(scene, n, "scaleOrientation", glm::vec4(0, 0, 1, 0)),
-                                        vec3(scene, n, "center", glm::vec3(0)));
-      walk_children(children(n, "children"), c);
+      glm::mat4 local = node_matrix(scene, n);
+      if (is_dynamic(id)) {
+        DynamicTransform d{id, ctx.transform, ctx.since, ctx.matrix * local};
+        c.transform = int32_t(out.transforms.size());
+        c.since = glm::mat4(1.0f);
+        c.matrix = d.world;
+        out.transforms.push_back(d);
+      } else {
+        c.matrix = ctx.matrix * local;
+        c.since = ctx.since * local;
+      }
+      std::vector<NodeId> kids = children(scene.node(id), "children");
+      sensors_of(kids, c);
+      walk_children(kids, c);
     } else if (type == "Group" || type == "StaticGroup" || type == "Anchor" ||
                type == "Collision" || type == "CADAssembly" || type == "CADLayer" ||
                type == "CADPart" || type == "CADFace" || type == "LayerSet" || type == "Layer") {
       std::vector<NodeId> kids = children(n, "children");
       if (type == "CADFace") kids = children(n, "shape");
       if (type == "LayerSet") kids = children(n, "layers");
-      walk_children(kids, ctx);
+      Context c = ctx;
+      sensors_of(kids, c);
+      walk_children(kids, c);
     } else if (type == "Switch") {
       std::vector<NodeId> kids = children(n, "children");
       if (kids.empty()) kids = children(n, "choice");
       int which = int(number(scene, n, "whichChoice", -1));
-      if (which >= 0 && size_t(which) < kids.size()) walk(kids[size_t(which)], ctx);
+      if (is_dynamic(id)) {
+        int32_t idx = int32_t(out.switches.size());
+        out.switches.push_back({id, which, ctx.switch_index, ctx.switch_choice});
+        for (size_t i = 0; i < kids.size(); ++i) {
+          Context c = ctx;
+          c.switch_index = idx;
+          c.switch_choice = int32_t(i);
+          walk(kids[i], c);
+        }
+      } else if (which >= 0 && size_t(which) < kids.size()) {
+        walk(kids[size_t(which)], ctx);
+      }
     } else if (type == "LOD") {
       std::vector<NodeId> kids = children(n, "children");
       if (kids.empty()) kids = children(n, "level");
@@ -789,7 +905,11 @@ struct Walker {
       Context c = ctx;
       c.billboard = idx;
       c.matrix = glm::mat4(1.0f);
-      walk_children(children(n, "children"), c);
+      c.transform = -1;
+      c.since = glm::mat4(1.0f);
+      std::vector<NodeId> kids = children(n, "children");
+      sensors_of(kids, c);
+      walk_children(kids, c);
     } else if (type == "Shape") {
       shape(id, ctx);
     } else if (type == "InstancedShape") {
@@ -844,6 +964,43 @@ struct Walker {
 };
 
 }  // namespace
+
+glm::mat4 node_matrix(const Scene& scene, const Node& n) {
+  return transform_matrix(vec3(scene, n, "translation", glm::vec3(0)),
+                          vec4(scene, n, "rotation", glm::vec4(0, 0, 1, 0)),
+                          vec3(scene, n, "scale", glm::vec3(1)),
+                          vec4(scene, n, "scaleOrientation", glm::vec4(0, 0, 1, 0)),
+                          vec3(scene, n, "center", glm::vec3(0)));
+}
+
+bool switch_visible(const FlatScene& flat, const Batch& batch) {
+  int32_t s = batch.switch_index, choice = batch.switch_choice;
+  while (s >= 0) {
+    const SwitchDesc& d = flat.switches[size_t(s)];
+    if (d.which != choice) return false;
+    choice = d.parent_choice;
+    s = d.parent;
+  }
+  return true;
+}
+
+void choose_lod_levels(const FlatScene& f, glm::vec3 eye, std::vector<int>& levels,
+                       std::vector<uint8_t>& visible) {
+  levels.assign(f.lods.size(), 0);
+  visible.assign(f.lods.size(), 1);
+  for (size_t i = 0; i < f.lods.size(); ++i) {
+    const LodDesc& l = f.lods[i];
+    glm::vec3 c = glm::vec3(l.matrix * glm::vec4(l.center, 1.0f));
+    levels[i] = lod_level(glm::length(eye - c), l.range, std::max(l.children, 1));
+    visible[i] =
+        l.parent < 0 || (visible[size_t(l.parent)] && levels[size_t(l.parent)] == l.parent_level);
+  }
+}
+
+bool is_pointer_sensor(std::string_view type) {
+  return type == "TouchSensor" || type == "PlaneSensor" || type == "SphereSensor" ||
+         type == "CylinderSensor";
+}
 
 glm::mat4 transform_matrix(glm::vec3 translation, glm::vec4 rotation, glm::vec3 scale,
                            glm::vec4 scale_orientation, glm::vec3 center) {
@@ -917,6 +1074,8 @@ std::optional<Mesh> build_mesh(const Scene& s, NodeId geometry, std::string& mes
 FlatScene flatten_scene(Scene& scene) {
   FlatScene out;
   Walker w(scene, out);
+  for (const x3d::Route& r : scene.routes) w.routed.insert(r.to_node);
+  w.mark(0, false);
   // Copy: walking may append nodes (prototype expansion), never statements.
   std::vector<x3d::Statement> root = scene.root;
   for (const x3d::Statement& st : root)
@@ -985,6 +1144,7 @@ ScenePick pick_scene(const FlatScene& flat, glm::vec3 origin, glm::vec3 directio
     const Batch& b = flat.batches[bi];
     const Mesh& m = flat.meshes[size_t(b.mesh)];
     if (m.primitive != Mesh::kTriangles || b.lod >= 0 || b.billboard >= 0) continue;
+    if (!switch_visible(flat, b)) continue;
     glm::vec3 c = (m.lo + m.hi) * 0.5f;
     float r = glm::length(m.hi - m.lo) * 0.5f;
     for (size_t i = 0; i < b.matrices.size(); ++i) {

@@ -76,6 +76,10 @@ struct Batch {
   int32_t mesh = -1, appearance = -1;
   int32_t lod = -1, lod_level = 0;  // drawn only when lods[lod] picks lod_level
   int32_t billboard = -1;           // matrices are relative to the Billboard
+  // Drawn only when switches[switch_index] (and the Switches around it) picks switch_choice.
+  int32_t switch_index = -1, switch_choice = 0;
+  int32_t sensors = -1;  // sensor_groups: the pointer sensors its geometry serves
+  bool dynamic = false;  // events move some of its instances (so it is never ray-cast)
   // The element class of the atom prototype (ProtoDeclare named Carbon ... Other, as the
   // dissertation's and our converter's scenes name them) the shapes came from, or -1: the
   // page's per-element sliders act on these batches.
@@ -102,6 +106,45 @@ struct ViewpointDesc {
   std::string description;
 };
 
+// What events change after flattening (render/scene_events.h keeps these current). Only the
+// targets of ROUTEs (by DEF name) and the copies of a routed prototype instance get records,
+// so a still scene carries none.
+struct DynamicTransform {
+  x3d::NodeId node = x3d::kNoNode;
+  int32_t parent = -1;    // the enclosing dynamic Transform, -1: none
+  glm::mat4 above{1.0f};  // from the parent's frame (or the world) to this one's parent
+  glm::mat4 world{1.0f};  // this Transform's frame: parent world * above * its own matrix
+};
+struct DynamicInstance {
+  int32_t batch = -1, instance = -1, transform = -1;
+  glm::mat4 below{1.0f};  // from the Transform's frame to the instance
+};
+// A Switch events may turn: every child is flattened, each batch drawn only when chosen.
+struct SwitchDesc {
+  x3d::NodeId node = x3d::kNoNode;
+  int32_t which = -1;
+  int32_t parent = -1, parent_choice = 0;  // the enclosing such Switch and the child this is in
+};
+// An appearance, shader or mesh built from `node` whose subtree holds routed nodes
+// (`inputs`): rebuilt when one of them changes.
+struct DynamicSource {
+  x3d::NodeId node = x3d::kNoNode;
+  int32_t index = -1;
+  std::vector<x3d::NodeId> inputs;
+};
+// The pointer sensors of one grouping node: they serve the geometry below it.
+struct SensorGroup {
+  std::vector<x3d::NodeId> sensors;
+  int32_t parent = -1;     // the sensors of an enclosing group, which this one hides
+  int32_t transform = -1;  // their frame: transforms[transform].world * below (or below)
+  glm::mat4 below{1.0f};
+};
+// A ProtoInstance expanded while flattening: its copied body nodes are first_copy, ...
+struct ExpandedInstance {
+  x3d::NodeId instance = x3d::kNoNode, first_copy = x3d::kNoNode;
+  int32_t copies = 0;
+};
+
 struct FlatScene {
   std::vector<Mesh> meshes;
   std::vector<AppearanceDesc> appearances;
@@ -116,6 +159,13 @@ struct FlatScene {
   glm::vec3 lo{0.0f}, hi{0.0f};       // world bounds of everything drawn (LOD level 0)
   size_t shapes = 0;                  // Shape nodes met (instances counted)
   std::vector<std::string> messages;  // "line 12: Text is not drawn"
+  // For events (see DynamicTransform).
+  std::vector<DynamicTransform> transforms;
+  std::vector<DynamicInstance> dynamic_instances;
+  std::vector<SwitchDesc> switches;
+  std::vector<DynamicSource> dynamic_appearances, dynamic_shaders, dynamic_meshes;
+  std::vector<SensorGroup> sensor_groups;
+  std::vector<ExpandedInstance> expanded;
   glm::vec3 center() const { return (lo + hi) * 0.5f; }
   float radius() const { return glm::length(hi - lo) * 0.5f; }
 };
@@ -127,6 +177,21 @@ FlatScene flatten_scene(x3d::Scene& scene);
 // Geometry nodes as meshes (exposed for the tests). Returns nullopt for a node that is not
 // geometry we draw.
 std::optional<Mesh> build_mesh(const x3d::Scene& scene, x3d::NodeId geometry, std::string& message);
+
+// A Transform node's own matrix from its fields.
+glm::mat4 node_matrix(const x3d::Scene& scene, const x3d::Node& transform);
+// An Appearance's Material (or UnlitMaterial) fields; kNoNode: unlit white.
+MaterialDesc material_desc(const x3d::Scene& scene, x3d::NodeId appearance);
+// A ComposedShader's field values as uniforms (numbers and booleans; the rest are not set).
+std::vector<UniformValue> shader_uniforms(const x3d::Scene& scene, const x3d::Node& shader);
+// Whether the dynamic Switches around a batch pick it.
+bool switch_visible(const FlatScene& flat, const Batch& batch);
+// The LOD levels for a viewer at `eye` (parents before children), and whether each LOD is
+// drawn at all (its enclosing LOD picks the level it is in).
+void choose_lod_levels(const FlatScene& flat, glm::vec3 eye, std::vector<int>& levels,
+                       std::vector<uint8_t>& visible);
+// The pointer-sensor node types.
+bool is_pointer_sensor(std::string_view type);
 
 // X3D transform: T * C * R * SR * S * -SR * -C.
 glm::mat4 transform_matrix(glm::vec3 translation, glm::vec4 rotation, glm::vec3 scale,

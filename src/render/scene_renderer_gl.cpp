@@ -55,7 +55,7 @@ void locate(ProgramInfo& p) {
 // can be ray-cast. Empty otherwise.
 std::vector<glm::vec4> sphere_instances(const Mesh& mesh, const Batch& batch) {
   std::vector<glm::vec4> out;
-  if (mesh.sphere_radius <= 0.0f || batch.billboard >= 0) return out;
+  if (mesh.sphere_radius <= 0.0f || batch.billboard >= 0 || batch.dynamic) return out;
   out.reserve(batch.matrices.size());
   for (const glm::mat4& m : batch.matrices) {
     glm::vec3 x(m[0]), y(m[1]), z(m[2]);
@@ -100,7 +100,6 @@ struct SceneRenderer::Impl {
   void upload_batch(const FlatScene& f, const Batch& b);
   // draw's steps.
   struct Frame;
-  void choose_lod_levels(const FlatScene& f, glm::vec3 eye);
   void draw_batch(Frame& frame, size_t batch);
 
   void clear() {
@@ -421,17 +420,6 @@ void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) 
   im.lod_visible.assign(flat_.lods.size(), 1);
 }
 
-void SceneRenderer::Impl::choose_lod_levels(const FlatScene& f, glm::vec3 eye) {
-  // Parents come before children in the list.
-  for (size_t i = 0; i < f.lods.size(); ++i) {
-    const LodDesc& l = f.lods[i];
-    glm::vec3 c = glm::vec3(l.matrix * glm::vec4(l.center, 1.0f));
-    lod_levels[i] = lod_level(glm::length(eye - c), l.range, std::max(l.children, 1));
-    lod_visible[i] = l.parent < 0 || (lod_visible[size_t(l.parent)] &&
-                                      lod_levels[size_t(l.parent)] == l.parent_level);
-  }
-}
-
 // What one frame draws with: its camera, lights and the page's per-class overrides.
 struct SceneRenderer::Impl::Frame {
   const FlatScene& f;
@@ -451,6 +439,7 @@ void SceneRenderer::Impl::draw_batch(Frame& fr, size_t bi) {
   const GpuMesh& m = meshes[size_t(b.mesh)];
   if (b.lod >= 0 && (!lod_visible[size_t(b.lod)] || lod_levels[size_t(b.lod)] != b.lod_level))
     return;
+  if (!switch_visible(f, b)) return;
   const AppearanceDesc& a = f.appearances[size_t(b.appearance)];
   const ProgramInfo* p = &phong;
   const ShaderDesc* shader = nullptr;
@@ -540,7 +529,7 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
   glm::mat4 view = camera.view();
   Impl::Frame fr{f,         camera, view, camera.projection(), camera.eye(), frame_lights(f, view),
                  overrides, touched};
-  im.choose_lod_levels(f, fr.eye);
+  choose_lod_levels(f, fr.eye, im.lod_levels, im.lod_visible);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);

@@ -12,11 +12,6 @@ bool starts_with(std::string_view s, std::string_view p) {
   return s.substr(0, p.size()) == p;
 }
 
-bool is_input_output(const Node& n, std::string_view field) {
-  const FieldSpec* f = spec_field(n, field);
-  return f && f->access == AccessType::kInputOutput;
-}
-
 // The interval of keys a fraction falls in: i and the weight t of key i+1 (clamped at
 // the ends, as the specification's linear interpolators do).
 std::pair<size_t, float> interval(const std::vector<float>& key, float fraction) {
@@ -118,13 +113,32 @@ bool is_interpolator(std::string_view type) {
 
 }  // namespace
 
-std::string event_field(const Node& node, std::string_view event) {
-  if (spec_field(node, event)) return std::string(event);
-  if (starts_with(event, "set_") && is_input_output(node, event.substr(4)))
+namespace {
+
+// A field's access: the node type's, a declared field's, or the prototype's interface.
+std::optional<AccessType> access_of(const Scene& scene, const Node& node, std::string_view field) {
+  if (const FieldSpec* f = spec_field(node, field)) return f->access;
+  for (const FieldDecl& d : node.decls)
+    if (d.name == field) return d.access;
+  if (node.kind == NodeKind::kProtoInstance && node.proto >= 0 &&
+      size_t(node.proto) < scene.protos.size())
+    if (const FieldDecl* d = scene.protos[size_t(node.proto)].find(field)) return d->access;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string event_field(const Scene& scene, const Node& node, std::string_view event) {
+  if (access_of(scene, node, event)) return std::string(event);
+  auto input_output = [&](std::string_view f) {
+    std::optional<AccessType> a = access_of(scene, node, f);
+    return a && *a == AccessType::kInputOutput;
+  };
+  if (starts_with(event, "set_") && input_output(event.substr(4)))
     return std::string(event.substr(4));
   constexpr std::string_view kChanged = "_changed";
   if (event.size() > kChanged.size() && event.substr(event.size() - kChanged.size()) == kChanged &&
-      is_input_output(node, event.substr(0, event.size() - kChanged.size())))
+      input_output(event.substr(0, event.size() - kChanged.size())))
     return std::string(event.substr(0, event.size() - kChanged.size()));
   return std::string(event);
 }
@@ -145,27 +159,158 @@ bool EventGraph::find_key(NodeId node, const std::string& field, uint64_t& out) 
   return false;
 }
 
-EventGraph::EventGraph(Scene& scene) : scene_(scene), changed_(scene.nodes.size(), 0) {
-  for (const Route& r : scene.routes) {
-    NodeId from = scene.find_def(r.from_node), to = scene.find_def(r.to_node);
+namespace {
+
+// Nodes in walk order from a list of statements, each once: the order instantiate() copies
+// a body in (a node, then the nodes of its fields in order, depth first).
+void preorder(const Scene& s, NodeId id, std::vector<uint8_t>& seen, std::vector<NodeId>& out) {
+  if (id == kNoNode || seen[size_t(id)]) return;
+  seen[size_t(id)] = 1;
+  out.push_back(id);
+  for (const Field& f : s.node(id).fields)
+    if (scalar_kind(f.value.type) == ScalarKind::kNode)
+      for (NodeId c : f.value.nodes()) preorder(s, c, seen, out);
+}
+
+std::vector<NodeId> statement_nodes(const Scene& s, const std::vector<Statement>& list) {
+  std::vector<uint8_t> seen(s.nodes.size(), 0);
+  std::vector<NodeId> out;
+  for (const Statement& st : list)
+    if (st.kind == Statement::kNode) preorder(s, st.index, seen, out);
+  return out;
+}
+
+// DEF name -> node among `nodes` (the first of a name wins, as a later one is renamed).
+std::unordered_map<std::string, NodeId> def_scope(const Scene& s,
+                                                  const std::vector<NodeId>& nodes) {
+  std::unordered_map<std::string, NodeId> out;
+  for (NodeId id : nodes)
+    if (!s.node(id).def.empty()) out.emplace(s.node(id).def, id);
+  return out;
+}
+
+const ProtoDeclare* body_of(const Scene& s, int32_t proto) {
+  if (proto < 0 || size_t(proto) >= s.protos.size()) return nullptr;
+  const ProtoDeclare* p = &s.protos[size_t(proto)];
+  if (p->external) p = p->resolved >= 0 ? &s.protos[size_t(p->resolved)] : nullptr;
+  return p;
+}
+
+}  // namespace
+
+EventGraph::EventGraph(Scene& scene)
+    : scene_(scene), in_body_(scene.nodes.size(), 0), changed_(scene.nodes.size(), 0) {
+  // A prototype body's own nodes are templates: they neither run nor take routes.
+  std::vector<uint8_t> body_route(scene.routes.size(), 0);
+  for (const ProtoDeclare& p : scene.protos) {
+    for (NodeId id : statement_nodes(scene, p.body)) in_body_[size_t(id)] = 1;
+    for (const Statement& st : p.body)
+      if (st.kind == Statement::kRoute && size_t(st.index) < body_route.size())
+        body_route[size_t(st.index)] = 1;
+  }
+  std::unordered_map<std::string, NodeId> scope =
+      def_scope(scene, statement_nodes(scene, scene.root));
+  auto find = [&](const std::string& def) {
+    auto it = scope.find(def);
+    return it == scope.end() ? kNoNode : it->second;
+  };
+  for (size_t i = 0; i < scene.routes.size(); ++i) {
+    if (body_route[i]) continue;
+    const Route& r = scene.routes[i];
+    NodeId from = find(r.from_node), to = find(r.to_node);
     std::string where =
         "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." + r.to_field;
     if (from == kNoNode || to == kNoNode) {
       messages_.push_back(where + ": no node " + (from == kNoNode ? r.from_node : r.to_node));
       continue;
     }
-    if (std::optional<std::string> problem =
-            route_problem(scene, from, r.from_field, to, r.to_field)) {
-      messages_.push_back(where + ": " + *problem + "; not made");
-      continue;
-    }
-    std::string out = event_field(scene.node(from), r.from_field);
-    routes_[key(from, out)].push_back({to, event_field(scene.node(to), r.to_field)});
-    ++route_count_;
+    connect(from, r.from_field, to, r.to_field, where);
   }
   for (NodeId i = 0; i < NodeId(scene.nodes.size()); ++i)
-    if (scene.node(i).kind == NodeKind::kBuiltin && scene.node(i).type == "TimeSensor")
+    if (!in_body_[size_t(i)] && scene.node(i).kind == NodeKind::kBuiltin &&
+        scene.node(i).type == "TimeSensor")
       timers_.push_back(i);
+}
+
+bool EventGraph::connect(NodeId from, std::string_view from_field, NodeId to,
+                         std::string_view to_field, const std::string& where) {
+  if (std::optional<std::string> problem = route_problem(scene_, from, from_field, to, to_field)) {
+    messages_.push_back(where + ": " + *problem + "; not made");
+    return false;
+  }
+  std::string out = event_field(scene_, scene_.node(from), from_field);
+  routes_[key(from, out)].push_back({to, event_field(scene_, scene_.node(to), to_field)});
+  ++route_count_;
+  return true;
+}
+
+bool EventGraph::add_route(NodeId from, std::string_view from_field, NodeId to,
+                           std::string_view to_field) {
+  const Node& a = scene_.node(from);
+  const Node& b = scene_.node(to);
+  std::string where = "ROUTE " + (a.def.empty() ? a.type : a.def) + "." + std::string(from_field) +
+                      " TO " + (b.def.empty() ? b.type : b.def) + "." + std::string(to_field);
+  return connect(from, from_field, to, to_field, where);
+}
+
+bool EventGraph::add_instance(NodeId instance, NodeId first_copy, size_t copies) {
+  const Node& inst = scene_.node(instance);
+  const ProtoDeclare* p = body_of(scene_, inst.proto);
+  if (!p) return false;
+  std::vector<NodeId> body = statement_nodes(scene_, p->body);
+  std::string where = "line " + std::to_string(inst.line) + ": " + inst.type + " instance";
+  if (body.size() != copies || size_t(first_copy) + copies > scene_.nodes.size()) {
+    messages_.push_back(where + ": its copy does not match its body; its events are not run");
+    return false;
+  }
+  for (size_t k = 0; k < copies; ++k) {
+    const Node& t = scene_.node(body[k]);
+    const Node& c = scene_.node(first_copy + NodeId(k));
+    if (t.type != c.type || t.def != c.def) {
+      messages_.push_back(where + ": its copy does not match its body; its events are not run");
+      return false;
+    }
+  }
+  auto copy_of = [&](NodeId template_id) {
+    auto it = std::find(body.begin(), body.end(), template_id);
+    return it == body.end() ? kNoNode : first_copy + NodeId(it - body.begin());
+  };
+  std::unordered_map<std::string, NodeId> scope = def_scope(scene_, body);
+  for (const Statement& st : p->body) {
+    if (st.kind != Statement::kRoute || size_t(st.index) >= scene_.routes.size()) continue;
+    const Route& r = scene_.routes[size_t(st.index)];
+    auto from = scope.find(r.from_node), to = scope.find(r.to_node);
+    std::string route =
+        "ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." + r.to_field;
+    if (from == scope.end() || to == scope.end()) {
+      messages_.push_back(where + ": " + route + ": no node " +
+                          (from == scope.end() ? r.from_node : r.to_node));
+      continue;
+    }
+    connect(copy_of(from->second), r.from_field, copy_of(to->second), r.to_field,
+            where + ": " + route);
+  }
+  for (size_t k = 0; k < copies; ++k) {
+    NodeId copy = first_copy + NodeId(k);
+    for (const IsConnect& c : scene_.node(body[k]).is) {
+      const FieldDecl* d = p->find(c.proto_field);
+      if (!d) continue;
+      std::string route = where + ": IS " + c.node_field + " " + c.proto_field;
+      // An IS to an interface event carries it both ways where the access allows.
+      if (d->access == AccessType::kInputOnly || d->access == AccessType::kInputOutput)
+        connect(instance, c.proto_field, copy, c.node_field, route);
+      if (d->access == AccessType::kOutputOnly || d->access == AccessType::kInputOutput) {
+        const FieldSpec* f = spec_field(scene_.node(copy), c.node_field);
+        if (!f || f->access == AccessType::kOutputOnly || f->access == AccessType::kInputOutput)
+          connect(copy, c.node_field, instance, c.proto_field, route);
+      }
+    }
+    const Node& n = scene_.node(copy);
+    if (n.kind == NodeKind::kBuiltin && n.type == "TimeSensor" &&
+        std::find(timers_.begin(), timers_.end(), copy) == timers_.end())
+      timers_.push_back(copy);
+  }
+  return true;
 }
 
 Value EventGraph::field_value(NodeId node, std::string_view field) const {
@@ -176,6 +321,7 @@ Value EventGraph::field_value(NodeId node, std::string_view field) const {
 
 void EventGraph::store(NodeId node, const std::string& field, const Value& value) {
   scene_.set(node, field, value);
+  if (size_t(node) >= changed_.size()) changed_.resize(scene_.nodes.size(), 0);
   if (!changed_[size_t(node)]) {
     changed_[size_t(node)] = 1;
     changed_list_.push_back(node);
@@ -189,8 +335,45 @@ std::vector<NodeId> EventGraph::take_changed() {
 
 void EventGraph::send(NodeId node, std::string_view field, const Value& value, double now) {
   std::vector<Output> out;
-  receive(node, event_field(scene_.node(node), field), value, now, out);
+  receive(node, event_field(scene_, scene_.node(node), field), value, now, out);
   cascade(std::move(out), now);
+}
+
+void EventGraph::emit(NodeId node, const std::vector<std::pair<std::string, Value>>& outputs,
+                      double now) {
+  std::vector<Output> out;
+  for (const auto& [field, value] : outputs) {
+    // Outputs are not fields a file could hold; an inputOutput one (offset) keeps its value.
+    const FieldSpec* spec = spec_field(scene_.node(node), field);
+    if (!spec || spec->access == AccessType::kInputOutput) store(node, field, value);
+    out.push_back({node, field, value});
+  }
+  cascade(std::move(out), now);
+}
+
+bool EventGraph::wants_ticks(double now) const {
+  for (NodeId id : timers_) {
+    auto st = timer_state_.find(id);
+    if (st != timer_state_.end() && st->second.active) return true;
+    auto number = [&](const char* f) {
+      Value v = field_value(id, f);
+      return scalar_kind(v.type) == ScalarKind::kDouble && !v.as<double>().empty()
+                 ? v.as<double>()[0]
+                 : 0.0;
+    };
+    auto flag = [&](const char* f) {
+      Value v = field_value(id, f);
+      return scalar_kind(v.type) == ScalarKind::kBool && !v.as<uint8_t>().empty() &&
+             v.as<uint8_t>()[0];
+    };
+    if (!flag("enabled")) continue;
+    double start = number("startTime"), stop = number("stopTime"), cycle = number("cycleInterval");
+    if (cycle <= 0) cycle = 1;
+    double end = flag("loop") ? INFINITY : start + cycle;
+    if (stop > start) end = std::min(end, stop);
+    if (end > now) return true;  // running from its start, or starting later
+  }
+  return false;
 }
 
 void EventGraph::tick(double now) {

@@ -12,8 +12,10 @@
 // (shortest-arc slerp), Coordinate and Normal interpolators; BooleanFilter, BooleanToggle,
 // BooleanTrigger, IntegerSequencer, IntegerTrigger, TimeTrigger. Any other node stores what
 // it receives and sends it on (so a Transform, Switch, Material or a shader's field can be
-// driven). ROUTEs at the top of the scene are followed; those inside prototype bodies,
-// Scripts and pointer sensors are not (yet).
+// driven). ROUTEs at the top of the scene are followed, by DEF names of the scene's own scope
+// (a prototype body's names are its own); an expanded prototype instance adds its body's
+// ROUTEs and its IS connections of event fields (add_instance). Pointer sensors send through
+// emit() (render/scene_events.h computes their outputs); Script is not run here.
 #pragma once
 
 #include <string>
@@ -34,8 +36,24 @@ class EventGraph {
   // An event from outside (the page, a test) into node.field at time `now` (seconds), then
   // its cascade. field may be the event's name (set_translation) or the field's.
   void send(NodeId node, std::string_view field, const Value& value, double now);
+  // Outputs of one node (a pointer sensor: isActive, touchTime ...) in one cascade at `now`.
+  // An inputOutput field (PlaneSensor's offset) also keeps the value.
+  void emit(NodeId node, const std::vector<std::pair<std::string, Value>>& outputs, double now);
   // Advances the clock to `now`: every TimeSensor sends what it should, in one cascade.
   void tick(double now);
+  // Whether a TimeSensor is running, or enabled with a start still ahead of `now`: the
+  // page keeps its clock going only then, so a still scene costs no frames.
+  bool wants_ticks(double now) const;
+
+  // A route by node ids (checked as the file's ROUTEs are); false, with a message, when it
+  // cannot be made.
+  bool add_route(NodeId from, std::string_view from_field, NodeId to, std::string_view to_field);
+  // The events of an expanded prototype instance: instantiate() copied the body's nodes to
+  // first_copy, first_copy + 1, ... in its walk order; the body's ROUTEs join the copies,
+  // and each IS connection of an inputOnly, outputOnly or inputOutput field joins the copy's
+  // field and the instance's (which relays, as a prototype's interface does). TimeSensors
+  // among the copies run. False, with a message, when the copies do not match the body.
+  bool add_instance(NodeId instance, NodeId first_copy, size_t copies);
 
   // The nodes whose fields changed since the last call, each once: what to redraw.
   std::vector<NodeId> take_changed();
@@ -59,6 +77,8 @@ class EventGraph {
     double cycle_start = 0;
   };
 
+  bool connect(NodeId from, std::string_view from_field, NodeId to, std::string_view to_field,
+               const std::string& where);
   void cascade(std::vector<Output> outputs, double now);
   // What node does with an event on field: outputs it sends in reply go to `out`.
   void receive(NodeId node, const std::string& field, const Value& value, double now,
@@ -71,6 +91,7 @@ class EventGraph {
   std::unordered_map<uint64_t, std::vector<Target>> routes_;  // (node, output field) key
   std::vector<std::string> output_names_;                     // field names for the keys
   std::vector<NodeId> timers_;
+  std::vector<uint8_t> in_body_;  // per node: a prototype body's own node (not a copy)
   std::unordered_map<NodeId, TimerState> timer_state_;
   std::vector<uint8_t> changed_;
   std::vector<NodeId> changed_list_;
@@ -82,7 +103,8 @@ class EventGraph {
 };
 
 // The field an event name means on a node: "set_x" and "x_changed" are x's when x is an
-// inputOutput field of its type; otherwise the name itself.
-std::string event_field(const Node& node, std::string_view event);
+// inputOutput field of its type, its declared fields or its prototype's interface;
+// otherwise the name itself.
+std::string event_field(const Scene& scene, const Node& node, std::string_view event);
 
 }  // namespace sx3d::x3d

@@ -1,0 +1,99 @@
+// The live scene: the event model (x3d/events.h) over a flattened scene, driven by the
+// page's clock and pointer. Events change the scene's fields; the flat lists follow in place
+// (a routed Transform's instance matrices, a Material, a shader's fields, a Switch's choice,
+// a rebuilt mesh), never by flattening again. GL-free, so native tests drive it as the page
+// does; the GL side uploads what a SceneUpdate names.
+//
+// Pointer sensors (ISO/IEC 19775-1, clause 20): the geometry under a grouping node serves
+// the TouchSensor, PlaneSensor and SphereSensor among that node's children; the innermost
+// group with an enabled sensor takes the pointer. A sensor that took the button holds the
+// pointer until it is released (the view does not turn meanwhile). CylinderSensor sends
+// isOver and isActive only.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/scene_flatten.h"
+#include "x3d/events.h"
+#include "x3d/scene.h"
+
+namespace sx3d::render {
+
+// What changed in the flat scene since the last update, for the GL side.
+struct SceneUpdate {
+  std::vector<int32_t> batches;  // instance matrices changed
+  std::vector<int32_t> meshes;   // rebuilt
+  bool redraw = false;           // anything drawn changed (materials, fields, switches too)
+};
+
+// The nearest drawn surface a ray meets: triangles (both sides), Sphere nodes exactly; lines,
+// points and Billboards are not hit. LOD levels are those seen from the ray's origin.
+struct SceneHit {
+  int32_t batch = -1, instance = -1;
+  float distance = INFINITY;            // along the (unit) direction
+  glm::vec3 point{0.0f}, normal{0.0f};  // world space
+};
+SceneHit ray_hit(const FlatScene& flat, glm::vec3 origin, glm::vec3 direction);
+
+enum class PointerAction { kMove, kDown, kUp, kLeave };
+
+class SceneEvents {
+ public:
+  // Resolves the scene's ROUTEs and those of every instance flattening expanded. The scene
+  // and flat scene must outlive this.
+  SceneEvents(x3d::Scene& scene, FlatScene& flat);
+
+  // The clock at `now` (seconds; X3D's are since 1970): TimeSensors send, the flat scene
+  // follows.
+  SceneUpdate tick(double now);
+  // The pointer's ray (world space, unit direction) at `now`.
+  SceneUpdate pointer(PointerAction action, glm::vec3 origin, glm::vec3 direction, double now);
+
+  bool wants_ticks(double now) const { return graph_.wants_ticks(now); }
+  bool has_sensors() const { return !flat_.sensor_groups.empty(); }
+  // A sensor holds the pointer (between a press on its geometry and the release).
+  bool captured() const { return active_ >= 0; }
+  // The pointer is over geometry that a sensor serves.
+  bool over_sensor() const { return over_ >= 0; }
+  x3d::EventGraph& graph() { return graph_; }
+  const std::vector<std::string>& messages() const { return graph_.messages(); }
+
+ private:
+  struct Use {
+    enum Kind : uint8_t { kTransform, kSwitch, kAppearance, kShader, kMesh } kind;
+    int32_t index;
+  };
+  // A drag sensor's state from its activation.
+  struct Drag {
+    x3d::NodeId sensor = x3d::kNoNode;
+    glm::mat4 to_local{1.0f};  // world to the sensor's frame, as it was at activation
+    glm::vec3 start{0.0f};     // the activating hit, sensor frame
+    float radius = 0.0f;       // SphereSensor
+    std::vector<float> last;   // the last translation_changed / rotation_changed
+  };
+
+  SceneUpdate apply();
+  int32_t group_under(const SceneHit& hit) const;
+  glm::mat4 sensor_world(int32_t group) const;
+  void set_over(int32_t group, double now);
+  void activate(int32_t group, const SceneHit& hit, double now);
+  void drag(glm::vec3 origin, glm::vec3 direction, double now);
+  void release(bool over_same, double now);
+  void touch_hit(int32_t group, const SceneHit& hit, double now);
+
+  x3d::Scene& scene_;
+  FlatScene& flat_;
+  x3d::EventGraph graph_;
+  std::unordered_map<x3d::NodeId, std::vector<Use>> uses_;
+  std::vector<uint8_t> dirty_;       // per dynamic transform, during apply()
+  int32_t over_ = -1, active_ = -1;  // sensor groups
+  std::vector<Drag> drags_;
+};
+
+}  // namespace sx3d::render
