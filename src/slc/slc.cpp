@@ -17,6 +17,7 @@
 #include "slc/front/parser.h"
 #include "slc/ir/check.h"
 #include "slc/ir/lower.h"
+#include "slc/ir/surface.h"
 #include "slc/ir/xml.h"
 #include "slc/limits.h"
 
@@ -471,6 +472,65 @@ ProgramResult convert_program(std::string_view vertex_source, std::string_view f
   }
   p.ok = p.vertex.ok && p.fragment.ok;
   return p;
+}
+
+SurfaceResult convert_surface(std::string_view source, Language from, const SurfaceOptions& surface,
+                              const Options& options) {
+  SurfaceResult r;
+  if (!within_size(source, &r)) return r;
+  guarded(&r, source.size(), [&] {
+    try {
+      Module m = front_end(source, from, Stage::kFragment, options, &r);
+      r.xml = ir::write_xml(m);
+      // Cg/HLSL inputs become v_SEMANTIC globals without a place of their own: errors about
+      // them point at the entry parameter they came from.
+      std::map<std::string, ir::Loc> input_lines;
+      if (m.dialect != ir::Dialect::kGlsl) {
+        ir::select_entry(m, options.entry);
+        for (const ir::Decl& d : m.decls) {
+          if (d.kind != ir::DeclKind::kFunction || d.function.name != m.entry) continue;
+          for (const ir::VarDecl& p : d.function.params) {
+            if (!p.semantic.empty()) input_lines["v_" + p.semantic] = p.loc;
+          }
+        }
+      }
+      lower(m, Language::kGlslEs300, options, &r, nullptr);
+      ir::SurfaceHost host;
+      host.slots = surface.slots;
+      for (const auto& [name, type] : surface.host_uniforms) {
+        ir::Type t;
+        if (!ir::parse_neutral_name(type, &t)) throw Error("host uniform type '" + type + "'");
+        host.uniforms[name] = t;
+      }
+      host.names.insert(surface.host_names.begin(), surface.host_names.end());
+      ir::to_surface_function(m, surface.function, host, input_lines);
+      ir::check(m, nullptr);
+      for (const ir::Decl& d : m.decls) {
+        for (const ir::VarDecl& v : d.vars) {
+          if (v.qual.storage != ir::Storage::kUniform) continue;
+          std::string type = ir::neutral_name(v.type);
+          for (int n : v.type.array) type += "[" + std::to_string(n) + "]";
+          r.uniforms.push_back({v.name, type, v.loc.line});
+        }
+      }
+      back::EmitOptions eo;
+      eo.keep_comments = options.keep_comments;
+      eo.version = false;
+      if (options.banner)
+        eo.banner = "surface function converted by SLC from " + std::string(language_name(from));
+      std::vector<ir::Diag> diags;
+      r.code = back::emit(m, back::Target::kGlslEs300, eo, &diags);
+      add_diags(diags, &r);
+      r.entry = surface.function;
+      r.ok = true;
+    } catch (const ParseError&) {
+      throw;
+    } catch (const Error& e) {
+      r.ok = false;
+      r.diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
+    }
+  });
+  return r;
 }
 
 }  // namespace sx3d::slc

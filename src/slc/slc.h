@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "slc/ir/surface.h"
+
 namespace sx3d::slc {
 
 enum class Language {
@@ -102,6 +104,34 @@ struct ProgramResult {
 // the vertex stage does not write reads (0, 0, 0, 1).
 ProgramResult convert_program(std::string_view vertex_source, std::string_view fragment_source,
                               Language from, Language to, const ProgramOptions& options = {});
+
+// A fragment stage as a surface function for a host program that finds its own points (the
+// molecule renderer's ray-cast impostors; slc/ir/surface.h says the shape): GLSL ES 3.00 text
+// without #version that defines vec4 FUNCTION(vec4 FUNCTION_slot0, ...), for the host to put
+// after its own declarations. host_uniforms: "name" -> neutral type ("float4x4"), declared by
+// the host.
+struct SurfaceOptions {
+  std::string function = "surface";
+  std::vector<ir::SurfaceSlot> slots;
+  std::vector<std::pair<std::string, std::string>> host_uniforms;
+  std::vector<std::string> host_names;
+};
+
+// A uniform the converted code declares, for the host to set (and a page to make a slider of).
+struct UniformInfo {
+  std::string name;
+  std::string type;  // neutral: "float", "float3", "sampler2D"
+  int line = 0;
+};
+
+struct SurfaceResult : ConvertResult {
+  std::vector<UniformInfo> uniforms;
+};
+
+// Converts one fragment stage. Never throws for bad input: errors come back as diagnostics
+// (an input the host does not give names its line).
+SurfaceResult convert_surface(std::string_view source, Language from, const SurfaceOptions& surface,
+                              const Options& options = {});
 
 // The default binding table: uniform name in the source -> GLSL expression over the GLSL
 // built-ins, which the GLSL ES 3.00 back end then writes with X_ITE's x3d_ names

@@ -15,7 +15,8 @@ enum class Target { kGlslEs300, kGlsl120, kCg, kHlsl };
 
 struct EmitOptions {
   bool keep_comments = true;
-  std::string banner;  // first comment line, e.g. "converted by SLC from cg"
+  std::string banner;   // first comment line, e.g. "converted by SLC from cg"
+  bool version = true;  // the #version line; off for code that goes into a host's program
 };
 
 // Throws sx3d::ParseError (with the IR's source line) for a construct the target lacks.

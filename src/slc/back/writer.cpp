@@ -491,9 +491,9 @@ class Writer {
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     for (const auto& [at, text] : after_structs) body.insert(at, text);
     std::string out;
-    if (es_) {
+    if (o_.version && es_) {
       out += "#version 300 es\n";
-    } else if (t_ == Target::kGlsl120) {
+    } else if (o_.version && t_ == Target::kGlsl120) {
       out += "#version 120\n";
     }
     for (const std::string& e : extensions_) out += "#extension " + e + " : enable\n";
