@@ -62,6 +62,7 @@ int run_serve(Args& args) {
   options.server_names = list_option(args, "--server-name");
   options.allow_origins = list_option(args, "--allow-origin");
   options.frame_ancestors = args.option("--frame-ancestors").value_or("'self'");
+  options.redis = args.option("--redis").value_or("");
   auto& muse = options.muse;
   muse.public_rooms = args.flag("--public");
   muse.room.max_molecule_bytes =
@@ -93,7 +94,10 @@ int run_serve(Args& args) {
   muse::WebServer server(options);
   // The test harness reads this line to learn the port when it asked for --port 0.
   std::cout << "serving " << options.root.string() << " at http://" << options.host << ":"
-            << server.port() << "/" << (muse.public_rooms ? " (public rooms)" : "") << std::endl;
+            << server.port() << "/" << (muse.public_rooms ? " (public rooms)" : "")
+            << (options.redis.empty() ? ""
+                                      : " (rooms shared through Redis at " + options.redis + ")")
+            << std::endl;
   server.run(/*stop_on_signals=*/true);
   std::cout << "stopped" << std::endl;
   return kOk;
@@ -116,6 +120,12 @@ const CommandRegistration registration{{
     "                           besides the server's own; '*' for any (default: its own only)\n"
     "  --frame-ancestors S      who may embed the pages in a frame, a CSP source list\n"
     "                           (default 'self'; e.g. \"'self' https://lab.example.org\")\n"
+    "Sharing rooms between servers:\n"
+    "  --redis ADDRESS          keep the rooms in Redis (redis://HOST:PORT, HOST:PORT or a unix\n"
+    "                           socket path), shared with every server given the same one:\n"
+    "                           members of one room may sit on different servers, and a\n"
+    "                           restarted server loses nothing (default: rooms live in this\n"
+    "                           process). Servers sharing a Redis need the same bounds\n"
     "Bounds (sizes as 65536, 64K, 256M, 1G):\n"
     "  --max-molecule SIZE      bytes of one molecule frame (default 256M)\n"
     "  --max-room SIZE          bytes a room holds: molecule, edits, settings (default 320M)\n"

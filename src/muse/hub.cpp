@@ -52,28 +52,69 @@ bool valid_invite(std::string_view token) {
          });
 }
 
+void Hub::share_through(SharedStore* store) {
+  store_ = store;
+  if (!store_) return;
+  store_->on_change = [this](const std::string& name, uint64_t seq) {
+    auto it = rooms_.find(name);
+    if (it == rooms_.end() || it->second.loading || seq <= it->second.seq) return;
+    fetch(it->second);
+  };
+  store_->on_count = [this](const std::string& name, const std::string& server, size_t count) {
+    auto it = rooms_.find(name);
+    if (it == rooms_.end() || it->second.loading || server == store_->server_id()) return;
+    Entry& room = it->second;
+    if (count == 0)
+      room.elsewhere.erase(server);
+    else
+      room.elsewhere[server] = count;
+    announce_members(room);
+  };
+  store_->on_lost = [this](const std::string& why) { lost(why); };
+}
+
 std::string Hub::join(const std::string& name, const std::shared_ptr<Member>& member,
                       const JoinRequest& request, Clock::time_point now) {
   auto it = rooms_.find(name);
-  bool created = false;
-  if (it == rooms_.end()) {
+  const bool created = it == rooms_.end();
+  if (created) {
     Entry entry;
+    entry.name = name;
     entry.epoch = random_hex(8);
     // A page coming back to a room this server no longer has (it restarted) brings the room's
     // invite with it: the room takes it, so the link the members shared stays good.
     if (!limits_.public_rooms)
       entry.invite = valid_invite(request.invite) ? request.invite : random_hex(16);
     it = rooms_.emplace(name, std::move(entry)).first;
-    created = true;
-  } else if (!it->second.invite.empty() && !same_token(request.invite, it->second.invite)) {
+    if (store_) {
+      // The store may have the room already (from another server): it says its invite, epoch
+      // and state, and the room here takes them before anyone is let in.
+      Entry& room = it->second;
+      room.loading = true;
+      room.waiting.push_back({member, request});
+      store_->open(name, room.invite, room.epoch,
+                   [this, name](SharedRoomState&& state) { opened(name, std::move(state)); });
+      return {};
+    }
+  } else if (it->second.loading) {
+    it->second.waiting.push_back({member, request});
+    return {};
+  }
+  return admit(it, member, request, created, now);
+}
+
+std::string Hub::admit(Rooms::iterator it, const std::shared_ptr<Member>& member,
+                       const JoinRequest& request, bool created, Clock::time_point now) {
+  const std::string name = it->first;
+  Entry& room = it->second;
+  // Whoever opens a room gets its invite (in "welcome"); everyone after brings it.
+  if (!created && !room.invite.empty() && !same_token(request.invite, room.invite))
     return request.invite.empty()
                ? "room " + name +
                      " is private: join it with the invite link a member shares (it ends in "
                      "#invite=...)"
                : "the invite does not open room " + name +
                      ": ask a member for the room's invite link";
-  }
-  Entry& room = it->second;
 
   std::vector<RoomMessage> frames;
   const bool resumed = request.since && request.epoch == room.epoch && *request.since <= room.seq &&
@@ -97,14 +138,15 @@ std::string Hub::join(const std::string& name, const std::shared_ptr<Member>& me
   frames.push_back({false, text_frame(std::move(welcome))});
   for (const RoomMessage& frame : frames) {
     if (member->offer(frame)) continue;
-    if (created) rooms_.erase(it);
+    if (created && room.members.empty()) forget(it);
     return "the room's state is more than this connection may have queued (" +
            std::to_string(limits_.max_queued_frames) + " frames, " +
            std::to_string(limits_.max_queued_bytes >> 20) +
            " MiB); ask the server's operator to raise --max-connection-bytes";
   }
-  room.members.push_back({member, request.client});
-  announce_members(room);
+  room.members.push_back({member, request.client, next_seat_++, {}});
+  member->admitted();
+  members_changed(room);
   forget_if_empty(name, now);  // the newcomer may be the only one, and may have stalled
   return {};
 }
@@ -113,9 +155,10 @@ void Hub::leave(const std::string& name, const Member* member, Clock::time_point
   auto it = rooms_.find(name);
   if (it == rooms_.end()) return;
   Entry& room = it->second;
+  std::erase_if(room.waiting, [&](const Waiting& w) { return w.member.get() == member; });
   if (std::erase_if(room.members, [&](const Seat& s) { return s.member.get() == member; }) == 0)
     return;
-  announce_members(room);
+  members_changed(room);
   forget_if_empty(name, now);
 }
 
@@ -127,17 +170,55 @@ std::string Hub::relay(const std::string& name, const Member* sender, const Room
   auto seat = std::find_if(room.members.begin(), room.members.end(),
                            [&](const Seat& s) { return s.member.get() == sender; });
   if (seat == room.members.end()) return "you are not in room " + name + ": reconnect";
-  const std::string client = seat->client;
 
   const size_t before = footprint(room.room, room.recent_bytes);
   const size_t others = held_bytes_ - before;
   const size_t room_cap = limits_.max_server_bytes > others + room.recent_bytes
                               ? limits_.max_server_bytes - others - room.recent_bytes
                               : 0;
-  std::string why = accept_frame(room.room, message, limits_.room, room_cap);
-  if (!why.empty()) return why;
+  std::string why = check_frame(room.room, message, limits_.room, room_cap);
+  if (!why.empty()) {
+    if (seat->answers.empty()) return why;
+    seat->answers.push_back(error_frame(why));
+    return {};
+  }
+  if (store_) {
+    // Numbered by the store, and passed on when it comes back (take()).
+    seat->answers.push_back(nullptr);
+    store_->append(name, seat->id, seat->client, message);
+    return {};
+  }
+  const uint64_t seq = room.seq + 1;
+  remember(room, seq, seat->client, message);
 
-  const uint64_t seq = ++room.seq;
+  const RoomMessage ack{false, text_frame("ack\n" + std::to_string(seq))};
+  deliver(room, message, sender, &ack);
+  forget_if_empty(name, now);
+  return {};
+}
+
+bool Hub::refuse_frame(const std::string& name, const Member* member, std::string_view why) {
+  auto it = rooms_.find(name);
+  if (it == rooms_.end()) return false;
+  Entry& room = it->second;
+  auto seat = std::find_if(room.members.begin(), room.members.end(),
+                           [&](const Seat& s) { return s.member.get() == member; });
+  if (seat == room.members.end()) return false;
+  if (seat->answers.empty()) {
+    seat->member->offer({false, error_frame(why)});
+  } else {
+    seat->answers.push_back(error_frame(why));
+  }
+  return true;
+}
+
+// Records a change: the room takes it, members coming back will find it, and the server's
+// count of what rooms hold follows.
+void Hub::remember(Entry& room, uint64_t seq, const std::string& client,
+                   const RoomMessage& message) {
+  held_bytes_ -= footprint(room.room, room.recent_bytes);
+  apply_frame(room.room, message);
+  room.seq = seq;
   if (message.binary) {
     // A change before a new molecule is of no use to anyone coming back: they need the
     // molecule, so they get a snapshot.
@@ -152,18 +233,14 @@ std::string Hub::relay(const std::string& name, const Member* sender, const Room
       room.recent.pop_front();
     }
   }
-  held_bytes_ = others + footprint(room.room, room.recent_bytes);
-
-  const RoomMessage ack{false, text_frame("ack\n" + std::to_string(seq))};
-  deliver(room, message, sender, &ack);
-  forget_if_empty(name, now);
-  return {};
+  held_bytes_ += footprint(room.room, room.recent_bytes);
 }
 
 void Hub::deliver(Entry& room, const RoomMessage& message, const Member* except,
                   const RoomMessage* to_except) {
   const RoomMessage* what = &message;
   RoomMessage count;
+  bool dropped_any = false;
   for (;;) {
     std::vector<std::shared_ptr<Member>> stalled;
     // The walk: nothing in it changes room.members (offer never calls the hub).
@@ -171,49 +248,203 @@ void Hub::deliver(Entry& room, const RoomMessage& message, const Member* except,
       const RoomMessage* frame = seat.member.get() == except ? to_except : what;
       if (frame && !seat.member->offer(*frame)) stalled.push_back(seat.member);
     }
-    if (stalled.empty()) return;
+    if (stalled.empty()) break;
     // After it: the stalled go, and the rest hear the new count (which may stall others).
     std::erase_if(room.members, [&](const Seat& s) {
       return std::find(stalled.begin(), stalled.end(), s.member) != stalled.end();
     });
+    dropped_any = true;
     for (const auto& member : stalled)
       member->dropped("you fell too far behind the room (over " +
                       std::to_string(limits_.max_queued_frames) + " frames or " +
                       std::to_string(limits_.max_queued_bytes >> 20) +
                       " MiB unread); reconnect to get its state again");
-    if (room.members.empty()) return;
-    count = {false, members_frame(room.members.size())};
+    if (room.members.empty()) break;
+    count = {false, members_frame(members_in(room))};
     what = &count;
     except = nullptr;
     to_except = nullptr;
   }
+  if (dropped_any && store_) store_->count(room.name, room.members.size());
+}
+
+size_t Hub::members_in(const Entry& room) {
+  size_t n = room.members.size();
+  for (const auto& [server, count] : room.elsewhere) n += count;
+  return n;
 }
 
 void Hub::announce_members(Entry& room) {
-  deliver(room, {false, members_frame(room.members.size())}, nullptr, nullptr);
+  deliver(room, {false, members_frame(members_in(room))}, nullptr, nullptr);
+}
+
+void Hub::members_changed(Entry& room) {
+  if (store_) store_->count(room.name, room.members.size());
+  announce_members(room);
 }
 
 void Hub::forget_if_empty(const std::string& name, Clock::time_point now) {
   auto it = rooms_.find(name);
-  if (it == rooms_.end() || !it->second.members.empty()) return;
+  if (it == rooms_.end() || !it->second.members.empty() || it->second.loading) return;
   if (limits_.linger.count() > 0) {
     it->second.empty_since = now;
     return;
   }
+  forget(it);
+}
+
+void Hub::forget(Rooms::iterator it) {
   held_bytes_ -= footprint(it->second.room, it->second.recent_bytes);
+  if (store_) store_->close(it->first);
   rooms_.erase(it);
 }
 
 void Hub::sweep(Clock::time_point now) {
+  std::vector<std::string> kept;
   for (auto it = rooms_.begin(); it != rooms_.end();) {
     Entry& room = it->second;
-    if (room.members.empty() && now - room.empty_since >= limits_.linger) {
-      held_bytes_ -= footprint(room.room, room.recent_bytes);
-      it = rooms_.erase(it);
+    if (room.members.empty() && !room.loading && now - room.empty_since >= limits_.linger) {
+      auto next = std::next(it);
+      forget(it);
+      it = next;
     } else {
+      if (!room.members.empty()) kept.push_back(it->first);
       ++it;
     }
   }
+  if (store_ && !kept.empty()) store_->keep(kept);
+}
+
+void Hub::opened(const std::string& name, SharedRoomState&& state) {
+  auto it = rooms_.find(name);
+  if (it == rooms_.end() || !it->second.loading) return;
+  Entry& room = it->second;
+  room.loading = false;
+  // The first to wait opened the room when the store took the invite this server made up.
+  const bool opener = !state.invite.empty() && state.invite == room.invite;
+  room.invite = std::move(state.invite);
+  room.epoch = std::move(state.epoch);
+  held_bytes_ -= footprint(room.room, room.recent_bytes);
+  for (const RoomMessage& frame : state.checkpoint) apply_frame(room.room, frame);
+  room.seq = state.checkpoint_seq;
+  held_bytes_ += footprint(room.room, room.recent_bytes);
+  for (auto& [server, count] : state.counts)
+    if (server != store_->server_id() && count > 0) room.elsewhere[server] = count;
+  std::vector<Waiting> waiting = std::move(room.waiting);
+  room.waiting.clear();
+  // The changes after the checkpoint are taken before anyone is in: no one is sent them.
+  for (const SharedChange& change : state.changes) {
+    if (change.seq <= room.seq) continue;
+    if (change.seq != room.seq + 1) {
+      for (const Waiting& w : waiting)
+        w.member->dropped("the shared store lacks changes of room " + name + " (it holds " +
+                          std::to_string(change.seq) + " after " + std::to_string(room.seq) +
+                          "); reconnect in a moment");
+      return forget(it);
+    }
+    take(room, change);
+  }
+  const auto now = Clock::now();
+  bool first = true;
+  for (const Waiting& w : waiting) {
+    const bool created = first && opener;
+    first = false;
+    // An admit may end the room (its only member stalled at once, no linger): then the next
+    // one opens it again.
+    auto at = rooms_.find(name);
+    if (at == rooms_.end() || at->second.loading) {
+      join(name, w.member, w.request, now);
+      continue;
+    }
+    std::string why = admit(at, w.member, w.request, created, now);
+    if (!why.empty()) w.member->dropped(why);
+  }
+  auto at = rooms_.find(name);
+  if (at != rooms_.end() && !at->second.loading) fetch(at->second);  // announced meanwhile
+}
+
+void Hub::fetch(Entry& room) {
+  if (room.fetching) {
+    room.fetch_again = true;
+    return;
+  }
+  room.fetching = true;
+  room.fetch_again = false;
+  store_->fetch(room.name, room.seq,
+                [this, name = room.name](std::vector<SharedChange>&& changes, bool more) {
+                  fetched(name, std::move(changes), more);
+                });
+}
+
+void Hub::fetched(const std::string& name, std::vector<SharedChange>&& changes, bool more) {
+  auto it = rooms_.find(name);
+  if (it == rooms_.end() || it->second.loading) return;
+  Entry& room = it->second;
+  room.fetching = false;
+  more = more || room.fetch_again;
+  for (const SharedChange& change : changes) {
+    if (change.seq <= room.seq) continue;
+    if (change.seq != room.seq + 1) {
+      // Changes this server has not taken were trimmed from the store: its members cannot be
+      // brought up to date one change at a time; they come back for a snapshot.
+      drop_all(room, "this server fell behind room " + name + " (the shared store holds change " +
+                         std::to_string(change.seq) + " after " + std::to_string(room.seq) +
+                         "); reconnect to get the room's state");
+      return forget(it);
+    }
+    take(room, change);
+  }
+  if (more) fetch(room);
+  forget_if_empty(name, Clock::now());
+}
+
+void Hub::take(Entry& room, const SharedChange& change) {
+  remember(room, change.seq, change.client, change.message);
+  const bool ours = change.server == store_->server_id();
+  std::shared_ptr<Member> sender;
+  std::vector<Frame> after;  // errors the sender is due after this ack
+  if (ours) {
+    auto seat = std::find_if(room.members.begin(), room.members.end(),
+                             [&](const Seat& s) { return s.id == change.member; });
+    if (seat != room.members.end() && !seat->answers.empty() && !seat->answers.front()) {
+      sender = seat->member;
+      seat->answers.pop_front();
+      while (!seat->answers.empty() && seat->answers.front()) {
+        after.push_back(seat->answers.front());
+        seat->answers.pop_front();
+      }
+    }
+  }
+  const RoomMessage ack{false, text_frame("ack\n" + std::to_string(change.seq))};
+  deliver(room, change.message, sender.get(), &ack);
+  if (sender && std::any_of(room.members.begin(), room.members.end(),
+                            [&](const Seat& s) { return s.member == sender; }))
+    for (const Frame& error : after) sender->offer({false, error});
+  if (ours && (change.message.binary || change.seq % limits_.checkpoint_every == 0)) {
+    std::vector<RoomMessage> state = snapshot(room.room);
+    if (!state.empty() && state.front().binary) state.erase(state.begin());
+    store_->checkpoint(room.name, change.seq, state);
+  }
+}
+
+void Hub::drop_all(Entry& room, const std::string& why) {
+  std::vector<Seat> members = std::move(room.members);
+  std::vector<Waiting> waiting = std::move(room.waiting);
+  room.members.clear();
+  room.waiting.clear();
+  for (const Seat& seat : members) seat.member->dropped(why);
+  for (const Waiting& w : waiting) w.member->dropped(why);
+}
+
+void Hub::lost(const std::string& why) {
+  // Every room here was the store's: its members are told, and each room is read again when
+  // someone joins it.
+  Rooms rooms = std::move(rooms_);
+  rooms_.clear();
+  held_bytes_ = 0;
+  for (auto& [name, room] : rooms)
+    drop_all(room, "the rooms' shared store is gone (" + why +
+                       "); changes not yet acknowledged were not shared; reconnect in a moment");
 }
 
 bool Hub::take_reading(size_t bytes) {

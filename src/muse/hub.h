@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "muse/room.h"
+#include "muse/shared_store.h"
 
 namespace sx3d::muse {
 
@@ -36,6 +37,10 @@ struct HubLimits {
   // An empty room is kept this long, for its members to come back (0: forgotten at once).
   std::chrono::milliseconds linger = std::chrono::seconds(120);
   bool public_rooms = false;  // true: no invite needed (a classroom)
+  // Shared rooms: the server that wrote every this-many-th change (and every molecule) leaves
+  // a checkpoint of the room in the store, so that a server opening it reads at most this
+  // many changes after it.
+  uint64_t checkpoint_every = 256;
 };
 
 // Someone in a room, as the hub sees them.
@@ -46,8 +51,11 @@ class Member {
   // frame was not taken, and the hub drops the member once it has walked the room.
   virtual bool offer(const RoomMessage& message) = 0;
   // The hub took this member out of its room: it says `why` (an error frame) and closes.
-  // Must not call back into the hub.
+  // Must not call back into the hub. Also how a join the hub finished later is refused.
   virtual void dropped(std::string_view why) = 0;
+  // The member is in its room (it has the room's state): it may send frames now. In a room
+  // shared through a store this may come after join() returned.
+  virtual void admitted() {}
 };
 
 // What a page says when it joins (the query of ws://HOST/muse/NAME?...).
@@ -69,21 +77,31 @@ class Hub {
  public:
   explicit Hub(HubLimits limits = {}) : limits_(limits) {}
   const HubLimits& limits() const { return limits_; }
+  // Rooms live in `store`, shared with other servers, from now on (null: in this process).
+  // The store must outlive the hub's use of it; the hub sets its callbacks.
+  void share_through(SharedStore* store);
 
   // Puts `member` into room `name` (which must be a valid room name), creating the room when
   // there is none, and sends it the room's state: either the changes since request.since (when
   // it was in this room instance and is not too far behind) or one compact snapshot, then a
   // "welcome" frame, then "members" to everyone. Returns "" when it is in, else why not (the
-  // member was not added and got nothing).
+  // member was not added and got nothing). With a store, a room this server does not hold yet
+  // is read from it first: join() returns "" and the member is admitted() or dropped() later.
   std::string join(const std::string& name, const std::shared_ptr<Member>& member,
                    const JoinRequest& request, Clock::time_point now = Clock::now());
   // Takes `member` out of its room (nothing when it is in none); the others get "members".
   void leave(const std::string& name, const Member* member, Clock::time_point now = Clock::now());
   // A frame `sender` sent to its room: checks it, numbers it, passes it to every other member
-  // and acknowledges it to the sender. Returns "" or why it was refused (no one got it).
+  // and acknowledges it to the sender. Returns "" or why it was refused (no one got it). With a
+  // store, the frame is appended there and passed on once it comes back numbered; a refusal
+  // behind frames still on their way is queued, so every answer keeps its frame's order.
   std::string relay(const std::string& name, const Member* sender, const RoomMessage& message,
                     Clock::time_point now = Clock::now());
-  // Forgets the empty rooms that have lingered long enough.
+  // Answers a frame of `member` with an error, after the answers still due to it. False when
+  // it is in no room (the caller says it itself).
+  bool refuse_frame(const std::string& name, const Member* member, std::string_view why);
+  // Forgets the empty rooms that have lingered long enough (and keeps the shared rooms that
+  // have members here alive in the store).
   void sweep(Clock::time_point now = Clock::now());
 
   // Bytes of messages being read, which count against the server's bound too: false (nothing
@@ -106,8 +124,17 @@ class Hub {
   struct Seat {
     std::shared_ptr<Member> member;
     std::string client;
+    uint64_t id = 0;
+    // Shared rooms: answers due, in order: null for the ack of a frame on its way through the
+    // store, else an error that must wait for it.
+    std::deque<Frame> answers;
+  };
+  struct Waiting {
+    std::shared_ptr<Member> member;
+    JoinRequest request;
   };
   struct Entry {
+    std::string name;
     Room room;
     std::vector<Seat> members;
     std::string invite;  // "" in a public room
@@ -116,18 +143,41 @@ class Hub {
     std::deque<Change> recent;  // the last changes, for members coming back
     size_t recent_bytes = 0;
     Clock::time_point empty_since;
+    // Shared rooms: being read from the store (with who waits for it); reading its changes.
+    bool loading = false;
+    std::vector<Waiting> waiting;
+    bool fetching = false, fetch_again = false;
+    std::unordered_map<std::string, size_t> elsewhere;  // members on other servers
   };
+  using Rooms = std::unordered_map<std::string, Entry>;
 
   // Offers `message` to every member but `except`, which is offered `to_except` (when given).
   // The walk does not change the member list; members that are stalled are taken out after
   // it and the others told the new count, again until no one else stalls.
   void deliver(Entry& room, const RoomMessage& message, const Member* except,
                const RoomMessage* to_except);
+  static size_t members_in(const Entry& room);  // here and on other servers
   void announce_members(Entry& room);
+  // The member count changed here: the others hear it, and so does the store.
+  void members_changed(Entry& room);
   void forget_if_empty(const std::string& name, Clock::time_point now);
+  void forget(Rooms::iterator it);
+  // Puts a member into a room whose state this server has.
+  std::string admit(Rooms::iterator it, const std::shared_ptr<Member>& member,
+                    const JoinRequest& request, bool created, Clock::time_point now);
+  void remember(Entry& room, uint64_t seq, const std::string& client, const RoomMessage& message);
+  // Shared rooms: the store's answers and announcements.
+  void opened(const std::string& name, SharedRoomState&& state);
+  void fetch(Entry& room);
+  void fetched(const std::string& name, std::vector<SharedChange>&& changes, bool more);
+  void take(Entry& room, const SharedChange& change);
+  void lost(const std::string& why);
+  void drop_all(Entry& room, const std::string& why);
 
   HubLimits limits_;
-  std::unordered_map<std::string, Entry> rooms_;
+  SharedStore* store_ = nullptr;
+  uint64_t next_seat_ = 1;
+  Rooms rooms_;
   size_t held_bytes_ = 0;
   size_t reading_bytes_ = 0;
 };

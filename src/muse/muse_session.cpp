@@ -140,13 +140,17 @@ class MuseSession : public Member, public std::enable_shared_from_this<MuseSessi
     refuse(why);
   }
 
- private:
-  void join() {
-    std::string why = hub_.join(room_, shared_from_this(), join_);
-    if (!why.empty()) return refuse(why);
-    if (closing_) return;  // it stalled at once
+  void admitted() override {
+    if (closing_) return;
     joined_ = true;
     read_next();
+  }
+
+ private:
+  void join() {
+    // The hub admits it (now, or once a shared room is read) or drops it with words.
+    std::string why = hub_.join(room_, shared_from_this(), join_);
+    if (!why.empty()) return refuse(why);
   }
 
   void leave() {
@@ -215,10 +219,11 @@ class MuseSession : public Member, public std::enable_shared_from_this<MuseSessi
                                      std::chrono::duration<double>(now - last_refill_).count());
     last_refill_ = now;
     if (tokens_ < 1) {
-      push({false, error_frame("too many frames: at most " +
-                               std::to_string(int(limits.frames_per_second)) +
-                               " a second (bursts of " + std::to_string(int(limits.frame_burst)) +
-                               "); this one was not shared, send it again more slowly")});
+      const std::string why = "too many frames: at most " +
+                              std::to_string(int(limits.frames_per_second)) +
+                              " a second (bursts of " + std::to_string(int(limits.frame_burst)) +
+                              "); this one was not shared, send it again more slowly";
+      if (!hub_.refuse_frame(room_, this, why)) push({false, error_frame(why)});
     } else {
       tokens_ -= 1;
       RoomMessage message{

@@ -41,14 +41,28 @@ std::optional<uint32_t> moved_atom(std::string_view value) {
   return atom;
 }
 
+size_t highlight_bytes(const Room& room) {
+  for (const auto& [key, frame] : room.settings)
+    if (key == kHighlight) return frame->size();
+  return 0;
+}
+
+// The bytes of the earlier move an edit frame replaces (0 when it replaces none).
+size_t replaced_edit_bytes(const Room& room, const std::string& data, size_t newline) {
+  std::optional<uint32_t> moved = moved_atom(std::string_view(data).substr(newline + 1));
+  if (!moved) return 0;
+  auto earlier = room.move_of_atom.find(*moved);
+  return earlier == room.move_of_atom.end() ? 0 : room.edits[earlier->second]->size();
+}
+
 }  // namespace
 
 bool valid_room_name(std::string_view name) {
   return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), is_name_char);
 }
 
-std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits,
-                         size_t server_room_bytes) {
+std::string check_frame(const Room& room, const RoomMessage& message, const RoomLimits& limits,
+                        size_t server_room_bytes) {
   const std::string& data = *message.data;
   size_t newline = data.find('\n');
   // The room's size once this frame is in it is checked against both bounds.
@@ -71,17 +85,9 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     if (std::any_of(data.begin(), data.begin() + std::ptrdiff_t(newline),
                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == '/'; }))
       return "the file name of a molecule frame has a control character or a '/'";
-    size_t highlight_bytes = 0;
-    for (const auto& [key, frame] : room.settings)
-      if (key == kHighlight) highlight_bytes = frame->size();
-    if (std::string why = too_big(data.size() + room.setting_bytes - highlight_bytes); !why.empty())
+    if (std::string why = too_big(data.size() + room.setting_bytes - highlight_bytes(room));
+        !why.empty())
       return "molecule of " + size_text(data.size()) + why;
-    room.molecule = message.data;
-    room.edits.clear();
-    room.edit_bytes = 0;
-    room.move_of_atom.clear();
-    std::erase_if(room.settings, [](const auto& s) { return s.first == kHighlight; });
-    room.setting_bytes -= highlight_bytes;
     return {};
   }
   if (data.size() > limits.max_text_bytes)
@@ -97,21 +103,12 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
     return why;
   }
   if (key == kEdit) {
-    std::optional<uint32_t> moved = moved_atom(std::string_view(data).substr(newline + 1));
-    auto earlier = moved ? room.move_of_atom.find(*moved) : room.move_of_atom.end();
-    size_t replaced = earlier != room.move_of_atom.end() ? room.edits[earlier->second]->size() : 0;
+    size_t replaced = replaced_edit_bytes(room, data, newline);
     if (room.edit_bytes - replaced + data.size() > limits.max_edit_log_bytes)
       return "edit refused: the room keeps at most " + size_text(limits.max_edit_log_bytes) +
              " of edits per molecule; load the edited molecule again (its CML) to go on";
     if (std::string why = too_big(room.bytes() - replaced + data.size()); !why.empty())
       return "edit" + why;
-    room.edit_bytes = room.edit_bytes - replaced + data.size();
-    if (earlier != room.move_of_atom.end()) {
-      room.edits[earlier->second] = message.data;
-    } else {
-      if (moved) room.move_of_atom.emplace(*moved, room.edits.size());
-      room.edits.push_back(message.data);
-    }
     return {};
   }
   auto it = std::find_if(room.settings.begin(), room.settings.end(),
@@ -122,12 +119,52 @@ std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimit
            std::to_string(limits.max_keys) + " keys; reuse a key or open a new room";
   if (std::string why = too_big(room.bytes() - replaced + data.size()); !why.empty())
     return "setting " + std::string(key) + why;
-  room.setting_bytes = room.setting_bytes - replaced + data.size();
-  if (it != room.settings.end())
-    it->second = message.data;
-  else
-    room.settings.emplace_back(std::string(key), message.data);
   return {};
+}
+
+void apply_frame(Room& room, const RoomMessage& message) {
+  const std::string& data = *message.data;
+  size_t newline = data.find('\n');
+  if (message.binary) {
+    room.setting_bytes -= highlight_bytes(room);
+    room.molecule = message.data;
+    room.edits.clear();
+    room.edit_bytes = 0;
+    room.move_of_atom.clear();
+    std::erase_if(room.settings, [](const auto& s) { return s.first == kHighlight; });
+    return;
+  }
+  if (newline == std::string::npos) return;  // not a setting: nothing to record
+  std::string_view key(data.data(), newline);
+  if (key == kEdit) {
+    std::optional<uint32_t> moved = moved_atom(std::string_view(data).substr(newline + 1));
+    auto earlier = moved ? room.move_of_atom.find(*moved) : room.move_of_atom.end();
+    if (earlier != room.move_of_atom.end()) {
+      room.edit_bytes = room.edit_bytes - room.edits[earlier->second]->size() + data.size();
+      room.edits[earlier->second] = message.data;
+    } else {
+      room.edit_bytes += data.size();
+      if (moved) room.move_of_atom.emplace(*moved, room.edits.size());
+      room.edits.push_back(message.data);
+    }
+    return;
+  }
+  auto it = std::find_if(room.settings.begin(), room.settings.end(),
+                         [&](const auto& s) { return s.first == key; });
+  if (it != room.settings.end()) {
+    room.setting_bytes = room.setting_bytes - it->second->size() + data.size();
+    it->second = message.data;
+  } else {
+    room.setting_bytes += data.size();
+    room.settings.emplace_back(std::string(key), message.data);
+  }
+}
+
+std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits,
+                         size_t server_room_bytes) {
+  std::string why = check_frame(room, message, limits, server_room_bytes);
+  if (why.empty()) apply_frame(room, message);
+  return why;
 }
 
 std::vector<RoomMessage> snapshot(const Room& room) {

@@ -57,6 +57,13 @@ bool valid_room_name(std::string_view name);
 // is passed (the hub knows what the other rooms hold).
 std::string accept_frame(Room& room, const RoomMessage& message, const RoomLimits& limits,
                          size_t server_room_bytes = SIZE_MAX);
+// The two halves of accept_frame. check_frame says what accept_frame would refuse, changing
+// nothing; apply_frame records a frame check_frame passed. A room shared through Redis checks
+// a frame where it is sent and applies it, in the shared order, on every server: the bounds
+// were checked against the sender's view, so every server applies it alike.
+std::string check_frame(const Room& room, const RoomMessage& message, const RoomLimits& limits,
+                        size_t server_room_bytes = SIZE_MAX);
+void apply_frame(Room& room, const RoomMessage& message);
 
 // What a newcomer is sent: the molecule first, then its edits, then every setting.
 std::vector<RoomMessage> snapshot(const Room& room);

@@ -17,6 +17,7 @@
 #include "base/error.h"
 #include "muse/access.h"
 #include "muse/muse_session.h"
+#include "muse/shared_rooms.h"
 #include "muse/static_files.h"
 
 namespace sx3d::muse {
@@ -227,6 +228,7 @@ struct WebServer::Impl {
   asio::io_context io{1};
   ServerOptions options;
   Hub hub;
+  std::unique_ptr<RedisRooms> shared;  // goes before the hub that uses it
   tcp::acceptor acceptor{io};
   asio::steady_timer pause{io}, sweeper{io};
   std::shared_ptr<ConnectionCounts> counts = std::make_shared<ConnectionCounts>();
@@ -295,6 +297,15 @@ WebServer::WebServer(ServerOptions options) : impl_(std::make_unique<Impl>()) {
     throw Error("web root '" + options.root.string() + "' is not a folder");
   impl_->options = std::move(options);
   impl_->hub = Hub(impl_->options.muse);
+  if (!impl_->options.redis.empty()) {
+    // Redis keeps a room a minute longer than a server would: the servers sharing it come and
+    // go, and a member coming back to another server finds it.
+    impl_->shared = std::make_unique<RedisRooms>(
+        impl_->io, redis_address(impl_->options.redis), impl_->options.muse,
+        std::chrono::duration_cast<std::chrono::milliseconds>(impl_->options.muse.linger) +
+            std::chrono::minutes(1));
+    impl_->hub.share_through(impl_->shared.get());
+  }
 
   beast::error_code ec;
   auto address = asio::ip::make_address(impl_->options.host, ec);

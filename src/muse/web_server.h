@@ -25,7 +25,10 @@ struct ServerOptions {
   // Origins whose pages may open a room's WebSocket besides the server's own ("*": any).
   std::vector<std::string> allow_origins;
   std::string frame_ancestors = "'self'";  // who may frame the pages (CSP source list)
-  size_t max_connections = 1024;           // at once, in all
+  // Redis (redis_address() in redis_link.h) whose rooms this server shares with others on it;
+  // "": rooms live in this process.
+  std::string redis;
+  size_t max_connections = 1024;  // at once, in all
   size_t max_connections_per_address = 64;
 };
 

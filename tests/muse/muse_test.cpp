@@ -15,6 +15,7 @@
 #include "muse/muse_session.h"
 #include "muse/room.h"
 #include "muse/web_server.h"
+#include "ws_client.h"
 
 namespace fs = std::filesystem;
 namespace beast = boost::beast;
@@ -207,71 +208,11 @@ class LiveRooms : public ::testing::Test {
     fs::remove_all(root_);
   }
 
-  struct Client {
-    boost::asio::io_context io;
-    websocket::stream<tcp::socket> ws{io};
-    Json welcome;
-    // The next frame, as "T:" or "B:" then its bytes.
-    std::string next() {
-      beast::flat_buffer b;
-      ws.read(b);
-      return (ws.got_text() ? "T:" : "B:") + beast::buffers_to_string(b.data());
-    }
-    // The next frame that is not an ack.
-    std::string next_change() {
-      for (;;) {
-        std::string f = next();
-        if (!f.starts_with("T:ack\n")) return f;
-      }
-    }
-    // Frames up to and with the welcome (the snapshot or what was missed), the welcome kept.
-    std::vector<std::string> until_welcome() {
-      std::vector<std::string> before;
-      for (;;) {
-        std::string f = next();
-        if (f.starts_with("T:welcome\n")) {
-          welcome = Json::parse(f.substr(10));
-          return before;
-        }
-        before.push_back(f);
-      }
-    }
-    // The error frame and the close after it: "error text|close code".
-    std::string refusal() {
-      std::string error = next();
-      try {
-        for (;;) next();
-      } catch (const boost::system::system_error&) {
-      }
-      return error + "|" + std::to_string(ws.reason().code);
-    }
-    void send_text(const std::string& s) {
-      ws.text(true);
-      ws.write(boost::asio::buffer(s));
-    }
-    void send_binary(const std::string& s) {
-      ws.binary(true);
-      ws.write(boost::asio::buffer(s));
-    }
-  };
-
+  using Client = wstest::WsClient;
   // A WebSocket client after its handshake to `target`; throws when the server refuses it.
   std::unique_ptr<Client> connect(const std::string& target, const std::string& origin = "",
                                   int receive_buffer = 0) {
-    auto c = std::make_unique<Client>();
-    auto& socket = c->ws.next_layer();
-    socket.open(tcp::v4());
-    if (receive_buffer)
-      socket.set_option(boost::asio::socket_base::receive_buffer_size(receive_buffer));
-    socket.connect({boost::asio::ip::make_address("127.0.0.1"), server_->port()});
-    // A read that waits past this fails (the test fails) instead of hanging.
-    timeval timeout{15, 0};
-    ::setsockopt(socket.native_handle(), SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-    if (!origin.empty())
-      c->ws.set_option(websocket::stream_base::decorator(
-          [origin](websocket::request_type& r) { r.set(beast::http::field::origin, origin); }));
-    c->ws.handshake("127.0.0.1:" + std::to_string(server_->port()), target);
-    return c;
+    return wstest::ws_connect(server_->port(), target, origin, receive_buffer);
   }
   // Joins and reads the snapshot, the welcome and the members count.
   std::unique_ptr<Client> join(const std::string& room, const std::string& query = "",
