@@ -23,7 +23,7 @@ foreach(dir ${part_dirs})
     SHADERX3D_CLI="$<TARGET_FILE:shaderx3d>")
   target_link_libraries(test_${part} PRIVATE sx3d_muse sx3d_render sx3d_x3d sx3d_slc sx3d_chem
                         sx3d_base GTest::gtest_main)
-  if(part STREQUAL "slc")
+  if(part STREQUAL "slc" OR part STREQUAL "render")
     target_link_libraries(test_${part} PRIVATE sx3d_slc_validate)  # glslang acceptance checks
   endif()
   add_dependencies(test_${part} shaderx3d)

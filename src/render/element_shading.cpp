@@ -6,13 +6,13 @@
 
 #include "base/error.h"
 #include "base/text.h"
-#include "render/atom_manifest.h"
+#include "render/shader_library_table.h"
 
 namespace sx3d::render {
 namespace {
 
 // The atom shader's uniforms, from shaders/atom/manifest.json at build time.
-constexpr std::span<const ManifestUniform> kUniforms = manifest::kAtomUniforms;
+constexpr std::span<const ManifestUniform> kUniforms = library::kAtomUniforms;
 
 const ManifestUniform& uniform_of(std::string_view name) {
   for (const ManifestUniform& u : kUniforms)

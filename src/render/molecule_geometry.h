@@ -19,18 +19,27 @@
 
 namespace sx3d::render {
 
-// 16 bytes, one RGBA32UI texel: the centre's float bits, then the element class (bits 0-7)
-// and the van der Waals radius in 1/4096 Angstrom (bits 8-31).
+// 16 bytes, one RGBA32UI texel: the centre's float bits, then the element class (bits 0-7),
+// the look (bits 8-13: 0 draws the atom as its element class, 1-63 a selection's own shader
+// style, molecule_renderer.h) and the van der Waals radius in 1/4096 Angstrom (bits 14-31, so
+// at most 64 A).
 struct AtomRecord {
   float x, y, z;
   uint32_t class_and_radius;
 
   static constexpr float kRadiusUnit = 1.0f / 4096.0f;
-  static uint32_t pack(uint8_t element_class, float vdw_radius) {
-    return uint32_t(element_class) | uint32_t(vdw_radius / kRadiusUnit + 0.5f) << 8;
+  static constexpr int kLooks = 64;
+  static uint32_t pack(uint8_t element_class, float vdw_radius, uint8_t look = 0) {
+    return uint32_t(element_class) | uint32_t(look & (kLooks - 1)) << 8 |
+           uint32_t(vdw_radius / kRadiusUnit + 0.5f) << 14;
   }
   uint8_t element_class() const { return uint8_t(class_and_radius & 0xffu); }
-  float vdw_radius() const { return float(class_and_radius >> 8) * kRadiusUnit; }
+  uint8_t look() const { return uint8_t(class_and_radius >> 8 & (kLooks - 1)); }
+  void set_look(uint8_t look) {
+    class_and_radius =
+        (class_and_radius & ~(uint32_t(kLooks - 1) << 8)) | uint32_t(look & (kLooks - 1)) << 8;
+  }
+  float vdw_radius() const { return float(class_and_radius >> 14) * kRadiusUnit; }
 };
 static_assert(sizeof(AtomRecord) == 16);
 

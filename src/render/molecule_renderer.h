@@ -10,14 +10,30 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/element_shading.h"
 #include "render/molecule_geometry.h"
 
 namespace sx3d::render {
+
+// Values of a surface program's uniforms by name (a vec3 is three numbers); what is missing
+// is zero.
+using UniformValues = std::map<std::string, std::vector<float>, std::less<>>;
+
+// One draw of atoms and bond halves with a surface program (surface_program.h): those of look
+// `look`, and with look 0 those of the element classes in class_mask.
+struct SurfaceDraw {
+  std::string key;  // as given to add_surface
+  int look = 0;
+  uint32_t class_mask = 0;
+  bool transparent = false;  // drawn in the transparent pass, blended
+  const UniformValues* values = nullptr;
+};
 
 struct FrameStats {
   uint32_t draw_calls = 0;
@@ -39,12 +55,20 @@ class MoleculeRenderer {
   void update_atom(uint32_t index, const AtomRecord& record);
   // Draws nothing until the next upload and gives the textures' storage back.
   void clear();
+  // Compiles the sphere and cylinder programs of a converted surface function under `key`
+  // (kept until the renderer goes); false with the GL log. uniforms: what the code declares.
+  bool add_surface(const std::string& key, const std::string& code,
+                   const std::vector<std::pair<std::string, std::string>>& uniforms,
+                   std::string& error);
+  bool has_surface(const std::string& key) const { return surfaces_.count(key) != 0; }
   // highlight: atom index or -1. only_atoms, only_bonds: the atoms and bonds to draw (the
-  // occlusion culler's lists), or a null span for all. Clears nothing: the caller clears and
-  // sets the viewport.
+  // occlusion culler's lists), or a null span for all. The built-in program draws look 0's
+  // atoms of the classes in builtin_classes; `surfaces` the rest. Clears nothing: the caller
+  // clears and sets the viewport.
   FrameStats draw(const Camera& camera, const ShadingTable& shading, const StyleParams& style,
                   int32_t highlight, std::span<const uint32_t> only_atoms = {},
-                  std::span<const uint32_t> only_bonds = {}, const QualityThresholds& quality = {});
+                  std::span<const uint32_t> only_bonds = {}, const QualityThresholds& quality = {},
+                  uint32_t builtin_classes = ~0u, std::span<const SurfaceDraw> surfaces = {});
   size_t gpu_bytes() const { return gpu_bytes_; }
 
  private:
@@ -53,14 +77,25 @@ class MoleculeRenderer {
     int model_view = -1, projection = -1;
     int base_color = -1, ka = -1, kd = -1, ks = -1, phong_n = -1, transparency = -1;
     int light_position = -1, draw_pass = -1, radius_params = -1, loq_params = -1;
-    int highlight = -1, bond_radius = -1, use_list = -1;
+    int highlight = -1, bond_radius = -1, use_list = -1, draw_look = -1, class_mask = -1;
+    int normal_matrix = -1;
+    std::vector<std::pair<int, std::string>> uniforms;  // surface programs: location, type
+    std::vector<std::string> names;                     // and name
+  };
+  struct Surface {
+    Program sphere, cylinder;
   };
   bool build(Program& p, const char* vs, const char* fs, std::string& error);
   void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
                   int32_t highlight);
+  void set_surface_uniforms(const Program& p, const UniformValues* values);
   static constexpr int kAtomUnit = 0, kBondUnit = 1, kAtomListUnit = 2, kBondListUnit = 3;
+  // The textures a surface's samplers get: a checker (sampler2D) and a sky (samplerCube).
+  static constexpr int kTexture2DUnit = 4, kTextureCubeUnit = 5;
 
   Program sphere_, cylinder_, line_, point_;
+  std::map<std::string, Surface, std::less<>> surfaces_;
+  unsigned checker_texture_ = 0, sky_texture_ = 0;
   unsigned vao_ = 0, atom_texture_ = 0, bond_texture_ = 0, atom_list_texture_ = 0,
            bond_list_texture_ = 0;
   int max_texture_size_ = 0;

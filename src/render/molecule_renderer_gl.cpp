@@ -7,12 +7,19 @@
 #include "render/gl_program.h"
 #include "render/molecule_renderer.h"
 #include "render/molecule_shaders.h"
+#include "render/surface_program.h"
 
 namespace sx3d::render {
 
 MoleculeRenderer::~MoleculeRenderer() {
   for (Program* p : {&sphere_, &cylinder_, &line_, &point_})
     if (p->id) glDeleteProgram(p->id);
+  for (auto& [key, s] : surfaces_) {
+    glDeleteProgram(s.sphere.id);
+    glDeleteProgram(s.cylinder.id);
+  }
+  if (checker_texture_) glDeleteTextures(1, &checker_texture_);
+  if (sky_texture_) glDeleteTextures(1, &sky_texture_);
   if (vao_) glDeleteVertexArrays(1, &vao_);
   if (atom_texture_) glDeleteTextures(1, &atom_texture_);
   if (bond_texture_) glDeleteTextures(1, &bond_texture_);
@@ -27,12 +34,12 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
   auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
   p.model_view = at("x3d_ModelViewMatrix");
   p.projection = at("x3d_ProjectionMatrix");
-  p.base_color = at("baseColor");
-  p.ka = at("Ka");
-  p.kd = at("Kd");
-  p.ks = at("Ks");
-  p.phong_n = at("phongN");
-  p.transparency = at("transparency");
+  p.base_color = at("sx3d_baseColor");
+  p.ka = at("sx3d_Ka");
+  p.kd = at("sx3d_Kd");
+  p.ks = at("sx3d_Ks");
+  p.phong_n = at("sx3d_phongN");
+  p.transparency = at("sx3d_transparency");
   p.light_position = at("lightPosition");
   p.draw_pass = at("drawPass");
   p.radius_params = at("radiusParams");
@@ -40,6 +47,9 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
   p.highlight = at("highlightAtom");
   p.bond_radius = at("bondRadius");
   p.use_list = at("useList");
+  p.draw_look = at("drawLook");
+  p.class_mask = at("classMask");
+  p.normal_matrix = at("x3d_NormalMatrix");
   // The record textures live on fixed units for every program.
   glUseProgram(p.id);
   glUniform1i(at("atomRecords"), kAtomUnit);
@@ -68,6 +78,91 @@ bool MoleculeRenderer::init(std::string& error) {
   glBindTexture(GL_TEXTURE_2D, 0);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
   return true;
+}
+
+// A surface's default textures: an 8 x 8 checker for a sampler2D (tiled across the texture
+// coordinates) and a sky for a samplerCube (light above, dark below), so that a textured or
+// reflecting shader shows its pattern on atoms without an image of its own.
+static unsigned make_checker() {
+  unsigned t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  uint8_t texels[8 * 8 * 4];
+  for (int i = 0; i < 64; ++i) {
+    uint8_t v = ((i & 7) + (i >> 3)) % 2 ? 235 : 90;
+    texels[i * 4 + 0] = texels[i * 4 + 1] = texels[i * 4 + 2] = v;
+    texels[i * 4 + 3] = 255;
+  }
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+
+static unsigned make_sky() {
+  unsigned t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, t);
+  // +x -x +y -y +z -z: the horizon's colour on the sides, sky above, ground below.
+  const uint8_t side[4] = {150, 180, 220, 255}, up[4] = {90, 140, 230, 255},
+                down[4] = {70, 60, 50, 255};
+  for (int face = 0; face < 6; ++face) {
+    const uint8_t* c = face == 2 ? up : face == 3 ? down : side;
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, 1, 1, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, c);
+  }
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  return t;
+}
+
+bool MoleculeRenderer::add_surface(const std::string& key, const std::string& code,
+                                   const std::vector<std::pair<std::string, std::string>>& uniforms,
+                                   std::string& error) {
+  if (surfaces_.count(key)) return true;
+  Surface s;
+  if (!build(s.sphere, shaders::kSphereVertex, sphere_surface_fragment(code).c_str(), error))
+    return false;
+  if (!build(s.cylinder, shaders::kCylinderVertex, cylinder_surface_fragment(code).c_str(),
+             error)) {
+    glDeleteProgram(s.sphere.id);
+    return false;
+  }
+  for (Program* p : {&s.sphere, &s.cylinder}) {
+    glUseProgram(p->id);
+    for (const auto& [name, type] : uniforms) {
+      int at = glGetUniformLocation(p->id, name.c_str());
+      if (at < 0) continue;  // declared but unused: the compiler dropped it
+      if (type == "sampler2D") glUniform1i(at, kTexture2DUnit);
+      if (type == "samplerCUBE") glUniform1i(at, kTextureCubeUnit);
+      p->uniforms.emplace_back(at, type);
+      p->names.push_back(name);
+    }
+    glUseProgram(0);
+  }
+  if (!checker_texture_) checker_texture_ = make_checker();
+  if (!sky_texture_) sky_texture_ = make_sky();
+  surfaces_.emplace(key, std::move(s));
+  return true;
+}
+
+void MoleculeRenderer::set_surface_uniforms(const Program& p, const UniformValues* values) {
+  for (size_t i = 0; i < p.uniforms.size(); ++i) {
+    const auto& [at, type] = p.uniforms[i];
+    float v[16] = {};
+    if (values) {
+      auto it = values->find(p.names[i]);
+      if (it != values->end())
+        for (size_t k = 0; k < it->second.size() && k < 16; ++k) v[k] = it->second[k];
+    }
+    if (type == "float" || type == "half") glUniform1f(at, v[0]);
+    if (type == "float2" || type == "half2") glUniform2fv(at, 1, v);
+    if (type == "float3" || type == "half3") glUniform3fv(at, 1, v);
+    if (type == "float4" || type == "half4") glUniform4fv(at, 1, v);
+    if (type == "int" || type == "bool") glUniform1i(at, int(v[0]));
+  }
 }
 
 // Writes records 0..count into a texture kRecordTextureWidth texels wide: whole rows in one
@@ -170,7 +265,8 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
                                   const StyleParams& style, int32_t highlight,
                                   std::span<const uint32_t> only_atoms,
                                   std::span<const uint32_t> only_bonds,
-                                  const QualityThresholds& quality) {
+                                  const QualityThresholds& quality, uint32_t builtin_classes,
+                                  std::span<const SurfaceDraw> surfaces) {
   FrameStats stats;
   if (atom_count_ == 0) return stats;
   bool atoms_listed = only_atoms.data() != nullptr, bonds_listed = only_bonds.data() != nullptr;
@@ -194,6 +290,12 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
   glBindTexture(GL_TEXTURE_2D, atom_list_texture_);
   glActiveTexture(GL_TEXTURE0 + kBondListUnit);
   glBindTexture(GL_TEXTURE_2D, bond_list_texture_);
+  if (!surfaces.empty()) {
+    glActiveTexture(GL_TEXTURE0 + kTexture2DUnit);
+    glBindTexture(GL_TEXTURE_2D, checker_texture_);
+    glActiveTexture(GL_TEXTURE0 + kTextureCubeUnit);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, sky_texture_);
+  }
   glActiveTexture(GL_TEXTURE0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -215,33 +317,51 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
     return stats;
   }
   bool transparent = shading.any_transparent();
+  for (const SurfaceDraw& d : surfaces) transparent |= d.transparent;
   float height = float(camera.height);
-  auto draw_impostors = [&](int pass) {
-    float atom_radius_scale = style.atom_scale;
-    bool atoms = style.atom_fixed > 0.0f || atom_radius_scale > 0.0f;
-    if (atoms) {
-      set_common(sphere_, camera, shading, highlight);
-      glUniform1i(sphere_.draw_pass, pass);
-      glUniform1i(sphere_.use_list, atoms_listed ? 1 : 0);
-      glUniform3f(sphere_.radius_params, style.atom_fixed, atom_radius_scale, 1.15f);
-      glUniform3f(sphere_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      if (sphere_count) {
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * sphere_count));
-        ++stats.draw_calls;
-        stats.instances += sphere_count;
+  // One program's spheres and cylinders for the atoms of (look, class_mask). A surface draw
+  // passes its own pass through the transparency uniform the vertex stage gates with.
+  auto draw_program = [&](Program& sphere, Program& cylinder, int pass, int look, uint32_t mask,
+                          const SurfaceDraw* surface) {
+    float gate[chem::kElementClassCount];
+    for (float& g : gate) g = surface && surface->transparent ? 1.0f : 0.0f;
+    auto setup = [&](Program& p) {
+      set_common(p, camera, shading, highlight);
+      glUniform1i(p.draw_pass, pass);
+      glUniform1i(p.draw_look, look);
+      glUniform1ui(p.class_mask, mask);
+      glUniform3f(p.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
+      if (surface) {
+        glUniform1fv(p.transparency, chem::kElementClassCount, gate);
+        glm::mat3 normal(camera.view());
+        if (p.normal_matrix >= 0) glUniformMatrix3fv(p.normal_matrix, 1, GL_FALSE, &normal[0][0]);
+        set_surface_uniforms(p, surface->values);
       }
+    };
+    bool atoms = style.atom_fixed > 0.0f || style.atom_scale > 0.0f;
+    if (atoms && sphere_count) {
+      setup(sphere);
+      glUniform1i(sphere.use_list, atoms_listed ? 1 : 0);
+      glUniform3f(sphere.radius_params, style.atom_fixed, style.atom_scale, 1.15f);
+      glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * sphere_count));
+      ++stats.draw_calls;
+      stats.instances += sphere_count;
     }
-    if (style.bond_radius > 0.0f && bond_count_) {
-      set_common(cylinder_, camera, shading, highlight);
-      glUniform1i(cylinder_.draw_pass, pass);
-      glUniform1f(cylinder_.bond_radius, style.bond_radius);
-      glUniform1i(cylinder_.use_list, bonds_listed ? 1 : 0);
-      glUniform3f(cylinder_.loq_params, quality.full_pixels, quality.diffuse_pixels, height);
-      if (cylinder_count) {
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * cylinder_count));
-        ++stats.draw_calls;
-        stats.instances += cylinder_count;
-      }
+    if (style.bond_radius > 0.0f && cylinder_count) {
+      setup(cylinder);
+      glUniform1f(cylinder.bond_radius, style.bond_radius);
+      glUniform1i(cylinder.use_list, bonds_listed ? 1 : 0);
+      glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * cylinder_count));
+      ++stats.draw_calls;
+      stats.instances += cylinder_count;
+    }
+  };
+  auto draw_impostors = [&](int pass) {
+    if (builtin_classes) draw_program(sphere_, cylinder_, pass, 0, builtin_classes, nullptr);
+    for (const SurfaceDraw& d : surfaces) {
+      auto it = surfaces_.find(d.key);
+      if (it == surfaces_.end() || d.transparent != (pass == 1)) continue;
+      draw_program(it->second.sphere, it->second.cylinder, pass, d.look, d.class_mask, &d);
     }
   };
   draw_impostors(0);

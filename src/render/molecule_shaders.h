@@ -18,7 +18,7 @@
 #define SX3D_CLASSES_LITERAL 7
 #define SX3D_STRINGIFY2(x) #x
 #define SX3D_STRINGIFY(x) SX3D_STRINGIFY2(x)
-// A uniform array with one entry per element class: SX3D_PER_CLASS("float Ka").
+// A uniform array with one entry per element class: SX3D_PER_CLASS("float sx3d_Ka").
 #define SX3D_PER_CLASS(decl) "uniform " decl "[" SX3D_STRINGIFY(SX3D_CLASSES_LITERAL) "];\n"
 static_assert(SX3D_CLASSES_LITERAL == sx3d::chem::kElementClassCount,
               "the shaders' per-class uniform arrays must have one entry per element class");
@@ -31,15 +31,15 @@ namespace sx3d::render::shaders {
 // fragment stage lights with them. Terms: ambient = baseColor * Ka, diffuse = baseColor * Kd,
 // specular = (Ks, phongN, alpha).
 #define SX3D_CLASS_TERMS                                                               \
-  SX3D_PER_CLASS("vec3 baseColor")                                                     \
-  SX3D_PER_CLASS("float Ka")                                                           \
-  SX3D_PER_CLASS("float Kd")                                                           \
-  SX3D_PER_CLASS("float Ks")                                                           \
-  SX3D_PER_CLASS("float phongN")                                                       \
+  SX3D_PER_CLASS("vec3 sx3d_baseColor")                                                \
+  SX3D_PER_CLASS("float sx3d_Ka")                                                      \
+  SX3D_PER_CLASS("float sx3d_Kd")                                                      \
+  SX3D_PER_CLASS("float sx3d_Ks")                                                      \
+  SX3D_PER_CLASS("float sx3d_phongN")                                                  \
   "void classTerms(uint c, out vec3 ambient, out vec3 diffuse, out vec3 specular) {\n" \
-  "  ambient = baseColor[c] * Ka[c];\n"                                                \
-  "  diffuse = baseColor[c] * Kd[c];\n"                                                \
-  "  specular = vec3(Ks[c], phongN[c], 1.0 - transparency[c]);\n"                      \
+  "  ambient = sx3d_baseColor[c] * sx3d_Ka[c];\n"                                      \
+  "  diffuse = sx3d_baseColor[c] * sx3d_Kd[c];\n"                                      \
+  "  specular = vec3(sx3d_Ks[c], sx3d_phongN[c], 1.0 - sx3d_transparency[c]);\n"       \
   "}\n"
 
 // Blinn-Phong at eye-space point P with unit normal N, V the unit vector from P to the eye
@@ -68,22 +68,30 @@ namespace sx3d::render::shaders {
   "}\n"                                                           \
   "vec3 atomCentre(uvec4 a) { return uintBitsToFloat(a.xyz); }\n" \
   "uint atomClass(uvec4 a) { return a.w & 255u; }\n"              \
-  "float atomVdw(uvec4 a) { return float(a.w >> 8) * (1.0 / 4096.0); }\n"
+  "int atomLook(uvec4 a) { return int(a.w >> 8 & 63u); }\n"       \
+  "float atomVdw(uvec4 a) { return float(a.w >> 14) * (1.0 / 4096.0); }\n"
 
 // Per-pass gating shared by spheres and cylinders: pass 0 draws opaque classes, pass 1
 // transparent ones (first into depth only, then colour over the opaque image).
 #define SX3D_PASS_UNIFORMS \
   "uniform int drawPass;\n"                                                     \
-  SX3D_PER_CLASS("float transparency")                                          \
+  SX3D_PER_CLASS("float sx3d_transparency")                                          \
   "uniform vec3 radiusParams;\n" /* fixed, scale times vdW, highlight factor */ \
   "uniform vec3 loqParams;\n"    /* full px, diffuse px, viewport height px */  \
-  "uniform int highlightAtom;\n"
+  "uniform int highlightAtom;\n"                                                \
+  /* Which atoms this draw is for: look drawLook, and with look 0 the classes in classMask */ \
+  "uniform int drawLook;\n"                                                     \
+  "uniform uint classMask;\n"                                                   \
+  "bool drawn(uvec4 a) {\n"                                                     \
+  "  int look = atomLook(a);\n"                                                 \
+  "  return look == drawLook && (look != 0 || (classMask >> atomClass(a) & 1u) != 0u);\n" \
+  "}\n"
 
 // One triangle per atom: vertex 3i + k is corner k of atom i, or of the atom listed i-th.
 inline constexpr const char* kSphereVertex =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_IMPOSTOR_BOUNDS
+    "precision highp int;\n" SX3D_RECORDS SX3D_PASS_UNIFORMS SX3D_IMPOSTOR_BOUNDS
     "flat out vec3 vCenter;\n"
     "flat out float vRadius;\n"
     "flat out int vQuality;\n"
@@ -102,8 +110,8 @@ inline constexpr const char* kSphereVertex =
     "  bool highlight = atom == highlightAtom;\n"
     "  float r = (radiusParams.x + radiusParams.y * atomVdw(rec)) * (highlight ? radiusParams.z : "
     "1.0);\n"
-    "  bool transparentClass = transparency[cls] > 0.0;\n"
-    "  if (transparentClass != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
+    "  bool transparentClass = sx3d_transparency[cls] > 0.0;\n"
+    "  if (!drawn(rec) || transparentClass != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
     "  vec3 c = (x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0)).xyz;\n"
     "  vCenter = c; vRadius = r; vHighlight = highlight ? 1 : 0;\n"
     "  classTerms(cls, vAmbient, vDiffuse, vSpecular);\n"
@@ -142,9 +150,11 @@ inline constexpr const char* kCylinderVertex =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform float bondRadius;\n" SX3D_PASS_UNIFORMS SX3D_RECORDS SX3D_IMPOSTOR_BOUNDS
+    "uniform float bondRadius;\n" SX3D_RECORDS SX3D_PASS_UNIFORMS SX3D_IMPOSTOR_BOUNDS
     "flat out vec3 vA;\n"
     "flat out vec3 vB;\n"
+    "flat out ivec2 vDrawn;\n"   /* which halves this draw is for */
+    "flat out int vHighlight;\n" /* bonds are not highlighted; surface stages read it */
     "flat out int vQuality;\n"
     "flat out vec3 vAmbientA, vAmbientB, vDiffuseA, vDiffuseB;\n"
     "flat out vec3 vSpecularA, vSpecularB;\n" SX3D_CLASS_TERMS
@@ -158,8 +168,14 @@ inline constexpr const char* kCylinderVertex =
     "  uvec4 atomA = record(atomRecords, int(ends.x)), atomB = record(atomRecords, int(ends.y));\n"
     "  uvec2 classes = uvec2(atomClass(atomA), atomClass(atomB));\n"
     "  float r = bondRadius;\n"
-    "  bool transparentBond = transparency[classes.x] > 0.0 || transparency[classes.y] > 0.0;\n"
-    "  if (transparentBond != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
+    "  bool transparentBond = sx3d_transparency[classes.x] > 0.0 || sx3d_transparency[classes.y] > "
+    "0.0;\n"
+    "  vDrawn = ivec2(drawn(atomA) ? 1 : 0, drawn(atomB) ? 1 : 0);\n"
+    "  vHighlight = 0;\n"
+    "  if (vDrawn == ivec2(0) || transparentBond != (drawPass == 1) || r <= 0.0) {\n"
+    "    cull();\n"
+    "    return;\n"
+    "  }\n"
     "  vec3 a = (x3d_ModelViewMatrix * vec4(atomCentre(atomA), 1.0)).xyz;\n"
     "  vec3 b = (x3d_ModelViewMatrix * vec4(atomCentre(atomB), 1.0)).xyz;\n"
     "  vA = a; vB = b;\n"
@@ -171,36 +187,118 @@ inline constexpr const char* kCylinderVertex =
     "  cylinderTriangle(a, b, r, corner);\n"
     "}\n";
 
+// The eye ray rd against the open tube of radius r from a to b (eye space, the eye at the
+// origin): the hit P, its distance s along the unit axis A from a, and the unit normal N; false
+// for a miss or a hit outside the drawn half (drawn.x: the half at a, drawn.y: at b).
+#define SX3D_HIT_CYLINDER                                                                      \
+  "bool hitCylinder(vec3 rd, vec3 a, vec3 b, float r, ivec2 drawn, out vec3 P, out float s,\n" \
+  "                 out vec3 A, out vec3 N) {\n"                                               \
+  "  vec3 axis = b - a;\n"                                                                     \
+  "  float len = length(axis);\n"                                                              \
+  "  if (len <= 0.0) return false;\n"                                                          \
+  "  A = axis / len;\n"                                                                        \
+  "  vec3 dp = rd - A * dot(rd, A);\n"                                                         \
+  "  vec3 op = -a + A * dot(a, A);\n"                                                          \
+  "  float qa = dot(dp, dp), qb = dot(op, dp), qc = dot(op, op) - r * r;\n"                    \
+  "  float disc = qb * qb - qa * qc;\n"                                                        \
+  "  if (disc < 0.0 || qa <= 0.0) return false;\n"                                             \
+  "  float t = (-qb - sqrt(disc)) / qa;\n"                                                     \
+  "  if (t <= 0.0) return false;\n"                                                            \
+  "  P = rd * t;\n"                                                                            \
+  "  s = dot(P - a, A);\n"                                                                     \
+  "  if (s < 0.0 || s > len) return false;\n" /* open tube: the ends lie in the atoms */       \
+  "  if ((s < 0.5 * len ? drawn.x : drawn.y) == 0) return false;\n"                            \
+  "  N = normalize(P - a - A * s);\n"                                                          \
+  "  return true;\n"                                                                           \
+  "}\n"
+
 inline constexpr const char* kCylinderFragment =
     "#version 300 es\n"
     "precision highp float;\n"
     "precision highp int;\n"
-    "uniform float bondRadius;\n" SX3D_SHADE SX3D_IMPOSTOR_FRAGMENT
+    "uniform float bondRadius;\n" SX3D_SHADE SX3D_IMPOSTOR_FRAGMENT SX3D_HIT_CYLINDER
     "flat in vec3 vA;\n"
     "flat in vec3 vB;\n"
+    "flat in ivec2 vDrawn;\n"
     "flat in int vQuality;\n"
     "flat in vec3 vAmbientA, vAmbientB, vDiffuseA, vDiffuseB;\n"
     "flat in vec3 vSpecularA, vSpecularB;\n"
     "void main() {\n"
     "  vec3 rd = eyeRay();\n"
-    "  vec3 axis = vB - vA;\n"
-    "  float len = length(axis);\n"
-    "  if (len <= 0.0) discard;\n"
-    "  vec3 A = axis / len;\n"
-    "  vec3 oc = -vA;\n"  // the eye is the origin
-    "  vec3 dp = rd - A * dot(rd, A);\n"
-    "  vec3 op = oc - A * dot(oc, A);\n"
-    "  float qa = dot(dp, dp), qb = dot(op, dp), qc = dot(op, op) - bondRadius * bondRadius;\n"
-    "  float disc = qb * qb - qa * qc;\n"
-    "  if (disc < 0.0 || qa <= 0.0) discard;\n"
-    "  float t = (-qb - sqrt(disc)) / qa;\n"
-    "  if (t <= 0.0) discard;\n"
-    "  vec3 P = rd * t;\n"
-    "  float s = dot(P - vA, A);\n"
-    "  if (s < 0.0 || s > len) discard;\n"  // open tube: the ends lie inside the atoms
-    "  vec3 N = normalize(P - vA - A * s);\n"
-    "  fragColor = s < 0.5 * len ? shade(vAmbientA, vDiffuseA, vSpecularA, P, N, -rd, vQuality)\n"
-    "                            : shade(vAmbientB, vDiffuseB, vSpecularB, P, N, -rd, vQuality);\n"
+    "  vec3 P, A, N;\n"
+    "  float s;\n"
+    "  if (!hitCylinder(rd, vA, vB, bondRadius, vDrawn, P, s, A, N)) discard;\n"
+    "  fragColor = s < 0.5 * length(vB - vA)\n"
+    "                  ? shade(vAmbientA, vDiffuseA, vSpecularA, P, N, -rd, vQuality)\n"
+    "                  : shade(vAmbientB, vDiffuseB, vSpecularB, P, N, -rd, vQuality);\n"
+    "  gl_FragDepth = depthOf(P);\n"
+    "}\n";
+
+// Impostors shaded by a surface function (surface_program.h): the same vertex stages, and
+// fragment stages that find the hit, give the function its point, and write the hit's depth.
+// Host names that a surface function must not take (the SLC renames its own out of the way).
+inline constexpr const char* kSurfaceHostNames[] = {
+    "main",        "vRay",       "fragColor",   "eyeRay",      "depthOf", "hitSphere",
+    "hitCylinder", "vCenter",    "vRadius",     "vA",          "vB",      "vDrawn",
+    "vHighlight",  "bondRadius", "highlighted", "sx3d_surface"};
+
+#define SX3D_SURFACE_HEAD                                                              \
+  "#version 300 es\n"                                                                  \
+  "precision highp float;\n"                                                           \
+  "precision highp int;\n" SX3D_IMPOSTOR_FRAGMENT                                      \
+  "uniform mat4 x3d_ModelViewMatrix;\n"                                                \
+  "uniform mat3 x3d_NormalMatrix;\n"                                                   \
+  "flat in int vHighlight;\n"                                                          \
+  "vec4 highlighted(vec4 c) {\n"                                                       \
+  "  return vHighlight == 1 ? vec4(mix(c.rgb, vec3(1.0, 0.9, 0.1), 0.55), c.a) : c;\n" \
+  "}\n"
+
+// Object space of the hit: the primitive's own frame, the one the X3D export's Sphere or
+// half-bond Cylinder has in its Transform (the view is rigid: its inverse rotation is the
+// transpose). Texture coordinates as X3D gives a Sphere or Cylinder: u around the y axis, v
+// up it.
+inline constexpr const char* kSurfaceSphereHead = SX3D_SURFACE_HEAD
+    "flat in vec3 vCenter;\n"
+    "flat in float vRadius;\n";
+inline constexpr const char* kSurfaceSphereMain =
+    "void main() {\n"
+    "  vec3 rd = eyeRay();\n"
+    "  vec3 P;\n"
+    "  if (!hitSphere(rd, vCenter, vRadius, P)) discard;\n"
+    "  vec3 N = (P - vCenter) / vRadius;\n"
+    "  vec3 local = transpose(mat3(x3d_ModelViewMatrix)) * (P - vCenter);\n"
+    "  vec3 d = local / vRadius;\n"
+    "  vec2 uv = vec2(atan(d.x, d.z) * 0.15915494 + 0.5, asin(clamp(d.y, -1.0, 1.0)) * 0.31830989 "
+    "+ "
+    "0.5);\n"
+    "  fragColor = highlighted(sx3d_surface(vec4(P, 1.0), vec4(N, 0.0), vec4(uv, 0.0, 1.0),\n"
+    "                                       vec4(local, 1.0)));\n"
+    "  gl_FragDepth = depthOf(P);\n"
+    "}\n";
+
+inline constexpr const char* kSurfaceCylinderHead = SX3D_SURFACE_HEAD SX3D_HIT_CYLINDER
+    "uniform float bondRadius;\n"
+    "flat in vec3 vA;\n"
+    "flat in vec3 vB;\n"
+    "flat in ivec2 vDrawn;\n";
+// The half's frame: origin at its middle, y along the bond (the rotation that takes the
+// bond's model-space direction to +y by the shortest way, as the export's Transform does).
+inline constexpr const char* kSurfaceCylinderMain =
+    "void main() {\n"
+    "  vec3 rd = eyeRay();\n"
+    "  vec3 P, A, N;\n"
+    "  float s;\n"
+    "  if (!hitCylinder(rd, vA, vB, bondRadius, vDrawn, P, s, A, N)) discard;\n"
+    "  float len = length(vB - vA);\n"
+    "  float mid = s < 0.5 * len ? 0.25 * len : 0.75 * len;\n"
+    "  mat3 back = transpose(mat3(x3d_ModelViewMatrix));\n"
+    "  vec3 v = back * (P - vA - A * mid), a = back * A;\n"
+    "  vec3 k = vec3(-a.z, 0.0, a.x);\n" /* a x (0, 1, 0) */
+    "  vec3 local = a.y < -0.9999 ? vec3(v.x, -v.y, -v.z)\n"
+    "                             : v * a.y + cross(k, v) + k * dot(k, v) / (1.0 + a.y);\n"
+    "  vec2 uv = vec2(atan(local.x, local.z) * 0.15915494 + 0.5, local.y / (0.5 * len) + 0.5);\n"
+    "  fragColor = highlighted(sx3d_surface(vec4(P, 1.0), vec4(N, 0.0), vec4(uv, 0.0, 1.0),\n"
+    "                                       vec4(local, 1.0)));\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
@@ -241,29 +339,32 @@ inline constexpr const char* kPointVertex =
     "}\n";
 
 // Unlit colour by class (ambient plus diffuse, clamped), for lines and points.
-#define SX3D_FLAT_HEAD                                                                 \
-  "#version 300 es\n"                                                                  \
-  "precision highp float;\n"                                                           \
-  "precision highp int;\n" SX3D_PER_CLASS("vec3 baseColor") SX3D_PER_CLASS("float Ka") \
-      SX3D_PER_CLASS("float Kd") SX3D_PER_CLASS("float transparency") "flat in uint vClass;\n"
+#define SX3D_FLAT_HEAD                                                                           \
+  "#version 300 es\n"                                                                            \
+  "precision highp float;\n"                                                                     \
+  "precision highp int;\n" SX3D_PER_CLASS("vec3 sx3d_baseColor") SX3D_PER_CLASS("float sx3d_Ka") \
+      SX3D_PER_CLASS("float sx3d_Kd")                                                            \
+          SX3D_PER_CLASS("float sx3d_transparency") "flat in uint vClass;\n"
 
 inline constexpr const char* kFlatFragment = SX3D_FLAT_HEAD
     "out vec4 fragColor;\n"
     "void main() {\n"
-    "  vec3 color = baseColor[vClass] * min(Ka[vClass] + Kd[vClass], 1.0);\n"
-    "  fragColor = vec4(color, 1.0 - transparency[vClass]);\n"
+    "  vec3 color = sx3d_baseColor[vClass] * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
+    "  fragColor = vec4(color, 1.0 - sx3d_transparency[vClass]);\n"
     "}\n";
 
 inline constexpr const char* kPointFragment = SX3D_FLAT_HEAD
     "flat in int vHighlight;\n"
     "out vec4 fragColor;\n"
     "void main() {\n"
-    "  vec3 color = baseColor[vClass] * min(Ka[vClass] + Kd[vClass], 1.0);\n"
+    "  vec3 color = sx3d_baseColor[vClass] * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
     "  if (vHighlight == 1) color = mix(color, vec3(1.0, 0.9, 0.1), 0.55);\n"
-    "  fragColor = vec4(color, 1.0 - transparency[vClass]);\n"
+    "  fragColor = vec4(color, 1.0 - sx3d_transparency[vClass]);\n"
     "}\n";
 
 #undef SX3D_FLAT_HEAD
+#undef SX3D_SURFACE_HEAD
+#undef SX3D_HIT_CYLINDER
 #undef SX3D_CLASS_TERMS
 #undef SX3D_SHADE
 #undef SX3D_RECORDS

@@ -10,6 +10,7 @@
 
 #include "render/camera.h"
 #include "render/element_shading.h"
+#include "render/scene_events.h"
 #include "render/scene_flatten.h"
 #include "x3d/scene.h"
 
@@ -28,6 +29,11 @@ class SceneRenderer {
   // with the Material fallback for shapes whose shader failed.
   void load(x3d::Scene& scene, std::vector<std::string>& messages);
   const FlatScene& flat() const { return flat_; }
+  // The scene's events (scene_events.h), made by load(); null before the first load.
+  SceneEvents* events() { return events_.get(); }
+  // Uploads what events changed (instance matrices, rebuilt meshes); the rest is read from
+  // the flat scene at every draw.
+  void update(const SceneUpdate& update);
   // overrides: the page's per-element parameters; touched[class] has bit k set when
   // parameter k (shader_param_names() order) was changed for that class. They act on batches
   // from atom prototypes: a Material takes baseColor as diffuseColor, transparency, and
@@ -40,6 +46,7 @@ class SceneRenderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   FlatScene flat_;
+  std::unique_ptr<SceneEvents> events_;  // after flat_, which it holds: destroyed first
 };
 
 }  // namespace sx3d::render

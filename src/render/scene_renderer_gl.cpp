@@ -98,6 +98,7 @@ struct SceneRenderer::Impl {
   // load's steps: each appends to meshes or batches.
   void upload_mesh(const Mesh& m);
   void upload_batch(const FlatScene& f, const Batch& b);
+  void bind_attributes(const GpuBatch& g, const GpuMesh& m);
   // draw's steps.
   struct Frame;
   void draw_batch(Frame& frame, size_t batch);
@@ -364,8 +365,18 @@ void SceneRenderer::Impl::upload_batch(const FlatScene& f, const Batch& b) {
     batches.push_back(g);
     return;
   }
-  const GpuMesh& m = meshes[size_t(b.mesh)];
   glGenVertexArrays(1, &g.vao);
+  glGenBuffers(1, &g.instances);
+  glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.matrices.size() * sizeof(glm::mat4)),
+               b.matrices.data(), b.dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+  bytes += b.matrices.size() * sizeof(glm::mat4);
+  bind_attributes(g, meshes[size_t(b.mesh)]);
+  batches.push_back(g);
+}
+
+// The batch's vertex array: the mesh's attributes and the per-instance matrix.
+void SceneRenderer::Impl::bind_attributes(const GpuBatch& g, const GpuMesh& m) {
   glBindVertexArray(g.vao);
   glBindBuffer(GL_ARRAY_BUFFER, m.position);
   glEnableVertexAttribArray(0);
@@ -390,26 +401,26 @@ void SceneRenderer::Impl::upload_batch(const FlatScene& f, const Batch& b) {
     glBindBuffer(GL_ARRAY_BUFFER, m.texcoord);
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  } else {
+    glDisableVertexAttribArray(3);
   }
-  glGenBuffers(1, &g.instances);
   glBindBuffer(GL_ARRAY_BUFFER, g.instances);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(b.matrices.size() * sizeof(glm::mat4)),
-               b.matrices.data(), GL_STATIC_DRAW);
-  bytes += b.matrices.size() * sizeof(glm::mat4);
   for (int k = 0; k < 4; ++k) {
     glEnableVertexAttribArray(GLuint(4 + k));
     glVertexAttribPointer(GLuint(4 + k), 4, GL_FLOAT, GL_FALSE, sizeof(glm::mat4),
                           reinterpret_cast<void*>(sizeof(glm::vec4) * size_t(k)));
     glVertexAttribDivisor(GLuint(4 + k), 1);
   }
-  batches.push_back(g);
 }
 
 void SceneRenderer::load(x3d::Scene& scene, std::vector<std::string>& messages) {
   Impl& im = *impl_;
   im.clear();
+  events_.reset();
   flat_ = flatten_scene(scene);
+  events_ = std::make_unique<SceneEvents>(scene, flat_);
   messages.insert(messages.end(), flat_.messages.begin(), flat_.messages.end());
+  messages.insert(messages.end(), events_->messages().begin(), events_->messages().end());
   // A ComposedShader that fails is reported, and its shapes fall back to the Material program.
   for (const ShaderDesc& d : flat_.shaders) im.user.push_back(user_program(d, messages));
   for (const Mesh& m : flat_.meshes) im.upload_mesh(m);
@@ -520,6 +531,32 @@ void SceneRenderer::Impl::draw_batch(Frame& fr, size_t bi) {
   }
   glBindVertexArray(g.vao);
   glDrawArraysInstanced(m.mode, 0, m.count, g.count);
+}
+
+void SceneRenderer::update(const SceneUpdate& u) {
+  Impl& im = *impl_;
+  for (int32_t mi : u.meshes) {
+    // A rebuilt mesh: new buffers, and the vertex arrays of its batches point at them.
+    const Impl::GpuMesh old = im.meshes[size_t(mi)];
+    for (unsigned b : {old.position, old.normal, old.color, old.texcoord})
+      if (b) glDeleteBuffers(1, &b);
+    im.upload_mesh(flat_.meshes[size_t(mi)]);  // appended, then put in its place
+    im.meshes[size_t(mi)] = im.meshes.back();
+    im.meshes.pop_back();
+    for (size_t bi = 0; bi < flat_.batches.size(); ++bi)
+      if (flat_.batches[bi].mesh == mi && im.batches[bi].vao)
+        im.bind_attributes(im.batches[bi], im.meshes[size_t(mi)]);
+  }
+  for (int32_t bi : u.batches) {
+    const Batch& b = flat_.batches[size_t(bi)];
+    const Impl::GpuBatch& g = im.batches[size_t(bi)];
+    if (!g.instances) continue;
+    glBindBuffer(GL_ARRAY_BUFFER, g.instances);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(b.matrices.size() * sizeof(glm::mat4)),
+                    b.matrices.data());
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
