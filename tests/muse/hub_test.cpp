@@ -320,5 +320,103 @@ TEST(Hub, AnEmptyRoomLingersForItsMembersToComeBack) {
   EXPECT_EQ(hub.room_count(), 0u);
 }
 
+// A store shared by "servers" (hubs) in one test: it numbers what is appended, and answers
+// only when run() is called, as a real store answers later.
+struct FakeStore : SharedStore {
+  struct Shared {
+    std::vector<SharedChange> log;
+    std::vector<FakeStore*> stores;
+  };
+  FakeStore(Shared& shared, std::string id) : shared(shared), id(std::move(id)) {
+    shared.stores.push_back(this);
+  }
+  Shared& shared;
+  std::string id;
+  std::vector<std::function<void()>> due;
+  const std::string& server_id() const override { return id; }
+  void open(const std::string&, const std::string& invite, const std::string& epoch,
+            std::function<void(SharedRoomState&&)> done) override {
+    due.push_back([this, invite, epoch, done] {
+      SharedRoomState state;
+      state.invite = invite;
+      state.epoch = "e1";
+      state.changes = shared.log;
+      done(std::move(state));
+    });
+  }
+  void close(const std::string&) override {}
+  void append(const std::string& name, uint64_t member, const std::string& client,
+              const RoomMessage& message) override {
+    SharedChange c{shared.log.size() + 1, id, member, client, message};
+    shared.log.push_back(c);
+    for (FakeStore* s : shared.stores)
+      s->due.push_back([s, name, seq = c.seq] { s->on_change(name, seq); });
+  }
+  void fetch(const std::string&, uint64_t after,
+             std::function<void(std::vector<SharedChange>&&, bool)> done) override {
+    due.push_back([this, after, done] {
+      std::vector<SharedChange> out(shared.log.begin() + std::ptrdiff_t(after), shared.log.end());
+      done(std::move(out), false);
+    });
+  }
+  void checkpoint(const std::string&, uint64_t, const std::vector<RoomMessage>&) override {}
+  void count(const std::string&, size_t) override {}
+  void keep(const std::vector<std::string>&) override {}
+  // Answers everything due, on every store, until nothing is.
+  void run() {
+    for (bool any = true; any;) {
+      any = false;
+      for (FakeStore* s : shared.stores) {
+        auto now = std::move(s->due);
+        s->due.clear();
+        for (auto& f : now) f();
+        any = any || !now.empty();
+      }
+    }
+  }
+};
+
+TEST(Hub, SharedRoomsNumberInTheStoresOrderAndKeepEachAnswersOrder) {
+  FakeStore::Shared shared;
+  FakeStore store_a(shared, "A"), store_b(shared, "B");
+  Hub a_hub(open_limits()), b_hub(open_limits());
+  a_hub.share_through(&store_a);
+  b_hub.share_through(&store_b);
+  auto a = join(a_hub, "lab"), b = join(b_hub, "lab");
+  EXPECT_TRUE(a->got.empty()) << "admitted before the room was read";
+  store_a.run();
+  EXPECT_EQ(a->welcome()["epoch"], "e1");
+  EXPECT_EQ(b->welcome()["epoch"], "e1");
+
+  // A frame on its way through the store, then one the hub refuses: the refusal waits for the
+  // first frame's ack; so does a refusal the session makes (too many frames).
+  EXPECT_EQ(a_hub.relay("lab", a.get(), text("style\n1")), "");
+  EXPECT_EQ(b_hub.relay("lab", b.get(), text("style\n2")), "");
+  EXPECT_EQ(a_hub.relay("lab", a.get(), text("no line break")), "");
+  EXPECT_TRUE(a_hub.refuse_frame("lab", a.get(), "too many frames"));
+  a->got.clear();
+  b->got.clear();
+  store_a.run();
+  ASSERT_EQ(a->got.size(), 4u);
+  EXPECT_EQ(a->got[0], ack(1));
+  EXPECT_TRUE(a->got[1].starts_with("error\na setting frame is a key")) << a->got[1];
+  EXPECT_EQ(a->got[2], "error\ntoo many frames");
+  EXPECT_EQ(a->got[3], "style\n2");
+  EXPECT_EQ(b->got, (std::vector<std::string>{"style\n1", ack(2)}));
+  EXPECT_EQ(a_hub.last_change("lab"), 2u);
+  EXPECT_EQ(b_hub.last_change("lab"), 2u);
+  // With nothing on its way, a refusal is said at once.
+  EXPECT_NE(a_hub.relay("lab", a.get(), text("no line break")), "");
+
+  // A newcomer on a hub that has not seen the room reads it from the store.
+  Hub c_hub(open_limits());
+  FakeStore store_c(shared, "C");
+  c_hub.share_through(&store_c);
+  auto c = join(c_hub, "lab");
+  store_c.run();
+  EXPECT_EQ(c->welcome()["seq"], 2);
+  EXPECT_EQ(c->got[0], "state\n[\"style\\n2\"]");
+}
+
 }  // namespace
 }  // namespace sx3d::muse
