@@ -1,20 +1,40 @@
-// The page: one Viewer on #view (window.viewer), the drop zone, file picker, ?src=URL, the
-// style selector, per-element shader sliders, picking info, screenshot and downloads; ?room=NAME joins a MUSE room.
+// The page: one Viewer on #view (window.viewer), the drop zone, file picker, the style
+// selector, per-element shader sliders, picking info, spin, full screen, PNG and downloads, the
+// keyboard (keys.js), a live text summary for screen readers (summary.js), a phone drawer;
+// URL parameters ?src=FILE (beside the page), ?pdb=ID (from the RCSB), ?style=NAME, and
+// ?room=NAME joins a MUSE room.
 import { Viewer } from './viewer.js';
 import { joinRoom } from './muse.js';
+import { bindViewKeys, KEYS_HELP } from './keys.js';
+import { safeMessage } from './messages.js';
+import { describeShown, describePick } from './summary.js';
 
 const $ = (id) => document.getElementById(id);
 const status = $('status');
-const errorBox = $('error');
 const DEFAULT_MOLECULE = 'data/1crn.pdb';
+// Where ?pdb=ID comes from: the RCSB's mmCIF download of an entry.
+const RCSB_DOWNLOAD = 'https://files.rcsb.org/download/';
 
-function showError(detail) {
-  // "file:line:column: what was wrong"; the molecule shown before stays on screen.
-  errorBox.textContent = `Could not load ${detail.file || 'the file'}: ${detail.error}` +
-    (detail.line ? `\n(line ${detail.line}${detail.column ? `, column ${detail.column}` : ''}: ${detail.message})` : '');
-  errorBox.hidden = false;
-  errorBox.dataset.line = detail.line || '';
-  errorBox.dataset.column = detail.column || '';
+// One error at a time, in #error, until dismissed or the next file loads.
+function showError(text) {
+  $('error-text').textContent = text;
+  $('error').hidden = false;
+}
+function hideError() { $('error').hidden = true; }
+
+// A load that failed: "file:line:column: what was wrong" once (the core's message already
+// starts with the file), escaped (messages.js); the molecule shown before stays, and the status
+// line says which file failed and what is still shown.
+function loadFailed(viewer, detail) {
+  const file = detail.file || 'the file';
+  const error = safeMessage(detail.error);
+  showError(`Could not load ${error.startsWith(`${file}:`) ? error : `${file}: ${error}`}`);
+  $('error').dataset.line = detail.line || '';
+  $('error').dataset.column = detail.column || '';
+  $('progress').hidden = true;
+  const shown = viewer.stats().file;
+  status.textContent = shown ? `Could not load ${file}; still showing ${shown}.` : `Could not load ${file}; nothing is shown.`;
+  status.title = '';
 }
 
 function toHex(rgb) {
@@ -64,18 +84,20 @@ function buildShaderRows(viewer) {
   });
 }
 
+// The "Picked atom" panel and the live region's last sentence; null clears both.
 function showAtom(atom) {
   $('info-empty').hidden = !!atom;
   $('info-fields').hidden = !atom;
+  $('summary-pick').textContent = describePick(atom);
   if (!atom) return;
   const set = (field, text) => { document.querySelector(`[data-field="${field}"]`).textContent = text; };
+  set('coords', `${atom.x.toFixed(3)} ${atom.y.toFixed(3)} ${atom.z.toFixed(3)}`);
   if (atom.kind === 'shape') {  // an X3D scene: the shape instance that was hit
     set('element', atom.elementClass || '–');
     set('name', atom.def || '–');
     set('residue', atom.prototype || '–');
-    set('chain', '–');
     set('serial', atom.line ? `line ${atom.line}` : '–');
-    set('coords', `${atom.x.toFixed(3)} ${atom.y.toFixed(3)} ${atom.z.toFixed(3)}`);
+    for (const field of ['chain', 'bIso', 'occupancy', 'altloc']) set(field, '–');
     return;
   }
   set('element', `${atom.element} (${atom.elementName})`);
@@ -83,7 +105,9 @@ function showAtom(atom) {
   set('residue', `${atom.residue} ${atom.seq}${atom.icode}`);
   set('chain', atom.chain);
   set('serial', String(atom.serial));
-  set('coords', `${atom.x.toFixed(3)} ${atom.y.toFixed(3)} ${atom.z.toFixed(3)}`);
+  set('bIso', atom.bIso.toFixed(2));
+  set('occupancy', atom.occupancy.toFixed(2));
+  set('altloc', atom.altloc || '–');
 }
 
 function save(blob, name) {
@@ -117,6 +141,7 @@ function bindEditing(viewer) {
     const what = e.detail.op === 'add' ? `added ${viewer.atom(e.detail.atom).name}` : `moved ${viewer.atom(e.detail.atom).name}`;
     status.textContent = `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds (edited: ${what})`;
     if (viewer.picked && viewer.picked.index === e.detail.atom) showAtom(viewer.picked);
+    if (e.detail.op === 'add') $('summary-shown').textContent = describeShown(viewer);
   });
 }
 
@@ -131,6 +156,86 @@ function acceptedNames(viewer) {
   return { test, words, accept: [...plain, ...compressed].join(',') };
 }
 
+// Spin, full screen, PNG at 1x/2x/4x and the downloads.
+function bindTools(viewer) {
+  const spin = $('spin');
+  spin.addEventListener('click', () => {
+    const on = spin.getAttribute('aria-pressed') !== 'true';
+    spin.setAttribute('aria-pressed', String(on));
+    viewer.spin(on ? 1 : 0);
+  });
+  const full = $('fullscreen'), stage = $('stage');
+  full.addEventListener('click', async () => {
+    try {
+      if (document.fullscreenElement) await document.exitFullscreen();
+      else await stage.requestFullscreen();
+    } catch (error) {
+      showError(`Full screen is not available here: ${error.message}`);
+    }
+  });
+  document.addEventListener('fullscreenchange', () => {
+    full.setAttribute('aria-pressed', String(document.fullscreenElement === stage));
+  });
+  const base = () => (viewer.stats().file || 'view').replace(/(\.gz)?$/i, '').replace(/\.[^.]*$/, '');
+  $('screenshot').addEventListener('click', async () => {
+    const scale = Number($('png-scale').value);
+    try {
+      save(await viewer.screenshot({ scale }), `${base()}${scale > 1 ? `@${scale}x` : ''}.png`);
+    } catch (error) {
+      showError(`Could not make the PNG: ${error.message}`);
+    }
+  });
+  for (const button of document.querySelectorAll('[data-download]')) {
+    button.addEventListener('click', async () => {
+      const format = button.dataset.download;
+      try {
+        save(await viewer.exportBlob(format), `${base()}.${format}`);
+      } catch (error) {
+        showError(`Could not write ${format.toUpperCase()}: ${safeMessage(error.message)}`);
+      }
+    });
+  }
+}
+
+// The phone drawer: the Panel button opens and closes it; Esc in it closes it.
+function bindDrawer() {
+  const toggle = $('panel-toggle');
+  const set = (open) => {
+    document.body.classList.toggle('panel-open', open);
+    toggle.setAttribute('aria-expanded', String(open));
+  };
+  toggle.addEventListener('click', () => set(toggle.getAttribute('aria-expanded') !== 'true'));
+  $('panel').addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && toggle.getAttribute('aria-expanded') === 'true') { set(false); toggle.focus(); }
+  });
+}
+
+// ?pdb=ID: the entry's mmCIF from the RCSB. A fetch that fails never got an answer: offline, or
+// refused by this server's Content-Security-Policy (which a 'securitypolicyviolation' says).
+async function fetchFromRcsb(id) {
+  if (!/^[0-9][A-Za-z0-9]{3}$/.test(id)) {
+    throw new Error(`"${id}" is not a PDB ID (four characters, the first a digit, such as 4HHB)`);
+  }
+  const url = `${RCSB_DOWNLOAD}${id.toUpperCase()}.cif`;
+  let blocked = false;
+  const onViolation = (e) => { if (String(e.blockedURI).startsWith(new URL(RCSB_DOWNLOAD).origin)) blocked = true; };
+  document.addEventListener('securitypolicyviolation', onViolation);
+  let response;
+  try {
+    response = await fetch(url);
+  } catch {
+    await new Promise((resolve) => setTimeout(resolve, 0));  // the violation event comes after
+    throw new Error(`could not reach the RCSB (${url}): ${blocked
+      ? "this server's Content-Security-Policy does not allow it"
+      : 'the network is offline or the site is blocked'}`);
+  } finally {
+    document.removeEventListener('securitypolicyviolation', onViolation);
+  }
+  if (response.status === 404) throw new Error(`the RCSB has no entry ${id.toUpperCase()} (${url}: HTTP 404)`);
+  if (!response.ok) throw new Error(`the RCSB answered HTTP ${response.status} for ${url}`);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
 async function start() {
   const canvas = $('view');
   const viewer = await Viewer.create(canvas);
@@ -138,19 +243,26 @@ async function start() {
   // viewer.core changes when a failed core is replaced (viewer.js, replaceCore).
   window.shaderx3d = { get core() { return viewer.core; }, ready: true, version: viewer.version };
 
+  const hint = $('drop-hint');
+  let hintAfterDrag = 'idle';  // 'off' once a file of the user's has loaded
+  let defaultLoading = false;
   viewer.addEventListener('load', (e) => {
     const s = e.detail;
-    errorBox.hidden = true;
+    hideError();
+    $('progress').hidden = true;
     status.textContent = s.kind === 'scene'
       ? `${s.file}: ${s.shapes} shapes in ${s.batches} draws, first frame ${s.firstFrameMs.toFixed(0)} ms`
       : `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds, first frame ${s.firstFrameMs.toFixed(0)} ms`;
-    if (s.messages?.length) status.title = s.messages.join('\n');
+    status.title = s.messages?.length ? s.messages.join('\n') : '';
     // Models or records not shown are said, not dropped silently.
     if (s.modelsInFile > 1) status.textContent += ` (model 1 of ${s.modelsInFile} shown)`;
     showAtom(null);
+    $('summary-shown').textContent = describeShown(viewer);
+    canvas.setAttribute('aria-label', `Molecule view: ${s.file}`);
+    if (!defaultLoading) hint.dataset.state = hintAfterDrag = 'off';
     document.body.dataset.loaded = s.file;
   });
-  viewer.addEventListener('error', (e) => showError(e.detail));
+  viewer.addEventListener('error', (e) => loadFailed(viewer, e.detail));
   viewer.addEventListener('pick', (e) => showAtom(e.detail));
   const progress = $('progress');
   viewer.addEventListener('progress', (e) => {
@@ -161,62 +273,85 @@ async function start() {
       ? `${name}: ${(loaded / 1e6).toFixed(1)}${total ? ` of ${(total / 1e6).toFixed(1)}` : ''} MB`
       : `${name}: reading…`;
   });
+  $('error-close').addEventListener('click', () => { hideError(); canvas.focus(); });
 
   buildShaderRows(viewer);
   bindEditing(viewer);
+  bindTools(viewer);
+  bindDrawer();
+  bindViewKeys(viewer, canvas);
+  // A click or touch on the view gives it the keyboard too (the viewer cancels pointerdown,
+  // which would otherwise keep the focus where it was).
+  canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
+  $('view-keys').textContent = `With the view focused: ${KEYS_HELP}`;
   const styleSelect = $('style');
   styleSelect.replaceChildren(...viewer.styles().map((s) => new Option(s, s)));
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
   $('reset').addEventListener('click', () => viewer.resetView());
   $('fit').addEventListener('click', () => viewer.fit());
-  $('screenshot').addEventListener('click', async () => {
-    save(await viewer.screenshot(), `${(viewer.stats().file || 'view').replace(/\.[^.]*$/, '')}.png`);
-  });
-  for (const button of document.querySelectorAll('[data-download]')) {
-    button.addEventListener('click', async () => {
-      const format = button.dataset.download;
-      try {
-        const base = (viewer.stats().file || 'scene').replace(/(\.gz)?$/i, '').replace(/\.[^.]*$/, '');
-        save(await viewer.exportBlob(format), `${base}.${format}`);
-      } catch (error) {
-        showError({ error: error.message, file: viewer.stats().file });
-      }
-    });
-  }
 
   const accepted = acceptedNames(viewer);
   $('file').accept = accepted.accept;
-  $('drop-hint').textContent = `Drop a molecule or X3D file (${accepted.words})`;
+  $('drop-hint-drag').textContent = `Drop a molecule or X3D file (${accepted.words})`;
   const openFile = async (file) => {
     if (!accepted.test(file.name)) {
-      showError({ file: file.name, error: `not a molecule or X3D file (${accepted.words})` });
+      loadFailed(viewer, { file: file.name, error: `not a molecule or X3D file (${accepted.words})` });
       return;
     }
     status.textContent = `Reading ${file.name}…`;
     await new Promise(requestAnimationFrame);  // let the status paint before parsing
     await viewer.load(file, { name: file.name });
   };
-  $('file').addEventListener('change', (e) => { if (e.target.files[0]) openFile(e.target.files[0]); });
+  $('open').addEventListener('click', () => $('file').click());
+  $('file').addEventListener('change', (e) => {
+    const file = e.target.files[0];
+    e.target.value = '';  // the same file chosen again is a change too
+    if (file) openFile(file);
+  });
 
   // The whole page (or the element marked data-dropzone) accepts a dropped file.
   const zone = document.querySelector('[data-dropzone]') || document.body;
   let depth = 0;
-  zone.addEventListener('dragenter', (e) => { e.preventDefault(); depth++; $('drop-hint').hidden = false; });
+  zone.addEventListener('dragenter', (e) => { e.preventDefault(); depth++; hint.dataset.state = 'drag'; });
   zone.addEventListener('dragover', (e) => { e.preventDefault(); if (e.dataTransfer) e.dataTransfer.dropEffect = 'copy'; });
-  zone.addEventListener('dragleave', () => { if (--depth <= 0) { depth = 0; $('drop-hint').hidden = true; } });
+  zone.addEventListener('dragleave', () => { if (--depth <= 0) { depth = 0; hint.dataset.state = hintAfterDrag; } });
   zone.addEventListener('drop', (e) => {
     e.preventDefault();
     depth = 0;
-    $('drop-hint').hidden = true;
+    hint.dataset.state = hintAfterDrag;
     const file = e.dataTransfer?.files?.[0];
     if (file) openFile(file);
   });
 
   const params = new URLSearchParams(location.search);
-  const src = params.get('src');
-  status.textContent = `Core ${viewer.version}: loading ${src || DEFAULT_MOLECULE}…`;
-  await viewer.load(src || DEFAULT_MOLECULE);
+  // The style is set before the first load (its first frame has it); a wrong name is said
+  // after it, which would hide an error shown before.
+  const style = params.get('style');
+  let styleError = null;
+  if (style) {
+    try {
+      viewer.setStyle(style);
+    } catch {
+      styleError = `?style=${safeMessage(style)}: not a style; the styles are ${viewer.styles().join(', ')}`;
+    }
+  }
+  const src = params.get('src'), pdb = params.get('pdb');
+  if (pdb) {
+    const name = `${pdb.toUpperCase()}.cif`;
+    status.textContent = `Core ${viewer.version}: fetching ${name} from the RCSB…`;
+    try {
+      await viewer.load(await fetchFromRcsb(pdb), { name });
+    } catch (error) {
+      loadFailed(viewer, { file: name, error: error.message });
+    }
+  } else {
+    status.textContent = `Core ${viewer.version}: loading ${src || DEFAULT_MOLECULE}…`;
+    defaultLoading = !src;
+    await viewer.load(src || DEFAULT_MOLECULE);
+    defaultLoading = false;
+  }
+  if (styleError) showError(styleError);
   // ?room=NAME: share this view with everyone else on the same page and room (MUSE).
   const roomName = params.get('room');
   if (roomName) {

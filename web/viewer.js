@@ -48,9 +48,33 @@ const faultText = (fault) => String(fault?.message || fault || 'unknown fault');
 
 const isGzip = (b) => b.length >= 2 && b[0] === 0x1f && b[1] === 0x8b;
 
+// A gzip stream that ends early is said to be truncated, one that cannot be inflated corrupt
+// (the browser's own words follow): a whole input written without error whose end fails is
+// the truncated case. Read through a Response, both are only "Failed to fetch".
 async function gunzip(bytes) {
-  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('gzip'));
-  return new Uint8Array(await new Response(stream).arrayBuffer());
+  const inflate = new DecompressionStream('gzip');
+  const writer = inflate.writable.getWriter();
+  let ended = false;
+  writer.write(bytes).then(() => { ended = true; return writer.close(); }).catch(() => {});
+  const reader = inflate.readable.getReader();
+  const chunks = [];
+  let size = 0;
+  try {
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      chunks.push(value);
+      size += value.length;
+    }
+  } catch (error) {
+    throw new Error(ended
+      ? `the gzip data is truncated: it ends after ${bytes.length} bytes, before its compressed stream does`
+      : `the gzip data is corrupt after ${size} inflated bytes (${error.message})`);
+  }
+  const out = new Uint8Array(size);
+  let at = 0;
+  for (const c of chunks) { out.set(c, at); at += c.length; }
+  return out;
 }
 
 function baseName(url) {
@@ -314,7 +338,7 @@ export class Viewer extends EventTarget {
 
   async _fetch(url) {
     const response = await fetch(url);
-    if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
+    if (!response.ok) throw new Error(`${url}: HTTP ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
     const total = Number(response.headers.get('content-length')) || 0;
     if (!response.body) return new Uint8Array(await response.arrayBuffer());
     const reader = response.body.getReader();
@@ -402,7 +426,13 @@ export class Viewer extends EventTarget {
     this.dispatchEvent(new CustomEvent('pick', { detail: this._lastPick }));
     return this._lastPick;
   }
-  clearPick() { this.native.setHighlight(-1); this._lastPick = null; this.invalidate(); }
+  // Clears the highlight; fires 'pick' with null, as a click on empty space does.
+  clearPick() {
+    this.native.setHighlight(-1);
+    this._lastPick = null;
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('pick', { detail: null }));
+  }
   get picked() { return this._lastPick; }
   atom(index) { return this.native.atomInfo(index); }
   // CSS-pixel position of an atom's centre on the canvas (tests click there).
@@ -459,9 +489,25 @@ export class Viewer extends EventTarget {
     return new Blob([await new Response(stream).arrayBuffer()], { type: 'application/gzip' });
   }
 
-  screenshot() {
-    this.renderNow();
-    return new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png'));
+  // A PNG of the view; scale 2 or 4 draws it at that many times the drawing buffer's pixels
+  // (then the canvas goes back to its size). Rejects when WebGL cannot draw that large.
+  screenshot({ scale = 1 } = {}) {
+    const { width, height } = this.canvas;
+    const w = Math.round(width * scale), h = Math.round(height * scale);
+    const sized = (cw, ch) => {
+      this.canvas.width = cw;
+      this.canvas.height = ch;
+      this._fitShared();
+      this.native.resize(cw, ch);
+    };
+    if (scale !== 1) sized(w, h);
+    const fits = !this.gl || (this.gl.drawingBufferWidth >= w && this.gl.drawingBufferHeight >= h);
+    if (fits) this.renderNow();
+    // toBlob copies the bitmap now, so the canvas can go back at once.
+    const png = fits ? new Promise((resolve) => this.canvas.toBlob(resolve, 'image/png')) : null;
+    if (scale !== 1) { sized(width, height); this.invalidate(); }
+    if (!png) return Promise.reject(new Error(`${w}x${h} pixels is more than WebGL draws here (${this.gl.drawingBufferWidth}x${this.gl.drawingBufferHeight})`));
+    return png;
   }
 
   _bindNavigation() {
