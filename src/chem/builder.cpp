@@ -10,6 +10,52 @@
 
 namespace sx3d::chem::detail {
 
+void append_int(std::string& out, int64_t v) {
+  char buf[24];
+  char* p = buf + sizeof buf;
+  bool neg = v < 0;
+  uint64_t u = neg ? static_cast<uint64_t>(-(v + 1)) + 1 : static_cast<uint64_t>(v);
+  do {
+    *--p = static_cast<char>('0' + u % 10);
+    u /= 10;
+  } while (u);
+  if (neg) *--p = '-';
+  out.append(p, static_cast<size_t>(buf + sizeof buf - p));
+}
+
+void append_float(std::string& out, float v, int min_decimals) {
+  static const double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
+  if (!std::isfinite(v)) {
+    out += '0';
+    return;
+  }
+  if (std::fabs(v) < 1e9f) {
+    for (int d = min_decimals; d <= 9; ++d) {
+      double scaled = std::nearbyint(static_cast<double>(v) * kPow10[d]);
+      if (std::fabs(scaled) > 9e17) break;
+      if (static_cast<float>(scaled / kPow10[d]) != v) continue;
+      int64_t n = static_cast<int64_t>(scaled);
+      if (n < 0) out += '-';
+      uint64_t u = n < 0 ? static_cast<uint64_t>(-n) : static_cast<uint64_t>(n);
+      append_int(out, static_cast<int64_t>(u / static_cast<uint64_t>(kPow10[d])));
+      if (d > 0) {
+        out += '.';
+        char frac[10];
+        uint64_t f = u % static_cast<uint64_t>(kPow10[d]);
+        for (int i = d - 1; i >= 0; --i) {
+          frac[i] = static_cast<char>('0' + f % 10);
+          f /= 10;
+        }
+        out.append(frac, static_cast<size_t>(d));
+      }
+      return;
+    }
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+  out += buf;
+}
+
 bool is_decimal(std::string_view s) {
   size_t i = 0, n = s.size();
   if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
@@ -80,6 +126,63 @@ bool parse_float(std::string_view s, float& out) {
   if (end != buf + s.size() || !(std::abs(v) <= double(std::numeric_limits<float>::max())))
     return false;
   out = static_cast<float>(v);
+  return true;
+}
+
+bool decode_hybrid36(std::string_view field, int width, int& out) {
+  std::string_view s = trim(field);
+  if (s.empty()) return false;
+  char c = s[0];
+  if ((c >= '0' && c <= '9') || c == '-' || c == '+') return parse_int(s, out);
+  if (static_cast<int>(s.size()) != width) return false;
+  bool upper = c >= 'A' && c <= 'Z';
+  bool lower = c >= 'a' && c <= 'z';
+  if (!upper && !lower) return false;
+  int64_t value = 0;
+  for (char d : s) {
+    int v;
+    if (d >= '0' && d <= '9')
+      v = d - '0';
+    else if (upper && d >= 'A' && d <= 'Z')
+      v = d - 'A' + 10;
+    else if (lower && d >= 'a' && d <= 'z')
+      v = d - 'a' + 10;
+    else
+      return false;
+    value = value * 36 + v;
+  }
+  int64_t pow36 = 1, pow10 = 1;
+  for (int i = 0; i < width - 1; ++i) pow36 *= 36;
+  for (int i = 0; i < width; ++i) pow10 *= 10;
+  value = value - 10 * pow36 + pow10;
+  if (lower) value += 26 * pow36;
+  if (value > INT32_MAX) return false;
+  out = static_cast<int>(value);
+  return true;
+}
+
+bool encode_hybrid36(int value, int width, std::string& out) {
+  int64_t pow36 = 1, pow10 = 1;
+  for (int i = 0; i < width - 1; ++i) pow36 *= 36;
+  for (int i = 0; i < width; ++i) pow10 *= 10;
+  int64_t v = value;
+  char buf[16];
+  if (v > -pow10 / 10 && v < pow10) {
+    std::snprintf(buf, sizeof buf, "%*lld", width, static_cast<long long>(v));
+    out.assign(buf);
+    return true;
+  }
+  if (v < 0) return false;
+  v -= pow10;
+  const char* digits = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+  if (v >= 26 * pow36) {
+    v -= 26 * pow36;
+    digits = "0123456789abcdefghijklmnopqrstuvwxyz";
+  }
+  if (v >= 26 * pow36) return false;
+  v += 10 * pow36;
+  out.assign(static_cast<size_t>(width), ' ');
+  for (int i = width - 1; i >= 0; --i, v /= 36) out[static_cast<size_t>(i)] = digits[v % 36];
   return true;
 }
 
@@ -410,12 +513,17 @@ void Builder::select_altlocs() {
   // Compact atoms, then residues and chains left empty.
   std::vector<uint32_t> kept_before(atoms.size() + 1, 0);
   size_t w = 0;
+  std::vector<uint32_t>& lines = mol_.atom_lines;  // parallel to atoms when kept
   for (size_t i = 0; i < atoms.size(); ++i) {
     kept_before[i] = static_cast<uint32_t>(w);
-    if (keep[i]) atoms[w++] = atoms[i];
+    if (keep[i]) {
+      if (!lines.empty()) lines[w] = lines[i];
+      atoms[w++] = atoms[i];
+    }
   }
   kept_before[atoms.size()] = static_cast<uint32_t>(w);
   atoms.resize(w);
+  if (!lines.empty()) lines.resize(w);
   for (KeptRecord& k : mol_.kept)
     k.atoms_before = kept_before[std::min<size_t>(k.atoms_before, atoms.size())];
 }

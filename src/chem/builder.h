@@ -60,6 +60,19 @@ inline std::string_view trim(std::string_view s) {
 bool parse_float(std::string_view s, float& out);
 bool parse_int(std::string_view s, int& out);
 
+// Decimal text for the writers, without locale or allocation: an integer, and the shortest
+// fixed-point text with at least `min_decimals` decimals that reads back as the same float
+// (PDB's 3-decimal coordinates come out as they went in).
+void append_int(std::string& out, int64_t v);
+void append_float(std::string& out, float v, int min_decimals);
+
+// Hybrid-36 (wwPDB): a field of width w holds decimal up to 10^w - 1, then "A000".."ZZZZ"
+// (upper-case base 36 starting at 10^w), then "a000".."zzzz". decode: false when the field
+// is none of these. encode: right-justified in `width` characters; false when the value
+// does not fit (below -10^(w-1) + 1 or past the lower-case range).
+bool decode_hybrid36(std::string_view field, int width, int& out);
+bool encode_hybrid36(int value, int width, std::string& out);
+
 inline bool is_digit(char c) {
   return static_cast<unsigned char>(c - '0') < 10;
 }

@@ -58,53 +58,8 @@ void append_escaped(std::string& out, std::string_view s) {
   }
 }
 
-void append_int(std::string& out, int64_t v) {
-  char buf[24];
-  char* p = buf + sizeof buf;
-  bool neg = v < 0;
-  uint64_t u = neg ? static_cast<uint64_t>(-(v + 1)) + 1 : static_cast<uint64_t>(v);
-  do {
-    *--p = static_cast<char>('0' + u % 10);
-    u /= 10;
-  } while (u);
-  if (neg) *--p = '-';
-  out.append(p, static_cast<size_t>(buf + sizeof buf - p));
-}
-
-// The shortest fixed-point text with at least `min_decimals` decimals that reads back as
-// the same float: PDB's 3-decimal coordinates come out as they went in.
-void append_float(std::string& out, float v, int min_decimals) {
-  static const double kPow10[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-  if (!std::isfinite(v)) {
-    out += '0';
-    return;
-  }
-  if (std::fabs(v) < 1e9f) {
-    for (int d = min_decimals; d <= 9; ++d) {
-      double scaled = std::nearbyint(static_cast<double>(v) * kPow10[d]);
-      if (std::fabs(scaled) > 9e17) break;
-      if (static_cast<float>(scaled / kPow10[d]) != v) continue;
-      int64_t n = static_cast<int64_t>(scaled);
-      if (n < 0) out += '-';
-      uint64_t u = n < 0 ? static_cast<uint64_t>(-n) : static_cast<uint64_t>(n);
-      append_int(out, static_cast<int64_t>(u / static_cast<uint64_t>(kPow10[d])));
-      if (d > 0) {
-        out += '.';
-        char frac[10];
-        uint64_t f = u % static_cast<uint64_t>(kPow10[d]);
-        for (int i = d - 1; i >= 0; --i) {
-          frac[i] = static_cast<char>('0' + f % 10);
-          f /= 10;
-        }
-        out.append(frac, static_cast<size_t>(d));
-      }
-      return;
-    }
-  }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
-  out += buf;
-}
+using detail::append_float;
+using detail::append_int;
 
 void attr(std::string& out, const char* name, std::string_view value) {
   out += ' ';

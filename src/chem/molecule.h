@@ -44,6 +44,7 @@ void set_name(char (&dst)[N], std::string_view s) {
 enum AtomFlags : uint8_t {
   kHetatm = 1,        // read from a HETATM record (mmCIF group_PDB HETATM)
   kNameColumn13 = 2,  // PDB: the name started in column 13 (e.g. "FE  ", "HG21"), else 14
+  kMoved = 4,         // moved by an edit (edit.h): a PDB save rewrites its coordinates
 };
 
 struct Atom {
@@ -165,6 +166,14 @@ struct Molecule {
   // CONECT record it could not read, a bond too long to be one, bytes that were not UTF-8.
   // The CLI prints them to stderr; at most kMaxWarnings, then one saying more were left out.
   std::vector<std::string> warnings;
+  // The input text, when read with ReadOptions::keep_source (PDB only), so that a save
+  // (write.h) writes every record no edit touched byte for byte. atom_lines[i] is the offset
+  // in `source` of atom i's ATOM/HETATM line, kNoLine for an atom an edit added;
+  // deleted_lines the offsets of the lines of atoms an edit deleted, ascending. All three are
+  // empty otherwise. Cost: the file's size (about 81 bytes per atom) plus 4 bytes per atom.
+  std::string source;
+  std::vector<uint32_t> atom_lines;
+  std::vector<uint32_t> deleted_lines;
   // Models the file holds, read or not (PDB MODEL records, SD records); 0 for files without
   // models (mmCIF, CML, a PDB file without MODEL). The page says when it shows one of many.
   size_t models_in_file = 0;
@@ -180,6 +189,7 @@ struct Molecule {
 };
 
 inline constexpr size_t kMaxWarnings = 20;
+inline constexpr uint32_t kNoLine = UINT32_MAX;  // Molecule::atom_lines: no line in the source
 
 inline constexpr int kFirstModel = -1;  // ReadOptions::model: the first model in the file
 inline constexpr int kAllModels = 0;    // ReadOptions::model: every model
@@ -191,6 +201,9 @@ struct ReadOptions {
   // occupancy (ties: the first seen). true: keep every altloc; bonds never join two
   // different altlocs.
   bool all_altlocs = false;
+  // PDB: keep the input in Molecule::source with each atom's line, so that write_pdb keeps
+  // the records no edit touched byte for byte (the page and `shaderx3d edit` set it).
+  bool keep_source = false;
 };
 
 // Readers. `name` is used only in error messages (file:line:column) and Molecule::name.

@@ -27,39 +27,7 @@ namespace {
 
 using detail::trim;
 
-// Hybrid-36 (wwPDB): a field of width w holds decimal up to 10^w - 1, then "A000".."ZZZZ"
-// (upper-case base 36 starting at 10^w), then "a000".."zzzz".
-bool decode_hybrid36(std::string_view field, int width, int& out) {
-  std::string_view s = trim(field);
-  if (s.empty()) return false;
-  char c = s[0];
-  if ((c >= '0' && c <= '9') || c == '-' || c == '+') return detail::parse_int(s, out);
-  if (static_cast<int>(s.size()) != width) return false;
-  bool upper = c >= 'A' && c <= 'Z';
-  bool lower = c >= 'a' && c <= 'z';
-  if (!upper && !lower) return false;
-  int64_t value = 0;
-  for (char d : s) {
-    int v;
-    if (d >= '0' && d <= '9')
-      v = d - '0';
-    else if (upper && d >= 'A' && d <= 'Z')
-      v = d - 'A' + 10;
-    else if (lower && d >= 'a' && d <= 'z')
-      v = d - 'a' + 10;
-    else
-      return false;
-    value = value * 36 + v;
-  }
-  int64_t pow36 = 1, pow10 = 1;
-  for (int i = 0; i < width - 1; ++i) pow36 *= 36;
-  for (int i = 0; i < width; ++i) pow10 *= 10;
-  value = value - 10 * pow36 + pow10;
-  if (lower) value += 26 * pow36;
-  if (value > INT32_MAX) return false;
-  out = static_cast<int>(value);
-  return true;
-}
+using detail::decode_hybrid36;
 
 bool is_letter(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
@@ -120,7 +88,11 @@ class PdbReader {
  public:
   PdbReader(std::string_view bytes, const std::string& name, const ReadOptions& options,
             Molecule& mol)
-      : bytes_(bytes), name_(name), mol_(mol), builder_(mol, options) {}
+      : bytes_(bytes),
+        name_(name),
+        mol_(mol),
+        builder_(mol, options),
+        keep_source_(options.keep_source) {}
 
   void run() {
     size_t pos = 0;
@@ -348,6 +320,7 @@ class PdbReader {
     if (a.element == kUnknownElement) a.element = element_from_name(name4, hetatm);
     a.charge = q;
     if (hetatm) a.flags |= kHetatm;
+    if (keep_source_) mol_.atom_lines.push_back(static_cast<uint32_t>(line.data() - bytes_.data()));
     builder_.add_atom(a, std::string_view(&chain, chain == ' ' ? 0 : 1), resname, seqnum,
                       icode == ' ' ? '\0' : icode, {}, segid);
   }
@@ -545,6 +518,7 @@ class PdbReader {
   const std::string& name_;
   Molecule& mol_;
   detail::Builder builder_;
+  bool keep_source_;
   std::vector<detail::PendingBond> pending_;
   std::vector<std::pair<int, std::string_view>> wide_conects_;
   std::vector<detail::StatedLink> links_;  // line number, record
@@ -567,6 +541,7 @@ Molecule read_pdb(std::string_view bytes, const std::string& name, const ReadOpt
   mol.name = name;
   mol.format = Format::Pdb;
   PdbReader(bytes, name, options, mol).run();
+  if (options.keep_source) mol.source.assign(bytes);
   return mol;
 }
 

@@ -1,11 +1,14 @@
-// Moving and adding atoms (chem/edit.h) keeps the molecule whole: index ranges contiguous,
-// bonds sorted, and the edit survives CML.
+// Moving, adding and deleting atoms (chem/edit.h) keeps the molecule whole: index ranges
+// contiguous, bonds sorted, and the edit survives CML. A deletion gives the molecule read
+// from the file without those atoms' lines.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "base/error.h"
 #include "chem/edit.h"
+#include "chem/selection.h"
 #include "chem_test_util.h"
 
 namespace sx3d::chem::test {
@@ -130,6 +133,105 @@ TEST(Edit, AnEmptyMoleculeGetsAModelAndAChain) {
   EXPECT_EQ(mol.atoms[b].x,
             element_info(kCarbon).covalent_radius + element_info(kHydrogen).covalent_radius);
   EXPECT_EQ(mol.bonds.size(), 1u);
+}
+
+// The text of `path` without the ATOM/HETATM lines `drop` says no to.
+template <class Drop>
+std::string without_lines(const std::string& path, Drop drop) {
+  std::string text = sx3d::read_input(path), out;
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = std::min(text.find('\n', pos), text.size() - 1) + 1;
+    std::string_view line(text.data() + pos, end - pos);
+    bool atom = line.substr(0, 6) == "ATOM  " || line.substr(0, 6) == "HETATM";
+    if (!atom || !drop(line)) out.append(line);
+    pos = end;
+  }
+  return out;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+void expect_same_model(const Molecule& got, const Molecule& want) {
+  EXPECT_TRUE(same_bytes(got.atoms, want.atoms));
+  EXPECT_TRUE(same_bytes(got.residues, want.residues));
+  EXPECT_TRUE(same_bytes(got.chains, want.chains));
+  EXPECT_TRUE(same_bytes(got.models, want.models));
+  ASSERT_EQ(got.bonds.size(), want.bonds.size());
+  for (size_t i = 0; i < got.bonds.size(); ++i) {
+    EXPECT_EQ(got.bonds[i].a, want.bonds[i].a) << i;
+    EXPECT_EQ(got.bonds[i].b, want.bonds[i].b) << i;
+    EXPECT_EQ(got.bonds[i].order, want.bonds[i].order) << i;
+  }
+  ASSERT_EQ(got.kept.size(), want.kept.size());
+  for (size_t i = 0; i < got.kept.size(); ++i)
+    EXPECT_EQ(got.kept[i].atoms_before, want.kept[i].atoms_before) << got.kept_line(got.kept[i]);
+}
+
+TEST(Edit, DeletingWatersGivesTheFileWithoutThem) {
+  const std::string path = data_dir("pdb") + "/4HHB.pdb";
+  Molecule mol = load_file(path);
+  const size_t atoms = mol.atoms.size();
+  Deletion d = delete_selected(mol, "water");
+  expect_whole(mol);
+  EXPECT_GT(d.atoms.size(), 200u);
+  EXPECT_EQ(mol.atoms.size(), atoms - d.atoms.size());
+  EXPECT_TRUE(select_atoms(mol, "water").empty());
+  std::string text =
+      without_lines(path, [](std::string_view l) { return l.substr(17, 3) == "HOH"; });
+  Molecule want = load_molecule(text, path);
+  expect_same_model(mol, want);
+}
+
+TEST(Edit, DeletingAResidueInAChainGivesTheFileWithoutIt) {
+  const std::string path = data_dir("pdb") + "/1CRN.pdb";
+  Molecule mol = load_file(path);
+  delete_atoms(mol, select_atoms(mol, "resi 10"));
+  expect_whole(mol);
+  std::string text =
+      without_lines(path, [](std::string_view l) { return l.substr(22, 4) == "  10"; });
+  expect_same_model(mol, load_molecule(text, path));
+  // Scattered atoms in any order, repeated: the same as the sorted list once.
+  Molecule a = load_file(path), b = load_file(path);
+  delete_atoms(a, {300, 5, 17, 5, 0, 326});
+  delete_atoms(b, {0, 5, 17, 300, 326});
+  expect_same_model(a, b);
+  EXPECT_EQ(a.atoms.size(), 322u);
+  EXPECT_STREQ(a.atoms[0].name, "CA");  // THR 1's N went first
+}
+
+TEST(Edit, DeletingEverythingLeavesAnEmptyMolecule) {
+  Molecule mol = load_file(data_dir("pdb") + "/1CRN.pdb");
+  delete_selected(mol, "all");
+  EXPECT_TRUE(mol.atoms.empty());
+  EXPECT_TRUE(mol.bonds.empty());
+  EXPECT_TRUE(mol.residues.empty());
+  EXPECT_TRUE(mol.chains.empty());
+  EXPECT_TRUE(mol.models.empty());
+  for (const KeptRecord& k : mol.kept) EXPECT_EQ(k.atoms_before, 0u);
+}
+
+TEST(Edit, UndeleteGivesBackEveryByte) {
+  Molecule mol = load_file(data_dir("pdb") + "/4HHB.pdb");
+  const Molecule before = mol;
+  Deletion d = delete_selected(mol, "chain B or resname HEM or (chain A and resi 5-9)");
+  undelete(mol, d);
+  expect_same_model(mol, before);
+  EXPECT_TRUE(same_bytes(mol.bonds, before.bonds));
+}
+
+TEST(Edit, BadDeletionsChangeNothing) {
+  Molecule mol = crambin();
+  const Molecule before = mol;
+  EXPECT_THROW(delete_atoms(mol, {3, 327}), Error);
+  EXPECT_THROW(delete_selected(mol, "resi 1 and"), SelectionError);
+  expect_same_model(mol, before);
+  delete_selected(mol, "none");
+  expect_same_model(mol, before);
 }
 
 }  // namespace
