@@ -8,11 +8,16 @@
 // el.setShaderParam(elementClass, name, value), el.getShaderParam(...), el.viewer (the full
 // Viewer API); events: 'pick' (detail: the atom or null), 'load', 'error' (they bubble).
 //
+// Its drawing buffer follows its own size (a ResizeObserver on the element), so a page can
+// resize it at will. Its view takes the focus (Tab) and then the keys of keys.js turn, pan and
+// zoom it; its accessible name is the label attribute or "Molecule view: FILE".
+//
 // WebGL contexts: browsers allow about 16 per page. Every element draws through ONE shared
 // WebGL2 context (a hidden canvas) and copies its frame into its own 2D canvas, so a page can
 // hold any number of elements; the cost is one copy per frame drawn, and only elements whose
 // view changed are drawn.
 import { Viewer } from './viewer.js';
+import { bindViewKeys, KEYS_HELP } from './keys.js';
 
 let shared = null;
 function sharedCanvas() {
@@ -32,12 +37,13 @@ const template = document.createElement('template');
 template.innerHTML = `<style>
   :host { display: inline-block; position: relative; width: 400px; height: 300px; background: #14161c; }
   canvas { width: 100%; height: 100%; display: block; }
+  canvas:focus-visible { outline: 2px solid #6fb1ff; outline-offset: -3px; }
   .error { position: absolute; inset: auto 0 0 0; background: #5a1d1dee; color: #fff; font: 12px monospace;
     padding: 4px 6px; white-space: pre-wrap; }
-</style><canvas part="canvas"></canvas><div class="error" part="error" hidden></div>`;
+</style><canvas part="canvas" tabindex="0" role="application" aria-roledescription="3D view"></canvas><div class="error" part="error" role="alert" hidden></div>`;
 
 export class ShaderX3DElement extends HTMLElement {
-  static get observedAttributes() { return ['src', 'display', 'spin']; }
+  static get observedAttributes() { return ['src', 'display', 'spin', 'label']; }
 
   constructor() {
     super();
@@ -50,7 +56,14 @@ export class ShaderX3DElement extends HTMLElement {
 
   async connectedCallback() {
     if (this.viewer) return;
-    this.viewer = await Viewer.create(sharedCanvas(), { view: this._canvas });
+    if (!this.hasAttribute('role')) this.setAttribute('role', 'group');
+    this._label(this.getAttribute('src'));
+    this._canvas.setAttribute('aria-description', KEYS_HELP);
+    this.viewer = await Viewer.create(sharedCanvas(), { view: this._canvas, autoResize: false });
+    // The view's own size, not the shared canvas's, decides the drawing buffer.
+    this._resizeObserver = new ResizeObserver(() => this.viewer?.resize());
+    this._resizeObserver.observe(this._canvas);
+    this._unbindKeys = bindViewKeys(this.viewer, this._canvas);
     for (const type of ['pick', 'load', 'error']) {
       this.viewer.addEventListener(type, (e) => {
         if (type === 'error') {
@@ -58,6 +71,7 @@ export class ShaderX3DElement extends HTMLElement {
           this._error.hidden = false;
         } else if (type === 'load') {
           this._error.hidden = true;
+          this._label(e.detail.file);
         }
         this.dispatchEvent(new CustomEvent(type, { detail: e.detail, bubbles: true, composed: true }));
       });
@@ -69,15 +83,25 @@ export class ShaderX3DElement extends HTMLElement {
   }
 
   disconnectedCallback() {
+    this._resizeObserver?.disconnect();
+    this._unbindKeys?.();
     this.viewer?.destroy();
     this.viewer = null;
   }
 
   attributeChangedCallback(name, old, value) {
+    if (name === 'label') this._label(this.viewer?.stats().file || this.getAttribute('src'));
     if (!this.viewer || old === value) return;
     if (name === 'src' && value) this.load(value);
     if (name === 'display') this._applyStyle();
     if (name === 'spin') this.viewer.spin(value === null ? 0 : Number(value) || 1);
+  }
+
+  // The element's and its view's accessible name: the label attribute, else the file shown.
+  _label(file) {
+    const name = this.getAttribute('label') || (file ? `Molecule view: ${String(file).split('/').pop()}` : 'Molecule view');
+    this.setAttribute('aria-label', name);
+    this._canvas.setAttribute('aria-label', name);
   }
 
   _applyStyle() {
