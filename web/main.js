@@ -173,8 +173,10 @@ function bindTools(viewer) {
       showError(`Full screen is not available here: ${error.message}`);
     }
   });
+  $('exit-fullscreen').addEventListener('click', () => document.exitFullscreen().catch(() => {}));
   document.addEventListener('fullscreenchange', () => {
     full.setAttribute('aria-pressed', String(document.fullscreenElement === stage));
+    if (!document.fullscreenElement) full.focus({ preventScroll: true });
   });
   const base = () => (viewer.stats().file || 'view').replace(/(\.gz)?$/i, '').replace(/\.[^.]*$/, '');
   $('screenshot').addEventListener('click', async () => {
