@@ -15,6 +15,7 @@
 //   viewer.pick(x, y)    -> atom info or null (CSS pixels from the canvas's top left)
 //   viewer.moveAtom(i, x, y, z), viewer.addAtom('O', { bondTo: i })   // edits
 //   viewer.moveAtoms = true                              // dragging an atom moves it
+//   viewer.setTime(seconds)                              // an X3D scene's clock held (null: the page's)
 //   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam' |
 //                           'edit', e => e.detail)
 import createShaderX3D from './shaderx3d.js';
@@ -118,6 +119,11 @@ export class Viewer extends EventTarget {
     this.moveAtoms = false;  // true: dragging an atom moves it instead of turning the view
     this._raf = 0;
     this._spin = 0;
+    // An X3D scene's events: the clock runs (one tick per frame) only while the core says a
+    // TimeSensor runs or will start, so a still scene costs no frames.
+    this._scene = false;
+    this._animating = false;
+    this._clock = null;  // seconds the clock is held at (setTime), or null: the page's time
     this._destroyed = false;
     // What this viewer shows, kept in JS so that it outlives a core that fails: the last file
     // loaded (its bytes, inflated), the edits since, the style and the shader values set.
@@ -192,6 +198,7 @@ export class Viewer extends EventTarget {
       this.native.input(bytes.length).set(bytes);
       const result = this.native.load(name);
       if (!result.ok) this._shown = null;
+      this._scene = this._animating = !!result.ok && result.kind === 'scene';
       for (const e of result.ok ? this._edits : []) {
         if (e.op === 'add') this.native.addAtom(e.element, e.bondTo, e.x, e.y, e.z);
         else this.native.moveAtom(e.atom, e.x, e.y, e.z);
@@ -235,6 +242,7 @@ export class Viewer extends EventTarget {
     if (this._recovering) { this._raf = requestAnimationFrame(this._loop); return; }
     try {
       if (this._spin) { this.native.orbit(this._spin, 0); this._dirty = true; }
+      if (this._animating) this._tick();
       if (this._dirty) this.renderNow();
     } catch (fault) {
       // A frame that failed in the core: restart it rather than fail every frame after.
@@ -259,6 +267,37 @@ export class Viewer extends EventTarget {
       this._view2d.drawImage(this.glCanvas, 0, this.glCanvas.height - h, w, h, 0, 0, w, h);
     }
     this.dispatchEvent(new CustomEvent('frame'));
+  }
+
+  // X3D time: seconds since 1970, from the page's clock unless setTime holds it.
+  _now() { return this._clock ?? (performance.timeOrigin + performance.now()) / 1000; }
+
+  _tick() {
+    const r = this.native.tick(this._now());
+    if (r.redraw) this._dirty = true;
+    this._animating = r.active;
+  }
+
+  // Holds an X3D scene's clock at `seconds` (X3D time, since 1970) and draws that moment;
+  // null gives the clock back to the page. For tests and recordings.
+  setTime(seconds) {
+    this._clock = seconds;
+    if (!this._scene) return;
+    this._tick();
+    if (seconds === null) this._animating = true;
+    this.renderNow();
+  }
+
+  // The pointer into an X3D scene's sensors (CSS pixels of a pointer event); the answer says
+  // whether a sensor holds it.
+  _pointer(action, e) {
+    const r = this.canvas.getBoundingClientRect(), s = this._scale();
+    const x = e ? (e.clientX - r.left) * s : 0, y = e ? (e.clientY - r.top) * s : 0;
+    const answer = this.native.pointer(action, x, y, this._now());
+    if (answer.redraw) this.invalidate();
+    if (answer.active) this._animating = true;
+    this.canvas.style.cursor = answer.over || answer.captured ? 'pointer' : '';
+    return answer;
   }
 
   // Turns the view continuously (pixels per frame; 0 stops).
@@ -308,6 +347,9 @@ export class Viewer extends EventTarget {
       result = this.native.load(name);
       if (result.ok) {
         this._lastPick = null;
+        this._scene = result.kind === 'scene';
+        this._animating = false;
+        if (this._scene) this._tick();
         this.resize();
         this.renderNow();
         this._finish();
@@ -519,6 +561,8 @@ export class Viewer extends EventTarget {
       const p = { x: e.clientX, y: e.clientY, button: e.button, shift: e.shiftKey, dragging: -1 };
       pointers.set(e.pointerId, p);
       moved = 0;
+      // A sensor's geometry under the pointer takes the press (and the drag) from the view.
+      if (this._scene && pointers.size === 1 && e.button === 0) p.sensor = this._pointer('down', e).captured;
       if (this.moveAtoms && pointers.size === 1 && e.button === 0 && !e.shiftKey) {
         const r = c.getBoundingClientRect();
         const hit = this.pick(e.clientX - r.left, e.clientY - r.top);
@@ -533,10 +577,12 @@ export class Viewer extends EventTarget {
     };
     const move = (e) => {
       const p = pointers.get(e.pointerId);
+      if (this._scene && (!p || p.sensor)) this._pointer('move', e);  // isOver, hitPoint, drags
       if (!p) return;
       const dx = e.clientX - p.x, dy = e.clientY - p.y;
       p.x = e.clientX; p.y = e.clientY;
       moved += Math.abs(dx) + Math.abs(dy);
+      if (p.sensor) return;
       if (pointers.size >= 2 && pinch) {
         // The fingers of one touch event move one pointer event at a time: the pinch is taken
         // once a frame, where both then are, or a still midpoint would pan away and back at
@@ -556,6 +602,7 @@ export class Viewer extends EventTarget {
         this.pan(dx, dy);
       } else {
         this.orbit(dx, dy);
+      if (p?.sensor) { this._pointer('up', e); return; }
       }
     };
     const up = (e) => {
@@ -571,12 +618,14 @@ export class Viewer extends EventTarget {
         lastTap = now; lastTapX = e.clientX; lastTapY = e.clientY;
         this.pick(e.clientX - r.left, e.clientY - r.top);
       }
+    const leave = () => { if (this._scene && !pointers.size) this._pointer('leave', null); };
     };
     const wheel = (e) => {
       e.preventDefault();
       this.zoom(Math.exp(Math.sign(e.deltaY) * Math.min(Math.abs(e.deltaY), 200) * 0.002));
     };
     const menu = (e) => e.preventDefault();
+    c.addEventListener('pointerleave', leave);
     c.addEventListener('pointerdown', down);
     c.addEventListener('pointermove', move);
     c.addEventListener('pointerup', up);
@@ -584,6 +633,7 @@ export class Viewer extends EventTarget {
     c.addEventListener('wheel', wheel, { passive: false });
     c.addEventListener('contextmenu', menu);
     this._unbind = () => {
+      c.removeEventListener('pointerleave', leave);
       c.removeEventListener('pointerdown', down);
       c.removeEventListener('pointermove', move);
       c.removeEventListener('pointerup', up);

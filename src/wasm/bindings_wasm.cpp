@@ -95,6 +95,8 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("atomInfo", &Viewer::atomInfo)
       .function("pickInfo", &Viewer::pickInfo)
       .function("atomScreenPosition", &Viewer::atomScreenPosition)
+      .function("tick", &Viewer::tick)
+      .function("pointer", &Viewer::pointer)
       .function("moveAtom", &Viewer::moveAtom)
       .function("dragAtom", &Viewer::dragAtom)
       .function("addAtom", &Viewer::addAtom)

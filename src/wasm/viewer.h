@@ -70,6 +70,14 @@ class Viewer {
   // Pixel position (x, y, depth) of an atom's centre: for tests that click on atoms.
   emscripten::val atomScreenPosition(int atom) const;
 
+  // An X3D scene's events (scene_events_wasm.cpp), at the page's time in seconds (X3D's
+  // clock: since 1970). tick: TimeSensors; pointer: "move", "down", "up" or "leave" at
+  // drawing-buffer pixel (x, y). Both return {redraw, active (call tick again next frame),
+  // captured (a sensor holds the pointer: the view must not turn), over (a sensor's geometry
+  // is under it)}.
+  emscripten::val tick(double seconds);
+  emscripten::val pointer(std::string action, float x, float y, double seconds);
+
   // Edits of the molecule shown (chem/edit.h), for the page and for MUSE to replay.
   // Each returns {ok, atom, x, y, z} or {ok:false, error} and changes nothing on error.
   emscripten::val moveAtom(int atom, float x, float y, float z);

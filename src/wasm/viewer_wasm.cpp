@@ -193,8 +193,9 @@ val Viewer::load(std::string name) {
       build_ms_ = t2 - t1;
       upload_ms_ = 0;
       const render::FlatScene& flat = scene_renderer_->flat();
-      if (flat.background)
-        for (int k = 0; k < 3; ++k) background_[k] = (*flat.background)[k];
+      // Without a Background, X3D's default (black): nothing of the file before stays.
+      glm::vec3 background = flat.background.value_or(glm::vec3(0.0f));
+      for (int k = 0; k < 3; ++k) background_[k] = background[k];
       val msgs = val::array();
       for (size_t i = 0; i < messages.size(); ++i) msgs.set(i, messages[i]);
       file_ = name;
@@ -409,6 +410,7 @@ val Viewer::pickInfo(float x, float y) {
               : std::string());
   if (hit.source != x3d::kNoNode) {
     const x3d::Node& n = scene_.node(hit.source);
+    out.set("type", n.type);  // the Shape, or the outermost prototype instance it is in
     out.set("prototype", n.kind == x3d::NodeKind::kProtoInstance ? n.type : std::string());
     out.set("def", n.def);
     out.set("line", n.line);

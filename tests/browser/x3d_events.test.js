@@ -1,0 +1,173 @@
+// X3D scenes that move and react in the page: TimeSensor-driven files turn (the clock held
+// at given X3D times with viewer.setTime, so the pictures are exact moments, not timings),
+// and the pointer sensors take real mouse events from playwright. Pixels are read back from
+// the canvas.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { startServer, launchBrowser, dataDir } from './harness.js';
+import { openViewer, cameraProjector, pixels } from './lib/page.js';
+
+let server, browser, page, errors;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openViewer(browser.context, `${server.url}/`));
+});
+after(async () => { await browser?.close(); await server?.stop(); });
+
+// Loads text or a tests/data file into the page's viewer; resolves with the load result.
+async function load(source, name) {
+  const text = source ?? readFileSync(path.join(dataDir, name), 'utf8');
+  const result = await page.evaluate(async ({ text, name }) => {
+    const r = await window.viewer.load(new TextEncoder().encode(text), { name });
+    return { ok: r.ok, error: r.error, messages: r.messages };
+  }, { text, name: path.basename(name) });
+  assert.ok(result.ok, `${name}: ${result.error}`);
+  return result;
+}
+
+// Keeps the canvas's picture, drawn at X3D time `seconds` (null: as drawn now), in the page
+// under `name`; pictures stay there and are compared there (they are megabytes).
+async function snap(name, seconds) {
+  await page.evaluate(({ name, seconds }) => {
+    if (seconds !== null) window.viewer.setTime(seconds);
+    const canvas = window.viewer.canvas;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    window.snaps = window.snaps || {};
+    window.snaps[name] = ctx.getImageData(0, 0, copy.width, copy.height).data;
+  }, { name, seconds });
+}
+
+// How many pixels of two kept pictures differ by more than a rounding.
+const differing = (a, b) => page.evaluate(({ a, b }) => {
+  const p = window.snaps[a], q = window.snaps[b];
+  let n = 0;
+  for (let i = 0; i < p.length; i += 4)
+    if (Math.abs(p[i] - q[i]) + Math.abs(p[i + 1] - q[i + 1]) + Math.abs(p[i + 2] - q[i + 2]) > 24) ++n;
+  return n;
+}, { a, b });
+
+test('the spinning box turns with the clock, the same picture at the same time', { timeout: 60000 }, async () => {
+  await load(null, 'vrml/xj3d_events_spinning_box.wrl');
+  await snap('start', 1000);      // 1000 s is 100 cycles of 10 s: fraction 0, no turn
+  await snap('eighth', 1001.25);  // fraction 0.125: a turn of 45 degrees
+  await snap('again', 1000);
+  const turned = await differing('start', 'eighth');
+  assert.ok(turned > 500, `only ${turned} pixels changed at 45 degrees`);
+  assert.equal(await differing('start', 'again'), 0, 'the same time must give the same picture');
+  // Given back to the page's clock, the box keeps turning on its own (frames are drawn).
+  await page.evaluate(() => window.viewer.setTime(null));
+  await snap('free', null);
+  for (let tries = 0; ; ++tries) {
+    await page.waitForTimeout(500);
+    await snap('later', null);
+    if (await differing('free', 'later') > 100) break;
+    assert.ok(tries < 40, 'the box did not turn by itself');
+  }
+  assert.deepEqual(errors, []);
+});
+
+test('a still scene asks for no frames', { timeout: 60000 }, async () => {
+  await load(`<?xml version="1.0"?><X3D profile='Immersive' version='3.3'><Scene>
+<Transform DEF='T'><Shape><Appearance><Material/></Appearance><Box/></Shape></Transform>
+<TimeSensor cycleInterval='2'/></Scene></X3D>`, 'still.x3d');
+  const frames = await page.evaluate(async () => {
+    const n = window.viewer.stats().frames;
+    for (let i = 0; i < 30; ++i) await new Promise(requestAnimationFrame);
+    return window.viewer.stats().frames - n;
+  });
+  assert.equal(frames, 0);
+});
+
+test('the Rotor prototype turns its bar by the ROUTEs inside its body', { timeout: 60000 }, async () => {
+  const r = await load(null, 'x3d/general/xj3d_Rotor.x3d');
+  assert.ok(!(r.messages || []).some((m) => /ROUTE|IS /.test(m)), r.messages.join('\n'));
+  await snap('a', 2000);        // rate 1 s: fraction 0
+  await snap('b', 2000.125);    // 0.125: 0.785 rad
+  const changed = await differing('a', 'b');
+  assert.ok(changed > 300, `only ${changed} pixels changed`);
+});
+
+test('touching the box starts its fade (real mouse events)', { timeout: 60000 }, async () => {
+  await load(null, 'vrml/xj3d_events_touchable.wrl');
+  await page.evaluate(() => window.viewer.setTime(5000));
+  const project = await cameraProjector(page);
+  const box = await page.evaluate(() => {
+    const r = window.viewer.canvas.getBoundingClientRect();
+    return { left: r.left, top: r.top };
+  });
+  const centre = project([0, 0, 1]);  // the middle of the box's front face
+  const [before] = await pixels(page, [centre]);
+  assert.ok(before[0] > 100 && before[1] < 40, `the box is red: ${before}`);
+  const camera = await page.evaluate(() => window.viewer.camera().orientation);
+  await page.mouse.move(box.left + centre.x, box.top + centre.y);
+  assert.equal(await page.evaluate(() => window.viewer.canvas.style.cursor), 'pointer');
+  await page.mouse.down();
+  await page.mouse.move(box.left + centre.x + 8, box.top + centre.y);  // a sensor's press does not turn the view
+  await page.mouse.up();  // touchTime 5000 (the clock is held): the 3 s TimeSensor starts
+  assert.deepEqual(await page.evaluate(() => window.viewer.camera().orientation), camera);
+  await snap('half', 5001.5);  // fraction 0.5: transparency 0.5 over the black background
+  const [half] = await pixels(page, [centre]);
+  assert.ok(Math.abs(half[0] - before[0] / 2) < 20, `half transparent: ${half} (was ${before})`);
+  await snap('gone', 5004);  // past the cycle: transparency 1, the box is gone
+  const [gone] = await pixels(page, [centre]);
+  assert.ok(gone[0] < 20, `fully transparent: ${gone}`);
+});
+
+test('dragging the PlaneSensor box moves it, not the view (real mouse events)', { timeout: 60000 }, async () => {
+  await load(null, 'vrml/xj3d_sensors_planesensor.wrl');
+  const box = await page.evaluate(() => {
+    const r = window.viewer.canvas.getBoundingClientRect();
+    return { left: r.left, top: r.top, width: r.width, height: r.height };
+  });
+  // The box is under the middle of the fitted view.
+  const x = box.left + box.width / 2, y = box.top + box.height / 2;
+  const hit = await page.evaluate(({ x, y }) => {
+    const r = window.viewer.canvas.getBoundingClientRect();
+    return window.viewer.pick(x - r.left, y - r.top);
+  }, { x, y });
+  assert.ok(hit && hit.kind === 'shape', 'the box is under the middle of the view');
+  const camera = await page.evaluate(() => window.viewer.camera());
+  await snap('start', null);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; ++k) await page.mouse.move(x + 8 * k, y);
+  await page.mouse.up();
+  const after = await page.evaluate(() => window.viewer.camera());
+  assert.deepEqual(after.orientation, camera.orientation);
+  assert.deepEqual(after.center, camera.center);
+  await page.evaluate(() => new Promise(requestAnimationFrame));
+  await snap('moved', null);
+  const moved = await differing('start', 'moved');
+  assert.ok(moved > 200, `the box did not move: ${moved} pixels`);
+  // Dragging beside the box turns the view as ever.
+  await page.mouse.move(box.left + 10, box.top + 10);
+  await page.mouse.down();
+  await page.mouse.move(box.left + 60, box.top + 10);
+  await page.mouse.up();
+  const turned = await page.evaluate(() => window.viewer.camera().orientation);
+  assert.notDeepEqual(turned, camera.orientation);
+});
+
+test('a scene without a Background does not keep the one before', { timeout: 60000 }, async () => {
+  const scene = (background) => `<?xml version="1.0"?><X3D profile='Immersive' version='3.3'><Scene>
+${background}<Shape><Appearance><Material/></Appearance><Sphere/></Shape></Scene></X3D>`;
+  await load(scene("<Background skyColor='0 0 1'/>"), 'blue.x3d');
+  const [blue] = await pixels(page, [{ x: 2, y: 2 }]);
+  assert.ok(blue[2] > 240 && blue[0] < 10, `the sky is blue: ${blue}`);
+  await load(scene(''), 'plain.x3d');
+  const [plain] = await pixels(page, [{ x: 2, y: 2 }]);
+  assert.deepEqual(plain.slice(0, 3), [0, 0, 0], "X3D's default background is black");
+  // Picking a shape says what it is.
+  const project = await cameraProjector(page);
+  const at = project([0, 0, 1]);
+  const hit = await page.evaluate(({ x, y }) => window.viewer.pick(x, y), at);
+  assert.equal(hit.kind, 'shape');
+  assert.equal(hit.type, 'Shape');
+});
