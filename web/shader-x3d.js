@@ -18,6 +18,7 @@
 // view changed are drawn.
 import { Viewer } from './viewer.js';
 import { bindViewKeys, KEYS_HELP } from './keys.js';
+import { safeMessage } from './messages.js';
 
 let shared = null;
 function sharedCanvas() {
@@ -67,7 +68,7 @@ export class ShaderX3DElement extends HTMLElement {
     for (const type of ['pick', 'load', 'error']) {
       this.viewer.addEventListener(type, (e) => {
         if (type === 'error') {
-          this._error.textContent = `${e.detail.error}`;
+          this._error.textContent = safeMessage(e.detail.error);
           this._error.hidden = false;
         } else if (type === 'load') {
           this._error.hidden = true;
@@ -108,7 +109,7 @@ export class ShaderX3DElement extends HTMLElement {
     const style = this.getAttribute('display');
     if (!style) return;
     try { this.viewer.setStyle(style); } catch (error) {
-      this._error.textContent = error.message;
+      this._error.textContent = safeMessage(error.message);
       this._error.hidden = false;
     }
   }

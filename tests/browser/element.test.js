@@ -114,5 +114,15 @@ test('element: named, turned by keys, its drawing buffer follows its size and sp
     assert.ok(m.wide > 20, `the atom is drawn (${m.wide}x${m.high})`);
     assert.ok(Math.abs(m.wide - m.high) <= 2, `round at ${w}x${h}: ${m.wide}x${m.high} pixels`);
   }
+  // Binary input: the element's error box quotes it escaped, never raw.
+  const shown = await page.evaluate(async () => {
+    const el = document.getElementById('one');
+    const bytes = Uint8Array.from({ length: 64 }, (_, i) => (i * 37 + 1) % 256);
+    const r = await el.load(bytes, { name: 'junk.cif' });
+    return { raw: r.error, box: el.shadowRoot.querySelector('.error').textContent };
+  });
+  assert.match(shown.raw, /[\x00-\x08\x0b-\x1f\ufffd]/, 'the case is real');
+  assert.doesNotMatch(shown.box, /[\x00-\x08\x0b-\x1f\x7f-\x9f\ufffd]/, JSON.stringify(shown.box));
+  assert.match(shown.box, /\(\d+ characters, not text\)/);
   assert.deepEqual(errors, []);
 });
