@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "base/text.h"
 #include "chem/builder.h"
 #include "chem/write.h"
 
@@ -29,9 +30,8 @@ void value(std::string& out, std::string_view v) {
     has_double = has_double || c == '"';
   }
   // A value that starts like a reserved word (data_, loop_, ...) is quoted too.
-  for (const char* word : {"data_", "loop_", "save_", "global_", "stop_"})
-    if (v.size() >= std::strlen(word) && strncasecmp(v.data(), word, std::strlen(word)) == 0)
-      bare = false;
+  for (std::string_view word : {"data_", "loop_", "save_", "global_", "stop_"})
+    if (equal_nocase(v.substr(0, word.size()), word)) bare = false;
   if (bare) {
     out.append(v);
   } else if (!has_single) {

@@ -1,5 +1,7 @@
-// shaderx3d pdb2cml and info: read a molecule (PDB, mmCIF or CML, optionally gzip), find its
-// bonds, then write CML or print what it holds.
+// shaderx3d pdb2cml, info, edit and measure: read a molecule (PDB, mmCIF, CML or SDF,
+// optionally gzip), find its bonds, then write CML, print what it holds, edit and save it,
+// or measure between its atoms.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
@@ -11,10 +13,15 @@
 #include <nlohmann/json.hpp>
 #include "base/error.h"
 #include "base/io.h"
+#include "base/text.h"
 
+#include "chem/edit_history.h"
+#include "chem/fragments.h"
+#include "chem/measure.h"
 #include "chem/molecule.h"
 #include "chem/secondary.h"
 #include "chem/selection.h"
+#include "chem/write.h"
 #include "cli/command.h"
 
 namespace sx3d::cli {
@@ -237,6 +244,196 @@ int run_info(Args& args) {
   return kOk;
 }
 
+// "methyl, hydroxyl, ..., VAL": the fragments' table (chem/fragments.h) says which.
+std::string fragment_list() {
+  std::string list;
+  for (std::string_view n : chem::fragment_names())
+    list += (list.empty() ? "" : ", ") + std::string(n);
+  return list;
+}
+
+// A query that must name exactly one atom (an anchor, a measured atom): its index.
+uint32_t one_atom(const chem::Molecule& mol, const std::string& query, const std::string& what) {
+  std::vector<uint32_t> atoms;
+  try {
+    atoms = chem::select_atoms(mol, query);
+  } catch (const chem::SelectionError& e) {
+    throw UsageError(what + ": '" + query + "': " + e.what());
+  }
+  if (atoms.size() != 1)
+    throw Error(what + ": '" + query + "' selects " + std::to_string(atoms.size()) + " atoms in " +
+                mol.name + "; expected exactly one (e.g. 'chain A and resi 10 " +
+                "and name CA', or 'serial 42')");
+  return atoms[0];
+}
+
+std::string describe(const chem::Molecule& mol, uint32_t i) {
+  const chem::Atom& a = mol.atoms[i];
+  const chem::Residue& r = mol.residue_of(a);
+  std::string chain = mol.chain_of(a).name;
+  return std::string(a.name) + " " + r.name + " " + std::to_string(r.seqnum) +
+         (r.icode ? std::string(1, r.icode) : "") + (chain.empty() ? "" : " " + chain) +
+         " (serial " + std::to_string(a.serial) + ")";
+}
+
+// Checks a query's syntax before the file is read: bad usage, said at once.
+void check_query(const std::string& query, const std::string& what) {
+  try {
+    chem::parse_selection(query);
+  } catch (const chem::SelectionError& e) {
+    throw UsageError(what + ": '" + query + "': " + e.what());
+  }
+}
+
+float parse_coordinate(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  float v = 0;
+  try {
+    v = std::stof(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw UsageError(what + ": expected a number, got '" + text + "'");
+  return v;
+}
+
+int run_edit(Args& args) {
+  std::optional<std::string> out = args.option("-o");
+  if (auto o = args.option("--out")) {
+    if (out) throw UsageError("-o and --out name the same thing: give one");
+    out = o;
+  }
+  auto format_name = args.choice("--format", {"pdb", "cif", "cml", "sdf"});
+  std::vector<std::string> deletes = args.options("--delete");
+  std::vector<std::string> fragments = args.options("--add-fragment");
+  std::vector<std::string> moves = args.options("--move");
+  chem::ReadOptions options = read_options(args);
+  options.keep_source = true;  // a saved PDB keeps every record no edit touched
+  InputLimits limits = input_limits(args);
+  auto in = args.positionals(1, 1);
+  if (!out) throw UsageError("edit: -o OUT (or --out OUT) is required: where to save");
+  chem::Format format = chem::Format::Unknown;
+  if (format_name) {
+    const std::string& f = *format_name;
+    format = f == "pdb"   ? chem::Format::Pdb
+             : f == "cif" ? chem::Format::Mmcif
+             : f == "cml" ? chem::Format::Cml
+                          : chem::Format::Sdf;
+  } else {
+    format = chem::guess_format({}, *out);
+    if (format == chem::Format::Unknown)
+      throw UsageError("edit: cannot tell the format from '" + *out +
+                       "': name it .pdb .cif .cml or .sdf, or give --format pdb|cif|cml|sdf");
+  }
+  for (const std::string& q : deletes) check_query(q, "--delete");
+  struct FragmentArg {
+    std::string name, query;
+  };
+  std::vector<FragmentArg> fragment_args;
+  for (const std::string& f : fragments) {
+    size_t colon = f.find(':');
+    if (colon == std::string::npos || colon == 0 || colon + 1 == f.size())
+      throw UsageError("--add-fragment expects NAME:ATOM (e.g. methyl:'serial 12'), got '" + f +
+                       "'");
+    FragmentArg a{f.substr(0, colon), f.substr(colon + 1)};
+    bool known = false;
+    for (std::string_view n : chem::fragment_names()) known = known || equal_nocase(n, a.name);
+    if (!known)
+      throw UsageError("--add-fragment: unknown fragment '" + a.name +
+                       "' (known: " + fragment_list() + ")");
+    check_query(a.query, "--add-fragment");
+    fragment_args.push_back(a);
+  }
+  struct MoveArg {
+    std::string query;
+    chem::Position to;
+  };
+  std::vector<MoveArg> move_args;
+  for (const std::string& m : moves) {
+    size_t colon = m.rfind(':');
+    std::string where = colon == std::string::npos ? "" : m.substr(colon + 1);
+    size_t c1 = where.find(','), c2 = c1 == std::string::npos ? c1 : where.find(',', c1 + 1);
+    if (colon == std::string::npos || colon == 0 || c2 == std::string::npos)
+      throw UsageError("--move expects ATOM:X,Y,Z (e.g. 'serial 12':1.5,-2,3.25), got '" + m + "'");
+    MoveArg a;
+    a.query = m.substr(0, colon);
+    a.to = {parse_coordinate(where.substr(0, c1), "--move"),
+            parse_coordinate(where.substr(c1 + 1, c2 - c1 - 1), "--move"),
+            parse_coordinate(where.substr(c2 + 1), "--move")};
+    check_query(a.query, "--move");
+    move_args.push_back(a);
+  }
+
+  chem::Molecule mol = load(in[0], options, limits);
+  chem::EditHistory history;
+  for (const std::string& q : deletes) {
+    std::vector<uint32_t> atoms = chem::select_atoms(mol, q);
+    chem::apply(mol, history, chem::delete_edit(atoms));
+    std::cerr << "deleted " << atoms.size() << " atoms: " << q << "\n";
+  }
+  for (const FragmentArg& f : fragment_args) {
+    uint32_t anchor = one_atom(mol, f.query, "--add-fragment " + f.name);
+    size_t before = mol.atoms.size();
+    chem::apply(mol, history, chem::fragment_edit(f.name, anchor));
+    std::cerr << "added " << f.name << " (" << mol.atoms.size() - before << " atoms) to "
+              << describe(mol, anchor) << "\n";
+  }
+  for (const MoveArg& m : move_args) {
+    uint32_t atom = one_atom(mol, m.query, "--move");
+    chem::apply(mol, history, chem::move_edit({atom}, {m.to}));
+    std::cerr << "moved " << describe(mol, atom) << "\n";
+  }
+  std::string text;
+  try {
+    text = chem::write_molecule(mol, format);
+  } catch (const std::bad_alloc&) {
+    throw Error(in[0] + ": not enough memory to write it");
+  }
+  write_output(*out, text);
+  return kOk;
+}
+
+int run_measure(Args& args) {
+  bool json = args.flag("--json");
+  chem::ReadOptions options = read_options(args);
+  InputLimits limits = input_limits(args);
+  auto words = args.positionals(3, 5);
+  std::vector<std::string> queries(words.begin() + 1, words.end());
+  for (const std::string& q : queries) check_query(q, "measure");
+  chem::Molecule mol = load(words[0], options, limits);
+  std::vector<uint32_t> atoms;
+  for (size_t i = 0; i < queries.size(); ++i)
+    atoms.push_back(one_atom(mol, queries[i], std::string("atom ") + char('A' + i)));
+  double value = 0;
+  const char* what = "distance";
+  const char* unit = "A";
+  if (atoms.size() == 2) {
+    value = chem::distance(mol, atoms[0], atoms[1]);
+  } else if (atoms.size() == 3) {
+    value = chem::angle(mol, atoms[0], atoms[1], atoms[2]);
+    what = "angle";
+    unit = "degrees";
+  } else {
+    value = chem::dihedral(mol, atoms[0], atoms[1], atoms[2], atoms[3]);
+    what = "dihedral";
+    unit = "degrees";
+  }
+  char number[32];
+  std::snprintf(number, sizeof number, atoms.size() == 2 ? "%.3f" : "%.2f", value);
+  std::string o;
+  if (json) {
+    o = "{\"" + std::string(what) + "\": " + number + ", \"atoms\": [";
+    for (size_t i = 0; i < atoms.size(); ++i) o += (i ? ", " : "") + std::to_string(atoms[i]);
+    o += "]}\n";
+  } else {
+    o = std::string(what) + " " + number + " " + unit + "\n";
+    for (uint32_t a : atoms) o += "  " + describe(mol, a) + "\n";
+  }
+  std::cout << o;
+  return kOk;
+}
+
 const CommandRegistration pdb2cml_registration{{
     "pdb2cml",
     "convert PDB or mmCIF (optionally .gz) to CML with perceived bonds",
@@ -264,6 +461,45 @@ const CommandRegistration info_registration{{
                 "          with --json also their indices (the language: src/chem/selection.h)\n") +
         kReadUsage,
     run_info,
+}};
+
+const CommandRegistration edit_registration{{
+    "edit",
+    "delete atoms, add fragments, move atoms, and save as PDB, mmCIF, CML or SDF",
+    std::string(
+        "shaderx3d edit IN -o OUT [--format pdb|cif|cml|sdf] [--delete QUERY]...\n"
+        "               [--add-fragment NAME:ATOM]... [--move ATOM:X,Y,Z]... [read options]\n"
+        "  IN      .pdb .ent .cif .mmcif .cml .sdf .mol (.gz too), or - for stdin\n"
+        "  -o OUT, --out OUT  where to save; the format from its extension (.pdb .cif .cml\n"
+        "          .sdf) or --format. A PDB input saved as PDB keeps every record no edit\n"
+        "          touched byte for byte (src/chem/write.h)\n"
+        "  --delete QUERY  delete the atoms a selection names, and their bonds, e.g.\n"
+        "          'water', 'chain B', 'resname HEM' (the language: src/chem/selection.h)\n"
+        "  --add-fragment NAME:ATOM  bond fragment NAME to the one atom ATOM selects, e.g.\n"
+        "          methyl:'resi 10 and name OG'; water is hydrogen-bonded (2.8 A), an amino\n"
+        "          acid's N bonded to ATOM. NAME: " +
+        fragment_list() +
+        "\n"
+        "  --move ATOM:X,Y,Z  move the one atom ATOM selects to X, Y, Z (Angstrom)\n"
+        "  The edits run in this order: every --delete, then every --add-fragment, then every\n"
+        "  --move, each in the order given; each query names atoms of the molecule as the\n"
+        "  edits before it left it.\n") +
+        kReadUsage,
+    run_edit,
+}};
+
+const CommandRegistration measure_registration{{
+    "measure",
+    "print the distance, angle or dihedral between two, three or four atoms",
+    std::string("shaderx3d measure IN A B [C [D]] [--json] [read options]\n"
+                "  IN      .pdb .ent .cif .mmcif .cml .sdf .mol (.gz too), or - for stdin\n"
+                "  A B ... selection queries that each name one atom, e.g. 'serial 12' or\n"
+                "          'chain A and resi 10 and name CA'\n"
+                "  two atoms: their distance (A); three: the angle A-B-C at B (degrees); four:\n"
+                "          the dihedral A-B-C-D (degrees, -180 to 180, IUPAC sign)\n"
+                "  --json  {\"distance\"|\"angle\"|\"dihedral\": value, \"atoms\": [indices]}\n") +
+        kReadUsage,
+    run_measure,
 }};
 
 }  // namespace

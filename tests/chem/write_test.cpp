@@ -167,6 +167,21 @@ TEST(Write, EveryFormatReadsBackAsTheEditedMolecule) {
   for (size_t i = 0; i < sdf.bonds.size(); ++i) EXPECT_EQ(sdf.bonds[i].order, e.mol.bonds[i].order);
 }
 
+TEST(Write, EveryDataFileSurvivesMmcifAndSdf) {
+  // Nucleic acids (O5' needs quotes in CIF), NMR, ligands, insertion codes, 1AON's 58,870
+  // atoms (V3000).
+  std::vector<std::string> files = data_files("pdb");
+  for (const std::string& f : data_files("mmcif")) files.push_back(f);
+  for (const std::string& f : files) {
+    SCOPED_TRACE(f);
+    Molecule mol = load_file(f);
+    std::string cif = write_mmcif(mol);
+    expect_same_molecule(load_molecule(cif, "back.cif"), mol, 0);
+    Molecule sdf = read_sdf(write_sdf(mol), "back.sdf");
+    expect_same_molecule(sdf, mol, 0.00005, false);
+  }
+}
+
 TEST(Write, SmallMoleculesAsV2000WithCharges) {
   Molecule mol = load_file(data_dir("sdf") + "/caffeine.sdf");
   mol.atoms[0].charge = 1;
