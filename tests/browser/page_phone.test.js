@@ -56,6 +56,10 @@ test('phone layout: the view is full width, the panel a drawer toggled by its bu
   assert.ok(await page.locator('#panel').isVisible());
   const panel = await page.locator('#panel').boundingBox();
   assert.ok(panel.x >= 0 && panel.x + panel.width <= PHONE.width + 0.5, `drawer at ${panel.x}+${panel.width}`);
+  // Every control in it is on the screen (the shader table once ran past its edge).
+  const offscreen = await page.evaluate((w) => [...document.querySelectorAll('#panel input, #panel select, #panel button')]
+    .filter((el) => el.getBoundingClientRect().right > w + 0.5).map((el) => el.id || el.title), PHONE.width);
+  assert.deepEqual(offscreen, []);
   // Its controls work by touch, and the button to close it is not covered by it.
   await page.locator('#move-atoms').tap();
   assert.equal(await page.locator('#move-atoms').isChecked(), true);
