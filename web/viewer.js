@@ -9,6 +9,15 @@
 //   viewer.setStyle('spacefill')                         // ball-and-stick, spacefill, sticks, wireframe
 //   viewer.setShaderParam('Oxygen', 'phongN', 80)        // baseColor, Ka, Kd, Ks, phongN, transparency
 //   viewer.getShaderParam('Oxygen', 'phongN')
+//   viewer.shaderStyles() -> [{ name, title, library }]  // the library's shaders, then loaded ones
+//   viewer.setShaderStyle('Carbon', 'wood')              // target: an element class or a selection
+//   viewer.setShaderStyle('resname HEM', 'metal')        //   query -> { ok, count } or { ok: false, error, column }
+//   viewer.getShaderStyle('Carbon') -> 'wood'            // 'atom' is the built-in Blinn-Phong
+//   viewer.setShaderParam('resname HEM', 'roughness', 0.2)  // the style's own parameters
+//   viewer.styleParams('wood') -> [{ name, type, count, default, min, max, step, widget }]
+//   await viewer.loadShader(text, { name, language, entry })  // Cg, HLSL or GLSL fragment stage,
+//                                                        //   converted by the SLC -> { ok, name } or
+//                                                        //   { ok: false, error, line, column }
 //   viewer.styles(), viewer.elementClasses()             // the core's lists
 //   viewer.shaderParams() -> [{ name, type, count, default, min, max, step, widget }]  // the manifest
 //   viewer.fileExtensions() -> { plain: ['.pdb', ...], compressed: ['.gz', '.x3dz', ...] }
@@ -17,7 +26,7 @@
 //   viewer.moveAtoms = true                              // dragging an atom moves it
 //   viewer.setTime(seconds)                              // an X3D scene's clock held (null: the page's)
 //   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam' |
-//                           'edit', e => e.detail)
+//                           'shaderstyle' | 'shaderload' | 'edit', e => e.detail)
 import createShaderX3D from './shaderx3d.js';
 
 let corePromise = null;
@@ -131,6 +140,8 @@ export class Viewer extends EventTarget {
     this._edits = [];
     this._styleSet = null;
     this._paramsSet = new Map();
+    this._shaderStylesSet = new Map();  // target -> style, replayed on a fresh core
+    this._shadersLoaded = new Map();    // name -> { text, language, entry }
     this._recovering = null;
     this._lastView = null;
     liveViewers.add(this);
@@ -189,10 +200,7 @@ export class Viewer extends EventTarget {
     this._fitShared();
     this.native.resize(this.canvas.width, this.canvas.height);
     if (this._styleSet) this.native.setStyle(this._styleSet);
-    for (const [key, value] of this._paramsSet) {
-      const [elementClass, name] = key.split('\n');
-      this.native.setShaderParam(elementClass, name, value);
-    }
+    for (const [name, s] of this._shadersLoaded) this.native.loadShader(s.text, name, s.language, s.entry);
     if (this._shown) {
       const { bytes, name } = this._shown;
       this.native.input(bytes.length).set(bytes);
@@ -203,6 +211,12 @@ export class Viewer extends EventTarget {
         if (e.op === 'add') this.native.addAtom(e.element, e.bondTo, e.x, e.y, e.z);
         else this.native.moveAtom(e.atom, e.x, e.y, e.z);
       }
+    }
+    // Styles after the molecule (selection styles are its queries), values after their styles.
+    for (const [target, name] of this._shaderStylesSet) this.native.setShaderStyle(target, name);
+    for (const [key, value] of this._paramsSet) {
+      const [elementClass, name] = key.split('\n');
+      this.native.setShaderParam(elementClass, name, value);
     }
     if (view) {
       this.native.setCamera(view.camera);
@@ -364,6 +378,7 @@ export class Viewer extends EventTarget {
     }
     if (!result.ok) return this._fail(result);
     this._shown = { bytes, name };  // only once its first frame is drawn
+    this._forgetSelectionStyles();
     this._edits = [];
     this._firstFrameMs = performance.now() - t0;
     const stats = { ...this.stats(), ok: true, messages: result.messages };
@@ -434,6 +449,58 @@ export class Viewer extends EventTarget {
     this.dispatchEvent(new CustomEvent('shaderparam', { detail: { elementClass, name, value } }));
   }
   getShaderParam(elementClass, name) { return this.native.getShaderParam(elementClass, name); }
+
+  // Shader styles (src/render/shader_styles.h): the library's shaders and loaded ones, per
+  // element class or per selection query.
+  shaderStyles() { return this.native.shaderStyles(); }
+  getShaderStyle(target) { return this.native.getShaderStyle(target); }
+  styleParams(name) { return this.native.styleParams(name); }
+  setShaderStyle(target, name) {
+    const result = this.native.setShaderStyle(String(target), String(name));
+    if (result.ok) {
+      this._shaderStylesSet.set(String(target), String(name));
+      // A new style starts from its defaults: the values set for the old one are gone.
+      for (const key of [...this._paramsSet.keys()])
+        if (key.startsWith(`${target}\n`)) this._paramsSet.delete(key);
+      this.invalidate();
+      this.dispatchEvent(new CustomEvent('shaderstyle', { detail: { target, name } }));
+    }
+    return result;
+  }
+  clearSelectionStyles() {
+    this.native.clearSelectionStyles();
+    this._forgetSelectionStyles();
+    this.invalidate();
+  }
+  // Selection styles belong to the molecule shown (the core drops them with it).
+  _forgetSelectionStyles() {
+    const classes = new Set(this.elementClasses());
+    for (const target of [...this._shaderStylesSet.keys()])
+      if (!classes.has(target)) this._shaderStylesSet.delete(target);
+  }
+
+  // A fragment stage in Cg, HLSL or GLSL, converted by the SLC in the page into a style named
+  // `name` (the file name without its extension, by default). The language comes from the
+  // name's extension when not given (.cg; .hlsl, .fx; .frag, .glsl, .fs).
+  async loadShader(text, { name = 'shader', language = '', stage = 'fragment', entry = '' } = {}) {
+    const ext = (name.match(/\.([a-z]+)$/i) || [])[1]?.toLowerCase() || '';
+    const byExt = { cg: 'cg', hlsl: 'hlsl', fx: 'hlsl', frag: 'glsl', glsl: 'glsl', fs: 'glsl',
+                    vert: 'vertex', vs: 'vertex' };
+    if (byExt[ext] === 'vertex' || /^v/i.test(stage)) {
+      return { ok: false, error: `${name}: a vertex stage cannot shade atoms; give the fragment (pixel) stage`,
+               line: 0, column: 0 };
+    }
+    const lang = language || byExt[ext] || (/#version|gl_FragColor|\bvoid\s+main\s*\(/.test(text) ? 'glsl' : 'cg');
+    const styleName = ext ? name.slice(0, -ext.length - 1) : name;
+    const result = this.native.loadShader(String(text), styleName, lang, String(entry));
+    if (result.ok) {
+      this._shadersLoaded.set(styleName, { text: String(text), language: lang, entry: String(entry) });
+      this.invalidate();
+      this.dispatchEvent(new CustomEvent('shaderload', {
+        detail: { name: styleName, text: String(text), language: lang, entry: String(entry) } }));
+    }
+    return result;
+  }
   // Lists defined once in the core (chem/style.h, chem/elements.h, shaders/atom/manifest.json,
   // base/file_kinds.h), for the page's controls.
   styles() { return this.core.styles(); }

@@ -61,6 +61,8 @@ class MoleculeRenderer {
                    const std::vector<std::pair<std::string, std::string>>& uniforms,
                    std::string& error);
   bool has_surface(const std::string& key) const { return surfaces_.count(key) != 0; }
+  // Deletes the programs under `key` (a shader loaded again under its name).
+  void forget_surface(const std::string& key);
   // highlight: atom index or -1. only_atoms, only_bonds: the atoms and bonds to draw (the
   // occlusion culler's lists), or a null span for all. The built-in program draws look 0's
   // atoms of the classes in builtin_classes; `surfaces` the rest. Clears nothing: the caller

@@ -148,6 +148,14 @@ bool MoleculeRenderer::add_surface(const std::string& key, const std::string& co
   return true;
 }
 
+void MoleculeRenderer::forget_surface(const std::string& key) {
+  auto it = surfaces_.find(key);
+  if (it == surfaces_.end()) return;
+  glDeleteProgram(it->second.sphere.id);
+  glDeleteProgram(it->second.cylinder.id);
+  surfaces_.erase(it);
+}
+
 void MoleculeRenderer::set_surface_uniforms(const Program& p, const UniformValues* values) {
   for (size_t i = 0; i < p.uniforms.size(); ++i) {
     const auto& [at, type] = p.uniforms[i];

@@ -17,6 +17,7 @@
 #include "render/occlusion.h"
 #include "render/pick_grid.h"
 #include "render/scene_renderer.h"
+#include "render/shader_styles.h"
 #include "x3d/molecule_scene.h"
 #include "x3d/scene.h"
 
@@ -48,7 +49,21 @@ class Viewer {
   // value: a number or an array of numbers. Returns {ok} or {ok:false, error}.
   emscripten::val setShaderParam(std::string element_class, std::string name,
                                  emscripten::val value);
-  emscripten::val getShaderParam(std::string element_class, std::string name) const;
+  emscripten::val getShaderParam(std::string element_class, std::string name);
+
+  // Shader styles (render/shader_styles.h; viewer_styles_wasm.cpp). target: an element
+  // class ("Carbon", "O") or a selection query ("resname HEM"). setShaderParam and
+  // getShaderParam take the same targets and the style's own parameter names.
+  emscripten::val shaderStyles();
+  emscripten::val setShaderStyle(std::string target, std::string name);
+  emscripten::val getShaderStyle(std::string target);
+  // The style's parameters (name, type, count, default, min, max, step, widget) in order.
+  emscripten::val styleParams(std::string name);
+  // Converts a dropped shader with the SLC: {ok, name} or {ok: false, error, line, column}.
+  emscripten::val loadShader(std::string text, std::string name, std::string language,
+                             std::string entry);
+  // Drops every selection's own style (classes keep theirs).
+  void clearSelectionStyles();
 
   void resize(int width, int height);
   void orbit(float dx, float dy);
@@ -100,6 +115,10 @@ class Viewer {
   void make_current() const;
   void fit_camera(bool reset_orientation);
   void rebuild_molecule_geometry();
+  // Compiles what the styles need on the GPU; a shader the GPU refuses is dropped with its
+  // looks back on the built-in style, and the refusal returned ("" when all compiled).
+  std::string prepare_styles();
+  render::DrawPlan plan_;
   render::PickGrid& pick_grid();
 
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context_ = 0;
@@ -122,6 +141,7 @@ class Viewer {
   render::Camera camera_;
   render::Style style_ = render::Style::kBallAndStick;
   render::ShadingTable shading_ = render::ShadingTable::defaults();
+  render::ShaderStyles styles_;
   uint8_t touched_[chem::kElementClassCount] = {};  // parameters set by the page, per class
   int highlight_ = -1;
   float background_[3] = {0.08f, 0.09f, 0.12f};

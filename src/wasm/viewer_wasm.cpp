@@ -156,6 +156,7 @@ val Viewer::load(std::string name) {
       if (mol.atoms.empty()) throw ParseError({name, 0, 0}, "no atoms found");
       double t1 = now_ms();
       render::MoleculeGeometry geometry = render::build_geometry(mol);
+      styles_.selections.clear();  // queries of the molecule before
       grid_ms_ = now_ms();
       render::PickGrid grid;
       grid.build(geometry.atoms, pick_cell(geometry));
@@ -278,6 +279,13 @@ val Viewer::setShaderParam(std::string element_class, std::string name, val valu
     } else {
       v.push_back(value.as<float>());
     }
+    render::Look& look = render::look_of(styles_, molecule_, element_class, false);
+    if (&look - styles_.classes.data() >= chem::kElementClassCount ||
+        look.shader != render::kBuiltinStyle) {
+      render::set_look_value(styles_, look, name, v);
+      out.set("ok", true);
+      return out;
+    }
     chem::ElementClass c = render::parse_element_class(element_class);
     render::set_shader_param(shading_, c, name, v);
     const std::vector<std::string>& names = render::shader_param_names();
@@ -291,10 +299,15 @@ val Viewer::setShaderParam(std::string element_class, std::string name, val valu
   return out;
 }
 
-val Viewer::getShaderParam(std::string element_class, std::string name) const {
+val Viewer::getShaderParam(std::string element_class, std::string name) {
   try {
+    render::Look& look = render::look_of(styles_, molecule_, element_class, false);
+    bool builtin_class = &look - styles_.classes.data() < chem::kElementClassCount &&
+                         look.shader == render::kBuiltinStyle;
     std::vector<float> v =
-        render::get_shader_param(shading_, render::parse_element_class(element_class), name);
+        builtin_class
+            ? render::get_shader_param(shading_, render::parse_element_class(element_class), name)
+            : render::look_value(styles_, look, name);
     if (v.size() == 1) return val(v[0]);
     return float_array(v);
   } catch (const std::exception& e) {
@@ -336,10 +349,11 @@ int Viewer::draw() {
     std::span<const uint32_t> atoms, bonds;  // null: all of them
     drawn_atoms_ = uint32_t(geometry_.atoms.size());
     drawn_bonds_ = uint32_t(geometry_.bonds.size());
-    if (!params.lines) {
+    plan_ = render::plan_draws(styles_, shading_);
+    if (!params.lines && plan_.may_cull) {
       double start = now_ms();
       drawn_atoms_ =
-          culler_.cull(geometry_.atoms, camera_, params, shading_.opaque_classes(), highlight_);
+          culler_.cull(geometry_.atoms, camera_, params, plan_.occluder_classes, highlight_);
       atoms = std::span<const uint32_t>(culler_.visible.data(), drawn_atoms_);
       if (params.bond_radius > 0.0f) {
         drawn_bonds_ = culler_.cull_bonds(geometry_.bonds, geometry_.atoms, params.bond_radius);
@@ -347,8 +361,10 @@ int Viewer::draw() {
       }
       cull_ms_ = now_ms() - start;
     }
-    calls = int(
-        molecule_renderer_->draw(camera_, shading_, params, highlight_, atoms, bonds).draw_calls);
+    calls = int(molecule_renderer_
+                    ->draw(camera_, shading_, params, highlight_, atoms, bonds, {},
+                           plan_.builtin_classes, plan_.surfaces)
+                    .draw_calls);
   } else if (kind_ == Kind::kScene) {
     calls = scene_renderer_->draw(camera_, &shading_, touched_);
   }
@@ -446,6 +462,7 @@ render::PickGrid& Viewer::pick_grid() {
 
 void Viewer::rebuild_molecule_geometry() {
   render::MoleculeGeometry geometry = render::build_geometry(molecule_);
+  render::apply_looks(styles_, molecule_, geometry.atoms);
   std::string too_big;
   if (!molecule_renderer_->upload(geometry, too_big)) throw Error(too_big);
   geometry_ = std::move(geometry);

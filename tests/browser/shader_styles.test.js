@@ -1,0 +1,209 @@
+// Shader styles on atoms, read back from the page's canvas: every library shader given to
+// Carbon changes crambin's carbon pixels and no other pixel; a selection's style covers exactly
+// its atoms; the wood pattern stays on an atom when the view turns; a dropped Cg shader is
+// converted in the page, and a broken one is refused with its line while the style stays.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { startServer, launchBrowser, dataDir } from './harness.js';
+import { openViewer, dropFile, pixels, colourDistance, nextFrame, cameraProjector } from './lib/page.js';
+
+let server, browser, page, errors;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openViewer(browser.context, `${server.url}/`));
+  const loaded = await dropFile(page, path.join(dataDir, 'pdb/1CRN.pdb'));
+  assert.equal(loaded.event, 'load', loaded.error);
+  await page.evaluate(() => window.viewer.setStyle('spacefill'));
+});
+after(async () => { await browser?.close(); await server?.stop(); });
+
+// Pixels (CSS coordinates) wholly owned by one atom (its four drawing-buffer corners pick it),
+// with that atom's class and residue name, over a grid.
+async function ownedPixels(columns = 48, rows = 36) {
+  return page.evaluate(({ columns, rows }) => {
+    const v = window.viewer, w = v.canvas.width, h = v.canvas.height, out = [];
+    const scale = w / v.canvas.clientWidth;
+    for (let j = 0; j < rows; j++)
+      for (let i = 0; i < columns; i++) {
+        const x = Math.floor(((i + 0.5) * w) / columns), y = Math.floor(((j + 0.5) * h) / rows);
+        const atom = v.native.pick(x + 0.5, y + 0.5);
+        if (atom < 0) continue;
+        let whole = true;
+        for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]])
+          if (v.native.pick(x + dx, y + dy) !== atom) whole = false;
+        const info = v.atom(atom);
+        if (whole) out.push({ x: (x + 0.5) / scale, y: (y + 0.5) / scale, atom, cls: info.elementClass, residue: info.residue });
+      }
+    v.clearPick();
+    return out;
+  }, { columns, rows });
+}
+
+async function shown(points) {
+  await nextFrame(page);
+  return pixels(page, points);
+}
+
+test('each library shader on Carbon changes carbon pixels and no other', { timeout: 240000 }, async () => {
+  const owned = await ownedPixels();
+  const carbon = owned.filter((p) => p.cls === 'Carbon'), other = owned.filter((p) => p.cls !== 'Carbon');
+  assert.ok(carbon.length > 100 && other.length > 50, `${carbon.length} carbon, ${other.length} other pixels`);
+  const before = await shown(owned);
+  const styles = await page.evaluate(() => window.viewer.shaderStyles().map((s) => s.name));
+  assert.ok(styles.length >= 12, styles.join(', '));
+  for (const name of styles.filter((s) => s !== 'atom')) {
+    const result = await page.evaluate((name) => window.viewer.setShaderStyle('Carbon', name), name);
+    assert.equal(result.ok, true, `${name}: ${result.error}`);
+    assert.equal(await page.evaluate(() => window.viewer.getShaderStyle('Carbon')), name);
+    const after = await shown(owned);
+    let changed = 0;
+    owned.forEach((p, k) => {
+      const d = colourDistance(before[k], after[k]);
+      if (p.cls === 'Carbon') { if (d > 12) changed++; }
+      else assert.ok(d <= 3, `${name}: ${p.cls} pixel at ${p.x},${p.y} went from ${before[k]} to ${after[k]}`);
+    });
+    assert.ok(changed >= carbon.length / 4, `${name}: only ${changed} of ${carbon.length} carbon pixels changed`);
+  }
+  // Back to the built-in program: the picture it drew before.
+  await page.evaluate(() => window.viewer.setShaderStyle('Carbon', 'atom'));
+  const again = await shown(owned);
+  owned.forEach((p, k) => assert.ok(colourDistance(before[k], again[k]) <= 3, `atom again at ${p.x},${p.y}`));
+  assert.deepEqual(errors, []);
+});
+
+test('a selection style covers exactly its atoms', { timeout: 120000 }, async () => {
+  const owned = await ownedPixels(80, 60);
+  const before = await shown(owned);
+  const result = await page.evaluate(() => {
+    const v = window.viewer;
+    const r = v.setShaderStyle('resname CYS', 'simple');
+    v.setShaderParam('resname CYS', 'baseColor', [0, 1, 0]);
+    return r;
+  });
+  assert.equal(result.ok, true, result.error);
+  assert.equal(result.count, 36);  // crambin's six cysteines, six atoms each
+  const after = await shown(owned);
+  let cys = 0;
+  owned.forEach((p, k) => {
+    if (p.residue.startsWith('CYS')) {
+      cys++;
+      assert.ok(colourDistance(after[k], [0, 255, 0]) <= 3, `CYS pixel at ${p.x},${p.y} is ${after[k]}`);
+    } else {
+      assert.ok(colourDistance(before[k], after[k]) <= 3, `${p.residue} pixel at ${p.x},${p.y} changed`);
+    }
+  });
+  assert.ok(cys > 20, `${cys} CYS pixels`);
+  const bad = await page.evaluate(() => window.viewer.setShaderStyle('resname CYS and', 'toon'));
+  assert.equal(bad.ok, false);
+  assert.equal(bad.column, 16, bad.error);
+  await page.evaluate(() => window.viewer.clearSelectionStyles());
+  const cleared = await shown(owned);
+  owned.forEach((p, k) => assert.ok(colourDistance(before[k], cleared[k]) <= 3, `cleared at ${p.x},${p.y}`));
+});
+
+// Wood in contrasting hues (green rings on red), so that the hue at a point of the atom tells
+// the pattern there whatever the lighting: the same world points before and after the camera
+// turns 12 degrees about the atom (about its x axis: the rings go around the y axis) show the same hue, while fixed screen points do not.
+test('wood stays on the atom as the view turns', { timeout: 120000 }, async () => {
+  const hue = (c) => c[1] / Math.max(c[0] + c[1], 1);
+  const setup = await page.evaluate(() => {
+    const v = window.viewer;
+    v.setShaderStyle('Carbon', 'wood');
+    v.setShaderParam('Carbon', 'lightWood', [0, 1, 0]);
+    v.setShaderParam('Carbon', 'darkWood', [1, 0, 0]);
+    v.setShaderParam('Carbon', 'grain', 0);
+    v.setShaderParam('Carbon', 'ringFrequency', 3);
+    // The carbon atom nearest the eye, at the centre of the view and large.
+    let best = -1, bestDepth = Infinity;
+    for (let i = 0; i < v.stats().atoms; i++) {
+      if (v.atom(i).elementClass !== 'Carbon') continue;
+      const s = v.atomScreenPosition(i);
+      if (s && s.depth < bestDepth) { best = i; bestDepth = s.depth; }
+    }
+    const a = v.atom(best), camera = v.camera();
+    v.native.setCamera({ ...camera, center: [a.x, a.y, a.z], distance: 9 });
+    v.invalidate();
+    // The drawn radius in Angstrom, from its size on the screen.
+    const s = v.atomScreenPosition(best), c = v.camera();
+    const radius = s.radius / (0.5 * c.height) * s.depth * Math.tan(c.verticalFieldOfView / 2);
+    return { atom: best, centre: [a.x, a.y, a.z], radius };
+  });
+  const camera0 = await page.evaluate(() => window.viewer.camera());
+  // Points on the front of the sphere, within 35 degrees of the eye direction.
+  const [qx, qy, qz, qw] = camera0.orientation;
+  const rotate = ([x, y, z]) => {  // eye frame -> world, by the orientation quaternion
+    const tx = 2 * (qy * z - qz * y), ty = 2 * (qz * x - qx * z), tz = 2 * (qx * y - qy * x);
+    return [x + qw * tx + (qy * tz - qz * ty), y + qw * ty + (qz * tx - qx * tz), z + qw * tz + (qx * ty - qy * tx)];
+  };
+  const world = [];
+  for (let i = -3; i <= 3; i++)
+    for (let j = -3; j <= 3; j++) {
+      const a = (i / 3) * 0.6, b = (j / 3) * 0.6;
+      const d = [Math.sin(a) * Math.cos(b), Math.sin(b), Math.cos(a) * Math.cos(b)];
+      const w = rotate(d);
+      world.push(setup.centre.map((c, k) => c + w[k] * setup.radius * 0.999));
+    }
+  const project0 = await cameraProjector(page);
+  const screen0 = world.map(project0);
+  const hues0 = (await shown(screen0)).map(hue);
+  assert.ok(Math.max(...hues0) - Math.min(...hues0) > 0.5, `the pattern shows: hues ${hues0.map((h) => h.toFixed(2))}`);
+  // Turn the camera about the atom's centre by 12 degrees about its own x axis.
+  await page.evaluate((c) => {
+    const t = (12 * Math.PI) / 180, [x, y, z, w] = c.orientation;
+    const s = Math.sin(t / 2), r = Math.cos(t / 2);  // q * (s, 0, 0, r)
+    const q = [w * s + x * r, y * r + z * s, z * r - y * s, w * r - x * s];
+    window.viewer.native.setCamera({ ...c, orientation: q });
+    window.viewer.invalidate();
+  }, camera0);
+  const screen1 = world.map(await cameraProjector(page));
+  const hues1 = (await shown(screen1)).map(hue);
+  const fixed = (await pixels(page, screen0)).map(hue);
+  let same = 0, moved = 0;
+  hues0.forEach((h, k) => { if (Math.abs(h - hues1[k]) < 0.15) same++; if (Math.abs(h - fixed[k]) > 0.3) moved++; });
+  assert.ok(same >= world.length * 0.85, `${same} of ${world.length} points kept their hue`);
+  assert.ok(moved >= 3, `the turn moved the pattern on the screen at ${moved} points`);
+  await page.evaluate(() => { window.viewer.setShaderStyle('Carbon', 'atom'); window.viewer.fit(); });
+});
+
+test('a dropped Cg shader is converted in the page; a broken one names its line', { timeout: 120000 }, async () => {
+  const owned = await ownedPixels();
+  const before = await shown(owned);
+  const cg = [
+    '// Cg: the normal as a colour',
+    'float4 main(float3 normal : TEXCOORD1,',
+    '            uniform float3 tint) : COLOR',
+    '{',
+    '  return float4(tint * (0.5 + 0.5 * normalize(normal)), 1);',
+    '}',
+  ].join('\n');
+  const loaded = await page.evaluate((cg) => window.viewer.loadShader(cg, { name: 'normals.cg' }), cg);
+  assert.deepEqual(loaded, { ok: true, name: 'normals' });
+  const params = await page.evaluate(() => window.viewer.styleParams('normals'));
+  assert.deepEqual(params.map((p) => p.name), ['tint']);
+  await page.evaluate(() => {
+    const v = window.viewer;
+    v.setShaderStyle('Oxygen', 'normals');
+    v.setShaderParam('Oxygen', 'tint', [1, 1, 1]);
+  });
+  const after = await shown(owned);
+  let changed = 0, oxygen = 0;
+  owned.forEach((p, k) => {
+    if (p.cls !== 'Oxygen') assert.ok(colourDistance(before[k], after[k]) <= 3, `${p.cls} changed`);
+    else { oxygen++; if (colourDistance(before[k], after[k]) > 12) changed++; }
+  });
+  assert.ok(oxygen > 10 && changed >= oxygen / 2, `${changed} of ${oxygen} oxygen pixels changed`);
+  const broken = await page.evaluate(() => window.viewer.loadShader(
+    'float4 main(float3 n : TEXCOORD1) : COLOR\n{\n  return float4(n * k, 1);\n}\n', { name: 'broken.cg' }));
+  assert.equal(broken.ok, false);
+  assert.equal(broken.line, 3, broken.error);
+  const unreadable = await page.evaluate(() => window.viewer.loadShader(
+    'float4 main(float4 c : COLOR0) : COLOR { return c; }', { name: 'colour.cg' }));
+  assert.equal(unreadable.ok, false);
+  assert.match(unreadable.error, /input COLOR0 is not one a surface is given/);
+  assert.equal(await page.evaluate(() => window.viewer.getShaderStyle('Oxygen')), 'normals');
+  const kept = await shown(owned);
+  owned.forEach((p, k) => assert.ok(colourDistance(after[k], kept[k]) <= 3, 'the style stays'));
+  assert.deepEqual(errors, []);
+});
