@@ -14,13 +14,27 @@
 //   room.addEventListener('members' | 'error' | 'state' | 'invite' | 'reset' | 'open' | 'close',
 //                         e => e.detail)
 // `state` is 'connecting', 'connected', 'reconnecting' or 'offline'.
+//
+// Presence: joinRoom(viewer, 'lab', { name: 'Ann', color: '#e6194b' }) says who this page's
+// person is; room.roster is then everyone in the room ({ id, name, color }; room.you is this
+// page's id), with a 'roster' event when it changes. room.sendPointer(value) and
+// room.sendCamera(value) pass a pointer or this page's camera (JSON, at most 1 KiB) to the
+// others at once, never kept in the room; room.onPresence(f) calls f({ kind: 'pointer' |
+// 'camera', from, member, value }) for the others' (returns a function that stops it). The
+// page draws them; following a presenter is applying its 'camera' values, by choice.
 
 const MAX_BACKOFF_MS = 10000;
 const OFFLINE_AFTER = 5;  // failed tries in a row before the page says it is offline
 
-export function joinRoom(viewer, name, { url = roomUrl(name), invite = inviteInAddress(), ui = true } = {}) {
+const MAX_EPHEMERAL_BYTES = 1024;  // the server's bound on a pointer or camera value
+
+export function joinRoom(viewer, name, {
+  url = roomUrl(name), invite = inviteInAddress(), ui = true, name: person = null, color = null,
+} = {}) {
   const room = new EventTarget();
-  Object.assign(room, { members: 0, state: 'connecting', invite, epoch: null, seq: 0, name });
+  Object.assign(room, {
+    members: 0, state: 'connecting', invite, epoch: null, seq: 0, name, roster: [], you: null,
+  });
   const client = randomHex(16);
   let socket = null;
   let welcomed = false;     // the room's state has come: changes are counted and sent
@@ -114,6 +128,16 @@ export function joinRoom(viewer, name, { url = roomUrl(name), invite = inviteInA
     if (key === 'members') {
       room.members = Number(body);
       emit('members', room.members);
+    } else if (key === 'roster') {
+      room.roster = JSON.parse(body);
+      emit('roster', room.roster);
+    } else if (key === 'pointer' || key === 'camera') {
+      // Ephemeral: "KEY\nID\nVALUE", neither numbered nor kept.
+      const at = body.indexOf('\n');
+      const from = body.slice(0, at);
+      const detail = { kind: key, from, member: room.roster.find((m) => m.id === from) || null,
+                       value: JSON.parse(body.slice(at + 1)) };
+      emit('presence', detail);
     } else if (key === 'error') {
       errorAnswers = 1;
       room.lastError = body;
@@ -137,7 +161,7 @@ export function joinRoom(viewer, name, { url = roomUrl(name), invite = inviteInA
 
   const welcome = (w) => {
     const reset = room.epoch !== null && w.epoch !== room.epoch;
-    Object.assign(room, { epoch: w.epoch, seq: w.seq });
+    Object.assign(room, { epoch: w.epoch, seq: w.seq, you: w.you ?? null });
     if (w.invite && w.invite !== room.invite) {
       room.invite = w.invite;
       keepInviteInAddress(w.invite);
@@ -162,6 +186,8 @@ export function joinRoom(viewer, name, { url = roomUrl(name), invite = inviteInA
     const target = new URL(url, typeof location === 'undefined' ? undefined : location.href);
     if (room.invite) target.searchParams.set('invite', room.invite);
     target.searchParams.set('client', client);
+    if (person) target.searchParams.set('name', person);
+    if (color) target.searchParams.set('color', color);
     if (room.epoch) {
       target.searchParams.set('epoch', room.epoch);
       target.searchParams.set('since', String(room.seq));
@@ -200,6 +226,23 @@ export function joinRoom(viewer, name, { url = roomUrl(name), invite = inviteInA
     Object.assign(viewer, { loadBytes, setStyle, setShaderParam });
     setState('offline');
     emit('close', url);
+  };
+  // Ephemeral frames go only while connected (one missed is superseded by the next); the
+  // server answers none of them, so they are not counted among the frames awaiting answers.
+  const ephemeral = (kind, value) => {
+    const frame = `${kind}\n${JSON.stringify(value)}`;
+    if (new TextEncoder().encode(frame).length - kind.length - 1 > MAX_EPHEMERAL_BYTES)
+      throw new Error(`${kind}: at most ${MAX_EPHEMERAL_BYTES} bytes of JSON`);
+    if (!welcomed || socket.readyState !== WebSocket.OPEN) return false;
+    socket.send(frame);
+    return true;
+  };
+  room.sendPointer = (value) => ephemeral('pointer', value);
+  room.sendCamera = (value) => ephemeral('camera', value);
+  room.onPresence = (f) => {
+    const listener = (e) => f(e.detail);
+    room.addEventListener('presence', listener);
+    return () => room.removeEventListener('presence', listener);
   };
   // Loses the connection as a network would (tests): the page reconnects and resumes.
   room.dropConnection = () => socket.close();

@@ -76,6 +76,10 @@ int run_serve(Args& args) {
   muse.frames_per_second =
       args.integer("--frames-per-second", 1, 1 << 20).value_or(int(muse.frames_per_second));
   muse.frame_burst = args.integer("--frame-burst", 1, 1 << 20).value_or(int(muse.frame_burst));
+  muse.ephemeral_per_second =
+      args.integer("--ephemeral-per-second", 1, 1 << 20).value_or(int(muse.ephemeral_per_second));
+  muse.ephemeral_burst =
+      args.integer("--ephemeral-burst", 1, 1 << 20).value_or(int(muse.ephemeral_burst));
   muse.linger = std::chrono::seconds(
       args.integer("--room-linger", 0, 86400)
           .value_or(int(std::chrono::duration_cast<std::chrono::seconds>(muse.linger).count())));
@@ -134,6 +138,9 @@ const CommandRegistration registration{{
     "  --max-server-bytes SIZE  bytes all rooms and reads in progress hold (default 1G)\n"
     "  --frames-per-second N    frames a member may send a second, on average (default 100)\n"
     "  --frame-burst N          ... and at once (default 200)\n"
+    "  --ephemeral-per-second N  pointer and camera frames a member may send a second; past\n"
+    "                           it they are dropped (default 30)\n"
+    "  --ephemeral-burst N      ... and at once (default 60)\n"
     "  --max-connections N      connections at once (default 1024)\n"
     "  --max-connections-per-address N  ... from one address (default 64)\n"
     "  --room-linger SECONDS    an empty room is kept this long for members to come back\n"

@@ -60,21 +60,30 @@ void Hub::share_through(SharedStore* store) {
     if (it == rooms_.end() || it->second.loading || seq <= it->second.seq) return;
     fetch(it->second);
   };
-  store_->on_count = [this](const std::string& name, const std::string& server, size_t count) {
+  store_->on_members = [this](const std::string& name, const std::string& server,
+                              std::vector<Presence>&& members) {
     auto it = rooms_.find(name);
     if (it == rooms_.end() || it->second.loading || server == store_->server_id()) return;
     Entry& room = it->second;
-    if (count == 0)
+    if (members.empty())
       room.elsewhere.erase(server);
     else
-      room.elsewhere[server] = count;
+      room.elsewhere[server] = std::move(members);
     announce_members(room);
+  };
+  store_->on_ephemeral = [this](const std::string& name, const std::string& server,
+                                const std::string& frame) {
+    auto it = rooms_.find(name);
+    if (it == rooms_.end() || it->second.loading || server == store_->server_id()) return;
+    const RoomMessage message{false, text_frame(frame)};
+    if (offer_all(it->second, [&](const Seat&) { return &message; })) members_changed(it->second);
   };
   store_->on_lost = [this](const std::string& why) { lost(why); };
 }
 
 std::string Hub::join(const std::string& name, const std::shared_ptr<Member>& member,
                       const JoinRequest& request, Clock::time_point now) {
+  if (!request.problem.empty()) return request.problem;
   auto it = rooms_.find(name);
   const bool created = it == rooms_.end();
   if (created) {
@@ -131,7 +140,11 @@ std::string Hub::admit(Rooms::iterator it, const std::shared_ptr<Member>& member
   } else {
     frames = compact_snapshot(room.room);
   }
-  std::string welcome = "welcome\n{\"room\":\"" + name + "\",\"invite\":";
+  const uint64_t seat = next_seat_++;
+  Presence presence{(store_ ? store_->server_id() : id_) + "-" + std::to_string(seat), request.name,
+                    request.color};
+  std::string welcome =
+      "welcome\n{\"room\":\"" + name + "\",\"you\":\"" + presence.id + "\",\"invite\":";
   welcome += room.invite.empty() ? "null" : "\"" + room.invite + "\"";
   welcome += ",\"epoch\":\"" + room.epoch + "\",\"seq\":" + std::to_string(room.seq) +
              ",\"resumed\":" + (resumed ? "true" : "false") + "}";
@@ -144,7 +157,12 @@ std::string Hub::admit(Rooms::iterator it, const std::shared_ptr<Member>& member
            std::to_string(limits_.max_queued_bytes >> 20) +
            " MiB); ask the server's operator to raise --max-connection-bytes";
   }
-  room.members.push_back({member, request.client, next_seat_++, {}});
+  Seat& added = room.members.emplace_back();
+  added.member = member;
+  added.client = request.client;
+  added.id = seat;
+  added.presence = std::move(presence);
+  added.roster = !request.name.empty();
   member->admitted();
   members_changed(room);
   forget_if_empty(name, now);  // the newcomer may be the only one, and may have stalled
@@ -238,49 +256,92 @@ void Hub::remember(Entry& room, uint64_t seq, const std::string& client,
 
 void Hub::deliver(Entry& room, const RoomMessage& message, const Member* except,
                   const RoomMessage* to_except) {
-  const RoomMessage* what = &message;
-  RoomMessage count;
-  bool dropped_any = false;
-  for (;;) {
-    std::vector<std::shared_ptr<Member>> stalled;
-    // The walk: nothing in it changes room.members (offer never calls the hub).
-    for (const Seat& seat : room.members) {
-      const RoomMessage* frame = seat.member.get() == except ? to_except : what;
-      if (frame && !seat.member->offer(*frame)) stalled.push_back(seat.member);
-    }
-    if (stalled.empty()) break;
-    // After it: the stalled go, and the rest hear the new count (which may stall others).
-    std::erase_if(room.members, [&](const Seat& s) {
-      return std::find(stalled.begin(), stalled.end(), s.member) != stalled.end();
-    });
-    dropped_any = true;
-    for (const auto& member : stalled)
-      member->dropped("you fell too far behind the room (over " +
-                      std::to_string(limits_.max_queued_frames) + " frames or " +
-                      std::to_string(limits_.max_queued_bytes >> 20) +
-                      " MiB unread); reconnect to get its state again");
-    if (room.members.empty()) break;
-    count = {false, members_frame(members_in(room))};
-    what = &count;
-    except = nullptr;
-    to_except = nullptr;
+  if (offer_all(room, [&](const Seat& seat) {
+        return seat.member.get() == except ? to_except : &message;
+      }))
+    members_changed(room);
+}
+
+bool Hub::offer_all(Entry& room, const std::function<const RoomMessage*(const Seat&)>& pick) {
+  std::vector<std::shared_ptr<Member>> stalled;
+  // The walk: nothing in it changes room.members (offer never calls the hub).
+  for (const Seat& seat : room.members) {
+    const RoomMessage* frame = pick(seat);
+    if (frame && !seat.member->offer(*frame)) stalled.push_back(seat.member);
   }
-  if (dropped_any && store_) store_->count(room.name, room.members.size());
+  if (stalled.empty()) return false;
+  // After it: the stalled go.
+  std::erase_if(room.members, [&](const Seat& s) {
+    return std::find(stalled.begin(), stalled.end(), s.member) != stalled.end();
+  });
+  for (const auto& member : stalled)
+    member->dropped("you fell too far behind the room (over " +
+                    std::to_string(limits_.max_queued_frames) + " frames or " +
+                    std::to_string(limits_.max_queued_bytes >> 20) +
+                    " MiB unread); reconnect to get its state again");
+  return true;
 }
 
 size_t Hub::members_in(const Entry& room) {
   size_t n = room.members.size();
-  for (const auto& [server, count] : room.elsewhere) n += count;
+  for (const auto& [server, members] : room.elsewhere) n += members.size();
   return n;
 }
 
+std::vector<Presence> Hub::presences_here(const Entry& room) const {
+  std::vector<Presence> out;
+  for (const Seat& seat : room.members) out.push_back(seat.presence);
+  return out;
+}
+
 void Hub::announce_members(Entry& room) {
-  deliver(room, {false, members_frame(members_in(room))}, nullptr, nullptr);
+  // The rest hear the new count (and roster), which may stall others: again until none does.
+  for (bool dropped = true; dropped && !room.members.empty();) {
+    const RoomMessage count{false, members_frame(members_in(room))};
+    dropped = offer_all(room, [&](const Seat&) { return &count; });
+    if (std::any_of(room.members.begin(), room.members.end(),
+                    [](const Seat& s) { return s.roster; })) {
+      std::vector<Presence> all = presences_here(room);
+      std::vector<const std::string*> servers;
+      for (const auto& [server, members] : room.elsewhere) servers.push_back(&server);
+      std::sort(servers.begin(), servers.end(), [](auto* a, auto* b) { return *a < *b; });
+      for (const std::string* server : servers)
+        for (const Presence& p : room.elsewhere[*server]) all.push_back(p);
+      const RoomMessage roster{false, text_frame(roster_frame(all))};
+      dropped =
+          offer_all(room, [&](const Seat& s) { return s.roster ? &roster : nullptr; }) || dropped;
+    }
+    if (dropped && store_) store_->members(room.name, presences_here(room));
+  }
 }
 
 void Hub::members_changed(Entry& room) {
-  if (store_) store_->count(room.name, room.members.size());
+  if (store_) store_->members(room.name, presences_here(room));
   announce_members(room);
+}
+
+std::string Hub::relay_ephemeral(const std::string& name, const Member* sender,
+                                 const RoomMessage& message) {
+  auto it = rooms_.find(name);
+  if (it == rooms_.end()) return "you are in no room: reconnect";
+  Entry& room = it->second;
+  auto seat = std::find_if(room.members.begin(), room.members.end(),
+                           [&](const Seat& s) { return s.member.get() == sender; });
+  if (seat == room.members.end()) return "you are not in room " + name + ": reconnect";
+  const std::string& data = *message.data;
+  const size_t newline = data.find('\n');
+  if (message.binary || newline == std::string::npos ||
+      !is_ephemeral_key(std::string_view(data).substr(0, newline)))
+    return "an ephemeral frame is 'pointer' or 'camera', a line break, then its value";
+  if (data.size() - newline - 1 > kMaxEphemeralBytes)
+    return "an ephemeral frame's value is at most " + std::to_string(kMaxEphemeralBytes) +
+           " bytes; this one was not passed on";
+  std::string relayed = data.substr(0, newline + 1) + seat->presence.id + data.substr(newline);
+  if (store_) store_->ephemeral(name, relayed);
+  const RoomMessage frame{false, text_frame(std::move(relayed))};
+  if (offer_all(room, [&](const Seat& s) { return s.member.get() == sender ? nullptr : &frame; }))
+    members_changed(room);
+  return {};
 }
 
 void Hub::forget_if_empty(const std::string& name, Clock::time_point now) {
@@ -328,8 +389,9 @@ void Hub::opened(const std::string& name, SharedRoomState&& state) {
   for (const RoomMessage& frame : state.checkpoint) apply_frame(room.room, frame);
   room.seq = state.checkpoint_seq;
   held_bytes_ += footprint(room.room, room.recent_bytes);
-  for (auto& [server, count] : state.counts)
-    if (server != store_->server_id() && count > 0) room.elsewhere[server] = count;
+  for (auto& [server, members] : state.members)
+    if (server != store_->server_id() && !members.empty())
+      room.elsewhere[server] = std::move(members);
   std::vector<Waiting> waiting = std::move(room.waiting);
   room.waiting.clear();
   // The changes after the checkpoint are taken before anyone is in: no one is sent them.

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "muse/presence.h"
 #include "muse/room.h"
 #include "muse/shared_store.h"
 
@@ -31,6 +33,12 @@ struct HubLimits {
   size_t max_queued_bytes = size_t(512) << 20;  // per connection
   double frames_per_second = 100;               // per member (a token bucket) ...
   double frame_burst = 200;                     // ... holding at most this many
+  // Ephemeral frames (pointers, the presenter's camera) of a member, a second and at once;
+  // past it they are dropped (the next one says the same, newer).
+  double ephemeral_per_second = 30;
+  double ephemeral_burst = 60;
+  // Members one server lists for a room, as other servers read it from a shared store.
+  size_t max_members = 4096;
   // What a member coming back may be sent instead of a whole snapshot.
   size_t resume_frames = 1024;
   size_t resume_bytes = size_t(4) << 20;
@@ -64,6 +72,9 @@ struct JoinRequest {
   std::string epoch;              // the room instance the page was in before, and ...
   std::optional<uint64_t> since;  // ... the number of the last change it has
   std::string client;             // the page's own id: its changes come back as acks
+  // Who the page says its person is (presence.h); a page that gives a name gets "roster".
+  std::string name, color;
+  std::string problem;  // what was wrong with the query, when something was: the join is refused
 };
 
 // Tokens and ids: `bytes` from the operating system's CSPRNG, as lowercase hex.
@@ -75,7 +86,7 @@ bool valid_invite(std::string_view token);
 
 class Hub {
  public:
-  explicit Hub(HubLimits limits = {}) : limits_(limits) {}
+  explicit Hub(HubLimits limits = {}) : limits_(limits), id_(random_hex(4)) {}
   const HubLimits& limits() const { return limits_; }
   // Rooms live in `store`, shared with other servers, from now on (null: in this process).
   // The store must outlive the hub's use of it; the hub sets its callbacks.
@@ -97,6 +108,11 @@ class Hub {
   // behind frames still on their way is queued, so every answer keeps its frame's order.
   std::string relay(const std::string& name, const Member* sender, const RoomMessage& message,
                     Clock::time_point now = Clock::now());
+  // An ephemeral frame ("pointer\nVALUE", "camera\nVALUE") `sender` sent: passed on at once to
+  // every other member (on every server) as "KEY\nID\nVALUE", ID being the sender's, and
+  // never kept, numbered or answered. Returns "" or why it was refused.
+  std::string relay_ephemeral(const std::string& name, const Member* sender,
+                              const RoomMessage& message);
   // Answers a frame of `member` with an error, after the answers still due to it. False when
   // it is in no room (the caller says it itself).
   bool refuse_frame(const std::string& name, const Member* member, std::string_view why);
@@ -125,6 +141,8 @@ class Hub {
     std::shared_ptr<Member> member;
     std::string client;
     uint64_t id = 0;
+    Presence presence;
+    bool roster = false;  // it gave a name: it is sent the roster
     // Shared rooms: answers due, in order: null for the ack of a frame on its way through the
     // store, else an error that must wait for it.
     std::deque<Frame> answers;
@@ -147,7 +165,7 @@ class Hub {
     bool loading = false;
     std::vector<Waiting> waiting;
     bool fetching = false, fetch_again = false;
-    std::unordered_map<std::string, size_t> elsewhere;  // members on other servers
+    std::unordered_map<std::string, std::vector<Presence>> elsewhere;  // on other servers
   };
   using Rooms = std::unordered_map<std::string, Entry>;
 
@@ -156,6 +174,10 @@ class Hub {
   // it and the others told the new count, again until no one else stalls.
   void deliver(Entry& room, const RoomMessage& message, const Member* except,
                const RoomMessage* to_except);
+  // Offers each member what `pick` chooses for it (null: nothing), then takes out those that
+  // stalled and tells them. True when some were.
+  bool offer_all(Entry& room, const std::function<const RoomMessage*(const Seat&)>& pick);
+  std::vector<Presence> presences_here(const Entry& room) const;
   static size_t members_in(const Entry& room);  // here and on other servers
   void announce_members(Entry& room);
   // The member count changed here: the others hear it, and so does the store.
@@ -175,6 +197,7 @@ class Hub {
   void drop_all(Entry& room, const std::string& why);
 
   HubLimits limits_;
+  std::string id_;  // this hub's part of member ids, when it shares no store
   SharedStore* store_ = nullptr;
   uint64_t next_seat_ = 1;
   Rooms rooms_;

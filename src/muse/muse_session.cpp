@@ -8,6 +8,8 @@
 #include <deque>
 #include <functional>
 
+#include "base/percent_decode.h"
+
 namespace sx3d::muse {
 
 namespace net = boost::asio;
@@ -99,6 +101,7 @@ class MuseSession : public Member, public std::enable_shared_from_this<MuseSessi
       : ws_(std::move(stream)), hub_(hub), slot_(std::move(slot)) {
     const HubLimits& limits = hub_.limits();
     tokens_ = limits.frame_burst;
+    ephemeral_tokens_ = limits.ephemeral_burst;
     ws_.next_layer().words = [max = std::max(limits.room.max_molecule_bytes,
                                              limits.room.max_text_bytes)](uint16_t code) {
       if (code == uint16_t(websocket::close_code::bad_payload))
@@ -214,6 +217,28 @@ class MuseSession : public Member, public std::enable_shared_from_this<MuseSessi
     if (!ws_.is_message_done()) return read_more();
 
     auto now = Clock::now();
+    if (text && buffer_.size() >= 7) {
+      // Ephemeral frames have their own bucket: a pointer that moves does not use up the
+      // member's changes, and one past the bucket is dropped (the next says the same, newer).
+      std::string_view head(static_cast<const char*>(buffer_.data().data()),
+                            std::min<size_t>(buffer_.size(), 8));
+      if (is_ephemeral_key(head.substr(0, head.find('\n')))) {
+        ephemeral_tokens_ = std::min(
+            limits.ephemeral_burst,
+            ephemeral_tokens_ + limits.ephemeral_per_second *
+                                    std::chrono::duration<double>(now - ephemeral_refill_).count());
+        ephemeral_refill_ = now;
+        if (ephemeral_tokens_ >= 1) {
+          ephemeral_tokens_ -= 1;
+          RoomMessage message{
+              false, std::make_shared<const std::string>(beast::buffers_to_string(buffer_.data()))};
+          std::string why = hub_.relay_ephemeral(room_, this, message);
+          if (!why.empty() && !hub_.refuse_frame(room_, this, why)) push({false, error_frame(why)});
+        }
+        if (!joined_) return;
+        return read_next();
+      }
+    }
     tokens_ = std::min(limits.frame_burst,
                        tokens_ + limits.frames_per_second *
                                      std::chrono::duration<double>(now - last_refill_).count());
@@ -293,8 +318,8 @@ class MuseSession : public Member, public std::enable_shared_from_this<MuseSessi
   beast::flat_buffer buffer_;
   std::deque<RoomMessage> queue_;
   size_t queued_bytes_ = 0, reading_bytes_ = 0;
-  double tokens_ = 0;
-  Clock::time_point last_refill_ = Clock::now();
+  double tokens_ = 0, ephemeral_tokens_ = 0;
+  Clock::time_point last_refill_ = Clock::now(), ephemeral_refill_ = Clock::now();
   bool joined_ = false, closing_ = false, writing_ = false;
 };
 
@@ -323,6 +348,26 @@ JoinRequest join_request_of(std::string_view target) {
     if (key == "invite" && hex_or_word(value, 64)) request.invite = value;
     if (key == "epoch" && hex_or_word(value, 64)) request.epoch = value;
     if (key == "client" && hex_or_word(value, 64)) request.client = value;
+    if (key == "name" || key == "color") {
+      // A '+' in a query is a space (URLSearchParams writes one so); "%2B" is a '+'.
+      std::string plain(value);
+      std::replace(plain.begin(), plain.end(), '+', ' ');
+      std::optional<std::string> decoded = sx3d::percent_decode(plain);
+      if (key == "name") {
+        std::string why =
+            decoded ? check_member_name(*decoded) : "a member's name is not %-escaped";
+        if (!why.empty())
+          request.problem = why + " (the name= of the room's address); choose another name";
+        else
+          request.name = *decoded;
+      } else {
+        std::optional<std::string> color = decoded ? member_color(*decoded) : std::nullopt;
+        if (!color)
+          request.problem = "a member's colour is #rrggbb (the color= of the room's address)";
+        else
+          request.color = *color;
+      }
+    }
     if (key == "since") {
       uint64_t n = 0;
       auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);

@@ -54,9 +54,9 @@ constexpr const char* kCheckpoint =
     "if s > keep then redis.call('XTRIM', KEYS[3], 'MINID', (s - keep) .. '-0') end\n" SX3D_KEEP
     "return 1\n";
 
-// ARGV: channel, ttl, server, count.
-constexpr const char* kCount =
-    "if ARGV[4] == '0' then redis.call('HDEL', KEYS[8], ARGV[3]) else redis.call('HSET', "
+// ARGV: channel, ttl, server, members (a JSON array; "[]": none).
+constexpr const char* kMembers =
+    "if ARGV[4] == '[]' then redis.call('HDEL', KEYS[8], ARGV[3]) else redis.call('HSET', "
     "KEYS[8], ARGV[3], ARGV[4]) end\n"
     "redis.call('PUBLISH', ARGV[1], 'm ' .. ARGV[3] .. ' ' .. ARGV[4])\n" SX3D_KEEP "return 1\n";
 
@@ -97,6 +97,7 @@ RedisRooms::RedisRooms(boost::asio::io_context& io, RedisAddress address, const 
             }()),
       limits_(limits.room),
       resume_keep_(limits.resume_frames),
+      max_members_(limits.max_members),
       ttl_ms_(std::to_string(std::max<int64_t>(ttl.count(), 1000))),
       server_(random_hex(8)) {
   link_.on_message = [this](const std::string& channel, const std::string& message) {
@@ -105,12 +106,22 @@ RedisRooms::RedisRooms(boost::asio::io_context& io, RedisAddress address, const 
     std::string_view m = message;
     if (m.starts_with("c ")) {
       if (auto seq = number_of(m.substr(2)); seq && on_change) on_change(name, *seq);
-    } else if (m.starts_with("m ")) {
+    } else if (m.starts_with("m ") || m.starts_with("p ")) {
+      const bool members = m[0] == 'm';
       m.remove_prefix(2);
       size_t space = m.find(' ');
       if (space == std::string_view::npos) return;
-      auto count = number_of(m.substr(space + 1));
-      if (count && on_count) on_count(name, std::string(m.substr(0, space)), size_t(*count));
+      std::string server(m.substr(0, space));
+      std::string_view rest = m.substr(space + 1);
+      if (members) {
+        auto list = presences_of_json(rest, max_members_);
+        if (!list) return broken("a member list of room " + name + " that is not one");
+        if (on_members) on_members(name, server, std::move(*list));
+      } else {
+        if (!valid_relayed_ephemeral(rest))
+          return broken("an ephemeral frame of room " + name + " that is not one");
+        if (on_ephemeral) on_ephemeral(name, server, std::string(rest));
+      }
     }
   };
   link_.on_lost = [this](const std::string& why) {
@@ -172,8 +183,9 @@ void RedisRooms::open(const std::string& name, const std::string& invite, const 
           return broken("a checkpoint of room " + name + " that is not setting frames");
       if (!changes_of(items[5], state.changes)) return;
       for (size_t i = 0; i + 1 < items[6].items.size(); i += 2) {
-        auto n = number_of(items[6].items[i + 1].text);
-        if (n) state.counts.emplace_back(items[6].items[i].text, size_t(*n));
+        auto list = presences_of_json(items[6].items[i + 1].text, max_members_);
+        if (!list) return broken("a member list of room " + name + " that is not one");
+        state.members.emplace_back(items[6].items[i].text, std::move(*list));
       }
       done(std::move(state));
     });
@@ -253,9 +265,15 @@ void RedisRooms::checkpoint(const std::string& name, uint64_t seq,
   eval(kCheckpoint, name, args, nullptr);
 }
 
-void RedisRooms::count(const std::string& name, size_t members) {
-  const std::string n = std::to_string(members);
-  eval(kCount, name, {server_, n}, nullptr);
+void RedisRooms::members(const std::string& name, const std::vector<Presence>& members) {
+  const std::string json = presences_json(members);
+  eval(kMembers, name, {server_, json}, nullptr);
+}
+
+void RedisRooms::ephemeral(const std::string& name, const std::string& frame) {
+  const std::string channel = std::string(kPrefix) + name;
+  const std::string message = "p " + server_ + " " + frame;
+  link_.command({"PUBLISH", channel, message}, nullptr);
 }
 
 void RedisRooms::keep(const std::vector<std::string>& names) {

@@ -3,8 +3,9 @@
 // entry N-0 is change N: server, member, client, binary, bytes), `mol` and `molseq` (the last
 // molecule, kept apart so a checkpoint need not copy it), `snap` and `snapseq` (a checkpoint:
 // the room's edit and setting frames after change `snapseq`), `meta` (invite and epoch) and
-// `members` (server -> count). Changes and counts are announced on the channel
-// "shaderx3d:muse:NAME" ("c N", "m SERVER COUNT"); each server reads the log from there.
+// `members` (server -> its members, as JSON). Changes and counts are announced on the channel
+// "shaderx3d:muse:NAME" ("c N"; "m SERVER MEMBERS"; "p SERVER FRAME", an ephemeral frame,
+// never kept); each server reads the log from there.
 // Every write is one Lua script, so a change is numbered, logged and announced at once; every
 // key expires `ttl` after the last write or keep(). What Redis answers is checked as input:
 // an entry that is not a frame this server would take ends the link.
@@ -36,7 +37,8 @@ class RedisRooms : public SharedStore {
              std::function<void(std::vector<SharedChange>&&, bool more)> done) override;
   void checkpoint(const std::string& name, uint64_t seq,
                   const std::vector<RoomMessage>& state) override;
-  void count(const std::string& name, size_t members) override;
+  void members(const std::string& name, const std::vector<Presence>& members) override;
+  void ephemeral(const std::string& name, const std::string& frame) override;
   void keep(const std::vector<std::string>& names) override;
 
  private:
@@ -50,6 +52,7 @@ class RedisRooms : public SharedStore {
   RedisLink link_;
   RoomLimits limits_;
   uint64_t resume_keep_;
+  size_t max_members_;
   std::string ttl_ms_;
   std::string server_;
 };

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "muse/presence.h"
 #include "muse/room.h"
 
 namespace sx3d::muse {
@@ -33,7 +34,7 @@ struct SharedRoomState {
   uint64_t checkpoint_seq = 0;
   std::vector<RoomMessage> checkpoint;  // the room at checkpoint_seq, as snapshot() gives it
   std::vector<SharedChange> changes;    // every change after it that the store has, in order
-  std::vector<std::pair<std::string, size_t>> counts;  // members on each server
+  std::vector<std::pair<std::string, std::vector<Presence>>> members;  // on each server
 };
 
 class SharedStore {
@@ -58,14 +59,21 @@ class SharedStore {
   virtual void checkpoint(const std::string& name, uint64_t seq,
                           const std::vector<RoomMessage>& state) = 0;
   // This server now has `members` in room `name`.
-  virtual void count(const std::string& name, size_t members) = 0;
+  virtual void members(const std::string& name, const std::vector<Presence>& members) = 0;
+  // Passes an ephemeral frame ("KEY\nID\nVALUE") to the room's members on other servers.
+  virtual void ephemeral(const std::string& name, const std::string& frame) = 0;
   // Rooms this server has members in: the store keeps them.
   virtual void keep(const std::vector<std::string>& names) = 0;
 
-  // Set by the hub: room `name` has changes up to `seq`; another server has `count` members
-  // in it; the store went away (every room it held here is gone).
+  // Set by the hub: room `name` has changes up to `seq`; another server has `members` in it;
+  // another server passes on an ephemeral frame; the store went away (every room it held here
+  // is gone).
   std::function<void(const std::string& name, uint64_t seq)> on_change;
-  std::function<void(const std::string& name, const std::string& server, size_t count)> on_count;
+  std::function<void(const std::string& name, const std::string& server,
+                     std::vector<Presence>&& members)>
+      on_members;
+  std::function<void(const std::string& name, const std::string& server, const std::string& frame)>
+      on_ephemeral;
   std::function<void(const std::string& why)> on_lost;
 };
 

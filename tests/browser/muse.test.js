@@ -210,3 +210,38 @@ test('after the server is killed and restarted, pages reconnect and say the room
     child.kill('SIGKILL');
   }
 });
+
+test('members have names and colours, and pointers and cameras reach the others unkept', { timeout: 120000 }, async () => {
+  // Pages without ?room= join by the API, saying who they are.
+  const openWithName = async (name, color, invite = null) => {
+    const opened = await openViewer(browser.context, `${server.url}/`);
+    await opened.page.evaluate(async ({ name, color, invite }) => {
+      const { joinRoom } = await import('./muse.js');
+      window.presences = [];
+      window.shared = joinRoom(window.viewer, 'presence', { name, color, invite, ui: false });
+      window.shared.onPresence((p) => window.presences.push(p));
+      await new Promise((resolve) => window.shared.addEventListener('state', (e) => e.detail === 'connected' && resolve()));
+    }, { name, color, invite });
+    return opened;
+  };
+  const a = await openWithName('Ann', '#E6194B');
+  const invite = await a.page.evaluate(() => window.shared.invite);
+  const b = await openWithName('Bob', '#3cb44b', invite);
+  const you = (p) => p.page.evaluate(() => window.shared.you);
+  const [ann, bob] = [await you(a), await you(b)];
+  await a.page.waitForFunction(() => window.shared.roster.length === 2);
+  assert.deepEqual(await a.page.evaluate(() => window.shared.roster), [
+    { id: ann, name: 'Ann', color: '#e6194b' }, { id: bob, name: 'Bob', color: '#3cb44b' }]);
+
+  assert.equal(await a.page.evaluate(() => window.shared.sendPointer({ atom: 3 })), true);
+  await b.page.evaluate(() => window.shared.sendCamera({ eye: [0, 0, 9] }));
+  await b.page.waitForFunction(() => window.presences.length === 1);
+  await a.page.waitForFunction(() => window.presences.length === 1);
+  assert.deepEqual(await b.page.evaluate(() => window.presences[0]),
+    { kind: 'pointer', from: ann, member: { id: ann, name: 'Ann', color: '#e6194b' }, value: { atom: 3 } });
+  assert.deepEqual(await a.page.evaluate(() => window.presences[0].value), { eye: [0, 0, 9] });
+  // Neither was numbered nor kept: the room has no change, and a too-large value is refused here.
+  assert.equal(await b.page.evaluate(() => window.shared.seq), 0);
+  await assert.rejects(a.page.evaluate(() => window.shared.sendPointer('x'.repeat(2000))), /at most 1024 bytes/);
+  for (const p of [a, b]) assert.deepEqual(p.errors, []);
+});

@@ -1,8 +1,10 @@
 // libFuzzer target: what members do to a MUSE hub. The input is split at 0xff bytes into
 // steps; a step's first byte says what and who (four members, each with a queue that stalls
 // when told), the rest is the frame or the join query:
-//   byte % 8: 0-3 a frame (binary when odd) from member (byte / 8) % 4, 4 that member joins
-//   with the rest as its query (invite, epoch, since, client), 5 it leaves, 6 its queue fills
+//   byte % 8: 0-3 a frame (binary when odd) from member (byte / 8) % 4 (a text frame whose
+//   key is "pointer" or "camera" goes as an ephemeral frame, as the session sends it), 4 that
+//   member joins with the rest as its query (invite, epoch, since, client, name, color), 5 it
+//   leaves, 6 its queue fills
 //   after (rest size % 4) more frames, 7 time passes (rooms linger, then go).
 // Text frames are made ASCII (the WebSocket lets only UTF-8 through). The hub must refuse or
 // relay each, never crash; a stalled member is dropped once and offered nothing after; the
@@ -18,6 +20,7 @@
 
 #include "muse/hub.h"
 #include "muse/muse_session.h"
+#include "muse/presence.h"
 #include "muse/room.h"
 
 namespace {
@@ -101,7 +104,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           if (!binary)
             for (char& c : rest) c = static_cast<char>(c & 0x7f);
           RoomMessage message{binary, std::make_shared<const std::string>(rest)};
-          if (in[who] && hub.relay("r", member.get(), message, now).empty()) {
+          if (!binary && is_ephemeral_key(std::string_view(rest).substr(0, rest.find('\n')))) {
+            if (in[who]) hub.relay_ephemeral("r", member.get(), message);
+          } else if (in[who] && hub.relay("r", member.get(), message, now).empty()) {
             // The hub took it: so does a room with the same bounds and no server bound.
             if (!accept_frame(mirror, message, limits.room).empty()) std::abort();
             check_compact(mirror);

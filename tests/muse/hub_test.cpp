@@ -55,7 +55,12 @@ HubLimits open_limits() {
 
 JoinRequest request(std::string invite, std::string epoch = "",
                     std::optional<uint64_t> since = std::nullopt, std::string client = "") {
-  return {std::move(invite), std::move(epoch), since, std::move(client)};
+  JoinRequest r;
+  r.invite = std::move(invite);
+  r.epoch = std::move(epoch);
+  r.since = since;
+  r.client = std::move(client);
+  return r;
 }
 
 std::string ack(size_t seq) {
@@ -360,7 +365,8 @@ struct FakeStore : SharedStore {
     });
   }
   void checkpoint(const std::string&, uint64_t, const std::vector<RoomMessage>&) override {}
-  void count(const std::string&, size_t) override {}
+  void members(const std::string&, const std::vector<Presence>&) override {}
+  void ephemeral(const std::string&, const std::string&) override {}
   void keep(const std::vector<std::string>&) override {}
   // Answers everything due, on every store, until nothing is.
   void run() {

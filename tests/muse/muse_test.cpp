@@ -455,6 +455,72 @@ TEST_F(LiveRooms, AMemberThatReconnectsResumesFromItsLastChange) {
             std::vector<std::string>{"T:state\n[\"style\\n\\\"sticks\\\"\",\"highlight\\n4\"]"});
 }
 
+TEST_F(LiveRooms, MembersHaveNamesAndColoursAndPassPointersWithoutKeepingThem) {
+  options_.muse.ephemeral_per_second = 1;
+  options_.muse.ephemeral_burst = 5;
+  options_.muse.room.max_text_bytes = 4096;
+  start();
+  auto a = join("lab", "?name=Ann%20Lee&color=%23E6194B");
+  const std::string ann = a->welcome["you"];
+  auto roster = [](wstest::WsClient& c) {
+    std::string f = c.next();
+    EXPECT_TRUE(f.starts_with("T:roster\n")) << f;
+    return Json::parse(f.substr(9));
+  };
+  EXPECT_EQ(roster(*a),
+            Json::parse(R"([{"id":")" + ann + R"(","name":"Ann Lee","color":"#e6194b"}])"));
+  auto b = join("lab", "?name=Bob+B%2B&color=3cb44b");
+  const std::string bob = b->welcome["you"];
+  EXPECT_NE(ann, bob);
+  const Json both = Json::parse(R"([{"id":")" + ann + R"(","name":"Ann Lee","color":"#e6194b"},)" +
+                                R"({"id":")" + bob + R"(","name":"Bob B+","color":"#3cb44b"}])");
+  EXPECT_EQ(roster(*b), both);
+  EXPECT_EQ(a->next(), "T:members\n2");
+  EXPECT_EQ(roster(*a), both);
+  // A page that gives no name is listed without one, and is sent no roster.
+  auto c = join("lab");
+  EXPECT_EQ(a->next(), "T:members\n3");
+  EXPECT_EQ(roster(*a)[2]["name"], "");
+
+  // A pointer goes to the others with the sender's id, unnumbered and unanswered.
+  a->send_text("pointer\n{\"atom\":7}");
+  EXPECT_EQ(b->next_change(), "T:members\n3");
+  EXPECT_TRUE(b->next().starts_with("T:roster\n"));
+  EXPECT_EQ(b->next(), "T:pointer\n" + ann + "\n{\"atom\":7}");
+  EXPECT_EQ(c->next(), "T:pointer\n" + ann + "\n{\"atom\":7}");
+  a->send_text("style\n\"sticks\"");
+  EXPECT_EQ(a->next(), "T:ack\n1");
+  EXPECT_EQ(b->next(), "T:style\n\"sticks\"");
+  std::vector<std::string> snapshot;
+  auto d = join("lab", "", &snapshot);
+  EXPECT_EQ(snapshot.back(), "T:state\n[\"style\\n\\\"sticks\\\"\"]");
+
+  a->send_text("camera\n" + std::string(1100, '1'));
+  std::string f = a->next_change();
+  while (f.starts_with("T:members\n") || f.starts_with("T:roster\n")) f = a->next_change();
+  EXPECT_NE(f.find("value is at most 1024 bytes"), std::string::npos) << f.substr(0, 300);
+
+  // Past their own bucket, pointers are dropped; changes are not held up by them.
+  for (int i = 0; i < 40; ++i) a->send_text("pointer\n" + std::to_string(i));
+  a->send_text("style\n\"lines\"");
+  int pointers = 0;
+  for (;;) {
+    std::string f = b->next();
+    if (f == "T:style\n\"lines\"") break;
+    if (f.starts_with("T:pointer\n")) ++pointers;
+  }
+  EXPECT_GE(pointers, 3);  // the burst left after the first pointer and the camera
+  EXPECT_LT(pointers, 40);
+
+  // Names and colours are checked when a page joins.
+  auto bad = connect("/muse/lab?name=%01x");
+  EXPECT_NE(bad->refusal().find("a member's name has a control character"), std::string::npos);
+  bad = connect("/muse/lab?name=" + std::string(65, 'n'));
+  EXPECT_NE(bad->refusal().find("at most 64 bytes"), std::string::npos);
+  bad = connect("/muse/lab?name=Al&color=red");
+  EXPECT_NE(bad->refusal().find("colour is #rrggbb"), std::string::npos);
+}
+
 TEST_F(LiveRooms, AnUpgradeOutsideMuseIsRefused) {
   start();
   EXPECT_THROW(connect("/muse/../etc"), boost::system::system_error);

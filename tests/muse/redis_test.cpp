@@ -351,6 +351,31 @@ TEST_F(SharedRooms, ARedisThatGoesAwayIsSaidInAnErrorFrame) {
   EXPECT_TRUE(answers(a_port));
 }
 
+TEST_F(SharedRooms, RostersAndPointersCrossServers) {
+  const unsigned short a_port = start_server({"--public"}), b_port = start_server({"--public"});
+  auto a = join(a_port, "?name=Ann&color=e6194b");
+  const std::string ann = a->welcome["you"];
+  EXPECT_EQ(a->next(), "T:members\n1");
+  EXPECT_TRUE(a->next().starts_with("T:roster\n"));
+  auto b = join(b_port, "?name=Bob&color=3cb44b");
+  const std::string bob = b->welcome["you"];
+  EXPECT_EQ(b->next(), "T:members\n2");
+  const std::string both = "T:roster\n[{\"id\":\"" + bob +
+                           "\",\"name\":\"Bob\",\"color\":\"#3cb44b\"},{\"id\":\"" + ann +
+                           "\",\"name\":\"Ann\",\"color\":\"#e6194b\"}]";
+  EXPECT_EQ(b->next(), both);  // this server's members first
+  EXPECT_EQ(a->next(), "T:members\n2");
+  std::string on_a = a->next();
+  EXPECT_NE(on_a.find("\"name\":\"Bob\""), std::string::npos) << on_a;
+  b->send_text("camera\n{\"eye\":[0,0,5]}");
+  EXPECT_EQ(a->next(), "T:camera\n" + bob + "\n{\"eye\":[0,0,5]}");
+  // It was not kept: a newcomer's room has nothing in it.
+  std::vector<std::string> snapshot;
+  auto c = join(a_port, "", &snapshot);
+  EXPECT_EQ(snapshot, std::vector<std::string>{"T:state\n[]"});
+  EXPECT_EQ(c->welcome["seq"], 0);
+}
+
 TEST(Resp, RepliesAreParsedWithBounds) {
   auto p = parse_resp("*3\r\n$7\r\nmessage\r\n:42\r\n*-1\r\n");
   ASSERT_EQ(p.status, RespParse::Status::done);
