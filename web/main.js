@@ -8,6 +8,7 @@ import { joinRoom } from './muse.js';
 import { bindViewKeys, KEYS_HELP } from './keys.js';
 import { safeMessage } from './messages.js';
 import { describeShown, describePick } from './summary.js';
+import { mountShaderPanel } from './shader_panel.js';
 
 const $ = (id) => document.getElementById(id);
 const status = $('status');
@@ -278,6 +279,7 @@ async function start() {
   $('error-close').addEventListener('click', () => { hideError(); canvas.focus(); });
 
   buildShaderRows(viewer);
+  mountShaderPanel(viewer, $('shader-panel'));
   bindEditing(viewer);
   bindTools(viewer);
   bindDrawer();

@@ -207,3 +207,38 @@ test('a dropped Cg shader is converted in the page; a broken one names its line'
   owned.forEach((p, k) => assert.ok(colourDistance(after[k], kept[k]) <= 3, 'the style stays'));
   assert.deepEqual(errors, []);
 });
+
+// The panel, as a person uses it: a style chosen in its list, its sliders with their values
+// beside them, and a shader file dropped on it.
+test('the shader panel sets styles, shows sliders and takes a dropped shader', { timeout: 120000 }, async () => {
+  await page.evaluate(() => window.viewer.setShaderStyle('Oxygen', 'atom'));
+  await page.selectOption('#shader-target', 'Nitrogen');
+  await page.selectOption('#shader-style', 'toon');
+  assert.equal(await page.evaluate(() => window.viewer.getShaderStyle('Nitrogen')), 'toon');
+  const names = await page.$$eval('#shader-params .shader-param-name', (n) => n.map((x) => x.textContent));
+  const manifest = await page.evaluate(() => window.viewer.styleParams('toon').map((p) => p.name));
+  assert.deepEqual(names, manifest);
+  // A slider moved by keyboard sets the value, and the number beside it says it.
+  const bands = page.locator('#shader-params input[type="range"][data-param="bands"]');
+  await bands.focus();
+  await page.keyboard.press('End');
+  const max = await page.evaluate(() => window.viewer.styleParams('toon').find((p) => p.name === 'bands').max);
+  assert.equal(await page.evaluate(() => window.viewer.getShaderParam('Nitrogen', 'bands')), max);
+  assert.equal(Number(await page.locator('#shader-params input[data-param="bands"] + output').textContent()), max);
+  // A dropped HLSL file becomes a style of the chosen target; a broken one says file:line:column.
+  const dropText = (name, text) => page.evaluate(({ name, text }) => {
+    const t = new DataTransfer();
+    t.items.add(new File([text], name));
+    const zone = document.getElementById('shader-drop');
+    for (const type of ['dragenter', 'dragover', 'drop'])
+      zone.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: t }));
+  }, { name, text });
+  await dropText('flat_ps.hlsl', 'float3 shade;\nfloat4 main(float3 n : TEXCOORD1) : COLOR { return float4(shade, 1); }\n');
+  await page.waitForFunction(() => /converted/.test(document.getElementById('shader-message').textContent));
+  assert.equal(await page.evaluate(() => window.viewer.getShaderStyle('Nitrogen')), 'flat_ps');
+  await dropText('bad.frag', '#version 300 es\nprecision highp float;\nout vec4 c;\nvoid main() { c = nope; }\n');
+  await page.waitForFunction(() => /^bad\.frag:4:/.test(document.getElementById('shader-message').textContent));
+  assert.equal(await page.evaluate(() => window.viewer.getShaderStyle('Nitrogen')), 'flat_ps');
+  assert.equal(await page.evaluate(() => window.viewer.stats().file), '1CRN.pdb');  // not read as a molecule
+  assert.deepEqual(errors, []);
+});
