@@ -77,9 +77,19 @@ void move_atom(Molecule& mol, uint32_t atom, Position to) {
   a.flags |= kMoved;
 }
 
+void check_in_last_model(const Molecule& mol, uint32_t atom, const char* what) {
+  const uint32_t model = mol.chains[mol.residues[mol.atoms[atom].residue].chain].model;
+  if (model + 1 != mol.models.size())
+    throw Error(std::string(what) + ": atom " + std::to_string(atom) + " is in model " +
+                std::to_string(mol.models[model].number) +
+                ", but added atoms join the last model (" +
+                std::to_string(mol.models.back().number) + "): pick an atom of that model");
+}
+
 uint32_t add_atom(Molecule& mol, ElementId element, Position at, std::optional<uint32_t> bond_to) {
   if (element == kUnknownElement || element >= kElementCount) throw Error("add: unknown element");
   if (bond_to) check_atom(mol, *bond_to, "add");
+  if (bond_to) check_in_last_model(mol, *bond_to, "add");
   if (!finite(at)) throw Error("add: the position is not a finite number");
   uint32_t residue = edit_residue(mol);
   Atom atom;

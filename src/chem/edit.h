@@ -26,7 +26,8 @@ void move_atom(Molecule& mol, uint32_t atom, Position to);
 // `bond_to` when given. Added atoms are HETATM records of one residue UNL ("unknown ligand"
 // in the wwPDB's Chemical Component Dictionary) at the end of the last chain, named by
 // element and count ("C1", "O2"), with serials after the largest in the molecule. An empty
-// molecule gets model 1, chain A. Returns the new atom's index.
+// molecule gets model 1, chain A. Returns the new atom's index. `bond_to` must be in the last
+// model (added atoms join it; a bond never joins two models).
 uint32_t add_atom(Molecule& mol, ElementId element, Position at,
                   std::optional<uint32_t> bond_to = std::nullopt);
 
@@ -82,6 +83,8 @@ struct AppendMark {
   Residue last_residue;
 };
 AppendMark append_mark(const Molecule& mol);
+// Throws sx3d::Error unless `atom` is in the last model, where added atoms go.
+void check_in_last_model(const Molecule& mol, uint32_t atom, const char* what);
 void truncate_to(Molecule& mol, const AppendMark& mark);
 
 }  // namespace sx3d::chem

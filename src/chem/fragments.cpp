@@ -285,6 +285,7 @@ uint32_t add_fragment(Molecule& mol, std::string_view name, uint32_t anchor) {
     throw Error("add fragment: atom " + std::to_string(anchor) +
                 " does not exist (the molecule has " + std::to_string(mol.atoms.size()) +
                 " atoms)");
+  check_in_last_model(mol, anchor, "add fragment");
   const FragmentTopology topo = topology(*def);
   const std::vector<Row> rows = parse_rows(*def);
   auto bond_order = [&](std::string_view x, std::string_view y) {

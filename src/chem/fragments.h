@@ -37,7 +37,8 @@ std::vector<std::string_view> fragment_names();
 // last chain (ATOM records, the next residue number), with its CCD atom names. The bonds
 // made have source File (stated by the person) and the table's orders; the amino acids'
 // own bonds source Template. Throws sx3d::Error for an unknown name (listing the known
-// ones) or anchor, changing nothing.
+// ones), an anchor that does not exist or is not in the last model (where added atoms go),
+// changing nothing.
 uint32_t add_fragment(Molecule& mol, std::string_view name, uint32_t anchor);
 
 // The table, for the tests: the fragment's atom names in placement order and its bonds as

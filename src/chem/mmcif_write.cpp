@@ -20,12 +20,21 @@ void value(std::string& out, std::string_view v) {
     out += '.';
     return;
   }
+  // A line end can only be in a text field, whose reader keeps or drops it by its own rules:
+  // a name read from a file with a lone CR in it becomes a blank there.
+  std::string flat;
+  if (v.find_first_of("\r\n") != std::string_view::npos) {
+    flat.assign(v);
+    for (char& c : flat)
+      if (c == '\r' || c == '\n') c = ' ';
+    v = flat;
+  }
   bool bare = v != "." && v != "?" && v.front() != '_' && v.front() != '#' && v.front() != '$' &&
               v.front() != '\'' && v.front() != '"' && v.front() != '[' && v.front() != ']' &&
               v.front() != ';';
   bool has_single = false, has_double = false;
   for (char c : v) {
-    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') bare = false;
+    if (c == ' ' || c == '\t') bare = false;
     has_single = has_single || c == '\'';
     has_double = has_double || c == '"';
   }

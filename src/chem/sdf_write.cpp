@@ -56,7 +56,12 @@ std::string write_sdf(const Molecule& mol) {
     out += title + "\n  shaderx3          3D\n\n";
     const size_t n = end - begin;
     char buf[160];
-    if (n <= kV2000Max && bonds.size() <= kV2000Max) {
+    // V2000's coordinates are %10.4f: -9999.9999 to 99999.9999; past that V3000 too.
+    bool fits = n <= kV2000Max && bonds.size() <= kV2000Max;
+    for (uint32_t i = begin; i < end && fits; ++i)
+      for (float v : {mol.atoms[i].x, mol.atoms[i].y, mol.atoms[i].z})
+        fits = fits && v > -9999.99995f && v < 99999.99995f;
+    if (fits) {
       std::snprintf(buf, sizeof buf, "%3zu%3zu  0  0  0  0  0  0  0  0999 V2000\n", n,
                     bonds.size());
       out += buf;

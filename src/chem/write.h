@@ -19,7 +19,7 @@
 // reading it back gives the same bonds. Coordinates to 0.001 A.
 //
 // SDF (write_sdf): one record per model; V2000 up to 999 atoms and bonds, V3000 beyond
-// (V2000's counts are three columns). Every bond with its order (aromatic as 4), charges
+// (V2000's counts are three columns) and for coordinates past V2000's ten columns. Every bond with its order (aromatic as 4), charges
 // as M  CHG. A molecule read from SDF gets its kept properties and data items back.
 // Coordinates to 0.0001 A.
 //

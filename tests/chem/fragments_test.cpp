@@ -295,5 +295,28 @@ TEST(Fragments, UnknownNamesAndAtomsAreErrorsThatChangeNothing) {
   EXPECT_EQ(fragment_names().size(), 24u);  // 4 groups and the 20 amino acids
 }
 
+TEST(Fragments, SeveralModelsTakeFragmentsInTheLastOnly) {
+  // Added atoms join the last model; a bond to model 1 would join two models.
+  ReadOptions all;
+  all.model = kAllModels;
+  Molecule nmr = load_file(data_dir("pdb") + "/1LVZ.pdb", all);
+  ASSERT_EQ(nmr.models.size(), 20u);
+  const size_t atoms = nmr.atoms.size();
+  try {
+    add_fragment(nmr, "methyl", 5);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("atom 5 is in model 1, but added atoms join the last "
+                                         "model (20)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(add_atom(nmr, kCarbon, {0, 0, 0}, 5u), Error);
+  EXPECT_EQ(nmr.atoms.size(), atoms);
+  uint32_t last = uint32_t(atoms - 3);
+  uint32_t first = add_fragment(nmr, "methyl", last);
+  EXPECT_EQ(nmr.model_of(nmr.atoms[first]).number, 20);
+}
+
 }  // namespace
 }  // namespace sx3d::chem::test
