@@ -22,6 +22,7 @@
 // others at once, never kept in the room; room.onPresence(f) calls f({ kind: 'pointer' |
 // 'camera', from, member, value }) for the others' (returns a function that stops it). The
 // page draws them; following a presenter is applying its 'camera' values, by choice.
+// joinRoom(viewer, 'lab', { password }) opens a room with a password, or joins one.
 
 const MAX_BACKOFF_MS = 10000;
 const OFFLINE_AFTER = 5;  // failed tries in a row before the page says it is offline
@@ -30,6 +31,7 @@ const MAX_EPHEMERAL_BYTES = 1024;  // the server's bound on a pointer or camera 
 
 export function joinRoom(viewer, name, {
   url = roomUrl(name), invite = inviteInAddress(), ui = true, name: person = null, color = null,
+  password = null,
 } = {}) {
   const room = new EventTarget();
   Object.assign(room, {
@@ -188,6 +190,7 @@ export function joinRoom(viewer, name, {
     target.searchParams.set('client', client);
     if (person) target.searchParams.set('name', person);
     if (color) target.searchParams.set('color', color);
+    if (password) target.searchParams.set('password', password);
     if (room.epoch) {
       target.searchParams.set('epoch', room.epoch);
       target.searchParams.set('since', String(room.seq));

@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <stdexcept>
 
+#include "muse/access.h"
+
 namespace sx3d::muse {
 namespace {
 
@@ -52,6 +54,27 @@ bool valid_invite(std::string_view token) {
          });
 }
 
+std::string password_record(std::string_view password) {
+  std::string salt = random_hex(8);
+  std::string salted = salt;
+  salted += '\n';
+  salted += password;
+  return salt + ":" + sha256_base64(salted);
+}
+
+bool valid_password_record(std::string_view record) {
+  return record.size() == 16 + 1 + 44 && record[16] == ':' &&
+         valid_invite(std::string(record.substr(0, 16)) + std::string(16, '0'));
+}
+
+bool password_matches(std::string_view record, std::string_view password) {
+  if (!valid_password_record(record)) return false;
+  std::string salted(record.substr(0, 16));
+  salted += '\n';
+  salted += password;
+  return same_token(sha256_base64(salted), record.substr(17));
+}
+
 void Hub::share_through(SharedStore* store) {
   store_ = store;
   if (!store_) return;
@@ -94,6 +117,8 @@ std::string Hub::join(const std::string& name, const std::shared_ptr<Member>& me
     // invite with it: the room takes it, so the link the members shared stays good.
     if (!limits_.public_rooms)
       entry.invite = valid_invite(request.invite) ? request.invite : random_hex(16);
+    // Whoever opens a room may give it a password; the room keeps only its record.
+    if (!request.password.empty()) entry.password = password_record(request.password);
     it = rooms_.emplace(name, std::move(entry)).first;
     if (store_) {
       // The store may have the room already (from another server): it says its invite, epoch
@@ -101,7 +126,7 @@ std::string Hub::join(const std::string& name, const std::shared_ptr<Member>& me
       Entry& room = it->second;
       room.loading = true;
       room.waiting.push_back({member, request});
-      store_->open(name, room.invite, room.epoch,
+      store_->open(name, room.invite, room.password, room.epoch,
                    [this, name](SharedRoomState&& state) { opened(name, std::move(state)); });
       return {};
     }
@@ -116,7 +141,8 @@ std::string Hub::admit(Rooms::iterator it, const std::shared_ptr<Member>& member
                        const JoinRequest& request, bool created, Clock::time_point now) {
   const std::string name = it->first;
   Entry& room = it->second;
-  // Whoever opens a room gets its invite (in "welcome"); everyone after brings it.
+  // Whoever opens a room gets its invite (in "welcome"); everyone after brings it, and the
+  // password when the room has one (the invite first: a wrong one says nothing of a password).
   if (!created && !room.invite.empty() && !same_token(request.invite, room.invite))
     return request.invite.empty()
                ? "room " + name +
@@ -124,6 +150,10 @@ std::string Hub::admit(Rooms::iterator it, const std::shared_ptr<Member>& member
                      "#invite=...)"
                : "the invite does not open room " + name +
                      ": ask a member for the room's invite link";
+  if (!created && !room.password.empty() && !password_matches(room.password, request.password))
+    return request.password.empty()
+               ? "room " + name + " has a password: join it with the password its members know"
+               : "the password does not open room " + name + ": ask its members for it";
 
   std::vector<RoomMessage> frames;
   const bool resumed = request.since && request.epoch == room.epoch && *request.since <= room.seq &&
@@ -381,9 +411,10 @@ void Hub::opened(const std::string& name, SharedRoomState&& state) {
   if (it == rooms_.end() || !it->second.loading) return;
   Entry& room = it->second;
   room.loading = false;
-  // The first to wait opened the room when the store took the invite this server made up.
-  const bool opener = !state.invite.empty() && state.invite == room.invite;
+  // The first to wait opened the room when the store took the epoch this server made up.
+  const bool opener = state.epoch == room.epoch;
   room.invite = std::move(state.invite);
+  room.password = std::move(state.password);
   room.epoch = std::move(state.epoch);
   held_bytes_ -= footprint(room.room, room.recent_bytes);
   for (const RoomMessage& frame : state.checkpoint) apply_frame(room.room, frame);

@@ -74,6 +74,8 @@ struct JoinRequest {
   std::string client;             // the page's own id: its changes come back as acks
   // Who the page says its person is (presence.h); a page that gives a name gets "roster".
   std::string name, color;
+  // The room's password: sets it when this join opens the room, else must match it.
+  std::string password;
   std::string problem;  // what was wrong with the query, when something was: the join is refused
 };
 
@@ -83,6 +85,15 @@ std::string random_hex(size_t bytes);
 bool same_token(std::string_view a, std::string_view b);
 // An invite token as the hub makes them: 32 hex digits (128 bits).
 bool valid_invite(std::string_view token);
+// What a room keeps of its password: "SALT:HASH", a fresh 64-bit salt in hex and the SHA-256
+// of salt and password in base64. Not a slow hash: a room password keeps strangers out of a
+// room for a while, it guards no account.
+std::string password_record(std::string_view password);
+// Whether `password` is the one `record` was made of (compared in constant time).
+bool password_matches(std::string_view record, std::string_view password);
+// A record as password_record() makes them (what comes from a shared store is checked).
+bool valid_password_record(std::string_view record);
+inline constexpr size_t kMaxPasswordBytes = 128;
 
 class Hub {
  public:
@@ -155,7 +166,8 @@ class Hub {
     std::string name;
     Room room;
     std::vector<Seat> members;
-    std::string invite;  // "" in a public room
+    std::string invite;    // "" in a public room
+    std::string password;  // "" or a password record (password_record()): salt and hash
     std::string epoch;
     uint64_t seq = 0;           // the number of the last change
     std::deque<Change> recent;  // the last changes, for members coming back

@@ -348,6 +348,17 @@ JoinRequest join_request_of(std::string_view target) {
     if (key == "invite" && hex_or_word(value, 64)) request.invite = value;
     if (key == "epoch" && hex_or_word(value, 64)) request.epoch = value;
     if (key == "client" && hex_or_word(value, 64)) request.client = value;
+    if (key == "password") {
+      // Never logged nor said back: only its length is checked here.
+      std::string plain(value);
+      std::replace(plain.begin(), plain.end(), '+', ' ');
+      std::optional<std::string> decoded = sx3d::percent_decode(plain);
+      if (!decoded || decoded->empty() || decoded->size() > kMaxPasswordBytes)
+        request.problem = "a room password is 1 to " + std::to_string(kMaxPasswordBytes) +
+                          " bytes (the password= of the room's address)";
+      else
+        request.password = std::move(*decoded);
+    }
     if (key == "name" || key == "color") {
       // A '+' in a query is a space (URLSearchParams writes one so); "%2B" is a '+'.
       std::string plain(value);

@@ -26,19 +26,21 @@ constexpr const char* kAppend =
     "end\n"
     "redis.call('PUBLISH', ARGV[1], 'c ' .. n)\n" SX3D_KEEP "return n\n";
 
-// ARGV: channel, ttl, invite, epoch, count. Returns {invite, epoch, snapseq, molecule or nil,
-// checkpoint frames, log entries after it, members}.
+// ARGV: channel, ttl, invite, epoch, count, password. Returns {invite, epoch, snapseq,
+// molecule or nil, checkpoint frames, log entries after it, members, password}. The room's
+// meta is set whole or not at all: the first to open it sets all three.
 constexpr const char* kOpen =
-    "redis.call('HSETNX', KEYS[1], 'invite', ARGV[3])\n"
-    "redis.call('HSETNX', KEYS[1], 'epoch', ARGV[4])\n"
+    "if redis.call('HSETNX', KEYS[1], 'epoch', ARGV[4]) == 1 then\n"
+    "  redis.call('HSET', KEYS[1], 'invite', ARGV[3], 'password', ARGV[6])\n"
+    "end\n"
     "local snapseq = tonumber(redis.call('GET', KEYS[5]) or '0')\n"
     "local molseq = tonumber(redis.call('GET', KEYS[7]) or '0')\n"
     "local mol = false\n"
     "if molseq > 0 and molseq <= snapseq then mol = redis.call('GET', KEYS[6]) end\n"
     "local out = {redis.call('HGET', KEYS[1], 'invite'), redis.call('HGET', KEYS[1], 'epoch'), "
     "snapseq, mol, redis.call('LRANGE', KEYS[4], 0, -1), redis.call('XRANGE', KEYS[3], "
-    "(snapseq + 1) .. '-0', '+', 'COUNT', ARGV[5]), redis.call('HGETALL', KEYS[8])}\n" SX3D_KEEP
-    "return out\n";
+    "(snapseq + 1) .. '-0', '+', 'COUNT', ARGV[5]), redis.call('HGETALL', KEYS[8]), "
+    "redis.call('HGET', KEYS[1], 'password')}\n" SX3D_KEEP "return out\n";
 
 // ARGV: channel, ttl, seq, keep, frames... A checkpoint older than the one there, or older
 // than the last molecule (whose state it would not match), is not written. The log keeps
@@ -148,16 +150,17 @@ void RedisRooms::broken(const std::string& why) {
   link_.end("it holds " + why);
 }
 
-void RedisRooms::open(const std::string& name, const std::string& invite, const std::string& epoch,
+void RedisRooms::open(const std::string& name, const std::string& invite,
+                      const std::string& password, const std::string& epoch,
                       std::function<void(SharedRoomState&&)> done) {
-  link_.subscribe(std::string(kPrefix) + name, [this, name, invite, epoch, done] {
+  link_.subscribe(std::string(kPrefix) + name, [this, name, invite, password, epoch, done] {
     const std::string count = std::to_string(kOpenCount);
-    eval(kOpen, name, {invite, epoch, count}, [this, name, done](RespValue&& v) {
+    eval(kOpen, name, {invite, epoch, count, password}, [this, name, done](RespValue&& v) {
       auto& items = v.items;
       auto text_of = [](const RespValue& x) {
         return x.kind == RespValue::Kind::bulk ? x.text : std::string();
       };
-      if (v.kind != RespValue::Kind::array || items.size() != 7 ||
+      if (v.kind != RespValue::Kind::array || items.size() != 8 ||
           items[2].kind != RespValue::Kind::integer || items[2].integer < 0 ||
           items[4].kind != RespValue::Kind::array || items[6].kind != RespValue::Kind::array ||
           items[6].items.size() % 2 != 0)
@@ -165,9 +168,11 @@ void RedisRooms::open(const std::string& name, const std::string& invite, const 
       SharedRoomState state;
       state.invite = text_of(items[0]);
       state.epoch = text_of(items[1]);
+      state.password = text_of(items[7]);
       if (state.epoch.empty() || state.epoch.size() > 64 ||
-          (!state.invite.empty() && !valid_invite(state.invite)))
-        return broken("room " + name + " with an invite or epoch of the wrong form");
+          (!state.invite.empty() && !valid_invite(state.invite)) ||
+          (!state.password.empty() && !valid_password_record(state.password)))
+        return broken("room " + name + " with an invite, password or epoch of the wrong form");
       state.checkpoint_seq = uint64_t(items[2].integer);
       auto take = [&](bool binary, std::string&& bytes) {
         RoomMessage m{binary, std::make_shared<const std::string>(std::move(bytes))};

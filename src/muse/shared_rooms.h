@@ -3,7 +3,8 @@
 // entry N-0 is change N: server, member, client, binary, bytes), `mol` and `molseq` (the last
 // molecule, kept apart so a checkpoint need not copy it), `snap` and `snapseq` (a checkpoint:
 // the room's edit and setting frames after change `snapseq`), `meta` (invite and epoch) and
-// `members` (server -> its members, as JSON). Changes and counts are announced on the channel
+// `members` (server -> its members, as JSON); `meta` holds the invite, the password record
+// and the epoch. Changes and counts are announced on the channel
 // "shaderx3d:muse:NAME" ("c N"; "m SERVER MEMBERS"; "p SERVER FRAME", an ephemeral frame,
 // never kept); each server reads the log from there.
 // Every write is one Lua script, so a change is numbered, logged and announced at once; every
@@ -28,8 +29,8 @@ class RedisRooms : public SharedStore {
              std::chrono::milliseconds ttl);
 
   const std::string& server_id() const override { return server_; }
-  void open(const std::string& name, const std::string& invite, const std::string& epoch,
-            std::function<void(SharedRoomState&&)> done) override;
+  void open(const std::string& name, const std::string& invite, const std::string& password,
+            const std::string& epoch, std::function<void(SharedRoomState&&)> done) override;
   void close(const std::string& name) override;
   void append(const std::string& name, uint64_t member, const std::string& client,
               const RoomMessage& message) override;

@@ -29,7 +29,8 @@ struct SharedChange {
 
 // A room as the store holds it: its last checkpoint, then the changes after it.
 struct SharedRoomState {
-  std::string invite;  // "" in a public room
+  std::string invite;    // "" in a public room
+  std::string password;  // "" or its record (password_record() in hub.h)
   std::string epoch;
   uint64_t checkpoint_seq = 0;
   std::vector<RoomMessage> checkpoint;  // the room at checkpoint_seq, as snapshot() gives it
@@ -43,9 +44,9 @@ class SharedStore {
   // This server's id among those sharing the store.
   virtual const std::string& server_id() const = 0;
   // Follows room `name` (its changes and counts are announced from now on), then reads it.
-  // The room takes `invite` and `epoch` when the store has none yet.
-  virtual void open(const std::string& name, const std::string& invite, const std::string& epoch,
-                    std::function<void(SharedRoomState&&)> done) = 0;
+  // The room takes `invite`, `password` (a record) and `epoch` when the store has none yet.
+  virtual void open(const std::string& name, const std::string& invite, const std::string& password,
+                    const std::string& epoch, std::function<void(SharedRoomState&&)> done) = 0;
   // No longer follows room `name`.
   virtual void close(const std::string& name) = 0;
   // Appends a change (the store numbers it and announces it).

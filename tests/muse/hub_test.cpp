@@ -325,12 +325,44 @@ TEST(Hub, AnEmptyRoomLingersForItsMembersToComeBack) {
   EXPECT_EQ(hub.room_count(), 0u);
 }
 
+TEST(Hub, ARoomWithAPasswordTakesOnlyWhoKnowsIt) {
+  // Records are salted: the same password twice gives two records, each matching it only.
+  const std::string r1 = password_record("s3cret"), r2 = password_record("s3cret");
+  EXPECT_NE(r1, r2);
+  EXPECT_TRUE(valid_password_record(r1));
+  EXPECT_EQ(r1.find("s3cret"), std::string::npos);
+  EXPECT_TRUE(password_matches(r1, "s3cret"));
+  EXPECT_TRUE(password_matches(r2, "s3cret"));
+  EXPECT_FALSE(password_matches(r1, "s3cre"));
+  EXPECT_FALSE(password_matches(r1, "s3cret "));
+  EXPECT_FALSE(password_matches("not a record", "s3cret"));
+
+  // In a public room (a classroom), the password is what keeps a room name from whoever
+  // comes first: the opener sets it, everyone after needs it.
+  Hub hub(open_limits());
+  JoinRequest opener;
+  opener.password = "s3cret";
+  auto a = join(hub, "lab", opener);
+  auto b = std::make_shared<Fake>();
+  EXPECT_EQ(hub.join("lab", b, {}),
+            "room lab has a password: join it with the password its members know");
+  JoinRequest wrong;
+  wrong.password = "guess";
+  std::string why = hub.join("lab", b, wrong);
+  EXPECT_EQ(why, "the password does not open room lab: ask its members for it");
+  EXPECT_EQ(why.find("guess"), std::string::npos);
+  EXPECT_TRUE(b->got.empty());
+  EXPECT_EQ(hub.join("lab", b, opener), "");
+  EXPECT_EQ(hub.member_count("lab"), 2u);
+}
+
 // A store shared by "servers" (hubs) in one test: it numbers what is appended, and answers
 // only when run() is called, as a real store answers later.
 struct FakeStore : SharedStore {
   struct Shared {
     std::vector<SharedChange> log;
     std::vector<FakeStore*> stores;
+    std::string epoch;
   };
   FakeStore(Shared& shared, std::string id) : shared(shared), id(std::move(id)) {
     shared.stores.push_back(this);
@@ -339,12 +371,14 @@ struct FakeStore : SharedStore {
   std::string id;
   std::vector<std::function<void()>> due;
   const std::string& server_id() const override { return id; }
-  void open(const std::string&, const std::string& invite, const std::string& epoch,
-            std::function<void(SharedRoomState&&)> done) override {
-    due.push_back([this, invite, epoch, done] {
+  void open(const std::string&, const std::string& invite, const std::string& password,
+            const std::string& epoch, std::function<void(SharedRoomState&&)> done) override {
+    due.push_back([this, invite, password, epoch, done] {
       SharedRoomState state;
+      if (shared.epoch.empty()) shared.epoch = epoch;  // the first to open the room sets it
       state.invite = invite;
-      state.epoch = "e1";
+      state.password = password;
+      state.epoch = shared.epoch;
       state.changes = shared.log;
       done(std::move(state));
     });
@@ -391,8 +425,7 @@ TEST(Hub, SharedRoomsNumberInTheStoresOrderAndKeepEachAnswersOrder) {
   auto a = join(a_hub, "lab"), b = join(b_hub, "lab");
   EXPECT_TRUE(a->got.empty()) << "admitted before the room was read";
   store_a.run();
-  EXPECT_EQ(a->welcome()["epoch"], "e1");
-  EXPECT_EQ(b->welcome()["epoch"], "e1");
+  EXPECT_EQ(a->welcome()["epoch"], b->welcome()["epoch"]);
 
   // A frame on its way through the store, then one the hub refuses: the refusal waits for the
   // first frame's ack; so does a refusal the session makes (too many frames).

@@ -376,6 +376,23 @@ TEST_F(SharedRooms, RostersAndPointersCrossServers) {
   EXPECT_EQ(c->welcome["seq"], 0);
 }
 
+TEST_F(SharedRooms, ARoomsPasswordHoldsOnEveryServer) {
+  const unsigned short a_port = start_server({"--public"}), b_port = start_server({"--public"});
+  auto a = join(a_port, "?password=two%20words");
+  for (const char* query : {"", "?password=two+word"}) {
+    auto stranger = wstest::ws_connect(b_port, std::string("/muse/lab") + query);
+    std::string refusal = stranger->refusal();
+    EXPECT_NE(refusal.find("password"), std::string::npos) << refusal;
+    EXPECT_EQ(refusal.find("two"), std::string::npos) << refusal;
+  }
+  auto b = join(b_port, "?password=two+words");
+  EXPECT_EQ(b->welcome["epoch"], a->welcome["epoch"]);
+  // Redis keeps a record of it (salt and hash), not the password.
+  std::string meta = redis_says({"HGET", "shaderx3d:muse:lab:meta", "password"});
+  EXPECT_EQ(meta.find("two"), std::string::npos) << meta;
+  EXPECT_EQ(meta.size(), std::string("$61\r\n").size() + 61 + 2) << meta;
+}
+
 TEST(Resp, RepliesAreParsedWithBounds) {
   auto p = parse_resp("*3\r\n$7\r\nmessage\r\n:42\r\n*-1\r\n");
   ASSERT_EQ(p.status, RespParse::Status::done);
