@@ -28,6 +28,7 @@
 //   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam' |
 //                           'shaderstyle' | 'shaderload' | 'edit', e => e.detail)
 import createShaderX3D from './shaderx3d.js';
+import { ScriptHost } from './x3d_scripts.js';
 
 let corePromise = null;
 // The WebAssembly module, instantiated once per page and shared by every viewer.
@@ -133,6 +134,8 @@ export class Viewer extends EventTarget {
     this._scene = false;
     this._animating = false;
     this._clock = null;  // seconds the clock is held at (setTime), or null: the page's time
+    this._scripts = null;  // the scene's Scripts (x3d_scripts.js)
+    this.scriptMessages = [];  // what they said and why they stopped, newest last
     this._destroyed = false;
     // What this viewer shows, kept in JS so that it outlives a core that fails: the last file
     // loaded (its bytes, inflated), the edits since, the style and the shader values set.
@@ -157,6 +160,7 @@ export class Viewer extends EventTarget {
 
   destroy() {
     this._destroyed = true;
+    this._scripts?.destroy();
     liveViewers.delete(this);
     cancelAnimationFrame(this._raf);
     this._resizeObserver?.disconnect();
@@ -207,6 +211,7 @@ export class Viewer extends EventTarget {
       const result = this.native.load(name);
       if (!result.ok) this._shown = null;
       this._scene = this._animating = !!result.ok && result.kind === 'scene';
+      this._startScripts();
       for (const e of result.ok ? this._edits : []) {
         if (e.op === 'add') this.native.addAtom(e.element, e.bondTo, e.x, e.y, e.z);
         else this.native.moveAtom(e.atom, e.x, e.y, e.z);
@@ -257,6 +262,7 @@ export class Viewer extends EventTarget {
     try {
       if (this._spin) { this.native.orbit(this._spin, 0); this._dirty = true; }
       if (this._animating) this._tick();
+      this._scripts?.pump();
       if (this._dirty) this.renderNow();
     } catch (fault) {
       // A frame that failed in the core: restart it rather than fail every frame after.
@@ -290,6 +296,14 @@ export class Viewer extends EventTarget {
     const r = this.native.tick(this._now());
     if (r.redraw) this._dirty = true;
     this._animating = r.active;
+  }
+
+  _startScripts() {
+    this._scripts?.destroy();
+    this._scripts = !this._scene ? null : ScriptHost.start(this.native, this._now(), {
+      changed: (r) => { if (r.redraw) this.invalidate(); if (r.active) this._animating = true; },
+      say: (m) => { this.scriptMessages.push(m); console.warn(`Shader-X3D: ${m}`); },
+    });
   }
 
   // Holds an X3D scene's clock at `seconds` (X3D time, since 1970) and draws that moment;
@@ -364,6 +378,7 @@ export class Viewer extends EventTarget {
         this._scene = result.kind === 'scene';
         this._animating = false;
         if (this._scene) this._tick();
+        this._startScripts();
         this.resize();
         this.renderNow();
         this._finish();

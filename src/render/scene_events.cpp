@@ -156,6 +156,13 @@ SceneUpdate SceneEvents::tick(double now) {
   return apply();
 }
 
+SceneUpdate SceneEvents::emit(NodeId node,
+                              const std::vector<std::pair<std::string, Value>>& outputs,
+                              double now) {
+  graph_.emit(node, outputs, now);
+  return apply();
+}
+
 SceneUpdate SceneEvents::apply() {
   SceneUpdate u;
   bool any_transform = false;

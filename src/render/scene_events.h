@@ -55,6 +55,10 @@ class SceneEvents {
   // The pointer's ray (world space, unit direction) at `now`.
   SceneUpdate pointer(PointerAction action, glm::vec3 origin, glm::vec3 direction, double now);
 
+  // Outputs of a node computed outside (a Script's, by the page's ECMAScript) at `now`.
+  SceneUpdate emit(x3d::NodeId node, const std::vector<std::pair<std::string, x3d::Value>>& outputs,
+                   double now);
+
   bool wants_ticks(double now) const { return graph_.wants_ticks(now); }
   bool has_sensors() const { return !flat_.sensor_groups.empty(); }
   // A sensor holds the pointer (between a press on its geometry and the release).

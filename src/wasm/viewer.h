@@ -92,6 +92,13 @@ class Viewer {
   // is under it)}.
   emscripten::val tick(double seconds);
   emscripten::val pointer(std::string action, float x, float y, double seconds);
+  // The scene's Scripts for the page to run: [{id, def, line, source (null: external only),
+  // fields: [{name, access, value: {type, data}}]}]; the events that reached them since the
+  // last call: [{script, field, value, time}]; and their outputs back: outputs is
+  // [[field, data], ...], answered as tick's, with {errors}.
+  emscripten::val scripts();
+  emscripten::val takeScriptEvents();
+  emscripten::val scriptOutput(int script, emscripten::val outputs, double seconds);
 
   // Edits of the molecule shown (chem/edit.h), for the page and for MUSE to replay.
   // Each returns {ok, atom, x, y, z} or {ok:false, error} and changes nothing on error.

@@ -2,14 +2,33 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <unordered_set>
+
+#include "x3d/source_code.h"
 
 namespace sx3d::x3d {
 namespace {
 
 bool starts_with(std::string_view s, std::string_view p) {
   return s.substr(0, p.size()) == p;
+}
+
+// The code of one Script url entry (or sourceCode): after its protocol, or a data: URL's.
+std::optional<std::string> script_source_url(std::string_view url) {
+  size_t start = url.find_first_not_of(" \t\r\n");
+  if (start == std::string_view::npos) return std::nullopt;
+  std::string_view u = url.substr(start);
+  for (std::string_view protocol : {"javascript:", "ecmascript:", "vrmlscript:"})
+    if (u.size() >= protocol.size()) {
+      bool same = true;
+      for (size_t i = 0; i < protocol.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(u[i])) != protocol[i]) same = false;
+      if (same) return std::string(u.substr(protocol.size()));
+    }
+  if (starts_with(u, "data:")) return inline_source(u);
+  return std::nullopt;
 }
 
 // The interval of keys a fraction falls in: i and the weight t of key i+1 (clamped at
@@ -309,6 +328,7 @@ bool EventGraph::add_instance(NodeId instance, NodeId first_copy, size_t copies)
     if (n.kind == NodeKind::kBuiltin && n.type == "TimeSensor" &&
         std::find(timers_.begin(), timers_.end(), copy) == timers_.end())
       timers_.push_back(copy);
+    if (n.kind == NodeKind::kBuiltin && n.type == "Script") instance_scripts_.push_back(copy);
   }
   return true;
 }
@@ -437,6 +457,16 @@ void EventGraph::receive(NodeId id, const std::string& field, const Value& value
     send_out("value_changed", make_floats(many ? kv.type : single, std::move(r)));
     return;
   }
+  if (n.kind == NodeKind::kBuiltin && type == "Script") {
+    for (const FieldDecl& d : n.decls) {
+      if (d.name != field) continue;
+      if (d.access != AccessType::kInputOnly && d.access != AccessType::kInputOutput) break;
+      if (value.type != d.type) return;
+      if (d.access == AccessType::kInputOutput) store(id, field, value);
+      script_events_.push_back({id, field, value, now});
+      return;
+    }
+  }
   if (n.kind == NodeKind::kBuiltin) {
     if (type == "BooleanFilter" && field == "set_boolean") {
       bool b = bool_in();
@@ -536,6 +566,34 @@ void EventGraph::timer(NodeId id, double now, std::vector<Output>& out) {
   }
   emit("fraction_changed", make_float(float(fraction)));
   emit("time", make_double(FieldType::SFTime, now));
+}
+
+}  // namespace sx3d::x3d
+
+namespace sx3d::x3d {
+
+std::vector<NodeId> EventGraph::scripts() const {
+  std::vector<NodeId> out;
+  for (NodeId id : statement_nodes(scene_, scene_.root))
+    if (scene_.node(id).kind == NodeKind::kBuiltin && scene_.node(id).type == "Script")
+      out.push_back(id);
+  for (NodeId id : instance_scripts_)
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  return out;
+}
+
+std::optional<std::string> script_source(const Scene& scene, const Node& script) {
+  (void)scene;
+  if (const Field* f = script.find("sourceCode"))
+    if (scalar_kind(f->value.type) == ScalarKind::kString && !f->value.as<std::string>().empty() &&
+        !script_code_url(f->value.as<std::string>()[0]).empty())
+      if (std::optional<std::string> code = script_source_url(f->value.as<std::string>()[0]))
+        return code;
+  if (const Field* f = script.find("url"))
+    if (scalar_kind(f->value.type) == ScalarKind::kString)
+      for (const std::string& u : f->value.as<std::string>())
+        if (std::optional<std::string> code = script_source_url(u)) return code;
+  return std::nullopt;
 }
 
 }  // namespace sx3d::x3d

@@ -15,9 +15,12 @@
 // driven). ROUTEs at the top of the scene are followed, by DEF names of the scene's own scope
 // (a prototype body's names are its own); an expanded prototype instance adds its body's
 // ROUTEs and its IS connections of event fields (add_instance). Pointer sensors send through
-// emit() (render/scene_events.h computes their outputs); Script is not run here.
+// emit() (render/scene_events.h computes their outputs). A Script's declared inputs are
+// queued for whoever runs its code (take_script_events; the page runs ECMAScript in a
+// worker), whose outputs come back through emit().
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -62,6 +65,18 @@ class EventGraph {
   // How many routes were made.
   size_t route_count() const { return route_count_; }
 
+  // An event that reached a Script's inputOnly or inputOutput field.
+  struct ScriptEvent {
+    NodeId script;
+    std::string field;
+    Value value;
+    double time;
+  };
+  std::vector<ScriptEvent> take_script_events() { return std::exchange(script_events_, {}); }
+  // The Script nodes that run: the scene's own and those of expanded instances, not a
+  // prototype body's.
+  std::vector<NodeId> scripts() const;
+
  private:
   struct Target {
     NodeId node;
@@ -96,6 +111,8 @@ class EventGraph {
   std::vector<uint8_t> changed_;
   std::vector<NodeId> changed_list_;
   std::vector<std::string> messages_;
+  std::vector<ScriptEvent> script_events_;
+  std::vector<NodeId> instance_scripts_;  // Scripts among expanded instances' copies
   size_t route_count_ = 0;
 
   uint64_t key(NodeId node, const std::string& field);
@@ -106,5 +123,10 @@ class EventGraph {
 // inputOutput field of its type, its declared fields or its prototype's interface;
 // otherwise the name itself.
 std::string event_field(const Scene& scene, const Node& node, std::string_view event);
+
+// A Script's ECMAScript code: its sourceCode, or the first url entry that is inline
+// ("javascript:", "ecmascript:", "vrmlscript:" or a data: URL). Nullopt when its code is
+// only in external files, which are not fetched.
+std::optional<std::string> script_source(const Scene& scene, const Node& script);
 
 }  // namespace sx3d::x3d

@@ -171,3 +171,62 @@ ${background}<Shape><Appearance><Material/></Appearance><Sphere/></Shape></Scene
   assert.equal(hit.kind, 'shape');
   assert.equal(hit.type, 'Shape');
 });
+
+// The centre pixel, once the render loop has drawn (scripts answer from their worker).
+async function waitForCentre(test, what) {
+  await page.waitForFunction((test) => {
+    const canvas = window.viewer.canvas;
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(canvas, 0, 0);
+    const [r, g, b] = ctx.getImageData(canvas.width >> 1, canvas.height >> 1, 1, 1).data;
+    return new Function('r', 'g', 'b', `return ${test}`)(r, g, b);
+  }, test, { timeout: 20000, polling: 100 }).catch(() => { throw new Error(`the centre never became ${what}`); });
+}
+
+test("switch-dynamic's Script toggles the Switch every cycle", { timeout: 60000 }, async () => {
+  // xj3d_groups_switch-dynamic.wrl: each cycleTime of a 1 s TimeSensor runs the Script's
+  // cycleTime(), which flips its choice output (1, 0, 1, ...) into the Switch: the red box
+  // (choice 0) and the blue one (choice 1) take turns in the middle of the view.
+  await page.evaluate(() => window.viewer.setTime(7000));  // held from the load on
+  await load(null, 'vrml/xj3d_groups_switch-dynamic.wrl');
+  await waitForCentre('b > 100 && r < 40', 'blue (the sensor starts: choice 1)');
+  await page.evaluate(() => window.viewer.setTime(7001));  // the next cycle: choice 0
+  await waitForCentre('r > 100 && b < 40', 'red');
+  await page.evaluate(() => window.viewer.setTime(7002.5));
+  await waitForCentre('b > 100 && r < 40', 'blue again');
+  assert.deepEqual(await page.evaluate(() => window.viewer.scriptMessages), []);
+});
+
+test('a Script cannot reach the network or the page, and one that never returns is stopped', { timeout: 60000 }, async () => {
+  await load(`#VRML V2.0 utf8
+Viewpoint { }
+DEF T TimeSensor { cycleInterval 10 loop TRUE }
+DEF X Transform { children Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } }
+  geometry Box { size 4 1 1 } } }
+DEF O OrientationInterpolator { key [0 1] keyValue [0 0 1 0, 0 0 1 3.14] }
+ROUTE T.fraction_changed TO O.set_fraction
+ROUTE O.value_changed TO X.rotation
+DEF NET Script { eventIn SFTime tick url "javascript:
+  function tick(t) { fetch('http://127.0.0.1/'); }" }
+DEF PAGE Script { eventIn SFTime tick url "javascript:
+  function tick(t) { document.title = 'x'; }" }
+DEF LOOP Script { eventIn SFTime tick url "javascript:
+  function tick(t) { for (;;) {} }" }
+ROUTE T.cycleTime TO NET.tick
+ROUTE T.cycleTime TO PAGE.tick
+ROUTE T.cycleTime TO LOOP.tick
+`, 'sandbox.wrl');
+  await page.evaluate(() => window.viewer.setTime(8000));
+  await page.waitForFunction(() => window.viewer.scriptMessages.some((m) => /longer than/.test(m)), null, { timeout: 20000 });
+  const messages = await page.evaluate(() => window.viewer.scriptMessages);
+  assert.ok(messages.some((m) => /'NET'.*tick\(\).*fetch is not a function.*line 2/.test(m)), messages.join('\n'));
+  assert.ok(messages.some((m) => /'PAGE'.*document is not defined/.test(m)), messages.join('\n'));
+  assert.ok(messages.some((m) => /'LOOP'.*tick\(\) ran longer than 500 ms/.test(m)), messages.join('\n'));
+  // The rest of the scene runs: the bar still turns with the clock.
+  await snap('s1', 8001);
+  await snap('s2', 8002.5);
+  assert.ok(await differing('s1', 's2') > 300);
+});

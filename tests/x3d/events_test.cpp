@@ -169,5 +169,41 @@ TEST(Events, TheSpinningBoxOfXj3dTurns) {
   expect_near(floats(s, "TG", "rotation"), {0, 1, 0, 3.927f}, 1e-3f);
 }
 
+TEST(Events, AScriptGetsItsInputsQueuedAndItsOutputsRouted) {
+  // xj3d_groups_switch-dynamic.wrl: the TimeSensor's cycleTime goes to the Script, whose
+  // choice output (computed by the page's ECMAScript) goes to the Switch.
+  Scene s = read_vrml(read_input(testing::data_path("vrml/xj3d_groups_switch-dynamic.wrl")));
+  EventGraph g(s);
+  EXPECT_EQ(g.route_count(), 2u);
+  NodeId sc = s.find_def("SC");
+  ASSERT_EQ(g.scripts(), std::vector<NodeId>{sc});
+  std::optional<std::string> code = script_source(s, s.node(sc));
+  ASSERT_TRUE(code);
+  EXPECT_NE(code->find("function cycleTime(val)"), std::string::npos);
+  g.tick(100.0);  // the first tick starts the sensor: a cycleTime event
+  std::vector<EventGraph::ScriptEvent> in = g.take_script_events();
+  ASSERT_EQ(in.size(), 1u);
+  EXPECT_EQ(in[0].script, sc);
+  EXPECT_EQ(in[0].field, "cycleTime");
+  EXPECT_EQ(in[0].value.as<double>(), std::vector<double>{100.0});
+  EXPECT_TRUE(g.take_script_events().empty());
+  g.emit(sc, {{"choice", make_int(1)}}, 100.0);
+  EXPECT_EQ(s.node(s.find_def("SW")).find("whichChoice")->value.as<int32_t>()[0], 1);
+  g.tick(100.5);  // within the cycle: no cycleTime
+  EXPECT_TRUE(g.take_script_events().empty());
+  g.tick(101.0);
+  EXPECT_EQ(g.take_script_events().size(), 1u);
+}
+
+TEST(Events, ScriptCodeComesFromSourceCodeOrAnInlineUrl) {
+  Scene s = classic(
+      "DEF A Script { url [ \"a.js\" \"ecmascript: function f() {}\" ] }\n"
+      "DEF B Script { url \"b.js\" }\n"
+      "DEF C Script { url \"data:text/javascript,function%20g()%20%7B%7D\" }\n");
+  EXPECT_EQ(script_source(s, s.node(s.find_def("A"))), " function f() {}");
+  EXPECT_EQ(script_source(s, s.node(s.find_def("B"))), std::nullopt);
+  EXPECT_EQ(script_source(s, s.node(s.find_def("C"))), "function g() {}");
+}
+
 }  // namespace
 }  // namespace sx3d::x3d
