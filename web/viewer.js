@@ -684,13 +684,13 @@ export class Viewer extends EventTarget {
         this.pan(dx, dy);
       } else {
         this.orbit(dx, dy);
-      if (p?.sensor) { this._pointer('up', e); return; }
       }
     };
     const up = (e) => {
       const p = pointers.get(e.pointerId);
       pointers.delete(e.pointerId);
       if (pointers.size < 2) pinch = null;
+      if (p?.sensor) { this._pointer('up', e); return; }
       if (p && moved < 4 && p.button === 0 && p.dragging < 0) {
         const r = c.getBoundingClientRect();
         const now = performance.now();
@@ -700,28 +700,28 @@ export class Viewer extends EventTarget {
         lastTap = now; lastTapX = e.clientX; lastTapY = e.clientY;
         this.pick(e.clientX - r.left, e.clientY - r.top);
       }
-    const leave = () => { if (this._scene && !pointers.size) this._pointer('leave', null); };
     };
     const wheel = (e) => {
       e.preventDefault();
       this.zoom(Math.exp(Math.sign(e.deltaY) * Math.min(Math.abs(e.deltaY), 200) * 0.002));
     };
     const menu = (e) => e.preventDefault();
-    c.addEventListener('pointerleave', leave);
+    const leave = () => { if (this._scene && !pointers.size) this._pointer('leave', null); };
     c.addEventListener('pointerdown', down);
     c.addEventListener('pointermove', move);
     c.addEventListener('pointerup', up);
     c.addEventListener('pointercancel', up);
     c.addEventListener('wheel', wheel, { passive: false });
     c.addEventListener('contextmenu', menu);
+    c.addEventListener('pointerleave', leave);
     this._unbind = () => {
-      c.removeEventListener('pointerleave', leave);
       c.removeEventListener('pointerdown', down);
       c.removeEventListener('pointermove', move);
       c.removeEventListener('pointerup', up);
       c.removeEventListener('pointercancel', up);
       c.removeEventListener('wheel', wheel);
       c.removeEventListener('contextmenu', menu);
+      c.removeEventListener('pointerleave', leave);
     };
   }
 }
