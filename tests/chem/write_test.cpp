@@ -239,6 +239,29 @@ TEST(Write, WithoutTheSourceEveryRecordComesFromTheModel) {
   expect_same_molecule(nmr_back, nmr, 0.0005);
 }
 
+TEST(Write, AnisouGoesWithItsAtom) {
+  const std::string text =
+      "ATOM      1  N   THR A   1      17.047  14.099   3.625  1.00 13.79           N\n"
+      "ANISOU    1  N   THR A   1     2406   1892   1614    198    519   -328       N\n"
+      "ATOM      2  CA  THR A   1      16.967  12.784   4.338  1.00 10.80           C\n"
+      "ANISOU    2  CA  THR A   1     1614   1892   2406   -198   -519    328       C\n"
+      "ATOM      3  C   THR A   1      15.685  12.755   5.133  1.00  9.19           C\n"
+      "ANISOU    3  C   THR A   1     1000   1000   1000      0      0      0       C\n"
+      "END\n";
+  for (bool source : {true, false}) {
+    SCOPED_TRACE(source ? "over the source" : "from the model");
+    ReadOptions options;
+    options.keep_source = source;
+    Molecule mol = load_molecule(text, "anisou.pdb", options);
+    delete_atoms(mol, {1});
+    std::string out = write_pdb(mol);
+    EXPECT_EQ(out.find("ANISOU    2"), std::string::npos) << out;
+    EXPECT_NE(out.find("ANISOU    1"), std::string::npos) << out;
+    EXPECT_NE(out.find("ANISOU    3"), std::string::npos) << out;
+    EXPECT_LT(out.find("ATOM      3"), out.find("ANISOU    3"));
+  }
+}
+
 TEST(Write, WhatPdbCannotHoldIsAnError) {
   Molecule mol = load_file(data_dir("pdb") + "/1CRN.pdb");
   mol.atoms[3].x = 12345.5f;
