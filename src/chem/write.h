@@ -19,9 +19,9 @@
 // reading it back gives the same bonds. Coordinates to 0.001 A.
 //
 // SDF (write_sdf): one record per model; V2000 up to 999 atoms and bonds, V3000 beyond
-// (V2000's counts are three columns) and for coordinates past V2000's ten columns. Every bond with its order (aromatic as 4), charges
-// as M  CHG. A molecule read from SDF gets its kept properties and data items back.
-// Coordinates to 0.0001 A.
+// (V2000's counts are three columns) and for coordinates past V2000's ten columns. Every
+// bond with its order (aromatic as 4), charges as M  CHG. A molecule read from SDF gets its
+// kept properties and data items back. Coordinates to 0.0001 A.
 //
 // Each throws sx3d::Error for what the format cannot hold (a coordinate past PDB's 8
 // columns, a chain name longer than one character in PDB), naming the atom.
