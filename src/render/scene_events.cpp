@@ -276,17 +276,26 @@ void SceneEvents::activate(int32_t group, const SceneHit& hit, double now) {
   for (NodeId s : flat_.sensor_groups[size_t(group)].sensors) {
     if (!enabled(scene_, s)) continue;
     const std::string& type = scene_.node(s).type;
-    if (type == "PlaneSensor" || type == "SphereSensor") {
+    bool dragged = type == "PlaneSensor" || type == "SphereSensor" || type == "CylinderSensor";
+    if (dragged) {
       Drag d;
       d.sensor = s;
       d.to_local = to_local;
       d.start = p;
       d.radius = glm::length(p);
+      if (type == "CylinderSensor") {
+        // A bearing within diskAngle of the axis (local y) turns a disk in the plane of
+        // the hit; otherwise the cylinder through the hit about the axis is dragged round.
+        glm::vec3 bearing = glm::normalize(glm::vec3(to_local * glm::vec4(direction_, 0.0f)));
+        std::vector<float> disk = field_floats(scene_, s, "diskAngle");
+        float disk_angle = disk.empty() ? 0.262f : disk[0];
+        d.disk = std::acos(std::min(std::abs(bearing.y), 1.0f)) < disk_angle;
+        d.radius = glm::length(glm::vec2(p.x, p.z));
+      }
       drags_.push_back(d);
     }
     std::vector<std::pair<std::string, Value>> out = {{"isActive", x3d::make_bool(true)}};
-    if (type == "PlaneSensor" || type == "SphereSensor")
-      out.push_back({"trackPoint_changed", vec3_value(p)});
+    if (dragged) out.push_back({"trackPoint_changed", vec3_value(p)});
     graph_.emit(s, out, now);
   }
 }
@@ -315,6 +324,32 @@ void SceneEvents::drag(glm::vec3 origin, glm::vec3 direction, double now) {
           d.sensor,
           {{"trackPoint_changed", vec3_value(track)}, {"translation_changed", vec3_value(tr)}},
           now);
+    } else if (scene_.node(d.sensor).type == "CylinderSensor") {
+      glm::vec3 on;
+      if (d.disk) {
+        if (std::abs(dir.y) < 1e-9f) continue;
+        on = o + dir * ((d.start.y - o.y) / dir.y);
+      } else {
+        // The ray against the cylinder x^2 + z^2 = r^2; a miss takes the ray's point nearest
+        // to the axis.
+        float a = dir.x * dir.x + dir.z * dir.z, b = o.x * dir.x + o.z * dir.z,
+              c = o.x * o.x + o.z * o.z - d.radius * d.radius;
+        float disc = b * b - a * c;
+        float t = a > 0.0f ? (disc >= 0.0f ? (-b - std::sqrt(disc)) / a : -b / a) : 0.0f;
+        on = o + dir * t;
+      }
+      if (glm::length(glm::vec2(on.x, on.z)) <= 0.0f) continue;
+      float angle = std::atan2(on.x, on.z) - std::atan2(d.start.x, d.start.z);
+      std::vector<float> offset = field_floats(scene_, d.sensor, "offset");
+      angle += offset.empty() ? 0.0f : offset[0];
+      std::vector<float> lo = field_floats(scene_, d.sensor, "minAngle"),
+                         hi = field_floats(scene_, d.sensor, "maxAngle");
+      if (!lo.empty() && !hi.empty() && lo[0] <= hi[0]) angle = std::clamp(angle, lo[0], hi[0]);
+      d.last = {0, 1, 0, angle};
+      graph_.emit(d.sensor,
+                  {{"trackPoint_changed", vec3_value(on)},
+                   {"rotation_changed", x3d::make_floats(FieldType::SFRotation, d.last)}},
+                  now);
     } else {
       // SphereSensor: the ray against the sphere through the first hit, about the origin;
       // a ray that misses takes the sphere's point nearest to it.
@@ -340,11 +375,15 @@ void SceneEvents::release(bool over_same, double now) {
     const std::string& type = scene_.node(s).type;
     if (type == "TouchSensor" && over_same)
       out.push_back({"touchTime", x3d::make_double(FieldType::SFTime, now)});
-    for (const Drag& d : drags_)
-      if (d.sensor == s && !d.last.empty() && field_bool(scene_, s, "autoOffset"))
-        out.push_back({"offset", x3d::make_floats(type == "PlaneSensor" ? FieldType::SFVec3f
-                                                                        : FieldType::SFRotation,
-                                                  d.last)});
+    for (const Drag& d : drags_) {
+      if (d.sensor != s || d.last.empty() || !field_bool(scene_, s, "autoOffset")) continue;
+      if (type == "PlaneSensor")
+        out.push_back({"offset", x3d::make_floats(FieldType::SFVec3f, d.last)});
+      else if (type == "SphereSensor")
+        out.push_back({"offset", x3d::make_floats(FieldType::SFRotation, d.last)});
+      else
+        out.push_back({"offset", x3d::make_float(d.last[3])});  // CylinderSensor: the angle
+    }
     graph_.emit(s, out, now);
   }
   active_ = -1;
@@ -360,6 +399,7 @@ SceneUpdate SceneEvents::pointer(PointerAction action, glm::vec3 origin, glm::ve
   }
   SceneHit hit = ray_hit(flat_, origin, direction);
   int32_t group = group_under(hit);
+  direction_ = direction;
   switch (action) {
     case PointerAction::kMove:
       // While a sensor holds the pointer, only its own isOver changes.

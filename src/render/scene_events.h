@@ -7,8 +7,9 @@
 // Pointer sensors (ISO/IEC 19775-1, clause 20): the geometry under a grouping node serves
 // the TouchSensor, PlaneSensor and SphereSensor among that node's children; the innermost
 // group with an enabled sensor takes the pointer. A sensor that took the button holds the
-// pointer until it is released (the view does not turn meanwhile). CylinderSensor sends
-// isOver and isActive only.
+// pointer until it is released (the view does not turn meanwhile). CylinderSensor turns
+// about its local y: as a disk when the pointer's bearing is within diskAngle of that axis,
+// else as the cylinder through the first hit.
 #pragma once
 
 #include <cmath>
@@ -78,7 +79,8 @@ class SceneEvents {
     x3d::NodeId sensor = x3d::kNoNode;
     glm::mat4 to_local{1.0f};  // world to the sensor's frame, as it was at activation
     glm::vec3 start{0.0f};     // the activating hit, sensor frame
-    float radius = 0.0f;       // SphereSensor
+    float radius = 0.0f;       // SphereSensor; CylinderSensor: from its axis
+    bool disk = false;         // CylinderSensor turned as a disk
     std::vector<float> last;   // the last translation_changed / rotation_changed
   };
 
@@ -98,6 +100,7 @@ class SceneEvents {
   std::vector<uint8_t> dirty_;       // per dynamic transform, during apply()
   int32_t over_ = -1, active_ = -1;  // sensor groups
   std::vector<Drag> drags_;
+  glm::vec3 direction_{0.0f, 0.0f, -1.0f};  // the pointer's ray, for activate()
 };
 
 }  // namespace sx3d::render

@@ -313,5 +313,30 @@ TEST(SceneEvents, SphereSensorTurnsByTheDragOnItsSphere) {
   expect_matrix(flat.batches[0].matrices[0], about_y(a));
 }
 
+TEST(SceneEvents, CylinderSensorTurnsAboutItsAxisAsACylinderOrADisk) {
+  x3d::Scene scene = classic(
+      "Group { children [ DEF CS CylinderSensor { }\n"
+      "  DEF T Transform { children Shape { geometry Cylinder { radius 2 } } } ] }\n"
+      "ROUTE CS.rotation_changed TO T.set_rotation\n");
+  FlatScene flat = flatten_scene(scene);
+  SceneEvents events(scene, flat);
+  // From the side (the bearing is 90 degrees off the axis): the side at (0, 0, 2), then a
+  // ray meeting the cylinder at (2 sin a, 0, 2 cos a): a turn of a about y.
+  float a = 0.4f;
+  events.pointer(PointerAction::kDown, {0, 0, 10}, kForward, 1.0);
+  ASSERT_TRUE(events.captured());
+  events.pointer(PointerAction::kMove, {2 * std::sin(a), 0, 10}, kForward, 1.1);
+  expect_matrix(flat.batches[0].matrices[0], about_y(a));
+  events.pointer(PointerAction::kUp, {2 * std::sin(a), 0, 10}, kForward, 1.2);
+  // From above (along the axis): the top cap y = 1 is a disk; from (0, 1, 1) to
+  // (sin b, 1, cos b) turns b more, after the offset a that autoOffset kept.
+  float b = -0.3f;
+  glm::vec3 down(0, -1, 0);
+  events.pointer(PointerAction::kDown, {0, 10, 1}, down, 2.0);
+  ASSERT_TRUE(events.captured());
+  events.pointer(PointerAction::kMove, {std::sin(b), 10, std::cos(b)}, down, 2.1);
+  expect_matrix(flat.batches[0].matrices[0], about_y(a + b));
+}
+
 }  // namespace
 }  // namespace sx3d::render
