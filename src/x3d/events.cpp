@@ -252,8 +252,21 @@ EventGraph::EventGraph(Scene& scene)
 }
 
 bool EventGraph::connect(NodeId from, std::string_view from_field, NodeId to,
-                         std::string_view to_field, const std::string& where) {
-  if (std::optional<std::string> problem = route_problem(scene_, from, from_field, to, to_field)) {
+                         std::string_view to_field, const std::string& where, bool relay) {
+  if (relay) {
+    // An IS connection: the instance's interface field relays events into or out of its
+    // body whatever its own access; only the types must agree.
+    FieldType a =
+        field_type(scene_, scene_.node(from), event_field(scene_, scene_.node(from), from_field));
+    FieldType b =
+        field_type(scene_, scene_.node(to), event_field(scene_, scene_.node(to), to_field));
+    if (a != b && a != FieldType::kUnknown && b != FieldType::kUnknown) {
+      messages_.push_back(where + ": types differ: " + std::string(type_name(a)) + " and " +
+                          std::string(type_name(b)) + "; not made");
+      return false;
+    }
+  } else if (std::optional<std::string> problem =
+                 route_problem(scene_, from, from_field, to, to_field)) {
     messages_.push_back(where + ": " + *problem + "; not made");
     return false;
   }
@@ -317,11 +330,11 @@ bool EventGraph::add_instance(NodeId instance, NodeId first_copy, size_t copies)
       std::string route = where + ": IS " + c.node_field + " " + c.proto_field;
       // An IS to an interface event carries it both ways where the access allows.
       if (d->access == AccessType::kInputOnly || d->access == AccessType::kInputOutput)
-        connect(instance, c.proto_field, copy, c.node_field, route);
+        connect(instance, c.proto_field, copy, c.node_field, route, true);
       if (d->access == AccessType::kOutputOnly || d->access == AccessType::kInputOutput) {
         const FieldSpec* f = spec_field(scene_.node(copy), c.node_field);
         if (!f || f->access == AccessType::kOutputOnly || f->access == AccessType::kInputOutput)
-          connect(copy, c.node_field, instance, c.proto_field, route);
+          connect(copy, c.node_field, instance, c.proto_field, route, true);
       }
     }
     const Node& n = scene_.node(copy);

@@ -93,7 +93,7 @@ class EventGraph {
   };
 
   bool connect(NodeId from, std::string_view from_field, NodeId to, std::string_view to_field,
-               const std::string& where);
+               const std::string& where, bool relay = false);
   void cascade(std::vector<Output> outputs, double now);
   // What node does with an event on field: outputs it sends in reply go to `out`.
   void receive(NodeId node, const std::string& field, const Value& value, double now,

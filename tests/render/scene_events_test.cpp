@@ -276,19 +276,24 @@ TEST(SceneEvents, ARoutedCoordinateRebuildsItsMesh) {
 
 TEST(SceneEvents, AnEventIntoAnInstanceReachesItsBodyThroughIs) {
   x3d::Scene scene = classic(
-      "PROTO Ball [ inputOutput SFColor color 1 1 1 ] {\n"
-      "  Shape { appearance Appearance { material Material { diffuseColor IS color } }\n"
-      "    geometry Sphere { } } }\n"
+      "PROTO Ball [ inputOutput SFColor color 1 1 1 inputOnly SFFloat fade ] {\n"
+      "  Shape { appearance Appearance { material Material { diffuseColor IS color\n"
+      "    transparency IS fade } } geometry Sphere { } } }\n"
       "DEF B Ball { }\nBall { }\n"
       "DEF C ColorInterpolator { key [0 1] keyValue [0 1 0, 0 1 0] }\n"
-      "ROUTE C.value_changed TO B.set_color\n");
+      "DEF S ScalarInterpolator { key [0 1] keyValue [0.25 0.25] }\n"
+      "ROUTE C.value_changed TO B.set_color\nROUTE S.value_changed TO B.fade\n");
   FlatScene flat = flatten_scene(scene);
   ASSERT_EQ(flat.expanded.size(), 2u);
   SceneEvents events(scene, flat);
   EXPECT_TRUE(events.messages().empty()) << events.messages()[0];
   events.graph().send(scene.find_def("C"), "set_fraction", x3d::make_float(0.0f), 0.0);
+  // An inputOnly interface field relays into the body too.
+  events.graph().send(scene.find_def("S"), "set_fraction", x3d::make_float(0.0f), 0.0);
   events.tick(0.0);
   ASSERT_EQ(flat.batches.size(), 2u);
+  EXPECT_NEAR(flat.appearances[size_t(flat.batches[0].appearance)].material.transparency, 0.25f,
+              1e-6f);
   glm::vec3 routed = flat.appearances[size_t(flat.batches[0].appearance)].material.diffuse;
   glm::vec3 other = flat.appearances[size_t(flat.batches[1].appearance)].material.diffuse;
   EXPECT_NEAR(routed.r, 0.0f, 1e-5f);
