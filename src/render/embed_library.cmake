@@ -66,6 +66,23 @@ foreach(manifest ${manifests})
   endforeach()
   string(APPEND entries "    {\"${name}\", \"${title}\", \"${description}\",\n    {\n${sources}    },\n    ${id}},\n")
 endforeach()
+# The vertex stage every surface shader of the library shares (shaders/common/), in each
+# language, for exports that put a style into an X3D ComposedShader.
+foreach(manifest ${manifests})
+  file(READ "${manifest}" json)
+  string(JSON file GET "${json}" stages vertex glsl file)
+  if(file MATCHES "^\\.\\./common/")
+    get_filename_component(first_dir "${manifest}" DIRECTORY)
+    break()
+  endif()
+endforeach()
+set(vertex_sources "")
+foreach(language glsl cg hlsl)
+  string(JSON file GET "${json}" stages vertex ${language} file)
+  string(JSON entry GET "${json}" stages vertex ${language} entry)
+  file(READ "${first_dir}/${file}" text)
+  string(APPEND vertex_sources "    {\"${language}\", \"${entry}\", R\"sx3d(${text})sx3d\"},\n")
+endforeach()
 file(WRITE "${OUT}.tmp" "// Generated from shaders/*/manifest.json by src/render/embed_library.cmake. Do not edit.
 #pragma once
 #include \"render/shader_manifest.h\"
@@ -73,6 +90,8 @@ namespace sx3d::render::library {
 ${tables}
 inline constexpr LibraryShader kShaders[] = {
 ${entries}};
+inline constexpr LibrarySource kCommonVertex[] = {
+${vertex_sources}};
 }
 ")
 # Rewritten only when it changes, so that a touched manifest rebuilds only what it must.

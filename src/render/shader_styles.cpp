@@ -87,6 +87,17 @@ const ParamDef& param_named(const SurfaceShader& s, std::string_view name) {
   throw Error("shader " + s.name + " has no parameter '" + std::string(name) + "' (" + names + ")");
 }
 
+// An X3D field value for a parameter: SFColor for a colour, SFVec2f/SFVec3f, or SFFloat.
+x3d::Value field_value(const ParamDef& p, const std::vector<float>& v) {
+  using x3d::FieldType;
+  if (p.count == 1) return x3d::make_float(v.empty() ? 0.0f : v[0]);
+  FieldType type = p.widget == "color" && p.count == 3 ? FieldType::SFColor
+                   : p.count == 2                      ? FieldType::SFVec2f
+                   : p.count == 3                      ? FieldType::SFVec3f
+                                                       : FieldType::SFVec4f;
+  return x3d::make_floats(type, v);
+}
+
 }  // namespace
 
 std::vector<StyleName> style_names(const ShaderStyles& styles) {
@@ -233,6 +244,52 @@ DrawPlan plan_draws(const ShaderStyles& styles, const ShadingTable& shading) {
     plan.surfaces.push_back({look.shader, int(k + 1), ~0u, transparent, &look.values});
   }
   return plan;
+}
+
+std::array<std::optional<x3d::ClassLook>, chem::kElementClassCount> export_looks(
+    ShaderStyles& styles, const ShadingTable& shading) {
+  std::array<std::optional<x3d::ClassLook>, chem::kElementClassCount> out;
+  ShadingTable defaults = ShadingTable::defaults();
+  for (size_t c = 0; c < styles.classes.size(); ++c) {
+    const Look& look = styles.classes[c];
+    auto cls = static_cast<chem::ElementClass>(c);
+    x3d::ClassLook x;
+    if (look.shader == kBuiltinStyle) {
+      bool changed = false;
+      for (const ParamDef& p : surface_shader(styles, kBuiltinStyle).params) {
+        std::vector<float> v = get_shader_param(shading, cls, p.name);
+        changed |= v != get_shader_param(defaults, cls, p.name);
+        x.fields.emplace_back(p.name, field_value(p, v));
+      }
+      if (changed) out[c] = std::move(x);
+      continue;
+    }
+    const SurfaceShader& s = surface_shader(styles, look.shader);
+    for (const ParamDef& p : s.params) {
+      if (p.count == 0) continue;
+      x.fields.emplace_back(p.name, field_value(p, look_value(styles, look, p.name)));
+    }
+    std::optional<slc::Language> language = slc::parse_language(s.language);
+    size_t k = s.language == "cg" ? 1 : s.language == "hlsl" ? 2 : 0;
+    const LibrarySource& vertex = common_vertex_stages()[k];
+    if (s.library) {  // the library's own GLSL ES 3.00 pair
+      x.vertex = vertex.text;
+      x.fragment = s.source;
+    } else {
+      slc::ProgramOptions o;
+      o.vertex_entry = vertex.entry;
+      o.fragment_entry = s.entry;
+      slc::ProgramResult r =
+          slc::convert_program(vertex.text, s.source, *language, slc::Language::kGlslEs300, o);
+      if (!r.ok)
+        throw Error("shader " + s.name + " does not convert for the export: " +
+                    (r.vertex.ok ? r.fragment.first_error() : r.vertex.first_error()));
+      x.vertex = r.vertex.code;
+      x.fragment = r.fragment.code;
+    }
+    out[c] = std::move(x);
+  }
+  return out;
 }
 
 }  // namespace sx3d::render

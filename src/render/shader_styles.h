@@ -21,6 +21,7 @@
 #include "render/molecule_geometry.h"
 #include "render/molecule_renderer.h"
 #include "slc/slc.h"
+#include "x3d/molecule_scene.h"
 
 namespace sx3d::render {
 
@@ -115,5 +116,14 @@ struct DrawPlan {
   std::vector<SurfaceDraw> surfaces;
 };
 DrawPlan plan_draws(const ShaderStyles& styles, const ShadingTable& shading);
+
+// What the export carries for each element class (x3d::MoleculeSceneOptions::class_looks): the
+// built-in style's values where the page changed them, or the class's own style as a
+// ComposedShader (the library's shared vertex stage and the shader's fragment stage in GLSL ES
+// 3.00, converted by the SLC for a loaded one) with its values. Samplers are left out: the
+// export has no texture to give them. Throws sx3d::Error when a loaded shader does not
+// convert as a whole program.
+std::array<std::optional<x3d::ClassLook>, chem::kElementClassCount> export_looks(
+    ShaderStyles& styles, const ShadingTable& shading);
 
 }  // namespace sx3d::render

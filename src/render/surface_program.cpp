@@ -72,6 +72,10 @@ const LibraryShader* find_library_shader(std::string_view name) {
   return nullptr;
 }
 
+std::span<const LibrarySource> common_vertex_stages() {
+  return library::kCommonVertex;
+}
+
 const ManifestUniform* find_uniform(const LibraryShader& shader, std::string_view name) {
   for (const ManifestUniform& u : shader.uniforms)
     if (name == u.name) return &u;

@@ -44,6 +44,8 @@ std::string cylinder_surface_fragment(std::string_view surface_code);
 // The library (shaders/*/manifest.json, embedded at build time), and one of it by name.
 std::span<const LibraryShader> library_shaders();
 const LibraryShader* find_library_shader(std::string_view name);
+// The vertex stage the library's surface shaders share (shaders/common/): glsl, cg, hlsl.
+std::span<const LibrarySource> common_vertex_stages();
 // The library shader's uniform of that name, or null.
 const ManifestUniform* find_uniform(const LibraryShader& shader, std::string_view name);
 

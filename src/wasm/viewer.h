@@ -116,7 +116,8 @@ class Viewer {
   // page restores it after rebuilding a core that failed.
   void setCamera(emscripten::val camera);
   // The molecule as text: "x3d", "x3dv", "wrl" (scene) or "cml". {ok, text} or {ok:false, error}.
-  emscripten::val exportText(std::string format) const;
+  // The export carries the shader styles and values shown (render::export_looks).
+  emscripten::val exportText(std::string format);
 
  private:
   void make_current() const;

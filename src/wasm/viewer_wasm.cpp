@@ -628,7 +628,7 @@ void Viewer::setCamera(val c) {
   if (std::isfinite(fov)) camera_.field_of_view = std::clamp(fov, 0.05f, 3.0f);
 }
 
-val Viewer::exportText(std::string format) const {
+val Viewer::exportText(std::string format) {
   val out = val::object();
   try {
     std::string text;
@@ -642,6 +642,7 @@ val Viewer::exportText(std::string format) const {
         x3d::MoleculeSceneOptions options;
         options.style =
             x3d::parse_style(render::style_name(style_)).value_or(x3d::Style::kBallAndStick);
+        options.class_looks = render::export_looks(styles_, shading_);
         made = x3d::molecule_scene(molecule_, options);
         scene = &made;
       }

@@ -150,13 +150,9 @@ struct Builder {
 
   static ElementClass class_of(const chem::Atom& a) { return chem::element_class(a.element); }
 
-  // Field declarations and IS connections that hand the shader uniforms in.
-  void add_shader_fields(NodeId shader, bool connect, chem::Rgb colour) {
-    struct F {
-      const char* name;
-      Value value;
-    };
-    const F fields[] = {
+  // The atom shader's fields with their manifest defaults, baseColor the class colour.
+  static std::vector<std::pair<std::string, Value>> atom_fields(chem::Rgb colour) {
+    return {
         {"baseColor", color_value(colour)},
         {"Ka", make_float(kShader.ka)},
         {"Kd", make_float(kShader.kd)},
@@ -166,98 +162,115 @@ struct Builder {
         {"lightPosition",
          make_floats(FieldType::SFVec3f, {kShader.light[0], kShader.light[1], kShader.light[2]})},
     };
-    for (const F& f : fields) {
+  }
+  static std::vector<std::pair<std::string, Value>> fields_of(const ClassLook* look,
+                                                              chem::Rgb colour) {
+    return look ? look->fields : atom_fields(colour);
+  }
+  static bool has_field(const ClassLook* look, std::string_view name) {
+    if (!look) return true;  // the atom shader has them all
+    for (const auto& [n, v] : look->fields)
+      if (n == name) return true;
+    return false;
+  }
+
+  // Field declarations and IS connections that hand the shader uniforms in.
+  void add_shader_fields(NodeId shader, bool connect, chem::Rgb colour,
+                         const ClassLook* look = nullptr) {
+    for (auto& [name, value] : fields_of(look, colour)) {
       FieldDecl d;
-      d.name = f.name;
-      d.type = f.value.type;
+      d.name = name;
+      d.type = value.type;
       d.access = AccessType::kInputOutput;
       if (connect) {
         d.value = Value(d.type);
         s.node(shader).is.push_back({d.name, d.name});
       } else {
-        d.value = f.value;
+        d.value = std::move(value);
         d.has_value = true;
       }
       s.node(shader).decls.push_back(std::move(d));
     }
   }
 
-  void add_interface_shader_fields(ProtoDeclare& p, chem::Rgb colour) {
-    auto add = [&](const char* name, Value v) {
+  void add_interface_shader_fields(ProtoDeclare& p, chem::Rgb colour,
+                                   const ClassLook* look = nullptr) {
+    for (auto& [name, value] : fields_of(look, colour)) {
       FieldDecl d;
       d.name = name;
-      d.type = v.type;
+      d.type = value.type;
       d.access = AccessType::kInputOutput;
-      d.value = std::move(v);
+      d.value = std::move(value);
       d.has_value = true;
       p.interface.push_back(std::move(d));
-    };
-    add("baseColor", color_value(colour));
-    add("Ka", make_float(kShader.ka));
-    add("Kd", make_float(kShader.kd));
-    add("Ks", make_float(kShader.ks));
-    add("phongN", make_float(kShader.phong_n));
-    add("transparency", make_float(kShader.transparency));
-    add("lightPosition",
-        make_floats(FieldType::SFVec3f, {kShader.light[0], kShader.light[1], kShader.light[2]}));
+    }
   }
 
-  // Appearance { Material; ComposedShader { fields; parts } }.
-  NodeId shader_appearance(bool in_proto, chem::Rgb colour, std::string_view vertex) {
+  // Appearance { Material; ComposedShader { fields; parts } }: the atom shader, or the
+  // class's own style (look).
+  NodeId shader_appearance(bool in_proto, chem::Rgb colour, std::string_view vertex,
+                           const ClassLook* look = nullptr) {
     NodeId app = s.add_node("Appearance");
     NodeId mat = s.add_node("Material");
-    if (in_proto) {
+    if (in_proto && has_field(look, "baseColor")) {
       s.node(mat).is.push_back({"diffuseColor", "baseColor"});
-      s.node(mat).is.push_back({"transparency", "transparency"});
     } else {
       s.set(mat, "diffuseColor", color_value(colour));
     }
+    if (in_proto && has_field(look, "transparency"))
+      s.node(mat).is.push_back({"transparency", "transparency"});
     s.add_child(app, "material", mat);
     NodeId shader = s.add_node("ComposedShader");
     s.set(shader, "language", make_string("GLSL"));
-    add_shader_fields(shader, in_proto, colour);
+    add_shader_fields(shader, in_proto, colour, look);
+    bool own = look && !look->fragment.empty();
     for (int stage = 0; stage < 2; ++stage) {
+      std::string_view text =
+          stage == 0 ? (own ? std::string_view(look->vertex) : vertex)
+                     : (own ? std::string_view(look->fragment) : atom_fragment_shader());
       NodeId part = s.add_node("ShaderPart");
       s.set(part, "type", make_string(stage == 0 ? "VERTEX" : "FRAGMENT"));
-      s.set(part, "sourceCode",
-            make_string(shader_data_url(stage == 0, stage == 0 ? vertex : atom_fragment_shader())));
+      s.set(part, "sourceCode", make_string(shader_data_url(stage == 0, text)));
       s.add_child(shader, "parts", part);
     }
     s.add_child(app, "shaders", shader);
     return app;
   }
 
-  NodeId material_appearance(bool in_proto, chem::Rgb colour, bool emissive) {
+  NodeId material_appearance(bool in_proto, chem::Rgb colour, bool emissive,
+                             const ClassLook* look = nullptr) {
     NodeId app = s.add_node("Appearance");
     NodeId mat = s.add_node("Material");
     const char* field = emissive ? "emissiveColor" : "diffuseColor";
-    if (in_proto) {
+    if (in_proto && has_field(look, "baseColor")) {
       s.node(mat).is.push_back({field, "baseColor"});
-      s.node(mat).is.push_back({"transparency", "transparency"});
     } else {
       s.set(mat, field, color_value(colour));
     }
+    if (in_proto && has_field(look, "transparency"))
+      s.node(mat).is.push_back({"transparency", "transparency"});
     s.add_child(app, "material", mat);
     return app;
   }
 
   // The geometry in three levels of quality, or the shader level alone.
-  NodeId quality_levels(NodeId (Builder::*geometry)(), chem::Rgb colour, bool far_points) {
+  NodeId quality_levels(NodeId (Builder::*geometry)(), chem::Rgb colour, bool far_points,
+                        const ClassLook* look = nullptr) {
     auto shape = [&](NodeId app) {
       NodeId sh = s.add_node("Shape");
       s.add_child(sh, "appearance", app);
       s.add_child(sh, "geometry", (this->*geometry)());
       return sh;
     };
-    NodeId near = shape(shader_appearance(true, colour, atom_vertex_shader()));
+    NodeId near = shape(shader_appearance(true, colour, atom_vertex_shader(), look));
     if (!opt.loq) return near;
     NodeId lod = s.add_node("LOD");
     s.set(lod, "range", make_floats(FieldType::MFFloat, {round3(lod_near), round3(lod_far)}));
     s.add_child(lod, "children", near);
-    s.add_child(lod, "children", shape(material_appearance(true, colour, false)));
+    s.add_child(lod, "children", shape(material_appearance(true, colour, false, look)));
     if (far_points) {
       NodeId far = s.add_node("Shape");
-      s.add_child(far, "appearance", material_appearance(true, colour, true));
+      s.add_child(far, "appearance", material_appearance(true, colour, true, look));
       NodeId points = s.add_node("PointSet");
       NodeId coord = s.add_node("Coordinate");
       s.set(coord, "point", make_floats(FieldType::MFVec3f, {0, 0, 0}));
@@ -305,14 +318,15 @@ struct Builder {
     p.interface.push_back(decl("info", AccessType::kInputOutput, make_strings({})));
     if (opt.labels)
       p.interface.push_back(decl("label", AccessType::kInitializeOnly, make_strings({})));
-    add_interface_shader_fields(p, info.colour);
+    const ClassLook* look = opt.class_looks[size_t(c)] ? &*opt.class_looks[size_t(c)] : nullptr;
+    add_interface_shader_fields(p, info.colour, look);
     NodeId t = s.add_node("Transform");
     s.node(t).is.push_back({"translation", "position"});
     NodeId meta = s.add_node("MetadataString");
     s.set(meta, "name", make_string("atom"));
     s.node(meta).is.push_back({"value", "info"});
     s.add_child(t, "metadata", meta);
-    s.add_child(t, "children", quality_levels(&Builder::sphere_geometry, info.colour, true));
+    s.add_child(t, "children", quality_levels(&Builder::sphere_geometry, info.colour, true, look));
     if (opt.labels) {
       NodeId bb = s.add_node("Billboard");
       s.set(bb, "axisOfRotation", make_floats(FieldType::SFVec3f, {0, 0, 0}));

@@ -18,9 +18,12 @@
 // InstancedShape is not in the X3D 4.0 schema: see src/x3d/README.md.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "chem/molecule.h"
 #include "chem/style.h"
@@ -37,6 +40,15 @@ inline std::optional<Style> parse_style(std::string_view name) {
 }
 std::optional<Profile> parse_profile(std::string_view name);  // "auto", "classic", "instanced"
 
+// How the page shades one element class, for the export to carry what is shown: the
+// ComposedShader's fields with their values, in order, and its two GLSL ES 3.00 stages (empty:
+// the atom shader's). A field named baseColor (and transparency) also drives the Material
+// that browsers without shaders draw.
+struct ClassLook {
+  std::vector<std::pair<std::string, Value>> fields;
+  std::string vertex, fragment;
+};
+
 struct MoleculeSceneOptions {
   Style style = Style::kBallAndStick;
   // kAuto: instanced above instanced_threshold atoms, unless labels or loq is asked for. Labels
@@ -47,6 +59,8 @@ struct MoleculeSceneOptions {
   bool labels = false;  // Text labels (element symbol) per atom
   bool loq = false;     // levels of quality: LOD near shader / middle Material / far points
   std::string title;    // WorldInfo and meta title; the molecule's title when empty
+  // Per element class: the page's shading; none: the atom shader's manifest defaults.
+  std::array<std::optional<ClassLook>, chem::kElementClassCount> class_looks;
 };
 
 // The radius an atom is exported with in the style (Angstrom): chem::atom_radius, except that

@@ -242,3 +242,52 @@ test('the shader panel sets styles, shows sliders and takes a dropped shader', {
   assert.equal(await page.evaluate(() => window.viewer.stats().file), '1CRN.pdb');  // not read as a molecule
   assert.deepEqual(errors, []);
 });
+
+// What you see is what you export: a class's own style with a changed value and the built-in
+// style's changed values travel in the X3D file, and the page shows the reopened file in the
+// same colours at the same atoms (flat styles, so that the two renderers' meshes and
+// impostors agree to the pixel at atom centres).
+test('an exported X3D file reopens with the styles and values shown', { timeout: 120000 }, async () => {
+  await page.evaluate(() => {
+    const v = window.viewer;
+    v.clearSelectionStyles();
+    for (const c of v.elementClasses()) v.setShaderStyle(c, 'atom');
+    v.setShaderStyle('Carbon', 'simple');
+    v.setShaderParam('Carbon', 'baseColor', [0.2, 0.9, 0.3]);
+    v.setShaderParam('Oxygen', 'baseColor', [0, 1, 1]);
+    for (const [p, x] of [['Ka', 1], ['Kd', 0], ['Ks', 0]]) v.setShaderParam('Oxygen', p, x);
+    v.fit();
+  });
+  const owned = (await ownedPixels()).filter((p) => p.cls === 'Carbon' || p.cls === 'Oxygen');
+  // Atoms whose own centre is in front (the pick there finds them).
+  const front = await page.evaluate((ids) => ids.filter((i) => {
+    const v = window.viewer, s = v.atomScreenPosition(i), hit = v.native.pick(s.x, s.y);
+    v.clearPick();
+    return hit === i;
+  }), [...new Set(owned.map((p) => p.atom))]);
+  const atoms = owned.filter((p, k) => front.includes(p.atom) && owned.findIndex((q) => q.atom === p.atom) === k);
+  assert.ok(atoms.length >= 20, `${atoms.length} atoms to compare`);
+  const centres = await page.evaluate((ids) => ids.map((i) => { const a = window.viewer.atom(i); return [a.x, a.y, a.z]; }),
+    atoms.map((p) => p.atom));
+  const project = await cameraProjector(page);
+  const seen = await shown(centres.map(project));
+  const text = await page.evaluate(() => window.viewer.exportText('x3d'));
+  assert.match(text, /name='baseColor' type='SFColor' value='0 1 1'/);
+  const reopened = await page.evaluate(async (text) => {
+    const r = await window.viewer.load(new TextEncoder().encode(text), { name: 'exported.x3d' });
+    return { ok: r.ok, error: r.error };
+  }, text);
+  assert.equal(reopened.ok, true, reopened.error);
+  const again = await shown(centres.map(await cameraProjector(page)));
+  let compared = 0;
+  atoms.forEach((p, k) => {
+    const expected = p.cls === 'Carbon' ? [51, 230, 77] : [0, 255, 255];
+    assert.ok(colourDistance(seen[k], expected) <= 6, `page: ${p.cls} atom ${p.atom} shows ${seen[k]}`);
+    // An atom hidden behind a bigger one in the other renderer's framing is left out.
+    if (colourDistance(again[k], seen[k]) <= 6) compared++;
+  });
+  assert.ok(compared >= atoms.length * 0.9, `${compared} of ${atoms.length} atoms show the same colour in the reopened file`);
+  const back = await dropFile(page, path.join(dataDir, 'pdb/1CRN.pdb'));
+  assert.equal(back.event, 'load', back.error);
+  assert.deepEqual(errors, []);
+});

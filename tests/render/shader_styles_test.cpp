@@ -11,6 +11,9 @@
 #include "chem/selection.h"
 #include "render/shader_styles.h"
 #include "render/surface_program.h"
+#include "x3d/molecule_scene.h"
+#include "x3d/x3d_test_util.h"
+#include "x3d/x3d_xml.h"
 
 namespace sx3d::render {
 namespace {
@@ -111,6 +114,48 @@ TEST(ShaderStyles, SelectionLooksMarkExactlyTheirAtoms) {
   EXPECT_EQ(plan.surfaces[1].look, 1);
   EXPECT_EQ(plan.surfaces[2].key, "toon");
   EXPECT_TRUE(plan.may_cull);
+}
+
+// What the page shows is what the export carries: changed values of the built-in style and a
+// class's own style, as the prototypes' field defaults and ComposedShaders, in a file the X3D
+// 4.0 schema takes; untouched classes are exported as before.
+TEST(ShaderStyles, TheExportCarriesEachClasssStyleAndValues) {
+  chem::Molecule mol = crambin();
+  ShaderStyles styles;
+  ShadingTable shading = ShadingTable::defaults();
+  set_shader_param(shading, chem::ElementClass::Oxygen, "baseColor", {0, 1, 1});
+  set_shader_param(shading, chem::ElementClass::Oxygen, "phongN", {200});
+  Look& carbon = styles.classes[size_t(chem::ElementClass::Carbon)];
+  carbon = default_look(styles, "toon", chem::ElementClass::Carbon);
+  set_look_value(styles, carbon, "bands", {7});
+  x3d::MoleculeSceneOptions options;
+  options.class_looks = export_looks(styles, shading);
+  EXPECT_TRUE(options.class_looks[size_t(chem::ElementClass::Oxygen)]);
+  EXPECT_TRUE(options.class_looks[size_t(chem::ElementClass::Carbon)]);
+  EXPECT_FALSE(options.class_looks[size_t(chem::ElementClass::Nitrogen)]);  // untouched
+  std::string text = x3d::write_x3d_xml(x3d::molecule_scene(mol, options));
+  EXPECT_EQ(x3d::testing::validate_x3d(text, "styled.x3d"), "");
+  auto proto = [&](const std::string& name) {
+    size_t at = text.find("<ProtoDeclare name='" + name + "'");
+    if (at == std::string::npos) at = text.find("<ProtoDeclare name=\"" + name + "\"");
+    EXPECT_NE(at, std::string::npos) << name;
+    return text.substr(at, text.find("</ProtoDeclare>", at) - at);
+  };
+  std::string oxygen = proto("Oxygen"), carbon_proto = proto("Carbon"),
+              nitrogen = proto("Nitrogen");
+  EXPECT_NE(oxygen.find("name='phongN' type='SFFloat' value='200'"), std::string::npos)
+      << oxygen.substr(0, 1200);
+  EXPECT_NE(oxygen.find("name='baseColor' type='SFColor' value='0 1 1'"), std::string::npos);
+  EXPECT_NE(carbon_proto.find("name='bands' type='SFFloat' value='7'"), std::string::npos)
+      << carbon_proto.substr(0, 1200);
+  EXPECT_EQ(carbon_proto.find("name='phongN'"), std::string::npos);  // toon has none
+  EXPECT_NE(nitrogen.find("name='phongN' type='SFFloat' value='32'"), std::string::npos);
+  // Nothing changed: the export is the one without looks, byte for byte.
+  x3d::MoleculeSceneOptions plain;
+  ShaderStyles fresh;
+  plain.class_looks = export_looks(fresh, ShadingTable::defaults());
+  EXPECT_EQ(x3d::write_x3d_xml(x3d::molecule_scene(mol, plain)),
+            x3d::write_x3d_xml(x3d::molecule_scene(mol, x3d::MoleculeSceneOptions())));
 }
 
 }  // namespace
