@@ -320,9 +320,12 @@ class PdbReader {
     if (a.element == kUnknownElement) a.element = element_from_name(name4, hetatm);
     a.charge = q;
     if (hetatm) a.flags |= kHetatm;
-    if (keep_source_) mol_.atom_lines.push_back(static_cast<uint32_t>(line.data() - bytes_.data()));
+    const size_t before = mol_.atoms.size();
     builder_.add_atom(a, std::string_view(&chain, chain == ' ' ? 0 : 1), resname, seqnum,
                       icode == ' ' ? '\0' : icode, {}, segid);
+    // The builder passes over atoms outside any model it keeps (after an ENDMDL).
+    if (keep_source_ && mol_.atoms.size() > before)
+      mol_.atom_lines.push_back(static_cast<uint32_t>(line.data() - bytes_.data()));
   }
 
   [[gnu::noinline, noreturn]] void far(std::string_view line, size_t k, const Atom& a) {

@@ -99,6 +99,26 @@ TEST(Write, UneditedPdbComesBackByteForByte) {
   }
 }
 
+TEST(Write, AtomsNoModelKeepsStayInTheFile) {
+  // An atom after ENDMDL outside any MODEL is not read; its line is still written back, and
+  // the atoms read keep their own lines (found by the PDB save fuzz target).
+  const std::string text =
+      "MODEL        1\n"
+      "ATOM      1  N   THR A   1      17.047  14.099   3.625  1.00 13.79           N\n"
+      "ENDMDL\n"
+      "ATOM      2  CA  THR A   1      16.967  12.784   4.338  1.00 10.80           C\n"
+      "ATOM      3  C   THR A   1      15.685  12.755   5.133  1.00  9.19           C\n"
+      "END\n";
+  Molecule mol = load_molecule(text, "stray.pdb", keeping());
+  ASSERT_EQ(mol.atoms.size(), 1u);
+  ASSERT_EQ(mol.atom_lines.size(), 1u);
+  EXPECT_EQ(write_pdb(mol), text);
+  move_atom(mol, 0, {1, 2, 3});
+  std::string out = write_pdb(mol);
+  EXPECT_NE(out.find("ATOM      1  N   THR A   1       1.000   2.000   3.000"), std::string::npos);
+  EXPECT_NE(out.find("ATOM      3  C "), std::string::npos);
+}
+
 TEST(Write, EditedPdbKeepsEveryUntouchedRecord) {
   Edited e = edited_4hhb();
   std::string out = write_pdb(e.mol);

@@ -1,8 +1,8 @@
 // libFuzzer target: the PDB save round trip on arbitrary bytes. For any input read_pdb
 // accepts with keep_source, write_pdb gives back the input byte for byte; so it does after
 // edits chosen by the input's bytes (a move, a deletion, a fragment) are undone; the edited
-// molecule's mmCIF and SDF read back (with the same options) with as many atoms, its PDB
-// reads back or is refused with a ParseError. ParseError and Error are the
+// molecule's mmCIF and SDF read back (with the same model, every altloc) with as many
+// atoms, its PDB reads back or is refused with a ParseError. ParseError and Error are the
 // expected answers to bad input; a difference traps.
 #include <cstddef>
 #include <cstdint>
@@ -53,6 +53,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const sx3d::Error&) {
   }
   const size_t atoms = mol.atoms.size();
+  // Read back keeping every altloc: mmCIF has no segID, so two residues that differed only
+  // in it become one, and the one-atom-per-name altloc rule would then drop atoms.
+  ReadOptions back_options = options;
+  back_options.all_altlocs = true;
   for (Format f : {Format::Pdb, Format::Mmcif, Format::Sdf}) {
     std::string text;
     try {
@@ -65,7 +69,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                     f == Format::Pdb     ? "back.pdb"
                                     : f == Format::Mmcif ? "back.cif"
                                                          : "back.sdf",
-                                    options);
+                                    back_options);
       check(f == Format::Pdb || back.atoms.size() == atoms);
     } catch (const sx3d::ParseError&) {
       check(f == Format::Pdb);  // a PDB input may hold records that fail once atoms go
