@@ -16,6 +16,7 @@
 
 #include "base/error.h"
 #include "muse/access.h"
+#include "muse/compressed_files.h"
 #include "muse/muse_session.h"
 #include "muse/shared_rooms.h"
 #include "muse/static_files.h"
@@ -80,9 +81,13 @@ http::response<http::string_body> text_response(http::status status, unsigned ve
 // One HTTP/1.1 connection: read a request, answer it, repeat while keep-alive.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, const ServerOptions& options, Hub& hub,
+  HttpSession(tcp::socket socket, const ServerOptions& options, Hub& hub, CompressedFiles& files,
               std::shared_ptr<void> slot)
-      : stream_(std::move(socket)), options_(options), hub_(hub), slot_(std::move(slot)) {}
+      : stream_(std::move(socket)),
+        options_(options),
+        hub_(hub),
+        files_(files),
+        slot_(std::move(slot)) {}
 
   void start() { read_request(); }
 
@@ -141,24 +146,53 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     if (!file)
       return send(text_response(http::status::not_found, version, keep_alive, "not found\n"));
     const auto type = mime_type_for(*file);
-    std::error_code size_ec;
-    if (type.starts_with("text/html") && fs::file_size(*file, size_ec) <= kMaxInlineHtml &&
-        !size_ec) {
-      // Pages are read whole: their inline scripts' hashes go into the policy.
-      std::ifstream in(*file, std::ios::binary);
-      std::ostringstream page;
-      page << in.rdbuf();
-      http::response<http::string_body> res{http::status::ok, version};
-      secure(res, options_, host, inline_script_hashes(page.str()));
+    const bool html = type.starts_with("text/html");
+    const std::string if_none_match(req[http::field::if_none_match]);
+    // Every answer to a file is revalidated (no-cache: the page is developed against this
+    // server, a stale wasm must never stay), cheaply: a reload that has it gets a 304.
+    auto headers = [&](auto& res, std::string_view etag, Encoding encoding,
+                       const std::vector<std::string>& hashes) {
+      secure(res, options_, host, hashes);
       res.set(http::field::content_type, beast::string_view(type.data(), type.size()));
       res.set(http::field::cache_control, "no-cache");
+      res.set(http::field::etag, beast::string_view(etag.data(), etag.size()));
+      if (compressible(*file)) res.set(http::field::vary, "Accept-Encoding");
+      if (encoding != Encoding::identity) {
+        auto name = encoding_name(encoding);
+        res.set(http::field::content_encoding, beast::string_view(name.data(), name.size()));
+      }
       res.keep_alive(keep_alive);
-      res.body() = page.str();
-      res.prepare_payload();
-      if (req.method() == http::verb::head) res.body().clear();
-      return send(std::move(res));
+    };
+    std::error_code size_ec;
+    if (compressible(*file) &&
+        (!html || (fs::file_size(*file, size_ec) <= kMaxInlineHtml && !size_ec))) {
+      // Kept in memory, compressed once per encoding; pages' inline scripts are hashed for
+      // the policy from the plain text.
+      auto plain = files_.get(*file, Encoding::identity);
+      const Encoding encoding = choose_encoding(std::string(req[http::field::accept_encoding]));
+      auto chosen = plain && encoding != Encoding::identity ? files_.get(*file, encoding) : plain;
+      if (chosen) {
+        const auto hashes = html ? inline_script_hashes(*plain->bytes) : std::vector<std::string>{};
+        if (etag_matches(if_none_match, chosen->etag)) {
+          http::response<http::empty_body> res{http::status::not_modified, version};
+          headers(res, chosen->etag, encoding, hashes);
+          return send(std::move(res));
+        }
+        http::response<http::string_body> res{http::status::ok, version};
+        headers(res, chosen->etag, encoding, hashes);
+        res.body() = *chosen->bytes;
+        res.prepare_payload();
+        if (req.method() == http::verb::head) res.body().clear();
+        return send(std::move(res));
+      }
     }
 
+    const std::string etag = disk_etag(*file);
+    if (etag_matches(if_none_match, etag)) {
+      http::response<http::empty_body> res{http::status::not_modified, version};
+      headers(res, etag, Encoding::identity, {});
+      return send(std::move(res));
+    }
     http::file_body::value_type body;
     beast::error_code ec;
     body.open(file->c_str(), beast::file_mode::scan, ec);
@@ -166,20 +200,14 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     const auto size = body.size();
     if (req.method() == http::verb::head) {
       http::response<http::empty_body> res{http::status::ok, version};
-      secure(res, options_, host);
-      res.set(http::field::content_type, beast::string_view(type.data(), type.size()));
+      headers(res, etag, Encoding::identity, {});
       res.content_length(size);
-      res.keep_alive(keep_alive);
       return send(std::move(res));
     }
     http::response<http::file_body> res{std::piecewise_construct, std::make_tuple(std::move(body)),
                                         std::make_tuple(http::status::ok, version)};
-    secure(res, options_, host);
-    res.set(http::field::content_type, beast::string_view(type.data(), type.size()));
-    // The page is developed against this server: never let a browser keep a stale wasm.
-    res.set(http::field::cache_control, "no-cache");
+    headers(res, etag, Encoding::identity, {});
     res.content_length(size);
-    res.keep_alive(keep_alive);
     send(std::move(res));
   }
 
@@ -216,6 +244,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::flat_buffer buffer_;
   const ServerOptions& options_;
   Hub& hub_;
+  CompressedFiles& files_;
   std::shared_ptr<void> slot_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::array<char, 4096> discard_;
@@ -228,6 +257,7 @@ struct WebServer::Impl {
   asio::io_context io{1};
   ServerOptions options;
   Hub hub;
+  CompressedFiles files;
   std::unique_ptr<RedisRooms> shared;  // goes before the hub that uses it
   tcp::acceptor acceptor{io};
   asio::steady_timer pause{io}, sweeper{io};
@@ -276,7 +306,8 @@ struct WebServer::Impl {
       socket.shutdown(tcp::socket::shutdown_send, ec);
       return;
     }
-    std::make_shared<HttpSession>(std::move(socket), options, hub, take_slot(counts, address))
+    std::make_shared<HttpSession>(std::move(socket), options, hub, files,
+                                  take_slot(counts, address))
         ->start();
   }
 
