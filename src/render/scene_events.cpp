@@ -45,14 +45,14 @@ bool enabled(const x3d::Scene& scene, NodeId id) {
 std::vector<float> field_floats(const x3d::Scene& scene, NodeId id, std::string_view name) {
   const x3d::Node& n = scene.node(id);
   const x3d::Field* f = n.find(name);
-  Value v = f ? f->value : x3d::default_value(scene, n, name);
+  const Value& v = f ? f->value : x3d::default_field_value(scene, n, name);
   return x3d::scalar_kind(v.type) == x3d::ScalarKind::kFloat ? v.as<float>() : std::vector<float>();
 }
 
 bool field_bool(const x3d::Scene& scene, NodeId id, std::string_view name) {
   const x3d::Node& n = scene.node(id);
   const x3d::Field* f = n.find(name);
-  Value v = f ? f->value : x3d::default_value(scene, n, name);
+  const Value& v = f ? f->value : x3d::default_field_value(scene, n, name);
   return x3d::scalar_kind(v.type) == x3d::ScalarKind::kBool && !v.as<uint8_t>().empty() &&
          v.as<uint8_t>()[0];
 }
@@ -179,7 +179,7 @@ SceneUpdate SceneEvents::apply() {
         case Use::kSwitch: {
           const x3d::Node& n = scene_.node(id);
           const x3d::Field* f = n.find("whichChoice");
-          Value v = f ? f->value : x3d::default_value(scene_, n, "whichChoice");
+          const Value& v = f ? f->value : x3d::default_field_value(scene_, n, "whichChoice");
           if (x3d::scalar_kind(v.type) == x3d::ScalarKind::kInt32 && !v.as<int32_t>().empty())
             flat_.switches[size_t(use.index)].which = v.as<int32_t>()[0];
           break;

@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "render/element_shading.h"
+#include "x3d/events.h"
 #include "x3d/prototypes.h"
 #include "x3d/source_code.h"
 
@@ -25,12 +26,7 @@ using x3d::Value;
 // A field's value, set or default, as floats (doubles and ints converted).
 std::vector<float> floats(const Scene& s, const Node& n, std::string_view name) {
   const x3d::Field* f = n.find(name);
-  Value def;
-  const Value* v = f ? &f->value : nullptr;
-  if (!v) {
-    def = x3d::default_value(s, n, name);
-    v = &def;
-  }
+  const Value* v = f ? &f->value : &x3d::default_field_value(s, n, name);
   std::vector<float> out;
   switch (x3d::scalar_kind(v->type)) {
     case x3d::ScalarKind::kFloat:
@@ -68,14 +64,14 @@ glm::vec4 vec4(const Scene& s, const Node& n, std::string_view name, glm::vec4 f
 
 std::vector<int32_t> ints(const Scene& s, const Node& n, std::string_view name) {
   const x3d::Field* f = n.find(name);
-  Value v = f ? f->value : x3d::default_value(s, n, name);
+  const Value& v = f ? f->value : x3d::default_field_value(s, n, name);
   if (x3d::scalar_kind(v.type) == x3d::ScalarKind::kInt32) return v.as<int32_t>();
   return {};
 }
 
 bool boolean(const Scene& s, const Node& n, std::string_view name, bool fallback) {
   const x3d::Field* f = n.find(name);
-  Value v = f ? f->value : x3d::default_value(s, n, name);
+  const Value& v = f ? f->value : x3d::default_field_value(s, n, name);
   if (x3d::scalar_kind(v.type) == x3d::ScalarKind::kBool && !v.as<uint8_t>().empty())
     return v.as<uint8_t>()[0] != 0;
   return fallback;
@@ -83,7 +79,7 @@ bool boolean(const Scene& s, const Node& n, std::string_view name, bool fallback
 
 std::vector<std::string> strings(const Scene& s, const Node& n, std::string_view name) {
   const x3d::Field* f = n.find(name);
-  Value v = f ? f->value : x3d::default_value(s, n, name);
+  const Value& v = f ? f->value : x3d::default_field_value(s, n, name);
   if (x3d::scalar_kind(v.type) == x3d::ScalarKind::kString) return v.as<std::string>();
   return {};
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <mutex>
 #include <unordered_set>
 
 #include "x3d/source_code.h"
@@ -167,6 +168,12 @@ uint64_t EventGraph::key(NodeId node, const std::string& field) {
   if (find_key(node, field, out)) return out;
   output_names_.push_back(field);
   return (uint64_t(uint32_t(node)) << 32) | (output_names_.size() - 1);
+}
+
+bool EventGraph::routed(NodeId node, std::string_view field) const {
+  for (size_t i = 0; i < output_names_.size(); ++i)
+    if (output_names_[i] == field) return routes_.count((uint64_t(uint32_t(node)) << 32) | i) > 0;
+  return false;
 }
 
 bool EventGraph::find_key(NodeId node, const std::string& field, uint64_t& out) const {
@@ -346,10 +353,35 @@ bool EventGraph::add_instance(NodeId instance, NodeId first_copy, size_t copies)
   return true;
 }
 
-Value EventGraph::field_value(NodeId node, std::string_view field) const {
+const Value& default_field_value(const Scene& scene, const Node& node, std::string_view field) {
+  // Parsing a default from the spec's text costs more than a frame's worth of interpolation
+  // (10,000 animated Transforms: 45 ms a tick before): once per node type and field.
+  static std::mutex lock;
+  static std::unordered_map<const FieldSpec*, Value> builtin;
+  static std::unordered_map<int, Value> empty;
+  std::lock_guard<std::mutex> hold(lock);
+  if (const FieldSpec* f = spec_field(node, field)) {
+    auto it = builtin.find(f);
+    if (it == builtin.end()) it = builtin.emplace(f, default_value(scene, node, field)).first;
+    return it->second;
+  }
+  const FieldDecl* d = nullptr;
+  for (const FieldDecl& decl : node.decls)
+    if (decl.name == field) d = &decl;
+  if (!d && node.kind == NodeKind::kProtoInstance && node.proto >= 0 &&
+      size_t(node.proto) < scene.protos.size())
+    d = scene.protos[size_t(node.proto)].find(field);
+  if (d && d->has_value) return d->value;
+  FieldType type = d ? d->type : FieldType::kUnknown;
+  auto it = empty.find(int(type));
+  if (it == empty.end()) it = empty.emplace(int(type), Value(type)).first;
+  return it->second;
+}
+
+const Value& EventGraph::field_value(NodeId node, std::string_view field) const {
   const Node& n = scene_.node(node);
   if (const Field* f = n.find(field)) return f->value;
-  return default_value(scene_, n, field);
+  return default_field_value(scene_, n, field);
 }
 
 void EventGraph::store(NodeId node, const std::string& field, const Value& value) {
@@ -389,13 +421,13 @@ bool EventGraph::wants_ticks(double now) const {
     auto st = timer_state_.find(id);
     if (st != timer_state_.end() && st->second.active) return true;
     auto number = [&](const char* f) {
-      Value v = field_value(id, f);
+      const Value& v = field_value(id, f);
       return scalar_kind(v.type) == ScalarKind::kDouble && !v.as<double>().empty()
                  ? v.as<double>()[0]
                  : 0.0;
     };
     auto flag = [&](const char* f) {
-      Value v = field_value(id, f);
+      const Value& v = field_value(id, f);
       return scalar_kind(v.type) == ScalarKind::kBool && !v.as<uint8_t>().empty() &&
              v.as<uint8_t>()[0];
     };
@@ -417,7 +449,8 @@ void EventGraph::tick(double now) {
 
 void EventGraph::cascade(std::vector<Output> outputs, double now) {
   // Each output field sends once per cascade: a loop of routes ends where it began.
-  std::unordered_set<uint64_t> sent;
+  std::unordered_set<uint64_t>& sent = sent_;  // kept: its buckets are not made again
+  sent.clear();
   for (size_t i = 0; i < outputs.size(); ++i) {
     Output o = std::move(outputs[i]);
     uint64_t k;
@@ -433,13 +466,15 @@ void EventGraph::receive(NodeId id, const std::string& field, const Value& value
                          std::vector<Output>& out) {
   const Node& n = scene_.node(id);
   const std::string& type = n.type;
-  auto send_out = [&](const char* f, Value v) { out.push_back({id, f, std::move(v)}); };
+  auto send_out = [&](const char* f, Value v) {
+    if (routed(id, f)) out.push_back({id, f, std::move(v)});
+  };
   auto bool_in = [&]() { return !value.as<uint8_t>().empty() && value.as<uint8_t>()[0]; };
   if (n.kind == NodeKind::kBuiltin && is_interpolator(type) && field == "set_fraction") {
     if (value.as<float>().empty()) return;
     float fraction = value.as<float>()[0];
-    std::vector<float> key = field_value(id, "key").as<float>();
-    Value kv = field_value(id, "keyValue");
+    const std::vector<float>& key = field_value(id, "key").as<float>();
+    const Value& kv = field_value(id, "keyValue");
     const std::vector<float>& v = kv.as<float>();
     if (key.empty() || v.empty()) return;
     auto [i, t] = interval(key, fraction);
@@ -536,7 +571,7 @@ void EventGraph::receive(NodeId id, const std::string& field, const Value& value
 
 void EventGraph::timer(NodeId id, double now, std::vector<Output>& out) {
   auto num = [&](const char* f) {
-    Value v = field_value(id, f);
+    const Value& v = field_value(id, f);
     if (scalar_kind(v.type) == ScalarKind::kDouble && !v.as<double>().empty())
       return v.as<double>()[0];
     if (scalar_kind(v.type) == ScalarKind::kFloat && !v.as<float>().empty())
@@ -544,14 +579,17 @@ void EventGraph::timer(NodeId id, double now, std::vector<Output>& out) {
     return 0.0;
   };
   auto flag = [&](const char* f) {
-    Value v = field_value(id, f);
+    const Value& v = field_value(id, f);
     return !v.as<uint8_t>().empty() && v.as<uint8_t>()[0];
   };
   TimerState& st = timer_state_[id];
   double cycle = num("cycleInterval"), start = num("startTime"), stop = num("stopTime");
   bool loop = flag("loop"), enabled = flag("enabled");
   if (cycle <= 0) cycle = 1;
-  auto emit = [&](const char* f, Value v) { out.push_back({id, f, std::move(v)}); };
+  // Outputs routed nowhere are not made: most of a TimeSensor's are not routed.
+  auto emit = [&](const char* f, Value v) {
+    if (routed(id, f)) out.push_back({id, f, std::move(v)});
+  };
   // Active from startTime, until stopTime (when after startTime) or, without loop, the end
   // of the first cycle.
   bool window =

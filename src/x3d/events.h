@@ -24,6 +24,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -99,7 +100,7 @@ class EventGraph {
   void receive(NodeId node, const std::string& field, const Value& value, double now,
                std::vector<Output>& out);
   void timer(NodeId node, double now, std::vector<Output>& out);
-  Value field_value(NodeId node, std::string_view field) const;
+  const Value& field_value(NodeId node, std::string_view field) const;
   void store(NodeId node, const std::string& field, const Value& value);
 
   Scene& scene_;
@@ -112,17 +113,24 @@ class EventGraph {
   std::vector<NodeId> changed_list_;
   std::vector<std::string> messages_;
   std::vector<ScriptEvent> script_events_;
+  std::unordered_set<uint64_t> sent_;     // the outputs a cascade has sent
   std::vector<NodeId> instance_scripts_;  // Scripts among expanded instances' copies
   size_t route_count_ = 0;
 
   uint64_t key(NodeId node, const std::string& field);
   bool find_key(NodeId node, const std::string& field, uint64_t& out) const;
+  bool routed(NodeId node, std::string_view field) const;  // some route leaves it
 };
 
 // The field an event name means on a node: "set_x" and "x_changed" are x's when x is an
 // inputOutput field of its type, its declared fields or its prototype's interface;
 // otherwise the name itself.
 std::string event_field(const Scene& scene, const Node& node, std::string_view event);
+
+// default_value() (scene.h) without a parse each time: a built-in node type's default is
+// parsed once, into a cache that lives as long as the program; a declared or interface
+// field's is the declaration's.
+const Value& default_field_value(const Scene& scene, const Node& node, std::string_view field);
 
 // A Script's ECMAScript code: its sourceCode, or the first url entry that is inline
 // ("javascript:", "ecmascript:", "vrmlscript:" or a data: URL). Nullopt when its code is
