@@ -611,7 +611,7 @@ void EventGraph::timer(NodeId id, double now, std::vector<Output>& out) {
     st.cycle_start = start + cycles * cycle;
     emit("isActive", make_bool(true));
     emit("cycleTime", make_double(FieldType::SFTime, now));
-  } else if (start + cycles * cycle > st.cycle_start) {
+  } else if (start + cycles * cycle != st.cycle_start) {  // a new cycle (or the clock went back)
     st.cycle_start = start + cycles * cycle;
     emit("cycleTime", make_double(FieldType::SFTime, now));
   }

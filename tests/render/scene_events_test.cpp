@@ -301,6 +301,26 @@ TEST(SceneEvents, AnEventIntoAnInstanceReachesItsBodyThroughIs) {
   EXPECT_NEAR(other.r, 1.0f, 1e-5f);
 }
 
+TEST(SceneEvents, AnEventReachesANestedInstanceThroughTwoIsConnections) {
+  x3d::Scene scene = classic(
+      "PROTO Inner [ inputOutput SFColor c 1 1 1 ] {\n"
+      "  Shape { appearance Appearance { material Material { diffuseColor IS c } }\n"
+      "    geometry Box { } } }\n"
+      "PROTO Outer [ inputOutput SFColor c 1 1 1 ] { Inner { c IS c } }\n"
+      "DEF O Outer { }\n"
+      "DEF C ColorInterpolator { key [0 1] keyValue [0 0 1, 0 0 1] }\n"
+      "ROUTE C.value_changed TO O.set_c\n");
+  FlatScene flat = flatten_scene(scene);
+  ASSERT_EQ(flat.expanded.size(), 2u);
+  SceneEvents events(scene, flat);
+  EXPECT_TRUE(events.messages().empty()) << events.messages()[0];
+  events.graph().send(scene.find_def("C"), "set_fraction", x3d::make_float(0.0f), 0.0);
+  EXPECT_TRUE(events.tick(0.0).redraw);
+  glm::vec3 d = flat.appearances[size_t(flat.batches[0].appearance)].material.diffuse;
+  EXPECT_NEAR(d.r, 0.0f, 1e-6f);
+  EXPECT_NEAR(d.b, 1.0f, 1e-6f);
+}
+
 TEST(SceneEvents, SphereSensorTurnsByTheDragOnItsSphere) {
   x3d::Scene scene = classic(
       "Group { children [ DEF SS SphereSensor { }\n"

@@ -70,6 +70,23 @@ TEST(Events, ASingleCycleEndsAtFractionOneAndStops) {
   expect_near(floats(s, "M", "transparency"), {7});
 }
 
+TEST(Events, ALoopingSensorStartsACycleWhenTheClockGoesBack) {
+  // A held clock set back (a page's test, a recording) starts a new cycle there.
+  Scene t = classic(
+      "DEF T TimeSensor { cycleInterval 2 loop TRUE }\n"
+      "DEF S Script { inputOnly SFTime cycle }\nROUTE T.cycleTime TO S.cycle\n");
+  EventGraph h(t);
+  EXPECT_EQ(h.route_count(), 1u);
+  h.tick(1000.0);
+  EXPECT_EQ(h.take_script_events().size(), 1u);
+  h.tick(10.5);  // back: cycle 5 starts at 10
+  std::vector<EventGraph::ScriptEvent> e = h.take_script_events();
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].value.as<double>(), std::vector<double>{10.5});
+  h.tick(11.0);  // the same cycle: no cycleTime
+  EXPECT_TRUE(h.take_script_events().empty());
+}
+
 TEST(Events, LoopsEndBecauseEachFieldSendsOncePerCascade) {
   Scene s = classic(
       "DEF A Transform { }\nDEF B Transform { }\nDEF C Transform { }\n"
