@@ -29,7 +29,7 @@
 namespace sx3d::chem {
 
 enum class EditKind : uint8_t {
-  Move,         // atoms to new positions (a drag)
+  Move,         // atoms to new positions: a drag is one Move, applied when it ends
   AddAtom,      // add_atom (edit.h)
   AddFragment,  // add_fragment (fragments.h)
   Delete,       // delete_atoms (edit.h)
