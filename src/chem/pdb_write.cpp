@@ -246,6 +246,27 @@ std::string over_source(const Molecule& mol) {
     if (line.size() == 11 && detail::decode_hybrid36(line.substr(6, 5), 5, serial))
       deleted_serials.insert(serial);
   }
+  // The other altlocs of a deleted atom go with it (read back, one of them would stand in for
+  // it): the same name, residue, chain and number in the same model, by columns 13-16 and
+  // 18-27 of its line.
+  auto identity = [](std::string_view line) {
+    return std::string(line.substr(12, 4)) + std::string(line.substr(17, 10));
+  };
+  std::set<std::pair<int, std::string>> deleted_atoms;
+  if (!mol.deleted_lines.empty()) {
+    int model = 0;
+    for (size_t pos = 0; pos < src.size();) {
+      size_t nl = src.find('\n', pos);
+      size_t end = nl == std::string_view::npos ? src.size() : nl + 1;
+      std::string_view line = src.substr(pos, end - pos);
+      model += is_record(line, "MODEL");
+      if (line.size() >= 27 && is_atom_record(line) &&
+          std::binary_search(mol.deleted_lines.begin(), mol.deleted_lines.end(), uint32_t(pos)))
+        deleted_atoms.insert({model, identity(line)});
+      pos = end;
+    }
+  }
+  int model = 0;
   // Bonds to write as new CONECT records: those of added atoms.
   std::vector<Bond> added_bonds;
   for (const Bond& b : mol.bonds) {
@@ -278,6 +299,7 @@ std::string over_source(const Molecule& mol) {
       write_atoms(*pending);
       pending = nullptr;
     }
+    model += is_record(line, "MODEL");
     if (is_atom_record(line)) {
       if (!added_first.empty()) {
         write_atoms(added_first);
@@ -304,7 +326,8 @@ std::string over_source(const Molecule& mol) {
         continue;
       }
       last_atom_deleted =
-          std::binary_search(mol.deleted_lines.begin(), mol.deleted_lines.end(), offset);
+          std::binary_search(mol.deleted_lines.begin(), mol.deleted_lines.end(), offset) ||
+          (line.size() >= 27 && line[16] != ' ' && deleted_atoms.count({model, identity(line)}));
       if (!last_atom_deleted) out.append(whole);  // an altloc or model not read
       continue;
     }

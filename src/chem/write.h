@@ -4,8 +4,8 @@
 // PDB (write_pdb). For a molecule read from PDB with ReadOptions::keep_source, the input's
 // lines in order, each record no edit touched byte for byte (headers, REMARKs, TER, MASTER,
 // blank lines, CRLF, the atoms of altlocs and models not read); the line of a moved atom
-// with only columns 31-54 (x y z) rewritten; the lines of deleted atoms (and their ANISOU)
-// left out; a CONECT record naming a deleted atom rewritten without it (or left out);
+// with only columns 31-54 (x y z) rewritten; the lines of deleted atoms (with their ANISOU
+// and their other altlocs) left out; a CONECT record naming a deleted atom rewritten without it (or left out);
 // added atoms' ATOM/HETATM lines after the line of the atom before them, their CONECT
 // records before MASTER/END. Otherwise every record from the model: the kept records
 // (Molecule::kept) where they were among the atoms, MODEL/ENDMDL for several models,

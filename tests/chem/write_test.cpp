@@ -282,6 +282,34 @@ TEST(Write, AnisouGoesWithItsAtom) {
   }
 }
 
+TEST(Write, ADeletedAtomTakesItsOtherAltlocsAlong) {
+  // CA has altlocs A (0.6, read) and B (0.4, in the file only); deleting CA leaves out both
+  // lines, else B would stand in for it when the file is read again. Model 2's CA stays.
+  const std::string text =
+      "MODEL        1\n"
+      "ATOM      1  N   THR A   1      17.047  14.099   3.625  1.00 13.79           N\n"
+      "ATOM      2  CA ATHR A   1      16.967  12.784   4.338  0.60 10.80           C\n"
+      "ATOM      3  CA BTHR A   1      16.900  12.700   4.300  0.40 10.80           C\n"
+      "ATOM      4  C   THR A   1      15.685  12.755   5.133  1.00  9.19           C\n"
+      "ENDMDL\n"
+      "MODEL        2\n"
+      "ATOM      1  N   THR A   1      17.047  14.099   3.625  1.00 13.79           N\n"
+      "ATOM      2  CA ATHR A   1      16.967  12.784   4.338  0.60 10.80           C\n"
+      "ATOM      3  CA BTHR A   1      16.900  12.700   4.300  0.40 10.80           C\n"
+      "ENDMDL\n"
+      "END\n";
+  Molecule mol = load_molecule(text, "altloc.pdb", keeping());
+  ASSERT_EQ(mol.atoms.size(), 3u);
+  delete_selected(mol, "name CA");
+  std::string out = write_pdb(mol);
+  EXPECT_EQ(out.find("ATOM      2  CA ATHR A   1"), out.rfind("ATOM      2  CA ATHR A   1"));
+  EXPECT_EQ(out.find("ATOM      3  CA BTHR A   1"), out.rfind("ATOM      3  CA BTHR A   1"));
+  EXPECT_GT(out.find("ATOM      3  CA BTHR A   1"), out.find("MODEL        2"));
+  Molecule back = load_molecule(out, "back.pdb");
+  EXPECT_TRUE(select_atoms(back, "name CA").empty());
+  EXPECT_EQ(back.atoms.size(), 2u);
+}
+
 TEST(Write, WhatPdbCannotHoldIsAnError) {
   Molecule mol = load_file(data_dir("pdb") + "/1CRN.pdb");
   mol.atoms[3].x = 12345.5f;
