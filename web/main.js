@@ -1,8 +1,8 @@
 // The page: one Viewer on #view (window.viewer), the drop zone, file picker, the style
 // selector, per-element shader sliders, picking info, spin, full screen, PNG and downloads, the
 // keyboard (keys.js), a live text summary for screen readers (summary.js), a phone drawer;
-// URL parameters ?src=FILE (beside the page), ?pdb=ID (from the RCSB), ?style=NAME, and
-// ?room=NAME joins a MUSE room.
+// URL parameters ?src=FILE (beside the page), ?pdb=ID (from the RCSB), ?style=NAME,
+// ?room=NAME joins a MUSE room, and ?empty opens on no molecule (the benchmark's cold viewer).
 import { Viewer } from './viewer.js';
 import { joinRoom } from './muse.js';
 import { bindViewKeys, KEYS_HELP } from './keys.js';
@@ -349,6 +349,8 @@ async function start() {
     } catch (error) {
       loadFailed(viewer, { file: name, error: error.message });
     }
+  } else if (params.has('empty') && !src) {
+    status.textContent = `Core ${viewer.version}: drop a file to begin.`;
   } else {
     status.textContent = `Core ${viewer.version}: loading ${src || DEFAULT_MOLECULE}…`;
     defaultLoading = !src;

@@ -88,6 +88,8 @@ class MoleculeRenderer {
     Program sphere, cylinder;
   };
   bool build(Program& p, const char* vs, const char* fs, std::string& error);
+  void locate(Program& p);  // the uniforms' locations, the record textures' units
+  void warm_up();
   void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
                   int32_t highlight);
   void set_surface_uniforms(const Program& p, const UniformValues* values);

@@ -31,6 +31,11 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
                              std::string& error) {
   p.id = link_program(vs_source, fs_source, {}, error);
   if (!p.id) return false;
+  locate(p);
+  return true;
+}
+
+void MoleculeRenderer::locate(Program& p) {
   auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
   p.model_view = at("x3d_ModelViewMatrix");
   p.projection = at("x3d_ProjectionMatrix");
@@ -57,15 +62,23 @@ bool MoleculeRenderer::build(Program& p, const char* vs_source, const char* fs_s
   glUniform1i(at("atomList"), kAtomListUnit);
   glUniform1i(at("bondList"), kBondListUnit);
   glUseProgram(0);
-  return true;
 }
 
 bool MoleculeRenderer::init(std::string& error) {
-  if (!build(sphere_, shaders::kSphereVertex, shaders::kSphereFragment, error) ||
-      !build(cylinder_, shaders::kCylinderVertex, shaders::kCylinderFragment, error) ||
-      !build(line_, shaders::kLineVertex, shaders::kFlatFragment, error) ||
-      !build(point_, shaders::kPointVertex, shaders::kPointFragment, error))
-    return false;
+  // All four programs are queued before any is asked about: one wait instead of one per
+  // stage, and with KHR_parallel_shader_compile the driver compiles them side by side.
+  Program* programs[] = {&sphere_, &cylinder_, &line_, &point_};
+  PendingProgram pending[] = {begin_program(shaders::kSphereVertex, shaders::kSphereFragment),
+                              begin_program(shaders::kCylinderVertex, shaders::kCylinderFragment),
+                              begin_program(shaders::kLineVertex, shaders::kFlatFragment),
+                              begin_program(shaders::kPointVertex, shaders::kPointFragment)};
+  bool ok = true;
+  for (int i = 0; i < 4; ++i) {
+    programs[i]->id = finish_program(pending[i], error);
+    if (programs[i]->id) locate(*programs[i]);
+    ok &= programs[i]->id != 0;
+  }
+  if (!ok) return false;
   // Every program pulls its data from the record textures by gl_VertexID, so the one vertex
   // array has no attributes (WebGL2 still wants one bound).
   glGenVertexArrays(1, &vao_);
@@ -77,7 +90,39 @@ bool MoleculeRenderer::init(std::string& error) {
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
+  warm_up();
   return true;
+}
+
+// WebGL compiles for the GPU at a program's first draw, not at its link (ANGLE builds the
+// pipeline for the draw's state then, and SwiftShader's JIT makes its pixel routine when the
+// first pixel is shaded): measured on a fresh page at load 9, 1CRN's first frame took 370 to
+// 510 ms, the same file's second 130 to 220 ms. So the viewer draws one atom and one bond at
+// its creation, before any file arrives, in the opaque pass's state, over a depth buffer
+// cleared to 0: every pixel is shaded and fails the depth test, nothing is written.
+void MoleculeRenderer::warm_up() {
+  MoleculeGeometry g;
+  g.atoms = {AtomRecord{0, 0, -8, AtomRecord::pack(0, 1.5f)},
+             AtomRecord{0, 1.5f, -8, AtomRecord::pack(0, 1.5f)}};
+  g.bonds = {BondRecord{0, 1}};
+  std::string unused;  // two atoms fit any GPU
+  upload(g, unused);
+  Camera camera;
+  camera.orientation = glm::quat(1, 0, 0, 0);
+  camera.center = glm::vec3(0, 0, -8);
+  camera.distance = 8;
+  camera.scene_center = camera.center;
+  camera.scene_radius = 3;
+  camera.width = camera.height = 64;
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glViewport(0, 0, 64, 64);
+  glClearDepthf(0.0f);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glClearDepthf(1.0f);
+  draw(camera, ShadingTable::defaults(), style_params(Style::kBallAndStick), -1);
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  clear();
 }
 
 // A surface's default textures: an 8 x 8 checker for a sampler2D (tiled across the texture

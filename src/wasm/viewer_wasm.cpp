@@ -90,6 +90,9 @@ Viewer::Viewer(std::string canvas_selector) : selector_(std::move(canvas_selecto
       error_ = "WebGL2 is not available for " + selector_;
       return;
     }
+    // Where the browser has it, programs compile on the driver's threads while the page goes
+    // on (render/gl_program.h); the renderers ask about them only once all are queued.
+    emscripten_webgl_enable_extension(shared.handle, "KHR_parallel_shader_compile");
   }
   ++shared.users;
   context_ = shared.handle;
