@@ -252,6 +252,24 @@ std::string fragment_list() {
   return list;
 }
 
+// Text broken at spaces into lines of at most `width` characters, each indented.
+std::string wrapped(const std::string& text, size_t indent, size_t width) {
+  std::string out, line(indent, ' ');
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find(' ', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string word = text.substr(pos, end - pos);
+    if (line.size() > indent && line.size() + 1 + word.size() > width) {
+      out += line + "\n";
+      line.assign(indent, ' ');
+    }
+    line += (line.size() > indent ? " " : "") + word;
+    pos = end + 1;
+  }
+  return out + line + "\n";
+}
+
 // A query that must name exactly one atom (an anchor, a measured atom): its index.
 uint32_t one_atom(const chem::Molecule& mol, const std::string& query, const std::string& what) {
   std::vector<uint32_t> atoms;
@@ -477,9 +495,8 @@ const CommandRegistration edit_registration{{
         "          'water', 'chain B', 'resname HEM' (the language: src/chem/selection.h)\n"
         "  --add-fragment NAME:ATOM  bond fragment NAME to the one atom ATOM selects, e.g.\n"
         "          methyl:'resi 10 and name OG'; water is hydrogen-bonded (2.8 A), an amino\n"
-        "          acid's N bonded to ATOM. NAME: " +
-        fragment_list() +
-        "\n"
+        "          acid's N bonded to ATOM. NAME is one of\n" +
+        wrapped(fragment_list(), 10, 84) +
         "  --move ATOM:X,Y,Z  move the one atom ATOM selects to X, Y, Z (Angstrom)\n"
         "  The edits run in this order: every --delete, then every --add-fragment, then every\n"
         "  --move, each in the order given; each query names atoms of the molecule as the\n"
