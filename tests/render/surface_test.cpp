@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "base/io.h"
 #include "render/molecule_shaders.h"
 #include "render/surface_program.h"
 #include "slc/validate/validate.h"
@@ -117,6 +118,28 @@ TEST(Surface, LinkCheckCatchesAUniformBothStagesDeclare) {
   EXPECT_FALSE(slc::validate_program(shaders::kSphereVertex, sphere_surface_fragment(r.code),
                                      slc::Language::kGlslEs300)
                    .ok);
+}
+
+// The examples of shaders/README.md, one per language, are what they say: shaders that shade
+// atoms.
+TEST(Surface, TheReadmesExamplesShadeAtoms) {
+  std::string readme = read_input(std::string(SHADERX3D_SOURCE_DIR) + "/shaders/README.md");
+  const std::pair<const char*, slc::Language> fences[] = {{"```glsl\n", slc::Language::kGlsl},
+                                                          {"```c\n", slc::Language::kCg},
+                                                          {"```hlsl\n", slc::Language::kHlsl}};
+  for (const auto& [fence, language] : fences) {
+    size_t at = readme.find(fence);
+    ASSERT_NE(at, std::string::npos) << fence;
+    at += std::string(fence).size();
+    std::string code = readme.substr(at, readme.find("```", at) - at);
+    slc::SurfaceResult r = convert_surface_shader(code, language);
+    ASSERT_TRUE(r.ok) << fence << r.first_error();
+    ASSERT_EQ(r.uniforms.size(), 1u);
+    EXPECT_EQ(r.uniforms[0].name, "tintColor");
+    EXPECT_TRUE(slc::validate_program(shaders::kSphereVertex, sphere_surface_fragment(r.code),
+                                      slc::Language::kGlslEs300)
+                    .ok);
+  }
 }
 
 }  // namespace
