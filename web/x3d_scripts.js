@@ -89,10 +89,11 @@ function unwrap(type, value) {
 }
 
 const scripts = new Map();
-let now = 0, printed = [];
+let now = 0, printed = [], current = null;
+const say = (...a) => { printed.push((current ? current.name + ': ' : '') + a.join(' ')); };
 const Browser = {
-  print: (...a) => { printed.push(a.join(' ')); },
-  println: (...a) => { printed.push(a.join(' ')); },
+  print: say,
+  println: say,
   getCurrentTime: () => now,
   getName: () => 'Shader-X3D',
   getVersion: () => '',
@@ -141,6 +142,7 @@ function compile(s) {
 // Runs fn and collects the outputs it set, at time t.
 function run(state, fn, args, t, results) {
   now = t;
+  current = state;
   state.pending = [];
   fn(...args);
   const seen = new Set(), outputs = [];

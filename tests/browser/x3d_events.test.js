@@ -230,3 +230,22 @@ ROUTE T.cycleTime TO LOOP.tick
   await snap('s2', 8002.5);
   assert.ok(await differing('s1', 's2') > 300);
 });
+
+test("ecmascript_eventout: a click runs one Script, whose colour reaches the Material and another Script", { timeout: 60000 }, async () => {
+  // xj3d_ecmascript_eventout.wrl: the TouchSensor's isActive goes to sc, which sends
+  // SFColor(0, 1, 0) to the box's Material and to sc_out, which prints it.
+  await load(null, 'vrml/xj3d_ecmascript_eventout.wrl');
+  await page.waitForFunction(() => window.viewer.scriptMessages.some((m) => /initialize called/.test(m)), null, { timeout: 20000 });
+  const project = await cameraProjector(page);
+  const box = await page.evaluate(() => {
+    const r = window.viewer.canvas.getBoundingClientRect();
+    return { left: r.left, top: r.top };
+  });
+  const centre = project([0, 0, 1]);
+  await waitForCentre('r > 100 && g < 40', 'red (as the file starts)');
+  await page.mouse.move(box.left + centre.x, box.top + centre.y);
+  await page.mouse.down();
+  await waitForCentre('g > 100 && r < 40', 'green');
+  await page.mouse.up();
+  await page.waitForFunction(() => window.viewer.scriptMessages.some((m) => /'sc_out'.*new colour is 0 1 0/.test(m)), null, { timeout: 20000 });
+});
