@@ -148,6 +148,32 @@ TEST(SceneEvents, TouchSensorSendsIsOverAndHitPointInItsFrame) {
   EXPECT_EQ(scene.node(scene.find_def("SW")).find("whichChoice")->value.as<int32_t>()[0], 5);
 }
 
+TEST(SceneEvents, TheInnermostEnabledSensorsTakeThePointer) {
+  // The inner group's sensor is disabled, so the outer one's takes the press; once it is
+  // enabled it hides the outer one.
+  x3d::Scene scene = classic(
+      "Group { children [ DEF OUTER TouchSensor { }\n"
+      "  Transform { children [ DEF INNER TouchSensor { enabled FALSE }\n"
+      "    Shape { geometry Box { } } ] } ] }\n"
+      "DEF A Transform { }\nDEF B Transform { }\n"
+      "ROUTE OUTER.hitPoint_changed TO A.set_translation\n"
+      "ROUTE INNER.hitPoint_changed TO B.set_translation\n");
+  FlatScene flat = flatten_scene(scene);
+  ASSERT_EQ(flat.sensor_groups.size(), 2u);
+  SceneEvents events(scene, flat);
+  events.pointer(PointerAction::kDown, {0.5f, 0, 10}, kForward, 1.0);
+  events.pointer(PointerAction::kUp, {0.5f, 0, 10}, kForward, 1.1);
+  EXPECT_TRUE(scene.node(scene.find_def("A")).find("translation"));
+  EXPECT_FALSE(scene.node(scene.find_def("B")).find("translation"));
+  scene.set(scene.find_def("INNER"), "enabled", x3d::make_bool(true));
+  scene.set(scene.find_def("A"), "translation",
+            x3d::make_floats(x3d::FieldType::SFVec3f, {9, 9, 9}));
+  events.pointer(PointerAction::kDown, {0.25f, 0, 10}, kForward, 2.0);
+  EXPECT_NEAR(scene.node(scene.find_def("B")).find("translation")->value.as<float>()[0], 0.25f,
+              1e-5f);
+  EXPECT_EQ(scene.node(scene.find_def("A")).find("translation")->value.as<float>()[0], 9.0f);
+}
+
 TEST(SceneEvents, PlaneSensorDragsItsSiblingWithOffsetAndClamp) {
   x3d::Scene scene = classic(
       "Group { children [\n"
