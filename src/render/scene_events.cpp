@@ -191,7 +191,7 @@ SceneUpdate SceneEvents::apply() {
         }
         case Use::kShader: {
           const DynamicSource& d = flat_.dynamic_shaders[size_t(use.index)];
-          flat_.shaders[size_t(d.index)].uniforms = shader_uniforms(scene_, scene_.node(d.node));
+          flat_.shaders[size_t(d.index)].uniforms = shader_uniforms(scene_.node(d.node));
           break;
         }
         case Use::kMesh: {

@@ -504,7 +504,7 @@ MaterialDesc material_desc(const Scene& s, NodeId appearance) {
   return d;
 }
 
-std::vector<UniformValue> shader_uniforms(const Scene& scene, const Node& node) {
+std::vector<UniformValue> shader_uniforms(const Node& node) {
   std::vector<UniformValue> out;
   for (const x3d::FieldDecl& f : node.decls) {
     UniformValue u;
@@ -527,7 +527,6 @@ std::vector<UniformValue> shader_uniforms(const Scene& scene, const Node& node) 
     }
     out.push_back(std::move(u));
   }
-  (void)scene;
   return out;
 }
 
@@ -647,7 +646,7 @@ struct Walker {
           d.vertex = src;
       }
       if (!msg.empty()) out.messages.push_back(msg);
-      d.uniforms = shader_uniforms(scene, node);
+      d.uniforms = shader_uniforms(node);
       if (d.vertex.empty() || d.fragment.empty()) {
         out.messages.push_back(where(node) + "ComposedShader needs a VERTEX and a FRAGMENT part");
         shader_of_node[sh] = -1;

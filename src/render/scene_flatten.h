@@ -183,7 +183,7 @@ glm::mat4 node_matrix(const x3d::Scene& scene, const x3d::Node& transform);
 // An Appearance's Material (or UnlitMaterial) fields; kNoNode: unlit white.
 MaterialDesc material_desc(const x3d::Scene& scene, x3d::NodeId appearance);
 // A ComposedShader's field values as uniforms (numbers and booleans; the rest are not set).
-std::vector<UniformValue> shader_uniforms(const x3d::Scene& scene, const x3d::Node& shader);
+std::vector<UniformValue> shader_uniforms(const x3d::Node& shader);
 // Whether the dynamic Switches around a batch pick it.
 bool switch_visible(const FlatScene& flat, const Batch& batch);
 // The LOD levels for a viewer at `eye` (parents before children), and whether each LOD is

@@ -133,7 +133,7 @@ val Viewer::scripts() {
     s.set("id", id);
     s.set("def", n.def);
     s.set("line", n.line);
-    std::optional<std::string> code = x3d::script_source(scene_, n);
+    std::optional<std::string> code = x3d::script_source(n);
     s.set("source", code ? val(*code) : val::null());
     val fields = val::array();
     size_t f = 0;

@@ -633,8 +633,7 @@ std::vector<NodeId> EventGraph::scripts() const {
   return out;
 }
 
-std::optional<std::string> script_source(const Scene& scene, const Node& script) {
-  (void)scene;
+std::optional<std::string> script_source(const Node& script) {
   if (const Field* f = script.find("sourceCode"))
     if (scalar_kind(f->value.type) == ScalarKind::kString && !f->value.as<std::string>().empty() &&
         !script_code_url(f->value.as<std::string>()[0]).empty())

@@ -135,6 +135,6 @@ const Value& default_field_value(const Scene& scene, const Node& node, std::stri
 // A Script's ECMAScript code: its sourceCode, or the first url entry that is inline
 // ("javascript:", "ecmascript:", "vrmlscript:" or a data: URL). Nullopt when its code is
 // only in external files, which are not fetched.
-std::optional<std::string> script_source(const Scene& scene, const Node& script);
+std::optional<std::string> script_source(const Node& script);
 
 }  // namespace sx3d::x3d

@@ -194,7 +194,7 @@ TEST(Events, AScriptGetsItsInputsQueuedAndItsOutputsRouted) {
   EXPECT_EQ(g.route_count(), 2u);
   NodeId sc = s.find_def("SC");
   ASSERT_EQ(g.scripts(), std::vector<NodeId>{sc});
-  std::optional<std::string> code = script_source(s, s.node(sc));
+  std::optional<std::string> code = script_source(s.node(sc));
   ASSERT_TRUE(code);
   EXPECT_NE(code->find("function cycleTime(val)"), std::string::npos);
   g.tick(100.0);  // the first tick starts the sensor: a cycleTime event
@@ -217,9 +217,9 @@ TEST(Events, ScriptCodeComesFromSourceCodeOrAnInlineUrl) {
       "DEF A Script { url [ \"a.js\" \"ecmascript: function f() {}\" ] }\n"
       "DEF B Script { url \"b.js\" }\n"
       "DEF C Script { url \"data:text/javascript,function%20g()%20%7B%7D\" }\n");
-  EXPECT_EQ(script_source(s, s.node(s.find_def("A"))), " function f() {}");
-  EXPECT_EQ(script_source(s, s.node(s.find_def("B"))), std::nullopt);
-  EXPECT_EQ(script_source(s, s.node(s.find_def("C"))), "function g() {}");
+  EXPECT_EQ(script_source(s.node(s.find_def("A"))), " function f() {}");
+  EXPECT_EQ(script_source(s.node(s.find_def("B"))), std::nullopt);
+  EXPECT_EQ(script_source(s.node(s.find_def("C"))), "function g() {}");
 }
 
 }  // namespace
