@@ -88,10 +88,20 @@ export function joinRoom(viewer, name, {
     setting('style', style);
     return result;
   };
-  viewer.setShaderParam = function (elementClass, param, value) {
-    setShaderParam.call(this, elementClass, param, value);
-    setting(`shader/${elementClass}/${param}`, value);
+  viewer.setShaderParam = function (target, param, value) {
+    setShaderParam.call(this, target, param, value);
+    // An element class is its own key; a selection query (spaces, quotes) travels in the value.
+    if (/^[A-Za-z]+$/.test(target)) setting(`shader/${target}/${param}`, value);
+    else setting(`shader/${queryKey(target)}/${param}`, { target, value });
   };
+  // Shader styles and loaded shaders are settings too: a style per target, and a shader's text
+  // once per name (the room keeps the latest of each key, so a late joiner gets both).
+  const onShaderStyle = ({ detail: { target, name } }) =>
+    setting(`shaderstyle/${/^[A-Za-z]+$/.test(target) ? target : queryKey(target)}`, { target, name });
+  const onShaderLoad = ({ detail: { name, text, language, entry } }) =>
+    setting(`shaderload/${name.replace(/[^A-Za-z0-9_-]/g, '_').slice(0, 100)}`, { name, text, language, entry });
+  viewer.addEventListener('shaderstyle', onShaderStyle);
+  viewer.addEventListener('shaderload', onShaderLoad);
   const onPick = (e) => setting('highlight', e.detail && e.detail.kind !== 'shape' ? e.detail.index : -1);
   viewer.addEventListener('pick', onPick);
   // Edits go out with absolute positions, so replaying them in order gives every member the
@@ -226,6 +236,8 @@ export function joinRoom(viewer, name, {
     socket.close();
     viewer.removeEventListener('pick', onPick);
     viewer.removeEventListener('edit', onEdit);
+    viewer.removeEventListener('shaderstyle', onShaderStyle);
+    viewer.removeEventListener('shaderload', onShaderLoad);
     Object.assign(viewer, { loadBytes, setStyle, setShaderParam });
     setState('offline');
     emit('close', url);
@@ -329,6 +341,23 @@ function showRoom(room) {
   update();
 }
 
+// A key for a selection query: letters and digits (the room's key alphabet), the same on every page.
+function queryKey(query) {
+  let h = 0x811c9dc5;  // FNV-1a, 32 bits
+  for (const c of new TextEncoder().encode(query)) h = Math.imul(h ^ c, 0x01000193) >>> 0;
+  return `q${h.toString(16)}`;
+}
+
+const waiting = new WeakMap();  // viewer -> Map(target -> style) waiting for their shader
+function waitingStyles(viewer) {
+  if (!waiting.has(viewer)) waiting.set(viewer, new Map());
+  return waiting.get(viewer);
+}
+function retryStyles(viewer) {
+  const styles = waitingStyles(viewer);
+  for (const [target, name] of [...styles]) if (viewer.setShaderStyle(target, name).ok) styles.delete(target);
+}
+
 function applySetting(viewer, key, value) {
   if (key === 'style') return viewer.setStyle(value);
   if (key === 'highlight') {
@@ -342,7 +371,19 @@ function applySetting(viewer, key, value) {
     }
     return;
   }
-  const shader = key.match(/^shader\/([A-Za-z]+)\/([A-Za-z]+)$/);
+  if (key.startsWith('shaderload/')) {
+    return viewer.loadShader(value.text, { name: value.name, language: value.language, entry: value.entry })
+      .then(() => retryStyles(viewer));
+  }
+  if (key.startsWith('shaderstyle/')) {
+    const r = viewer.setShaderStyle(value.target, value.name);
+    // A style whose shader has not come yet (its text may follow in the room's order) waits.
+    if (!r.ok) waitingStyles(viewer).set(value.target, value.name);
+    return;
+  }
+  const shader = key.match(/^shader\/([A-Za-z0-9]+)\/([A-Za-z0-9_]+)$/);
+  if (shader && value && typeof value === 'object' && !Array.isArray(value))
+    return viewer.setShaderParam(value.target, shader[2], value.value);
   if (shader) return viewer.setShaderParam(shader[1], shader[2], value);
   // A key this page does not know (a newer page's) is left alone.
 }
