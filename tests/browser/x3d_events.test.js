@@ -249,3 +249,38 @@ test("ecmascript_eventout: a click runs one Script, whose colour reaches the Mat
   await page.mouse.up();
   await page.waitForFunction(() => window.viewer.scriptMessages.some((m) => /'sc_out'.*new colour is 0 1 0/.test(m)), null, { timeout: 20000 });
 });
+
+test('a routed ComposedShader field recolours the shape at the next frame', { timeout: 60000 }, async () => {
+  // A 4 s TimeSensor through a ColorInterpolator (red to blue, in HSV: the short way round
+  // passes magenta) into the shader's tint, which the fragment stage writes as it is.
+  await page.evaluate(() => window.viewer.setTime(9000));
+  await load(`<?xml version="1.0" encoding="UTF-8"?>
+<X3D profile='Immersive' version='3.3'><Scene>
+<Viewpoint position='0 0 8'/>
+<TimeSensor DEF='T' cycleInterval='4' loop='true'/>
+<ColorInterpolator DEF='C' key='0 1' keyValue='1 0 0 0 0 1'/>
+<Shape><Appearance><Material/>
+<ComposedShader DEF='S' language='GLSL'>
+<field name='tint' type='SFColor' accessType='inputOutput' value='1 1 1'/>
+<ShaderPart type='VERTEX'><![CDATA[#version 300 es
+in vec4 x3d_Vertex;
+uniform mat4 x3d_ModelViewMatrix, x3d_ProjectionMatrix;
+void main() { gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * x3d_Vertex; }]]></ShaderPart>
+<ShaderPart type='FRAGMENT'><![CDATA[#version 300 es
+precision highp float;
+uniform vec3 tint;
+out vec4 colour;
+void main() { colour = vec4(tint, 1.0); }]]></ShaderPart>
+</ComposedShader></Appearance><Sphere radius='2'/></Shape>
+<ROUTE fromNode='T' fromField='fraction_changed' toNode='C' toField='set_fraction'/>
+<ROUTE fromNode='C' fromField='value_changed' toNode='S' toField='tint'/>
+</Scene></X3D>`, 'tint.x3d');
+  const centre = { x: await page.evaluate(() => window.viewer.canvas.clientWidth / 2),
+                   y: await page.evaluate(() => window.viewer.canvas.clientHeight / 2) };
+  await snap('unused', 9000);  // 9000 s is 2250 cycles: fraction 0, red
+  const [red] = await pixels(page, [centre]);
+  assert.deepEqual(red.slice(0, 3), [255, 0, 0]);
+  await snap('unused', 9002);  // fraction 0.5: hue 300, magenta
+  const [magenta] = await pixels(page, [centre]);
+  assert.deepEqual(magenta.slice(0, 3), [255, 0, 255]);
+});
