@@ -284,3 +284,28 @@ void main() { colour = vec4(tint, 1.0); }]]></ShaderPart>
   const [magenta] = await pixels(page, [centre]);
   assert.deepEqual(magenta.slice(0, 3), [255, 0, 255]);
 });
+
+test('a routed Coordinate moves the face drawn (its mesh is rebuilt on the GPU)', { timeout: 60000 }, async () => {
+  // A CoordinateInterpolator moves the square's right edge from x = 1 to x = 3 over a 2 s
+  // cycle; at fraction 0.5 it is at x = 2, so a point at x = 1.5 is covered then, not before.
+  await page.evaluate(() => window.viewer.setTime(4000));
+  await load(`#VRML V2.0 utf8
+Viewpoint { position 0 0 10 }
+Background { skyColor 0 0 0 }
+DEF T TimeSensor { cycleInterval 2 loop TRUE }
+DEF CI CoordinateInterpolator { key [0 1] keyValue [-1 -1 0, 1 -1 0, 1 1 0, -1 1 0,
+                                                    -1 -1 0, 3 -1 0, 3 1 0, -1 1 0] }
+Shape { appearance Appearance { material Material { emissiveColor 0 1 0 diffuseColor 0 0 0 } }
+  geometry IndexedFaceSet { solid FALSE coordIndex [0 1 2 3 -1] coord DEF K Coordinate { point [-1 -1 0, 1 -1 0, 1 1 0, -1 1 0] } } }
+ROUTE T.fraction_changed TO CI.set_fraction
+ROUTE CI.value_changed TO K.point
+`, 'moving_face.wrl');
+  const project = await cameraProjector(page);
+  const probe = project([1.5, 0, 0]);
+  await snap('unused', 4000);  // fraction 0: the edge at x = 1
+  const [before] = await pixels(page, [probe]);
+  assert.ok(before[1] < 40, `not covered yet: ${before}`);
+  await snap('unused', 4001);  // fraction 0.5: the edge at x = 2
+  const [after] = await pixels(page, [probe]);
+  assert.ok(after[1] > 200, `covered: ${after}`);
+});
