@@ -16,6 +16,7 @@
 
 #include "muse/redis_link.h"
 #include "muse/resp.h"
+#include "muse/web_server.h"
 #include "ws_client.h"
 
 namespace fs = std::filesystem;
@@ -391,6 +392,56 @@ TEST_F(SharedRooms, ARoomsPasswordHoldsOnEveryServer) {
   std::string meta = redis_says({"HGET", "shaderx3d:muse:lab:meta", "password"});
   EXPECT_EQ(meta.find("two"), std::string::npos) << meta;
   EXPECT_EQ(meta.size(), std::string("$61\r\n").size() + 61 + 2) << meta;
+}
+
+// The same, with both servers in this process (so that the sanitizers see the shared path).
+TEST_F(SharedRooms, ServersInThisProcessShareTooAndSurviveRedisGoing) {
+  std::vector<std::unique_ptr<WebServer>> servers;
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 2; ++i) {
+    ServerOptions options;
+    options.port = 0;
+    options.root = root_;
+    options.redis = "redis://127.0.0.1:" + std::to_string(redis_port_);
+    options.muse.public_rooms = true;
+    options.muse.linger = std::chrono::milliseconds(0);
+    servers.push_back(std::make_unique<WebServer>(options));
+  }
+  for (auto& s : servers) threads.emplace_back([&s] { s->run(false); });
+  {
+    auto a = join(servers[0]->port(), "?name=Ann");
+    auto b = join(servers[1]->port(), "?name=Bob");
+    a->send_binary("m.pdb\nATOM");
+    a->send_text("pointer\n1");
+    b->send_text("style\n\"x\"");
+    auto next_but_presence = [](WsClient& m) {
+      for (;;)
+        if (std::string f = m.next(); !f.starts_with("T:members\n") && !f.starts_with("T:roster\n"))
+          return f;
+    };
+    // The pointer is not numbered and may overtake the molecule; the two changes are numbered
+    // 1 and 2 in some order, the same for both.
+    std::vector<std::string> on_b{next_but_presence(*b), next_but_presence(*b),
+                                  next_but_presence(*b)};
+    std::vector<std::string> on_a{next_but_presence(*a), next_but_presence(*a)};
+    const bool molecule_first = std::find(on_a.begin(), on_a.end(), "T:ack\n1") != on_a.end();
+    std::vector<std::string> b_wants{"B:m.pdb\nATOM",
+                                     "T:ack\n" + std::string(molecule_first ? "2" : "1"),
+                                     "T:pointer\n" + a->welcome["you"].get<std::string>() + "\n1"};
+    std::vector<std::string> a_wants{"T:ack\n" + std::string(molecule_first ? "1" : "2"),
+                                     "T:style\n\"x\""};
+    std::sort(on_b.begin(), on_b.end());
+    std::sort(b_wants.begin(), b_wants.end());
+    std::sort(on_a.begin(), on_a.end());
+    std::sort(a_wants.begin(), a_wants.end());
+    EXPECT_EQ(on_b, b_wants);
+    EXPECT_EQ(on_a, a_wants);
+    redis_->kill_now(SIGKILL);
+    EXPECT_TRUE(next_but_presence(*a).starts_with("T:error\nthe rooms' shared store is gone"));
+    EXPECT_TRUE(next_but_presence(*b).starts_with("T:error\nthe rooms' shared store is gone"));
+  }
+  for (auto& s : servers) s->stop();
+  for (auto& t : threads) t.join();
 }
 
 TEST(Resp, RepliesAreParsedWithBounds) {
