@@ -39,8 +39,9 @@ void run(Molecule& mol, Edit& e) {
     }
     case EditKind::AddFragment: {
       if (e.atoms.size() != 1) throw Error("add fragment: expected one atom to bond it to");
-      e.mark = append_mark(mol);
+      const size_t before = mol.atoms.size();
       e.first_added = add_fragment(mol, e.fragment, e.atoms[0]);
+      e.added = uint32_t(mol.atoms.size() - before);
       return;
     }
     case EditKind::Delete:
@@ -58,9 +59,16 @@ void reverse(Molecule& mol, const Edit& e) {
       for (size_t i = e.atoms.size(); i-- > 0;) mol.atoms[e.atoms[i]] = e.moved_from[i];
       return;
     case EditKind::AddAtom:
-    case EditKind::AddFragment:
       truncate_to(mol, e.mark);
       return;
+    case EditKind::AddFragment: {
+      // An amino acid is inserted in its chain, not appended: deleting exactly its atoms
+      // renumbers everything back (the Deletion itself is not needed).
+      std::vector<uint32_t> atoms(e.added);
+      for (uint32_t i = 0; i < e.added; ++i) atoms[i] = e.first_added + i;
+      delete_atoms(mol, std::move(atoms));
+      return;
+    }
     case EditKind::Delete:
       undelete(mol, e.deletion);
       return;

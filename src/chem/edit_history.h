@@ -52,8 +52,9 @@ struct Edit {
   // Set by apply(): what undo needs.
   std::vector<Atom> moved_from;  // Move: the atoms as they were
   Deletion deletion;             // Delete
-  AppendMark mark;               // AddAtom, AddFragment: the molecule's sizes before
+  AppendMark mark;               // AddAtom: the molecule's sizes before
   uint32_t first_added = 0;      // AddAtom, AddFragment: the index of the first atom added
+  uint32_t added = 0;            // AddFragment: how many atoms it added from there
 };
 
 Edit move_edit(std::vector<uint32_t> atoms, std::vector<Position> to);

@@ -255,6 +255,39 @@ void insert_bond(Molecule& mol, Bond bond) {
   mol.bonds.insert(std::upper_bound(mol.bonds.begin(), mol.bonds.end(), bond, before), bond);
 }
 
+// Inserts `atoms` as the last atoms of residue r (whose range ends where they go), with
+// serials after every serial: every later index (atoms, their residues' ranges, bonds,
+// kept records) moves up by their count. Returns the first one's index. A kept record at
+// the insertion point stays before them when it belongs to the atom before (ANISOU), else
+// (TER) it follows them.
+uint32_t insert_atoms(Molecule& mol, uint32_t r, std::vector<Atom> atoms) {
+  const uint32_t p = mol.residues[r].atom_end, n = uint32_t(atoms.size());
+  int32_t serial = next_serial(mol);
+  for (Atom& a : atoms) {
+    a.residue = r;
+    a.serial = serial++;
+  }
+  // Residue r ends at p and grows; the residues after it start at p or later and move.
+  mol.residues[r].atom_end += n;
+  for (size_t k = r + 1; k < mol.residues.size(); ++k) {
+    mol.residues[k].atom_begin += n;
+    mol.residues[k].atom_end += n;
+  }
+  mol.atoms.insert(mol.atoms.begin() + p, atoms.begin(), atoms.end());
+  if (!mol.source.empty()) mol.atom_lines.insert(mol.atom_lines.begin() + p, n, kNoLine);
+  for (Bond& b : mol.bonds) {
+    b.a += b.a >= p ? n : 0;
+    b.b += b.b >= p ? n : 0;
+  }
+  for (KeptRecord& k : mol.kept) {
+    std::string_view line = mol.kept_line(k);
+    bool detail = line.substr(0, 6) == "ANISOU" || line.substr(0, 6) == "SIGATM" ||
+                  line.substr(0, 6) == "SIGUIJ";
+    if (k.atoms_before > p || (k.atoms_before == p && !detail)) k.atoms_before += n;
+  }
+  return p;
+}
+
 std::string known_names() {
   std::string s;
   for (const Definition& d : kFragments) s += (s.empty() ? "" : ", ") + std::string(d.name);
@@ -285,7 +318,8 @@ uint32_t add_fragment(Molecule& mol, std::string_view name, uint32_t anchor) {
     throw Error("add fragment: atom " + std::to_string(anchor) +
                 " does not exist (the molecule has " + std::to_string(mol.atoms.size()) +
                 " atoms)");
-  check_in_last_model(mol, anchor, "add fragment");
+  // Groups and water join the last model; an amino acid joins the anchor's own chain.
+  if (def->bonds) check_in_last_model(mol, anchor, "add fragment");
   const FragmentTopology topo = topology(*def);
   const std::vector<Row> rows = parse_rows(*def);
   auto bond_order = [&](std::string_view x, std::string_view y) {
@@ -372,36 +406,59 @@ uint32_t add_fragment(Molecule& mol, std::string_view name, uint32_t anchor) {
   }
 
   // The atoms.
-  const uint32_t begin = uint32_t(mol.atoms.size());
+  const bool amino = def->bonds == nullptr;
+  uint32_t begin = uint32_t(mol.atoms.size());
+  auto new_atoms = [&](uint8_t flags) {
+    std::vector<Atom> out(rows.size());
+    for (size_t i = 0; i < rows.size(); ++i) {
+      out[i].x = float(at[i].x);
+      out[i].y = float(at[i].y);
+      out[i].z = float(at[i].z);
+      out[i].element = element_of(rows[i].atom);
+      out[i].flags = flags;
+      set_name(out[i].name, rows[i].atom);
+    }
+    return out;
+  };
   if (std::string_view(def->residue) == "UNL") {
     for (size_t i = 0; i < rows.size(); ++i)
       add_atom(mol, element_of(rows[i].atom), {float(at[i].x), float(at[i].y), float(at[i].z)});
-  } else {
-    const ResidueTemplate* tmpl = find_template(def->residue);
+  } else if (!amino) {
+    // Water: a residue HOH at the end of the last chain, as files list waters.
     Residue residue;
     set_name(residue.name, def->residue);
     residue.seqnum = mol.residues.back().seqnum + 1;
-    residue.kind = uint8_t(tmpl ? tmpl->kind : ResidueKind::Other);
+    residue.kind = uint8_t(ResidueKind::Water);
     residue.chain = uint32_t(mol.chains.size() - 1);
-    residue.atom_begin = begin;
-    residue.atom_end = begin + uint32_t(rows.size());
-    int32_t serial = next_serial(mol) - 1;
-    const uint32_t r = uint32_t(mol.residues.size());
-    for (size_t i = 0; i < rows.size(); ++i) {
-      Atom a;
-      a.x = float(at[i].x);
-      a.y = float(at[i].y);
-      a.z = float(at[i].z);
-      a.element = element_of(rows[i].atom);
-      a.serial = ++serial;
-      a.residue = r;
-      set_name(a.name, rows[i].atom);
-      a.flags = residue.kind == uint8_t(ResidueKind::AminoAcid) ? 0 : kHetatm;
-      mol.atoms.push_back(a);
-      if (!mol.source.empty()) mol.atom_lines.push_back(kNoLine);
-    }
+    residue.atom_begin = residue.atom_end = uint32_t(mol.atoms.size());
     mol.residues.push_back(residue);
-    mol.chains.back().residue_end = r + 1;
+    mol.chains.back().residue_end = uint32_t(mol.residues.size());
+    insert_atoms(mol, uint32_t(mol.residues.size() - 1), new_atoms(kHetatm));
+  } else {
+    // An amino acid: a residue of the anchor's chain right after the anchor's residue,
+    // numbered one past it (or, when that number is taken by the next residue, the
+    // anchor's number with the next insertion code, as PDB files number insertions).
+    const Residue& at_residue = mol.residues[mol.atoms[anchor].residue];
+    const uint32_t q = mol.atoms[anchor].residue + 1;
+    Residue residue;
+    set_name(residue.name, def->residue);
+    residue.kind = uint8_t(ResidueKind::AminoAcid);
+    residue.chain = at_residue.chain;
+    residue.seqnum = at_residue.seqnum + 1;
+    bool taken = q < mol.residues.size() && mol.residues[q].chain == residue.chain &&
+                 mol.residues[q].seqnum == residue.seqnum && mol.residues[q].icode == '\0';
+    if (taken) {
+      residue.seqnum = at_residue.seqnum;
+      residue.icode = at_residue.icode ? char(at_residue.icode + 1) : 'A';
+    }
+    residue.atom_begin = residue.atom_end = at_residue.atom_end;
+    mol.residues.insert(mol.residues.begin() + q, residue);
+    for (Atom& a : mol.atoms) a.residue += a.residue >= q;
+    Chain& chain = mol.chains[residue.chain];
+    ++chain.residue_end;
+    for (size_t c = residue.chain + 1; c < mol.chains.size(); ++c)
+      ++mol.chains[c].residue_begin, ++mol.chains[c].residue_end;
+    begin = insert_atoms(mol, q, new_atoms(0));
   }
 
   // The bonds.

@@ -30,15 +30,17 @@ namespace sx3d::chem {
 std::vector<std::string_view> fragment_names();
 
 // Adds fragment `name` (one of fragment_names(), case-insensitive) bonded to atom `anchor`
-// and returns the index of its first atom; its atoms are the ones from there to the end.
-// methyl, hydroxyl and phenyl join the residue UNL that add_atom (edit.h) uses, named by
-// element and count; water is a residue HOH whose O sits at hydrogen-bond distance (2.8 A)
-// from the anchor, not bonded; an amino acid is a new residue of its name at the end of the
-// last chain (ATOM records, the next residue number), with its CCD atom names. The bonds
+// and returns the index of its first atom; its atoms follow it, as many as the fragment has.
+// methyl, hydroxyl and phenyl join the residue UNL that add_atom (edit.h) uses, at the end,
+// named by element and count; water is a residue HOH at the end of the last chain whose O
+// sits at hydrogen-bond distance (2.8 A) from the anchor, not bonded; an amino acid is a new
+// residue of its name in the anchor's chain right after the anchor's residue (ATOM records,
+// its CCD atom names, numbered one past the anchor's residue, or with the next insertion
+// code when the next residue has that number): every later atom index moves up. The bonds
 // made have source File (stated by the person) and the table's orders; the amino acids'
 // own bonds source Template. Throws sx3d::Error for an unknown name (listing the known
-// ones), an anchor that does not exist or is not in the last model (where added atoms go),
-// changing nothing.
+// ones), an anchor that does not exist or, for the groups and water, is not in the last
+// model (where they go), changing nothing.
 uint32_t add_fragment(Molecule& mol, std::string_view name, uint32_t anchor);
 
 // The table, for the tests: the fragment's atom names in placement order and its bonds as

@@ -74,7 +74,8 @@ TEST(EditHistory, UndoRestoresEveryByteAndRedoRepeatsEveryEdit) {
   step(fragment_edit("water", one(mol, "chain B and resi 1 and name O")));
   step(move_edit({uint32_t(mol.atoms.size() - 1)}, {{0.5f, 0.25f, 0.125f}}));
   step(fragment_edit("phenyl", one(mol, "chain C and resi 5 and name CB")));
-  ASSERT_EQ(history.done.size(), 10u);
+  step(fragment_edit("GLY", one(mol, "chain A and resi 50 and name C")));  // inserted: 50A
+  ASSERT_EQ(history.done.size(), 11u);
 
   for (size_t i = states.size() - 1; i > 0; --i) {
     SCOPED_TRACE("undo to state " + std::to_string(i - 1));

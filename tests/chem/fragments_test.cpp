@@ -16,6 +16,7 @@
 #include "chem/measure.h"
 #include "chem/selection.h"
 #include "chem/templates.h"
+#include "chem/write.h"
 #include "chem_test_util.h"
 
 namespace sx3d::chem::test {
@@ -276,6 +277,43 @@ TEST(Fragments, AminoAcidsJoinTheChainAsResidues) {
   // After 326: the deleted OXT's 327 is free again, no kept source names it.
   EXPECT_EQ(mol.atoms[r.atom_begin].serial, 327);
   EXPECT_EQ(select_atoms(mol, "protein and resi 47").size(), 14u);
+}
+
+TEST(Fragments, AnAminoAcidFollowsItsAnchorsResidueInItsChain) {
+  // 4HHB: chain A's polymer, then other chains, then each chain's HEM and waters.
+  Molecule mol = load_file(data_dir("pdb") + "/4HHB.pdb");
+  const size_t atoms = mol.atoms.size();
+  uint32_t c = one(mol, "chain A and resi 141 and name C");  // ARG 141, chain A's last
+  const uint32_t next_before = mol.residues[mol.atoms[c].residue].atom_end;
+  const Atom moved_before = mol.atoms[next_before];  // VAL 1 of chain B
+  uint32_t first = add_fragment(mol, "ALA", c);
+  EXPECT_EQ(first, next_before);
+  const Residue& ala = mol.residue_of(mol.atoms[first]);
+  EXPECT_STREQ(ala.name, "ALA");
+  EXPECT_EQ(ala.seqnum, 142);
+  EXPECT_STREQ(mol.chain_of(mol.atoms[first]).name, "A");
+  EXPECT_EQ(mol.atoms[first + 5].x, moved_before.x);  // VAL 1 of B moved up by five atoms
+  EXPECT_EQ(mol.atoms.size(), atoms + 5);
+  // In the middle of chain A: 51 follows 50, so the new residue is 50A.
+  uint32_t c50 = one(mol, "chain A and resi 50 and name C");
+  uint32_t g = add_fragment(mol, "GLY", c50);
+  const Residue& gly = mol.residue_of(mol.atoms[g]);
+  EXPECT_EQ(gly.seqnum, 50);
+  EXPECT_EQ(gly.icode, 'A');
+  EXPECT_EQ(select_atoms(mol, "chain A and resi 50A").size(), 4u);
+  // Saved and read again: in place in chain A, bonded to their anchors by the peptide link.
+  Molecule back = load_molecule(write_pdb(mol), "inserted.pdb");
+  ASSERT_EQ(back.atoms.size(), mol.atoms.size());
+  for (size_t i = 0; i < mol.atoms.size(); ++i) ASSERT_STREQ(back.atoms[i].name, mol.atoms[i].name);
+  auto bonded = [&](uint32_t a, uint32_t b) {
+    for (const Bond& x : back.bonds)
+      if (x.a == std::min(a, b) && x.b == std::max(a, b)) return true;
+    return false;
+  };
+  // (The GLY went in before ARG 141: indices from the queries.)
+  EXPECT_TRUE(bonded(one(back, "chain A and resi 141 and name C"),
+                     one(back, "chain A and resi 142 and name N")));
+  EXPECT_TRUE(bonded(c50, g));
 }
 
 TEST(Fragments, UnknownNamesAndAtomsAreErrorsThatChangeNothing) {
