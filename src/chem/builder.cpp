@@ -326,7 +326,10 @@ void resolve_links(Molecule& mol, const std::vector<StatedLink>& links) {
         const Atom& x = mol.atoms[i];
         const Atom& y = mol.atoms[j];
         if (i == j || (x.altloc && y.altloc && x.altloc != y.altloc)) continue;
-        if (mol.model_of(x).number != mol.model_of(y).number) continue;
+        // The same model entry: a file may repeat a MODEL number.
+        if (mol.chains[mol.residues[x.residue].chain].model !=
+            mol.chains[mol.residues[y.residue].chain].model)
+          continue;
         Bond b;
         b.a = std::min(i, j);
         b.b = std::max(i, j);

@@ -39,8 +39,9 @@ std::string write_sdf(const Molecule& mol) {
     const uint32_t begin = mol.residues[mol.chains[model.chain_begin].residue_begin].atom_begin;
     const uint32_t end = mol.residues[mol.chains[model.chain_end - 1].residue_end - 1].atom_end;
     std::vector<const Bond*> bonds;
+    // A record holds the bonds within its model (the readers make no others).
     for (const Bond& b : mol.bonds)
-      if (b.a >= begin && b.a < end) bonds.push_back(&b);
+      if (b.a >= begin && b.b < end) bonds.push_back(&b);
     std::vector<std::string_view> properties, data;
     for (; from_sdf && k < mol.kept.size() && mol.kept[k].atoms_before <= end; ++k) {
       std::string_view line = mol.kept_line(mol.kept[k]);

@@ -310,6 +310,28 @@ TEST(Write, ADeletedAtomTakesItsOtherAltlocsAlong) {
   EXPECT_EQ(back.atoms.size(), 2u);
 }
 
+TEST(Write, ModelsOfOneNumberShareNoBonds) {
+  // MODEL 1 twice (found by the PDB save fuzz target): a LINK resolved by the model's number
+  // bonded the first model's MG to the second's CZ, a bond no SD record can hold.
+  const std::string model =
+      "MODEL        1\n"
+      "ATOM      1  CZ  ARG A  27      12.800  10.000  10.000  1.00 10.00           C\n"
+      "HETATM    2 MG    MG A 550      14.000  10.000  10.000  1.00 10.00          MG\n"
+      "ENDMDL\n";
+  const std::string text =
+      model + model +
+      "LINK         CZ  ARG A  27                MG    MG A 550     1555   1555  2.17\n";
+  ReadOptions all;
+  all.model = kAllModels;
+  Molecule mol = load_molecule(text, "twice.pdb", all);
+  ASSERT_EQ(mol.models.size(), 2u);
+  ASSERT_EQ(mol.bonds.size(), 2u);
+  for (const Bond& b : mol.bonds) EXPECT_EQ(b.b, b.a + 1);  // CZ-MG within each model
+  Molecule back = read_sdf(write_sdf(mol), "twice.sdf", all);
+  EXPECT_EQ(back.atoms.size(), 4u);
+  EXPECT_EQ(back.bonds.size(), 2u);
+}
+
 TEST(Write, WhatPdbCannotHoldIsAnError) {
   Molecule mol = load_file(data_dir("pdb") + "/1CRN.pdb");
   mol.atoms[3].x = 12345.5f;
