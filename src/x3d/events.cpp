@@ -163,10 +163,10 @@ std::string event_field(const Scene& scene, const Node& node, std::string_view e
   return std::string(event);
 }
 
-uint64_t EventGraph::key(NodeId node, const std::string& field) {
+uint64_t EventGraph::key(NodeId node, std::string_view field) {
   uint64_t out;
   if (find_key(node, field, out)) return out;
-  output_names_.push_back(field);
+  output_names_.emplace_back(field);
   return (uint64_t(uint32_t(node)) << 32) | (output_names_.size() - 1);
 }
 
@@ -176,7 +176,7 @@ bool EventGraph::routed(NodeId node, std::string_view field) const {
   return false;
 }
 
-bool EventGraph::find_key(NodeId node, const std::string& field, uint64_t& out) const {
+bool EventGraph::find_key(NodeId node, std::string_view field, uint64_t& out) const {
   for (size_t i = 0; i < output_names_.size(); ++i)
     if (output_names_[i] == field) {
       out = (uint64_t(uint32_t(node)) << 32) | i;
@@ -400,7 +400,8 @@ std::vector<NodeId> EventGraph::take_changed() {
 
 void EventGraph::send(NodeId node, std::string_view field, const Value& value, double now) {
   std::vector<Output> out;
-  receive(node, event_field(scene_, scene_.node(node), field), value, now, out);
+  const std::string name = event_field(scene_, scene_.node(node), field);  // outlives the cascade
+  receive(node, name, value, now, out);
   cascade(std::move(out), now);
 }
 
@@ -562,8 +563,8 @@ void EventGraph::receive(NodeId id, const std::string& field, const Value& value
     messages_.push_back("an event to " + type + "." + field + ", which takes none, dropped");
     return;
   }
-  if (value.type != field_type(scene_, n, field) &&
-      field_type(scene_, n, field) != FieldType::kUnknown)
+  FieldType want = spec ? spec->type : field_type(scene_, n, field);
+  if (value.type != want && want != FieldType::kUnknown)
     return;  // a type the route check let through cannot reach here; an outside send can
   store(id, field, value);
   if (!spec || spec->access == AccessType::kInputOutput) out.push_back({id, field, value});

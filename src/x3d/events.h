@@ -83,9 +83,11 @@ class EventGraph {
     NodeId node;
     std::string field;
   };
+  // field: a name that outlives the cascade (a literal, a route's target, the caller's):
+  // an output is made per event, and a name of 16 characters or more costs an allocation.
   struct Output {
     NodeId node;
-    std::string field;
+    std::string_view field;
     Value value;
   };
   struct TimerState {
@@ -117,8 +119,8 @@ class EventGraph {
   std::vector<NodeId> instance_scripts_;  // Scripts among expanded instances' copies
   size_t route_count_ = 0;
 
-  uint64_t key(NodeId node, const std::string& field);
-  bool find_key(NodeId node, const std::string& field, uint64_t& out) const;
+  uint64_t key(NodeId node, std::string_view field);
+  bool find_key(NodeId node, std::string_view field, uint64_t& out) const;
   bool routed(NodeId node, std::string_view field) const;  // some route leaves it
 };
 
