@@ -89,7 +89,9 @@ class MoleculeRenderer {
   };
   bool build(Program& p, const char* vs, const char* fs, std::string& error);
   void locate(Program& p);  // the uniforms' locations, the record textures' units
-  void warm_up();
+  // Draws two atoms and a bond where nothing shows, with the built-in programs or the surface
+  // `surface`, so that the driver builds their pipelines now rather than at a frame.
+  void warm_up(const std::string& surface = {});
   void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
                   int32_t highlight);
   void set_surface_uniforms(const Program& p, const UniformValues* values);

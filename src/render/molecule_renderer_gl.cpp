@@ -90,6 +90,7 @@ bool MoleculeRenderer::init(std::string& error) {
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
+  clear();  // the record textures get storage: an empty molecule
   warm_up();
   return true;
 }
@@ -100,7 +101,19 @@ bool MoleculeRenderer::init(std::string& error) {
 // 510 ms, the same file's second 130 to 220 ms. So the viewer draws one atom and one bond at
 // its creation, before any file arrives, in the opaque pass's state, over a depth buffer
 // cleared to 0: every pixel is shaded and fails the depth test, nothing is written.
-void MoleculeRenderer::warm_up() {
+void MoleculeRenderer::warm_up(const std::string& surface) {
+  // Its own two atoms in textures of its own: the molecule shown (if any) stays as it is.
+  unsigned kept[4] = {atom_texture_, bond_texture_, atom_list_texture_, bond_list_texture_};
+  uint32_t kept_atoms = atom_count_, kept_bonds = bond_count_;
+  size_t kept_bytes = gpu_bytes_;
+  unsigned* textures[4] = {&atom_texture_, &bond_texture_, &atom_list_texture_,
+                           &bond_list_texture_};
+  for (unsigned* t : textures) {
+    glGenTextures(1, t);
+    glBindTexture(GL_TEXTURE_2D, *t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
   MoleculeGeometry g;
   g.atoms = {AtomRecord{0, 0, -8, AtomRecord::pack(0, 1.5f)},
              AtomRecord{0, 1.5f, -8, AtomRecord::pack(0, 1.5f)}};
@@ -117,12 +130,22 @@ void MoleculeRenderer::warm_up() {
   GLint viewport[4];
   glGetIntegerv(GL_VIEWPORT, viewport);
   glViewport(0, 0, 64, 64);
+  glDepthMask(GL_TRUE);
   glClearDepthf(0.0f);
   glClear(GL_DEPTH_BUFFER_BIT);
   glClearDepthf(1.0f);
-  draw(camera, ShadingTable::defaults(), style_params(Style::kBallAndStick), -1);
+  SurfaceDraw only{surface, 0, ~0u, false, nullptr};
+  draw(camera, ShadingTable::defaults(), style_params(Style::kBallAndStick), -1, {}, {}, {},
+       surface.empty() ? ~0u : 0u,
+       surface.empty() ? std::span<const SurfaceDraw>() : std::span(&only, 1));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-  clear();
+  for (int k = 0; k < 4; ++k) {
+    glDeleteTextures(1, textures[k]);
+    *textures[k] = kept[k];
+  }
+  atom_count_ = kept_atoms;
+  bond_count_ = kept_bonds;
+  gpu_bytes_ = kept_bytes;
 }
 
 // A surface's default textures: an 8 x 8 checker for a sampler2D (tiled across the texture
@@ -190,6 +213,8 @@ bool MoleculeRenderer::add_surface(const std::string& key, const std::string& co
   if (!checker_texture_) checker_texture_ = make_checker();
   if (!sky_texture_) sky_texture_ = make_sky();
   surfaces_.emplace(key, std::move(s));
+  // A style is chosen by a person, once: its first frame should not wait for the pipeline.
+  warm_up(key);
   return true;
 }
 

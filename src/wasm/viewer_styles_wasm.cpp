@@ -64,8 +64,6 @@ val Viewer::styleParams(std::string name) {
 }
 
 val Viewer::setShaderStyle(std::string target, std::string name) {
-  if (kind_ != Kind::kMolecule)
-    return failure("shader styles apply to a molecule, not to an X3D scene");
   try {
     render::surface_shader(styles_, name);  // an unknown name fails before anything changes
     bool is_class = true;
@@ -75,6 +73,10 @@ val Viewer::setShaderStyle(std::string target, std::string name) {
     } catch (const Error&) {
       is_class = false;
     }
+    // A class's style holds for every molecule shown; a selection's needs the molecule.
+    if (!is_class && kind_ != Kind::kMolecule)
+      return failure("a selection's shader style needs a molecule, and this is " +
+                     std::string(kind_ == Kind::kScene ? "an X3D scene" : "nothing yet"));
     size_t before = styles_.selections.size();
     render::Look& look = render::look_of(styles_, molecule_, target, true);
     if (is_class) {

@@ -10,6 +10,7 @@
 //
 // Usage: node tests/browser/bench/run.js [--sizes 1crn,100k,1m,x3d10k,x3d100k]
 //          [--viewers ours,molstar,ngl,3dmol,x_ite] [--styles ball-and-stick,spacefill]
+//          [--shaders toon,noisebump]   (ours also with that library shader on every atom)
 //          [--x3d-forms protos,shapes]
 //          [--rotate-ms 5000] [--out build/bench/results.json] [--no-lines-fallback]
 //          [--site build/bench/site]   (where to assemble the served folder; one per parallel run)
@@ -52,6 +53,7 @@ function parseArgs(argv) {
     else if (a === '--viewers') opts.viewers = next().split(',');
     else if (a === '--styles') opts.styles = next().split(',');
     else if (a === '--x3d-forms') opts.x3dForms = next().split(',');
+    else if (a === '--shaders') opts.shaders = next().split(',');
     else if (a === '--rotate-ms') opts.rotateMs = Number(next());
     else if (a === '--out') opts.out = path.resolve(next());
     else if (a === '--no-lines-fallback') opts.linesFallback = false;
@@ -246,9 +248,13 @@ export function planCases(opts) {
   for (const size of opts.sizes) {
     const kind = SIZES[size].styles;
     const styles = kind === 'x3d' ? opts.x3dForms : opts.styles;
-    for (const style of styles)
+    for (const style of styles) {
       for (const viewer of opts.viewers)
         if (VIEWERS[viewer].kinds.includes(kind)) cases.push({ size, style, viewer });
+      // Ours with a library shader style on every atom ("spacefill+toon"), beside the built-in.
+      if (kind === 'molecule' && opts.viewers.includes('ours'))
+        for (const shader of opts.shaders || []) cases.push({ size, style: `${style}+${shader}`, viewer: 'ours' });
+    }
   }
   return cases;
 }
