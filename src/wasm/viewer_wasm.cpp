@@ -433,6 +433,11 @@ val Viewer::pickInfo(float x, float y) {
     out.set("prototype", n.kind == x3d::NodeKind::kProtoInstance ? n.type : std::string());
     out.set("def", n.def);
     out.set("line", n.line);
+    // What a Shape draws (Box, IndexedFaceSet, ...): an unnamed Shape's best name.
+    const x3d::Field* g = n.kind == x3d::NodeKind::kBuiltin ? n.find("geometry") : nullptr;
+    if (g && x3d::scalar_kind(g->value.type) == x3d::ScalarKind::kNode &&
+        !g->value.nodes().empty() && g->value.nodes()[0] != x3d::kNoNode)
+      out.set("geometry", scene_.node(g->value.nodes()[0]).type);
   }
   out.set("x", hit.center.x);
   out.set("y", hit.center.y);

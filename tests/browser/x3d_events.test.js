@@ -170,6 +170,7 @@ ${background}<Shape><Appearance><Material/></Appearance><Sphere/></Shape></Scene
   const hit = await page.evaluate(({ x, y }) => window.viewer.pick(x, y), at);
   assert.equal(hit.kind, 'shape');
   assert.equal(hit.type, 'Shape');
+  assert.equal(hit.geometry, 'Sphere');
 });
 
 // The centre pixel, once the render loop has drawn (scripts answer from their worker).
