@@ -80,7 +80,8 @@ class Viewer {
   int highlight() const { return highlight_; }
   emscripten::val atomInfo(int atom) const;
   // pick() and then what was hit: atomInfo() for a molecule; for an X3D scene the shape
-  // instance ({kind: "shape", elementClass, prototype, def, x, y, z, line}); null for nothing.
+  // instance ({kind: "shape", type (Shape or the prototype), geometry (Box, ...), elementClass,
+  // prototype, def, x, y, z, line}); null for nothing.
   emscripten::val pickInfo(float x, float y);
   // Pixel position (x, y, depth) of an atom's centre: for tests that click on atoms.
   emscripten::val atomScreenPosition(int atom) const;
