@@ -5,13 +5,14 @@
 // lines in order, each record no edit touched byte for byte (headers, REMARKs, TER, MASTER,
 // blank lines, CRLF, the atoms of altlocs and models not read); the line of a moved atom
 // with only columns 31-54 (x y z) rewritten; the lines of deleted atoms (with their ANISOU
-// and their other altlocs) left out; a CONECT record naming a deleted atom rewritten without it (or left out);
-// added atoms' ATOM/HETATM lines after the line of the atom before them, their CONECT
-// records before MASTER/END. Otherwise every record from the model: the kept records
-// (Molecule::kept) where they were among the atoms, MODEL/ENDMDL for several models,
-// CONECT for the bonds the file or a person stated and for the distance bonds of HETATM
-// atoms (templates and peptide links are found again on reading). Reading it back gives
-// the atoms, elements and coordinates (to 0.001 A, PDB's precision) and the bonds.
+// and their other altlocs) left out; a CONECT record naming a deleted atom rewritten
+// without it (or left out); added atoms' ATOM/HETATM lines after the line of the atom
+// before them, their CONECT records before MASTER/END. Otherwise every record from the
+// model: the kept records (Molecule::kept) where they were among the atoms, MODEL/ENDMDL
+// for several models, CONECT for the bonds the file or a person stated and for the
+// distance bonds of HETATM atoms (templates and peptide links are found again on reading).
+// Reading it back gives the atoms, elements and coordinates (to 0.001 A, PDB's precision)
+// and the bonds.
 //
 // mmCIF (write_mmcif): one data block, _cell and _symmetry when there is a cell, the
 // _atom_site loop (auth_* and label_* items, label_asym_id one per chain entry), and the
