@@ -15,9 +15,11 @@
 // and the bonds.
 //
 // mmCIF (write_mmcif): one data block, _cell and _symmetry when there is a cell, the
-// _atom_site loop (auth_* and label_* items, label_asym_id one per chain entry), and the
-// bonds templates do not give as _struct_conn rows (covale, 1_555) with their order, so that
-// reading it back gives the same bonds. Coordinates to 0.001 A.
+// _atom_site loop (auth_* and label_* items, label_asym_id one per chain entry) with the
+// shortest decimals that read back as the same floats, and the stated bonds (CONECT, the
+// file's, a person's) as _struct_conn rows (covale, 1_555) with their order; templates,
+// links and the distance criterion give the rest again from the same coordinates. No segID
+// (mmCIF has none).
 //
 // SDF (write_sdf): one record per model; V2000 up to 999 atoms and bonds, V3000 beyond
 // (V2000's counts are three columns) and for coordinates past V2000's ten columns. Every
