@@ -106,7 +106,7 @@ unsigned short free_port() {
 struct LoadClient {
   boost::asio::io_context io;
   websocket::stream<tcp::socket> ws{io};
-  boost::asio::steady_timer timer{io};
+  boost::asio::steady_timer timer{io}, deadline{io};
   beast::flat_buffer buffer;
   std::string key;
   int sent = 0, to_send = 0;
@@ -124,6 +124,8 @@ struct LoadClient {
     ws.async_read(buffer, [this](beast::error_code ec, size_t) {
       if (ec) {
         if (numbered < expected) fail("read: " + ec.message());
+        deadline.cancel();
+        timer.cancel();
         return;
       }
       std::string f = beast::buffers_to_string(buffer.data());
@@ -138,7 +140,10 @@ struct LoadClient {
       } else if (f.starts_with("error\n")) {
         fail(f);
       }
-      if (numbered >= expected) return ws.async_close(websocket::close_code::normal, [](auto) {});
+      if (numbered >= expected) {
+        deadline.cancel();
+        return ws.async_close(websocket::close_code::normal, [](auto) {});
+      }
       read();
     });
   }
@@ -259,6 +264,15 @@ void run_load(benchmark::State& state, bool through_redis) {
           if (!ec) c->tick();
         });
         c->read();
+        // A server that falls behind for good must not hang the benchmark.
+        c->deadline.expires_at(start +
+                               std::chrono::seconds(c->to_send / int(1 / c->period_s) + 30));
+        c->deadline.async_wait([&c](beast::error_code ec) {
+          if (ec) return;
+          c->fail("no end within 30 s after the last change");
+          beast::get_lowest_layer(c->ws).close();
+          c->timer.cancel();
+        });
         c->io.run();
       });
     }
