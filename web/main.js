@@ -2,13 +2,15 @@
 // selector, per-element shader sliders, picking info, spin, full screen, PNG and downloads, the
 // keyboard (keys.js), a live text summary for screen readers (summary.js), a phone drawer;
 // URL parameters ?src=FILE (beside the page), ?pdb=ID (from the RCSB), ?style=NAME,
-// ?room=NAME joins a MUSE room, and ?empty opens on no molecule (the benchmark's cold viewer).
+// ?select=QUERY highlights a selection, ?room=NAME joins a MUSE room, and ?empty opens on no
+// molecule (the benchmark's cold viewer).
 import { Viewer } from './viewer.js';
 import { joinRoom } from './muse.js';
 import { bindViewKeys, KEYS_HELP } from './keys.js';
 import { safeMessage } from './messages.js';
 import { describeShown, describePick } from './summary.js';
 import { mountShaderPanel } from './shader_panel.js';
+import { mountSelectionPanel } from './selection_panel.js';
 
 const $ = (id) => document.getElementById(id);
 const status = $('status');
@@ -280,6 +282,7 @@ async function start() {
 
   buildShaderRows(viewer);
   mountShaderPanel(viewer, $('shader-panel'));
+  const selection = mountSelectionPanel(viewer, $('selection-panel'));
   bindEditing(viewer);
   bindTools(viewer);
   bindDrawer();
@@ -358,6 +361,9 @@ async function start() {
     defaultLoading = false;
   }
   if (styleError) showError(styleError);
+  // ?select=QUERY: those atoms highlighted, as the selection panel does (its message says
+  // the count, or the column where the query is wrong).
+  if (params.get('select')) selection.run(params.get('select'));
   // ?room=NAME: share this view with everyone else on the same page and room (MUSE).
   const roomName = params.get('room');
   if (roomName) {

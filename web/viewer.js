@@ -22,11 +22,15 @@
 //   viewer.shaderParams() -> [{ name, type, count, default, min, max, step, widget }]  // the manifest
 //   viewer.fileExtensions() -> { plain: ['.pdb', ...], compressed: ['.gz', '.x3dz', ...] }
 //   viewer.pick(x, y)    -> atom info or null (CSS pixels from the canvas's top left)
+//   viewer.select('chain A and resi 10-20') -> { ok, count } or { ok: false, error, column }
+//                                                        // highlights those atoms; clearSelection()
+//   viewer.hide('water'), viewer.show('water'), viewer.show()  // show() shows every atom
 //   viewer.moveAtom(i, x, y, z), viewer.addAtom('O', { bondTo: i })   // edits
 //   viewer.moveAtoms = true                              // dragging an atom moves it
 //   viewer.setTime(seconds)                              // an X3D scene's clock held (null: the page's)
 //   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam' |
-//                           'shaderstyle' | 'shaderload' | 'edit', e => e.detail)
+//                           'shaderstyle' | 'shaderload' | 'selection' | 'visibility' | 'edit',
+//                           e => e.detail)
 import createShaderX3D from './shaderx3d.js';
 import { ScriptHost } from './x3d_scripts.js';
 
@@ -145,6 +149,7 @@ export class Viewer extends EventTarget {
     this._paramsSet = new Map();
     this._shaderStylesSet = new Map();  // target -> style, replayed on a fresh core
     this._shadersLoaded = new Map();    // name -> { text, language, entry }
+    this._atomFlags = [];               // [query, flag, on] of select/hide/show, in order
     this._recovering = null;
     this._lastView = null;
     liveViewers.add(this);
@@ -219,6 +224,7 @@ export class Viewer extends EventTarget {
     }
     // Styles after the molecule (selection styles are its queries), values after their styles.
     for (const [target, name] of this._shaderStylesSet) this.native.setShaderStyle(target, name);
+    for (const [query, flag, on] of this._atomFlags) this.native.setAtomFlag(query, flag, on);
     for (const [key, value] of this._paramsSet) {
       const [elementClass, name] = key.split('\n');
       this.native.setShaderParam(elementClass, name, value);
@@ -394,6 +400,7 @@ export class Viewer extends EventTarget {
     if (!result.ok) return this._fail(result);
     this._shown = { bytes, name };  // only once its first frame is drawn
     this._forgetSelectionStyles();
+    this._atomFlags = [];  // the core's records are the new molecule's
     this._edits = [];
     this._firstFrameMs = performance.now() - t0;
     const stats = { ...this.stats(), ok: true, messages: result.messages };
@@ -543,12 +550,36 @@ export class Viewer extends EventTarget {
     return atom;
   }
   // Highlights atom `index` as if it had been clicked (fires 'pick').
+  // select(query): highlights the atoms of a selection query (src/chem/selection.h), and no
+  // others -> { ok, count } or { ok: false, error, column }; select(index) picks one atom.
   select(index) {
+    if (typeof index === 'string') {
+      this.native.setAtomFlag('all', 'marked', false);
+      this._atomFlags = this._atomFlags.filter(([, flag]) => flag !== 'marked');
+      const result = index.trim() ? this.native.setAtomFlag(index, 'marked', true) : { ok: true, count: 0 };
+      if (result.ok && index.trim()) this._atomFlags.push([index, 'marked', true]);
+      this.invalidate();
+      if (result.ok) this.dispatchEvent(new CustomEvent('selection', { detail: { query: index, count: result.count } }));
+      return result;
+    }
     this.native.setHighlight(index);
     this._lastPick = this.atom(index);
     this.invalidate();
     this.dispatchEvent(new CustomEvent('pick', { detail: this._lastPick }));
     return this._lastPick;
+  }
+  clearSelection() { return this.select(''); }
+  // Hides a selection's atoms (not drawn, not picked) or shows them again ('all': everything).
+  hide(query) { return this._flag(query, 'hidden', true); }
+  show(query = 'all') { return this._flag(query, 'hidden', false); }
+  _flag(query, flag, on) {
+    const result = this.native.setAtomFlag(String(query), flag, on);
+    if (result.ok) {
+      this._atomFlags.push([String(query), flag, on]);
+      this.invalidate();
+      this.dispatchEvent(new CustomEvent('visibility', { detail: { query, hidden: on, count: result.count } }));
+    }
+    return result;
   }
   // Clears the highlight; fires 'pick' with null, as a click on empty space does.
   clearPick() {

@@ -21,17 +21,19 @@ namespace sx3d::render {
 
 // 16 bytes, one RGBA32UI texel: the centre's float bits, then the element class (bits 0-7),
 // the look (bits 8-13: 0 draws the atom as its element class, 1-63 a selection's own shader
-// style, molecule_renderer.h) and the van der Waals radius in 1/4096 Angstrom (bits 14-31, so
-// at most 64 A).
+// style, shader_styles.h), the marked bit (14: highlighted, a glow no element colour has), the
+// hidden bit (15: not drawn, not picked, hides nothing) and the van der Waals radius in 1/4096
+// Angstrom (bits 16-31, so under 16 A).
 struct AtomRecord {
   float x, y, z;
   uint32_t class_and_radius;
 
   static constexpr float kRadiusUnit = 1.0f / 4096.0f;
   static constexpr int kLooks = 64;
+  static constexpr uint32_t kMarked = 1u << 14, kHidden = 1u << 15;
   static uint32_t pack(uint8_t element_class, float vdw_radius, uint8_t look = 0) {
     return uint32_t(element_class) | uint32_t(look & (kLooks - 1)) << 8 |
-           uint32_t(vdw_radius / kRadiusUnit + 0.5f) << 14;
+           uint32_t(vdw_radius / kRadiusUnit + 0.5f) << 16;
   }
   uint8_t element_class() const { return uint8_t(class_and_radius & 0xffu); }
   uint8_t look() const { return uint8_t(class_and_radius >> 8 & (kLooks - 1)); }
@@ -39,7 +41,12 @@ struct AtomRecord {
     class_and_radius =
         (class_and_radius & ~(uint32_t(kLooks - 1) << 8)) | uint32_t(look & (kLooks - 1)) << 8;
   }
-  float vdw_radius() const { return float(class_and_radius >> 14) * kRadiusUnit; }
+  bool marked() const { return class_and_radius & kMarked; }
+  bool hidden() const { return class_and_radius & kHidden; }
+  void set_flag(uint32_t flag, bool on) {
+    class_and_radius = on ? class_and_radius | flag : class_and_radius & ~flag;
+  }
+  float vdw_radius() const { return float(class_and_radius >> 16) * kRadiusUnit; }
 };
 static_assert(sizeof(AtomRecord) == 16);
 

@@ -58,6 +58,15 @@ namespace sx3d::render::shaders {
   "  return vec4(color, specular.z);\n"                                                  \
   "}\n"
 
+// A highlighted atom (picked, or marked by a selection): a magenta rim that brightens towards
+// the silhouette over a lightened body, so that it reads as a mark, not as an element colour
+// (Table 4-1 has no magenta).
+#define SX3D_GLOW                                                                          \
+  "vec3 glow(vec3 c, vec3 N, vec3 V) {\n"                                                  \
+  "  float rim = 1.0 - max(dot(N, V), 0.0);\n"                                             \
+  "  return mix(mix(c, vec3(1.0), 0.2), vec3(1.0, 0.2, 0.85), 0.35 + 0.65 * rim * rim);\n" \
+  "}\n"
+
 // The records (molecule_geometry.h) as the vertex stage reads them: texel i of a texture
 // kRecordTextureWidth (2048) texels wide holds record i.
 #define SX3D_RECORDS                                              \
@@ -69,7 +78,9 @@ namespace sx3d::render::shaders {
   "vec3 atomCentre(uvec4 a) { return uintBitsToFloat(a.xyz); }\n" \
   "uint atomClass(uvec4 a) { return a.w & 255u; }\n"              \
   "int atomLook(uvec4 a) { return int(a.w >> 8 & 63u); }\n"       \
-  "float atomVdw(uvec4 a) { return float(a.w >> 14) * (1.0 / 4096.0); }\n"
+  "bool atomMarked(uvec4 a) { return (a.w & 0x4000u) != 0u; }\n"  \
+  "bool atomHidden(uvec4 a) { return (a.w & 0x8000u) != 0u; }\n"  \
+  "float atomVdw(uvec4 a) { return float(a.w >> 16) * (1.0 / 4096.0); }\n"
 
 // Per-pass gating shared by spheres and cylinders: pass 0 draws opaque classes, pass 1
 // transparent ones (first into depth only, then colour over the opaque image).
@@ -107,11 +118,15 @@ inline constexpr const char* kSphereVertex =
     "  int atom = useList ? int(record(atomList, slot).x) : slot;\n"
     "  uvec4 rec = record(atomRecords, atom);\n"
     "  uint cls = atomClass(rec);\n"
-    "  bool highlight = atom == highlightAtom;\n"
-    "  float r = (radiusParams.x + radiusParams.y * atomVdw(rec)) * (highlight ? radiusParams.z : "
+    "  bool highlight = atom == highlightAtom || atomMarked(rec);\n"
+    "  float r = (radiusParams.x + radiusParams.y * atomVdw(rec)) * (atom == highlightAtom ? "
+    "radiusParams.z : "
     "1.0);\n"
     "  bool transparentClass = sx3d_transparency[cls] > 0.0;\n"
-    "  if (!drawn(rec) || transparentClass != (drawPass == 1) || r <= 0.0) { cull(); return; }\n"
+    "  if (atomHidden(rec) || !drawn(rec) || transparentClass != (drawPass == 1) || r <= 0.0) {\n"
+    "    cull();\n"
+    "    return;\n"
+    "  }\n"
     "  vec3 c = (x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0)).xyz;\n"
     "  vCenter = c; vRadius = r; vHighlight = highlight ? 1 : 0;\n"
     "  classTerms(cls, vAmbient, vDiffuse, vSpecular);\n"
@@ -123,7 +138,7 @@ inline constexpr const char* kSphereVertex =
 inline constexpr const char* kSphereFragment =
     "#version 300 es\n"
     "precision highp float;\n"
-    "precision highp int;\n" SX3D_SHADE SX3D_IMPOSTOR_FRAGMENT
+    "precision highp int;\n" SX3D_SHADE SX3D_GLOW SX3D_IMPOSTOR_FRAGMENT
     "flat in vec3 vCenter;\n"
     "flat in float vRadius;\n"
     "flat in int vQuality;\n"
@@ -141,7 +156,7 @@ inline constexpr const char* kSphereFragment =
     "    fragColor =\n"
     "        shade(vAmbient, vDiffuse, vSpecular, P, (P - vCenter) / vRadius, -rd, vQuality);\n"
     "  }\n"
-    "  if (vHighlight == 1) fragColor.rgb = mix(fragColor.rgb, vec3(1.0, 0.9, 0.1), 0.55);\n"
+    "  if (vHighlight == 1) fragColor.rgb = glow(fragColor.rgb, (P - vCenter) / vRadius, -rd);\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
@@ -172,7 +187,8 @@ inline constexpr const char* kCylinderVertex =
     "0.0;\n"
     "  vDrawn = ivec2(drawn(atomA) ? 1 : 0, drawn(atomB) ? 1 : 0);\n"
     "  vHighlight = 0;\n"
-    "  if (vDrawn == ivec2(0) || transparentBond != (drawPass == 1) || r <= 0.0) {\n"
+    "  if (vDrawn == ivec2(0) || atomHidden(atomA) || atomHidden(atomB) ||\n"
+    "      transparentBond != (drawPass == 1) || r <= 0.0) {\n"
     "    cull();\n"
     "    return;\n"
     "  }\n"
@@ -238,19 +254,19 @@ inline constexpr const char* kCylinderFragment =
 // fragment stages that find the hit, give the function its point, and write the hit's depth.
 // Host names that a surface function must not take (the SLC renames its own out of the way).
 inline constexpr const char* kSurfaceHostNames[] = {
-    "main",        "vRay",       "fragColor",   "eyeRay",      "depthOf", "hitSphere",
-    "hitCylinder", "vCenter",    "vRadius",     "vA",          "vB",      "vDrawn",
-    "vHighlight",  "bondRadius", "highlighted", "sx3d_surface"};
+    "main",        "vRay",       "fragColor",   "eyeRay", "depthOf",     "hitSphere",
+    "hitCylinder", "vCenter",    "vRadius",     "vA",     "vB",          "vDrawn",
+    "vHighlight",  "bondRadius", "highlighted", "glow",   "sx3d_surface"};
 
-#define SX3D_SURFACE_HEAD                                                              \
-  "#version 300 es\n"                                                                  \
-  "precision highp float;\n"                                                           \
-  "precision highp int;\n" SX3D_IMPOSTOR_FRAGMENT                                      \
-  "uniform mat4 x3d_ModelViewMatrix;\n"                                                \
-  "uniform mat3 x3d_NormalMatrix;\n"                                                   \
-  "flat in int vHighlight;\n"                                                          \
-  "vec4 highlighted(vec4 c) {\n"                                                       \
-  "  return vHighlight == 1 ? vec4(mix(c.rgb, vec3(1.0, 0.9, 0.1), 0.55), c.a) : c;\n" \
+#define SX3D_SURFACE_HEAD                                          \
+  "#version 300 es\n"                                              \
+  "precision highp float;\n"                                       \
+  "precision highp int;\n" SX3D_IMPOSTOR_FRAGMENT                  \
+  "uniform mat4 x3d_ModelViewMatrix;\n"                            \
+  "uniform mat3 x3d_NormalMatrix;\n"                               \
+  "flat in int vHighlight;\n" SX3D_GLOW                            \
+  "vec4 highlighted(vec4 c, vec3 N, vec3 V) {\n"                   \
+  "  return vHighlight == 1 ? vec4(glow(c.rgb, N, V), c.a) : c;\n" \
   "}\n"
 
 // Object space of the hit: the primitive's own frame, the one the X3D export's Sphere or
@@ -272,7 +288,7 @@ inline constexpr const char* kSurfaceSphereMain =
     "+ "
     "0.5);\n"
     "  fragColor = highlighted(sx3d_surface(vec4(P, 1.0), vec4(N, 0.0), vec4(uv, 0.0, 1.0),\n"
-    "                                       vec4(local, 1.0)));\n"
+    "                                       vec4(local, 1.0)), N, -rd);\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
@@ -298,7 +314,7 @@ inline constexpr const char* kSurfaceCylinderMain =
     "                             : v * a.y + cross(k, v) + k * dot(k, v) / (1.0 + a.y);\n"
     "  vec2 uv = vec2(atan(local.x, local.z) * 0.15915494 + 0.5, local.y / (0.5 * len) + 0.5);\n"
     "  fragColor = highlighted(sx3d_surface(vec4(P, 1.0), vec4(N, 0.0), vec4(uv, 0.0, 1.0),\n"
-    "                                       vec4(local, 1.0)));\n"
+    "                                       vec4(local, 1.0)), N, -rd);\n"
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
@@ -319,6 +335,7 @@ inline constexpr const char* kLineVertex =
     "  vec3 p = v == 0 ? a : (v == 3 ? b : 0.5 * (a + b));\n"
     "  vClass = v < 2 ? atomClass(atomA) : atomClass(atomB);\n"
     "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(p, 1.0);\n"
+    "  if (atomHidden(atomA) || atomHidden(atomB)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);\n"
     "}\n";
 
 inline constexpr const char* kPointVertex =
@@ -333,9 +350,10 @@ inline constexpr const char* kPointVertex =
     "void main() {\n"
     "  uvec4 rec = record(atomRecords, gl_VertexID);\n"
     "  vClass = atomClass(rec);\n"
-    "  vHighlight = gl_VertexID == highlightAtom ? 1 : 0;\n"
+    "  vHighlight = gl_VertexID == highlightAtom || atomMarked(rec) ? 1 : 0;\n"
     "  gl_PointSize = vHighlight == 1 ? 9.0 : 3.0;\n"
     "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0);\n"
+    "  if (atomHidden(rec)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);\n"
     "}\n";
 
 // Unlit colour by class (ambient plus diffuse, clamped), for lines and points.
@@ -358,13 +376,14 @@ inline constexpr const char* kPointFragment = SX3D_FLAT_HEAD
     "out vec4 fragColor;\n"
     "void main() {\n"
     "  vec3 color = sx3d_baseColor[vClass] * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
-    "  if (vHighlight == 1) color = mix(color, vec3(1.0, 0.9, 0.1), 0.55);\n"
+    "  if (vHighlight == 1) color = mix(color, vec3(1.0, 0.2, 0.85), 0.6);\n"
     "  fragColor = vec4(color, 1.0 - sx3d_transparency[vClass]);\n"
     "}\n";
 
 #undef SX3D_FLAT_HEAD
 #undef SX3D_SURFACE_HEAD
 #undef SX3D_HIT_CYLINDER
+#undef SX3D_GLOW
 #undef SX3D_CLASS_TERMS
 #undef SX3D_SHADE
 #undef SX3D_RECORDS

@@ -88,6 +88,8 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("styleParams", &Viewer::styleParams)
       .function("loadShader", &Viewer::loadShader)
       .function("clearSelectionStyles", &Viewer::clearSelectionStyles)
+      .function("setAtomFlag", &Viewer::setAtomFlag)
+      .function("countAtomFlag", &Viewer::countAtomFlag)
       .function("resize", &Viewer::resize)
       .function("orbit", &Viewer::orbit)
       .function("zoom", &Viewer::zoom)

@@ -64,6 +64,12 @@ class Viewer {
                              std::string entry);
   // Drops every selection's own style (classes keep theirs).
   void clearSelectionStyles();
+  // Marks (flag "marked": the highlight glow) or hides (flag "hidden": not drawn, not picked,
+  // hides nothing) the atoms of a selection query, or clears that on them (on = false):
+  // {ok, count} or {ok: false, error, column}. viewer_selection_wasm.cpp.
+  emscripten::val setAtomFlag(std::string query, std::string flag, bool on);
+  // The number of atoms with the flag.
+  int countAtomFlag(std::string flag) const;
 
   void resize(int width, int height);
   void orbit(float dx, float dy);

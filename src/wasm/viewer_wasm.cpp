@@ -471,6 +471,10 @@ render::PickGrid& Viewer::pick_grid() {
 void Viewer::rebuild_molecule_geometry() {
   render::MoleculeGeometry geometry = render::build_geometry(molecule_);
   render::apply_looks(styles_, molecule_, geometry.atoms);
+  // Marked and hidden atoms stay so (an edit only adds atoms at the end).
+  for (size_t i = 0; i < geometry.atoms.size() && i < geometry_.atoms.size(); ++i)
+    for (uint32_t flag : {render::AtomRecord::kMarked, render::AtomRecord::kHidden})
+      geometry.atoms[i].set_flag(flag, geometry_.atoms[i].class_and_radius & flag);
   std::string too_big;
   if (!molecule_renderer_->upload(geometry, too_big)) throw Error(too_big);
   geometry_ = std::move(geometry);
