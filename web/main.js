@@ -95,12 +95,19 @@ function showAtom(atom) {
   if (!atom) return;
   const set = (field, text) => { document.querySelector(`[data-field="${field}"]`).textContent = text; };
   set('coords', `${atom.x.toFixed(3)} ${atom.y.toFixed(3)} ${atom.z.toFixed(3)}`);
-  if (atom.kind === 'shape') {  // an X3D scene: the shape instance that was hit
-    set('element', atom.elementClass || '–');
-    set('name', atom.def || '–');
-    set('residue', atom.prototype || '–');
-    set('serial', atom.line ? `line ${atom.line}` : '–');
-    for (const field of ['chain', 'bIso', 'occupancy', 'altloc']) set(field, '–');
+  // The list's labels are an atom's, or a shape's when an X3D scene's shape was hit.
+  const shape = atom.kind === 'shape';
+  for (const [field, atomLabel, shapeLabel] of PICK_LABELS) {
+    const dd = document.querySelector(`[data-field="${field}"]`);
+    dd.previousElementSibling.textContent = shape ? shapeLabel : atomLabel;
+    dd.hidden = dd.previousElementSibling.hidden = shape && !shapeLabel;
+  }
+  if (shape) {  // the shape instance that was hit: what it draws, its DEF, its line
+    set('element', atom.type || 'Shape');
+    set('name', atom.geometry || '–');
+    set('residue', atom.def || '–');
+    set('chain', atom.prototype ? `${atom.prototype}${atom.elementClass ? ` (${atom.elementClass})` : ''}` : '–');
+    set('serial', atom.line ? String(atom.line) : '–');
     return;
   }
   set('element', `${atom.element} (${atom.elementName})`);
@@ -112,6 +119,13 @@ function showAtom(atom) {
   set('occupancy', atom.occupancy.toFixed(2));
   set('altloc', atom.altloc || '–');
 }
+
+// [data-field, label for an atom, label for an X3D shape ('' hides the row)].
+const PICK_LABELS = [
+  ['element', 'Element', 'Type'], ['name', 'Atom', 'Geometry'], ['residue', 'Residue', 'DEF'],
+  ['chain', 'Chain', 'Prototype'], ['serial', 'Serial', 'Line'], ['coords', 'x y z (Å)', 'x y z'],
+  ['bIso', 'B-factor (Å²)', ''], ['occupancy', 'Occupancy', ''], ['altloc', 'Altloc', ''],
+];
 
 function save(blob, name) {
   const a = document.createElement('a');
@@ -295,6 +309,17 @@ async function start() {
   styleSelect.replaceChildren(...viewer.styles().map((s) => new Option(s, s)));
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
+  // Styles, element shaders and selections are a molecule's: over an X3D scene (whose own
+  // shapes and shaders draw it) they are off, and say why.
+  viewer.addEventListener('load', (e) => {
+    const scene = e.detail.kind === 'scene';
+    for (const id of ['style', 'shaders', 'shader-panel', 'selection-panel']) {
+      const node = $(id);
+      node.toggleAttribute('inert', scene);
+      node.classList.toggle('off', scene);
+      node.title = scene ? 'An X3D scene draws itself: styles and shaders apply to molecules' : '';
+    }
+  });
   $('reset').addEventListener('click', () => viewer.resetView());
   $('fit').addEventListener('click', () => viewer.fit());
 
