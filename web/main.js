@@ -154,11 +154,55 @@ function bindEditing(viewer) {
     }
   });
   viewer.addEventListener('edit', (e) => {
-    const s = viewer.stats();
-    const what = e.detail.op === 'add' ? `added ${viewer.atom(e.detail.atom).name}` : `moved ${viewer.atom(e.detail.atom).name}`;
+    const d = e.detail, s = viewer.stats();
+    const name = (i) => viewer.atom(i)?.name ?? `atom ${i}`;
+    const what = d.op === 'add' ? `added ${name(d.atom)}`
+      : d.op === 'move' ? `moved ${name(d.atom)}`
+      : d.op === 'delete' ? `deleted ${d.count} atoms (${d.query})`
+      : d.op === 'fragment' ? `added ${d.name}, ${d.count} atoms`
+      : `${d.op} of a ${d.kind}`;
     status.textContent = `${s.file}: ${s.atoms} atoms, ${s.bonds} bonds (edited: ${what})`;
-    if (viewer.picked && viewer.picked.index === e.detail.atom) showAtom(viewer.picked);
-    if (e.detail.op === 'add') $('summary-shown').textContent = describeShown(viewer);
+    if (viewer.picked && viewer.picked.index === d.atom) showAtom(viewer.picked);
+    if (d.op !== 'move') $('summary-shown').textContent = describeShown(viewer);
+  });
+
+  // Fragments bonded to the picked atom, delete, undo and redo (buttons and Ctrl+Z,
+  // Ctrl+Shift+Z or Ctrl+Y anywhere but in a text field), and measurements of the last picks.
+  const fragment = $('add-fragment-name'), addFragment = $('add-fragment'), remove = $('delete-picked');
+  fragment.replaceChildren(...viewer.fragmentNames().map((n) => new Option(n, n)));
+  const picks = [];
+  const measure = $('measure'), measured = $('measure-text');
+  viewer.addEventListener('pick', (e) => {
+    const atom = e.detail && e.detail.kind !== 'shape' ? e.detail : null;
+    addFragment.disabled = remove.disabled = !atom;
+    // The atoms picked since the last click on nothing (or edit that moved indices), at most 4.
+    if (atom) { picks.push(atom.index); if (picks.length > 4) picks.shift(); } else picks.length = 0;
+    measure.disabled = picks.length < 2;
+  });
+  viewer.addEventListener('edit', (e) => { if (e.detail.op !== 'move') { picks.length = 0; measure.disabled = true; } });
+  viewer.addEventListener('load', () => { picks.length = 0; measure.disabled = true; });
+  const report = (r, what) => { if (!r.ok) status.textContent = `Could not ${what}: ${r.error}`; };
+  addFragment.addEventListener('click', () => {
+    if (viewer.picked) report(viewer.addFragment(fragment.value, { bondTo: viewer.picked.index }), `add ${fragment.value}`);
+  });
+  remove.addEventListener('click', () => {
+    const a = viewer.picked;
+    if (a) report(viewer.deleteAtoms(`serial ${a.serial} and model ${a.model}`), 'delete the atom');
+  });
+  const undo = () => report(viewer.undo(), 'undo'), redo = () => report(viewer.redo(), 'redo');
+  $('undo').addEventListener('click', undo);
+  $('redo').addEventListener('click', redo);
+  document.addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.target.closest?.('input[type="text"], textarea')) return;
+    const key = e.key.toLowerCase();
+    if (key === 'z' && !e.shiftKey) { e.preventDefault(); undo(); }
+    else if ((key === 'z' && e.shiftKey) || key === 'y') { e.preventDefault(); redo(); }
+  });
+  measure.addEventListener('click', () => {
+    const atoms = picks.slice(-Math.min(picks.length, 4));
+    const r = viewer.measure(...atoms);
+    const names = atoms.map((i) => { const a = viewer.atom(i); return `${a.residue}${a.seq} ${a.name}`; }).join(' – ');
+    measured.textContent = r.ok ? `${names}: ${r.value.toFixed(r.unit === 'Å' ? 3 : 1)} ${r.unit}` : r.error;
   });
 }
 

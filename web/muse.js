@@ -106,8 +106,15 @@ export function joinRoom(viewer, name, {
   viewer.addEventListener('pick', onPick);
   // Edits go out with absolute positions, so replaying them in order gives every member the
   // same molecule (the room keeps them for newcomers, after the molecule).
-  const onEdit = ({ detail: { op, atom, element, bondTo, x, y, z } }) =>
-    setting('edit', op === 'add' ? { op, atom, element, bondTo, x, y, z } : { op, atom, x, y, z });
+  // Deletions, fragments, undo and redo replay by what they did (a query, a name and anchor),
+  // so every member's molecule goes through the same steps.
+  const onEdit = ({ detail: { op, atom, element, bondTo, x, y, z, query, name } }) => {
+    if (op === 'add') setting('edit', { op, atom, element, bondTo, x, y, z });
+    else if (op === 'move') setting('edit', { op, atom, x, y, z });
+    else if (op === 'delete') setting('edit', { op, query });
+    else if (op === 'fragment') setting('edit', { op, name, bondTo });
+    else if (op === 'undo' || op === 'redo') setting('edit', { op });
+  };
   viewer.addEventListener('edit', onEdit);
 
   const apply = async (action) => {
@@ -369,6 +376,10 @@ function applySetting(viewer, key, value) {
       const added = viewer.addAtom(value.element, { bondTo: value.bondTo, x: value.x, y: value.y, z: value.z });
       if (added.atom !== value.atom) throw new Error(`edit: the room added atom ${value.atom}, this page ${added.atom}`);
     }
+    if (value.op === 'delete') return viewer.deleteAtoms(value.query);
+    if (value.op === 'fragment') return viewer.addFragment(value.name, { bondTo: value.bondTo });
+    if (value.op === 'undo') return viewer.undo();
+    if (value.op === 'redo') return viewer.redo();
     return;
   }
   if (key.startsWith('shaderload/')) {

@@ -26,6 +26,10 @@
 //                                                        // highlights those atoms; clearSelection()
 //   viewer.hide('water'), viewer.show('water'), viewer.show()  // show() shows every atom
 //   viewer.moveAtom(i, x, y, z), viewer.addAtom('O', { bondTo: i })   // edits
+//   viewer.deleteAtoms('water'), viewer.addFragment('methyl', { bondTo: i }), viewer.fragmentNames()
+//   viewer.undo(), viewer.redo()                         // every edit -> { ok, kind } or { ok: false, error }
+//   viewer.save('pdb' | 'cif' | 'cml' | 'sdf') -> text   // a saved PDB keeps untouched records
+//   viewer.measure(a, b[, c[, d]]) -> { ok, value, unit }  // distance, angle, dihedral
 //   viewer.moveAtoms = true                              // dragging an atom moves it
 //   viewer.setTime(seconds)                              // an X3D scene's clock held (null: the page's)
 //   viewer.addEventListener('load' | 'pick' | 'error' | 'progress' | 'style' | 'shaderparam' |
@@ -219,7 +223,12 @@ export class Viewer extends EventTarget {
       this._startScripts();
       for (const e of result.ok ? this._edits : []) {
         if (e.op === 'add') this.native.addAtom(e.element, e.bondTo, e.x, e.y, e.z);
-        else this.native.moveAtom(e.atom, e.x, e.y, e.z);
+        else if (e.op === 'move') this.native.moveAtom(e.atom, e.x, e.y, e.z);
+        else if (e.op === 'commit') this.native.commitMove(e.atom, e.x, e.y, e.z);
+        else if (e.op === 'delete') this.native.deleteAtoms(e.query);
+        else if (e.op === 'fragment') this.native.addFragment(e.name, e.bondTo);
+        else if (e.op === 'undo') this.native.undo();
+        else if (e.op === 'redo') this.native.redo();
       }
     }
     // Styles after the molecule (selection styles are its queries), values after their styles.
@@ -602,7 +611,45 @@ export class Viewer extends EventTarget {
   // element and bondTo for 'add'), returns that detail, and throws, changing nothing, on a
   // bad edit. Downloads and MUSE rooms carry the edited molecule.
   moveAtom(atom, x, y, z) {
-    return this._edited({ op: 'move' }, this.native.moveAtom(atom, x, y, z));
+    const from = this.atom(atom);
+    const detail = this._edited({ op: 'move' }, this.native.moveAtom(atom, x, y, z));
+    this._commitMove(atom, from);  // one undoable step
+    return detail;
+  }
+  // A drag's moves become one undoable edit when it ends (from: where the atom was).
+  _commitMove(atom, from) {
+    if (!from) return;
+    this.native.commitMove(atom, from.x, from.y, from.z);
+    this._edits.push({ op: 'commit', atom, x: from.x, y: from.y, z: from.z });
+  }
+  // Deletes a selection's atoms (their bonds go): { ok, count } or { ok: false, error, column }.
+  deleteAtoms(query) { return this._changed({ op: 'delete', query: String(query) }, this.native.deleteAtoms(String(query))); }
+  // Adds a fragment ('methyl', 'hydroxyl', 'phenyl', 'water', or an amino acid 'ALA' ...)
+  // bonded to atom bondTo: { ok, first, count } (its atoms' indices) or { ok: false, error }.
+  addFragment(name, { bondTo } = {}) {
+    return this._changed({ op: 'fragment', name: String(name), bondTo }, this.native.addFragment(String(name), bondTo ?? -1));
+  }
+  fragmentNames() { return this.native.fragmentNames(); }
+  // Undo and redo every edit (moves, adds, fragments, deletions): { ok, kind } or { ok: false, error }.
+  undo() { return this._changed({ op: 'undo' }, this.native.undo()); }
+  redo() { return this._changed({ op: 'redo' }, this.native.redo()); }
+  // The molecule shown, edits included, as 'pdb' (untouched records byte for byte), 'cif',
+  // 'cml' or 'sdf' text.
+  save(format) {
+    const r = this.native.save(format);
+    if (!r.ok) throw new Error(r.error);
+    return r.text;
+  }
+  // Distance (2 atoms, Å), angle (3) or dihedral (4, degrees): { ok, value, unit } or { ok: false, error }.
+  measure(...atoms) { return this.native.measure(atoms); }
+  _changed(detail, result) {
+    if (!result.ok) return result;
+    this._edits.push(detail);
+    this._lastPick = null;
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('edit', { detail: { ...detail, ...result } }));
+    this.dispatchEvent(new CustomEvent('pick', { detail: null }));
+    return result;
   }
   // Moves the atom under (x, y), CSS pixels of the canvas, in the plane through it facing the
   // viewer: what dragging it does while moveAtoms is on.
@@ -626,8 +673,9 @@ export class Viewer extends EventTarget {
     return detail;
   }
 
-  // 'x3d', 'x3dv', 'wrl' or 'cml': the scene or molecule as text.
+  // 'x3d', 'x3dv', 'wrl', 'cml', or save()'s 'pdb', 'cif', 'sdf': the scene or molecule as text.
   exportText(format) {
+    if (['pdb', 'cif', 'sdf'].includes(format)) return this.save(format);
     const r = this.native.exportText(format);
     if (!r.ok) throw new Error(r.error);
     return r.text;
@@ -679,7 +727,7 @@ export class Viewer extends EventTarget {
       if (this.moveAtoms && pointers.size === 1 && e.button === 0 && !e.shiftKey) {
         const r = c.getBoundingClientRect();
         const hit = this.pick(e.clientX - r.left, e.clientY - r.top);
-        if (hit && hit.kind !== 'shape') p.dragging = hit.index;
+        if (hit && hit.kind !== 'shape') { p.dragging = hit.index; p.from = this.atom(hit.index); }
       }
       try { c.setPointerCapture(e.pointerId); } catch { /* synthetic events have no capture */ }
       if (pointers.size === 2) {
@@ -722,6 +770,7 @@ export class Viewer extends EventTarget {
       pointers.delete(e.pointerId);
       if (pointers.size < 2) pinch = null;
       if (p?.sensor) { this._pointer('up', e); return; }
+      if (p && p.dragging >= 0 && moved >= 4) this._commitMove(p.dragging, p.from);
       if (p && moved < 4 && p.button === 0 && p.dragging < 0) {
         const r = c.getBoundingClientRect();
         const now = performance.now();

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "chem/edit_history.h"
 #include "chem/molecule.h"
 #include "render/camera.h"
 #include "render/element_shading.h"
@@ -117,6 +118,20 @@ class Viewer {
   // when x is NaN, where chem::place_bonded_atom puts it.
   emscripten::val addAtom(std::string symbol, int bond_to, float x, float y, float z);
 
+  // Undoable edits (chem/edit_history.h; viewer_edit_wasm.cpp). A drag moves an atom many
+  // times and becomes one edit when it ends: commitMove(atom, x, y, z), (x, y, z) where it was.
+  emscripten::val commitMove(int atom, float x, float y, float z);
+  emscripten::val deleteAtoms(std::string query);
+  emscripten::val addFragment(std::string name, int anchor);
+  emscripten::val fragmentNames() const;
+  // {ok, kind} of the edit undone or redone, or {ok: false, error} when there is none.
+  emscripten::val undo();
+  emscripten::val redo();
+  // The molecule as "pdb", "cif", "cml" or "sdf" text: {ok, text} or {ok: false, error}.
+  emscripten::val save(std::string format) const;
+  // Distance (2 atoms, A), angle (3) or dihedral (4, degrees): {ok, value} or {ok: false, error}.
+  emscripten::val measure(emscripten::val atoms) const;
+
   emscripten::val stats() const;
   emscripten::val camera() const;
   // Puts back a view that camera() returned (center, distance, orientation, fieldOfView): the
@@ -157,6 +172,7 @@ class Viewer {
   render::Style style_ = render::Style::kBallAndStick;
   render::ShadingTable shading_ = render::ShadingTable::defaults();
   render::ShaderStyles styles_;
+  chem::EditHistory history_;
   uint8_t touched_[chem::kElementClassCount] = {};  // parameters set by the page, per class
   int highlight_ = -1;
   float background_[3] = {0.08f, 0.09f, 0.12f};

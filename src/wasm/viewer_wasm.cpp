@@ -12,6 +12,7 @@
 #include "base/file_kinds.h"
 #include "base/io.h"
 #include "chem/edit.h"
+#include "chem/edit_history.h"
 #include "wasm/viewer.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_xml.h"
@@ -155,11 +156,14 @@ val Viewer::load(std::string name) {
   try {
     InputKind kind = input_kind(bytes, name);
     if (kind == InputKind::kMolecule) {
-      chem::Molecule mol = chem::load_molecule(bytes, name);
+      chem::ReadOptions read;
+      read.keep_source = true;  // a saved PDB keeps every untouched record (chem/write.h)
+      chem::Molecule mol = chem::load_molecule(bytes, name, read);
       if (mol.atoms.empty()) throw ParseError({name, 0, 0}, "no atoms found");
       double t1 = now_ms();
       render::MoleculeGeometry geometry = render::build_geometry(mol);
       styles_.selections.clear();  // queries of the molecule before
+      history_ = chem::EditHistory();
       grid_ms_ = now_ms();
       render::PickGrid grid;
       grid.build(geometry.atoms, pick_cell(geometry));
@@ -550,7 +554,8 @@ val Viewer::addAtom(std::string symbol, int bond_to, float x, float y, float z) 
       if (!anchor) return edit_error("add: give a position or an atom to bond the new one to");
       at = chem::place_bonded_atom(molecule_, *anchor, element);
     }
-    uint32_t index = chem::add_atom(molecule_, element, at, anchor);
+    uint32_t index =
+        chem::apply(molecule_, history_, chem::add_atom_edit(element, at, anchor)).first_added;
     make_current();
     rebuild_molecule_geometry();
     return edited(int(index), molecule_.atoms[index]);
