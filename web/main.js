@@ -15,8 +15,7 @@ import { mountSelectionPanel } from './selection_panel.js';
 const $ = (id) => document.getElementById(id);
 const status = $('status');
 const DEFAULT_MOLECULE = 'data/1crn.pdb';
-// Where ?pdb=ID comes from: the RCSB's mmCIF download of an entry.
-const RCSB_DOWNLOAD = 'https://files.rcsb.org/download/';
+
 
 // One error at a time, in #error, until dismissed or the next file loads.
 function showError(text) {
@@ -275,11 +274,12 @@ function bindDrawer() {
 
 // ?pdb=ID: the entry's mmCIF from the RCSB. A fetch that fails never got an answer: offline, or
 // refused by this server's Content-Security-Policy (which a 'securitypolicyviolation' says).
-async function fetchFromRcsb(id) {
+async function fetchFromRcsb(viewer, id) {
   if (!/^[0-9][A-Za-z0-9]{3}$/.test(id)) {
     throw new Error(`"${id}" is not a PDB ID (four characters, the first a digit, such as 4HHB)`);
   }
-  const url = `${RCSB_DOWNLOAD}${id.toUpperCase()}.cif`;
+  // Where ?pdb=ID comes from: the RCSB's mmCIF download of an entry (base/remote_sources.h).
+  const url = `${viewer.core.rcsbDownload()}${id.toUpperCase()}.cif`;
   let blocked = false;
   const onViolation = (e) => { if (String(e.blockedURI).startsWith(new URL(RCSB_DOWNLOAD).origin)) blocked = true; };
   document.addEventListener('securitypolicyviolation', onViolation);
@@ -417,7 +417,7 @@ async function start() {
     const name = `${pdb.toUpperCase()}.cif`;
     status.textContent = `Core ${viewer.version}: fetching ${name} from the RCSB…`;
     try {
-      await viewer.load(await fetchFromRcsb(pdb), { name });
+      await viewer.load(await fetchFromRcsb(viewer, pdb), { name });
     } catch (error) {
       loadFailed(viewer, { file: name, error: error.message });
     }

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cstdint>
 
+#include "base/remote_sources.h"
+
 namespace sx3d::muse {
 namespace {
 
@@ -161,7 +163,7 @@ std::string content_security_policy(std::string_view host, std::string_view fram
   return "default-src 'self'; script-src " + scripts +
          "; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self' "
          "ws://" +
-         h + " wss://" + h +
+         h + " wss://" + h + " " + std::string(origin_of(kRcsbDownload)) +
          "; worker-src 'self' blob:; object-src 'none'; base-uri 'none'; form-action 'none'; "
          "frame-ancestors " +
          std::string(frame_ancestors);

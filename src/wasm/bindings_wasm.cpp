@@ -7,6 +7,7 @@
 #include <string>
 
 #include "base/file_kinds.h"
+#include "base/remote_sources.h"
 #include "chem/elements.h"
 #include "chem/style.h"
 #include "render/element_shading.h"
@@ -72,6 +73,8 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
   emscripten::function("elementClasses", &element_classes);
   emscripten::function("shaderParams", &shader_params);
   emscripten::function("fileExtensions", &file_extensions);
+  emscripten::function(
+      "rcsbDownload", +[] { return std::string(sx3d::kRcsbDownload); });
   emscripten::class_<Viewer>("Viewer")
       .constructor<std::string>()
       .function("ok", &Viewer::ok)

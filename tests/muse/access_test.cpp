@@ -53,8 +53,10 @@ TEST(Access, ThePolicyAllowsWhatThePageNeedsAndItsOwnInlineScripts) {
   EXPECT_NE(csp.find("script-src 'self' 'unsafe-eval' 'wasm-unsafe-eval' 'sha256-"),
             std::string::npos)
       << csp;
-  EXPECT_NE(csp.find("connect-src 'self' ws://127.0.0.1:8080 wss://127.0.0.1:8080;"),
-            std::string::npos)
+  EXPECT_NE(
+      csp.find(
+          "connect-src 'self' ws://127.0.0.1:8080 wss://127.0.0.1:8080 https://files.rcsb.org;"),
+      std::string::npos)
       << csp;
   EXPECT_NE(csp.find("frame-ancestors 'self'"), std::string::npos) << csp;
   EXPECT_NE(csp.find("object-src 'none'"), std::string::npos) << csp;
