@@ -278,6 +278,9 @@ bool guarded(ConvertResult* r, size_t input_bytes, F&& step) {
     return true;
   } catch (const ParseError& e) {
     record_error(e, r);
+  } catch (const Error& e) {  // refused in words, not tied to a place
+    r->ok = false;
+    r->diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
   } catch (const std::bad_alloc&) {
     r->ok = false;
     r->diagnostics.push_back(diagnostic(
@@ -391,24 +394,17 @@ ConvertResult convert(std::string_view source, Language from, Language to, Stage
   ConvertResult r;
   if (!within_size(source, &r)) return r;
   guarded(&r, source.size(), [&] {
-    try {
-      Module m = front_end(source, from, stage, options, &r);
-      r.xml = ir::write_xml(m);
-      if (to == Language::kXml) {
-        r.code = r.xml;
-        r.ok = true;
-        return;
-      }
-      Language shown = from == Language::kXml ? Language::kXml : from;
-      lower(m, to, options, &r, nullptr);
-      r.code = emit(m, shown, to, options, &r);
+    Module m = front_end(source, from, stage, options, &r);
+    r.xml = ir::write_xml(m);
+    if (to == Language::kXml) {
+      r.code = r.xml;
       r.ok = true;
-    } catch (const ParseError&) {
-      throw;
-    } catch (const Error& e) {
-      r.ok = false;
-      r.diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
+      return;
     }
+    Language shown = from == Language::kXml ? Language::kXml : from;
+    lower(m, to, options, &r, nullptr);
+    r.code = emit(m, shown, to, options, &r);
+    r.ok = true;
   });
   return r;
 }
@@ -479,56 +475,49 @@ SurfaceResult convert_surface(std::string_view source, Language from, const Surf
   SurfaceResult r;
   if (!within_size(source, &r)) return r;
   guarded(&r, source.size(), [&] {
-    try {
-      Module m = front_end(source, from, Stage::kFragment, options, &r);
-      r.xml = ir::write_xml(m);
-      // Cg/HLSL inputs become v_SEMANTIC globals without a place of their own: errors about
-      // them point at the entry parameter they came from.
-      std::map<std::string, ir::Loc> input_lines;
-      if (m.dialect != ir::Dialect::kGlsl) {
-        ir::select_entry(m, options.entry);
-        for (const ir::Decl& d : m.decls) {
-          if (d.kind != ir::DeclKind::kFunction || d.function.name != m.entry) continue;
-          for (const ir::VarDecl& p : d.function.params) {
-            if (!p.semantic.empty()) input_lines["v_" + p.semantic] = p.loc;
-          }
-        }
-      }
-      lower(m, Language::kGlslEs300, options, &r, nullptr);
-      ir::SurfaceHost host;
-      host.slots = surface.slots;
-      for (const auto& [name, type] : surface.host_uniforms) {
-        ir::Type t;
-        if (!ir::parse_neutral_name(type, &t)) throw Error("host uniform type '" + type + "'");
-        host.uniforms[name] = t;
-      }
-      host.names.insert(surface.host_names.begin(), surface.host_names.end());
-      ir::to_surface_function(m, surface.function, host, input_lines);
-      ir::check(m, nullptr);
+    Module m = front_end(source, from, Stage::kFragment, options, &r);
+    r.xml = ir::write_xml(m);
+    // Cg/HLSL inputs become v_SEMANTIC globals without a place of their own: errors about
+    // them point at the entry parameter they came from.
+    std::map<std::string, ir::Loc> input_lines;
+    if (m.dialect != ir::Dialect::kGlsl) {
+      ir::select_entry(m, options.entry);
       for (const ir::Decl& d : m.decls) {
-        for (const ir::VarDecl& v : d.vars) {
-          if (v.qual.storage != ir::Storage::kUniform) continue;
-          std::string type = ir::neutral_name(v.type);
-          for (int n : v.type.array) type += "[" + std::to_string(n) + "]";
-          r.uniforms.push_back({v.name, type, v.loc.line});
+        if (d.kind != ir::DeclKind::kFunction || d.function.name != m.entry) continue;
+        for (const ir::VarDecl& p : d.function.params) {
+          if (!p.semantic.empty()) input_lines["v_" + p.semantic] = p.loc;
         }
       }
-      back::EmitOptions eo;
-      eo.keep_comments = options.keep_comments;
-      eo.version = false;
-      if (options.banner)
-        eo.banner = "surface function converted by SLC from " + std::string(language_name(from));
-      std::vector<ir::Diag> diags;
-      r.code = back::emit(m, back::Target::kGlslEs300, eo, &diags);
-      add_diags(diags, &r);
-      r.entry = surface.function;
-      r.ok = true;
-    } catch (const ParseError&) {
-      throw;
-    } catch (const Error& e) {
-      r.ok = false;
-      r.diagnostics.push_back(diagnostic(2, 0, 0, e.what()));
     }
+    lower(m, Language::kGlslEs300, options, &r, nullptr);
+    ir::SurfaceHost host;
+    host.slots = surface.slots;
+    for (const auto& [name, type] : surface.host_uniforms) {
+      ir::Type t;
+      if (!ir::parse_neutral_name(type, &t)) throw Error("host uniform type '" + type + "'");
+      host.uniforms[name] = t;
+    }
+    host.names.insert(surface.host_names.begin(), surface.host_names.end());
+    ir::to_surface_function(m, surface.function, host, input_lines);
+    ir::check(m, nullptr);
+    for (const ir::Decl& d : m.decls) {
+      for (const ir::VarDecl& v : d.vars) {
+        if (v.qual.storage != ir::Storage::kUniform) continue;
+        std::string type = ir::neutral_name(v.type);
+        for (int n : v.type.array) type += "[" + std::to_string(n) + "]";
+        r.uniforms.push_back({v.name, type, v.loc.line});
+      }
+    }
+    back::EmitOptions eo;
+    eo.keep_comments = options.keep_comments;
+    eo.version = false;
+    if (options.banner)
+      eo.banner = "surface function converted by SLC from " + std::string(language_name(from));
+    std::vector<ir::Diag> diags;
+    r.code = back::emit(m, back::Target::kGlslEs300, eo, &diags);
+    add_diags(diags, &r);
+    r.entry = surface.function;
+    r.ok = true;
   });
   return r;
 }

@@ -145,6 +145,7 @@ class Viewer {
   void make_current() const;
   void fit_camera(bool reset_orientation);
   void rebuild_molecule_geometry();
+  emscripten::val history_step(bool back);  // undo (back) or redo
   // Compiles what the styles need on the GPU; a shader the GPU refuses is dropped with its
   // looks back on the built-in style, and the refusal returned ("" when all compiled).
   std::string prepare_styles();

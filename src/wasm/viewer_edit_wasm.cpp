@@ -10,19 +10,13 @@
 #include "chem/measure.h"
 #include "chem/selection.h"
 #include "chem/write.h"
+#include "wasm/js_result.h"
 #include "wasm/viewer.h"
 
 namespace sx3d::wasm {
 namespace {
 
 using emscripten::val;
-
-val failure(const std::string& why) {
-  val out = val::object();
-  out.set("ok", false);
-  out.set("error", why);
-  return out;
-}
 
 const char* kind_name(chem::EditKind k) {
   switch (k) {
@@ -109,29 +103,22 @@ val Viewer::fragmentNames() const {
 }
 
 val Viewer::undo() {
-  if (kind_ != Kind::kMolecule) return failure(kNoMolecule);
-  const chem::Edit* e = chem::undo(molecule_, history_);
-  if (!e) return failure("nothing to undo");
-  val out = val::object();
-  out.set("ok", true);
-  out.set("kind", std::string(kind_name(e->kind)));
-  highlight_ = -1;
-  make_current();
-  if (e->kind != chem::EditKind::Move) geometry_.atoms.clear();
-  rebuild_molecule_geometry();
-  return out;
+  return history_step(true);
 }
 
 val Viewer::redo() {
+  return history_step(false);
+}
+
+val Viewer::history_step(bool back) {
   if (kind_ != Kind::kMolecule) return failure(kNoMolecule);
-  const chem::Edit* e = chem::redo(molecule_, history_);
-  if (!e) return failure("nothing to redo");
-  val out = val::object();
-  out.set("ok", true);
+  const chem::Edit* e = back ? chem::undo(molecule_, history_) : chem::redo(molecule_, history_);
+  if (!e) return failure(back ? "nothing to undo" : "nothing to redo");
+  val out = ok_result();
   out.set("kind", std::string(kind_name(e->kind)));
   highlight_ = -1;
   make_current();
-  if (e->kind != chem::EditKind::Move) geometry_.atoms.clear();
+  if (e->kind != chem::EditKind::Move) geometry_.atoms.clear();  // indices moved: no bits stay
   rebuild_molecule_geometry();
   return out;
 }

@@ -4,19 +4,13 @@
 #include "base/error.h"
 #include "chem/selection.h"
 #include "render/surface_program.h"
+#include "wasm/js_result.h"
 #include "wasm/viewer.h"
 
 namespace sx3d::wasm {
 namespace {
 
 using emscripten::val;
-
-val failure(const std::string& why) {
-  val out = val::object();
-  out.set("ok", false);
-  out.set("error", why);
-  return out;
-}
 
 val numbers(const float* v, size_t n) {
   val a = val::array();

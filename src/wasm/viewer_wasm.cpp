@@ -13,6 +13,7 @@
 #include "base/io.h"
 #include "chem/edit.h"
 #include "chem/edit_history.h"
+#include "wasm/js_result.h"
 #include "wasm/viewer.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_xml.h"
@@ -499,24 +500,17 @@ val edited(int atom, const chem::Atom& a) {
   return out;
 }
 
-val edit_error(const std::string& why) {
-  val out = val::object();
-  out.set("ok", false);
-  out.set("error", why);
-  return out;
-}
-
 constexpr const char* kNotAMolecule =
     "edits work on a molecule (PDB, mmCIF, CML), not on an X3D or VRML scene";
 
 }  // namespace
 
 val Viewer::moveAtom(int atom, float x, float y, float z) {
-  if (kind_ != Kind::kMolecule) return edit_error(kNotAMolecule);
+  if (kind_ != Kind::kMolecule) return failure(kNotAMolecule);
   try {
     chem::move_atom(molecule_, uint32_t(std::max(atom, -1)), {x, y, z});
   } catch (const std::exception& e) {
-    return edit_error(e.what());
+    return failure(e.what());
   }
   render::AtomRecord& r = geometry_.atoms[size_t(atom)];
   r.x = x, r.y = y, r.z = z;
@@ -527,31 +521,31 @@ val Viewer::moveAtom(int atom, float x, float y, float z) {
 }
 
 val Viewer::dragAtom(int atom, float x, float y) {
-  if (kind_ != Kind::kMolecule) return edit_error(kNotAMolecule);
+  if (kind_ != Kind::kMolecule) return failure(kNotAMolecule);
   if (atom < 0 || size_t(atom) >= molecule_.atoms.size())
-    return edit_error("drag: atom " + std::to_string(atom) + " does not exist");
+    return failure("drag: atom " + std::to_string(atom) + " does not exist");
   const chem::Atom& a = molecule_.atoms[size_t(atom)];
   glm::vec3 p(a.x, a.y, a.z);
   render::Ray ray = camera_.ray(x, y);
   glm::vec3 forward = camera_.orientation * glm::vec3(0, 0, -1);
   float along = glm::dot(ray.direction, forward);
-  if (std::abs(along) < 1e-6f) return edit_error("drag: the pointer's ray misses the atom's plane");
+  if (std::abs(along) < 1e-6f) return failure("drag: the pointer's ray misses the atom's plane");
   glm::vec3 to = ray.origin + ray.direction * (glm::dot(p - ray.origin, forward) / along);
   return moveAtom(atom, to.x, to.y, to.z);
 }
 
 val Viewer::addAtom(std::string symbol, int bond_to, float x, float y, float z) {
-  if (kind_ != Kind::kMolecule) return edit_error(kNotAMolecule);
+  if (kind_ != Kind::kMolecule) return failure(kNotAMolecule);
   chem::ElementId element = chem::element_from_symbol(symbol);
   if (element == chem::kUnknownElement)
-    return edit_error("add: '" + symbol + "' is not an element symbol");
+    return failure("add: '" + symbol + "' is not an element symbol");
   chem::Molecule before = molecule_;  // a failed upload must leave the molecule as it was
   try {
     std::optional<uint32_t> anchor;
     if (bond_to >= 0) anchor = uint32_t(bond_to);
     chem::Position at{x, y, z};
     if (std::isnan(x)) {
-      if (!anchor) return edit_error("add: give a position or an atom to bond the new one to");
+      if (!anchor) return failure("add: give a position or an atom to bond the new one to");
       at = chem::place_bonded_atom(molecule_, *anchor, element);
     }
     uint32_t index =
@@ -561,7 +555,7 @@ val Viewer::addAtom(std::string symbol, int bond_to, float x, float y, float z) 
     return edited(int(index), molecule_.atoms[index]);
   } catch (const std::exception& e) {
     molecule_ = std::move(before);
-    return edit_error(e.what());
+    return failure(e.what());
   }
 }
 

@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startServer, launchBrowser } from './harness.js';
-import { openViewer, pixels, nextFrame, clickAndPick } from './lib/page.js';
+import { openViewer, pixels, nextFrame, clickAndPick, frontAtom } from './lib/page.js';
 
 let server, browser;
 before(async () => {
@@ -14,19 +14,6 @@ before(async () => {
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
-// The atom nearest the viewer among those well inside the canvas: a click at its centre hits it.
-async function frontAtom(page) {
-  return page.evaluate(() => {
-    const v = window.viewer, w = v.canvas.clientWidth, h = v.canvas.clientHeight;
-    let best = null;
-    for (let i = 0; i < v.stats().atoms; i++) {
-      const p = v.atomScreenPosition(i);
-      if (p.x < w * 0.3 || p.x > w * 0.7 || p.y < h * 0.3 || p.y > h * 0.7) continue;
-      if (!best || p.depth < best.depth) best = { index: i, ...p };
-    }
-    return best;
-  });
-}
 
 test('drag moves an atom, Add adds one bonded to the picked atom, downloads carry both', { timeout: 120000 }, async () => {
   const { page, errors } = await openViewer(browser.context, `${server.url}/`);

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
 import { startServer, launchBrowser, dataDir } from './harness.js';
-import { openViewer, dropFile, clickAndPick, nextFrame } from './lib/page.js';
+import { openViewer, dropFile, clickAndPick, nextFrame, frontAtom } from './lib/page.js';
 
 let server, browser, page, errors;
 before(async () => {
@@ -19,22 +19,10 @@ before(async () => {
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
-async function frontAtom() {
-  return page.evaluate(() => {
-    const v = window.viewer, w = v.canvas.clientWidth, h = v.canvas.clientHeight;
-    let best = null;
-    for (let i = 0; i < v.stats().atoms; i++) {
-      const p = v.atomScreenPosition(i);
-      if (p.x < w * 0.3 || p.x > w * 0.7 || p.y < h * 0.3 || p.y > h * 0.7) continue;
-      if (!best || p.depth < best.depth) best = { index: i, ...p };
-    }
-    return best;
-  });
-}
 const where = (i) => page.evaluate((i) => { const a = window.viewer.atom(i); return [a.x, a.y, a.z]; }, i);
 
 test('a drag is one undoable step: Ctrl+Z gives back the exact coordinates', { timeout: 120000 }, async () => {
-  const atom = await frontAtom();
+  const atom = await frontAtom(page);
   const start = await where(atom.index);
   const box = await page.locator('#view').boundingBox();
   await page.check('#move-atoms');
@@ -95,7 +83,7 @@ test('deletions and fragments undo and redo; an unedited PDB saves byte for byte
 
 test('Measure gives the distance of the last two picked atoms', { timeout: 120000 }, async () => {
   const box = await page.locator('#view').boundingBox();
-  const atom = await frontAtom();
+  const atom = await frontAtom(page);
   const second = await page.evaluate((skip) => {
     const v = window.viewer, w = v.canvas.clientWidth, h = v.canvas.clientHeight;
     let best = null;

@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { startServer, launchBrowser, dataDir } from './harness.js';
-import { openViewer, dropFile, pixels, colourDistance, nextFrame } from './lib/page.js';
+import { openViewer, dropFile, pixels, colourDistance, nextFrame, ownedPixels } from './lib/page.js';
 
 let server, browser, page, errors;
 before(async () => {
@@ -18,28 +18,10 @@ before(async () => {
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
-// Pixels wholly owned by one atom, with its residue name.
-async function owned(columns = 64, rows = 48) {
-  return page.evaluate(({ columns, rows }) => {
-    const v = window.viewer, w = v.canvas.width, h = v.canvas.height, out = [];
-    const scale = w / v.canvas.clientWidth;
-    for (let j = 0; j < rows; j++)
-      for (let i = 0; i < columns; i++) {
-        const x = Math.floor(((i + 0.5) * w) / columns), y = Math.floor(((j + 0.5) * h) / rows);
-        const atom = v.native.pick(x + 0.5, y + 0.5);
-        if (atom < 0) continue;
-        let whole = true;
-        for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]]) if (v.native.pick(x + dx, y + dy) !== atom) whole = false;
-        if (whole) out.push({ x: (x + 0.5) / scale, y: (y + 0.5) / scale, bx: x + 0.5, by: y + 0.5, atom, residue: v.atom(atom).residue });
-      }
-    v.native.setHighlight(-1);
-    return out;
-  }, { columns, rows });
-}
 const shown = async (points) => { await nextFrame(page); return pixels(page, points); };
 
 test('a selection glows on exactly its atoms, and a bad query names its column', { timeout: 120000 }, async () => {
-  const grid = await owned();
+  const grid = await ownedPixels(page, 64, 48);
   const before = await shown(grid);
   const r = await page.evaluate(() => window.viewer.select('resname CYS'));
   assert.deepEqual(r, { ok: true, count: 36 });
@@ -66,7 +48,7 @@ test('a selection glows on exactly its atoms, and a bad query names its column',
 });
 
 test('hidden atoms are not drawn, not picked, and show brings the picture back', { timeout: 120000 }, async () => {
-  const grid = await owned();
+  const grid = await ownedPixels(page, 64, 48);
   const before = await shown(grid);
   const hidden = await page.evaluate(() => window.viewer.hide('resname CYS'));
   assert.deepEqual(hidden, { ok: true, count: 36 });

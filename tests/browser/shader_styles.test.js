@@ -6,7 +6,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { startServer, launchBrowser, dataDir } from './harness.js';
-import { openViewer, dropFile, pixels, colourDistance, nextFrame, cameraProjector } from './lib/page.js';
+import { openViewer, dropFile, pixels, colourDistance, nextFrame, cameraProjector, ownedPixels } from './lib/page.js';
 
 let server, browser, page, errors;
 before(async () => {
@@ -19,35 +19,13 @@ before(async () => {
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
-// Pixels (CSS coordinates) wholly owned by one atom (its four drawing-buffer corners pick it),
-// with that atom's class and residue name, over a grid.
-async function ownedPixels(columns = 48, rows = 36) {
-  return page.evaluate(({ columns, rows }) => {
-    const v = window.viewer, w = v.canvas.width, h = v.canvas.height, out = [];
-    const scale = w / v.canvas.clientWidth;
-    for (let j = 0; j < rows; j++)
-      for (let i = 0; i < columns; i++) {
-        const x = Math.floor(((i + 0.5) * w) / columns), y = Math.floor(((j + 0.5) * h) / rows);
-        const atom = v.native.pick(x + 0.5, y + 0.5);
-        if (atom < 0) continue;
-        let whole = true;
-        for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]])
-          if (v.native.pick(x + dx, y + dy) !== atom) whole = false;
-        const info = v.atom(atom);
-        if (whole) out.push({ x: (x + 0.5) / scale, y: (y + 0.5) / scale, atom, cls: info.elementClass, residue: info.residue });
-      }
-    v.clearPick();
-    return out;
-  }, { columns, rows });
-}
-
 async function shown(points) {
   await nextFrame(page);
   return pixels(page, points);
 }
 
 test('each library shader on Carbon changes carbon pixels and no other', { timeout: 240000 }, async () => {
-  const owned = await ownedPixels();
+  const owned = await ownedPixels(page);
   const carbon = owned.filter((p) => p.cls === 'Carbon'), other = owned.filter((p) => p.cls !== 'Carbon');
   assert.ok(carbon.length > 100 && other.length > 50, `${carbon.length} carbon, ${other.length} other pixels`);
   const before = await shown(owned);
@@ -74,7 +52,7 @@ test('each library shader on Carbon changes carbon pixels and no other', { timeo
 });
 
 test('a selection style covers exactly its atoms', { timeout: 120000 }, async () => {
-  const owned = await ownedPixels(80, 60);
+  const owned = await ownedPixels(page, 80, 60);
   const before = await shown(owned);
   const result = await page.evaluate(() => {
     const v = window.viewer;
@@ -168,7 +146,7 @@ test('wood stays on the atom as the view turns', { timeout: 120000 }, async () =
 });
 
 test('a dropped Cg shader is converted in the page; a broken one names its line', { timeout: 120000 }, async () => {
-  const owned = await ownedPixels();
+  const owned = await ownedPixels(page);
   const before = await shown(owned);
   const cg = [
     '// Cg: the normal as a colour',
@@ -258,7 +236,7 @@ test('an exported X3D file reopens with the styles and values shown', { timeout:
     for (const [p, x] of [['Ka', 1], ['Kd', 0], ['Ks', 0]]) v.setShaderParam('Oxygen', p, x);
     v.fit();
   });
-  const owned = (await ownedPixels()).filter((p) => p.cls === 'Carbon' || p.cls === 'Oxygen');
+  const owned = (await ownedPixels(page)).filter((p) => p.cls === 'Carbon' || p.cls === 'Oxygen');
   // Atoms whose own centre is in front (the pick there finds them).
   const front = await page.evaluate((ids) => ids.filter((i) => {
     const v = window.viewer, s = v.atomScreenPosition(i), hit = v.native.pick(s.x, s.y);

@@ -148,4 +148,12 @@ const char* dialect_name(Dialect d) {
   return "glsl";
 }
 
+Expr var_ref(const std::string& name, const Type& t) {
+  Expr e;
+  e.kind = ExprKind::kVar;
+  e.name = name;
+  e.type = t;
+  return e;
+}
+
 }  // namespace sx3d::slc::ir

@@ -232,4 +232,7 @@ struct Module {
 
 const char* dialect_name(Dialect d);
 
+// A reference to the variable `name` of type t, for passes that build expressions.
+Expr var_ref(const std::string& name, const Type& t);
+
 }  // namespace sx3d::slc::ir

@@ -36,14 +36,6 @@ void expanded_array(int n, const char* what, Loc loc = {}) {
   }
 }
 
-Expr var_ref(const std::string& name, const Type& t) {
-  Expr e;
-  e.kind = ExprKind::kVar;
-  e.name = name;
-  e.type = t;
-  return e;
-}
-
 Expr literal(const std::string& text, Base base) {
   Expr e;
   e.kind = ExprKind::kLiteral;

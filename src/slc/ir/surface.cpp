@@ -12,14 +12,6 @@ namespace {
   throw ParseError(SourceLocation{"", loc.line, loc.column}, message);
 }
 
-Expr var_ref(const std::string& name, const Type& t) {
-  Expr e;
-  e.kind = ExprKind::kVar;
-  e.name = name;
-  e.type = t;
-  return e;
-}
-
 // slot (a vec4) as a value of type t: its first components, converted.
 Expr from_slot(const std::string& slot, const Type& t) {
   Expr v = var_ref(slot, vector(Base::kFloat, 4));

@@ -95,3 +95,43 @@ export async function clickAndPick(page, x, y, target = null) {
   if (detail === 'no pick event') throw new Error(`a click at ${x.toFixed(1)},${y.toFixed(1)} fired no 'pick' event`);
   return detail;
 }
+
+// Pixels of a columns x rows grid wholly owned by one atom (the CPU pick finds it at the four
+// corners of the drawing-buffer pixel): {x, y} in CSS pixels, {bx, by} in drawing-buffer
+// pixels, the atom, its element class and residue name. Picking highlights, so the highlight
+// is cleared after.
+export async function ownedPixels(page, columns = 48, rows = 36) {
+  return page.evaluate(({ columns, rows }) => {
+    const v = window.viewer, w = v.canvas.width, h = v.canvas.height, out = [];
+    const scale = w / v.canvas.clientWidth;
+    for (let j = 0; j < rows; j++)
+      for (let i = 0; i < columns; i++) {
+        const x = Math.floor(((i + 0.5) * w) / columns), y = Math.floor(((j + 0.5) * h) / rows);
+        const atom = v.native.pick(x + 0.5, y + 0.5);
+        if (atom < 0) continue;
+        let whole = true;
+        for (const [dx, dy] of [[0, 0], [1, 0], [0, 1], [1, 1]])
+          if (v.native.pick(x + dx, y + dy) !== atom) whole = false;
+        if (!whole) continue;
+        const info = v.atom(atom);
+        out.push({ x: (x + 0.5) / scale, y: (y + 0.5) / scale, bx: x + 0.5, by: y + 0.5, atom,
+                   cls: info.elementClass, residue: info.residue });
+      }
+    v.native.setHighlight(-1);
+    return out;
+  }, { columns, rows });
+}
+
+// The atom nearest the viewer among those well inside the canvas: a click at its centre hits it.
+export async function frontAtom(page) {
+  return page.evaluate(() => {
+    const v = window.viewer, w = v.canvas.clientWidth, h = v.canvas.clientHeight;
+    let best = null;
+    for (let i = 0; i < v.stats().atoms; i++) {
+      const p = v.atomScreenPosition(i);
+      if (p.x < w * 0.3 || p.x > w * 0.7 || p.y < h * 0.3 || p.y > h * 0.7) continue;
+      if (!best || p.depth < best.depth) best = { index: i, ...p };
+    }
+    return best;
+  });
+}
