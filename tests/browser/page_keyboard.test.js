@@ -14,6 +14,10 @@ before(async () => {
   server = await startServer();
   browser = await launchBrowser();
   ({ page, errors } = await openViewer(browser.context, `${server.url}/`));
+  // Playwright starts intercepting file choosers when the first 'filechooser' listener comes,
+  // asynchronously: one in place from the start, so that a chooser opened by a key press right
+  // after waitForEvent is not missed (it was, about one run in four, under load).
+  page.on('filechooser', () => {});
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
