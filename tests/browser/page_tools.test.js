@@ -47,8 +47,9 @@ test('the drop hint: visible until the first file, the overlay while dragging', 
 test('Full screen: the view fills the screen, its drawing buffer follows, and it comes back', async () => {
   const before = await page.evaluate(() => [window.viewer.canvas.width, window.viewer.canvas.height]);
   await page.click('#fullscreen');
-  await page.waitForFunction(() => document.fullscreenElement?.id === 'stage');
-  assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'true');
+  // The button follows the fullscreenchange event, which comes after the state changes.
+  await page.waitForFunction(() => document.fullscreenElement?.id === 'stage' &&
+    document.getElementById('fullscreen').getAttribute('aria-pressed') === 'true');
   await nextFrame(page);
   const full = await page.evaluate(async () => {
     const c = window.viewer.canvas;
@@ -59,8 +60,8 @@ test('Full screen: the view fills the screen, its drawing buffer follows, and it
   assert.deepEqual(full.buffer, full.css);
   assert.ok(await page.locator('#exit-fullscreen').isVisible());
   await page.click('#exit-fullscreen');
-  await page.waitForFunction(() => !document.fullscreenElement);
-  assert.equal(await page.getAttribute('#fullscreen', 'aria-pressed'), 'false');
+  await page.waitForFunction(() => !document.fullscreenElement &&
+    document.getElementById('fullscreen').getAttribute('aria-pressed') === 'false');
   assert.equal(await page.evaluate(() => document.activeElement.id), 'fullscreen');
   const back = await page.evaluate(async () => {
     const c = window.viewer.canvas;
