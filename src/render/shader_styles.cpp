@@ -188,8 +188,7 @@ bool look_transparent(const Look& look) {
   return o != look.values.end() && !o->second.empty() && o->second[0] < 1.0f;
 }
 
-Look& look_of(ShaderStyles& styles, const chem::Molecule& mol, std::string_view target,
-              bool create) {
+Look& look_of(ShaderStyles& styles, std::string_view target, bool create) {
   try {
     return styles.classes[size_t(parse_element_class(target))];
   } catch (const Error&) {
@@ -197,14 +196,12 @@ Look& look_of(ShaderStyles& styles, const chem::Molecule& mol, std::string_view 
   }
   for (SelectionLook& s : styles.selections)
     if (s.query == target) return s.look;
-  std::vector<uint32_t> atoms = chem::select_atoms(mol, target);  // throws with the column
+  chem::parse_selection(target);  // a bad query throws with its column
   if (!create) throw Error("no shader style is set for '" + std::string(target) + "'");
   if (styles.selections.size() >= kMaxSelectionLooks)
     throw Error("at most " + std::to_string(kMaxSelectionLooks) +
                 " selections have shader styles of their own; clear one first");
-  chem::ElementClass colour = atoms.empty() ? chem::ElementClass::Other
-                                            : chem::element_class(mol.atoms[atoms.front()].element);
-  styles.selections.push_back({std::string(target), default_look(styles, kBuiltinStyle, colour)});
+  styles.selections.push_back({std::string(target), Look{}});
   return styles.selections.back().look;
 }
 

@@ -96,10 +96,10 @@ std::vector<float> look_value(ShaderStyles& styles, const Look& look, std::strin
 // Drawn in the transparent pass: its `transparency` above 0 or its `opacity` below 1.
 bool look_transparent(const Look& look);
 
-// The look of a class name ("Carbon", "O", ...) or of a selection query (added when new);
-// throws sx3d::Error or chem::SelectionError (with its column) for a bad target.
-Look& look_of(ShaderStyles& styles, const chem::Molecule& mol, std::string_view target,
-              bool create);
+// The look of a class name ("Carbon", "O", ...) or of a selection query (added when new, for
+// the caller to set: default_look); throws sx3d::Error or chem::SelectionError (with its
+// column) for a bad target.
+Look& look_of(ShaderStyles& styles, std::string_view target, bool create);
 
 // Writes each atom's look index into its record: 0, or that of the last selection look whose
 // query holds it. Queries that no longer parse are skipped.

@@ -72,15 +72,15 @@ val Viewer::setShaderStyle(std::string target, std::string name) {
       return failure("a selection's shader style needs a molecule, and this is " +
                      std::string(kind_ == Kind::kScene ? "an X3D scene" : "nothing yet"));
     size_t before = styles_.selections.size();
-    render::Look& look = render::look_of(styles_, molecule_, target, true);
+    render::Look& look = render::look_of(styles_, target, true);
+    std::vector<uint32_t> atoms;  // a selection's, which also give its colour
     if (is_class) {
       look =
           name == render::kBuiltinStyle ? render::Look{} : render::default_look(styles_, name, c);
     } else {
-      chem::ElementClass colour = c;
-      std::vector<uint32_t> atoms = chem::select_atoms(molecule_, target);
-      if (!atoms.empty()) colour = chem::element_class(molecule_.atoms[atoms.front()].element);
-      look = render::default_look(styles_, name, colour);
+      atoms = chem::select_atoms(molecule_, target);
+      if (!atoms.empty()) c = chem::element_class(molecule_.atoms[atoms.front()].element);
+      look = render::default_look(styles_, name, c);
     }
     std::string refused = prepare_styles();
     if (!refused.empty()) return failure(refused);
@@ -91,7 +91,7 @@ val Viewer::setShaderStyle(std::string target, std::string name) {
         make_current();
         rebuild_molecule_geometry();
       }
-      out.set("count", chem::select_atoms(molecule_, target).size());
+      out.set("count", atoms.size());
     }
     return out;
   } catch (const chem::SelectionError& e) {
@@ -105,7 +105,7 @@ val Viewer::setShaderStyle(std::string target, std::string name) {
 
 val Viewer::getShaderStyle(std::string target) {
   try {
-    return val(render::look_of(styles_, molecule_, target, false).shader);
+    return val(render::look_of(styles_, target, false).shader);
   } catch (const std::exception&) {
     return val::null();
   }

@@ -287,7 +287,7 @@ val Viewer::setShaderParam(std::string element_class, std::string name, val valu
     } else {
       v.push_back(value.as<float>());
     }
-    render::Look& look = render::look_of(styles_, molecule_, element_class, false);
+    render::Look& look = render::look_of(styles_, element_class, false);
     if (&look - styles_.classes.data() >= chem::kElementClassCount ||
         look.shader != render::kBuiltinStyle) {
       render::set_look_value(styles_, look, name, v);
@@ -309,7 +309,7 @@ val Viewer::setShaderParam(std::string element_class, std::string name, val valu
 
 val Viewer::getShaderParam(std::string element_class, std::string name) {
   try {
-    render::Look& look = render::look_of(styles_, molecule_, element_class, false);
+    render::Look& look = render::look_of(styles_, element_class, false);
     bool builtin_class = &look - styles_.classes.data() < chem::kElementClassCount &&
                          look.shader == render::kBuiltinStyle;
     std::vector<float> v =

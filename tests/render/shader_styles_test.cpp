@@ -87,11 +87,11 @@ TEST(ShaderStyles, LoadedShadersGetSlidersFromTheirUniforms) {
 TEST(ShaderStyles, SelectionLooksMarkExactlyTheirAtoms) {
   chem::Molecule mol = crambin();
   ShaderStyles styles;
-  Look& cys = look_of(styles, mol, "resname CYS", true);
+  Look& cys = look_of(styles, "resname CYS", true);
   cys = default_look(styles, "metal", chem::ElementClass::Sulphur);
-  look_of(styles, mol, "name SG", true) = default_look(styles, "toon", chem::ElementClass::Sulphur);
-  EXPECT_THROW(look_of(styles, mol, "resname CYS and", true), chem::SelectionError);
-  EXPECT_EQ(&look_of(styles, mol, "Carbon", false), &styles.classes[0]);
+  look_of(styles, "name SG", true) = default_look(styles, "toon", chem::ElementClass::Sulphur);
+  EXPECT_THROW(look_of(styles, "resname CYS and", true), chem::SelectionError);
+  EXPECT_EQ(&look_of(styles, "Carbon", false), &styles.classes[0]);
   std::vector<AtomRecord> atoms(mol.atoms.size());
   apply_looks(styles, mol, atoms);
   std::vector<uint32_t> cys_atoms = chem::select_atoms(mol, "resname CYS and not name SG");
