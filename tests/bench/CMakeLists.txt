@@ -8,5 +8,5 @@ foreach(src ${bench_sources})
   target_compile_definitions(bench_${name} PRIVATE
     SHADERX3D_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHADERX3D_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-  target_link_libraries(bench_${name} PRIVATE sx3d_x3d sx3d_slc sx3d_chem sx3d_base benchmark::benchmark)
+  target_link_libraries(bench_${name} PRIVATE sx3d_render sx3d_x3d sx3d_slc sx3d_chem sx3d_base benchmark::benchmark)
 endforeach()
