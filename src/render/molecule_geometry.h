@@ -19,10 +19,12 @@
 
 namespace sx3d::render {
 
-// 16 bytes, one RGBA32UI texel: the centre's float bits, then the element class (bits 0-7),
-// the look (bits 8-13: 0 draws the atom as its element class, 1-63 a selection's own shader
-// style, shader_styles.h), the marked bit (14: highlighted, a glow no element colour has), the
-// hidden bit (15: not drawn, not picked, hides nothing) and the van der Waals radius in 1/4096
+// 16 bytes, one RGBA32UI texel: the centre's float bits, then the element class (bits 0-6),
+// the in-mesh bit (7: the style's cartoon or surface stands for the atom, so its impostor is
+// not drawn, picked or counted as an occluder), the look (bits 8-13: 0 draws the atom as its
+// element class, 1-63 a selection's own shader style, shader_styles.h), the marked bit (14:
+// highlighted, a glow no element colour has), the hidden bit (15: not drawn, not picked,
+// hides nothing, and its part of a mesh goes too) and the van der Waals radius in 1/4096
 // Angstrom (bits 16-31, so under 16 A).
 struct AtomRecord {
   float x, y, z;
@@ -30,12 +32,12 @@ struct AtomRecord {
 
   static constexpr float kRadiusUnit = 1.0f / 4096.0f;
   static constexpr int kLooks = 64;
-  static constexpr uint32_t kMarked = 1u << 14, kHidden = 1u << 15;
+  static constexpr uint32_t kInMesh = 1u << 7, kMarked = 1u << 14, kHidden = 1u << 15;
   static uint32_t pack(uint8_t element_class, float vdw_radius, uint8_t look = 0) {
     return uint32_t(element_class) | uint32_t(look & (kLooks - 1)) << 8 |
            uint32_t(vdw_radius / kRadiusUnit + 0.5f) << 16;
   }
-  uint8_t element_class() const { return uint8_t(class_and_radius & 0xffu); }
+  uint8_t element_class() const { return uint8_t(class_and_radius & 0x7fu); }
   uint8_t look() const { return uint8_t(class_and_radius >> 8 & (kLooks - 1)); }
   void set_look(uint8_t look) {
     class_and_radius =
@@ -43,6 +45,9 @@ struct AtomRecord {
   }
   bool marked() const { return class_and_radius & kMarked; }
   bool hidden() const { return class_and_radius & kHidden; }
+  bool in_mesh() const { return class_and_radius & kInMesh; }
+  // No impostor is drawn for the atom: hidden, or drawn by the mesh.
+  bool no_impostor() const { return class_and_radius & (kHidden | kInMesh); }
   void set_flag(uint32_t flag, bool on) {
     class_and_radius = on ? class_and_radius | flag : class_and_radius & ~flag;
   }

@@ -18,6 +18,7 @@
 #include "render/camera.h"
 #include "render/element_shading.h"
 #include "render/molecule_geometry.h"
+#include "render/triangle_mesh.h"
 
 namespace sx3d::render {
 
@@ -53,8 +54,23 @@ class MoleculeRenderer {
   bool upload(const MoleculeGeometry& geometry, std::string& error);
   // Replaces one atom's record (a moved atom): one texel, its bonds follow.
   void update_atom(uint32_t index, const AtomRecord& record);
-  // Draws nothing until the next upload and gives the textures' storage back.
+  // Draws nothing until the next upload and gives the textures' storage back (the mesh and
+  // the colours too).
   void clear();
+  // One colour per atom (color_schemes.h: RGBA8, alpha 0 for the class colour), or an empty
+  // span for the element colours everywhere (no texture is read then).
+  void upload_colors(std::span<const uint32_t> colors);
+  void update_color(uint32_t index, uint32_t color);
+  // The style's mesh (the cartoon or the surface, triangle_mesh.h), drawn with the atoms in
+  // every draw until replaced; an empty mesh draws none. opacity < 1 draws it in the
+  // transparent pass. False (with a message) when it is too big for the GPU's buffers.
+  bool upload_mesh(const TriangleMesh& mesh, std::string& error);
+  void set_mesh_opacity(float opacity) { mesh_opacity_ = opacity; }
+  bool has_mesh() const { return mesh_index_count_ != 0; }
+  // The atom whose mesh triangle is under drawing-buffer pixel (x, y), -1 for none, and the
+  // distance from the eye to it (a Ray's t): one draw of the mesh into a 1x1 target through a
+  // projection that makes that pixel the whole viewport, read back.
+  int32_t pick_mesh(const Camera& camera, float x, float y, float& distance);
   // Compiles the sphere and cylinder programs of a converted surface function under `key`
   // (kept until the renderer goes); false with the GL log. uniforms: what the code declares.
   bool add_surface(const std::string& key, const std::string& code,
@@ -80,12 +96,12 @@ class MoleculeRenderer {
     int base_color = -1, ka = -1, kd = -1, ks = -1, phong_n = -1, transparency = -1;
     int light_position = -1, draw_pass = -1, radius_params = -1, loq_params = -1;
     int highlight = -1, bond_radius = -1, use_list = -1, draw_look = -1, class_mask = -1;
-    int normal_matrix = -1;
+    int normal_matrix = -1, use_atom_colors = -1, mesh_opacity = -1;
     std::vector<std::pair<int, std::string>> uniforms;  // surface programs: location, type
     std::vector<std::string> names;                     // and name
   };
   struct Surface {
-    Program sphere, cylinder;
+    Program sphere, cylinder, mesh;
   };
   bool build(Program& p, const char* vs, const char* fs, std::string& error);
   void locate(Program& p);  // the uniforms' locations, the record textures' units
@@ -97,13 +113,19 @@ class MoleculeRenderer {
   void set_surface_uniforms(const Program& p, const UniformValues* values);
   static constexpr int kAtomUnit = 0, kBondUnit = 1, kAtomListUnit = 2, kBondListUnit = 3;
   // The textures a surface's samplers get: a checker (sampler2D) and a sky (samplerCube).
-  static constexpr int kTexture2DUnit = 4, kTextureCubeUnit = 5;
+  static constexpr int kTexture2DUnit = 4, kTextureCubeUnit = 5, kAtomColorUnit = 6;
 
-  Program sphere_, cylinder_, line_, point_;
+  Program sphere_, cylinder_, line_, point_, mesh_, mesh_pick_;
   std::map<std::string, Surface, std::less<>> surfaces_;
   unsigned checker_texture_ = 0, sky_texture_ = 0;
   unsigned vao_ = 0, atom_texture_ = 0, bond_texture_ = 0, atom_list_texture_ = 0,
            bond_list_texture_ = 0;
+  unsigned atom_color_texture_ = 0;
+  bool use_atom_colors_ = false;
+  unsigned mesh_vao_ = 0, mesh_vertices_ = 0, mesh_indices_ = 0;
+  uint32_t mesh_index_count_ = 0;
+  float mesh_opacity_ = 1.0f;
+  unsigned pick_framebuffer_ = 0, pick_color_ = 0, pick_depth_ = 0;
   int max_texture_size_ = 0;
   uint32_t atom_count_ = 0, bond_count_ = 0;
   size_t gpu_bytes_ = 0;

@@ -1,6 +1,8 @@
 #include <GLES3/gl3.h>
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -12,12 +14,20 @@
 namespace sx3d::render {
 
 MoleculeRenderer::~MoleculeRenderer() {
-  for (Program* p : {&sphere_, &cylinder_, &line_, &point_})
+  for (Program* p : {&sphere_, &cylinder_, &line_, &point_, &mesh_, &mesh_pick_})
     if (p->id) glDeleteProgram(p->id);
   for (auto& [key, s] : surfaces_) {
     glDeleteProgram(s.sphere.id);
     glDeleteProgram(s.cylinder.id);
+    glDeleteProgram(s.mesh.id);
   }
+  if (atom_color_texture_) glDeleteTextures(1, &atom_color_texture_);
+  if (mesh_vao_) glDeleteVertexArrays(1, &mesh_vao_);
+  for (unsigned* b : {&mesh_vertices_, &mesh_indices_})
+    if (*b) glDeleteBuffers(1, b);
+  if (pick_framebuffer_) glDeleteFramebuffers(1, &pick_framebuffer_);
+  for (unsigned* r : {&pick_color_, &pick_depth_})
+    if (*r) glDeleteRenderbuffers(1, r);
   if (checker_texture_) glDeleteTextures(1, &checker_texture_);
   if (sky_texture_) glDeleteTextures(1, &sky_texture_);
   if (vao_) glDeleteVertexArrays(1, &vao_);
@@ -55,25 +65,30 @@ void MoleculeRenderer::locate(Program& p) {
   p.draw_look = at("drawLook");
   p.class_mask = at("classMask");
   p.normal_matrix = at("x3d_NormalMatrix");
+  p.use_atom_colors = at("useAtomColors");
+  p.mesh_opacity = at("meshOpacity");
   // The record textures live on fixed units for every program.
   glUseProgram(p.id);
   glUniform1i(at("atomRecords"), kAtomUnit);
   glUniform1i(at("bondRecords"), kBondUnit);
   glUniform1i(at("atomList"), kAtomListUnit);
   glUniform1i(at("bondList"), kBondListUnit);
+  glUniform1i(at("atomColors"), kAtomColorUnit);
   glUseProgram(0);
 }
 
 bool MoleculeRenderer::init(std::string& error) {
-  // All four programs are queued before any is asked about: one wait instead of one per
-  // stage, and with KHR_parallel_shader_compile the driver compiles them side by side.
-  Program* programs[] = {&sphere_, &cylinder_, &line_, &point_};
+  // All programs are queued before any is asked about: one wait instead of one per stage,
+  // and with KHR_parallel_shader_compile the driver compiles them side by side.
+  Program* programs[] = {&sphere_, &cylinder_, &line_, &point_, &mesh_, &mesh_pick_};
   PendingProgram pending[] = {begin_program(shaders::kSphereVertex, shaders::kSphereFragment),
                               begin_program(shaders::kCylinderVertex, shaders::kCylinderFragment),
                               begin_program(shaders::kLineVertex, shaders::kFlatFragment),
-                              begin_program(shaders::kPointVertex, shaders::kPointFragment)};
+                              begin_program(shaders::kPointVertex, shaders::kPointFragment),
+                              begin_program(shaders::kMeshVertex, shaders::kMeshFragment),
+                              begin_program(shaders::kMeshVertex, shaders::kMeshPickFragment)};
   bool ok = true;
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < 6; ++i) {
     programs[i]->id = finish_program(pending[i], error);
     if (programs[i]->id) locate(*programs[i]);
     ok &= programs[i]->id != 0;
@@ -88,7 +103,32 @@ bool MoleculeRenderer::init(std::string& error) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
+  glGenTextures(1, &atom_color_texture_);
+  glBindTexture(GL_TEXTURE_2D, atom_color_texture_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
+  // The mesh's one interleaved buffer, as MeshVertex lays it out (24 bytes).
+  glGenVertexArrays(1, &mesh_vao_);
+  glGenBuffers(1, &mesh_vertices_);
+  glGenBuffers(1, &mesh_indices_);
+  glBindVertexArray(mesh_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh_vertices_);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_indices_);
+  const GLsizei stride = sizeof(MeshVertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_SHORT, GL_TRUE, stride,
+                        reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride,
+                         reinterpret_cast<void*>(offsetof(MeshVertex, atom)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_UNSIGNED_SHORT, GL_TRUE, stride,
+                        reinterpret_cast<void*>(offsetof(MeshVertex, u)));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
   clear();  // the record textures get storage: an empty molecule
   warm_up();
@@ -198,7 +238,12 @@ bool MoleculeRenderer::add_surface(const std::string& key, const std::string& co
     glDeleteProgram(s.sphere.id);
     return false;
   }
-  for (Program* p : {&s.sphere, &s.cylinder}) {
+  if (!build(s.mesh, shaders::kMeshVertex, mesh_surface_fragment(code).c_str(), error)) {
+    glDeleteProgram(s.sphere.id);
+    glDeleteProgram(s.cylinder.id);
+    return false;
+  }
+  for (Program* p : {&s.sphere, &s.cylinder, &s.mesh}) {
     glUseProgram(p->id);
     for (const auto& [name, type] : uniforms) {
       int at = glGetUniformLocation(p->id, name.c_str());
@@ -223,6 +268,7 @@ void MoleculeRenderer::forget_surface(const std::string& key) {
   if (it == surfaces_.end()) return;
   glDeleteProgram(it->second.sphere.id);
   glDeleteProgram(it->second.cylinder.id);
+  glDeleteProgram(it->second.mesh.id);
   surfaces_.erase(it);
 }
 
@@ -307,8 +353,61 @@ void MoleculeRenderer::update_atom(uint32_t index, const AtomRecord& record) {
 }
 
 void MoleculeRenderer::clear() {
-  std::string unused;  // an empty molecule always fits
+  std::string unused;  // an empty molecule and mesh always fit
   upload(MoleculeGeometry(), unused);
+  upload_mesh(TriangleMesh(), unused);
+  upload_colors({});
+}
+
+void MoleculeRenderer::upload_colors(std::span<const uint32_t> colors) {
+  use_atom_colors_ = !colors.empty();
+  const size_t width = shaders::kRecordTextureWidth;
+  size_t rows = std::max<size_t>((colors.size() + width - 1) / width, 1);
+  glBindTexture(GL_TEXTURE_2D, atom_color_texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, GLsizei(width), use_atom_colors_ ? GLsizei(rows) : 1, 0,
+               GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  if (use_atom_colors_) {
+    size_t full = colors.size() / width, rest = colors.size() % width;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    if (full)
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, GLsizei(width), GLsizei(full), GL_RGBA,
+                      GL_UNSIGNED_BYTE, colors.data());
+    if (rest)
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, GLint(full), GLsizei(rest), 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                      colors.data() + full * width);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void MoleculeRenderer::update_color(uint32_t index, uint32_t color) {
+  if (!use_atom_colors_ || index >= atom_count_) return;
+  const uint32_t width = shaders::kRecordTextureWidth;
+  glBindTexture(GL_TEXTURE_2D, atom_color_texture_);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, GLint(index % width), GLint(index / width), 1, 1, GL_RGBA,
+                  GL_UNSIGNED_BYTE, &color);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+bool MoleculeRenderer::upload_mesh(const TriangleMesh& mesh, std::string& error) {
+  // WebGL's buffers are ArrayBuffers in the browser's process: Chromium allows 2 GiB, and a
+  // mesh that large is a bug upstream, not a view.
+  size_t bytes = mesh.vertices.size() * sizeof(MeshVertex) + mesh.indices.size() * 4;
+  if (bytes > (size_t(1) << 30)) {
+    error = "the mesh has " + std::to_string(mesh.vertices.size()) +
+            " vertices; more than 1 GiB is not drawn";
+    return false;
+  }
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh_vertices_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(MeshVertex)),
+               mesh.vertices.empty() ? nullptr : mesh.vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glBindVertexArray(mesh_vao_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 4),
+               mesh.indices.empty() ? nullptr : mesh.indices.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  mesh_index_count_ = uint32_t(mesh.indices.size());
+  return true;
 }
 
 void MoleculeRenderer::set_common(const Program& p, const Camera& camera,
@@ -337,6 +436,8 @@ void MoleculeRenderer::set_common(const Program& p, const Camera& camera,
   glUniform1fv(p.transparency, chem::kElementClassCount, tr);
   if (p.light_position >= 0) glUniform3fv(p.light_position, 1, shading.light_position);
   if (p.highlight >= 0) glUniform1i(p.highlight, highlight);
+  if (p.use_atom_colors >= 0) glUniform1i(p.use_atom_colors, use_atom_colors_ ? 1 : 0);
+  if (p.mesh_opacity >= 0) glUniform1f(p.mesh_opacity, mesh_opacity_);
 }
 
 FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shading,
@@ -368,6 +469,8 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
   glBindTexture(GL_TEXTURE_2D, atom_list_texture_);
   glActiveTexture(GL_TEXTURE0 + kBondListUnit);
   glBindTexture(GL_TEXTURE_2D, bond_list_texture_);
+  glActiveTexture(GL_TEXTURE0 + kAtomColorUnit);
+  glBindTexture(GL_TEXTURE_2D, atom_color_texture_);
   if (!surfaces.empty()) {
     glActiveTexture(GL_TEXTURE0 + kTexture2DUnit);
     glBindTexture(GL_TEXTURE_2D, checker_texture_);
@@ -394,13 +497,13 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
     glBindVertexArray(0);
     return stats;
   }
-  bool transparent = shading.any_transparent();
+  bool transparent = shading.any_transparent() || (has_mesh() && mesh_opacity_ < 1.0f);
   for (const SurfaceDraw& d : surfaces) transparent |= d.transparent;
   float height = float(camera.height);
   // One program's spheres and cylinders for the atoms of (look, class_mask). A surface draw
   // passes its own pass through the transparency uniform the vertex stage gates with.
-  auto draw_program = [&](Program& sphere, Program& cylinder, int pass, int look, uint32_t mask,
-                          const SurfaceDraw* surface) {
+  auto draw_program = [&](Program& sphere, Program& cylinder, Program& mesh, int pass, int look,
+                          uint32_t mask, const SurfaceDraw* surface) {
     float gate[chem::kElementClassCount];
     for (float& g : gate) g = surface && surface->transparent ? 1.0f : 0.0f;
     auto setup = [&](Program& p) {
@@ -433,13 +536,24 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
       ++stats.draw_calls;
       stats.instances += cylinder_count;
     }
+    // The opaque pass has nothing of a translucent mesh to draw; the transparent one may
+    // (a transparent class's part of an opaque mesh).
+    if (has_mesh() && !(pass == 0 && mesh_opacity_ < 1.0f)) {
+      setup(mesh);
+      glBindVertexArray(mesh_vao_);
+      glDrawElements(GL_TRIANGLES, GLsizei(mesh_index_count_), GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(vao_);
+      ++stats.draw_calls;
+      stats.instances += mesh_index_count_ / 3;
+    }
   };
   auto draw_impostors = [&](int pass) {
-    if (builtin_classes) draw_program(sphere_, cylinder_, pass, 0, builtin_classes, nullptr);
+    if (builtin_classes) draw_program(sphere_, cylinder_, mesh_, pass, 0, builtin_classes, nullptr);
     for (const SurfaceDraw& d : surfaces) {
       auto it = surfaces_.find(d.key);
       if (it == surfaces_.end() || d.transparent != (pass == 1)) continue;
-      draw_program(it->second.sphere, it->second.cylinder, pass, d.look, d.class_mask, &d);
+      draw_program(it->second.sphere, it->second.cylinder, it->second.mesh, pass, d.look,
+                   d.class_mask, &d);
     }
   };
   draw_impostors(0);
@@ -460,6 +574,60 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
   }
   glBindVertexArray(0);
   return stats;
+}
+
+int32_t MoleculeRenderer::pick_mesh(const Camera& camera, float x, float y, float& distance) {
+  if (!has_mesh() || atom_count_ == 0) return -1;
+  if (!pick_framebuffer_) {
+    glGenFramebuffers(1, &pick_framebuffer_);
+    glGenRenderbuffers(1, &pick_color_);
+    glGenRenderbuffers(1, &pick_depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, pick_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32UI, 1, 1);
+    glBindRenderbuffer(GL_RENDERBUFFER, pick_depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 1, 1);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, pick_framebuffer_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, pick_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, pick_depth_);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, pick_framebuffer_);
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glViewport(0, 0, 1, 1);
+  const GLuint none[4] = {0, 0, 0, 0};
+  glClearBufferuiv(GL_COLOR, 0, none);
+  glDepthMask(GL_TRUE);
+  glClearDepthf(1.0f);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  // The pixel's square, scaled up to the whole clip volume.
+  float w = float(std::max(camera.width, 1)), h = float(std::max(camera.height, 1));
+  float cx = 2.0f * x / w - 1.0f, cy = 1.0f - 2.0f * y / h;
+  glm::mat4 zoom(1.0f);
+  zoom[0][0] = w;
+  zoom[1][1] = h;
+  zoom[2][0] = -cx * w;
+  zoom[2][1] = -cy * h;
+  glm::mat4 projection = zoom * camera.projection();
+  set_common(mesh_pick_, camera, ShadingTable::defaults(), -1);
+  glUniformMatrix4fv(mesh_pick_.projection, 1, GL_FALSE, glm::value_ptr(projection));
+  glUniform1i(glGetUniformLocation(mesh_pick_.id, "pickAll"), 1);
+  glActiveTexture(GL_TEXTURE0 + kAtomUnit);
+  glBindTexture(GL_TEXTURE_2D, atom_texture_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(mesh_vao_);
+  glDrawElements(GL_TRIANGLES, GLsizei(mesh_index_count_), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+  GLuint id[4] = {0, 0, 0, 0};
+  glReadPixels(0, 0, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, id);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  if (id[0] == 0 || id[0] > atom_count_) return -1;
+  std::memcpy(&distance, &id[1], sizeof distance);
+  return int32_t(id[0] - 1);
 }
 
 }  // namespace sx3d::render

@@ -30,16 +30,18 @@ namespace sx3d::render::shaders {
 // dearly: 1CRN spacefill drew 16.7 fps with the lookups in the fragment stage, 24 without), the
 // fragment stage lights with them. Terms: ambient = baseColor * Ka, diffuse = baseColor * Kd,
 // specular = (Ks, phongN, alpha).
-#define SX3D_CLASS_TERMS                                                               \
-  SX3D_PER_CLASS("vec3 sx3d_baseColor")                                                \
-  SX3D_PER_CLASS("float sx3d_Ka")                                                      \
-  SX3D_PER_CLASS("float sx3d_Kd")                                                      \
-  SX3D_PER_CLASS("float sx3d_Ks")                                                      \
-  SX3D_PER_CLASS("float sx3d_phongN")                                                  \
-  "void classTerms(uint c, out vec3 ambient, out vec3 diffuse, out vec3 specular) {\n" \
-  "  ambient = sx3d_baseColor[c] * sx3d_Ka[c];\n"                                      \
-  "  diffuse = sx3d_baseColor[c] * sx3d_Kd[c];\n"                                      \
-  "  specular = vec3(sx3d_Ks[c], sx3d_phongN[c], 1.0 - sx3d_transparency[c]);\n"       \
+#define SX3D_CLASS_TERMS                                                         \
+  SX3D_PER_CLASS("vec3 sx3d_baseColor")                                          \
+  SX3D_PER_CLASS("float sx3d_Ka")                                                \
+  SX3D_PER_CLASS("float sx3d_Kd")                                                \
+  SX3D_PER_CLASS("float sx3d_Ks")                                                \
+  SX3D_PER_CLASS("float sx3d_phongN")                                            \
+  "void classTerms(uint c, vec4 color, out vec3 ambient, out vec3 diffuse,\n"    \
+  "                out vec3 specular) {\n"                                       \
+  "  vec3 base = color.a > 0.0 ? color.rgb : sx3d_baseColor[c];\n"               \
+  "  ambient = base * sx3d_Ka[c];\n"                                             \
+  "  diffuse = base * sx3d_Kd[c];\n"                                             \
+  "  specular = vec3(sx3d_Ks[c], sx3d_phongN[c], 1.0 - sx3d_transparency[c]);\n" \
   "}\n"
 
 // Blinn-Phong at eye-space point P with unit normal N, V the unit vector from P to the eye
@@ -68,18 +70,25 @@ namespace sx3d::render::shaders {
   "}\n"
 
 // The records (molecule_geometry.h) as the vertex stage reads them: texel i of a texture
-// kRecordTextureWidth (2048) texels wide holds record i.
-#define SX3D_RECORDS                                              \
-  "uniform highp usampler2D atomRecords;\n"                       \
-  "uniform highp usampler2D bondRecords;\n"                       \
-  "uvec4 record(highp usampler2D t, int i) {\n"                   \
-  "  return texelFetch(t, ivec2(i & 2047, i >> 11), 0);\n"        \
-  "}\n"                                                           \
-  "vec3 atomCentre(uvec4 a) { return uintBitsToFloat(a.xyz); }\n" \
-  "uint atomClass(uvec4 a) { return a.w & 255u; }\n"              \
-  "int atomLook(uvec4 a) { return int(a.w >> 8 & 63u); }\n"       \
-  "bool atomMarked(uvec4 a) { return (a.w & 0x4000u) != 0u; }\n"  \
-  "bool atomHidden(uvec4 a) { return (a.w & 0x8000u) != 0u; }\n"  \
+// kRecordTextureWidth (2048) texels wide holds record i. atomColor: the colour scheme's
+// (color_schemes.h), alpha 0 for the class colour; without a scheme no texture is read.
+#define SX3D_RECORDS                                                                            \
+  "uniform highp usampler2D atomRecords;\n"                                                     \
+  "uniform highp usampler2D bondRecords;\n"                                                     \
+  "uvec4 record(highp usampler2D t, int i) {\n"                                                 \
+  "  return texelFetch(t, ivec2(i & 2047, i >> 11), 0);\n"                                      \
+  "}\n"                                                                                         \
+  "vec3 atomCentre(uvec4 a) { return uintBitsToFloat(a.xyz); }\n"                               \
+  "uniform highp sampler2D atomColors;\n"                                                       \
+  "uniform bool useAtomColors;\n"                                                               \
+  "vec4 atomColor(int i) {\n"                                                                   \
+  "  return useAtomColors ? texelFetch(atomColors, ivec2(i & 2047, i >> 11), 0) : vec4(0.0);\n" \
+  "}\n"                                                                                         \
+  "uint atomClass(uvec4 a) { return a.w & 127u; }\n"                                            \
+  "bool atomInMesh(uvec4 a) { return (a.w & 0x80u) != 0u; }\n"                                  \
+  "int atomLook(uvec4 a) { return int(a.w >> 8 & 63u); }\n"                                     \
+  "bool atomMarked(uvec4 a) { return (a.w & 0x4000u) != 0u; }\n"                                \
+  "bool atomHidden(uvec4 a) { return (a.w & 0x8000u) != 0u; }\n"                                \
   "float atomVdw(uvec4 a) { return float(a.w >> 16) * (1.0 / 4096.0); }\n"
 
 // Per-pass gating shared by spheres and cylinders: pass 0 draws opaque classes, pass 1
@@ -123,13 +132,14 @@ inline constexpr const char* kSphereVertex =
     "radiusParams.z : "
     "1.0);\n"
     "  bool transparentClass = sx3d_transparency[cls] > 0.0;\n"
-    "  if (atomHidden(rec) || !drawn(rec) || transparentClass != (drawPass == 1) || r <= 0.0) {\n"
+    "  if (atomHidden(rec) || atomInMesh(rec) || !drawn(rec) ||\n"
+    "      transparentClass != (drawPass == 1) || r <= 0.0) {\n"
     "    cull();\n"
     "    return;\n"
     "  }\n"
     "  vec3 c = (x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0)).xyz;\n"
     "  vCenter = c; vRadius = r; vHighlight = highlight ? 1 : 0;\n"
-    "  classTerms(cls, vAmbient, vDiffuse, vSpecular);\n"
+    "  classTerms(cls, atomColor(atom), vAmbient, vDiffuse, vSpecular);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / max(-c.z, 1e-6) * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
     "  sphereTriangle(c, r, corner);\n"
@@ -187,7 +197,8 @@ inline constexpr const char* kCylinderVertex =
     "0.0;\n"
     "  vDrawn = ivec2(drawn(atomA) ? 1 : 0, drawn(atomB) ? 1 : 0);\n"
     "  vHighlight = 0;\n"
-    "  if (vDrawn == ivec2(0) || atomHidden(atomA) || atomHidden(atomB) ||\n"
+    "  if (vDrawn == ivec2(0) || atomHidden(atomA) || atomHidden(atomB) || atomInMesh(atomA) ||\n"
+    "      atomInMesh(atomB) ||\n"
     "      transparentBond != (drawPass == 1) || r <= 0.0) {\n"
     "    cull();\n"
     "    return;\n"
@@ -195,8 +206,8 @@ inline constexpr const char* kCylinderVertex =
     "  vec3 a = (x3d_ModelViewMatrix * vec4(atomCentre(atomA), 1.0)).xyz;\n"
     "  vec3 b = (x3d_ModelViewMatrix * vec4(atomCentre(atomB), 1.0)).xyz;\n"
     "  vA = a; vB = b;\n"
-    "  classTerms(classes.x, vAmbientA, vDiffuseA, vSpecularA);\n"
-    "  classTerms(classes.y, vAmbientB, vDiffuseB, vSpecularB);\n"
+    "  classTerms(classes.x, atomColor(int(ends.x)), vAmbientA, vDiffuseA, vSpecularA);\n"
+    "  classTerms(classes.y, atomColor(int(ends.y)), vAmbientB, vDiffuseB, vSpecularB);\n"
     "  float depth = max(min(-a.z, -b.z), 1e-6);\n"
     "  float pixels = r * x3d_ProjectionMatrix[1][1] / depth * 0.5 * loqParams.z;\n"
     "  vQuality = pixels >= loqParams.x ? 0 : (pixels >= loqParams.y ? 1 : 2);\n"
@@ -254,9 +265,10 @@ inline constexpr const char* kCylinderFragment =
 // fragment stages that find the hit, give the function its point, and write the hit's depth.
 // Host names that a surface function must not take (the SLC renames its own out of the way).
 inline constexpr const char* kSurfaceHostNames[] = {
-    "main",        "vRay",       "fragColor",   "eyeRay", "depthOf",     "hitSphere",
-    "hitCylinder", "vCenter",    "vRadius",     "vA",     "vB",          "vDrawn",
-    "vHighlight",  "bondRadius", "highlighted", "glow",   "sx3d_surface"};
+    "main",         "vRay",           "fragColor",    "eyeRay",     "depthOf",      "hitSphere",
+    "hitCylinder",  "vCenter",        "vRadius",      "vA",         "vB",           "vDrawn",
+    "vHighlight",   "bondRadius",     "highlighted",  "glow",       "sx3d_surface", "sx3d_vEye",
+    "sx3d_vNormal", "sx3d_vTexCoord", "sx3d_vObject", "sx3d_vKeep", "sx3d_vMarked", "sx3d_vAtom"};
 
 #define SX3D_SURFACE_HEAD                                          \
   "#version 300 es\n"                                              \
@@ -318,6 +330,120 @@ inline constexpr const char* kSurfaceCylinderMain =
     "  gl_FragDepth = depthOf(P);\n"
     "}\n";
 
+// Meshes (triangle_mesh.h: the cartoon, the molecular surface), one interleaved vertex
+// buffer: each vertex takes its atom's record, so the atom's class terms, scheme colour, look,
+// mark and hidden bit shade, gate and glow the mesh as they do the atom's impostor. A triangle
+// whose vertices differ (a hidden residue next to a shown one) is cut where the interpolated
+// keep weight crosses one half. Vertex stage shared by the built-in, surface and pick
+// programs.
+inline constexpr const char* kMeshVertex =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n" SX3D_RECORDS SX3D_PASS_UNIFORMS
+    "uniform mat4 x3d_ModelViewMatrix;\n"
+    "uniform mat4 x3d_ProjectionMatrix;\n"
+    "uniform float meshOpacity;\n"
+    "uniform bool pickAll;\n" /* the pick draw: every shown atom, whatever its look or pass */
+    "layout(location = 0) in vec3 aPosition;\n"
+    "layout(location = 1) in vec2 aNormal;\n" /* octahedral, snorm16 */
+    "layout(location = 2) in uint aAtom;\n"
+    "layout(location = 3) in vec2 aTexCoord;\n"
+    "out vec3 sx3d_vEye;\n"
+    "out vec3 sx3d_vNormal;\n"
+    "out vec2 sx3d_vTexCoord;\n"
+    "out vec3 sx3d_vObject;\n"
+    "out float sx3d_vKeep;\n"
+    "out float sx3d_vMarked;\n"
+    "flat out uint sx3d_vAtom;\n"
+    "out vec3 vAmbient, vDiffuse, vSpecular;\n" SX3D_CLASS_TERMS
+    "vec3 octahedral(vec2 e) {\n"
+    "  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));\n"
+    "  if (n.z < 0.0) n.xy = (1.0 - abs(e.yx)) * vec2(e.x >= 0.0 ? 1.0 : -1.0, e.y >= 0.0 ? 1.0 : "
+    "-1.0);\n"
+    "  return normalize(n);\n"
+    "}\n"
+    "void main() {\n"
+    "  int atom = int(aAtom);\n"
+    "  uvec4 rec = record(atomRecords, atom);\n"
+    "  uint cls = atomClass(rec);\n"
+    "  bool transparent = sx3d_transparency[cls] > 0.0 || meshOpacity < 1.0;\n"
+    "  bool keep = pickAll || (drawn(rec) && transparent == (drawPass == 1));\n"
+    "  sx3d_vKeep = !atomHidden(rec) && keep ? 1.0 : 0.0;\n"
+    "  sx3d_vMarked = atomMarked(rec) || atom == highlightAtom ? 1.0 : 0.0;\n"
+    "  sx3d_vAtom = aAtom;\n"
+    "  classTerms(cls, atomColor(atom), vAmbient, vDiffuse, vSpecular);\n"
+    "  vSpecular.z *= meshOpacity;\n"
+    "  vec4 eye = x3d_ModelViewMatrix * vec4(aPosition, 1.0);\n"
+    "  sx3d_vEye = eye.xyz;\n"
+    "  sx3d_vNormal = mat3(x3d_ModelViewMatrix) * octahedral(aNormal);\n" /* the view is rigid */
+    "  sx3d_vTexCoord = aTexCoord;\n"
+    "  sx3d_vObject = aPosition;\n"
+    "  gl_Position = x3d_ProjectionMatrix * eye;\n"
+    "}\n";
+
+#define SX3D_MESH_INPUTS       \
+  "in vec3 sx3d_vEye;\n"       \
+  "in vec3 sx3d_vNormal;\n"    \
+  "in vec2 sx3d_vTexCoord;\n"  \
+  "in vec3 sx3d_vObject;\n"    \
+  "in float sx3d_vKeep;\n"     \
+  "in float sx3d_vMarked;\n"   \
+  "flat in uint sx3d_vAtom;\n" \
+  "in vec3 vAmbient, vDiffuse, vSpecular;\n"
+
+// Per-pixel Blinn-Phong over the interpolated normal (a mesh's back faces, seen through a cut
+// or an open end, are lit from their side).
+inline constexpr const char* kMeshFragment =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n" SX3D_SHADE SX3D_GLOW SX3D_MESH_INPUTS
+    "out vec4 fragColor;\n"
+    "void main() {\n"
+    "  if (sx3d_vKeep < 0.5) discard;\n"
+    "  vec3 N = normalize(gl_FrontFacing ? sx3d_vNormal : -sx3d_vNormal);\n"
+    "  vec3 V = normalize(-sx3d_vEye);\n"
+    "  fragColor = shade(vAmbient, vDiffuse, vSpecular, sx3d_vEye, N, V, 0);\n"
+    "  if (sx3d_vMarked > 0.5) fragColor.rgb = glow(fragColor.rgb, N, V);\n"
+    "}\n";
+
+// The atom under one pixel: its index + 1 (0: none) and the distance from the eye, the ray
+// parameter the CPU picker compares with its impostor hit.
+inline constexpr const char* kMeshPickFragment =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n" SX3D_MESH_INPUTS
+    "out uvec4 pickId;\n"
+    "void main() {\n"
+    "  if (sx3d_vKeep < 0.5) discard;\n"
+    "  pickId = uvec4(sx3d_vAtom + 1u, floatBitsToUint(length(sx3d_vEye)), 0u, 0u);\n"
+    "}\n";
+
+// A surface function on a mesh: the interpolated point, normal and texture coordinate, and
+// the molecule's own frame as object space (the cartoon and the surface have no frame of
+// their own, and a pattern in the molecule's frame stays on it as the view turns).
+inline constexpr const char* kSurfaceMeshHead =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "precision highp int;\n"
+    "uniform mat4 x3d_ModelViewMatrix;\n"
+    "uniform mat4 x3d_ProjectionMatrix;\n"
+    "uniform mat3 x3d_NormalMatrix;\n"
+    "out vec4 fragColor;\n" SX3D_GLOW SX3D_MESH_INPUTS
+    "vec4 highlighted(vec4 c, vec3 N, vec3 V) {\n"
+    "  return sx3d_vMarked > 0.5 ? vec4(glow(c.rgb, N, V), c.a) : c;\n"
+    "}\n";
+inline constexpr const char* kSurfaceMeshMain =
+    "void main() {\n"
+    "  if (sx3d_vKeep < 0.5) discard;\n"
+    "  vec3 N = normalize(gl_FrontFacing ? sx3d_vNormal : -sx3d_vNormal);\n"
+    "  vec3 V = normalize(-sx3d_vEye);\n"
+    "  fragColor = highlighted(sx3d_surface(vec4(sx3d_vEye, 1.0), vec4(N, 0.0),\n"
+    "                                       vec4(sx3d_vTexCoord, 0.0, 1.0),\n"
+    "                                       vec4(sx3d_vObject, 1.0)), N, V);\n"
+    "}\n";
+
+#undef SX3D_MESH_INPUTS
+
 // Wireframe: each bond is two segments (vertices 4i .. 4i+3), each half in its atom's
 // colour; atoms are points (vertex i), so bondless atoms (ions, waters) stay visible.
 inline constexpr const char* kLineVertex =
@@ -327,6 +453,7 @@ inline constexpr const char* kLineVertex =
     "uniform mat4 x3d_ModelViewMatrix;\n"
     "uniform mat4 x3d_ProjectionMatrix;\n"
     "flat out uint vClass;\n"
+    "flat out vec4 vColor;\n"
     "void main() {\n"
     "  int bond = gl_VertexID >> 2, v = gl_VertexID & 3;\n"
     "  uvec4 ends = record(bondRecords, bond);\n"
@@ -334,6 +461,7 @@ inline constexpr const char* kLineVertex =
     "  vec3 a = atomCentre(atomA), b = atomCentre(atomB);\n"
     "  vec3 p = v == 0 ? a : (v == 3 ? b : 0.5 * (a + b));\n"
     "  vClass = v < 2 ? atomClass(atomA) : atomClass(atomB);\n"
+    "  vColor = atomColor(int(v < 2 ? ends.x : ends.y));\n"
     "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(p, 1.0);\n"
     "  if (atomHidden(atomA) || atomHidden(atomB)) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);\n"
     "}\n";
@@ -345,11 +473,13 @@ inline constexpr const char* kPointVertex =
     "uniform mat4 x3d_ModelViewMatrix;\n"
     "uniform mat4 x3d_ProjectionMatrix;\n"
     "flat out uint vClass;\n"
+    "flat out vec4 vColor;\n"
     "uniform int highlightAtom;\n"
     "flat out int vHighlight;\n"
     "void main() {\n"
     "  uvec4 rec = record(atomRecords, gl_VertexID);\n"
     "  vClass = atomClass(rec);\n"
+    "  vColor = atomColor(gl_VertexID);\n"
     "  vHighlight = gl_VertexID == highlightAtom || atomMarked(rec) ? 1 : 0;\n"
     "  gl_PointSize = vHighlight == 1 ? 9.0 : 3.0;\n"
     "  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * vec4(atomCentre(rec), 1.0);\n"
@@ -357,17 +487,19 @@ inline constexpr const char* kPointVertex =
     "}\n";
 
 // Unlit colour by class (ambient plus diffuse, clamped), for lines and points.
-#define SX3D_FLAT_HEAD                                                                           \
+#define SX3D_FLAT_HEAD \
   "#version 300 es\n"                                                                            \
   "precision highp float;\n"                                                                     \
   "precision highp int;\n" SX3D_PER_CLASS("vec3 sx3d_baseColor") SX3D_PER_CLASS("float sx3d_Ka") \
       SX3D_PER_CLASS("float sx3d_Kd")                                                            \
-          SX3D_PER_CLASS("float sx3d_transparency") "flat in uint vClass;\n"
+          SX3D_PER_CLASS("float sx3d_transparency") "flat in uint vClass;\n"                 \
+              "flat in vec4 vColor;\n"
 
 inline constexpr const char* kFlatFragment = SX3D_FLAT_HEAD
     "out vec4 fragColor;\n"
     "void main() {\n"
-    "  vec3 color = sx3d_baseColor[vClass] * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
+    "  vec3 base = vColor.a > 0.0 ? vColor.rgb : sx3d_baseColor[vClass];\n"
+    "  vec3 color = base * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
     "  fragColor = vec4(color, 1.0 - sx3d_transparency[vClass]);\n"
     "}\n";
 
@@ -375,7 +507,8 @@ inline constexpr const char* kPointFragment = SX3D_FLAT_HEAD
     "flat in int vHighlight;\n"
     "out vec4 fragColor;\n"
     "void main() {\n"
-    "  vec3 color = sx3d_baseColor[vClass] * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
+    "  vec3 base = vColor.a > 0.0 ? vColor.rgb : sx3d_baseColor[vClass];\n"
+    "  vec3 color = base * min(sx3d_Ka[vClass] + sx3d_Kd[vClass], 1.0);\n"
     "  if (vHighlight == 1) color = mix(color, vec3(1.0, 0.2, 0.85), 0.6);\n"
     "  fragColor = vec4(color, 1.0 - sx3d_transparency[vClass]);\n"
     "}\n";

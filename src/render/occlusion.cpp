@@ -52,7 +52,7 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
   if (visible.size() < atoms.size()) visible.resize(atoms.size());
 
   auto occlude = [&](const AtomRecord& a) {
-    if (!(occluder_classes >> a.element_class() & 1u) || a.hidden()) return;
+    if (!(occluder_classes >> a.element_class() & 1u) || a.no_impostor()) return;
     float r = atom_radius(style, a.vdw_radius());
     glm::vec3 e = f.eye(a);
     float d = -e.z;
@@ -84,7 +84,7 @@ uint32_t OcclusionCuller::cull(const std::vector<AtomRecord>& atoms, const Camer
     for (size_t index = begin; index < end; ++index) {
       const AtomRecord& a = atoms[index];
       float r = atom_radius(style, a.vdw_radius());
-      if (r <= 0.0f || a.hidden()) continue;  // the shader draws nothing for it either
+      if (r <= 0.0f || a.no_impostor()) continue;  // the shader draws nothing for it either
       glm::vec3 e = f.eye(a);
       float d = -e.z;
       if (int64_t(index) == always_drawn || d - r <= f.near) {
@@ -120,7 +120,7 @@ uint32_t OcclusionCuller::cull_bonds(const std::vector<BondRecord>& bonds,
       bonds.size(), [&](size_t begin, size_t end) __attribute__((noinline)) {
         for (size_t index = begin; index < end; ++index) {
           const BondRecord& b = bonds[index];
-          if (atoms[b.a].hidden() || atoms[b.b].hidden()) continue;  // not drawn either
+          if (atoms[b.a].no_impostor() || atoms[b.b].no_impostor()) continue;  // not drawn either
           // The cylinder lies in the box around its axis grown by its radius.
           glm::vec3 p = f.eye(atoms[b.a]), q = f.eye(atoms[b.b]);
           glm::vec3 lo = glm::min(p, q) - radius, hi = glm::max(p, q) + radius;

@@ -93,7 +93,7 @@ PickHit PickGrid::pick(const std::vector<AtomRecord>& atoms, const Ray& ray,
           size_t k = index(q);
           for (uint32_t j = cell_start_[k]; j < cell_start_[k + 1]; ++j) {
             const AtomRecord& a = atoms[items_[j]];
-            if (a.hidden()) continue;
+            if (a.no_impostor()) continue;
             float hit = intersect_sphere(ray, {a.x, a.y, a.z}, radius_of(a.vdw_radius()));
             if (hit >= 0.0f && hit < best_t) {
               best_t = hit;
@@ -112,7 +112,7 @@ PickHit pick_brute_force(const std::vector<AtomRecord>& atoms, const Ray& ray,
   float best_t = INFINITY;
   for (size_t i = 0; i < atoms.size(); ++i) {
     const AtomRecord& a = atoms[i];
-    if (a.hidden()) continue;
+    if (a.no_impostor()) continue;
     float hit = intersect_sphere(ray, {a.x, a.y, a.z}, radius_of(a.vdw_radius()));
     if (hit >= 0.0f && hit < best_t) {
       best_t = hit;

@@ -62,6 +62,10 @@ std::string cylinder_surface_fragment(std::string_view surface_code) {
   return assemble(shaders::kSurfaceCylinderHead, surface_code, shaders::kSurfaceCylinderMain);
 }
 
+std::string mesh_surface_fragment(std::string_view surface_code) {
+  return assemble(shaders::kSurfaceMeshHead, surface_code, shaders::kSurfaceMeshMain);
+}
+
 std::span<const LibraryShader> library_shaders() {
   return library::kShaders;
 }

@@ -40,6 +40,8 @@ slc::SurfaceResult convert_surface_shader(std::string_view source, slc::Language
 // vertex stages are the built-in program's (molecule_shaders.h).
 std::string sphere_surface_fragment(std::string_view surface_code);
 std::string cylinder_surface_fragment(std::string_view surface_code);
+// The same for meshes (the cartoon, the surface), over the mesh vertex stage.
+std::string mesh_surface_fragment(std::string_view surface_code);
 
 // The library (shaders/*/manifest.json, embedded at build time), and one of it by name.
 std::span<const LibraryShader> library_shaders();

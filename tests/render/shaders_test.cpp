@@ -12,6 +12,7 @@
 #include "render/molecule_shaders.h"
 #include "render/scene_flatten.h"
 #include "render/scene_shaders.h"
+#include "slc/validate/validate.h"
 
 namespace sx3d::render {
 namespace {
@@ -43,6 +44,15 @@ TEST(Shaders, MoleculeProgramsAreValidGlslEs300) {
   EXPECT_EQ(glslang(shaders::kPointVertex, "vert"), "");
   EXPECT_EQ(glslang(shaders::kFlatFragment, "frag"), "");
   EXPECT_EQ(glslang(shaders::kPointFragment, "frag"), "");
+  EXPECT_EQ(glslang(shaders::kMeshVertex, "vert"), "");
+  EXPECT_EQ(glslang(shaders::kMeshFragment, "frag"), "");
+  EXPECT_EQ(glslang(shaders::kMeshPickFragment, "frag"), "");
+  // The mesh stages meet through their varyings: linked, as WebGL will.
+  for (const char* fragment : {shaders::kMeshFragment, shaders::kMeshPickFragment}) {
+    slc::ValidationResult r =
+        slc::validate_program(shaders::kMeshVertex, fragment, slc::Language::kGlslEs300);
+    EXPECT_TRUE(r.ok) << r.log;
+  }
 }
 
 TEST(Shaders, SceneProgramsAreValidGlslEs300) {

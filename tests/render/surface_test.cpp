@@ -18,7 +18,7 @@ slc::Language language_of(const LibrarySource& s) {
   return *slc::parse_language(s.language);
 }
 
-TEST(Surface, EveryLibraryShaderLinksOnSpheresAndCylinders) {
+TEST(Surface, EveryLibraryShaderLinksOnSpheresCylindersAndMeshes) {
   ASSERT_GE(library_shaders().size(), 12u);
   for (const LibraryShader& shader : library_shaders()) {
     for (const LibrarySource& source : shader.fragment) {
@@ -31,6 +31,9 @@ TEST(Surface, EveryLibraryShaderLinksOnSpheresAndCylinders) {
       slc::ValidationResult cylinder = slc::validate_program(
           shaders::kCylinderVertex, cylinder_surface_fragment(r.code), slc::Language::kGlslEs300);
       EXPECT_TRUE(cylinder.ok) << cylinder.log << "\n" << cylinder_surface_fragment(r.code);
+      slc::ValidationResult mesh = slc::validate_program(
+          shaders::kMeshVertex, mesh_surface_fragment(r.code), slc::Language::kGlslEs300);
+      EXPECT_TRUE(mesh.ok) << mesh.log << "\n" << mesh_surface_fragment(r.code);
     }
   }
 }
