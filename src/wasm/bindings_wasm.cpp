@@ -10,6 +10,7 @@
 #include "base/remote_sources.h"
 #include "chem/elements.h"
 #include "chem/style.h"
+#include "render/color_schemes.h"
 #include "render/element_shading.h"
 #include "wasm/viewer.h"
 
@@ -54,6 +55,17 @@ val shader_params() {
   }
   return out;
 }
+// [{name, label}] of render/color_schemes.h, in menu order.
+val color_schemes() {
+  val out = val::array();
+  for (const sx3d::render::ColorSchemeInfo& s : sx3d::render::kColorSchemes) {
+    val e = val::object();
+    e.set("name", std::string(s.name));
+    e.set("label", std::string(s.label));
+    out.call<void>("push", e);
+  }
+  return out;
+}
 // {plain: ['.pdb', ...], compressed: ['.gz', '.x3dz', ...]}
 val file_extensions() {
   val out = val::object(), plain = val::array(), compressed = val::array();
@@ -73,6 +85,7 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
   emscripten::function("elementClasses", &element_classes);
   emscripten::function("shaderParams", &shader_params);
   emscripten::function("fileExtensions", &file_extensions);
+  emscripten::function("colorSchemes", &color_schemes);
   emscripten::function(
       "rcsbDownload", +[] { return std::string(sx3d::kRcsbDownload); });
   emscripten::class_<Viewer>("Viewer")
@@ -93,6 +106,9 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("clearSelectionStyles", &Viewer::clearSelectionStyles)
       .function("setAtomFlag", &Viewer::setAtomFlag)
       .function("countAtomFlag", &Viewer::countAtomFlag)
+      .function("color", &Viewer::color)
+      .function("colorSteps", &Viewer::colorSteps)
+      .function("clearColors", &Viewer::clearColors)
       .function("resize", &Viewer::resize)
       .function("orbit", &Viewer::orbit)
       .function("zoom", &Viewer::zoom)

@@ -11,6 +11,7 @@
 
 #include "chem/edit_history.h"
 #include "chem/molecule.h"
+#include "chem/secondary.h"
 #include "render/camera.h"
 #include "render/element_shading.h"
 #include "render/molecule_geometry.h"
@@ -71,6 +72,16 @@ class Viewer {
   emscripten::val setAtomFlag(std::string query, std::string flag, bool on);
   // The number of atoms with the flag.
   int countAtomFlag(std::string flag) const;
+  // Colours a selection's atoms with a scheme ("chain", render/color_schemes.h) or a colour
+  // ("#ff8000"), over what earlier calls gave (a query of "all" starts again): {ok, count} or
+  // {ok: false, error[, column]}. Every representation follows. viewer_color_wasm.cpp.
+  emscripten::val color(std::string query, std::string what);
+  // The steps so far, [[query, what], ...]; clearColors() goes back to the element colours.
+  emscripten::val colorSteps() const;
+  void clearColors() {
+    color_ops_.clear();
+    if (kind_ == Kind::kMolecule) apply_colors();
+  }
 
   void resize(int width, int height);
   void orbit(float dx, float dy);
@@ -149,6 +160,10 @@ class Viewer {
   // Compiles what the styles need on the GPU; a shader the GPU refuses is dropped with its
   // looks back on the built-in style, and the refusal returned ("" when all compiled).
   std::string prepare_styles();
+  // Recomputes colors_ from color_ops_ and uploads them.
+  void apply_colors();
+  // Per residue, computed when first asked for after a load or an edit.
+  const std::vector<chem::Secondary>& secondary();
   render::DrawPlan plan_;
   render::PickGrid& pick_grid();
 
@@ -174,6 +189,9 @@ class Viewer {
   render::ShadingTable shading_ = render::ShadingTable::defaults();
   render::ShaderStyles styles_;
   chem::EditHistory history_;
+  std::vector<std::pair<std::string, std::string>> color_ops_;  // (query, scheme or colour)
+  std::vector<uint32_t> colors_;                                // per atom; empty: elements
+  std::vector<chem::Secondary> secondary_;
   uint8_t touched_[chem::kElementClassCount] = {};  // parameters set by the page, per class
   int highlight_ = -1;
   float background_[3] = {0.08f, 0.09f, 0.12f};

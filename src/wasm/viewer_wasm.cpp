@@ -177,6 +177,10 @@ val Viewer::load(std::string name) {
       geometry_ = std::move(geometry);
       grid_ = std::move(grid);
       grid_stale_ = false;
+      color_ops_.clear();  // queries of the molecule before
+      colors_.clear();
+      secondary_.clear();
+      molecule_renderer_->upload_colors({});
       scene_ = x3d::Scene();
       kind_ = Kind::kMolecule;
       parse_ms_ = t1 - t0;
@@ -484,6 +488,8 @@ void Viewer::rebuild_molecule_geometry() {
   if (!molecule_renderer_->upload(geometry, too_big)) throw Error(too_big);
   geometry_ = std::move(geometry);
   grid_stale_ = true;
+  secondary_.clear();  // the backbone may have moved
+  if (!color_ops_.empty()) apply_colors();
   camera_.scene_radius =
       std::max(camera_.scene_radius, geometry_.bounds.radius(render::style_params(style_)));
 }
