@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -523,6 +524,22 @@ class Writer {
   }
 
   std::string ident(const std::string& n) {
+    std::string r = target_name(n);
+    if (r == n) return n;
+    // A renamed name must not become one the module already has (a uniform input written
+    // to is copied; input_ would then name both): take input_2 and so on.
+    auto done = renamed_.find(n);
+    if (done != renamed_.end()) return done->second;
+    if (names_.empty()) collect_names();
+    std::string base = r;
+    for (int k = 2; names_.count(r); ++k) r = base + std::to_string(k);
+    names_.insert(r);
+    renamed_[n] = r;
+    return r;
+  }
+
+  // The name n takes in the target, before collisions are looked at.
+  std::string target_name(const std::string& n) const {
     // A name the source's own language accepted stays as it is in that language family, except
     // GLSL 1.x names that GLSL ES 3.00 reserves or gives a built-in function (uniform sampler2D
     // texture; float sample; a user round()): those take a "_" as from Cg/HLSL.
@@ -542,6 +559,39 @@ class Writer {
       if (hlsl_reserved().count(r)) r += "_";
     }
     return r;
+  }
+
+  // Every name the module declares or refers to (what a rename must not take).
+  void collect_names() {
+    std::function<void(const Expr&)> ex = [&](const Expr& e) {
+      if (e.kind == ExprKind::kVar || e.kind == ExprKind::kCall ||
+          (e.kind == ExprKind::kMember && !e.swizzle))
+        names_.insert(e.name);
+      for (const Expr& a : e.args) ex(a);
+    };
+    std::function<void(const VarDecl&)> var = [&](const VarDecl& v) {
+      names_.insert(v.name);
+      if (v.init) ex(*v.init);
+    };
+    std::function<void(const Stmt&)> st = [&](const Stmt& s) {
+      ex(s.expr);
+      ex(s.step);
+      for (const VarDecl& v : s.decls) var(v);
+      for (const Stmt& c : s.body) st(c);
+    };
+    for (const Decl& d : m_.decls) {
+      for (const VarDecl& v : d.vars) var(v);
+      if (d.kind == DeclKind::kStruct) {
+        names_.insert(d.struct_def.name);
+        for (const VarDecl& v : d.struct_def.members) var(v);
+      }
+      if (d.kind == DeclKind::kFunction) {
+        names_.insert(d.function.name);
+        for (const VarDecl& v : d.function.params) var(v);
+        if (d.function.has_body) st(d.function.body);
+      }
+    }
+    names_.insert("");  // never empty once collected
   }
 
   // ---- types ----------------------------------------------------------------------------
@@ -1546,6 +1596,8 @@ class Writer {
   std::map<std::string, std::string> frag_outputs_;
   std::set<std::string> extensions_;
   std::set<std::string> samplers_used_;
+  std::set<std::string> names_;                 // collect_names(), and renames given out
+  std::map<std::string, std::string> renamed_;  // by ident()
 };
 
 }  // namespace

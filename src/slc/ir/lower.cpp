@@ -15,6 +15,7 @@
 
 #include "base/error.h"
 #include "slc/front/parser.h"
+#include "slc/ir/resolve.h"
 #include "slc/ir/walk.h"
 
 namespace sx3d::slc::ir {
@@ -271,25 +272,14 @@ void prune(Module& m, const std::string& entry) {
   m.decls = std::move(kept);
 }
 
+// Every name declared or used, locals and parameters included: a name made for a new global
+// must not be one that a local hides.
 std::set<std::string> used_names(Module& m) {
-  std::set<std::string> used;
-  walk_module(m, [&](Expr& e) {
-    if (e.kind == ExprKind::kVar) used.insert(e.name);
-  });
-  for (Decl& d : m.decls) {
-    for (VarDecl& v : d.vars) used.insert(v.name);
-    if (d.kind == DeclKind::kFunction) used.insert(d.function.name);
-    if (d.kind == DeclKind::kStruct) used.insert(d.struct_def.name);
-  }
-  return used;
+  return all_names(m);
 }
 
-// base, or base_2, base_3 ... the first not in used (which then holds it).
 std::string unique_in(std::set<std::string>& used, const std::string& base) {
-  std::string n = base;
-  for (int k = 2; used.count(n); ++k) n = base + "_" + std::to_string(k);
-  used.insert(n);
-  return n;
+  return fresh_name(used, base);
 }
 
 std::string unique_name(Module& m, const std::string& base) {
@@ -314,6 +304,55 @@ std::pair<std::string, int> split_semantic(const std::string& s) {
   int n = k < s.size() ? std::atoi(s.c_str() + k) : 0;
   if (stem.rfind("SV_", 0) == 0) stem = stem.substr(3);
   return {stem, n};
+}
+
+// Root variable of an l-value (a.b[1].xy -> a).
+const Expr* root_var(const Expr& e) {
+  const Expr* x = &e;
+  while (x->kind == ExprKind::kMember || x->kind == ExprKind::kIndex ||
+         x->kind == ExprKind::kMatrixElement) {
+    x = &x->args[0];
+  }
+  return x->kind == ExprKind::kVar ? x : nullptr;
+}
+
+// The variables (by declaration) that the module writes: assigned, incremented, or passed to
+// an out or inout parameter of any overload of the callee.
+std::vector<VarDecl*> written_variables(Module& m) {
+  std::unordered_map<const Expr*, VarDecl*> resolved;
+  walk_resolved(m, [&](Expr& e, VarDecl* d) {
+    if (d) resolved.emplace(&e, d);
+    return true;
+  });
+  std::multimap<std::string, const Function*> functions;
+  for (const Decl& d : m.decls) {
+    if (d.kind == DeclKind::kFunction) functions.emplace(d.function.name, &d.function);
+  }
+  std::vector<VarDecl*> written;  // in the order first written, without repeats
+  std::set<VarDecl*> seen;
+  auto note_write = [&](const Expr& lhs) {
+    const Expr* r = root_var(lhs);
+    auto it = r ? resolved.find(r) : resolved.end();
+    if (it != resolved.end() && seen.insert(it->second).second) written.push_back(it->second);
+  };
+  walk_module(m, [&](Expr& e) {
+    if (e.kind == ExprKind::kAssign) note_write(e.args[0]);
+    if (e.kind == ExprKind::kUnary &&
+        (e.name.find("++") != std::string::npos || e.name.find("--") != std::string::npos)) {
+      note_write(e.args[0]);
+    }
+    if (e.kind == ExprKind::kCall) {
+      auto range = functions.equal_range(e.name);
+      for (auto it = range.first; it != range.second; ++it) {
+        const std::vector<VarDecl>& ps = it->second->params;
+        for (size_t k = 0; k < e.args.size() && k < ps.size(); ++k) {
+          if (ps[k].qual.storage == Storage::kOut || ps[k].qual.storage == Storage::kInOut)
+            note_write(e.args[k]);
+        }
+      }
+    }
+  });
+  return written;
 }
 
 class EntryToGlobals {
@@ -341,6 +380,12 @@ class EntryToGlobals {
     call.name = callee;
     call.type = f->return_type;
     call.loc = loc;
+    std::set<VarDecl*> written;
+    bool entry_called = false;
+    for (VarDecl* v : written_variables(m_)) written.insert(v);
+    walk_module(m_,
+                [&](Expr& e) { entry_called |= e.kind == ExprKind::kCall && e.name == f->name; });
+    std::set<const VarDecl*> unpassed;
     for (VarDecl& p : f->params) {
       Storage st = p.qual.storage;
       // An entry parameter without a semantic is a uniform (as fxc and cgc take it).
@@ -353,18 +398,22 @@ class EntryToGlobals {
       }
       if (!has_sem && (st == Storage::kNone || st == Storage::kIn)) st = Storage::kUniform;
       if (st == Storage::kUniform) {
-        // A uniform parameter becomes a global uniform passed in (so that writes to it,
-        // which Cg allows, stay local).
+        // A uniform parameter becomes a global uniform; one the entry writes (Cg allows it)
+        // is passed in, so that the writes stay local.
         add_global(p.name, p.type, Storage::kUniform, p.init.get());
         if (p.semantic.rfind("STATE.", 0) == 0 && !new_globals_.empty() &&
             new_globals_.back().vars[0].name == p.name) {
           new_globals_.back().vars[0].semantic = p.semantic;  // bound to the GL state later
           new_globals_.back().vars[0].loc = p.loc;
         }
-        call.args.push_back(var_ref(p.name, p.type));
         p.qual.storage = Storage::kNone;
         p.init.reset();
         p.semantic.clear();
+        if (!entry_called && !written.count(&p)) {
+          unpassed.insert(&p);  // the body reads the global of the same name
+          continue;
+        }
+        call.args.push_back(var_ref(p.name, p.type));
         continue;
       }
       bool in = st == Storage::kNone || st == Storage::kIn || st == Storage::kInOut;
@@ -393,6 +442,9 @@ class EntryToGlobals {
       body.body.push_back(expr_stmt(call));
     }
     for (Stmt& s : after) body.body.push_back(std::move(s));
+    f->params.erase(std::remove_if(f->params.begin(), f->params.end(),
+                                   [&](const VarDecl& p) { return unpassed.count(&p) != 0; }),
+                    f->params.end());
     f->name = callee;
     // Struct members lose their semantics (GLSL has none); the structs stay as types.
     for (Decl& d : m_.decls) {
@@ -669,16 +721,6 @@ void entry_to_globals(Module& m, bool int_varyings, std::vector<Diag>* diags) {
 
 namespace {
 
-// Root variable of an l-value (a.b[1].xy -> a).
-const Expr* root_var(const Expr& e) {
-  const Expr* x = &e;
-  while (x->kind == ExprKind::kMember || x->kind == ExprKind::kIndex ||
-         x->kind == ExprKind::kMatrixElement) {
-    x = &x->args[0];
-  }
-  return x->kind == ExprKind::kVar ? x : nullptr;
-}
-
 VarDecl* find_global(Module& m, const std::string& name) {
   for (Decl& d : m.decls) {
     for (VarDecl& v : d.vars) {
@@ -805,53 +847,61 @@ void declare_x3d(Module& m, bool vertex) {
 }  // namespace
 
 void copy_written_uniforms(Module& m, const std::string& entry, std::vector<Diag>* diags) {
-  // Uniforms the shader writes to (Cg and old HLSL allow it) get a private copy. The globals
-  // are looked up in an index, the names made and the references renamed in one walk each
-  // (a search and a walk per write or uniform was quadratic in their number).
-  std::unordered_map<std::string, VarDecl*> globals;
+  // Uniforms the shader writes to (Cg and old HLSL allow it) get a private copy. What is
+  // written and what reads the copy goes by declaration: a parameter or local that shares a
+  // uniform's name is neither the uniform nor its copy. One walk resolves every name, one
+  // finds the writes, one renames (a search and a walk per write or uniform was quadratic).
+  std::set<VarDecl*> uniforms;
   for (Decl& d : m.decls) {
-    for (VarDecl& v : d.vars) globals.emplace(v.name, &v);
-  }
-  std::set<std::string> written;
-  auto note_write = [&](const Expr& lhs) {
-    const Expr* r = root_var(lhs);
-    if (!r) return;
-    auto it = globals.find(r->name);
-    if (it != globals.end() && it->second->qual.storage == Storage::kUniform)
-      written.insert(r->name);
-  };
-  walk_module(m, [&](Expr& e) {
-    if (e.kind == ExprKind::kAssign) note_write(e.args[0]);
-    if (e.kind == ExprKind::kUnary &&
-        (e.name.find("++") != std::string::npos || e.name.find("--") != std::string::npos)) {
-      note_write(e.args[0]);
+    for (VarDecl& v : d.vars) {
+      if (v.qual.storage == Storage::kUniform) uniforms.insert(&v);
     }
-  });
+  }
+  std::vector<VarDecl*> written;
+  for (VarDecl* v : written_variables(m)) {
+    if (uniforms.count(v)) written.push_back(v);
+  }
   if (written.empty()) return;
   Function* main_fn = find_function(m, entry);
   std::set<std::string> used = used_names(m);
-  std::unordered_map<std::string, std::string> copy_of;
+  std::unordered_map<VarDecl*, std::string> copy_of;
   std::vector<Decl> copies;
-  std::vector<Stmt> inits;  // at the top of main, the last name's first
-  for (const std::string& name : written) {
-    VarDecl* g = globals.at(name);
-    std::string copy = unique_in(used, name + "_");
-    copy_of[name] = copy;
+  std::vector<Stmt> inits;  // at the top of main, by name
+  std::sort(written.begin(), written.end(),
+            [&](VarDecl* a, VarDecl* b) { return a->name < b->name; });
+  for (VarDecl* g : written) {
+    // name_copy, not name_: a back end gives a uniform whose name it reserves (input,
+    // sample) a "_", and the copy must not take that name.
+    std::string copy = unique_in(used, g->name + "_copy");
+    copy_of[g] = copy;
     copies.push_back(global_decl(copy, g->type, Storage::kStatic));
-    inits.push_back(expr_stmt(assign(var_ref(copy, g->type), var_ref(name, g->type))));
+    inits.push_back(expr_stmt(assign(var_ref(copy, g->type), var_ref(g->name, g->type))));
     if (diags)
       diags->push_back(
-          {1, g->loc, "uniform '" + name + "' is written; the shader uses a private copy"});
+          {1, g->loc, "uniform '" + g->name + "' is written; the shader uses a private copy"});
   }
-  walk_module(m, [&](Expr& e) {
-    if (e.kind != ExprKind::kVar) return;
-    auto it = copy_of.find(e.name);
+  walk_resolved(m, [&](Expr& e, VarDecl* d) {
+    auto it = d ? copy_of.find(d) : copy_of.end();
     if (it != copy_of.end()) e.name = it->second;
+    return true;
   });
+  // A global's initialiser runs before anything writes: it reads the uniform itself (the copy
+  // is set at the start of main, after the initialisers that move there).
+  std::unordered_map<std::string, std::string> uniform_of;
+  for (auto& [g, copy] : copy_of) uniform_of[copy] = g->name;
+  for (Decl& d : m.decls) {
+    for (VarDecl& v : d.vars) {
+      if (!v.init) continue;
+      walk_expr(*v.init, [&](Expr& e) {
+        auto it = e.kind == ExprKind::kVar ? uniform_of.find(e.name) : uniform_of.end();
+        if (it != uniform_of.end()) e.name = it->second;
+      });
+    }
+  }
   if (main_fn) {
     std::vector<Stmt>& body = main_fn->body.body;
-    body.insert(body.begin(), std::make_move_iterator(inits.rbegin()),
-                std::make_move_iterator(inits.rend()));
+    body.insert(body.begin(), std::make_move_iterator(inits.begin()),
+                std::make_move_iterator(inits.end()));
   }
   insert_globals(m, std::move(copies));
 }
@@ -866,14 +916,18 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
   for (Decl& d : m.decls) {
     for (VarDecl& v : d.vars) globals.emplace(v.name, &v);
   }
-  std::unordered_map<std::string, Expr> bound_to;
+  // By declaration: a parameter or local named like a bound uniform (a helper's own
+  // float4x4 worldViewProj) keeps its name and meaning.
+  std::unordered_map<const VarDecl*, Expr> bound_to;
+  std::unordered_map<VarDecl*, std::string> renamed;
+  std::vector<std::string> new_names;  // in the table's order
   std::unordered_set<const VarDecl*> dropped;
   for (const auto& binding : table) {
     const std::string& name = binding.first;
     const std::string& text = binding.second;
     auto found = globals.find(name);
     VarDecl* g = found == globals.end() ? nullptr : found->second;
-    if (!g || g->qual.storage != Storage::kUniform || bound_to.count(name)) continue;
+    if (!g || g->qual.storage != Storage::kUniform || bound_to.count(g)) continue;
     Expr bound;
     try {
       bound = front::parse_glsl_expression(text);
@@ -883,11 +937,11 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
     if (bound.kind == ExprKind::kVar && bound.name.rfind("gl_", 0) != 0) {
       // A plain rename: keep the declaration under the new name.
       if (!globals.count(bound.name)) {
-        rename_refs(m, name, bound.name);
-        g->name = bound.name;
+        renamed[g] = bound.name;
+        new_names.push_back(bound.name);
         g->init.reset();
         globals.erase(found);
-        globals.emplace(g->name, g);
+        globals.emplace(bound.name, g);
       }
       continue;
     }
@@ -912,22 +966,28 @@ void bind_uniforms(Module& m, const std::vector<std::pair<std::string, std::stri
         continue;
       }
     }
-    bound_to.emplace(name, std::move(bound));
+    bound_to.emplace(g, std::move(bound));
     dropped.insert(g);
     globals.erase(found);  // a later binding of the name finds no uniform, as once dropped
   }
-  if (!bound_to.empty()) {
-    std::function<void(Expr&)> substitute = [&](Expr& e) {
-      if (e.kind == ExprKind::kVar) {
-        auto it = bound_to.find(e.name);
-        if (it != bound_to.end()) {
-          e = it->second;
-          return;
-        }
+  if (!renamed.empty()) {
+    // The new names are globals' now: locals that would hide them take others.
+    std::set<std::string> used = used_names(m);
+    for (const std::string& to : new_names) free_for_global(m, to, &used);
+  }
+  if (!bound_to.empty() || !renamed.empty()) {
+    walk_resolved(m, [&](Expr& e, VarDecl* d) {
+      if (!d) return true;
+      auto b = bound_to.find(d);
+      if (b != bound_to.end()) {
+        e = b->second;
+        return false;  // not walked again
       }
-      for (Expr& a : e.args) substitute(a);
-    };
-    walk_module_roots(m, substitute);
+      auto r = renamed.find(d);
+      if (r != renamed.end()) e.name = r->second;
+      return true;
+    });
+    for (auto& [g, to] : renamed) g->name = to;
     // Drop the declarations.
     std::vector<Decl> kept;
     kept.reserve(m.decls.size());
@@ -1176,6 +1236,18 @@ void legacy_to_es(Module& m, std::vector<Diag>* diags) {
       return;
     }
   };
+  {
+    // The globals put in for the built-ins are seen from every function: a parameter or local
+    // of one of their names (main's own vec4 fragColor, a helper's vec4 x3d_Color) would hide
+    // them. A dry run finds the names; those locals take others first.
+    Module dry = m;
+    walk_module(dry, visit);
+    std::set<std::string> used = used_names(m);
+    for (auto& [name, ts] : declare) free_for_global(m, name, &used);
+    declare.clear();
+    fragdata_location_.clear();
+    state_structs.clear();
+  }
   walk_module(m, visit);
   // Declare the state structs used (and the ones they contain: none nest).
   std::vector<Decl> globals;

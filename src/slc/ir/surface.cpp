@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "base/error.h"
+#include "slc/ir/resolve.h"
 #include "slc/ir/walk.h"
 
 namespace sx3d::slc::ir {
@@ -118,28 +119,34 @@ void to_surface_function(Module& m, const std::string& name, const SurfaceHost& 
 
   // The host's names, and the output (whose GLSL name, fragColor, is the host's too), move
   // out of the way: names that start with the function's own take no other meaning.
-  std::map<std::string, std::string> renamed;
+  // Globals go by declaration (a parameter or local of the same name is not the host's),
+  // functions by name (a call names a function, never a variable).
+  std::set<std::string> used = all_names(m);
+  std::map<std::string, std::string> renamed;  // functions, and the global variables
+  std::map<VarDecl*, std::string> renamed_vars;
   for (Decl& d : m.decls) {
     if (d.kind == DeclKind::kFunction && d.function.name != "main" &&
-        host.names.count(d.function.name))
-      renamed[d.function.name] = name + "_" + d.function.name;
+        host.names.count(d.function.name) && !renamed.count(d.function.name))
+      renamed[d.function.name] = fresh_name(used, name + "_" + d.function.name);
     for (VarDecl& v : d.vars) {
-      if (v.qual.storage != Storage::kUniform && (host.names.count(v.name) || v.name == color))
-        renamed[v.name] = name + "_" + v.name;
+      if (v.qual.storage != Storage::kUniform && (host.names.count(v.name) || v.name == color)) {
+        if (!renamed.count(v.name)) renamed[v.name] = fresh_name(used, name + "_" + v.name);
+        renamed_vars[&v] = renamed[v.name];
+      }
     }
   }
   if (renamed.count(color)) color = renamed[color];
   for (Decl& d : m.decls) {
     if (d.kind == DeclKind::kFunction && renamed.count(d.function.name))
       d.function.name = renamed[d.function.name];
-    for (VarDecl& v : d.vars) {
-      if (renamed.count(v.name) && v.qual.storage != Storage::kUniform) v.name = renamed[v.name];
-    }
   }
-  walk_module(m, [&](Expr& e) {
-    if ((e.kind == ExprKind::kVar || e.kind == ExprKind::kCall) && renamed.count(e.name))
-      e.name = renamed[e.name];
+  walk_resolved(m, [&](Expr& e, VarDecl* d) {
+    if (e.kind == ExprKind::kCall && renamed.count(e.name)) e.name = renamed[e.name];
+    auto it = d ? renamed_vars.find(d) : renamed_vars.end();
+    if (it != renamed_vars.end()) e.name = it->second;
+    return true;
   });
+  for (auto& [v, to] : renamed_vars) v->name = to;
 
   // main -> vec4 NAME(vec4 slot0, ...): inputs set first, the colour returned on every path.
   Function& f = *main_fn;

@@ -1,0 +1,166 @@
+// The failures and wrong meanings of the SLC's second pass (issue 20), each with a small
+// source written for it, and the neighbours found beside them: what the output must say (the
+// meaning, not only that it compiles), and that glslang accepts it.
+#include <gtest/gtest.h>
+
+#include "slc/validate/validate.h"
+#include "slc_test_util.h"
+
+namespace {
+
+using sx3d::slc::Language;
+using sx3d::slc::Stage;
+
+// Converts to `to` (GLSL ES 3.00 by default) and, for GLSL ES / GLSL 1.20 / HLSL, asks
+// glslang to accept the result.
+sx3d::slc::ConvertResult convert(const std::string& src, Language from, Stage stage,
+                                 const std::string& entry = "",
+                                 Language to = Language::kGlslEs300) {
+  sx3d::slc::Options o;
+  o.banner = false;
+  o.entry = entry;
+  auto r = sx3d::slc::convert(src, from, to, stage, o);
+  EXPECT_TRUE(r.ok) << slc_test::errors_of(r) << src;
+  if (r.ok && (to == Language::kGlslEs300 || to == Language::kGlsl120 || to == Language::kHlsl)) {
+    auto v = sx3d::slc::validate(r.code, to, stage, r.entry);
+    EXPECT_TRUE(v.ok) << v.log << "\n" << r.code;
+  }
+  return r;
+}
+
+std::string to_es(const std::string& src, Language from, Stage stage,
+                  const std::string& entry = "") {
+  return convert(src, from, stage, entry).code;
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+bool has_warning(const sx3d::slc::ConvertResult& r, const std::string& part) {
+  for (const auto& d : r.diagnostics) {
+    if (d.severity == sx3d::slc::Diagnostic::Severity::kWarning && has(d.message, part))
+      return true;
+  }
+  return false;
+}
+
+// ---- names by declaration ---------------------------------------------------------------
+
+// A written uniform gets a private copy; a local or parameter of the same name is not the
+// uniform: the block's own tint is read in the block, f's val += 1 changes f's parameter and
+// copies nothing. A uniform passed to an inout parameter is written too.
+TEST(SecondPass, WrittenUniformCopiesGoByDeclaration) {
+  std::string src =
+      "float4 tint;\n"
+      "float val;\n"
+      "void f(float val) { val += 1; }\n"
+      "void g(inout float4 c) { c *= 2; }\n"
+      "float4 main(float4 c : COLOR0) : COLOR {\n"
+      "  { float4 tint = c * 2; c = tint; }\n"
+      "  f(val);\n"
+      "  g(tint);\n"
+      "  return c * val + tint;\n}\n";
+  auto r = convert(src, Language::kHlsl, Stage::kFragment, "main");
+  const std::string& es = r.code;
+  EXPECT_TRUE(has(es, "    vec4 tint = c * 2.0;\n    c = tint;\n")) << es;
+  EXPECT_TRUE(has(es, "void f(float val)\n{\n  val += 1.0;\n}")) << es;
+  EXPECT_FALSE(has(es, "val_copy")) << es;
+  EXPECT_TRUE(has(es, "  g(tint_copy);\n  return c * val + tint_copy;")) << es;
+  EXPECT_TRUE(has(es, "  tint_copy = tint;\n")) << es;
+  EXPECT_TRUE(has_warning(r, "uniform 'tint' is written"));
+  EXPECT_FALSE(has_warning(r, "uniform 'val' is written"));
+}
+
+// GLSL reserves input: the uniform becomes input_ in the output, and its private copy must
+// not take that name too (it gave uniform float input_; float input_;).
+TEST(SecondPass, WrittenReservedUniformCopyHasItsOwnName) {
+  std::string src =
+      "float input;\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR { input *= 2; return input + uv.x; }\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "uniform float input_;")) << es;
+  EXPECT_TRUE(has(es, "float input_copy;")) << es;
+  EXPECT_TRUE(has(es, "  input_copy = input_;")) << es;
+  EXPECT_TRUE(has(es, "  input_copy *= 2.0;")) << es;
+  // A name the back end renames never takes one the shader already has: input_ is taken.
+  std::string taken =
+      "float input;\nfloat input_;\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR { return input + input_ + uv.x; }\n";
+  es = to_es(taken, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "uniform float input_2;")) << es;
+  EXPECT_TRUE(has(es, "uniform float input_;")) << es;
+  EXPECT_TRUE(has(es, "return vec4(input_2 + input_ + uv.x);")) << es;
+}
+
+// The binding table binds the global uniform worldViewProj, not a helper's parameter that
+// shares its name: xform(texViewProj, p) still multiplies by texViewProj.
+TEST(SecondPass, BindingTableGoesByDeclaration) {
+  std::string src =
+      "float4x4 worldViewProj;\n"
+      "float4x4 texViewProj;\n"
+      "float4 xform(float4x4 worldViewProj, float4 p) { return mul(worldViewProj, p); }\n"
+      "void main(float4 p : POSITION, out float4 o : POSITION, out float4 t : TEXCOORD0) {\n"
+      "  o = mul(worldViewProj, p);\n"
+      "  t = xform(texViewProj, p);\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kVertex, "main");
+  EXPECT_TRUE(has(es, "vec4 xform(mat4 worldViewProj, vec4 p)\n{\n  return worldViewProj * p;"))
+      << es;
+  EXPECT_TRUE(has(es, "  o = x3d_ProjectionMatrix * x3d_ModelViewMatrix * p;")) << es;
+  EXPECT_TRUE(has(es, "  t = xform(texViewProj, p);")) << es;
+  // A binding that renames: --bind tint=color, where a helper has a local color of its own.
+  sx3d::slc::Options o;
+  o.banner = false;
+  o.bindings = {{"tint", "color"}};
+  auto r = sx3d::slc::convert(
+      "float4 tint;\n"
+      "float4 shade(float4 c) { float4 color = c * 0.5; return color * tint; }\n"
+      "float4 main(float4 c : COLOR0) : COLOR { return shade(c); }\n",
+      Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  ASSERT_TRUE(r.ok) << slc_test::errors_of(r);
+  EXPECT_TRUE(has(r.code, "uniform vec4 color;")) << r.code;
+  EXPECT_TRUE(has(r.code, "vec4 color_local = c * 0.5;\n  return color_local * color;")) << r.code;
+  EXPECT_TRUE(sx3d::slc::validate(r.code, Language::kGlslEs300, Stage::kFragment).ok) << r.code;
+}
+
+// Neighbour: the globals put in for GLSL 1.x built-ins (fragColor for gl_FragColor, v_COLOR0
+// for gl_Color) were hidden by a local of the same name, so gl_FragColor = ... wrote main's
+// own local and nothing reached the output.
+TEST(SecondPass, BuiltInReplacementsAreNotHiddenByLocals) {
+  std::string src =
+      "vec4 shade(vec4 x3d_Color) { return x3d_Color * 0.5; }\n"
+      "void main() {\n"
+      "  vec4 fragColor = vec4(1.0);\n"
+      "  float v_COLOR0 = 0.25;\n"
+      "  gl_FragColor = shade(fragColor) + gl_Color * v_COLOR0;\n}\n";
+  std::string es = to_es(src, Language::kGlsl, Stage::kFragment);
+  EXPECT_TRUE(has(es, "out vec4 fragColor;")) << es;
+  EXPECT_TRUE(has(es, "in vec4 v_COLOR0;")) << es;
+  EXPECT_TRUE(has(es,
+                  "  vec4 fragColor_local = vec4(1.0);\n  float v_COLOR0_local = 0.25;\n"
+                  "  fragColor = shade(fragColor_local) + v_COLOR0 * v_COLOR0_local;"))
+      << es;
+}
+
+// Neighbour: a surface function renames the globals that the host also has (here a helper
+// global `light`); a parameter of the same name in a function is not that global.
+TEST(SecondPass, SurfaceRenamesGoByDeclaration) {
+  sx3d::slc::SurfaceOptions so;
+  so.slots = {{"vNormal", "TEXCOORD1", "eye-space normal"}};
+  so.host_names = {"light"};
+  sx3d::slc::Options o;
+  o.banner = false;
+  auto r = sx3d::slc::convert_surface(
+      "#version 300 es\nprecision highp float;\nin vec3 vNormal;\nout vec4 c;\n"
+      "vec3 light = vec3(0.0, 0.0, 1.0);\n"
+      "float lit(vec3 n, vec3 light) { return max(dot(n, light), 0.0); }\n"
+      "void main() { c = vec4(vec3(lit(normalize(vNormal), light)), 1.0); }\n",
+      Language::kGlsl, so, o);
+  ASSERT_TRUE(r.ok) << slc_test::errors_of(r);
+  EXPECT_TRUE(has(r.code, "vec3 surface_light = vec3(0.0, 0.0, 1.0);")) << r.code;
+  EXPECT_TRUE(has(r.code, "float lit(vec3 n, vec3 light)\n{\n  return max(dot(n, light), 0.0);"))
+      << r.code;
+  EXPECT_TRUE(has(r.code, "lit(normalize(vNormal), surface_light)")) << r.code;
+}
+
+}  // namespace
