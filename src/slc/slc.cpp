@@ -217,12 +217,13 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
     for (auto& b : binding_table(options)) table.push_back(std::move(b));
     ir::bind_uniforms(m, table, &diags);
     ir::constant_sampler_indexes(m);
-    ir::global_initializers_to_main(m);
     ir::check(m, nullptr);
     if (to != Language::kGlsl120) {
       ir::legacy_to_es(m, &diags);
       ir::check(m, nullptr);
     }
+    ir::constant_initializers(m, to != Language::kGlsl120, &diags);
+    ir::check(m, nullptr);
   } else if (from_glsl) {
     ir::select_entry(m, "main");
     ir::globals_to_entry(m, to == Language::kCg, semantics, &diags);

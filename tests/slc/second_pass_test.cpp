@@ -163,4 +163,85 @@ TEST(SecondPass, SurfaceRenamesGoByDeclaration) {
   EXPECT_TRUE(has(r.code, "lit(normalize(vNormal), surface_light)")) << r.code;
 }
 
+// ---- constant expressions ---------------------------------------------------------------
+
+// HLSL const only forbids writes; GLSL wants a constant expression after const. A local const
+// set from a uniform becomes a plain variable, in GLSL ES 3.00 and 1.20.
+TEST(SecondPass, ConstSetFromAUniformBecomesAVariable) {
+  std::string src =
+      "float4 tint;\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  const float k = tint.a * 2;\n"
+      "  const float two = 2;\n"
+      "  return tint * k * two;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "  float k = tint.w * 2.0;")) << es;
+  EXPECT_TRUE(has(es, "  const float two = 2.0;")) << es;
+  std::string old =
+      convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kGlsl120).code;
+  EXPECT_TRUE(has(old, "  float k = tint.w * 2.0;")) << old;
+}
+
+// A const matrix built from rows stays a constant expression: its components reordered, not
+// transpose(mat3(...)) (which glslang does not fold). One whose rows cannot be written twice
+// (a normalize) keeps transpose and is set at the start of main.
+TEST(SecondPass, ConstMatrixFromRowsStaysConstant) {
+  std::string src =
+      "const static float3x3 R = float3x3(float3(1, 0, 0), float3(0, 0.8, 0.6), "
+      "float3(0, -0.6, 0.8));\n"
+      "static const float3 axis = float3(0, 1, 0);\n"
+      "const static float3x3 S = float3x3(axis, axis.zxy, -axis);\n"
+      "static const float3x3 N = float3x3(normalize(float3(1, 1, 0)), axis, axis);\n"
+      "float4 main(float3 n : TEXCOORD0) : COLOR {\n"
+      "  return float4(mul(R, n) + mul(S, n) + mul(N, n), 1);\n}\n";
+  for (Language to : {Language::kGlslEs300, Language::kGlsl120}) {
+    std::string out = convert(src, Language::kHlsl, Stage::kFragment, "main", to).code;
+    // Rows (1,0,0), (0,.8,.6), (0,-.6,.8): columns (1,0,0), (0,.8,-.6), (0,.6,.8).
+    EXPECT_TRUE(has(out, "const mat3 R = mat3(1.0, 0.0, 0.0, 0.0, 0.8, -0.6, 0.0, 0.6, 0.8);"))
+        << out;
+    EXPECT_TRUE(has(out, "const vec3 axis = vec3(0.0, 1.0, 0.0);")) << out;
+    // Rows axis, axis.zxy, -axis.
+    EXPECT_TRUE(has(out,
+                    "const mat3 S = mat3(axis.x, axis.z, -axis.x, axis.y, axis.x, -axis.y, "
+                    "axis.z, axis.y, -axis.z);"))
+        << out;
+    EXPECT_TRUE(has(out, "\nmat3 N;\n")) << out;
+    EXPECT_TRUE(has(out, "  N = transpose(mat3(normalize(vec3(1.0, 1.0, 0.0)), axis, axis));"))
+        << out;
+  }
+}
+
+// static float4 C = 1; static const float4 arr[2] = { C, C };: C is no constant, so neither
+// is arr: it is set at the start of main, after C has its value.
+TEST(SecondPass, ConstArrayOfNonConstantsIsSetInMain) {
+  std::string src =
+      "static float4 C = 1;\n"
+      "static const float4 arr[2] = { C, C };\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR { return arr[1]; }\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "\nvec4 C = vec4(1.0);\nvec4 arr[2];\n")) << es;
+  EXPECT_TRUE(has(es, "void main()\n{\n  arr = vec4[2](C, C);\n")) << es;
+  convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kGlsl120);
+}
+
+// Neighbours: built-ins that the GLSL back ends write through a helper of their own (fmod) or
+// that glslang does not fold (transpose, sinh) make no constant either; a global set from a
+// uniform that the shader also writes reads the uniform, not its copy (which is set later).
+TEST(SecondPass, GlobalsSetFromHelpersAndWrittenUniforms) {
+  std::string src =
+      "float4 tint;\n"
+      "static float4 k = tint * 2;\n"
+      "static const float m = fmod(7.5, 2.0);\n"
+      "static const float3x3 T = transpose(float3x3(1, 2, 3, 4, 5, 6, 7, 8, 9));\n"
+      "static const float h = sinh(0.5);\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  tint *= 0.5;\n"
+      "  return k + tint * m * T[1].x * h;\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "void main()\n{\n  k = tint * 2.0;\n  m = slc_fmod(7.5, 2.0);\n")) << es;
+  EXPECT_TRUE(has(es, "  T = transpose(")) << es;
+  EXPECT_TRUE(has(es, "  h = sinh(0.5);\n  tint_copy = tint;\n")) << es;
+  convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kGlsl120);
+}
+
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "base/error.h"
 #include "slc/back/back.h"
+#include "slc/ir/analysis.h"
 
 namespace sx3d::slc::back {
 namespace {
@@ -754,6 +755,10 @@ class Writer {
         case Storage::kConst:
           s += "const ";
           break;
+        case Storage::kStatic:
+        case Storage::kNone:
+          if (q.is_const && v.init) s += "const ";  // HLSL static const
+          break;
         case Storage::kIn:
           s += es_ ? "in " : vs_ ? "attribute " : "varying ";
           break;
@@ -1229,6 +1234,28 @@ class Writer {
     return expr(b, kPostfixP) + "[" + expr(e.args[1], kComma) + "]";
   }
 
+  // The scalar components of a flattenable expression (ir/analysis.h), in order.
+  void components(const Expr& a, std::vector<std::string>* out) {
+    if (a.type.is_scalar()) {
+      out->push_back(expr(a, kAssignP));
+    } else if (a.kind == ExprKind::kMember && a.swizzle && !a.args[0].type.is_scalar()) {
+      for (char c : a.name) out->push_back(sw(a.args[0], std::string(1, c).c_str()));
+    } else if (a.kind == ExprKind::kUnary && a.name == "-") {
+      std::vector<std::string> inner;
+      components(a.args[0], &inner);
+      for (const std::string& x : inner) out->push_back("-" + x);
+    } else if (a.kind == ExprKind::kConstruct && a.args.size() == 1 && a.args[0].type.is_scalar()) {
+      for (int k = 0; k < a.type.rows; ++k) components(a.args[0], out);
+    } else if (a.kind == ExprKind::kConstruct) {
+      size_t before = out->size();
+      for (const Expr& x : a.args) components(x, out);
+      out->resize(std::min(out->size(), before + static_cast<size_t>(a.type.rows)));
+    } else {
+      for (int k = 0; k < a.type.rows; ++k)
+        out->push_back(sw(a, std::string(1, "xyzw"[k]).c_str()));
+    }
+  }
+
   std::string construct(const Expr& e, int min) {
     const Type& t = e.type;
     if (t.is_array()) {
@@ -1263,21 +1290,25 @@ class Writer {
     }
     if (t.matrix && !single && e.row_major == glsl_) {
       // The arguments fill rows (HLSL/Cg) but the target fills columns, or the other way.
-      bool all_scalar = std::all_of(e.args.begin(), e.args.end(),
-                                    [](const Expr& a) { return a.type.is_scalar(); });
-      if (all_scalar && static_cast<int>(e.args.size()) == t.rows * t.cols) {
-        std::vector<const Expr*> order;
+      // Written component by component where each argument may be (a constant expression
+      // stays one: transpose(mat3(...)) is none for glslang); else through transpose.
+      std::vector<std::string> parts;
+      if (reorders_in_place(e)) {
+        for (const Expr& a : e.args) components(a, &parts);
+      }
+      if (static_cast<int>(parts.size()) == t.rows * t.cols) {
+        std::vector<const std::string*> order;
         // Source order: row-major (HLSL) or column-major (GLSL); write the other.
         for (int outer = 0; outer < (glsl_ ? t.cols : t.rows); ++outer) {
           for (int inner = 0; inner < (glsl_ ? t.rows : t.cols); ++inner) {
             int r = glsl_ ? inner : outer, c = glsl_ ? outer : inner;
             size_t src =
                 glsl_ ? static_cast<size_t>(r * t.cols + c) : static_cast<size_t>(c * t.rows + r);
-            order.push_back(&e.args[src]);
+            order.push_back(&parts[src]);
           }
         }
         std::string s = tn + "(";
-        for (size_t k = 0; k < order.size(); ++k) s += (k ? ", " : "") + expr(*order[k], kAssignP);
+        for (size_t k = 0; k < order.size(); ++k) s += (k ? ", " : "") + *order[k];
         return s + ")";
       }
       Type tr = matrix(t.base, t.cols, t.rows);

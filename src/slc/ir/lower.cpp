@@ -15,6 +15,7 @@
 
 #include "base/error.h"
 #include "slc/front/parser.h"
+#include "slc/ir/analysis.h"
 #include "slc/ir/resolve.h"
 #include "slc/ir/walk.h"
 
@@ -1655,53 +1656,77 @@ void constant_sampler_indexes(Module& m) {
   });
 }
 
-void global_initializers_to_main(Module& m) {
-  Function* main_fn = main_function(m);
-  if (!main_fn || !main_fn->has_body) return;
-  std::set<std::string> consts;
-  for (const Decl& d : m.decls) {
-    for (const VarDecl& v : d.vars) {
-      if (v.qual.is_const || v.qual.storage == Storage::kConst) consts.insert(v.name);
+void constant_initializers(Module& m, bool es, std::vector<Diag>* diags) {
+  // Resolved once: which declaration each kVar names, and which are parameters (a const
+  // parameter is no constant expression).
+  std::unordered_map<const Expr*, VarDecl*> resolved;
+  walk_resolved(m, [&](Expr& e, VarDecl* d) {
+    if (d) resolved.emplace(&e, d);
+    return true;
+  });
+  std::set<const VarDecl*> params;
+  for (Decl& d : m.decls) {
+    if (d.kind == DeclKind::kFunction) {
+      for (VarDecl& p : d.function.params) params.insert(&p);
     }
   }
-  std::function<bool(const Expr&)> constant = [&](const Expr& e) {
-    switch (e.kind) {
-      case ExprKind::kVar:
-        return consts.count(e.name) > 0;
-      case ExprKind::kCall:
-      case ExprKind::kAssign:
-        return false;
-      case ExprKind::kBuiltin:
-        if (e.name.rfind("texture", 0) == 0 || e.name.rfind("texel", 0) == 0 || e.name == "dFdx" ||
-            e.name == "dFdy" || e.name == "fwidth" || e.name == "ddx" || e.name == "ddy") {
-          return false;
-        }
-        break;
-      default:
-        break;
-    }
-    for (const Expr& a : e.args) {
-      if (!constant(a)) return false;
-    }
-    return true;
+  // A variable is a constant expression when it is const and set from one. Declarations are
+  // decided in order (globals, then each function's locals), so a variable's initialiser
+  // only names variables already decided.
+  std::unordered_map<const VarDecl*, bool> constant;
+  std::function<bool(const Expr&)> constant_var = [&](const Expr& e) {
+    auto it = resolved.find(&e);
+    if (it == resolved.end()) return false;  // a built-in (gl_Max* are taken as constants)
+    auto c = constant.find(it->second);
+    return c != constant.end() && c->second;
   };
+  auto decide = [&](VarDecl& v, bool global) {
+    bool is_const = v.qual.is_const || v.qual.storage == Storage::kConst;
+    bool ok = v.init && glsl_constant(*v.init, es, constant_var);
+    if (is_const && !ok && !params.count(&v)) {
+      // HLSL/Cg const only forbids writes (const float k = tint.a * 2;); GLSL wants a
+      // constant expression there, so the variable is a plain one.
+      v.qual.is_const = false;
+      if (v.qual.storage == Storage::kConst)
+        v.qual.storage = global ? Storage::kStatic : Storage::kNone;
+      if (diags)
+        diags->push_back({0, v.loc,
+                          "'" + v.name +
+                              "' is const but not set from a constant expression: GLSL takes "
+                              "it as a variable"});
+      is_const = false;
+    }
+    constant[&v] = is_const && ok;
+    return ok;
+  };
+  std::function<void(Stmt&)> locals = [&](Stmt& s) {
+    for (VarDecl& v : s.decls) decide(v, false);
+    for (Stmt& c : s.body) locals(c);
+  };
+  // Globals: GLSL takes only constant initialisers there too; HLSL statics are often set from
+  // uniforms (static float4 tint = color * 2;). Such an initialiser moves to the start of
+  // main, in the order of the declarations.
+  Function* main_fn = main_function(m);
   std::vector<Stmt> sets;
   for (Decl& d : m.decls) {
-    if (d.kind != DeclKind::kVar) continue;
     for (VarDecl& v : d.vars) {
-      if (!v.init || v.qual.is_const || v.qual.storage == Storage::kConst ||
-          v.qual.storage == Storage::kUniform || v.qual.storage == Storage::kIn ||
-          v.qual.storage == Storage::kOut || v.type.base == Base::kSampler) {
-        continue;
-      }
-      if (constant(*v.init)) continue;
+      bool interface = v.qual.storage == Storage::kUniform || v.qual.storage == Storage::kIn ||
+                       v.qual.storage == Storage::kOut || v.qual.storage == Storage::kShared ||
+                       v.type.base == Base::kSampler;
+      if (interface) continue;
+      if (decide(v, true) || !v.init || !main_fn || !main_fn->has_body) continue;
       Expr init = std::move(*v.init);
       v.init.reset();
       sets.push_back(expr_stmt(assign(var_ref(v.name, v.type), std::move(init))));
     }
   }
-  main_fn->body.body.insert(main_fn->body.body.begin(), std::make_move_iterator(sets.begin()),
-                            std::make_move_iterator(sets.end()));
+  for (Decl& d : m.decls) {
+    if (d.kind == DeclKind::kFunction && d.function.has_body) locals(d.function.body);
+  }
+  if (main_fn && main_fn->has_body) {
+    main_fn->body.body.insert(main_fn->body.body.begin(), std::make_move_iterator(sets.begin()),
+                              std::make_move_iterator(sets.end()));
+  }
 }
 
 }  // namespace sx3d::slc::ir

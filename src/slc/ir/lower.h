@@ -47,9 +47,13 @@ void legacy_to_es(Module& module, std::vector<Diag>* diags);
 // (i == 0 ? texture(layers[0], uv) : i == 1 ? ... : texture(layers[N-1], uv)).
 void constant_sampler_indexes(Module& module);
 
-// GLSL ES 3.00 takes only constant initialisers on globals; HLSL statics are often set from
-// uniforms (static float4 tint = color * 2;). Such an initialiser moves to the start of main.
-void global_initializers_to_main(Module& module);
+// GLSL (ES 3.00 and 1.20) takes only constant expressions as the initialisers of globals and
+// of const variables; HLSL statics are often set from uniforms (static float4 tint = color *
+// 2;) and an HLSL const only forbids writes (const float k = tint.a * 2;). A const set from
+// something else becomes a plain variable (a note says so); a global's initialiser that is no
+// constant expression moves to the start of main. `es`: GLSL ES 3.00 (else 1.20), whose back
+// end writes some built-ins differently. Run it last, on the module the GLSL back end prints.
+void constant_initializers(Module& module, bool es, std::vector<Diag>* diags);
 
 // Names of the in (or out) globals of a GLSL-shaped module.
 std::vector<std::string> interface_names(const Module& module, Storage storage);
