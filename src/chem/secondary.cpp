@@ -1,3 +1,7 @@
+// DSSP (Kabsch and Sander 1983) and the file's own helices and strands. The DSSP steps follow
+// the paper's order and priorities: hydrogen bonds; n-turns; bridges, ladders and bulge-linked
+// ladders (E, B); minimal helices (H over everything, then G and I only where nothing of a
+// higher class is); turns (T) on what is left.
 #include "chem/secondary.h"
 
 #include <algorithm>
@@ -8,122 +12,217 @@
 #include <optional>
 #include <string>
 #include <tuple>
-#include <unordered_map>
 
 namespace sx3d::chem {
 namespace {
 
-using Vec = std::array<float, 3>;
-
-Vec sub(const Vec& a, const Vec& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-float dist(const Vec& a, const Vec& b) {
-  Vec d = sub(a, b);
-  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-}
-
-// A residue with the four backbone atoms, in file order.
-struct Backbone {
-  uint32_t residue;  // index into Molecule::residues
-  uint32_t chain;    // index into Molecule::chains
-  Vec n, ca, c, o, h;
-  bool has_h = false;
-  bool follows = false;  // bonded to the previous entry (same chain, C-N under 2.5 A)
-  // The two strongest hydrogen bonds with this residue's N-H as donor: acceptor index
-  // (into the backbone list) and energy in kcal/mol.
-  int32_t acceptor[2] = {-1, -1};
-  float energy[2] = {0, 0};
+struct Vec {
+  float x = 0, y = 0, z = 0;
 };
 
-std::vector<Backbone> backbone_of(const Molecule& mol) {
-  std::vector<Backbone> out;
+Vec sub(const Vec& a, const Vec& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+float dist2(const Vec& a, const Vec& b) {
+  float dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+  return dx * dx + dy * dy + dz * dz;
+}
+float dist(const Vec& a, const Vec& b) {
+  return std::sqrt(dist2(a, b));
+}
+
+constexpr float kHBond = -0.5f;       // kcal/mol: a bond is a pair with E below this
+constexpr float kMinEnergy = -9.9f;   // the paper's floor, for atoms that (nearly) coincide
+constexpr float kMaxCa = 9.0f;        // Angstrom: CA pairs farther apart form no backbone bond
+constexpr float kPeptideBond = 2.5f;  // Angstrom: a longer C(i-1)-N(i) is a chain break
+constexpr float kFarAway = 1e7f;      // Angstrom: coordinates beyond are not a residue's
+constexpr uint32_t kMaxPerCell = 64;  // residues per 9 A cell (a protein packs under ~10)
+
+// The backbone of the residues DSSP uses, in file order.
+struct Backbone {
+  std::vector<uint32_t> residue;  // index into Molecule::residues
+  std::vector<Vec> n, ca, c, o, h;
+  std::vector<uint8_t> has_h;     // proline and residues after a break have no amide H
+  std::vector<uint32_t> segment;  // equal for residues joined by peptide bonds
+  std::vector<uint32_t> model;
+  // Per donor (its N-H), the two strongest bonds: acceptor index (into these arrays) and
+  // energy in kcal/mol; -1 and 0 when none.
+  std::vector<std::array<int32_t, 2>> acceptor;
+  std::vector<std::array<float, 2>> energy;
+  size_t size() const { return residue.size(); }
+};
+
+bool finite_near(const Atom& a) {
+  return std::fabs(a.x) < kFarAway && std::fabs(a.y) < kFarAway && std::fabs(a.z) < kFarAway;
+}
+
+Backbone backbone_of(const Molecule& mol) {
+  Backbone bb;
+  for (auto* v : {&bb.n, &bb.ca, &bb.c, &bb.o, &bb.h}) v->reserve(mol.residues.size());
+  for (auto* v : {&bb.residue, &bb.segment, &bb.model}) v->reserve(mol.residues.size());
+  bb.has_h.reserve(mol.residues.size());
+  uint32_t segment = 0;
+  uint32_t last_chain = UINT32_MAX;
   for (uint32_t r = 0; r < mol.residues.size(); ++r) {
     const Residue& res = mol.residues[r];
     if (static_cast<ResidueKind>(res.kind) == ResidueKind::Water) continue;
     const Atom *n = nullptr, *ca = nullptr, *c = nullptr, *o = nullptr;
     for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
       const Atom& a = mol.atoms[i];
-      if (std::strcmp(a.name, "N") == 0 && !n) n = &a;
-      if (std::strcmp(a.name, "CA") == 0 && !ca) ca = &a;
-      if (std::strcmp(a.name, "C") == 0 && !c) c = &a;
-      if (std::strcmp(a.name, "O") == 0 && !o) o = &a;
+      if (a.name[0] == 'N' && a.name[1] == 0 && !n) n = &a;
+      if (a.name[0] == 'C' && a.name[1] == 'A' && a.name[2] == 0 && !ca) ca = &a;
+      if (a.name[0] == 'C' && a.name[1] == 0 && !c) c = &a;
+      if (a.name[0] == 'O' && a.name[1] == 0 && !o) o = &a;
     }
     if (!n || !ca || !c || !o) continue;
-    Backbone b;
-    b.residue = r;
-    b.chain = res.chain;
-    b.n = {n->x, n->y, n->z};
-    b.ca = {ca->x, ca->y, ca->z};
-    b.c = {c->x, c->y, c->z};
-    b.o = {o->x, o->y, o->z};
-    if (!out.empty() && out.back().chain == b.chain && dist(out.back().c, b.n) < 2.5f) {
-      b.follows = true;
-      // The amide H lies on the N, opposite the previous C=O (the paper's construction);
-      // proline has none.
-      if (std::strcmp(res.name, "PRO") != 0) {
-        Vec co = sub(out.back().c, out.back().o);
-        float len = std::sqrt(co[0] * co[0] + co[1] * co[1] + co[2] * co[2]);
-        if (len > 0) {
-          b.h = {b.n[0] + co[0] / len, b.n[1] + co[1] / len, b.n[2] + co[2] / len};
-          b.has_h = true;
-        }
+    if (!finite_near(*n) || !finite_near(*ca) || !finite_near(*c) || !finite_near(*o)) continue;
+    Vec vn{n->x, n->y, n->z}, vc{c->x, c->y, c->z};
+    bool follows =
+        !bb.residue.empty() && last_chain == res.chain && dist(bb.c.back(), vn) < kPeptideBond;
+    Vec h = vn;
+    bool has_h = false;
+    // The amide H lies 1 A from N, opposite the previous residue's C=O (the paper's
+    // construction); proline has none.
+    if (follows && std::strcmp(res.name, "PRO") != 0) {
+      Vec co = sub(bb.c.back(), bb.o.back());
+      float len = std::sqrt(co.x * co.x + co.y * co.y + co.z * co.z);
+      if (len > 0) {
+        h = {vn.x + co.x / len, vn.y + co.y / len, vn.z + co.z / len};
+        has_h = true;
       }
     }
-    out.push_back(b);
+    if (!follows && !bb.residue.empty()) ++segment;
+    last_chain = res.chain;
+    bb.residue.push_back(r);
+    bb.n.push_back(vn);
+    bb.ca.push_back({ca->x, ca->y, ca->z});
+    bb.c.push_back(vc);
+    bb.o.push_back({o->x, o->y, o->z});
+    bb.h.push_back(h);
+    bb.has_h.push_back(has_h);
+    bb.segment.push_back(segment);
+    bb.model.push_back(mol.chains[res.chain].model);
   }
-  return out;
+  bb.acceptor.assign(bb.size(), {-1, -1});
+  bb.energy.assign(bb.size(), {0.f, 0.f});
+  return bb;
 }
 
 // E = q1 q2 f (1/rON + 1/rCH - 1/rOH - 1/rCN), q1 = 0.42 e, q2 = 0.20 e, f = 332: kcal/mol.
-float hbond_energy(const Backbone& donor, const Backbone& acceptor) {
+float hbond_energy(const Vec& n, const Vec& h, const Vec& c, const Vec& o) {
   constexpr float kQ = 0.42f * 0.20f * 332.0f;
-  float on = dist(acceptor.o, donor.n), ch = dist(acceptor.c, donor.h);
-  float oh = dist(acceptor.o, donor.h), cn = dist(acceptor.c, donor.n);
-  if (on < 0.5f || ch < 0.5f || oh < 0.5f || cn < 0.5f) return -9.9f;  // DSSP's floor
-  return std::max(-9.9f, kQ * (1 / on + 1 / ch - 1 / oh - 1 / cn));
+  float on = dist2(o, n), ch = dist2(c, h), oh = dist2(o, h), cn = dist2(c, n);
+  if (on < 0.25f || ch < 0.25f || oh < 0.25f || cn < 0.25f) return kMinEnergy;  // under 0.5 A
+  float e = kQ * (1 / std::sqrt(on) + 1 / std::sqrt(ch) - 1 / std::sqrt(oh) - 1 / std::sqrt(cn));
+  return std::max(kMinEnergy, e);
 }
 
-constexpr float kHBond = -0.5f;  // kcal/mol
-constexpr float kMaxCa = 9.0f;   // Angstrom: CA pairs farther apart form no backbone H-bond
-
-// Every donor's two strongest bonds, over CA pairs under kMaxCa (a uniform grid).
-void find_hbonds(std::vector<Backbone>& bb, const Molecule& mol) {
-  auto cell = [](float v) { return static_cast<int64_t>(std::floor(v / kMaxCa)); };
-  auto key = [](int64_t x, int64_t y, int64_t z, uint32_t model) {
-    return ((x & 0xFFFFF) << 44) ^ ((y & 0xFFFFF) << 24) ^ ((z & 0xFFFFF) << 4) ^
-           (int64_t(model) * 0x9E3779B97F4A7C15LL);
+// Every donor's two strongest bonds, over CA pairs within kMaxCa: a hashed grid of 9 A cells
+// (counting sort, one open-addressing table), each cell visiting its 27 neighbours once.
+// Cells are per model. A cell holds at most kMaxPerCell residues: more is not a protein
+// (coincident atoms), and the rest are no acceptor, so the search stays linear.
+void find_hbonds(Backbone& bb) {
+  const size_t n = bb.size();
+  struct Key {
+    int32_t x, y, z;
+    uint32_t model;
+    bool operator==(const Key&) const = default;
   };
-  std::unordered_map<int64_t, std::vector<uint32_t>> grid;
-  for (uint32_t i = 0; i < bb.size(); ++i)
-    grid[key(cell(bb[i].ca[0]), cell(bb[i].ca[1]), cell(bb[i].ca[2]),
-             mol.chains[bb[i].chain].model)]
-        .push_back(i);
-  for (uint32_t d = 0; d < bb.size(); ++d) {
-    Backbone& donor = bb[d];
-    if (!donor.has_h) continue;
-    uint32_t model = mol.chains[donor.chain].model;
-    int64_t cx = cell(donor.ca[0]), cy = cell(donor.ca[1]), cz = cell(donor.ca[2]);
-    for (int64_t dx = -1; dx <= 1; ++dx)
-      for (int64_t dy = -1; dy <= 1; ++dy)
-        for (int64_t dz = -1; dz <= 1; ++dz) {
-          auto it = grid.find(key(cx + dx, cy + dy, cz + dz, model));
-          if (it == grid.end()) continue;
-          for (uint32_t a : it->second) {
-            if (a == d || (a + 1 == d && donor.follows)) continue;
-            if (dist(bb[a].ca, donor.ca) >= kMaxCa) continue;
-            float e = hbond_energy(donor, bb[a]);
-            if (e < donor.energy[0]) {
-              donor.energy[1] = donor.energy[0];
-              donor.acceptor[1] = donor.acceptor[0];
-              donor.energy[0] = e;
-              donor.acceptor[0] = static_cast<int32_t>(a);
-            } else if (e < donor.energy[1]) {
-              donor.energy[1] = e;
-              donor.acceptor[1] = static_cast<int32_t>(a);
-            }
+  auto key_of = [&](size_t i) {
+    return Key{static_cast<int32_t>(std::floor(bb.ca[i].x / kMaxCa)),
+               static_cast<int32_t>(std::floor(bb.ca[i].y / kMaxCa)),
+               static_cast<int32_t>(std::floor(bb.ca[i].z / kMaxCa)), bb.model[i]};
+  };
+  auto hash = [](const Key& k) {
+    uint64_t h = uint64_t(uint32_t(k.x)) * 0x9E3779B97F4A7C15ull;
+    h ^= uint64_t(uint32_t(k.y)) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= uint64_t(uint32_t(k.z)) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    h ^= uint64_t(k.model) * 0x27D4EB2F165667C5ull + (h << 6) + (h >> 2);
+    return h ^ (h >> 29);
+  };
+  size_t slots = 16;
+  while (slots < 2 * n) slots <<= 1;
+  std::vector<Key> slot_key(slots);
+  std::vector<int32_t> slot_cell(slots, -1);
+  std::vector<Key> cell_key;
+  std::vector<uint32_t> cell_of(n);
+  auto find = [&](const Key& k) -> size_t {
+    size_t s = hash(k) & (slots - 1);
+    while (slot_cell[s] >= 0 && !(slot_key[s] == k)) s = (s + 1) & (slots - 1);
+    return s;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    Key k = key_of(i);
+    size_t s = find(k);
+    if (slot_cell[s] < 0) {
+      slot_cell[s] = static_cast<int32_t>(cell_key.size());
+      slot_key[s] = k;
+      cell_key.push_back(k);
+    }
+    cell_of[i] = static_cast<uint32_t>(slot_cell[s]);
+  }
+  // Counting sort of the residues by cell, capped at kMaxPerCell per cell.
+  const size_t cells = cell_key.size();
+  std::vector<uint32_t> start(cells + 1, 0);
+  for (size_t i = 0; i < n; ++i) ++start[cell_of[i] + 1];
+  std::vector<uint32_t> all_start(cells + 1, 0);
+  for (size_t c = 0; c < cells; ++c) all_start[c + 1] = all_start[c] + start[c + 1];
+  std::vector<uint32_t> members(n);
+  {
+    std::vector<uint32_t> fill(all_start.begin(), all_start.end() - 1);
+    for (size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
+  }
+  // Acceptor data packed by cell (C, O, CA), the first kMaxPerCell of each cell.
+  struct Acceptor {
+    Vec ca, c, o;
+    uint32_t index;
+  };
+  std::vector<Acceptor> packed;
+  packed.reserve(n);
+  std::vector<uint32_t> packed_start(cells + 1, 0);
+  for (size_t c = 0; c < cells; ++c) {
+    uint32_t count = std::min(all_start[c + 1] - all_start[c], kMaxPerCell);
+    for (uint32_t k = 0; k < count; ++k) {
+      uint32_t i = members[all_start[c] + k];
+      packed.push_back({bb.ca[i], bb.c[i], bb.o[i], i});
+    }
+    packed_start[c + 1] = static_cast<uint32_t>(packed.size());
+  }
+  const float max2 = kMaxCa * kMaxCa;
+  std::array<uint32_t, 27> near;
+  for (size_t c = 0; c < cells; ++c) {
+    size_t found = 0;
+    const Key& k = cell_key[c];
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          size_t s = find(Key{k.x + dx, k.y + dy, k.z + dz, k.model});
+          if (slot_cell[s] >= 0) near[found++] = static_cast<uint32_t>(slot_cell[s]);
+        }
+    for (uint32_t m = all_start[c]; m < all_start[c + 1]; ++m) {
+      const uint32_t d = members[m];
+      if (!bb.has_h[d]) continue;
+      const Vec dn = bb.n[d], dh = bb.h[d], dca = bb.ca[d];
+      std::array<int32_t, 2>& acc = bb.acceptor[d];
+      std::array<float, 2>& en = bb.energy[d];
+      for (size_t f = 0; f < found; ++f)
+        for (uint32_t p = packed_start[near[f]]; p < packed_start[near[f] + 1]; ++p) {
+          const Acceptor& a = packed[p];
+          // Not itself, nor the residue it is bonded to: C=O(i-1) and N-H(i) are one peptide.
+          if (a.index == d || a.index + 1 == d) continue;
+          if (dist2(a.ca, dca) > max2) continue;
+          float e = hbond_energy(dn, dh, a.c, a.o);
+          if (e < en[0]) {
+            en[1] = en[0];
+            acc[1] = acc[0];
+            en[0] = e;
+            acc[0] = static_cast<int32_t>(a.index);
+          } else if (e < en[1]) {
+            en[1] = e;
+            acc[1] = static_cast<int32_t>(a.index);
           }
         }
+    }
   }
 }
 
@@ -131,135 +230,163 @@ void find_hbonds(std::vector<Backbone>& bb, const Molecule& mol) {
 
 std::vector<Secondary> compute_dssp(const Molecule& mol) {
   std::vector<Secondary> out(mol.residues.size(), Secondary::Coil);
-  std::vector<Backbone> bb = backbone_of(mol);
-  size_t n = bb.size();
+  Backbone bb = backbone_of(mol);
+  const int64_t n = static_cast<int64_t>(bb.size());
   if (n == 0) return out;
-  find_hbonds(bb, mol);
-  // hb(a, d): the C=O of a bonds the N-H of d.
+  find_hbonds(bb);
+  // hb(a, d): the C=O of a bonds the N-H of d (the paper's Hbond(a, d)).
   auto hb = [&](int64_t a, int64_t d) {
-    if (a < 0 || d < 0 || a >= int64_t(n) || d >= int64_t(n)) return false;
-    const Backbone& donor = bb[size_t(d)];
-    for (int k = 0; k < 2; ++k)
-      if (donor.acceptor[k] == a && donor.energy[k] < kHBond) return true;
-    return false;
+    if (a < 0 || d < 0 || a >= n || d >= n) return false;
+    const auto& acc = bb.acceptor[size_t(d)];
+    const auto& en = bb.energy[size_t(d)];
+    return (acc[0] == a && en[0] < kHBond) || (acc[1] == a && en[1] < kHBond);
   };
-  // No chain break from i to j (i <= j) along the list.
-  std::vector<uint32_t> segment(n);
-  for (size_t i = 1; i < n; ++i) segment[i] = segment[i - 1] + (bb[i].follows ? 0 : 1);
+  // No chain break from i to j (i <= j): one segment.
   auto joined = [&](int64_t i, int64_t j) {
-    return i >= 0 && j < int64_t(n) && i <= j && segment[size_t(i)] == segment[size_t(j)];
+    return i >= 0 && j < n && i <= j && bb.segment[size_t(i)] == bb.segment[size_t(j)];
   };
-  std::vector<Secondary> ss(n, Secondary::Coil);
-  auto mark = [&](size_t from, size_t to, Secondary s) {
-    for (size_t k = from; k <= to && k < n; ++k) ss[k] = s;
-  };
-  // n-turns: the C=O of i bonds the N-H of i + n, with no break between.
-  std::array<std::vector<uint8_t>, 6> turn;
-  for (int t = 3; t <= 5; ++t) {
-    turn[size_t(t)].assign(n, 0);
-    for (size_t i = 0; i + size_t(t) < n; ++i)
-      turn[size_t(t)][i] = joined(int64_t(i), int64_t(i) + t) && hb(int64_t(i), int64_t(i) + t);
-  }
-  // Turns (T), lowest priority: residues inside a turn.
+  std::vector<Secondary> ss(size_t(n), Secondary::Coil);
+
+  // n-turns (n = 3, 4, 5) at i: Hbond(i, i + n), no break between. Bit n of turn[i].
+  std::vector<uint8_t> turn(size_t(n), 0);
   for (int t = 3; t <= 5; ++t)
-    for (size_t i = 0; i < n; ++i)
-      if (turn[size_t(t)][i]) mark(i + 1, i + size_t(t) - 1, Secondary::Turn);
-  // Helices: two consecutive n-turns at i-1 and i make i..i+n-1 a helix.
-  auto helices = [&](int t, Secondary s) {
-    for (size_t i = 1; i + size_t(t) <= n; ++i)
-      if (turn[size_t(t)][i - 1] && turn[size_t(t)][i]) mark(i, i + size_t(t) - 1, s);
-  };
-  helices(5, Secondary::HelixPi);
-  helices(3, Secondary::Helix310);
-  // Bridges and ladders.
+    for (int64_t i = 0; i + t < n; ++i)
+      if (joined(i, i + t) && hb(i, i + t)) turn[size_t(i)] |= uint8_t(1u << t);
+  auto is_turn = [&](int64_t i, int t) { return i >= 0 && i < n && (turn[size_t(i)] >> t) & 1; };
+
+  // Bridges (i, j), j - i >= 3 (two non-overlapping stretches i-1..i+1 and j-1..j+1):
+  //   parallel      [Hbond(i-1, j) and Hbond(j, i+1)] or [Hbond(j-1, i) and Hbond(i, j+1)]
+  //   antiparallel  [Hbond(i, j) and Hbond(j, i)] or [Hbond(i-1, j+1) and Hbond(j-1, i+1)]
+  // Every pattern has a bond whose donor is i or i+1, so the partners j of i are among the
+  // acceptors a of the N-H of i and i+1, and a + 1: at most 8 candidates per residue.
   struct Bridge {
-    size_t i, j;  // i < j
+    int64_t i, j;
     bool parallel;
   };
-  // Candidates come from the bonds themselves (each pattern names its pair by a bond's
-  // acceptor a and donor d), so this is linear in the residues.
-  std::vector<std::pair<size_t, size_t>> candidates;
-  for (size_t d = 0; d < n; ++d)
-    for (int k = 0; k < 2; ++k) {
-      int64_t a = bb[d].acceptor[k];
-      if (a < 0 || bb[d].energy[k] >= kHBond) continue;
-      int64_t di = int64_t(d);
-      for (auto [x, y] : {std::pair{a + 1, di}, {di, a + 1}, {a, di}, {a + 1, di - 1}}) {
-        if (x < 0 || y < 0 || x >= int64_t(n) || y >= int64_t(n)) continue;
-        if (x > y) std::swap(x, y);
-        if (y - x >= 3) candidates.push_back({size_t(x), size_t(y)});
-      }
-    }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   std::vector<Bridge> bridges;
-  for (auto [i, j] : candidates) {
-    if (i == 0 || j + 1 >= n) continue;
-    if (!joined(int64_t(i) - 1, int64_t(i) + 1) || !joined(int64_t(j) - 1, int64_t(j) + 1))
-      continue;
-    int64_t a = int64_t(i), b = int64_t(j);
-    bool parallel = (hb(a - 1, b) && hb(b, a + 1)) || (hb(b - 1, a) && hb(a, b + 1));
-    bool anti = (hb(a, b) && hb(b, a)) || (hb(a - 1, b + 1) && hb(b - 1, a + 1));
-    if (parallel || anti) bridges.push_back({i, j, parallel});
+  for (int64_t i = 1; i + 1 < n; ++i) {
+    if (!joined(i - 1, i + 1)) continue;
+    std::array<int64_t, 8> cand;
+    size_t nc = 0;
+    for (int64_t donor : {i, i + 1})
+      for (int k = 0; k < 2; ++k) {
+        int64_t a = bb.acceptor[size_t(donor)][size_t(k)];
+        if (a < 0 || bb.energy[size_t(donor)][size_t(k)] >= kHBond) continue;
+        cand[nc++] = a;
+        cand[nc++] = a + 1;
+      }
+    std::sort(cand.begin(), cand.begin() + nc);
+    nc = size_t(std::unique(cand.begin(), cand.begin() + nc) - cand.begin());
+    for (size_t q = 0; q < nc; ++q) {
+      int64_t j = cand[q];
+      if (j < i + 3 || j + 1 >= n || !joined(j - 1, j + 1)) continue;
+      bool parallel = (hb(i - 1, j) && hb(j, i + 1)) || (hb(j - 1, i) && hb(i, j + 1));
+      bool anti = (hb(i, j) && hb(j, i)) || (hb(i - 1, j + 1) && hb(j - 1, i + 1));
+      if (parallel || anti) bridges.push_back({i, j, parallel});
+    }
   }
-  // Ladders: bridges of one kind that follow each other ((i, j) then (i+1, j+1) parallel,
-  // (i+1, j-1) antiparallel).
+  // Ladders: runs of bridges of one kind, (i, j) then (i+1, j+1) parallel or (i+1, j-1)
+  // antiparallel. Bridges come in order of i, so a ladder can grow only from the ladders that
+  // reached i - 1.
   struct Ladder {
-    size_t i0, i1, j0, j1;
+    int64_t i0, i1, j0, j1;  // residue ranges of the two strands, j0 <= j1
+    int64_t last_j;          // partner of i1
     bool parallel;
+    uint32_t bridges;
+    bool merged = false;  // joined into another by a bulge
   };
   std::vector<Ladder> ladders;
-  std::vector<uint8_t> used(bridges.size(), 0);
-  std::map<std::tuple<size_t, size_t, bool>, size_t> index;
-  for (size_t k = 0; k < bridges.size(); ++k)
-    index[{bridges[k].i, bridges[k].j, bridges[k].parallel}] = k;
-  for (size_t k = 0; k < bridges.size(); ++k) {
-    if (used[k]) continue;
-    used[k] = 1;
-    Ladder l{bridges[k].i, bridges[k].i, bridges[k].j, bridges[k].j, bridges[k].parallel};
-    size_t i = l.i1, j = l.parallel ? l.j1 : l.j0;
-    for (;;) {
-      size_t ni = i + 1, nj = l.parallel ? j + 1 : j - 1;
-      auto it = index.find({ni, nj, l.parallel});
-      if (it == index.end() || used[it->second]) break;
-      used[it->second] = 1;
-      i = ni;
-      j = nj;
-      l.i1 = i;
-      if (l.parallel)
-        l.j1 = j;
-      else
-        l.j0 = j;
+  {
+    std::vector<uint32_t> reached_prev, reached_now;
+    int64_t at = -1;
+    for (const Bridge& b : bridges) {
+      if (b.i != at) {
+        reached_prev = b.i == at + 1 ? reached_now : std::vector<uint32_t>();
+        reached_now.clear();
+        at = b.i;
+      }
+      bool grown = false;
+      for (uint32_t l : reached_prev) {
+        Ladder& x = ladders[l];
+        if (x.parallel != b.parallel || x.i1 + 1 != b.i) continue;
+        if (b.j != (x.parallel ? x.last_j + 1 : x.last_j - 1)) continue;
+        x.i1 = b.i;
+        x.last_j = b.j;
+        x.j0 = std::min(x.j0, b.j);
+        x.j1 = std::max(x.j1, b.j);
+        ++x.bridges;
+        reached_now.push_back(l);
+        grown = true;
+        break;
+      }
+      if (!grown) {
+        ladders.push_back({b.i, b.i, b.j, b.j, b.j, b.parallel, 1});
+        reached_now.push_back(uint32_t(ladders.size() - 1));
+      }
     }
-    ladders.push_back(l);
   }
-  std::vector<uint8_t> in_ladder(n, 0);
-  for (const Ladder& l : ladders) {
-    bool single = l.i0 == l.i1;
-    for (size_t k = l.i0; k <= l.i1; ++k) in_ladder[k] = single ? 1 : 2;
-    for (size_t k = l.j0; k <= l.j1; ++k)
-      in_ladder[k] = std::max<uint8_t>(in_ladder[k], single ? 1 : 2);
-  }
-  // Bulges: two ladders of one kind whose ends are at most 1 apart on one strand and 4 on the
-  // other are one strand, gap included.
-  for (size_t a = 0; a < ladders.size(); ++a)
-    for (size_t b = 0; b < ladders.size(); ++b) {
-      const Ladder& x = ladders[a];
+  // Bulge-linked ladders: two ladders (or bridges) of one kind, the second starting after the
+  // first on strand i, connected by at most one extra residue on one strand and at most four
+  // on the other (the partner strand's ends may also meet on one residue), with no break
+  // inside either strand, are one ladder: a strand E with the gap residues in it. Ladders are
+  // in order of i0, so the second is among those that start within 5 residues of the first's
+  // end.
+  for (size_t a = 0; a < ladders.size(); ++a) {
+    if (ladders[a].merged) continue;
+    for (size_t b = a + 1; b < ladders.size() && ladders[b].i0 <= ladders[a].i1 + 5; ++b) {
+      Ladder& x = ladders[a];
       const Ladder& y = ladders[b];
-      if (a == b || x.parallel != y.parallel || y.i0 <= x.i1) continue;
-      int64_t gi = int64_t(y.i0) - int64_t(x.i1) - 1;
-      int64_t gj =
-          x.parallel ? int64_t(y.j0) - int64_t(x.j1) - 1 : int64_t(x.j0) - int64_t(y.j1) - 1;
-      if (gi < 0 || gj < 0 || !((gi <= 1 && gj <= 4) || (gi <= 4 && gj <= 1))) continue;
-      for (size_t k = x.i0; k <= y.i1; ++k) in_ladder[k] = 2;
-      size_t j0 = std::min(x.j0, y.j0), j1 = std::max(x.j1, y.j1);
-      for (size_t k = j0; k <= j1; ++k) in_ladder[k] = 2;
+      if (y.merged || x.parallel != y.parallel || y.i0 <= x.i1) continue;
+      if (!joined(std::min(x.i0, y.i0), std::max(x.i1, y.i1)) ||
+          !joined(std::min(x.j0, y.j0), std::max(x.j1, y.j1)))
+        continue;
+      int64_t gap_i = y.i0 - x.i1 - 1;                                 // 0..4
+      int64_t gap_j = x.parallel ? y.j0 - x.j1 - 1 : x.j0 - y.j1 - 1;  // -1 when ends meet
+      if (gap_j < -1) continue;
+      if (!((gap_i <= 1 && gap_j <= 4) || gap_j <= 1)) continue;
+      x.i1 = y.i1;
+      x.j0 = std::min(x.j0, y.j0);
+      x.j1 = std::max(x.j1, y.j1);
+      x.bridges += y.bridges;
+      ladders[b].merged = true;
     }
-  for (size_t k = 0; k < n; ++k)
-    if (in_ladder[k]) ss[k] = in_ladder[k] == 2 ? Secondary::Strand : Secondary::Bridge;
-  // Alpha helices last: H outranks every other class.
-  helices(4, Secondary::Helix);
-  for (size_t k = 0; k < n; ++k) out[bb[k].residue] = ss[k];
+  }
+  // E: every residue of a ladder of two or more bridges (bulges included); B: a lone bridge's
+  // two residues. E is never turned back into B.
+  for (const Ladder& l : ladders) {
+    if (l.merged) continue;
+    Secondary s = l.bridges > 1 ? Secondary::Strand : Secondary::Bridge;
+    for (auto [from, to] : {std::pair{l.i0, l.i1}, {l.j0, l.j1}})
+      for (int64_t r = from; r <= to; ++r)
+        if (ss[size_t(r)] != Secondary::Strand) ss[size_t(r)] = s;
+  }
+  // Minimal helices: n-turns at i-1 and i make i..i+n-1 a helix. H (n = 4) outranks every
+  // class; G (n = 3) and I (n = 5) are given only where every residue of the minimal helix is
+  // still coil or already of that class (the paper's priority H > B > E > G > I > T).
+  for (int64_t i = 1; i + 4 < n; ++i)
+    if (is_turn(i - 1, 4) && is_turn(i, 4))
+      for (int64_t r = i; r <= i + 3; ++r) ss[size_t(r)] = Secondary::Helix;
+  auto minimal = [&](int t, Secondary s) {
+    for (int64_t i = 1; i + t < n; ++i) {
+      if (!is_turn(i - 1, t) || !is_turn(i, t)) continue;
+      bool empty = true;
+      for (int64_t r = i; r < i + t && empty; ++r)
+        empty = ss[size_t(r)] == Secondary::Coil || ss[size_t(r)] == s;
+      if (empty)
+        for (int64_t r = i; r < i + t; ++r) ss[size_t(r)] = s;
+    }
+  };
+  minimal(3, Secondary::Helix310);
+  minimal(5, Secondary::HelixPi);
+  // T: a residue still coil that lies inside an n-turn (i+1..i+n-1 of a turn at i).
+  for (int64_t r = 1; r < n; ++r) {
+    if (ss[size_t(r)] != Secondary::Coil) continue;
+    bool inside = false;
+    for (int t = 3; t <= 5 && !inside; ++t)
+      for (int k = 1; k < t && !inside; ++k) inside = is_turn(r - k, t);
+    if (inside) ss[size_t(r)] = Secondary::Turn;
+  }
+  for (int64_t k = 0; k < n; ++k) out[bb.residue[size_t(k)]] = ss[size_t(k)];
   return out;
 }
 
