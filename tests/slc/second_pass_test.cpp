@@ -244,4 +244,87 @@ TEST(SecondPass, GlobalsSetFromHelpersAndWrittenUniforms) {
   convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kGlsl120);
 }
 
+// ---- matrices -----------------------------------------------------------------------------
+
+// HLSL float2x2 m = 1.0; and float2x2(1.0) set all four elements; GLSL's mat2(1.0) is the
+// identity. A non-cheap scalar goes through a helper (it is written once per column).
+TEST(SecondPass, ScalarFillsEveryMatrixElement) {
+  std::string src =
+      "float k;\n"
+      "float4 main(float2 p : TEXCOORD0) : COLOR {\n"
+      "  float2x2 m = 1.0;\n"
+      "  float2x2 n = float2x2(2.0);\n"
+      "  float3x3 z = 0;\n"
+      "  float2x3 q = k * 2;\n"
+      "  float2x2 r = (float2x2)k;\n"
+      "  return float4(m[0] + n[1], q[1].xy + r[0] + z[2].xy);\n}\n";
+  for (Language to : {Language::kGlslEs300, Language::kGlsl120}) {
+    std::string out = convert(src, Language::kHlsl, Stage::kFragment, "main", to).code;
+    EXPECT_TRUE(has(out, "  mat2 m = mat2(vec2(1.0), vec2(1.0));")) << out;
+    EXPECT_TRUE(has(out, "  mat2 n = mat2(vec2(2.0), vec2(2.0));")) << out;
+    EXPECT_TRUE(has(out, "  mat3 z = mat3(0.0);")) << out;
+    EXPECT_TRUE(has(out, "  mat3x2 q = slc_fill_mat3x2(k * 2.0);")) << out;
+    EXPECT_TRUE(has(out, "  return mat3x2(vec2(x), vec2(x), vec2(x));")) << out;
+    EXPECT_TRUE(has(out, "  mat2 r = mat2(vec2(k), vec2(k));")) << out;
+  }
+  // Back to HLSL it stays a cast, which fills.
+  std::string hlsl = convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kHlsl).code;
+  EXPECT_TRUE(has(hlsl, "float2x2 n = (float2x2)2.0;")) << hlsl;
+}
+
+// Neighbour, the other way: GLSL's mat2(2.0) is the diagonal; HLSL's (float2x2)2.0 would fill.
+TEST(SecondPass, GlslDiagonalMatrixToHlsl) {
+  std::string src =
+      "uniform float k;\n"
+      "void main() { mat2 a = mat2(2.0); mat2x3 b = mat2x3(k * 2.0);\n"
+      "  gl_FragColor = vec4(a[0], b[1].xy); }\n";
+  for (Language to : {Language::kHlsl, Language::kCg}) {
+    std::string out = convert(src, Language::kGlsl, Stage::kFragment, "", to).code;
+    EXPECT_TRUE(has(out, "float2x2 a = float2x2(2.0, 0.0, 0.0, 2.0);")) << out;
+    EXPECT_TRUE(has(out, "float3x2 b = slc_diagonal_float3x2(k * 2.0);")) << out;
+    EXPECT_TRUE(has(out, "return float3x2(x, 0.0, 0.0, x, 0.0, 0.0);")) << out;
+  }
+}
+
+// m._11_12 = p.xy stores two elements: vec2(m[0][0], m[1][0]) = ... was no l-value.
+TEST(SecondPass, MatrixElementSwizzleStore) {
+  std::string src =
+      "float4 main(float2 p : TEXCOORD0) : COLOR {\n"
+      "  float4x4 m = 0;\n"
+      "  m._11_12 = p.xy;\n"
+      "  m._m21_m33 += p;\n"
+      "  return float4(m._11_12, m._m21_m33);\n}\n";
+  for (Language to : {Language::kGlslEs300, Language::kGlsl120}) {
+    std::string out = convert(src, Language::kHlsl, Stage::kFragment, "main", to).code;
+    EXPECT_TRUE(has(out, "  slc_set_mat4_0001(m, p.xy);")) << out;
+    EXPECT_TRUE(has(out, "  m[0][0] = v.x;\n  m[1][0] = v.y;\n  return v;")) << out;
+    EXPECT_TRUE(has(out, "  slc_set_mat4_2133(m, vec2(m[1][2], m[3][3]) + p);")) << out;
+    EXPECT_TRUE(has(out, "  m[1][2] = v.x;\n  m[3][3] = v.y;\n  return v;")) << out;
+  }
+  convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kHlsl);
+}
+
+// Neighbour: a swizzle of a matrix row as a store, m[1].xy = p (transpose(m)[1].xy = p was no
+// l-value), and one element of it, m[2].z.
+TEST(SecondPass, MatrixRowSwizzleStore) {
+  std::string src =
+      "float4 main(float2 p : TEXCOORD0) : COLOR {\n"
+      "  float3x3 m = 0;\n"
+      "  m[1].xy = p;\n"
+      "  m[2].z += 1;\n"
+      "  return float4(m[1], m[2].z);\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "  slc_set_part_mat3_xy(m, 1, p);")) << es;
+  EXPECT_TRUE(has(es, "  m[0][i] = v.x;\n  m[1][i] = v.y;\n")) << es;
+  EXPECT_TRUE(has(es, "  m[2][2] += 1.0;")) << es;
+  // GLSL m[1].xy sets part of a column, a row of the HLSL matrix.
+  std::string glsl =
+      "attribute vec3 n;\n"
+      "void main() { mat3 m = mat3(1.0); m[1].xy = n.xy; m[2].z = 2.0;\n"
+      "  gl_Position = vec4(m * n, 1.0); }\n";
+  std::string h = convert(glsl, Language::kGlsl, Stage::kVertex, "", Language::kHlsl).code;
+  EXPECT_TRUE(has(h, "  slc_set_part_float3x3_xy(m, 1, n.xy);")) << h;
+  EXPECT_TRUE(has(h, "  m[2][2] = 2.0;")) << h;
+}
+
 }  // namespace

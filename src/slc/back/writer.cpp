@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <set>
@@ -1160,6 +1161,53 @@ class Writer {
                    kAssignP, min);
     }
     if (glsl_ && e.name == "%=" && !l.type.is_integer()) fail(e.loc, "%= on floats");
+    if (l.kind == ExprKind::kMember && l.swizzle && l.name.size() > 1 &&
+        transposed_index(l.args[0])) {
+      // m[i].xy = v on a row of an HLSL matrix (a column of a GLSL one): element by element,
+      // as for a whole row below.
+      const Expr& row = l.args[0];
+      const Expr& m = row.args[0];
+      std::string mn = type_name(m.type), vn = type_name(l.type);
+      std::string body;
+      for (size_t k = 0; k < l.name.size(); ++k) {
+        body += "m[" + std::to_string(std::string("xyzw").find(l.name[k])) + "][i] = v." +
+                "xyzw"[k] + ";\n  ";
+      }
+      std::string fn = helper("set_part_" + mn + "_" + l.name, l.type,
+                              "inout " + mn + " m, int i, " + vn + " v", body + "return v;");
+      std::string i = expr(row.args[1], kComma);
+      if (row.args[1].type.base != Base::kInt || !row.args[1].type.is_scalar())
+        i = "int(" + i + ")";
+      std::string v = expr(r, kComma);
+      if (e.name != "=") {
+        v = expr(l, kPostfixP) + " " + e.name.substr(0, e.name.size() - 1) + " " + expr(r, kUnaryP);
+      }
+      return fn + "(" + expr(m, kComma) + ", " + i + ", " + v + ")";
+    }
+    if (!glsl_ && l.kind == ExprKind::kMatrixElement && l.name.size() > 2 && e.name != "=") {
+      // m._m21_m33 += v as m._m21_m33 = m._m21_m33 + v (what glslang's HLSL takes).
+      return paren(expr(l, kUnaryP) + " = " + expr(l, kAdditiveP) + " " +
+                       e.name.substr(0, e.name.size() - 1) + " " + expr(r, kMultiplicativeP + 1),
+                   kAssignP, min);
+    }
+    if (glsl_ && l.kind == ExprKind::kMatrixElement && l.name.size() > 2) {
+      // m._11_12 = v: the elements one by one (vec2(m[0][0], m[1][0]) is no l-value), in a
+      // helper that returns v as the assignment would.
+      const Expr& m = l.args[0];
+      std::string mn = type_name(m.type), vn = type_name(l.type);
+      std::string body;
+      for (size_t k = 0; k < l.name.size(); k += 2) {
+        body += std::string("m[") + l.name[k + 1] + "][" + l.name[k] + "] = v." + "xyzw"[k / 2] +
+                ";\n  ";
+      }
+      std::string fn = helper("set_" + mn + "_" + l.name, l.type,
+                              "inout " + mn + " m, " + vn + " v", body + "return v;");
+      std::string v = expr(r, kComma);
+      if (e.name != "=") {
+        v = expr(l, kPostfixP) + " " + e.name.substr(0, e.name.size() - 1) + " " + expr(r, kUnaryP);
+      }
+      return fn + "(" + expr(m, kComma) + ", " + v + ")";
+    }
     if (l.kind == ExprKind::kIndex && l.args[0].type.matrix && !l.args[0].type.is_array() &&
         l.matrix_row == column_major_target()) {
       // m[i] = v on a row of an HLSL matrix (a column of a GLSL one) writes across the
@@ -1185,8 +1233,21 @@ class Writer {
     return paren(expr(l, kUnaryP) + " " + e.name + " " + expr(r, kAssignP), kAssignP, min);
   }
 
+  // An index that selects a row of the target's matrix where the source meant a column, or
+  // the other way: written transpose(m)[i], which is no l-value.
+  bool transposed_index(const Expr& x) const {
+    return x.kind == ExprKind::kIndex && x.args[0].type.matrix && !x.args[0].type.is_array() &&
+           x.matrix_row == column_major_target();
+  }
+
   std::string member(const Expr& e, int min) {
     const Expr& b = e.args[0];
+    if (e.swizzle && e.name.size() == 1 && transposed_index(b)) {
+      // m[i].z: one element, m[2][i] in the target (an l-value, unlike transpose(m)[i].z).
+      return expr(b.args[0], kPostfixP) + "[" +
+             std::to_string(std::string("xyzw").find(e.name[0])) + "][" + expr(b.args[1], kComma) +
+             "]";
+    }
     if (e.swizzle && b.type.is_scalar()) {  // HLSL f.xxx
       if (e.name.size() == 1) return expr(b, min);
       std::string t = type_name(e.type);
@@ -1285,6 +1346,7 @@ class Writer {
     }
     std::string tn = type_name(t);
     bool single = e.args.size() == 1;
+    if (single && e.args[0].type.is_scalar() && !glsl_ && t.matrix) return diagonal(e.args[0], t);
     if (single && e.args[0].type.is_scalar() && !glsl_ && !t.is_scalar()) {
       return paren("(" + tn + ")" + expr(e.args[0], kUnaryP), kUnaryP, min);
     }
@@ -1325,6 +1387,7 @@ class Writer {
     if (to.base == Base::kStruct) return zero_of(to);
     std::string tn = type_name(to);
     if (tn == type_name(from) && to.array == from.array) return expr(a, min);
+    if (glsl_ && to.matrix && from.is_scalar()) return spread(a, to);
     if (glsl_) {
       if (from.is_vector() && to.is_vector() && to.rows < from.rows && to.base == from.base) {
         return expr(a, kPostfixP) + "." + std::string("xyzw").substr(0, to.rows);
@@ -1340,6 +1403,43 @@ class Writer {
     }
     if (e.implicit) return expr(a, min);
     return paren("(" + tn + ")" + expr(a, kUnaryP), kUnaryP, min);
+  }
+
+  // A scalar in every element of a GLSL matrix (HLSL's float2x2 m = x; and float2x2(x): GLSL's
+  // mat2(x) would be x on the diagonal): column vectors, or a helper for what may not be
+  // written twice (ir/analysis.h, cheap).
+  std::string spread(const Expr& a, const Type& to) {
+    std::string tn = type_name(to);
+    Type column = vector(to.base, to.rows);
+    if (a.kind == ExprKind::kLiteral && std::strtod(a.name.c_str(), nullptr) == 0.0)
+      return tn + "(" + expr(a, kAssignP) + ")";  // zero on the diagonal is zero everywhere
+    auto columns = [&](const std::string& x) {
+      std::string s = tn + "(";
+      for (int c = 0; c < to.cols; ++c) s += (c ? ", " : "") + type_name(column) + "(" + x + ")";
+      return s + ")";
+    };
+    if (cheap(a)) return columns(expr(a, kAssignP));
+    std::string fn = helper("fill_" + tn, to, type_name(scalar(a.type.base)) + " x",
+                            "return " + columns("x") + ";");
+    return fn + "(" + expr(a, kAssignP) + ")";
+  }
+
+  // x on the diagonal of a Cg/HLSL matrix, zero elsewhere (GLSL's mat2(x)).
+  std::string diagonal(const Expr& a, const Type& to) {
+    std::string tn = type_name(to);
+    auto elements = [&](const std::string& x) {
+      std::string s = tn + "(";
+      std::string zero = to.is_integer() ? "0" : "0.0";
+      for (int r = 0; r < to.rows; ++r) {
+        for (int c = 0; c < to.cols; ++c)
+          s += std::string(r || c ? ", " : "") + (r == c ? x : zero);
+      }
+      return s + ")";
+    };
+    if (cheap(a)) return elements(expr(a, kAssignP));
+    std::string fn = helper("diagonal_" + tn, to, type_name(scalar(a.type.base)) + " x",
+                            "return " + elements("x") + ";");
+    return fn + "(" + expr(a, kAssignP) + ")";
   }
 
   // ---- built-ins ------------------------------------------------------------------------

@@ -1622,6 +1622,15 @@ class Checker {
     }
     if (e.args.empty()) fail(e.loc, "constructor of " + type_text(t) + " without arguments");
     bool single = e.args.size() == 1;
+    if (single && t.matrix && e.args[0].type.is_scalar() && !glsl_) {
+      // HLSL/Cg float2x2(x) sets every element to x, as the cast (float2x2)x does; GLSL's
+      // mat2(x) is x on the diagonal. The IR keeps GLSL's meaning for the constructor.
+      Expr c = make_cast(std::move(e.args[0]), t);
+      c.implicit = false;
+      c.loc = e.loc;
+      e = std::move(c);
+      return;
+    }
     if (single && (e.args[0].type.is_scalar() || (t.matrix && e.args[0].type.matrix))) return;
     if (total < t.components()) {
       fail(e.loc, "too few components to construct " + type_text(t) + " (" + std::to_string(total) +
