@@ -13,6 +13,7 @@
 #include "base/xml_scan.h"
 #include "chem/builder.h"
 #include "chem/molecule.h"
+#include "chem/secondary.h"
 
 namespace sx3d::chem {
 namespace {
@@ -135,6 +136,30 @@ std::string write_cml(const Molecule& mol, const CmlOptions& options) {
       out += "/>\n";
     }
     out += "  </crystal>\n";
+  }
+  if (sx) {
+    // The helices and strands the file states (secondary.h), one CML property each:
+    // <propertyList dictRef="sx:secondaryStructure"> holding <property dictRef="sx:helix"
+    // (or "sx:strand") sx:chain sx:resSeq [sx:iCode] [sx:endChain] sx:endResSeq [sx:endICode]
+    // [sx:helixClass]/>, residues named as the atoms' sx: attributes name them.
+    std::vector<SecondaryRange> ranges = stated_secondary(mol);
+    if (!ranges.empty()) {
+      out += "  <propertyList dictRef=\"sx:secondaryStructure\">\n";
+      for (const SecondaryRange& g : ranges) {
+        out += "   <property dictRef=\"";
+        out += g.strand ? "sx:strand" : "sx:helix";
+        out += '"';
+        attr(out, "sx:chain", g.chain);
+        attr_int(out, "sx:resSeq", g.seqnum);
+        if (g.icode) attr(out, "sx:iCode", std::string_view(&g.icode, 1));
+        if (std::strcmp(g.chain, g.end_chain) != 0) attr(out, "sx:endChain", g.end_chain);
+        attr_int(out, "sx:endResSeq", g.end_seqnum);
+        if (g.end_icode) attr(out, "sx:endICode", std::string_view(&g.end_icode, 1));
+        if (!g.strand && g.helix_class) attr_int(out, "sx:helixClass", g.helix_class);
+        out += "/>\n";
+      }
+      out += "  </propertyList>\n";
+    }
   }
   if (sx && !mol.kept.empty()) {
     // Records the model does not use, in file order; `at` is the number of atoms before.
@@ -667,6 +692,59 @@ class CmlReader {
       if (local_name(c) == "bond") bond(c);
   }
 
+  // The part of a dictRef after its prefix ("sx:helix" -> "helix").
+  static std::string_view dict_entry(const XMLElement* e) {
+    const char* ref = attribute(e, "dictRef");
+    std::string_view v = ref ? ref : "";
+    size_t colon = v.find(':');
+    return colon == std::string_view::npos ? v : v.substr(colon + 1);
+  }
+
+  // Our list of the file's helices and strands (written by write_cml) into
+  // Molecule::secondary_ranges; properties of other kinds are read past.
+  void secondary(const XMLElement* list) {
+    for (const XMLElement* p = list->FirstChildElement(); p; p = p->NextSiblingElement()) {
+      if (local_name(p) != "property") continue;
+      std::string_view kind = dict_entry(p);
+      if (kind != "helix" && kind != "strand") continue;
+      SecondaryRange g;
+      g.strand = kind == "strand";
+      auto name = [&](const char* attr, char(&out)[8], const char* fallback) {
+        const char* v = attribute(p, attr);
+        if (!v) v = fallback ? attribute(p, fallback) : nullptr;
+        if (!v || !*v || std::strlen(v) > 7)
+          fail(p, attr, std::string("expected an sx:") + attr + " of 1 to 7 characters");
+        set_name(out, v);
+      };
+      auto seq = [&](const char* attr) {
+        int v = 0;
+        const char* t = attribute(p, attr);
+        if (!t || !detail::parse_int(t, v))
+          fail(p, attr, std::string("expected an integer sx:") + attr);
+        return static_cast<int32_t>(v);
+      };
+      auto icode = [&](const char* attr) {
+        const char* t = attribute(p, attr);
+        if (!t) return '\0';
+        if (std::strlen(t) != 1) fail(p, attr, std::string("expected a one-character sx:") + attr);
+        return t[0];
+      };
+      name("chain", g.chain, nullptr);
+      name("endChain", g.end_chain, "chain");
+      g.seqnum = seq("resSeq");
+      g.end_seqnum = seq("endResSeq");
+      g.icode = icode("iCode");
+      g.end_icode = icode("endICode");
+      if (const char* c = attribute(p, "helixClass")) {
+        int v = 0;
+        if (!detail::parse_int(c, v) || v < 0 || v > 10)
+          fail(p, "helixClass", "expected an sx:helixClass of 1 to 10 (the PDB's classes)");
+        g.helix_class = static_cast<uint8_t>(v);
+      }
+      mol_.secondary_ranges.push_back(g);
+    }
+  }
+
   void molecule(const XMLElement* m) {
     ++molecules_;
     molecule_number_ = molecules_;
@@ -677,6 +755,9 @@ class CmlReader {
       if (const char* id = attribute(m, "idCode")) mol_.id_code = id;
     }
     if (const XMLElement* c = child(m, "crystal")) crystal(c);
+    if (molecules_ == 1)
+      for (const XMLElement* c = m->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (local_name(c) == "propertyList" && dict_entry(c) == "secondaryStructure") secondary(c);
     const size_t first_record = mol_.kept.size();
     if (const XMLElement* rec = child(m, "records")) {
       for (const XMLElement* r = rec->FirstChildElement(); r; r = r->NextSiblingElement()) {

@@ -1,8 +1,9 @@
 // mmCIF reader: a CIF 1.1 tokenizer (loops, 'single' and "double" quoted values,
 // ;-delimited text fields, '.' and '?', # comments) and the categories the model uses:
 // _atom_site, _cell, _symmetry, _entry, _struct, _struct_conn (covalent links and
-// disulfides become bonds) and _chem_comp_bond (component templates). Only the first data
-// block is read. Nothing is copied: values are views into the input.
+// disulfides become bonds), _chem_comp_bond (component templates), _struct_conf (helices)
+// and _struct_sheet_range (strands). Only the first data block is read. Nothing is copied:
+// values are views into the input.
 #include <algorithm>
 #include <cstring>
 #include <map>
@@ -207,6 +208,7 @@ class MmcifReader {
                        std::string(mol_.cell.space_group[0] ? mol_.cell.space_group : "its group") +
                        " are not applied");
     resolve_conns();
+    resolve_secondary();
   }
 
  private:
@@ -262,6 +264,10 @@ class MmcifReader {
       mol_.title = text(v, detail::trim(v.text));
     } else if (iequal(category_of(tag), "_atom_site")) {
       lex_.fail(v.offset, "expected _atom_site as a loop_, found a single item");
+    } else if (iequal(category_of(tag), "_struct_conf")) {
+      single_conf_.emplace_back(tag.substr(tag.find('.') + 1), v.text);
+    } else if (iequal(category_of(tag), "_struct_sheet_range")) {
+      single_sheet_.emplace_back(tag.substr(tag.find('.') + 1), v.text);
     }
     c.present = c.a > 0 && c.b > 0 && c.c > 0;
   }
@@ -274,7 +280,7 @@ class MmcifReader {
     return to_xml_text(s);
   }
 
-  enum LoopKind { kSkip, kAtoms, kConn, kCompBond };
+  enum LoopKind { kSkip, kAtoms, kConn, kCompBond, kConf, kSheetRange };
 
   // Up to kValuesPerCall values of a loop's rows, from t on; returns the token after them.
   // In chunks, not in one call for the whole loop: a WebAssembly engine (V8) runs a call in
@@ -291,6 +297,7 @@ class MmcifReader {
         if (what == kAtoms) atom_row();
         if (what == kConn) conn_row(tags);
         if (what == kCompBond) comp_bond_row(tags);
+        if (what == kConf || what == kSheetRange) range_row(tags, what == kSheetRange);
       }
       t = lex_.next();
     }
@@ -319,6 +326,8 @@ class MmcifReader {
     if (iequal(cat, "_atom_site")) what = kAtoms;
     if (iequal(cat, "_struct_conn")) what = kConn;
     if (iequal(cat, "_chem_comp_bond")) what = kCompBond;
+    if (iequal(cat, "_struct_conf")) what = kConf;
+    if (iequal(cat, "_struct_sheet_range")) what = kSheetRange;
     saw_refln_ = saw_refln_ || iequal(cat, "_refln");
     saw_chem_comp_atom_ = saw_chem_comp_atom_ || iequal(cat, "_chem_comp_atom");
     if (what == kAtoms) {
@@ -457,8 +466,10 @@ class MmcifReader {
     if (c_comp_ < 0) c_comp_ = col(tags, "label_comp_id");
     c_label_asym_ = col(tags, "label_asym_id");
     c_chain_ = col(tags, "auth_asym_id");
+    chain_is_auth_ = c_chain_ >= 0;
     if (c_chain_ < 0) c_chain_ = c_label_asym_;
     c_seq_ = col(tags, "auth_seq_id");
+    seq_is_auth_ = c_seq_ >= 0;
     if (c_seq_ < 0) c_seq_ = col(tags, "label_seq_id");
     c_icode_ = col(tags, "pdbx_PDB_ins_code");
     c_x_ = col(tags, "Cartn_x");
@@ -616,6 +627,97 @@ class MmcifReader {
     mol_.component_bonds.push_back(b);
   }
 
+  // A helix (_struct_conf, conf_type_id HELX*: HELX_P as wwPDB writes it, HELX_RH_AL_P and
+  // the like as DSSP's mmCIF output does; TURN_P, STRN, BEND are not helices) or a strand
+  // (_struct_sheet_range), with both its auth_ and label_ residue names: which ones name our
+  // residues is known once _atom_site has been read (it may come after).
+  struct RangeRow {
+    std::string_view auth_asym[2], auth_seq[2], label_asym[2], label_seq[2], icode[2];
+    std::string_view helix_class, type;
+    bool strand = false;
+  };
+
+  template <typename Get>
+  void add_range(Get get, bool strand) {
+    RangeRow r;
+    r.strand = strand;
+    if (!strand) {
+      r.type = get("conf_type_id");
+      if (!iequals_prefix(r.type, "helx")) return;
+      r.helix_class = get("pdbx_PDB_helix_class");
+    }
+    const char* end[2] = {"beg", "end"};
+    for (int k = 0; k < 2; ++k) {
+      std::string e = end[k];
+      r.auth_asym[k] = get((e + "_auth_asym_id").c_str());
+      r.auth_seq[k] = get((e + "_auth_seq_id").c_str());
+      r.label_asym[k] = get((e + "_label_asym_id").c_str());
+      r.label_seq[k] = get((e + "_label_seq_id").c_str());
+      r.icode[k] = get(("pdbx_" + e + "_PDB_ins_code").c_str());
+    }
+    ranges_.push_back(r);
+  }
+
+  void range_row(const std::vector<std::string_view>& tags, bool strand) {
+    add_range(
+        [&](const char* name) -> std::string_view {
+          int c = col(tags, name);
+          return c < 0 || row_[c].null ? std::string_view() : row_[c].text;
+        },
+        strand);
+  }
+
+  // The ranges as Molecule::secondary_ranges, named as the residues are: auth_asym_id and
+  // auth_seq_id when _atom_site has them (label_ ids otherwise), with the insertion code.
+  // A range whose residue names do not read is left out (the records are a description).
+  void resolve_secondary() {
+    using Single = std::vector<std::pair<std::string_view, std::string_view>>;
+    for (auto [items, strand] : {std::pair<const Single*, bool>{&single_conf_, false},
+                                 std::pair<const Single*, bool>{&single_sheet_, true}}) {
+      if (items->empty()) continue;
+      const Single* list = items;  // clang (the wasm build) captures no structured binding
+      add_range(
+          [&](const char* name) -> std::string_view {
+            for (const auto& [field, value] : *list)
+              if (iequal(field, name)) return value;
+            return {};
+          },
+          strand);
+    }
+    for (const RangeRow& r : ranges_) {
+      SecondaryRange g;
+      g.strand = r.strand;
+      bool ok = true;
+      for (int k = 0; k < 2 && ok; ++k) {
+        std::string_view chain = chain_is_auth_ ? r.auth_asym[k] : r.label_asym[k];
+        if (chain.empty()) chain = chain_is_auth_ ? r.label_asym[k] : r.auth_asym[k];
+        std::string_view seq = seq_is_auth_ ? r.auth_seq[k] : r.label_seq[k];
+        if (seq.empty()) seq = seq_is_auth_ ? r.label_seq[k] : r.auth_seq[k];
+        int n = 0;
+        if (chain.empty() || !detail::fits<8>(chain) || !detail::parse_int(seq, n)) ok = false;
+        std::string_view icode = c_icode_ >= 0 ? r.icode[k] : std::string_view();
+        if (icode.size() > 1) ok = false;
+        if (!ok) break;
+        set_name(k == 0 ? g.chain : g.end_chain, chain);
+        (k == 0 ? g.seqnum : g.end_seqnum) = n;
+        (k == 0 ? g.icode : g.end_icode) = icode.empty() ? '\0' : icode[0];
+      }
+      if (!ok) continue;
+      if (!r.strand) {
+        int cls = 0;
+        if (detail::parse_int(r.helix_class, cls) && cls >= 1 && cls <= 10)
+          g.helix_class = static_cast<uint8_t>(cls);
+        else if (iequal(r.type, "HELX_RH_AL_P"))
+          g.helix_class = 1;
+        else if (iequal(r.type, "HELX_RH_PI_P"))
+          g.helix_class = 3;
+        else if (iequal(r.type, "HELX_RH_3T_P"))
+          g.helix_class = 5;
+      }
+      mol_.secondary_ranges.push_back(g);
+    }
+  }
+
   // _struct_conn partners to atom indices, in every kept model.
   void resolve_conns() { detail::resolve_links(mol_, conns_); }
 
@@ -625,6 +727,10 @@ class MmcifReader {
   size_t bytes_size_;
   std::vector<Token> row_;
   std::vector<detail::StatedLink> conns_;
+  std::vector<RangeRow> ranges_;
+  // _struct_conf / _struct_sheet_range written as single items (one row, no loop_).
+  std::vector<std::pair<std::string_view, std::string_view>> single_conf_, single_sheet_;
+  bool chain_is_auth_ = false, seq_is_auth_ = false;
   bool saw_atoms_ = false;
   bool saw_refln_ = false, saw_chem_comp_atom_ = false;
   size_t atom_rows_ = 0;

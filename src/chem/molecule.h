@@ -148,6 +148,19 @@ struct ComponentBond {
   BondOrder order = BondOrder::Single;
 };
 
+// A helix or a strand as the file states it, from its first residue to its last, each named
+// as Chain::name, Residue::seqnum and Residue::icode name it: mmCIF _struct_conf (HELX* rows)
+// and _struct_sheet_range, our CML's sx:secondaryStructure list. A PDB file's HELIX and SHEET
+// records stay kept records (write_pdb writes them back verbatim); secondary.h reads both.
+struct SecondaryRange {
+  char chain[8] = {};
+  char end_chain[8] = {};
+  int32_t seqnum = 0, end_seqnum = 0;
+  char icode = '\0', end_icode = '\0';
+  bool strand = false;      // a strand (sheet range), else a helix
+  uint8_t helix_class = 0;  // helices: the PDB class 1-10 (1 alpha, 3 pi, 5 3-10), 0 if none
+};
+
 struct Molecule {
   std::string name;  // the input's name, for messages ("1crn.pdb")
   Format format = Format::Unknown;
@@ -162,6 +175,7 @@ struct Molecule {
   std::string kept_text;
   std::vector<KeptRecord> kept;
   std::vector<ComponentBond> component_bonds;
+  std::vector<SecondaryRange> secondary_ranges;  // mmCIF and CML; PDB: in `kept`
   // What the reader read past or changed and the user should know ("file:line: what"): a
   // CONECT record it could not read, a bond too long to be one, bytes that were not UTF-8.
   // The CLI prints them to stderr; at most kMaxWarnings, then one saying more were left out.

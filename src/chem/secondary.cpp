@@ -390,62 +390,96 @@ std::vector<Secondary> compute_dssp(const Molecule& mol) {
   return out;
 }
 
+namespace {
+
+// 1-based columns, as the PDB format gives them.
+std::string_view field(std::string_view line, size_t col, size_t len) {
+  if (line.size() < col) return std::string_view();
+  return line.substr(col - 1, std::min(len, line.size() - (col - 1)));
+}
+
+std::string_view trimmed(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
+std::optional<int32_t> number(std::string_view s) {
+  s = trimmed(s);
+  bool neg = !s.empty() && s.front() == '-';
+  if (neg) s.remove_prefix(1);
+  if (s.empty() || s.size() > 9) return std::nullopt;
+  int32_t v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return std::nullopt;
+    v = v * 10 + (c - '0');
+  }
+  return neg ? -v : v;
+}
+
+// A PDB HELIX or SHEET record as a range; nothing when its residue fields do not read.
+std::optional<SecondaryRange> range_of_record(std::string_view line) {
+  bool helix = line.rfind("HELIX ", 0) == 0, sheet = line.rfind("SHEET ", 0) == 0;
+  if (!helix && !sheet) return std::nullopt;
+  // HELIX: chain 20, seq 22-25, icode 26 .. chain 32, seq 34-37, icode 38, class 39-40.
+  // SHEET: chain 22, seq 23-26, icode 27 .. chain 33, seq 34-37, icode 38.
+  std::string_view c0 = field(line, helix ? 20 : 22, 1), c1 = field(line, helix ? 32 : 33, 1);
+  auto s0 = number(field(line, helix ? 22 : 23, 4)), s1 = number(field(line, 34, 4));
+  std::string_view i0 = field(line, helix ? 26 : 27, 1), i1 = field(line, 38, 1);
+  if (c0.empty() || c1.empty() || !s0 || !s1) return std::nullopt;
+  SecondaryRange r;
+  set_name(r.chain, trimmed(c0));
+  set_name(r.end_chain, trimmed(c1));
+  r.seqnum = *s0;
+  r.end_seqnum = *s1;
+  r.icode = i0.empty() || i0[0] == ' ' ? '\0' : i0[0];
+  r.end_icode = i1.empty() || i1[0] == ' ' ? '\0' : i1[0];
+  r.strand = sheet;
+  if (helix) {
+    auto cls = number(field(line, 39, 2));
+    r.helix_class = cls && *cls >= 1 && *cls <= 10 ? uint8_t(*cls) : 0;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<SecondaryRange> stated_secondary(const Molecule& mol) {
+  if (!mol.secondary_ranges.empty()) return mol.secondary_ranges;
+  std::vector<SecondaryRange> out;
+  for (const KeptRecord& k : mol.kept)
+    if (auto r = range_of_record(mol.kept_line(k))) out.push_back(*r);
+  return out;
+}
+
 std::vector<Secondary> secondary_from_records(const Molecule& mol) {
   std::vector<Secondary> out;
-  if (mol.format != Format::Pdb || mol.models.empty()) return out;
-  // (chain, seqnum, icode) -> residue, in the first model.
+  if (mol.models.empty()) return out;
+  std::vector<SecondaryRange> ranges = stated_secondary(mol);
+  if (ranges.empty()) return out;
+  // (chain, seqnum, icode) -> residue, in the first model; the first of a repeated name.
   std::map<std::tuple<std::string, int32_t, char>, uint32_t> at;
   const Model& first = mol.models[0];
   for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
     for (uint32_t r = mol.chains[c].residue_begin; r < mol.chains[c].residue_end; ++r) {
       const Residue& res = mol.residues[r];
-      at.emplace(
-          std::make_tuple(std::string(mol.chains[c].name), res.seqnum, res.icode ? res.icode : ' '),
-          r);
+      at.emplace(std::make_tuple(std::string(mol.chains[c].name), res.seqnum, res.icode), r);
     }
-  auto field = [](std::string_view line, size_t col, size_t len) {
-    // 1-based columns, as the PDB format gives them.
-    if (line.size() < col) return std::string_view();
-    return line.substr(col - 1, std::min(len, line.size() - (col - 1)));
-  };
-  auto number = [](std::string_view s) {
-    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
-    int32_t v = 0;
-    bool neg = !s.empty() && s.front() == '-';
-    if (neg) s.remove_prefix(1);
-    if (s.empty()) return std::optional<int32_t>();
-    for (char c : s) {
-      if (c == ' ') break;
-      if (c < '0' || c > '9') return std::optional<int32_t>();
-      v = v * 10 + (c - '0');
-    }
-    return std::optional<int32_t>(neg ? -v : v);
-  };
   bool any = false;
   std::vector<Secondary> ss(mol.residues.size(), Secondary::Coil);
-  for (const KeptRecord& k : mol.kept) {
-    std::string_view line = mol.kept_line(k);
-    bool helix = line.rfind("HELIX ", 0) == 0, sheet = line.rfind("SHEET ", 0) == 0;
-    if (!helix && !sheet) continue;
-    // HELIX: chain 20, seq 22-25, icode 26 .. chain 32, seq 34-37, icode 38, class 39-40.
-    // SHEET: chain 22, seq 23-26, icode 27 .. chain 33, seq 34-37, icode 38.
-    std::string_view c0 = field(line, helix ? 20 : 22, 1), c1 = field(line, helix ? 32 : 33, 1);
-    auto s0 = number(field(line, helix ? 22 : 23, 4)), s1 = number(field(line, 34, 4));
-    std::string_view i0 = field(line, helix ? 26 : 27, 1), i1 = field(line, 38, 1);
-    if (c0.empty() || c1.empty() || !s0 || !s1) continue;
-    auto a = at.find({std::string(c0), *s0, i0.empty() ? ' ' : i0[0]});
-    auto b = at.find({std::string(c1), *s1, i1.empty() ? ' ' : i1[0]});
-    if (a == at.end() || b == at.end() || a->second > b->second) continue;
-    Secondary s = Secondary::Strand;
-    if (helix) {
-      auto cls = number(field(line, 39, 2));
-      s = cls && *cls == 5   ? Secondary::Helix310
-          : cls && *cls == 3 ? Secondary::HelixPi
-                             : Secondary::Helix;
+  for (bool strands : {false, true})
+    for (const SecondaryRange& g : ranges) {
+      if (g.strand != strands) continue;
+      auto a = at.find({std::string(g.chain), g.seqnum, g.icode});
+      auto b = at.find({std::string(g.end_chain), g.end_seqnum, g.end_icode});
+      if (a == at.end() || b == at.end() || a->second > b->second) continue;
+      Secondary s = g.strand             ? Secondary::Strand
+                    : g.helix_class == 5 ? Secondary::Helix310
+                    : g.helix_class == 3 ? Secondary::HelixPi
+                                         : Secondary::Helix;
+      for (uint32_t r = a->second; r <= b->second; ++r) ss[r] = s;
+      any = true;
     }
-    for (uint32_t r = a->second; r <= b->second; ++r) ss[r] = s;
-    any = true;
-  }
   if (any) out = std::move(ss);
   return out;
 }

@@ -1,4 +1,5 @@
-// Secondary structure per residue: from the file's HELIX and SHEET records when it has them,
+// Secondary structure per residue: from the helices and strands the file states (PDB HELIX and
+// SHEET records, mmCIF _struct_conf and _struct_sheet_range, our CML's list) when it has them,
 // or computed from the backbone with DSSP (Kabsch and Sander, Biopolymers 22:2577, 1983),
 // written from the paper: hydrogen bonds by the electrostatic energy of C=O and N-H, n-turns,
 // minimal helices from two consecutive turns, bridges, ladders and bulges for strands.
@@ -27,8 +28,14 @@ inline bool is_strand(Secondary s) {
 // grid for the hydrogen-bond search).
 std::vector<Secondary> compute_dssp(const Molecule& mol);
 
-// The PDB file's HELIX (Helix, or Helix310 / HelixPi for classes 5 and 3) and SHEET (Strand)
-// records, kept verbatim by the reader, per residue; empty when the file has none of them.
+// The helices and strands the file states: Molecule::secondary_ranges when the reader filled
+// them (mmCIF, CML), else the PDB HELIX and SHEET records among the kept records (a PDB file,
+// or a CML file that carries them as sx:records). In the file's order.
+std::vector<SecondaryRange> stated_secondary(const Molecule& mol);
+
+// The stated ranges per residue of the first model: helices (Helix, or Helix310 / HelixPi for
+// classes 5 and 3), then strands (Strand), so that a residue in both is a strand. Empty when
+// the file states none (or none names residues it has).
 std::vector<Secondary> secondary_from_records(const Molecule& mol);
 
 // The records when there are any, otherwise DSSP: what a cartoon draws.

@@ -131,15 +131,22 @@ std::string json_string(std::string_view s) {
       .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-// Residues in a helix and in a strand: the file's HELIX/SHEET records, else DSSP.
+// Residues in a helix and in a strand: the helices and strands the file states (PDB HELIX and
+// SHEET, mmCIF _struct_conf and _struct_sheet_range, our CML's list), else DSSP.
 struct SecondaryCounts {
   size_t helix = 0, strand = 0;
   bool from_records = false;
+  const char* source = "DSSP";  // in words, for the text output
 };
 SecondaryCounts secondary_counts(const chem::Molecule& mol) {
   SecondaryCounts c;
   std::vector<chem::Secondary> ss = chem::secondary_from_records(mol);
   c.from_records = !ss.empty();
+  if (c.from_records)
+    c.source = !mol.secondary_ranges.empty()
+                   ? (mol.format == chem::Format::Mmcif ? "_struct_conf/_struct_sheet_range"
+                                                        : "the file's helix and strand list")
+                   : "HELIX/SHEET records";
   if (ss.empty()) ss = chem::compute_dssp(mol);
   for (chem::Secondary x : ss) {
     c.helix += chem::is_helix(x);
@@ -237,7 +244,7 @@ int run_info(Args& args) {
     o += "\nelements   ";
     for (const auto& [symbol, count] : s.elements) o += " " + symbol + " " + std::to_string(count);
     o += "\nsecondary   " + std::to_string(ss.helix) + " helix, " + std::to_string(ss.strand) +
-         " strand residues (" + (ss.from_records ? "HELIX/SHEET records" : "DSSP") + ")\n";
+         " strand residues (" + ss.source + ")\n";
     if (selection) o += "selected    " + std::to_string(picked.size()) + " atoms\n";
   }
   std::cout << o;
@@ -473,7 +480,8 @@ const CommandRegistration info_registration{{
                 "          chain ID), segments (chain entries: a chain's polymer, ligands and\n"
                 "          waters may be separate), models, bonds (numbers), bonds_by_source,\n"
                 "          bonds_by_order, elements, secondary (helix and strand residues, from\n"
-                "          HELIX/SHEET records or DSSP), selection (with --select)\n"
+                "          the file's records: PDB HELIX/SHEET, mmCIF _struct_conf and\n"
+                "          _struct_sheet_range, CML; or DSSP), selection (with --select)\n"
                 "  --select QUERY  count the atoms a selection names, e.g. 'chain A and resi\n"
                 "          10-20', 'within 5 of resname HEM', 'protein and not hydrogen';\n"
                 "          with --json also their indices (the language: src/chem/selection.h)\n") +
