@@ -327,4 +327,115 @@ TEST(SecondPass, MatrixRowSwizzleStore) {
   EXPECT_TRUE(has(h, "  m[2][2] = 2.0;")) << h;
 }
 
+// ---- Direct3D's conventions ------------------------------------------------------------
+
+// SV_VertexID / SV_InstanceID are what the draw counts (gl_VertexID, gl_InstanceID), not user
+// attributes that nothing feeds; GLSL 1.20 has neither, which is said with the parameter.
+TEST(SecondPass, VertexAndInstanceIds) {
+  std::string src =
+      "float4 main(uint id : SV_VertexID, uint inst : SV_InstanceID) : POSITION {\n"
+      "  return float4(id % 2, id / 2, inst, 1);\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kVertex, "main");
+  EXPECT_TRUE(has(es, "  id_ = uint(gl_VertexID);")) << es;
+  EXPECT_TRUE(has(es, "  inst_ = uint(gl_InstanceID);")) << es;
+  EXPECT_FALSE(has(es, "a_SV")) << es;
+  sx3d::slc::Options o;
+  o.entry = "main";
+  auto old = sx3d::slc::convert(src, Language::kHlsl, Language::kGlsl120, Stage::kVertex, o);
+  EXPECT_FALSE(old.ok);
+  EXPECT_TRUE(has(old.first_error(), "1:18: SV_VERTEXID has no GLSL 1.20 equivalent"))
+      << old.first_error();
+  // And back: gl_VertexID is an SV_VertexID input.
+  std::string h = convert(
+                      "void main() { gl_Position = vec4(float(gl_VertexID), "
+                      "float(gl_InstanceID), 0.0, 1.0); }\n",
+                      Language::kGlsl, Stage::kVertex, "", Language::kHlsl)
+                      .code;
+  EXPECT_TRUE(has(h, "in int VertexID_in : SV_VertexID")) << h;
+  EXPECT_TRUE(has(h, "in int InstanceID_in : SV_InstanceID")) << h;
+}
+
+// D3D9's VPOS counts pixels from the top of the viewport, at their corners; gl_FragCoord from
+// the bottom, at their centres. SV_Position has the centres. Cg's WPOS is OpenGL's.
+TEST(SecondPass, PixelPositionIsFlipped) {
+  std::string es = to_es(
+      "sampler2D s;\nfloat4 main(float2 vp : VPOS) : COLOR { return tex2D(s, vp / 512.0); }\n",
+      Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "uniform ivec4 x3d_Viewport;")) << es;
+  EXPECT_TRUE(has(es,
+                  "  vp_ = vec2(gl_FragCoord.x - 0.5, float(x3d_Viewport.y + x3d_Viewport.w) "
+                  "- gl_FragCoord.y - 0.5);"))
+      << es;
+  es = to_es("float4 main(float4 p : SV_Position) : SV_Target { return p * 0.001; }\n",
+             Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es,
+                  "  p_ = vec4(gl_FragCoord.x, float(x3d_Viewport.y + x3d_Viewport.w) - "
+                  "gl_FragCoord.y, gl_FragCoord.z, 1.0 / gl_FragCoord.w);"))
+      << es;
+  es = to_es("float4 main(float4 p : WPOS) : COLOR { return p * 0.001; }\n", Language::kCg,
+             Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "  p_ = gl_FragCoord;")) << es;
+  EXPECT_FALSE(has(es, "x3d_Viewport")) << es;
+  // Neighbour, the other way: GLSL's gl_FragCoord from HLSL's VPOS.
+  std::string h = convert(
+                      "uniform sampler2D s;\n"
+                      "void main() { gl_FragColor = texture2D(s, gl_FragCoord.xy / 512.0); }\n",
+                      Language::kGlsl, Stage::kFragment, "", Language::kHlsl)
+                      .code;
+  EXPECT_TRUE(has(h, "uniform int4 x3d_Viewport;")) << h;
+  EXPECT_TRUE(has(h,
+                  "  FragCoord = float4(FragCoord_in.x + 0.5, float(x3d_Viewport.y + "
+                  "x3d_Viewport.w) - FragCoord_in.y - 0.5, 0.0, 1.0);"))
+      << h;
+}
+
+// HLSL's ddy follows Direct3D's y, down the screen: -dFdy in GLSL (Cg's ddy is OpenGL's).
+TEST(SecondPass, DdyChangesSign) {
+  std::string src =
+      "float4 main(float2 p : TEXCOORD0) : COLOR {\n"
+      "  return float4(ddy(p.x), ddx(p.y), ddy_fine(p.y), fwidth(p.x));\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "return vec4(-dFdy(p.x), dFdx(p.y), -dFdy(p.y), fwidth(p.x));")) << es;
+  std::string cg = to_es(src, Language::kCg, Stage::kFragment, "main");
+  EXPECT_TRUE(has(cg, "return vec4(dFdy(p.x), dFdx(p.y), dFdy(p.y), fwidth(p.x));")) << cg;
+  // HLSL to HLSL keeps ddy; GLSL's dFdy is -ddy in HLSL, ddy in Cg.
+  std::string h = convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kHlsl).code;
+  EXPECT_TRUE(has(h, "float4(ddy(p.x), ddx(p.y), ddy(p.y), fwidth(p.x))")) << h;
+  std::string glsl = "varying vec2 p;\nvoid main() { gl_FragColor = vec4(dFdy(p.x)); }\n";
+  h = convert(glsl, Language::kGlsl, Stage::kFragment, "", Language::kHlsl).code;
+  EXPECT_TRUE(has(h, "(float4)-ddy(p.x)")) << h;
+  h = convert(glsl, Language::kGlsl, Stage::kFragment, "", Language::kCg).code;
+  EXPECT_TRUE(has(h, "(float4)ddy(p.x)")) << h;
+}
+
+// HLSL's integer % keeps the dividend's sign (-7 % 3 is -1); GLSL ES leaves % undefined for
+// negative operands and GLSL 1.20 has none. A constant stays a constant expression in ES.
+TEST(SecondPass, IntegerRemainderOfNegatives) {
+  std::string src =
+      "int n;\nint2 v;\n"
+      "float4 main(float2 p : TEXCOORD0) : COLOR {\n"
+      "  int a = n % 3;\n"
+      "  int2 b = v % n;\n"
+      "  int c = n;\n"
+      "  c %= 4;\n"
+      "  uint u = (uint)n % 5u;\n"
+      "  static const int k = -7 % 3;\n"
+      "  return float4(a, b.x, c + u + k, 2 % 3);\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "  int a = (abs(n) % 3) * sign(n);")) << es;
+  EXPECT_TRUE(has(es, "  ivec2 b = (abs(v) % abs(ivec2(n))) * sign(v);")) << es;
+  EXPECT_TRUE(has(es, "  c = (abs(c) % 4) * sign(c);")) << es;
+  EXPECT_TRUE(has(es, "  uint u = uint(n) % 5u;")) << es;
+  EXPECT_TRUE(has(es, "  const int k = (abs(-7) % 3) * sign(-7);")) << es;
+  EXPECT_TRUE(has(es, ", 2 % 3)")) << es;
+  std::string old =
+      convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kGlsl120).code;
+  EXPECT_TRUE(has(old, "  int a = slc_imod_int_int(n, 3);")) << old;
+  EXPECT_TRUE(has(old,
+                  "  float q = float(a) / float(b);\n  q = sign(q) * floor(abs(q));\n"
+                  "  return a - b * int(q);"))
+      << old;
+  EXPECT_TRUE(has(old, "  int k = slc_imod_int_int(-7, 3);")) << old;
+}
+
 }  // namespace

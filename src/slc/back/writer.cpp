@@ -1079,6 +1079,8 @@ class Writer {
         return s[0] == '-' ? paren(s, kUnaryP, min) : s;
       }
       case ExprKind::kVar: {
+        if (t_ == Target::kGlsl120 && (e.name == "gl_VertexID" || e.name == "gl_InstanceID"))
+          fail(e.loc, e.name + " needs GLSL 1.30 or ES 3.00");
         auto f = frag_outputs_.find(e.name);
         if (f != frag_outputs_.end()) return f->second;
         return ident(e.name);
@@ -1087,6 +1089,10 @@ class Writer {
         const std::string& op = e.name;
         if (op.rfind("post", 0) == 0)
           return paren(expr(e.args[0], kPostfixP) + op.substr(4), kPostfixP, min);
+        if (op == "-" && !glsl_ && !cg_ && e.args[0].kind == ExprKind::kBuiltin &&
+            e.args[0].name == "dFdy") {
+          return call("ddy", e.args[0]);
+        }
         std::string o = op.size() > 3 && op.substr(2) == "pre" ? op.substr(0, 2) : op;
         std::string inner = expr(e.args[0], kUnaryP);
         if ((o == "-" || o == "+") && !inner.empty() && inner[0] == o[0]) inner = "(" + inner + ")";
@@ -1146,15 +1152,59 @@ class Writer {
       return std::string(op == "==" ? "all(" : "any(") + expr(a, kEqualityP) + " " + op + " " +
              expr(b, kEqualityP + 1) + ")";
     }
+    if (glsl_ && op == "%" &&
+        (!es_ || (e.type.base == Base::kInt && !(non_negative(a) && non_negative(b))))) {
+      return int_mod(e, min);
+    }
     if (op == "^^" && !glsl_) {
       return paren(expr(a, kEqualityP + 1) + " != " + expr(b, kEqualityP + 1), kEqualityP, min);
     }
     return paren(expr(a, p) + " " + op + " " + expr(b, p + 1), p, min);
   }
 
+  // A literal (so: not negative, as a minus is its own operator).
+  static bool non_negative(const Expr& x) {
+    return x.kind == ExprKind::kLiteral && !x.name.empty() && x.name[0] != '-';
+  }
+
+  // Integer a % b as Cg/HLSL mean it, the remainder's sign the dividend's: GLSL ES leaves %
+  // undefined when an operand is negative, and GLSL 1.20 has no % at all.
+  std::string int_mod(const Expr& e, int min) {
+    const Expr& a = e.args[0];
+    const Expr& b = e.args[1];
+    std::string ta = type_name(a.type), tb = type_name(b.type), t = type_name(e.type);
+    if (es_) {
+      if (!has_effects(a) && !has_effects(b)) {  // a constant expression stays one
+        auto magnitude = [&](const Expr& x) {
+          return non_negative(x) ? expr(x, kMultiplicativeP) : "abs(" + expr(x, kAssignP) + ")";
+        };
+        return paren(
+            "(" + magnitude(a) + " % " + magnitude(b) + ") * sign(" + expr(a, kAssignP) + ")",
+            kMultiplicativeP, min);
+      }
+      return helper("imod_" + ta + "_" + tb, e.type, ta + " a, " + tb + " b",
+                    "return (abs(a) % abs(b)) * sign(a);") +
+             "(" + expr(a, kAssignP) + ", " + expr(b, kAssignP) + ")";
+    }
+    std::string ft = type_name(with_base(e.type, Base::kFloat));
+    return helper("imod_" + ta + "_" + tb, e.type, ta + " a, " + tb + " b",
+                  ft + " q = " + ft + "(a) / " + ft + "(b);\n  q = sign(q) * floor(abs(q));\n" +
+                      "  return a - b * " + t + "(q);") +
+           "(" + expr(a, kAssignP) + ", " + expr(b, kAssignP) + ")";
+  }
+
   std::string assign(const Expr& e, int min) {
     const Expr& l = e.args[0];
     const Expr& r = e.args[1];
+    if (glsl_ && e.name == "%=" && l.type.is_integer() && (!es_ || l.type.base == Base::kInt)) {
+      Expr mod;
+      mod.kind = ExprKind::kBinary;
+      mod.name = "%";
+      mod.type = l.type;
+      mod.loc = e.loc;
+      mod.args = {l, r};
+      return paren(expr(l, kUnaryP) + " = " + int_mod(mod, kAssignP), kAssignP, min);
+    }
     if (glsl_ && e.name == "*=" && l.type.matrix && r.type.matrix) {
       return paren(expr(l, kAssignP + 1) + " = matrixCompMult(" + expr(l, kAssignP) + ", " +
                        expr(r, kAssignP) + ")",
@@ -1549,6 +1599,9 @@ class Writer {
                                                               {"inversesqrt", "rsqrt"},
                                                               {"dFdx", "ddx"},
                                                               {"dFdy", "ddy"}};
+    // HLSL's y runs down the screen: OpenGL's dFdy(x) is -ddy(x) (and -dFdy(x), from HLSL's
+    // own ddy(x), is ddy(x): unary() below).
+    if (n == "dFdy" && !cg_) return paren("-" + call("ddy", e), kUnaryP, min);
     auto it = kNames.find(n);
     if (it != kNames.end()) return call(it->second, e);
     if (n == "mod")

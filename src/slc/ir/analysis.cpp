@@ -94,6 +94,8 @@ bool glsl_constant(const Expr& e, bool es, const std::function<bool(const Expr&)
     case ExprKind::kBinary:
       // Two matrices component by component: matrixCompMult, which glslang does not fold.
       if (e.name == "*" && e.args[0].type.matrix && e.args[1].type.matrix) return false;
+      // Integer % in GLSL 1.20 (which has none) goes through a helper.
+      if (e.name == "%" && !es && e.type.is_integer()) return false;
       return all_args();
     case ExprKind::kTernary:
     case ExprKind::kMember:

@@ -1327,9 +1327,21 @@ class Checker {
       fail(loc, "'" + n + "' has no equivalent in the targets (GLSL ES lacks noise)");
     }
     if (!neutral_rules().count(n)) fail(loc, "undeclared function '" + e.name + "'");
+    // Direct3D's y runs down the screen, OpenGL's up: HLSL's ddy(x) is -dFdy(x). (Cg follows
+    // the OpenGL profiles' window coordinates, as its WPOS does.)
+    bool flip = m_.dialect == Dialect::kHlsl && e.name.rfind("ddy", 0) == 0;
     e.kind = ExprKind::kBuiltin;
     e.name = n;
     builtin_type(e);
+    if (flip) {
+      Expr neg;
+      neg.kind = ExprKind::kUnary;
+      neg.name = "-";
+      neg.loc = loc;
+      neg.type = e.type;
+      neg.args.push_back(std::move(e));
+      e = std::move(neg);
+    }
   }
 
   static Expr int_literal(int v) {

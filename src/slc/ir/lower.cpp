@@ -110,6 +110,15 @@ Expr convert(Expr value, const Type& to) {
   if (from == to) return value;
   if (to.is_numeric() && from.is_numeric() && !to.matrix && !from.matrix && to.array.empty() &&
       from.array.empty()) {
+    bool scalars = value.kind == ExprKind::kConstruct &&
+                   value.args.size() == static_cast<size_t>(from.rows) &&
+                   std::all_of(value.args.begin(), value.args.end(),
+                               [](const Expr& a) { return a.type.is_scalar(); });
+    if (to.rows < from.rows && scalars && to.rows > 1) {  // vec4(a, b, c, d).xy is vec2(a, b)
+      value.args.resize(to.rows);
+      value.type = to;
+      return value;
+    }
     if (to.rows < from.rows) {
       Expr s = swizzle(std::move(value), std::string("xyzw").substr(0, to.rows));
       if (s.type.base != to.base) {
@@ -511,6 +520,14 @@ class EntryToGlobals {
         if (n >= 8 && n <= 15) return var_ref("gl_MultiTexCoord" + std::to_string(n - 8), v4);
       }
     }
+    if (vs && input && (stem == "VERTEXID" || stem == "INSTANCEID")) {
+      // SV_VertexID / SV_InstanceID (VERTEXID / INSTANCEID in Cg): what the draw counts.
+      if (!int_varyings_)  // the GLSL 1.20 target
+        fail({}, semantic + " has no GLSL 1.20 equivalent (gl_" +
+                     (stem == "VERTEXID" ? "VertexID" : "InstanceID") +
+                     " needs GLSL 1.30 or ES 3.00)");
+      return var_ref(stem == "VERTEXID" ? "gl_VertexID" : "gl_InstanceID", scalar(Base::kInt));
+    }
     if (vs && input) {
       if (semantic.empty()) fail({}, "vertex input without a semantic");
       std::string name = "a_" + semantic;
@@ -525,8 +542,11 @@ class EntryToGlobals {
       if (stem == "PSIZE") return var_ref("gl_PointSize", scalar(Base::kFloat));
     }
     if (!vs && input) {
+      if (m_.dialect == Dialect::kHlsl && (stem == "VPOS" || stem == "POSITION")) {
+        return window_position(/*d3d9=*/stem == "VPOS" && semantic.rfind("SV_", 0) != 0);
+      }
       if (stem == "VPOS" || stem == "WPOS" || stem == "POSITION") {
-        return var_ref("gl_FragCoord", v4);
+        return var_ref("gl_FragCoord", v4);  // Cg's WPOS is OpenGL's window position
       }
       if (stem == "VFACE" || stem == "FACE") {
         Expr sel;
@@ -561,6 +581,50 @@ class EntryToGlobals {
     add_global(name, vt, input ? Storage::kIn : Storage::kOut, nullptr,
                (integer && int_varyings_) || flat);
     return var_ref(name, vt);
+  }
+
+  // Direct3D's pixel position from OpenGL's: y runs down from the top of the viewport
+  // (X_ITE's x3d_Viewport, x y width height), and D3D9's VPOS is a pixel's corner, not its
+  // centre (0, 0 for the first pixel; SV_Position has the .5). SV_Position.w is the clip w,
+  // gl_FragCoord.w its inverse.
+  Expr window_position(bool d3d9) {
+    Type v4 = vector(Base::kFloat, 4), f = scalar(Base::kFloat);
+    Type iv4 = vector(Base::kInt, 4);
+    Expr frag = var_ref("gl_FragCoord", v4);
+    auto comp = [&](const Expr& v, const char* c) {
+      Expr x = swizzle(v, c);
+      return x;
+    };
+    auto bin = [&](const char* op, Expr a, Expr b) {
+      Expr x;
+      x.kind = ExprKind::kBinary;
+      x.name = op;
+      x.type = a.type.is_scalar() ? b.type : a.type;
+      x.args.push_back(std::move(a));
+      x.args.push_back(std::move(b));
+      return x;
+    };
+    add_global("x3d_Viewport", iv4, Storage::kUniform, nullptr);
+    Expr viewport = var_ref("x3d_Viewport", iv4);
+    Expr top;
+    top.kind = ExprKind::kConstruct;
+    top.type = f;
+    top.args.push_back(bin("+", comp(viewport, "y"), comp(viewport, "w")));
+    top.args.back().type = scalar(Base::kInt);
+    Expr x = comp(frag, "x");
+    Expr y = bin("-", std::move(top), comp(frag, "y"));
+    if (d3d9) {
+      x = bin("-", std::move(x), literal("0.5", Base::kFloat));
+      y = bin("-", std::move(y), literal("0.5", Base::kFloat));
+    }
+    Expr out;
+    out.kind = ExprKind::kConstruct;
+    out.type = v4;
+    out.args.push_back(std::move(x));
+    out.args.push_back(std::move(y));
+    out.args.push_back(comp(frag, "z"));
+    out.args.push_back(bin("/", literal("1.0", Base::kFloat), comp(frag, "w")));
+    return out;
   }
 
   void read_interface(const Expr& target, const std::string& semantic, const Type& t, bool vs,
@@ -804,6 +868,7 @@ bool x3d_type(const std::string& name, Type* t, Storage* st) {
       {"x3d_Color", {vector(Base::kFloat, 4), Storage::kIn}},
       {"x3d_FogDepth", {scalar(Base::kFloat), Storage::kIn}},
       {"x3d_NormalScale", {scalar(Base::kFloat), Storage::kUniform}},
+      {"x3d_Viewport", {vector(Base::kInt, 4), Storage::kUniform}},
   };
   (void)m4;
   auto it = kNames.find(name);
@@ -1347,6 +1412,10 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
         add(b, t, true, "COLOR1");
       else if (b == "gl_FogCoord")
         add(b, t, true, "FOG");
+      else if (b == "gl_VertexID")
+        add(b, t, true, for_cg ? "VERTEXID" : "SV_VertexID");
+      else if (b == "gl_InstanceID")
+        add(b, t, true, for_cg ? "INSTANCEID" : "SV_InstanceID");
       else if (b.rfind("gl_MultiTexCoord", 0) == 0)
         add(b, t, true, "TEXCOORD" + b.substr(16));
       else if (b == "gl_Position")
@@ -1546,9 +1615,39 @@ void globals_to_entry(Module& m, bool for_cg, std::map<std::string, std::string>
       cmp.args.push_back(literal("0.0", Base::kFloat));
       entry.body.body.push_back(expr_stmt(assign(local, cmp)));
     } else if (s.global == "gl_FragCoord" && !for_cg) {
+      // D3D9's VPOS is a pixel's corner counted from the top of the viewport (X_ITE's
+      // x3d_Viewport, declared for it); OpenGL's window position the centre, from the bottom.
       p.type = vector(Base::kFloat, 2);
       param.type = p.type;
-      entry.body.body.push_back(expr_stmt(assign(local, convert(param, v4))));
+      if (!find_global(m, "x3d_Viewport")) {
+        Decl vp = global_decl("x3d_Viewport", vector(Base::kInt, 4), Storage::kUniform);
+        m.decls.insert(m.decls.begin(), std::move(vp));
+      }
+      Expr viewport = var_ref("x3d_Viewport", vector(Base::kInt, 4));
+      auto bin = [](const char* op, Expr a, Expr b, const Type& t) {
+        Expr x;
+        x.kind = ExprKind::kBinary;
+        x.name = op;
+        x.type = t;
+        x.args.push_back(std::move(a));
+        x.args.push_back(std::move(b));
+        return x;
+      };
+      Type f = scalar(Base::kFloat);
+      Expr top;
+      top.kind = ExprKind::kConstruct;
+      top.type = f;
+      top.args.push_back(
+          bin("+", swizzle(viewport, "y"), swizzle(viewport, "w"), scalar(Base::kInt)));
+      Expr pos;
+      pos.kind = ExprKind::kConstruct;
+      pos.type = v4;
+      pos.args.push_back(bin("+", swizzle(param, "x"), literal("0.5", Base::kFloat), f));
+      pos.args.push_back(bin("-", bin("-", std::move(top), swizzle(param, "y"), f),
+                             literal("0.5", Base::kFloat), f));
+      pos.args.push_back(literal("0.0", Base::kFloat));
+      pos.args.push_back(literal("1.0", Base::kFloat));
+      entry.body.body.push_back(expr_stmt(assign(local, std::move(pos))));
     } else if (s.input) {
       entry.body.body.push_back(expr_stmt(assign(local, param)));
     } else {
