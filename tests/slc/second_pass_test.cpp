@@ -438,4 +438,32 @@ TEST(SecondPass, IntegerRemainderOfNegatives) {
   EXPECT_TRUE(has(old, "  int k = slc_imod_int_int(-7, 3);")) << old;
 }
 
+// ---- programs -----------------------------------------------------------------------------
+
+// --pair: a GLSL fragment input array that the vertex stage does not write is set, element by
+// element, to what a missing input reads (it was an uninitialised global array).
+TEST(SecondPass, MissingArrayVaryingIsSet) {
+  std::string vs = "void main() { gl_Position = ftransform(); }\n";
+  std::string fs =
+      "uniform sampler2D s;\nvarying vec2 texCoord[5];\nvarying mat2 rot;\n"
+      "void main() { vec4 c = vec4(0.0);\n"
+      "  for (int i = 0; i < 5; ++i) c += texture2D(s, rot * texCoord[i]);\n"
+      "  gl_FragColor = c; }\n";
+  for (Language to : {Language::kGlslEs300, Language::kGlsl120}) {
+    sx3d::slc::ProgramOptions po;
+    po.common.banner = false;
+    auto p = sx3d::slc::convert_program(vs, fs, Language::kGlsl, to, po);
+    ASSERT_TRUE(p.ok) << slc_test::errors_of(p.fragment);
+    const std::string& f = p.fragment.code;
+    EXPECT_TRUE(has(f,
+                    "  texCoord = vec2[5](vec2(0.0, 0.0), vec2(0.0, 0.0), vec2(0.0, 0.0), "
+                    "vec2(0.0, 0.0), vec2(0.0, 0.0));"))
+        << f;
+    EXPECT_TRUE(has(f, "  rot = mat2(0.0);")) << f;
+    EXPECT_TRUE(has_warning(p.fragment, "fragment input 'texCoord' is not written"));
+    auto v = sx3d::slc::validate_program(p.vertex.code, f, to);
+    EXPECT_TRUE(v.ok) << v.log << "\n" << p.vertex.code << "\n" << f;
+  }
+}
+
 }  // namespace

@@ -1693,23 +1693,43 @@ void drop_inputs(Module& m, const std::vector<std::string>& names) {
   }
   Function* main_fn = main_function(m);
   if (!main_fn) return;
+  // (0, 0, 0, 1) as far as the type goes; every element of an array (vec2 texCoord[5]), a
+  // matrix all zero.
+  std::function<Expr(const Type&)> value_of = [&](const Type& t) {
+    bool integer = t.is_integer() || t.base == Base::kBool;
+    Base lb = integer ? Base::kInt : Base::kFloat;
+    if (t.is_array()) {
+      Type el = element_type(t);
+      expanded_array(t.array[0], "a fragment input array that the vertex stage does not write");
+      Expr a;
+      a.kind = ExprKind::kConstruct;
+      a.type = t;
+      for (int k = 0; k < t.array[0]; ++k) a.args.push_back(value_of(el));
+      return a;
+    }
+    if (t.matrix) {
+      Expr c;
+      c.kind = ExprKind::kCast;
+      c.type = t;
+      c.args.push_back(literal("0.0", Base::kFloat));
+      return c;
+    }
+    if (t.rows == 4) {
+      Expr v;
+      v.kind = ExprKind::kConstruct;
+      v.type = t;
+      for (int k = 0; k < 4; ++k)
+        v.args.push_back(literal(k == 3 ? (integer ? "1" : "1.0") : (integer ? "0" : "0.0"), lb));
+      return v;
+    }
+    return convert(literal(integer ? "0" : "0.0", lb), t);
+  };
   for (const std::string& n : names) {
     VarDecl* g = find_global(m, n);
-    if (!g || !g->type.is_numeric() || g->type.matrix || g->type.is_array()) continue;
+    if (!g || !g->type.is_numeric()) continue;
     Type t = g->type;
-    Expr value = convert(
-        literal(t.is_integer() ? "0" : "0.0", t.is_integer() ? Base::kInt : Base::kFloat), t);
-    if (t.rows == 4) {
-      value = Expr{};
-      value.kind = ExprKind::kConstruct;
-      value.type = t;
-      for (int k = 0; k < 4; ++k) {
-        value.args.push_back(
-            literal(k == 3 ? (t.is_integer() ? "1" : "1.0") : (t.is_integer() ? "0" : "0.0"),
-                    t.is_integer() ? Base::kInt : Base::kFloat));
-      }
-    }
-    main_fn->body.body.insert(main_fn->body.body.begin(), expr_stmt(assign(var_ref(n, t), value)));
+    main_fn->body.body.insert(main_fn->body.body.begin(),
+                              expr_stmt(assign(var_ref(n, t), value_of(t))));
   }
 }
 
