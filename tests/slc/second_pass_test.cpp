@@ -466,4 +466,52 @@ TEST(SecondPass, MissingArrayVaryingIsSet) {
   }
 }
 
+// ---- preprocessor -------------------------------------------------------------------------
+
+// __LINE__ (the line of a macro's call where it comes from one), token pasting that makes more
+// than one token (s##.xy: uv.xy, as the Microsoft and Cg preprocessors leave it), and defined
+// brought into an #if by a macro (#define HAS_X defined(X)).
+TEST(SecondPass, PreprocessorLineDefinedAndPasting) {
+  std::string src =
+      "#define UV(s) s##.xy\n"
+      "#define X 1\n"
+      "#define HAS_X defined(X)\n"
+      "#define HAS_Y defined Y\n"
+      "#if HAS_X && !HAS_Y\n"
+      "#define GOOD 1\n"
+      "#endif\n"
+      "#define LINE_OF_HERE __LINE__\n"
+      "float4 main(float4 t : TEXCOORD0) : COLOR {\n"
+      "  float2 uv = UV(t);\n"
+      "  int l = __LINE__;\n"
+      "  int m = LINE_OF_HERE;\n"
+      "#if defined(GOOD) && __LINE__ == 13\n"
+      "  return float4(uv, l, m);\n"
+      "#else\n"
+      "  return 0;\n"
+      "#endif\n"
+      "}\n";
+  for (Language from : {Language::kHlsl, Language::kCg}) {
+    std::string es = to_es(src, from, Stage::kFragment, "main");
+    EXPECT_TRUE(has(es,
+                    "  vec2 uv = t.xy;\n  int l = 11;\n  int m = 12;\n"
+                    "  return vec4(uv, l, m);"))
+        << es;
+  }
+  // GLSL: __VERSION__, and __FILE__ is the source string's number.
+  std::string es = to_es(
+      "#version 120\n#if __VERSION__ >= 120\n"
+      "void main() { gl_FragColor = vec4(float(__LINE__), float(__FILE__), 0.0, 1.0); }\n"
+      "#endif\n",
+      Language::kGlsl, Stage::kFragment);
+  EXPECT_TRUE(has(es, "fragColor = vec4(3.0, 0.0, 0.0, 1.0);")) << es;
+  // defined still needs a name.
+  sx3d::slc::Options o;
+  auto r =
+      sx3d::slc::convert("#define D defined\n#if D\n#endif\nfloat4 main() : COLOR { return 0; }",
+                         Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(has(r.first_error(), "2:5: defined needs a macro name")) << r.first_error();
+}
+
 }  // namespace

@@ -288,7 +288,8 @@ class Preprocessor {
     // Most text names no macro: pass it straight through.
     bool any_macro = false;
     for (size_t k = b; k < e && !any_macro; ++k) {
-      any_macro = toks[k].tok.kind == TokKind::kIdent && macros_.count(toks[k].tok.text) != 0;
+      any_macro = toks[k].tok.kind == TokKind::kIdent &&
+                  (macros_.count(toks[k].tok.text) != 0 || predefined(toks[k].tok.text));
     }
     if (!any_macro) {
       for (size_t k = b; k < e; ++k) sink(std::move(toks[k]));
@@ -303,6 +304,40 @@ class Preprocessor {
       if (++steps_ > kMaxSteps) fail(work.front().tok.loc, "macro expansion too large");
       RawTok t = std::move(work.front());
       work.pop_front();
+      if (t.tok.kind == TokKind::kIdent && in_condition_ && t.tok.text == "defined") {
+        // defined X that a macro's expansion brought into an #if (#define HAS_X defined(X)):
+        // X is looked at, not expanded.
+        bool paren = !work.empty() && work.front().tok.text == "(";
+        if (paren) work.pop_front();
+        if (work.empty() || work.front().tok.kind != TokKind::kIdent)
+          fail(t.tok.loc, "defined needs a macro name");
+        std::string name = work.front().tok.text;
+        work.pop_front();
+        if (paren) {
+          if (work.empty() || work.front().tok.text != ")") fail(t.tok.loc, "malformed defined()");
+          work.pop_front();
+        }
+        t.tok.kind = TokKind::kInt;
+        t.tok.text = macros_.count(name) || predefined(name) ? "1" : "0";
+        sink(std::move(t));
+        continue;
+      }
+      if (t.tok.kind == TokKind::kIdent && !macros_.count(t.tok.text) && predefined(t.tok.text)) {
+        // __LINE__ (the line of the token, or of the macro call it came from), __FILE__ (GLSL:
+        // the source string, 0; HLSL/Cg: a string), __VERSION__ (GLSL).
+        if (t.tok.text == "__FILE__" && !options_.glsl) {
+          t.tok.kind = TokKind::kString;
+          t.tok.text = "\"\"";
+        } else {
+          t.tok.kind = TokKind::kInt;
+          t.tok.text = t.tok.text == "__LINE__" ? std::to_string(t.tok.loc.line)
+                       : t.tok.text == "__FILE__"
+                           ? "0"
+                           : std::to_string(out_.version ? out_.version : 110);
+        }
+        sink(std::move(t));
+        continue;
+      }
       auto it = t.tok.kind == TokKind::kIdent ? macros_.find(t.tok.text) : macros_.end();
       if (it == macros_.end() || hidden(t, t.tok.text)) {
         sink(std::move(t));
@@ -384,8 +419,23 @@ class Preprocessor {
           RawTok& prev = result[before - 1];
           prev.tok.text += result[before].tok.text;
           std::vector<RawTok> re = tokenize(prev.tok.text);
-          if (re.size() == 2) prev.tok.kind = re[0].tok.kind;
+          re.pop_back();  // the end
           result.erase(result.begin() + static_cast<long>(before));
+          if (re.size() == 1) {
+            result[before - 1].tok.kind = re[0].tok.kind;
+          } else if (re.size() > 1) {
+            // Not one token (s##.xy makes uv.): the pieces, as the Microsoft and Cg
+            // preprocessors leave them.
+            RawTok model = result[before - 1];
+            result.erase(result.begin() + static_cast<long>(before) - 1);
+            for (size_t j = 0; j < re.size(); ++j) {
+              RawTok piece = model;
+              piece.tok.kind = re[j].tok.kind;
+              piece.tok.text = re[j].tok.text;
+              piece.space_before = j == 0 ? model.space_before : false;
+              result.insert(result.begin() + static_cast<long>(before - 1 + j), std::move(piece));
+            }
+          }
         }
       }
       for (auto& r : result) {
@@ -411,6 +461,10 @@ class Preprocessor {
       if (work.size() + result.size() > 1000000) fail(t.tok.loc, "macro expansion too large");
       for (size_t k = result.size(); k-- > 0;) work.push_front(std::move(result[k]));
     }
+  }
+
+  bool predefined(const std::string& name) const {
+    return name == "__LINE__" || name == "__FILE__" || (options_.glsl && name == "__VERSION__");
   }
 
   static int param_index(const Macro& m, const std::string& name) {
@@ -581,7 +635,9 @@ class Preprocessor {
       }
     }
     std::vector<Token> toks;
+    in_condition_ = true;
     expand(pre, 0, pre.size(), [&](RawTok&& t) { toks.push_back(std::move(t.tok)); });
+    in_condition_ = false;
     if (toks.empty()) fail(loc, "#if needs an expression");
     size_t pos = 0;
     eval_depth_ = 0;
@@ -718,8 +774,9 @@ class Preprocessor {
   size_t expansion_bound(size_t times) const { return 65536 + times * source_tokens_; }
   size_t source_tokens_ = 0;
   size_t steps_ = 0, copied_ = 0;
-  int eval_depth_ = 0;      // EvalNest
-  size_t input_bytes_ = 0;  // the source and what it #includes
+  int eval_depth_ = 0;         // EvalNest
+  bool in_condition_ = false;  // expanding an #if / #elif line (defined stays an operator)
+  size_t input_bytes_ = 0;     // the source and what it #includes
 };
 
 }  // namespace
