@@ -514,4 +514,58 @@ TEST(SecondPass, PreprocessorLineDefinedAndPasting) {
   EXPECT_TRUE(has(r.first_error(), "2:5: defined needs a macro name")) << r.first_error();
 }
 
+// ---- DX9 syntax ---------------------------------------------------------------------------
+
+// typedef inside a function, Microsoft's 1.#INF / 1.#QNAN, and an array size with a unary
+// minus (static const int N = -2; float4 arr[-N];).
+TEST(SecondPass, Dx9TypedefInfinityAndNegatedSizes) {
+  std::string src =
+      "static const int N = -2;\n"
+      "float4 arr[-N];\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  typedef float3 color3;\n"
+      "  color3 c = uv.xyx;\n"
+      "  float big = 1.#INF;\n"
+      "  float small = -1.#INF00;\n"
+      "  float nan = 1.#QNAN;\n"
+      "  return float4(c, min(big, 1) + max(small, 0)) + arr[1] + (isnan(nan) ? 1 : 0);\n}\n";
+  for (Language to : {Language::kGlslEs300, Language::kGlsl120, Language::kHlsl}) {
+    std::string out = convert(src, Language::kHlsl, Stage::kFragment, "main", to).code;
+    EXPECT_TRUE(has(out, "arr[2];")) << out;
+    EXPECT_TRUE(has(out, "3 c = uv.xyx;")) << out;
+    EXPECT_TRUE(has(out, " big = 1.0 / 0.0;")) << out;
+    EXPECT_TRUE(has(out, " small = -(1.0 / 0.0);")) << out;
+    EXPECT_TRUE(has(out, " nan = 0.0 / 0.0;")) << out;
+    EXPECT_FALSE(has(out, "  ;\n")) << out;
+  }
+}
+
+// Neighbour: the integer constants that array sizes fold went by name across scopes: a local
+// const int M hides the global M, a parameter or a variable hides it too, and a local's value
+// does not outlive its block.
+TEST(SecondPass, ArraySizeConstantsAreScoped) {
+  std::string src =
+      "static const int M = 3;\n"
+      "float4 f(int M) { float4 a[2]; a[1] = M; return a[1]; }\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  float4 g[M];\n"
+      "  { const int M = 2; float4 l[M + 1]; l[2] = uv.x; g[0] = l[2]; }\n"
+      "  float4 h[M];\n"
+      "  h[2] = f(1);\n"
+      "  return g[0] + h[2];\n}\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "  vec4 g[3];")) << es;
+  EXPECT_TRUE(has(es, "    vec4 l[3];")) << es;
+  EXPECT_TRUE(has(es, "  vec4 h[3];")) << es;
+  sx3d::slc::Options o;
+  o.entry = "main";
+  auto r = sx3d::slc::convert(
+      "static const int M = 3;\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR { int M = 2; float4 a[M]; return a[0]; }\n",
+      Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(has(r.first_error(), "2:66: array size 'M' is not a constant integer"))
+      << r.first_error();
+}
+
 }  // namespace

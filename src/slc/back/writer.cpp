@@ -918,7 +918,11 @@ class Writer {
   // ---- statements -----------------------------------------------------------------------
   std::string block(const Stmt& s, const std::string& indent) {
     std::string out = indent + "{\n";
-    for (const Stmt& c : s.body) out += stmt(c, indent + "  ");
+    for (const Stmt& c : s.body) {
+      // An empty statement says nothing in a block (a typedef in a function leaves one).
+      if (c.kind == StmtKind::kEmpty && (c.comment.empty() || !o_.keep_comments)) continue;
+      out += stmt(c, indent + "  ");
+    }
     return out + indent + "}";
   }
 

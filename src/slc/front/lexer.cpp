@@ -121,6 +121,15 @@ std::vector<RawTok> tokenize(std::string_view s, int depth_line_offset = 0) {
           is_float = true;
           ++i;
           while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+          // 1.#INF, 1.#QNAN, 1.#IND, 1.#SNAN (as Microsoft's C library prints them, which DX9
+          // shaders carry), digits after them too (1.#INF00).
+          for (const char* special : {"#INF", "#QNAN", "#IND", "#SNAN"}) {
+            if (s.substr(i, std::strlen(special)) == special) {
+              i += std::strlen(special);
+              while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i;
+              break;
+            }
+          }
         }
         if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
           size_t k = i + 1;

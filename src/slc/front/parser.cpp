@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <string_view>
@@ -470,9 +471,23 @@ class Parser {
                           static_cast<long long>(INT_MAX) + 1);
       }
       case ExprKind::kVar: {
-        auto it = int_consts_.find(e.name);
-        if (it != int_consts_.end()) return it->second;
+        // The innermost declaration of the name decides (a local int N hides a global
+        // static const int N).
+        for (size_t k = int_consts_.size(); k-- > 0;) {
+          auto it = int_consts_[k].find(e.name);
+          if (it == int_consts_[k].end()) continue;
+          if (it->second) return *it->second;
+          break;
+        }
         fail("array size '" + e.name + "' is not a constant integer", e.loc);
+      }
+      case ExprKind::kUnary: {
+        long long a = eval_int(e.args[0]);
+        if (e.name == "-") return -a;
+        if (e.name == "+") return a;
+        if (e.name == "~") return ~a;
+        if (e.name == "!") return !a;
+        break;
       }
       case ExprKind::kBinary: {
         long long a = eval_int(e.args[0]), b = eval_int(e.args[1]);
@@ -482,6 +497,9 @@ class Parser {
         if ((e.name == "/" || e.name == "%") && b != 0) return e.name == "/" ? a / b : a % b;
         if (e.name == "<<") return b >= 0 && b < 31 ? a * (1ll << b) : 0;
         if (e.name == ">>") return b >= 0 && b < 31 ? a >> b : 0;
+        if (e.name == "&") return a & b;
+        if (e.name == "|") return a | b;
+        if (e.name == "^") return a ^ b;
         break;
       }
       case ExprKind::kCast:
@@ -575,19 +593,7 @@ class Parser {
       return;
     }
     if (is("typedef")) {
-      next();
-      ir::Qualifiers q = parse_qualifiers();
-      (void)q;
-      Type t = is("struct") && peek(2).text == "{"   ? parse_struct(comment)
-               : is("struct") && peek(1).text == "{" ? parse_struct(comment)
-                                                     : parse_type();
-      do {
-        std::string name = identifier("a typedef name");
-        Type alias = t;
-        parse_array_dims(&alias);
-        typedefs_[name] = alias;
-      } while (accept(","));
-      expect(";");
+      parse_typedef(comment);
       return;
     }
     if (glsl() && is("invariant") && peek(1).kind == TokKind::kIdent && peek(2).text == ";") {
@@ -619,6 +625,24 @@ class Parser {
       }
     }
     global_declaration(comment, loc, Storage::kNone);
+  }
+
+  // typedef T name [dims], ...; at the top level or in a function (DX9 HLSL allows both; the
+  // name is known from here on, to the end of the input).
+  void parse_typedef(const std::string& comment) {
+    expect("typedef");
+    ir::Qualifiers q = parse_qualifiers();
+    (void)q;
+    Type t = is("struct") && peek(2).text == "{"   ? parse_struct(comment)
+             : is("struct") && peek(1).text == "{" ? parse_struct(comment)
+                                                   : parse_type();
+    do {
+      std::string name = identifier("a typedef name");
+      Type alias = t;
+      parse_array_dims(&alias);
+      typedefs_[name] = alias;
+    } while (accept(","));
+    expect(";");
   }
 
   void interface_block(const std::string& comment) {
@@ -829,15 +853,19 @@ class Parser {
           while (peek().kind == TokKind::kString) next();
         } else {
           v.init = std::make_unique<Expr>(initializer());
-          if (t.is_scalar() && t.is_integer() &&
-              (q.is_const || q.storage == Storage::kConst || q.storage == Storage::kStatic)) {
-            try {
-              int_consts_[v.name] = eval_int(*v.init);
-            } catch (const ParseError&) {
-            }
-          }
         }
       }
+      // What the name means in array sizes from here on in this scope: a constant integer, or
+      // nothing (a variable that hides an outer constant).
+      std::optional<int> value;
+      if (v.init && v.type.is_scalar() && v.type.is_integer() &&
+          (q.is_const || q.storage == Storage::kConst || q.storage == Storage::kStatic)) {
+        try {
+          value = eval_int(*v.init);
+        } catch (const ParseError&) {
+        }
+      }
+      int_consts_.back()[v.name] = value;
       vars.push_back(std::move(v));
     } while (accept(","));
     if (!glsl() && is("<")) skip_group();
@@ -885,6 +913,7 @@ class Parser {
     f.comment = comment;
     f.is_inline = is_inline;
     f.name = next().text;
+    ConstScope scope(this);  // the parameters and the body
     expect("(");
     if (is("void") && peek(1).text == ")") next();
     while (!accept(")")) {
@@ -900,6 +929,7 @@ class Parser {
       parse_array_dims(&p.type);
       parse_decl_suffix(&p);
       if (accept("=")) p.init = std::make_unique<Expr>(assignment());
+      if (!p.name.empty()) int_consts_.back()[p.name] = std::nullopt;
       f.params.push_back(std::move(p));
       if (!accept(",")) {
         expect(")", "to close the parameter list");
@@ -920,7 +950,17 @@ class Parser {
   }
 
   // ---- statements -----------------------------------------------------------------------
+  // A scope of int_consts_ while it lives.
+  struct ConstScope {
+    explicit ConstScope(Parser* p) : p_(p) { p_->int_consts_.emplace_back(); }
+    ~ConstScope() { p_->int_consts_.pop_back(); }
+    ConstScope(const ConstScope&) = delete;
+    ConstScope& operator=(const ConstScope&) = delete;
+    Parser* p_;
+  };
+
   Stmt block() {
+    ConstScope scope(this);
     Stmt s;
     s.kind = StmtKind::kBlock;
     s.loc = peek().loc;
@@ -987,6 +1027,7 @@ class Parser {
       return s;
     }
     if (accept("for")) {
+      ConstScope scope(this);  // the init's variables
       s.kind = StmtKind::kFor;
       expect("(");
       Stmt init;
@@ -1040,6 +1081,11 @@ class Parser {
         s.has_expr = true;
       }
       expect(";", "after return");
+      return s;
+    }
+    if (!glsl() && is("typedef")) {
+      parse_typedef("");
+      s.kind = StmtKind::kEmpty;
       return s;
     }
     if (accept("break")) {
@@ -1337,6 +1383,21 @@ class Parser {
   Expr primary() {
     const Token& t = peek();
     Loc loc = t.loc;
+    if (t.kind == TokKind::kFloat && t.text.find('#') != std::string::npos) {
+      // Microsoft's printed infinity and NaN, 1.#INF and 1.#QNAN / 1.#IND: 1.0 / 0.0 and
+      // 0.0 / 0.0, which every target folds.
+      next();
+      bool inf = t.text.find("INF") != std::string::npos;
+      Expr e = make(ExprKind::kBinary, "/", loc);
+      Expr num = make(ExprKind::kLiteral, inf ? "1.0" : "0.0", loc);
+      num.type = ir::scalar(Base::kFloat);
+      Expr den = make(ExprKind::kLiteral, "0.0", loc);
+      den.type = ir::scalar(Base::kFloat);
+      e.args.push_back(std::move(num));
+      e.args.push_back(std::move(den));
+      set_height(2, loc);
+      return e;
+    }
     if (t.kind == TokKind::kInt || t.kind == TokKind::kFloat) {
       next();
       Expr e = make(ExprKind::kLiteral, t.text, loc);
@@ -1438,7 +1499,10 @@ class Parser {
   ir::Module module_;
   std::set<std::string> structs_;
   std::map<std::string, Type> typedefs_;
-  std::map<std::string, int> int_consts_;
+  // Integer constants for array sizes, by scope (global first); nullopt: a variable of that
+  // name, which hides any outer constant.
+  std::vector<std::map<std::string, std::optional<int>>> int_consts_ =
+      std::vector<std::map<std::string, std::optional<int>>>(1);
   int anon_ = 0;
   std::map<std::string, int> struct_depth_;  // 1: only members of other types
   std::set<std::string> glstate_names_;      // the uniforms made for glstate.* names
