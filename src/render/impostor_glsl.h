@@ -9,8 +9,10 @@
 // around that circle (three vertices per atom), a cylinder a-b a triangle around the rectangle
 // along its projected axis that holds both end circles (three vertices: base at the rectangle's
 // start and twice its width, apex 2 L further on, area 2 L W). A primitive reaching the near
-// plane covers the screen with one big triangle. The primitive's depth is its front; the
-// fragment stage writes the true depth of the hit.
+// plane covers the screen with one big triangle; one wholly behind it (behind the eye, when
+// the view is zoomed into the molecule) is dropped, or every such atom would be a full-screen
+// triangle: 4HHB zoomed onto one heme drew seconds a frame on SwiftShader. The primitive's depth is
+// its front; the fragment stage writes the true depth of the hit.
 #define SX3D_IMPOSTOR_BOUNDS                                                                       \
   "uniform mat4 x3d_ModelViewMatrix;\n"                                                            \
   "uniform mat4 x3d_ProjectionMatrix;\n"                                                           \
@@ -37,12 +39,14 @@
   "  gl_Position = vec4(p, -1.0, 1.0);\n"                                                          \
   "}\n"                                                                                            \
   "void sphereTriangle(vec3 c, float r, int corner) {\n"                                           \
+  "  if (-c.z + r <= nearZ()) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return; }\n"               \
   "  if (-c.z - r <= nearZ()) { fullScreen(corner); return; }\n"                                   \
   "  float R = projectedRadius(c, r);\n"                                                           \
   "  vec2 k = corner == 0 ? vec2(0.0, 2.0) : vec2(corner == 1 ? -1.7320508 : 1.7320508, -1.0);\n"  \
   "  emit(projectIsotropic(c) + R * k, -c.z - r);\n"                                               \
   "}\n"                                                                                            \
   "void cylinderTriangle(vec3 a, vec3 b, float r, int corner) {\n"                                 \
+  "  if (max(-a.z, -b.z) + r <= nearZ()) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return; }\n"    \
   "  if (min(-a.z, -b.z) - r <= nearZ()) { fullScreen(corner); return; }\n"                        \
   "  vec2 pa = projectIsotropic(a), pb = projectIsotropic(b);\n"                                   \
   "  float rm = max(projectedRadius(a, r), projectedRadius(b, r));\n"                              \
