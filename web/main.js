@@ -1,7 +1,7 @@
 // The page: one Viewer on #view (window.viewer), the drop zone, file picker, the style
 // selector, per-element shader sliders, picking info, spin, full screen, PNG and downloads, the
 // keyboard (keys.js), a live text summary for screen readers (summary.js), a phone drawer;
-// URL parameters ?src=FILE (beside the page), ?pdb=ID (from the RCSB), ?style=NAME,
+// URL parameters ?src=FILE (beside the page), ?pdb=ID (from the RCSB), ?style=NAME, ?color=SCHEME,
 // ?select=QUERY highlights a selection, ?room=NAME joins a MUSE room, and ?empty opens on no
 // molecule (the benchmark's cold viewer).
 import { Viewer } from './viewer.js';
@@ -197,9 +197,25 @@ function bindEditing(viewer) {
     if (key === 'z' && !e.shiftKey) { e.preventDefault(); undo(); }
     else if ((key === 'z' && e.shiftKey) || key === 'y') { e.preventDefault(); redo(); }
   });
+  // A measurement is drawn in the view with its value and listed here, each removable.
+  const list = $('measure-list');
+  const listMeasurements = () => {
+    list.replaceChildren(...viewer.annotations().filter((m) => m.kind === 'measure').map((m) => {
+      const names = m.atoms.map((i) => { const a = viewer.atom(i); return a ? `${a.residue}${a.seq} ${a.name}` : `#${i}`; }).join(' – ');
+      const item = document.createElement('li');
+      const drop = Object.assign(document.createElement('button'), { type: 'button', textContent: '×' });
+      drop.setAttribute('aria-label', `Remove the measurement ${names}`);
+      drop.addEventListener('click', () => viewer.removeAnnotation(m.id));
+      item.append(`${names}: ${m.text} `, drop);
+      return item;
+    }));
+  };
+  viewer.addEventListener('annotation', listMeasurements);
+  viewer.addEventListener('edit', listMeasurements);
+  viewer.addEventListener('load', listMeasurements);
   measure.addEventListener('click', () => {
     const atoms = picks.slice(-Math.min(picks.length, 4));
-    const r = viewer.measure(...atoms);
+    const r = viewer.addMeasurement(...atoms);
     const names = atoms.map((i) => { const a = viewer.atom(i); return `${a.residue}${a.seq} ${a.name}`; }).join(' – ');
     measured.textContent = r.ok ? `${names}: ${r.value.toFixed(r.unit === 'Å' ? 3 : 1)} ${r.unit}` : r.error;
   });
@@ -353,11 +369,21 @@ async function start() {
   styleSelect.replaceChildren(...viewer.styles().map((s) => new Option(s, s)));
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
+  // Colour schemes over the whole molecule (a selection's own colour: the selection panel).
+  const colorSelect = $('color');
+  colorSelect.replaceChildren(...viewer.colorSchemes().map((c) => new Option(c.label, c.name)));
+  colorSelect.addEventListener('change', () => viewer.color('all', colorSelect.value));
+  viewer.addEventListener('color', (e) => {
+    const steps = e.detail.steps || [[e.detail.query, e.detail.what]];
+    const whole = [...steps].reverse().find(([q]) => q === 'all');
+    colorSelect.value = whole && viewer.colorSchemes().some((c) => c.name === whole[1]) ? whole[1] : 'element';
+  });
+  viewer.addEventListener('load', () => { colorSelect.value = 'element'; });
   // Styles, element shaders and selections are a molecule's: over an X3D scene (whose own
   // shapes and shaders draw it) they are off, and say why.
   viewer.addEventListener('load', (e) => {
     const scene = e.detail.kind === 'scene';
-    for (const id of ['style', 'shaders', 'shader-panel', 'selection-panel']) {
+    for (const id of ['style', 'color', 'shaders', 'shader-panel', 'selection-panel']) {
       const node = $(id);
       node.toggleAttribute('inert', scene);
       node.classList.toggle('off', scene);
@@ -430,6 +456,12 @@ async function start() {
     defaultLoading = false;
   }
   if (styleError) showError(styleError);
+  // ?color=SCHEME or a colour, over the whole molecule; a wrong one is said.
+  const color = params.get('color');
+  if (color) {
+    const r = viewer.color('all', color);
+    if (!r.ok) showError(`?color=${safeMessage(color)}: ${safeMessage(r.error)}`);
+  }
   // ?select=QUERY: those atoms highlighted, as the selection panel does (its message says
   // the count, or the column where the query is wrong).
   if (params.get('select')) selection.run(params.get('select'));

@@ -1,6 +1,7 @@
 // The page's selection panel: a query in the selection language (src/chem/selection.h; the
 // same language as `shaderx3d info --select`), and what to do with its atoms: highlight them,
-// hide them, show them again. An error names the column where the query went wrong.
+// hide them, show them again, show only them, fit the view to them, colour them (a scheme or
+// a colour), label them. An error names the column where the query went wrong.
 const EXAMPLES = ['water', 'chain A', 'resname HEM', 'within 5 of resname HEM', 'element N', 'not protein'];
 
 const el = (tag, props = {}, ...children) => {
@@ -10,6 +11,10 @@ const el = (tag, props = {}, ...children) => {
 };
 
 export function mountSelectionPanel(viewer, container) {
+  const paint = el('select', { id: 'select-color' },
+    ...viewer.colorSchemes().map((c) => el('option', { value: c.name, textContent: c.label })),
+    ...['red', 'orange', 'yellow', 'green', 'cyan', 'blue', 'white'].map((c) => el('option', { value: c, textContent: c })));
+  paint.setAttribute('aria-label', 'Colour for the selection');
   container.textContent = '';
   container.setAttribute('aria-labelledby', 'selection-title');
   const query = el('input', { id: 'select-query', type: 'text', placeholder: EXAMPLES.join(', '),
@@ -42,7 +47,15 @@ export function mountSelectionPanel(viewer, container) {
       button('select-highlight', 'Highlight', run),
       button('select-hide', 'Hide', () => say(viewer.hide(query.value), (n) => `${n} atoms hidden`)),
       button('select-show', 'Show', () => say(viewer.show(query.value || 'all'), (n) => `${n} atoms shown`)),
-      button('select-clear', 'Clear', () => { viewer.clearSelection(); viewer.show(); message.textContent = ''; })),
+      button('select-isolate', 'Isolate', () => say(viewer.isolate(query.value || 'all'), (n) => `only these ${n} atoms shown`)),
+      button('select-fit', 'Fit', () => say(viewer.fitTo(query.value || 'all'), (n) => `view fitted to ${n} atoms`)),
+      button('select-label', 'Label', () => say(viewer.label(query.value || 'all'), (n) => `${n} atoms labelled`)),
+      button('select-clear', 'Clear', () => {
+        viewer.clearSelection(); viewer.show(); viewer.clearAnnotations('label'); message.textContent = '';
+      })),
+    el('div', { className: 'select-buttons' },
+      el('label', {}, 'Colour ', paint),
+      button('select-paint', 'Apply', () => say(viewer.color(query.value || 'all', paint.value), (n) => `${n} atoms coloured ${paint.value}`))),
     message);
   return { run: (q) => { query.value = q; run(); } };
 }

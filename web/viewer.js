@@ -25,6 +25,13 @@
 //   viewer.select('chain A and resi 10-20') -> { ok, count } or { ok: false, error, column }
 //                                                        // highlights those atoms; clearSelection()
 //   viewer.hide('water'), viewer.show('water'), viewer.show()  // show() shows every atom
+//   viewer.highlight(query)                              // the same as select(query)
+//   viewer.isolate('chain A'), viewer.fitTo('resname HEM')  // only those shown; the view fits them
+//   viewer.color('chain A', 'bfactor'), viewer.color('all', 'chain'), viewer.color('resi 10', '#ff8000')
+//   viewer.colorSchemes() -> [{ name, label }]           // element, chain, residue, bfactor, ...
+//   viewer.label('name CA and resi 1-10') -> { ok, count, id }  // 3D labels; removeAnnotation(id)
+//   viewer.addMeasurement(a, b[, c[, d]]) -> { ok, value, unit, id }  // drawn with its value
+//   viewer.annotations() -> [{ id, kind, atoms, text }], viewer.clearAnnotations()
 //   viewer.moveAtom(i, x, y, z), viewer.addAtom('O', { bondTo: i })   // edits
 //   viewer.deleteAtoms('water'), viewer.addFragment('methyl', { bondTo: i }), viewer.fragmentNames()
 //   viewer.undo(), viewer.redo()                         // every edit -> { ok, kind } or { ok: false, error }
@@ -37,6 +44,7 @@
 //                           e => e.detail)
 import createShaderX3D from './shaderx3d.js';
 import { ScriptHost } from './x3d_scripts.js';
+import { Annotations, MAX_LABELS } from './annotations.js';
 
 let corePromise = null;
 // The WebAssembly module, instantiated once per page and shared by every viewer.
@@ -154,6 +162,11 @@ export class Viewer extends EventTarget {
     this._shaderStylesSet = new Map();  // target -> style, replayed on a fresh core
     this._shadersLoaded = new Map();    // name -> { text, language, entry }
     this._atomFlags = [];               // [query, flag, on] of select/hide/show, in order
+    this._colorSteps = [];              // [query, scheme or colour] of color(), in order
+    this._undo = [];                    // what undo() takes back: { kind: 'edit' | 'color' | ... }
+    this._redo = [];
+    this._replaying = false;
+    this._annotations = new Annotations(this);
     this._recovering = null;
     this._lastView = null;
     liveViewers.add(this);
@@ -234,6 +247,7 @@ export class Viewer extends EventTarget {
     // Styles after the molecule (selection styles are its queries), values after their styles.
     for (const [target, name] of this._shaderStylesSet) this.native.setShaderStyle(target, name);
     for (const [query, flag, on] of this._atomFlags) this.native.setAtomFlag(query, flag, on);
+    for (const [query, what] of this._colorSteps) this.native.color(query, what);
     for (const [key, value] of this._paramsSet) {
       const [elementClass, name] = key.split('\n');
       this.native.setShaderParam(elementClass, name, value);
@@ -295,6 +309,7 @@ export class Viewer extends EventTarget {
     }
     this.native.draw();
     this._lastView = { camera: this.native.camera(), highlight: this.native.highlight() };
+    this._annotations.draw();
     if (this._view2d) {
       // The frame is the bottom-left corner of the shared drawing buffer.
       const { width: w, height: h } = this.canvas;
@@ -411,6 +426,10 @@ export class Viewer extends EventTarget {
     this._forgetSelectionStyles();
     this._atomFlags = [];  // the core's records are the new molecule's
     this._edits = [];
+    this._colorSteps = [];  // and so are the colours' queries, the labels' atoms, the history
+    this._annotations.clear();
+    this._undo = [];
+    this._redo = [];
     this._firstFrameMs = performance.now() - t0;
     const stats = { ...this.stats(), ok: true, messages: result.messages };
     this._progress({ phase: 'done', name, loaded: bytes.length, total: bytes.length });
@@ -463,8 +482,10 @@ export class Viewer extends EventTarget {
   }
 
   setStyle(name) {
+    const before = this.native.style();
     const r = this.native.setStyle(name);
     if (!r.ok) throw new Error(r.error);
+    if (before !== this.native.style()) this._remember({ kind: 'style', before, after: this.native.style() });
     this._styleSet = name;
     this.invalidate();
     this.dispatchEvent(new CustomEvent('style', { detail: name }));
@@ -473,8 +494,12 @@ export class Viewer extends EventTarget {
   get style() { return this.native.style(); }
 
   setShaderParam(elementClass, name, value) {
+    const before = this.native.getShaderParam(elementClass, name);
     const r = this.native.setShaderParam(elementClass, name, value);
     if (!r.ok) throw new Error(r.error);
+    this._remember({ kind: 'param', key: `${elementClass}\n${name}`, target: elementClass, name,
+                     before: Array.isArray(before) ? [...before] : before,
+                     after: Array.isArray(value) ? [...value] : value });
     this._paramsSet.set(`${elementClass}\n${name}`, Array.isArray(value) ? [...value] : value);
     this.invalidate();
     this.dispatchEvent(new CustomEvent('shaderparam', { detail: { elementClass, name, value } }));
@@ -487,8 +512,12 @@ export class Viewer extends EventTarget {
   getShaderStyle(target) { return this.native.getShaderStyle(target); }
   styleParams(name) { return this.native.styleParams(name); }
   setShaderStyle(target, name) {
+    const before = this.native.getShaderStyle(String(target));
+    const values = [...this._paramsSet].filter(([key]) => key.startsWith(`${target}\n`))
+      .map(([key, value]) => [key.split('\n')[1], value]);
     const result = this.native.setShaderStyle(String(target), String(name));
     if (result.ok) {
+      if (before !== String(name)) this._remember({ kind: 'shaderstyle', target: String(target), before, after: String(name), values });
       this._shaderStylesSet.set(String(target), String(name));
       // A new style starts from its defaults: the values set for the old one are gone.
       for (const key of [...this._paramsSet.keys()])
@@ -578,6 +607,78 @@ export class Viewer extends EventTarget {
     return this._lastPick;
   }
   clearSelection() { return this.select(''); }
+  highlight(query) { return this.select(String(query)); }
+  // Shows a selection's atoms and hides every other: { ok, count } or { ok: false, error, column }.
+  isolate(query) {
+    const q = String(query);
+    const r = this.native.setAtomFlag(q, 'hidden', false);
+    if (!r.ok) return r;
+    this.native.setAtomFlag(`not (${q})`, 'hidden', true);
+    this._atomFlags.push([q, 'hidden', false], [`not (${q})`, 'hidden', true]);
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('visibility', { detail: { query: q, isolated: true, count: r.count } }));
+    return r;
+  }
+  // Turns and zooms the view onto a selection's atoms: { ok, count } or { ok: false, error }.
+  fitTo(query) {
+    const r = this.native.fitAtoms(String(query));
+    if (r.ok) this.invalidate();
+    return r;
+  }
+  // Colours a selection (every representation follows): a scheme of colorSchemes() or a
+  // colour ('#ff8000', 'orange'); a step over 'all' starts again. { ok, count } or { ok: false, error }.
+  color(query, what) {
+    const before = this._colorSteps.slice();
+    const r = this.native.color(String(query), String(what));
+    if (!r.ok) return r;
+    if (String(query) === 'all' || !String(query)) this._colorSteps = [];
+    this._colorSteps.push([String(query) || 'all', String(what)]);
+    this._remember({ kind: 'color', before, after: this._colorSteps.slice() });
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('color', { detail: { query, what, count: r.count } }));
+    return r;
+  }
+  colorSchemes() { return this.core.colorSchemes(); }
+  _setColorSteps(steps) {
+    this.native.clearColors();
+    for (const [q, w] of steps) this.native.color(q, w);
+    this._colorSteps = steps.slice();
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('color', { detail: { steps } }));
+  }
+  // Labels a selection's atoms (atom name, residue, number, chain; at most MAX_LABELS):
+  // { ok, count, id } or { ok: false, error, column }.
+  label(query) {
+    const q = String(query);
+    const check = this.native.labels(q, MAX_LABELS);
+    if (!check) {
+      // A bad query: the selection language's words and column (nothing is changed).
+      const r = this.native.setAtomFlag(q, 'marked', false);
+      return r.ok ? { ok: false, error: `'${q}' is not a selection` } : r;
+    }
+    const ids = check.map((l) => this._annotations.add('label', [l.index], l.text).id);
+    this.dispatchEvent(new CustomEvent('annotation', { detail: { kind: 'label', query: q, count: ids.length } }));
+    return { ok: true, count: ids.length, id: ids[0] ?? null, ids };
+  }
+  // A distance (2 atoms), angle (3) or dihedral (4) drawn between the atoms with its value.
+  addMeasurement(...atoms) {
+    const r = this.native.measure(atoms);
+    if (!r.ok) return r;
+    const unit = atoms.length === 2 ? 'Å' : '°';
+    const item = this._annotations.add('measure', atoms, `${r.value.toFixed(atoms.length === 2 ? 2 : 1)} ${unit}`);
+    this.dispatchEvent(new CustomEvent('annotation', { detail: { kind: 'measure', atoms, value: r.value } }));
+    return { ...r, unit, id: item.id };
+  }
+  annotations() { return this._annotations.items.map((i) => ({ ...i, atoms: [...i.atoms] })); }
+  removeAnnotation(id) {
+    const removed = this._annotations.remove(id);
+    if (removed) this.dispatchEvent(new CustomEvent('annotation', { detail: { removed: id } }));
+    return removed;
+  }
+  clearAnnotations(kind = null) {
+    this._annotations.clear(kind);
+    this.dispatchEvent(new CustomEvent('annotation', { detail: { cleared: kind || 'all' } }));
+  }
   // Hides a selection's atoms (not drawn, not picked) or shows them again ('all': everything).
   hide(query) { return this._flag(query, 'hidden', true); }
   show(query = 'all') { return this._flag(query, 'hidden', false); }
@@ -620,6 +721,7 @@ export class Viewer extends EventTarget {
   _commitMove(atom, from) {
     if (!from) return;
     this.native.commitMove(atom, from.x, from.y, from.z);
+    this._remember({ kind: 'edit' });
     this._edits.push({ op: 'commit', atom, x: from.x, y: from.y, z: from.z });
   }
   // Deletes a selection's atoms (their bonds go): { ok, count } or { ok: false, error, column }.
@@ -630,9 +732,36 @@ export class Viewer extends EventTarget {
     return this._changed({ op: 'fragment', name: String(name), bondTo }, this.native.addFragment(String(name), bondTo ?? -1));
   }
   fragmentNames() { return this.native.fragmentNames(); }
-  // Undo and redo every edit (moves, adds, fragments, deletions): { ok, kind } or { ok: false, error }.
-  undo() { return this._changed({ op: 'undo' }, this.native.undo()); }
-  redo() { return this._changed({ op: 'redo' }, this.native.redo()); }
+  // Undo and redo every edit (moves, adds, fragments, deletions) and every style, colour,
+  // shader style and shader value change, in the order made: { ok, kind } or { ok: false, error }.
+  undo() { return this._step(this._undo, this._redo, 'before', 'undo'); }
+  redo() { return this._step(this._redo, this._undo, 'after', 'redo'); }
+  _remember(entry) {
+    if (this._replaying) return;
+    const last = this._undo[this._undo.length - 1];
+    // A slider's drag is one step: values of the same parameter in a row merge.
+    if (entry.kind === 'param' && last?.kind === 'param' && last.key === entry.key) last.after = entry.after;
+    else this._undo.push(entry);
+    this._redo = [];
+  }
+  _step(from, to, side, op) {
+    const e = from.pop();
+    if (!e) return { ok: false, error: `nothing to ${op}` };
+    to.push(e);
+    if (e.kind === 'edit') return this._changed({ op }, op === 'undo' ? this.native.undo() : this.native.redo());
+    this._replaying = true;
+    try {
+      if (e.kind === 'color') this._setColorSteps(e[side]);
+      else if (e.kind === 'style') this.setStyle(e[side]);
+      else if (e.kind === 'shaderstyle') {
+        this.setShaderStyle(e.target, e[side]);
+        if (side === 'before') for (const [name, value] of e.values) this.setShaderParam(e.target, name, value);
+      } else if (e.kind === 'param') this.setShaderParam(e.target, e.name, e[side]);
+    } finally {
+      this._replaying = false;
+    }
+    return { ok: true, kind: e.kind };
+  }
   // The molecule shown, edits included, as 'pdb' (untouched records byte for byte), 'cif',
   // 'cml' or 'sdf' text.
   save(format) {
@@ -644,7 +773,9 @@ export class Viewer extends EventTarget {
   measure(...atoms) { return this.native.measure(atoms); }
   _changed(detail, result) {
     if (!result.ok) return result;
+    if (detail.op !== 'undo' && detail.op !== 'redo') this._remember({ kind: 'edit' });
     this._edits.push(detail);
+    this._annotations.clear();  // atom indices may have moved
     this._lastPick = null;
     this.invalidate();
     this.dispatchEvent(new CustomEvent('edit', { detail: { ...detail, ...result } }));
@@ -667,6 +798,7 @@ export class Viewer extends EventTarget {
     if (!result.ok) throw new Error(result.error);
     Object.assign(detail, { atom: result.atom, x: result.x, y: result.y, z: result.z });
     this._edits.push({ ...detail });  // replayed, at the positions reached, after a core fault
+    if (detail.op === 'add') this._remember({ kind: 'edit' });
     if (this._lastPick && this._lastPick.index === detail.atom) this._lastPick = this.atom(detail.atom);
     this.invalidate();
     this.dispatchEvent(new CustomEvent('edit', { detail }));

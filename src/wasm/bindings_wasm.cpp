@@ -106,6 +106,8 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("clearSelectionStyles", &Viewer::clearSelectionStyles)
       .function("setAtomFlag", &Viewer::setAtomFlag)
       .function("countAtomFlag", &Viewer::countAtomFlag)
+      .function("fitAtoms", &Viewer::fitAtoms)
+      .function("labels", &Viewer::labels)
       .function("color", &Viewer::color)
       .function("colorSteps", &Viewer::colorSteps)
       .function("clearColors", &Viewer::clearColors)

@@ -72,6 +72,11 @@ class Viewer {
   emscripten::val setAtomFlag(std::string query, std::string flag, bool on);
   // The number of atoms with the flag.
   int countAtomFlag(std::string flag) const;
+  // Fits the view to a selection's atoms: {ok, count} or {ok: false, error[, column]}.
+  emscripten::val fitAtoms(std::string query);
+  // Up to `limit` of a selection's atoms as [{index, text: "CA ALA 10 A"}]; null for a bad
+  // query (select() says where it is wrong).
+  emscripten::val labels(std::string query, int limit) const;
   // Colours a selection's atoms with a scheme ("chain", render/color_schemes.h) or a colour
   // ("#ff8000"), over what earlier calls gave (a query of "all" starts again): {ok, count} or
   // {ok: false, error[, column]}. Every representation follows. viewer_color_wasm.cpp.
