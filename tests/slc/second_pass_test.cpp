@@ -568,4 +568,74 @@ TEST(SecondPass, ArraySizeConstantsAreScoped) {
       << r.first_error();
 }
 
+// ---- samplers and interfaces ----------------------------------------------------------
+
+// GL_EXT_texture_array's texture2DArray, HLSL's sampler2DArray / tex2DArray, and Unity's
+// sampler2D_half / samplerCUBE_float (plain samplers).
+TEST(SecondPass, TextureArraysAndSamplerVariants) {
+  std::string glsl =
+      "#version 120\n#extension GL_EXT_texture_array : enable\n"
+      "uniform sampler2DArray layers;\nvarying vec3 uvw;\n"
+      "void main() { gl_FragColor = texture2DArray(layers, uvw); }\n";
+  std::string es = to_es(glsl, Language::kGlsl, Stage::kFragment);
+  EXPECT_TRUE(has(es, "uniform sampler2DArray layers;")) << es;
+  EXPECT_TRUE(has(es, "fragColor = texture(layers, uvw);")) << es;
+  // GLSL 1.20 keeps the extension (glslang has no GL_EXT_texture_array to check it with).
+  sx3d::slc::Options o;
+  o.banner = false;
+  auto old = sx3d::slc::convert(glsl, Language::kGlsl, Language::kGlsl120, Stage::kFragment, o);
+  ASSERT_TRUE(old.ok) << slc_test::errors_of(old);
+  EXPECT_TRUE(has(old.code, "#extension GL_EXT_texture_array : enable")) << old.code;
+  EXPECT_TRUE(has(old.code, "gl_FragColor = texture2DArray(layers, uvw);")) << old.code;
+  std::string cg = convert(glsl, Language::kGlsl, Stage::kFragment, "", Language::kCg).code;
+  EXPECT_TRUE(has(cg, "uniform sampler2DARRAY layers;")) << cg;
+  EXPECT_TRUE(has(cg, "FragColor = tex2DARRAY(layers, uvw);")) << cg;
+  std::string hlsl =
+      "sampler2DArray layers;\nsampler2D_half h;\nsamplerCUBE_float c;\n"
+      "float4 main(float3 uvw : TEXCOORD0) : COLOR {\n"
+      "  return tex2DArray(layers, uvw) + tex2D(h, uvw.xy) + texCUBE(c, uvw);\n}\n";
+  es = to_es(hlsl, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es,
+                  "uniform sampler2DArray layers;\nuniform sampler2D h;\n"
+                  "uniform samplerCube c;"))
+      << es;
+  EXPECT_TRUE(has(es, "return texture(layers, uvw) + texture(h, uvw.xy) + texture(c, uvw);")) << es;
+}
+
+// A semantic on a struct-typed member (Inner d : TEXCOORD0;) numbers the inner members from
+// it, as fxc does; members without semantics (which other compilers let pass) read 0 and are
+// not output, with a warning each.
+TEST(SecondPass, StructMemberSemantics) {
+  std::string src =
+      "struct Inner { float2 uv; float3 n; };\n"
+      "struct VIn { float4 p : POSITION; Inner d : TEXCOORD0; };\n"
+      "float4 main(VIn i) : POSITION { return i.p + float4(i.d.uv, i.d.n.xy); }\n";
+  std::string es = to_es(src, Language::kHlsl, Stage::kVertex, "main");
+  EXPECT_TRUE(has(es, "  i_.d.uv = x3d_TexCoord0.xy;\n  i_.d.n = x3d_TexCoord1.xyz;")) << es;
+  std::string both =
+      "struct Inner { float2 uv; float3 n; };\n"
+      "struct VOut { float4 p : POSITION; Inner d : TEXCOORD2; float fog; };\n"
+      "struct PIn { Inner d : TEXCOORD2; float fog; };\n"
+      "VOut vs(float4 p : POSITION) { VOut o; o.p = p; o.d.uv = p.xy; o.d.n = p.xyz;\n"
+      "  o.fog = 1; return o; }\n"
+      "float4 ps(PIn i) : COLOR { return float4(i.d.uv + i.d.n.xy, i.fog, 1); }\n";
+  auto v = convert(both, Language::kHlsl, Stage::kVertex, "vs");
+  EXPECT_TRUE(has(v.code,
+                  "  v_TEXCOORD2 = vec4(result.d.uv, 0.0, 1.0);\n"
+                  "  v_TEXCOORD3 = vec4(result.d.n, 1.0);"))
+      << v.code;
+  EXPECT_TRUE(has_warning(v, "'fog' of 'VOut' has no semantic; it is not output"));
+  auto f = convert(both, Language::kHlsl, Stage::kFragment, "ps");
+  EXPECT_TRUE(has(f.code,
+                  "  i_.d.uv = v_TEXCOORD2.xy;\n  i_.d.n = v_TEXCOORD3.xyz;\n"
+                  "  i_.fog = 0.0;"))
+      << f.code;
+  EXPECT_TRUE(has_warning(f, "'fog' of 'PIn' has no semantic; it reads 0"));
+  sx3d::slc::ProgramOptions po{sx3d::slc::Options{}, std::string("vs"), std::string("ps")};
+  auto p = sx3d::slc::convert_program(both, both, Language::kHlsl, Language::kGlslEs300, po);
+  ASSERT_TRUE(p.ok);
+  auto link = sx3d::slc::validate_program(p.vertex.code, p.fragment.code, Language::kGlslEs300);
+  EXPECT_TRUE(link.ok) << link.log;
+}
+
 }  // namespace

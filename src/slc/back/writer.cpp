@@ -703,6 +703,8 @@ class Writer {
         return "samplerCUBE";
       case SamplerKind::kRect:
         return cg_ ? "samplerRECT" : "sampler2D";
+      case SamplerKind::k2DArray:
+        return cg_ ? "sampler2DARRAY" : "sampler2D";
       default:
         return "sampler2D";
     }
@@ -1680,11 +1682,12 @@ class Writer {
         return f + "(" + s + ", " + coord + rest + ")";
       }
       // GLSL 1.20
-      std::string dim = k == SamplerKind::k1D     ? "1D"
-                        : k == SamplerKind::k3D   ? "3D"
-                        : k == SamplerKind::kCube ? "Cube"
-                        : k == SamplerKind::kRect ? "2DRect"
-                                                  : "2D";
+      std::string dim = k == SamplerKind::k1D        ? "1D"
+                        : k == SamplerKind::k3D      ? "3D"
+                        : k == SamplerKind::kCube    ? "Cube"
+                        : k == SamplerKind::kRect    ? "2DRect"
+                        : k == SamplerKind::k2DArray ? "2DArray"  // GL_EXT_texture_array
+                                                     : "2D";
       if (shadow) {
         std::string sd = k == SamplerKind::k1DShadow ? "1D" : "2D";
         if (n == "texture") return "shadow" + sd + "(" + s + ", " + arg(1) + ").r";
@@ -1712,6 +1715,14 @@ class Writer {
       fail(e.loc, n + " needs GLSL 1.30 or ES 3.00");
     }
     // Cg / HLSL
+    if (k == SamplerKind::k2DArray && !cg_)
+      fail(e.loc, "a 2D texture array has no HLSL SM3 equivalent (SM4: Texture2DArray)");
+    if (k == SamplerKind::k2DArray) {  // Cg's fp40 / gp4 profiles
+      if (n == "texture") return "tex2DARRAY(" + s + ", " + arg(1) + ")";
+      if (n == "textureLod")
+        return "tex2DARRAYlod(" + s + ", float4(" + arg(1) + ", " + arg(2) + "))";
+      fail(e.loc, n + " on a 2D texture array has no Cg equivalent");
+    }
     std::string dim = k == SamplerKind::k1D || k == SamplerKind::k1DShadow       ? "1D"
                       : k == SamplerKind::k3D                                    ? "3D"
                       : k == SamplerKind::kCube || k == SamplerKind::kCubeShadow ? "CUBE"

@@ -1120,9 +1120,10 @@ class Checker {
     }
     if (!glsl_ && n.rfind("tex", 0) == 0 && n.rfind("texture", 0) != 0 && n != "texelFetch") {
       static const std::map<std::string, SamplerKind> kKinds = {
-          {"1D", SamplerKind::k1D},     {"2D", SamplerKind::k2D},
-          {"3D", SamplerKind::k3D},     {"CUBE", SamplerKind::kCube},
-          {"RECT", SamplerKind::kRect}, {"2DARRAY", SamplerKind::k2DArray}};
+          {"1D", SamplerKind::k1D},          {"2D", SamplerKind::k2D},
+          {"3D", SamplerKind::k3D},          {"CUBE", SamplerKind::kCube},
+          {"RECT", SamplerKind::kRect},      {"2DARRAY", SamplerKind::k2DArray},
+          {"2DArray", SamplerKind::k2DArray}};
       std::string rest = n.substr(3);
       SamplerKind kind = SamplerKind::kAny;
       std::string variant;
@@ -1203,11 +1204,10 @@ class Checker {
         !neutral_rules().count(n)) {
       static const std::map<std::string, std::pair<SamplerKind, std::string>> kLegacy = [] {
         std::map<std::string, std::pair<SamplerKind, std::string>> m;
-        const std::pair<const char*, SamplerKind> kinds[] = {{"1D", SamplerKind::k1D},
-                                                             {"2D", SamplerKind::k2D},
-                                                             {"3D", SamplerKind::k3D},
-                                                             {"Cube", SamplerKind::kCube},
-                                                             {"2DRect", SamplerKind::kRect}};
+        const std::pair<const char*, SamplerKind> kinds[] = {
+            {"1D", SamplerKind::k1D},       {"2D", SamplerKind::k2D},
+            {"3D", SamplerKind::k3D},       {"Cube", SamplerKind::kCube},
+            {"2DRect", SamplerKind::kRect}, {"2DArray", SamplerKind::k2DArray}};
         for (auto& [k, v] : kinds) {
           std::string t = std::string("texture") + k;
           m[t] = {v, "texture"};

@@ -627,19 +627,66 @@ class EntryToGlobals {
     return out;
   }
 
+  // The semantics of a struct's members: their own, or where the struct has one (Inner d :
+  // TEXCOORD0;) the registers from it on, one per member (an array or a matrix takes one per
+  // element or row), as fxc counts them.
+  std::vector<std::string> member_semantics(const StructDef& s, const std::string& semantic) {
+    std::vector<std::string> out;
+    auto [stem, n] = split_semantic(semantic);
+    if (semantic.rfind("SV_", 0) == 0) stem = "SV_" + stem;
+    int next = n;
+    for (const VarDecl& mem : s.members) {
+      if (!mem.semantic.empty() || semantic.empty()) {
+        out.push_back(mem.semantic);
+        continue;
+      }
+      out.push_back(stem + std::to_string(next));
+      int used = mem.type.is_array() ? mem.type.array[0] : mem.type.matrix ? mem.type.rows : 1;
+      if (mem.type.base == Base::kStruct) {
+        const StructDef* inner = find_struct(m_, mem.type.name);
+        used = inner ? static_cast<int>(inner->members.size()) : 1;
+      }
+      next += std::max(used, 1);
+    }
+    return out;
+  }
+
+  void warn(Loc loc, const std::string& message) {
+    if (diags_) diags_->push_back({1, loc, message});
+  }
+
   void read_interface(const Expr& target, const std::string& semantic, const Type& t, bool vs,
                       Stmt* body, bool flat) {
     if (t.base == Base::kStruct) {
       const StructDef* s = find_struct(m_, t.name);
       if (!s) fail({}, "unknown struct '" + t.name + "'");
-      for (const VarDecl& mem : s->members) {
+      std::vector<std::string> sems = member_semantics(*s, semantic);
+      for (size_t k = 0; k < s->members.size(); ++k) {
+        const VarDecl& mem = s->members[k];
+        const std::string& sem = sems[k];
         Expr field = member(target, mem.name, mem.type);
         if (mem.type.base == Base::kStruct) {
-          read_interface(field, mem.semantic, mem.type, vs, body, flat);
+          read_interface(field, sem, mem.type, vs, body, flat);
+          continue;
+        }
+        if (sem.empty()) {
+          // A member without a semantic (which other HLSL compilers let pass): nothing feeds
+          // it, so it reads zero.
+          warn(mem.loc, "'" + mem.name + "' of '" + t.name + "' has no semantic; it reads 0");
+          if (mem.type.is_numeric() && !mem.type.is_array()) {
+            Expr zero = literal(mem.type.is_integer() ? "0" : "0.0",
+                                mem.type.is_integer() ? Base::kInt : Base::kFloat);
+            Expr value;
+            value.kind = mem.type.matrix ? ExprKind::kCast : ExprKind::kConstruct;
+            value.type = mem.type;
+            value.args.push_back(std::move(zero));
+            if (mem.type.is_scalar()) value = std::move(value.args[0]);
+            body->body.push_back(expr_stmt(assign(field, std::move(value))));
+          }
           continue;
         }
         if (mem.type.is_array()) {
-          auto [stem, n] = split_semantic(mem.semantic);
+          auto [stem, n] = split_semantic(sem);
           expanded_array(mem.type.array[0], "an input array", mem.loc);
           for (int k = 0; k < mem.type.array[0]; ++k) {
             Expr el = index(field, k);
@@ -650,8 +697,7 @@ class EntryToGlobals {
           continue;
         }
         body->body.push_back(expr_stmt(assign(
-            field,
-            convert(slot(mem.semantic, mem.type, vs, true, mem.qual.flat || flat), mem.type))));
+            field, convert(slot(sem, mem.type, vs, true, mem.qual.flat || flat), mem.type))));
       }
       return;
     }
@@ -673,15 +719,21 @@ class EntryToGlobals {
     if (t.base == Base::kStruct) {
       const StructDef* s = find_struct(m_, t.name);
       if (!s) fail({}, "unknown struct '" + t.name + "'");
-      for (const VarDecl& mem : s->members) {
+      std::vector<std::string> sems = member_semantics(*s, semantic);
+      for (size_t k = 0; k < s->members.size(); ++k) {
+        const VarDecl& mem = s->members[k];
+        const std::string& sem = sems[k];
         Expr field = member(source, mem.name, mem.type);
         if (mem.type.base == Base::kStruct) {
-          write_interface(field, mem.semantic, mem.type, vs, out);
+          write_interface(field, sem, mem.type, vs, out);
           continue;
         }
-        if (mem.semantic.empty()) continue;
+        if (sem.empty()) {
+          warn(mem.loc, "'" + mem.name + "' of '" + t.name + "' has no semantic; it is not output");
+          continue;
+        }
         if (mem.type.is_array()) {
-          auto [stem, n] = split_semantic(mem.semantic);
+          auto [stem, n] = split_semantic(sem);
           expanded_array(mem.type.array[0], "an output array", mem.loc);
           for (int k = 0; k < mem.type.array[0]; ++k) {
             Expr el = index(field, k);
@@ -691,7 +743,7 @@ class EntryToGlobals {
           }
           continue;
         }
-        Expr dst = slot(mem.semantic, mem.type, vs, false, mem.qual.flat);
+        Expr dst = slot(sem, mem.type, vs, false, mem.qual.flat);
         Type dt = dst.type;
         out->push_back(expr_stmt(assign(dst, convert(field, dt))));
       }
