@@ -67,7 +67,7 @@ Module front_end(std::string_view source, Language from, Stage stage, const Opti
       pre, dialect, stage == Stage::kVertex ? ir::StageKind::kVertex : ir::StageKind::kFragment,
       &notes);
   for (const front::ParseNote& n : notes) {
-    r->diagnostics.push_back(diagnostic(0, n.loc.line, n.loc.column, n.message));
+    r->diagnostics.push_back(diagnostic(n.warning ? 1 : 0, n.loc.line, n.loc.column, n.message));
   }
   if (!options.keep_comments) {
     for (ir::Decl& d : m.decls) {

@@ -638,4 +638,52 @@ TEST(SecondPass, StructMemberSemantics) {
   EXPECT_TRUE(link.ok) << link.log;
 }
 
+// ---- lenient forms ----------------------------------------------------------------------
+
+// Partial initialiser lists, as C and fxc take them: the rest is zero, with a warning.
+TEST(SecondPass, PartialInitialiserListsAreZeroFilled) {
+  std::string src =
+      "struct L { float3 dir; float4 col; float power; };\n"
+      "static float4 v = {0, 0, 1};\n"
+      "static float2 a[3] = {1, 2, 3};\n"
+      "static float b[4] = {1, 2};\n"
+      "static L light = { float3(0, 0, 1) };\n"
+      "static float3x3 m = {1, 0, 0, 0, 1};\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  return v + a[1].xyxy + b[3] + light.col + m[1].xyzz;\n}\n";
+  auto r = convert(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(r.code, "vec4 v = vec4(0.0, 0.0, 1.0, 0.0);")) << r.code;
+  EXPECT_TRUE(has(r.code, "vec2 a[3] = vec2[3](vec2(1.0, 2.0), vec2(3.0, 0.0), vec2(0.0));"))
+      << r.code;
+  EXPECT_TRUE(has(r.code, "float b[4] = float[4](1.0, 2.0, 0.0, 0.0);")) << r.code;
+  EXPECT_TRUE(has(r.code, "L light = L(vec3(0.0, 0.0, 1.0), vec4(0.0), 0.0);")) << r.code;
+  EXPECT_TRUE(has(r.code, "mat3 m = mat3(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0);")) << r.code;
+  EXPECT_TRUE(has_warning(r, "initialiser gives 3 of the 4 components of float4; the rest are 0"));
+  EXPECT_TRUE(has_warning(r, "initialiser has 2 of the 4 elements; the rest are 0"));
+  EXPECT_TRUE(has_warning(r, "initialiser of 'L' has 1 of its 3 members; the rest are 0"));
+  // Too many stays an error, with its place.
+  sx3d::slc::Options o;
+  auto bad =
+      sx3d::slc::convert("static float2 v = {1, 2, 3};\nfloat4 main() : COLOR { return v.xyxy; }\n",
+                         Language::kHlsl, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_TRUE(has(bad.first_error(), "1:19: too many components")) << bad.first_error();
+}
+
+// if (float x = p.x): the variable is declared before the if, seen in both branches.
+TEST(SecondPass, DeclarationInAnIfCondition) {
+  std::string src =
+      "float4 main(float4 p : TEXCOORD0) : COLOR {\n"
+      "  if (float x = p.x) return x;\n"
+      "  else if (int k = (int)p.y) return k;\n"
+      "  return 0;\n}\n";
+  auto r = convert(src, Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(r.code,
+                  "  {\n    float x = p.x;\n    if (bool(x))\n      return vec4(x);\n"
+                  "    else {\n      int k = int(p.y);\n      if (bool(k))\n"))
+      << r.code;
+  EXPECT_TRUE(has_warning(r, "a declaration in an if condition: 'x' is declared before the if"));
+  convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kHlsl);
+}
+
 }  // namespace

@@ -267,6 +267,9 @@ class Parser {
   void note(Loc loc, std::string message) {
     if (notes_) notes_->push_back({loc, std::move(message)});
   }
+  void warn(Loc loc, std::string message) {
+    if (notes_) notes_->push_back({loc, std::move(message), true});
+  }
 
   // Skips a balanced {...}, (...), <...> or [...] group starting at the current token.
   void skip_group() {
@@ -1028,6 +1031,37 @@ class Parser {
     if (accept("if")) {
       s.kind = StmtKind::kIf;
       expect("(");
+      if (!glsl() && starts_declaration()) {
+        // if (float x = p.x) ... (C++, which some HLSL compilers take): { float x = p.x;
+        // if (x) ... }, x seen in both branches. The block counts towards the depth limit.
+        Nest block_level(this, /*statement=*/true);
+        Loc dl = peek().loc;
+        Stmt decl;
+        decl.kind = StmtKind::kDecl;
+        decl.loc = dl;
+        VarDecl v;
+        v.qual = parse_qualifiers();
+        v.type = parse_type();
+        v.loc = peek().loc;
+        v.name = identifier("a variable name");
+        expect("=", "after the variable declared in the condition");
+        v.init = std::make_unique<Expr>(assignment());
+        warn(dl, "a declaration in an if condition: '" + v.name + "' is declared before the if");
+        int_consts_.back()[v.name] = std::nullopt;
+        s.expr = make(ExprKind::kVar, v.name, v.loc);
+        decl.decls.push_back(std::move(v));
+        expect(")");
+        s.body.push_back(statement());
+        if (accept("else")) s.body.push_back(statement());
+        Stmt b;
+        b.kind = StmtKind::kBlock;
+        b.loc = s.loc;
+        b.comment = s.comment;
+        s.comment.clear();
+        b.body.push_back(std::move(decl));
+        b.body.push_back(std::move(s));
+        return b;
+      }
       s.expr = expression();
       expect(")");
       s.body.push_back(statement());

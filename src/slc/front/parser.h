@@ -14,6 +14,7 @@ namespace sx3d::slc::front {
 struct ParseNote {
   ir::Loc loc;
   std::string message;
+  bool warning = false;  // a lenient reading of what the language does not quite allow
 };
 
 // Throws sx3d::ParseError with line:column on a syntax error. Notes collect what was skipped

@@ -1344,6 +1344,35 @@ class Checker {
     }
   }
 
+  static Expr zero_literal(Base b, Loc loc) {
+    Expr z;
+    z.kind = ExprKind::kLiteral;
+    bool floating =
+        b == Base::kHalf || b == Base::kFixed || b == Base::kFloat || b == Base::kDouble;
+    z.name = b == Base::kBool ? "false" : floating ? "0.0" : "0";
+    z.type = scalar(b == Base::kBool ? Base::kBool : floating ? b : Base::kInt);
+    z.loc = loc;
+    return z;
+  }
+
+  // Zero of any type but an array of arrays: a literal, or a cast of one (a struct's cast
+  // is its zero).
+  static Expr zero_of(const Type& t, Loc loc) {
+    if (t.is_array()) {
+      Expr a;
+      a.kind = ExprKind::kConstruct;
+      a.type = t;
+      a.loc = loc;
+      for (int k = 0; k < t.array[0]; ++k) a.args.push_back(zero_of(element_type(t), loc));
+      return a;
+    }
+    Expr z = zero_literal(t.base == Base::kStruct ? Base::kInt : t.base, loc);
+    if (t.is_scalar()) return z;
+    Expr c = make_cast(std::move(z), t);
+    c.implicit = false;
+    return c;
+  }
+
   static Expr int_literal(int v) {
     Expr l;
     l.kind = ExprKind::kLiteral;
@@ -1851,6 +1880,11 @@ class Checker {
             got += static_cast<size_t>(leaves[k]->type.components());
             c.args.push_back(*leaves[k++]);
           }
+          if (got < per && k == leaves.size()) {
+            // { 1, 2, 3 } for float2 a[2]: the rest is zero, as in C (and fxc).
+            warn(e.loc, "initialiser does not fill the last " + type_text(el) + "; the rest is 0");
+            for (; got < per; ++got) c.args.push_back(zero_literal(el.base, c.loc));
+          }
           if (got != per) fail(e.loc, "initialiser does not fill " + type_text(el));
           if (per == 1) {
             Expr one = c.args[0];
@@ -1864,6 +1898,11 @@ class Checker {
       }
       Type at = t;
       if (at.array[0] < 0) at.array[0] = static_cast<int>(items.size());
+      if (static_cast<int>(items.size()) < at.array[0] && !items.empty()) {
+        warn(e.loc, "initialiser has " + std::to_string(items.size()) + " of the " +
+                        std::to_string(at.array[0]) + " elements; the rest are 0");
+        while (static_cast<int>(items.size()) < at.array[0]) items.push_back(zero_of(el, e.loc));
+      }
       if (static_cast<int>(items.size()) != at.array[0]) {
         fail(e.loc, "initialiser has " + std::to_string(items.size()) + " elements, " +
                         type_text(at) + " needs " + std::to_string(at.array[0]));
@@ -1874,6 +1913,13 @@ class Checker {
     }
     if (t.base == Base::kStruct) {
       const StructDef* s = structs_.at(t.name);
+      if (e.args.size() < s->members.size() && !e.args.empty()) {
+        warn(e.loc, "initialiser of '" + t.name + "' has " + std::to_string(e.args.size()) +
+                        " of its " + std::to_string(s->members.size()) +
+                        " members; the rest are 0");
+        while (e.args.size() < s->members.size())
+          e.args.push_back(zero_of(s->members[e.args.size()].type, e.loc));
+      }
       if (e.args.size() != s->members.size()) {
         fail(e.loc, "initialiser of '" + t.name + "' needs " + std::to_string(s->members.size()) +
                         " elements");
@@ -1896,6 +1942,17 @@ class Checker {
     c.row_major = !glsl_;
     c.loc = e.loc;
     for (Expr* l : leaves) c.args.push_back(*l);
+    if (c.args.size() > 1 && t.is_numeric()) {
+      int got = 0;
+      for (Expr& a : c.args) got += expr(a).components();
+      if (got < t.components()) {
+        // static float4 v = {0, 0, 1};: the rest is zero, as in C (and fxc).
+        warn(e.loc, "initialiser gives " + std::to_string(got) + " of the " +
+                        std::to_string(t.components()) + " components of " + type_text(t) +
+                        "; the rest are 0");
+        for (; got < t.components(); ++got) c.args.push_back(zero_literal(t.base, e.loc));
+      }
+    }
     if (c.args.size() == 1) {
       Expr one = c.args[0];
       expr(one);
