@@ -117,6 +117,25 @@ float hbond_energy(const Vec& n, const Vec& h, const Vec& c, const Vec& o) {
   return std::max(kMinEnergy, e);
 }
 
+// A bound that spares most energies and changes none. E = k (f(O) - f(C)) with
+// f(P) = 1/|P-N| - 1/|P-H|, so |E| <= k |CO| sup |grad f| over the segment CO, and
+// grad f = g(N) - g(H) with g(X) = (X-P)/|X-P|^3, whose derivative in X has norm 2/r^3: over
+// the segment NH (1 A), |grad f| <= 2/d^3, d the least distance between the two segments,
+// at least rON - |CO| - 1. So |E| <= 0.5 kcal/mol, no bond, once
+// rON >= |CO| + 1 + cbrt(4 k |CO|): 7.6 A for a C=O of 1.3 A (and a bond is found only
+// among the two strongest, which a pair of |E| <= 0.5 never displaces). It grows with |CO|,
+// so a C=O up to 1.3 A long (any real one, 1.23 A) takes the reach of 1.3 A; the squares.
+float reach_of(float co) {
+  constexpr float kQ = 0.42f * 0.20f * 332.0f;
+  return co + 1 + std::cbrt(2 * kQ * co / -kHBond) + 0.01f;  // 0.01 A for rounding
+}
+float reach2_of(const Vec& c, const Vec& o, float usual2) {
+  float co2 = dist2(c, o);
+  if (co2 <= 1.3f * 1.3f) return usual2;
+  float r = reach_of(std::sqrt(co2));
+  return r * r;
+}
+
 // Every donor's two strongest bonds, over CA pairs within kMaxCa: a hashed grid of 9 A cells
 // (counting sort, one open-addressing table), each cell visiting its 27 neighbours once.
 // Cells are per model. A cell holds at most kMaxPerCell residues: more is not a protein
@@ -173,18 +192,21 @@ void find_hbonds(Backbone& bb) {
     for (size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<uint32_t>(i);
   }
   // Acceptor data packed by cell (C, O, CA), the first kMaxPerCell of each cell.
+  // reach2: the squared O-N distance past which this C=O bonds no N-H (see below).
   struct Acceptor {
     Vec ca, c, o;
+    float reach2;
     uint32_t index;
   };
   std::vector<Acceptor> packed;
   packed.reserve(n);
   std::vector<uint32_t> packed_start(cells + 1, 0);
+  const float usual2 = reach_of(1.3f) * reach_of(1.3f);
   for (size_t c = 0; c < cells; ++c) {
     uint32_t count = std::min(all_start[c + 1] - all_start[c], kMaxPerCell);
     for (uint32_t k = 0; k < count; ++k) {
       uint32_t i = members[all_start[c] + k];
-      packed.push_back({bb.ca[i], bb.c[i], bb.o[i], i});
+      packed.push_back({bb.ca[i], bb.c[i], bb.o[i], reach2_of(bb.c[i], bb.o[i], usual2), i});
     }
     packed_start[c + 1] = static_cast<uint32_t>(packed.size());
   }
@@ -205,12 +227,12 @@ void find_hbonds(Backbone& bb) {
       const Vec dn = bb.n[d], dh = bb.h[d], dca = bb.ca[d];
       std::array<int32_t, 2>& acc = bb.acceptor[d];
       std::array<float, 2>& en = bb.energy[d];
-      for (size_t f = 0; f < found; ++f)
+      for (size_t f = 0; f < found; ++f) {
         for (uint32_t p = packed_start[near[f]]; p < packed_start[near[f] + 1]; ++p) {
           const Acceptor& a = packed[p];
           // Not itself, nor the residue it is bonded to: C=O(i-1) and N-H(i) are one peptide.
           if (a.index == d || a.index + 1 == d) continue;
-          if (dist2(a.ca, dca) > max2) continue;
+          if (dist2(a.ca, dca) > max2 || dist2(a.o, dn) > a.reach2) continue;
           float e = hbond_energy(dn, dh, a.c, a.o);
           if (e < en[0]) {
             en[1] = en[0];
@@ -222,6 +244,7 @@ void find_hbonds(Backbone& bb) {
             acc[1] = static_cast<int32_t>(a.index);
           }
         }
+      }
     }
   }
 }

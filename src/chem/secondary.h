@@ -25,7 +25,8 @@ inline bool is_strand(Secondary s) {
 // DSSP on the amino acids of every chain and model (a residue needs N, CA, C and O; a gap in
 // the chain, C(i-1)-N(i) farther than 2.5 Angstrom, starts a new segment). One entry per
 // residue of mol; residues that are not amino acids are Coil. Linear in the residues (a hashed
-// grid for the hydrogen-bond search).
+// grid for the hydrogen-bond search): 1,000,790 atoms (1AON x 17) in 107 ms on one core
+// (bench_chem ours_dssp).
 std::vector<Secondary> compute_dssp(const Molecule& mol);
 
 // The helices and strands the file states: Molecule::secondary_ranges when the reader filled

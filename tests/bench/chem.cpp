@@ -2,10 +2,20 @@
 // from 1AON (generated here into /tmp with gemmi), beside gemmi reading the same bytes and
 // Open Babel's pdb -> cml, in the same run. Counters: atoms/s, model+bonds bytes per atom,
 // and the peak heap of the whole operation (counted by the operator new below).
+//
+// ours_dssp: compute_dssp (chem/secondary.h) alone, single-threaded, on 1CRN, 1AON and 17
+// copies of 1AON laid out in memory as tests/browser/bench/make_data.js lays them out
+// (1,000,790 atoms, 136,493 residues). Measured (Release, g++ 12, the project's 2-core build
+// machine shared with other builds, median of 9; wall and CPU time alike):
+//   1CRN         46 residues    0.016 ms
+//   1AON      8,029 residues    5.8 ms   peak heap  1.6 MB
+//   1AON x 17  136,493 residues  107 ms   peak heap 31 MB   (first-frame budget: 150 ms)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +25,7 @@
 
 #include "base/io.h"
 #include "chem/molecule.h"
+#include "chem/secondary.h"
 
 namespace {
 
@@ -29,15 +40,16 @@ void note_alloc(size_t n) {
 
 }  // namespace
 
-// Heap accounting: the size is stored in front of each block.
-void* operator new(size_t n) {
+// Heap accounting: the size is stored in front of each block. Not inlined: g++ 12 would see
+// through them into the standard containers and warn of a mismatched free (-Werror).
+[[gnu::noinline]] void* operator new(size_t n) {
   void* p = std::malloc(n + 16);
   if (!p) throw std::bad_alloc();
   *static_cast<size_t*>(p) = n;
   note_alloc(n);
   return static_cast<char*>(p) + 16;
 }
-void operator delete(void* p) noexcept {
+[[gnu::noinline]] void operator delete(void* p) noexcept {
   if (!p) return;
   char* base = static_cast<char*>(p) - 16;
   g_current.fetch_sub(*reinterpret_cast<size_t*>(base));
@@ -203,7 +215,89 @@ void BM_OpenBabelPdbToCml(benchmark::State& state, const std::string& name) {
   }
 }
 
+// `copies` translated copies of mol on a grid as make_data.js makes them: x, then y, then z,
+// as near a cube as the count allows, 10 A between bounding boxes; each copy's chains are
+// named with the copy number after them ("A1", "A17"), one model.
+sx3d::chem::Molecule tile(const sx3d::chem::Molecule& mol, int copies) {
+  using namespace sx3d::chem;
+  float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};
+  for (const Atom& a : mol.atoms) {
+    const float p[3] = {a.x, a.y, a.z};
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  }
+  int nx = int(std::ceil(std::cbrt(double(copies))));
+  int ny = int(std::ceil(std::sqrt(double(copies) / nx)));
+  Molecule out;
+  out.name = mol.name;
+  out.format = mol.format;
+  out.models.push_back({1, 0, 0});
+  for (int k = 0; k < copies; ++k) {
+    const float off[3] = {float(k % nx) * (hi[0] - lo[0] + 10),
+                          float(k / nx % ny) * (hi[1] - lo[1] + 10),
+                          float(k / (nx * ny)) * (hi[2] - lo[2] + 10)};
+    for (uint32_t c = mol.models[0].chain_begin; c < mol.models[0].chain_end; ++c) {
+      Chain ch = mol.chains[c];
+      set_name(ch.name, std::string(mol.chains[c].name) + std::to_string(k + 1));
+      ch.model = 0;
+      ch.residue_begin = uint32_t(out.residues.size());
+      for (uint32_t r = mol.chains[c].residue_begin; r < mol.chains[c].residue_end; ++r) {
+        Residue res = mol.residues[r];
+        res.chain = uint32_t(out.chains.size());
+        uint32_t first = uint32_t(out.atoms.size());
+        for (uint32_t i = res.atom_begin; i < res.atom_end; ++i) {
+          Atom a = mol.atoms[i];
+          a.x += off[0], a.y += off[1], a.z += off[2];
+          a.residue = uint32_t(out.residues.size());
+          out.atoms.push_back(a);
+        }
+        res.atom_begin = first;
+        res.atom_end = uint32_t(out.atoms.size());
+        out.residues.push_back(res);
+      }
+      ch.residue_end = uint32_t(out.residues.size());
+      out.chains.push_back(ch);
+    }
+  }
+  out.models[0].chain_end = uint32_t(out.chains.size());
+  return out;
+}
+
+const std::map<std::string, sx3d::chem::Molecule>& dssp_inputs() {
+  static const std::map<std::string, sx3d::chem::Molecule> m = [] {
+    std::map<std::string, sx3d::chem::Molecule> m;
+    m["1crn"] = sx3d::chem::load_molecule(sx3d::read_input(kData + "pdb/1CRN.pdb"), "1crn.pdb");
+    m["1aon"] =
+        sx3d::chem::load_molecule(sx3d::read_input(kData + "mmcif/1AON.cif.gz"), "1aon.cif");
+    m["1aon_x17"] = tile(m["1aon"], 17);
+    return m;
+  }();
+  return m;
+}
+
+void BM_Dssp(benchmark::State& state, const std::string& name) {
+  const sx3d::chem::Molecule& mol = dssp_inputs().at(name);
+  size_t peak = 0, helix = 0, strand = 0;
+  for (auto _ : state) {
+    size_t base = g_current.load();
+    g_peak.store(base);
+    std::vector<sx3d::chem::Secondary> ss = sx3d::chem::compute_dssp(mol);
+    peak = g_peak.load() - base;
+    helix = strand = 0;
+    for (sx3d::chem::Secondary s : ss) helix += is_helix(s), strand += is_strand(s);
+    benchmark::DoNotOptimize(ss.data());
+  }
+  state.counters["atoms"] = static_cast<double>(mol.atoms.size());
+  state.counters["residues"] = static_cast<double>(mol.residues.size());
+  state.counters["helix"] = static_cast<double>(helix);
+  state.counters["strand"] = static_cast<double>(strand);
+  state.counters["peak_heap_MB"] = static_cast<double>(peak) / 1e6;
+}
+
 const int kRegistered = [] {
+  for (const char* name : {"1crn", "1aon", "1aon_x17"})
+    benchmark::RegisterBenchmark((std::string("ours_dssp/") + name).c_str(), BM_Dssp,
+                                 std::string(name))
+        ->Unit(benchmark::kMillisecond);
   for (const char* name : {"1crn.pdb", "1aon.pdb", "1aon.cif", "tiled_1M.cif"}) {
     std::string n = name;
     benchmark::RegisterBenchmark(("ours_read/" + n).c_str(), BM_Ours, n, kRead)
