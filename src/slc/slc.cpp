@@ -77,12 +77,13 @@ Module front_end(std::string_view source, Language from, Stage stage, const Opti
     }
   }
   std::vector<ir::Diag> diags;
-  if (m.dialect == ir::Dialect::kGlsl || options.entry.empty()) {
+  if (m.dialect == ir::Dialect::kGlsl) {
     ir::check(m, &diags);
   } else {
-    // A Cg/HLSL file often holds both stages (Panda3D .sha: vshader and fshader). An error in
-    // a function the requested entry never calls must not fail that entry: check again
-    // without the unreached functions; an error in a reached one still stands.
+    // A Cg/HLSL file often holds both stages (Panda3D .sha: vshader and fshader), and Cg
+    // files geometry-program helpers too (emitVertex). An error in a function the entry
+    // (requested, or guessed as lower() will) never calls must not fail that entry: check
+    // again without the unreached functions; an error in a reached one still stands.
     Module whole = m;
     try {
       ir::check(m, &diags);

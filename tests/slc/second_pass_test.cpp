@@ -686,4 +686,46 @@ TEST(SecondPass, DeclarationInAnIfCondition) {
   convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kHlsl);
 }
 
+// ---- Cg files with geometry programs --------------------------------------------------
+
+// A Cg file that also holds geometry-program code (AttribArray<float4>, emitVertex(p :
+// POSITION), TRIANGLE / LINE_ADJ / TRIANGLE_OUT entries, unsigned int): its vertex and
+// fragment entries convert, chosen or guessed, and code they do not reach does not stop them.
+TEST(SecondPass, CgFileWithGeometryPrograms) {
+  std::string src =
+      "struct VOut { float4 pos : POSITION; float4 col : COLOR0; };\n"
+      "VOut vmain(float4 p : POSITION, uniform float4x4 mvp) {\n"
+      "  VOut o; o.pos = mul(mvp, p); o.col = 1; return o; }\n"
+      "void emit_one(float4 c, float4 col) { emitVertex(c : POSITION, col : COLOR0); }\n"
+      "TRIANGLE TRIANGLE_OUT void gmain(AttribArray<float4> pos : POSITION,\n"
+      "                                AttribArray<float4> col : COLOR0) {\n"
+      "  for (int i = 0; i < pos.length; i++) emit_one(pos[i], col[i]);\n"
+      "  restartStrip();\n}\n"
+      "LINE_ADJ\nLINE_OUT void gline(AttribArray<float4> pos : POSITION) {\n"
+      "  emitVertex(pos[0] : POSITION); }\n"
+      "POINT POINT_OUT void gpoint(AttribArray<float4> pos : POSITION);\n"
+      "float4 fmain(float4 col : COLOR0, uniform unsigned int mode,\n"
+      "             uniform unsigned int2 pair) : COLOR {\n"
+      "  return col * (mode % 2u) + pair.x;\n}\n";
+  for (const char* entry : {"", "vmain"}) {
+    auto v = convert(src, Language::kCg, Stage::kVertex, entry);
+    EXPECT_TRUE(has(v.code, "  o.pos = mvp * p;")) << v.code;
+    EXPECT_FALSE(has(v.code, "emit")) << v.code;
+    bool noted = false;
+    for (const auto& d : v.diagnostics) noted |= has(d.message, "Cg geometry program 'gmain'");
+    EXPECT_TRUE(noted) << slc_test::errors_of(v);
+  }
+  for (const char* entry : {"", "fmain"}) {
+    auto f = convert(src, Language::kCg, Stage::kFragment, entry);
+    EXPECT_TRUE(has(f.code, "uniform uint mode;\nuniform uvec2 pair;")) << f.code;
+    EXPECT_TRUE(has(f.code, "  return col * float(mode % 2u) + float(pair.x);")) << f.code;
+  }
+  // A helper that does emit, asked for as the entry, names what it calls.
+  sx3d::slc::Options o;
+  o.entry = "emit_one";
+  auto r = sx3d::slc::convert(src, Language::kCg, Language::kGlslEs300, Stage::kFragment, o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(has(r.first_error(), "4:39: undeclared function 'emitVertex'")) << r.first_error();
+}
+
 }  // namespace

@@ -297,6 +297,15 @@ class Parser {
       while (peek(k).kind != TokKind::kEnd && peek(k).text != ">") ++k;
       return k - ahead + 1;
     }
+    if (!glsl() && t.text == "AttribArray" && peek(ahead + 1).text == "<") {
+      size_t n = type_length(ahead + 2);  // Cg geometry programs: AttribArray<float4>
+      return n > 0 && peek(ahead + 2 + n).text == ">" ? n + 3 : 0;
+    }
+    if (!glsl() && t.text == "unsigned") {  // unsigned int, unsigned int3, unsigned
+      Type it;
+      const std::string& next_word = peek(ahead + 1).text;
+      return parse_cg_type_word(next_word, &it) && it.base == Base::kInt ? 2 : 1;
+    }
     if (glsl() ? parse_glsl_type_word(t.text, &dummy)
                : (parse_cg_type_word(t.text, &dummy) || parse_cg_sampler_word(t.text, &dummy) ||
                   t.text == "void" || t.text == "texture" || t.text == "texture1D" ||
@@ -321,6 +330,22 @@ class Parser {
       if (parse_glsl_type_word(w, &t)) return t;
     } else {
       if (w == "void") return Type{};
+      if (w == "unsigned") {
+        Type it;
+        if (peek().kind == TokKind::kIdent && parse_cg_type_word(peek().text, &it) &&
+            it.base == Base::kInt) {
+          next();
+          return ir::with_base(it, Base::kUint);
+        }
+        return ir::scalar(Base::kUint);
+      }
+      if (w == "AttribArray" && accept("<")) {
+        // A Cg geometry program's per-vertex inputs: an array of the primitive's vertices.
+        t = parse_type();
+        expect(">", "to close AttribArray<>");
+        t.array.insert(t.array.begin(), -1);
+        return t;
+      }
       if (parse_cg_type_word(w, &t)) return t;
       if (parse_cg_sampler_word(w, &t)) return t;
       if (w == "texture" || w == "texture1D" || w == "texture2D" || w == "texture3D" ||
@@ -361,6 +386,11 @@ class Parser {
       return t;
     }
     fail("unknown type '" + w + "'", loc);
+  }
+
+  static bool is_geometry_prefix(const std::string& w) {
+    return w == "POINT" || w == "LINE" || w == "LINE_ADJ" || w == "TRIANGLE" ||
+           w == "TRIANGLE_ADJ" || w == "POINT_OUT" || w == "LINE_OUT" || w == "TRIANGLE_OUT";
   }
 
   // ---- qualifiers ---------------------------------------------------------------------
@@ -586,6 +616,29 @@ class Parser {
       if (at_end()) fail("expected '{' after " + w, loc);
       skip_group();
       note(loc, "effect-file block '" + w + "' skipped");
+      return;
+    }
+    if (!glsl() && is_geometry_prefix(peek().text) && peek(1).kind == TokKind::kIdent) {
+      // A Cg geometry program (TRIANGLE TRIANGLE_OUT void gs(AttribArray<float4> p :
+      // POSITION) { ... emitVertex(...); }) beside the stages: the targets have no geometry
+      // stage, so it is skipped whole, and what only it reaches goes with it.
+      std::string prefixes;
+      while (is_geometry_prefix(peek().text))
+        prefixes += (prefixes.empty() ? "" : " ") + next().text;
+      std::string name;
+      while (!at_end() && !is("{") && !is(";")) {
+        if (peek(1).text == "(" && peek().kind == TokKind::kIdent && name.empty())
+          name = peek().text;
+        if (is("(") || is("[") || (is("<") && name.empty())) {
+          skip_group();
+        } else {
+          next();
+        }
+      }
+      if (is("{")) skip_group();
+      accept(";");
+      note(loc, "Cg geometry program '" + name + "' (" + prefixes +
+                    ") skipped: the targets have vertex and fragment stages only");
       return;
     }
     if (!glsl() && (is("cbuffer") || is("tbuffer"))) {
@@ -1414,6 +1467,12 @@ class Parser {
     while (!accept(")")) {
       call->args.push_back(assignment());
       h = std::max(h, height_);
+      if (!glsl() && is(":") && peek(1).kind == TokKind::kIdent) {
+        // Cg geometry programs: emitVertex(p : POSITION, c : COLOR0). The semantics go (no
+        // target has a geometry stage; a reached emitVertex is an unknown function).
+        next();
+        next();
+      }
       if (!accept(",")) {
         expect(")", "to close the argument list");
         break;
