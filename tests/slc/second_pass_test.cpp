@@ -163,6 +163,18 @@ TEST(SecondPass, SurfaceRenamesGoByDeclaration) {
   EXPECT_TRUE(has(r.code, "lit(normalize(vNormal), surface_light)")) << r.code;
 }
 
+// Neighbour: GLSL 1.20 writes a declared fragment output as gl_FragColor; a parameter of the
+// same name in a helper is not the output.
+TEST(SecondPass, Glsl120OutputsGoByDeclaration) {
+  std::string src =
+      "#version 300 es\nprecision highp float;\nout vec4 color;\n"
+      "vec4 shade(vec4 color) { return color * 0.5; }\n"
+      "void main() { color = shade(vec4(1.0)); }\n";
+  std::string old = convert(src, Language::kGlsl, Stage::kFragment, "", Language::kGlsl120).code;
+  EXPECT_TRUE(has(old, "vec4 shade(vec4 color)\n{\n  return color * 0.5;\n}")) << old;
+  EXPECT_TRUE(has(old, "  gl_FragColor = shade(vec4(1.0));")) << old;
+}
+
 // ---- constant expressions ---------------------------------------------------------------
 
 // HLSL const only forbids writes; GLSL wants a constant expression after const. A local const

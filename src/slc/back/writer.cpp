@@ -14,6 +14,7 @@
 #include "base/error.h"
 #include "slc/back/back.h"
 #include "slc/ir/analysis.h"
+#include "slc/ir/resolve.h"
 
 namespace sx3d::slc::back {
 namespace {
@@ -457,16 +458,25 @@ class Writer {
       many_frag_outputs_ = outs > 1;
     }
     if (t_ == Target::kGlsl120 && !vs_) {
-      // GLSL 1.20 has no declared fragment outputs: they are gl_FragColor / gl_FragData[n].
+      // GLSL 1.20 has no declared fragment outputs: they are gl_FragColor / gl_FragData[n],
+      // for the uses that name them (by declaration: a parameter of the same name is not one).
+      std::map<const VarDecl*, std::string> outputs;
       for (const Decl& d : m.decls) {
         for (const VarDecl& v : d.vars) {
           if (v.qual.storage == Storage::kOut) {
-            frag_outputs_[v.name] = v.qual.location > 0
-                                        ? "gl_FragData[" + std::to_string(v.qual.location) + "]"
-                                        : "gl_FragColor";
+            outputs[&v] = v.qual.location > 0
+                              ? "gl_FragData[" + std::to_string(v.qual.location) + "]"
+                              : "gl_FragColor";
+            frag_outputs_[v.name] = outputs[&v];
           }
         }
       }
+      // The walk changes nothing: the module stays as the caller gave it.
+      walk_resolved(const_cast<Module&>(m), [&](Expr& e, VarDecl* decl) {
+        auto it = decl ? outputs.find(decl) : outputs.end();
+        if (it != outputs.end()) output_uses_[&e] = it->second;
+        return true;
+      });
     }
   }
 
@@ -1087,8 +1097,8 @@ class Writer {
       case ExprKind::kVar: {
         if (t_ == Target::kGlsl120 && (e.name == "gl_VertexID" || e.name == "gl_InstanceID"))
           fail(e.loc, e.name + " needs GLSL 1.30 or ES 3.00");
-        auto f = frag_outputs_.find(e.name);
-        if (f != frag_outputs_.end()) return f->second;
+        auto f = output_uses_.find(&e);
+        if (f != output_uses_.end()) return f->second;
         return ident(e.name);
       }
       case ExprKind::kUnary: {
@@ -1792,7 +1802,8 @@ class Writer {
   bool glsl_ = false, es_ = false, cg_ = false, vs_ = false, many_frag_outputs_ = false;
   std::map<std::string, const StructDef*> structs_;
   std::map<std::string, std::string> helpers_;
-  std::map<std::string, std::string> frag_outputs_;
+  std::map<std::string, std::string> frag_outputs_;  // GLSL 1.20: output name -> gl_Frag*
+  std::map<const Expr*, std::string> output_uses_;   // the kVars that name an output
   std::set<std::string> extensions_;
   std::set<std::string> samplers_used_;
   std::set<std::string> names_;                 // collect_names(), and renames given out
