@@ -175,6 +175,16 @@ TEST(SecondPass, Glsl120OutputsGoByDeclaration) {
   EXPECT_TRUE(has(old, "  gl_FragColor = shade(vec4(1.0));")) << old;
 }
 
+// Neighbour: x3d_ names that the shader declares itself (a local vec4 x3d_Color) are not
+// X_ITE's, so no attribute is declared for them.
+TEST(SecondPass, LocalX3dNamesAreNotDeclaredAsX3d) {
+  std::string es = to_es(
+      "void main() { vec4 x3d_Color = vec4(0.5); gl_Position = ftransform() * x3d_Color.x; }\n",
+      Language::kGlsl, Stage::kVertex);
+  EXPECT_FALSE(has(es, "in vec4 x3d_Color;")) << es;
+  EXPECT_TRUE(has(es, "  vec4 x3d_Color = vec4(0.5);")) << es;
+}
+
 // ---- constant expressions ---------------------------------------------------------------
 
 // HLSL const only forbids writes; GLSL wants a constant expression after const. A local const

@@ -947,8 +947,10 @@ bool x3d_type(const std::string& name, Type* t, Storage* st) {
 // Declares x3d_ names that the module uses but does not declare.
 void declare_x3d(Module& m, bool vertex) {
   std::set<std::string> used;
-  walk_module(m, [&](Expr& e) {
-    if (e.kind == ExprKind::kVar && e.name.rfind("x3d_", 0) == 0) used.insert(e.name);
+  walk_resolved(m, [&](Expr& e, VarDecl* d) {
+    // Names that nothing declares (a local vec4 x3d_Color is the shader's own).
+    if (e.kind == ExprKind::kVar && !d && e.name.rfind("x3d_", 0) == 0) used.insert(e.name);
+    return true;
   });
   std::vector<Decl> globals;
   for (const std::string& n : used) {
