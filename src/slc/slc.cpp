@@ -197,6 +197,7 @@ void lower(Module& m, Language to, const Options& options, ConvertResult* r,
   if (is_glsl_target(to)) {
     ir::select_entry(m, options.entry);
     if (!from_glsl) {
+      ir::rename_gl_prefixed(m);
       ir::entry_to_globals(m, to != Language::kGlsl120, &diags);
       ir::check(m, nullptr);
     }

@@ -185,6 +185,25 @@ TEST(SecondPass, LocalX3dNamesAreNotDeclaredAsX3d) {
   EXPECT_TRUE(has(es, "  vec4 x3d_Color = vec4(0.5);")) << es;
 }
 
+// Found by the corpus (OGRE 1.12's unified shaders): HLSL / Cg names that start with gl_, GLSL's
+// reserved prefix (out float4 gl_Position : POSITION), take fresh ones, by declaration; the
+// lowering's own gl_Position stays.
+TEST(SecondPass, GlPrefixedHlslNamesAreRenamed) {
+  std::string src =
+      "float4x4 wvp;\n"
+      "void main(in float4 vertex : POSITION, out float4 gl_Position : POSITION) {\n"
+      "  float4 gl_tmp = mul(wvp, vertex);\n  gl_Position = gl_tmp;\n}\n";
+  for (Language from : {Language::kHlsl, Language::kCg}) {
+    std::string es = to_es(src, from, Stage::kVertex, "main");
+    EXPECT_TRUE(has(es, "void main_entry(vec4 vertex, out vec4 glPosition)")) << es;
+    EXPECT_TRUE(has(es, "  vec4 gltmp = wvp * vertex;\n  glPosition = gltmp;")) << es;
+    EXPECT_TRUE(has(es, "  gl_Position = glPosition_;")) << es;
+  }
+  // HLSL to HLSL keeps them: gl_ is no reserved prefix there.
+  std::string h = convert(src, Language::kHlsl, Stage::kVertex, "main", Language::kHlsl).code;
+  EXPECT_TRUE(has(h, "out float4 gl_Position : POSITION")) << h;
+}
+
 // ---- constant expressions ---------------------------------------------------------------
 
 // HLSL const only forbids writes; GLSL wants a constant expression after const. A local const

@@ -831,6 +831,35 @@ void select_entry(Module& m, const std::string& requested, bool drop_unreached) 
   if (drop_unreached) prune(m, entry);
 }
 
+void rename_gl_prefixed(Module& m) {
+  std::map<std::string, std::set<VarDecl*>> by_name;
+  std::function<void(Stmt&)> locals = [&](Stmt& s) {
+    for (VarDecl& v : s.decls) {
+      if (v.name.rfind("gl_", 0) == 0) by_name[v.name].insert(&v);
+    }
+    for (Stmt& c : s.body) locals(c);
+  };
+  for (Decl& d : m.decls) {
+    for (VarDecl& v : d.vars) {
+      // A global named as GLSL's state (uniform float4x4 gl_ModelViewMatrix, as GLSL written
+      // for Cg declares it) means that state and keeps its name.
+      Type builtin;
+      if (v.name.rfind("gl_", 0) == 0 && !glsl_builtin_variable(v.name, m.stage, &builtin))
+        by_name[v.name].insert(&v);
+    }
+    if (d.kind != DeclKind::kFunction) continue;
+    for (VarDecl& p : d.function.params) {
+      if (p.name.rfind("gl_", 0) == 0) by_name[p.name].insert(&p);
+    }
+    if (d.function.has_body) locals(d.function.body);
+  }
+  if (by_name.empty()) return;
+  std::set<std::string> used = used_names(m);
+  for (auto& [name, decls] : by_name) {
+    rename_declared(m, decls, unique_in(used, "gl" + name.substr(3)));
+  }
+}
+
 void entry_to_globals(Module& m, bool int_varyings, std::vector<Diag>* diags) {
   EntryToGlobals pass(m, int_varyings, diags);
   pass.run();

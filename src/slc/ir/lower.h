@@ -18,6 +18,11 @@ namespace sx3d::slc::ir {
 // it does not reach (a file may hold both stages). Throws ParseError when none fits.
 void select_entry(Module& module, const std::string& requested, bool drop_unreached = true);
 
+// Cg/HLSL names that start with gl_, GLSL's reserved prefix (OGRE's unified shaders name the
+// HLSL entry's parameters gl_Position, gl_FragColor), take fresh ones (glPosition), by
+// declaration, before the lowering brings in GLSL's own gl_ names.
+void rename_gl_prefixed(Module& module);
+
 // Cg/HLSL shape -> GLSL shape, with neutral gl_ names: POSITION in -> gl_Vertex, out ->
 // gl_Position, TEXCOORDn -> v_TEXCOORDn (vec4), COLOR out of a fragment -> gl_FragColor.
 // int_varyings: integer values travel as flat ivec4 (GLSL ES 3.00) or as vec4 (GLSL 1.20).
