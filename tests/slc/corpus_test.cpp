@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "slc/validate/validate.h"
@@ -19,10 +20,21 @@ TEST(Corpus, PassRatePerDialect) {
   while (std::getline(list, line)) {
     if (line.empty() || line[0] == '#') continue;
     std::istringstream fields(line);
-    std::string dialect, stage, entry, file;
+    std::string dialect, stage, entry, file, define;
     fields >> dialect >> stage >> entry >> file;
     sx3d::slc::Options o;
     if (entry != "-") o.entry = entry;
+    // -DNAME[=VALUE] after the file: what the engine defines when it compiles the file (OGRE's
+    // unified shaders: OGRE_HLSL, OGRE_VERTEX_SHADER); #include reads beside the file.
+    while (fields >> define) {
+      if (define.rfind("-D", 0) == 0) o.defines.push_back(define.substr(2));
+    }
+    std::filesystem::path folder = (dir / file).parent_path();
+    o.include_resolver = [folder](std::string_view name) -> std::optional<std::string> {
+      std::filesystem::path path = folder / std::string(name);
+      if (!std::filesystem::is_regular_file(path)) return std::nullopt;
+      return slc_test::read_file(path);
+    };
     auto st = *sx3d::slc::parse_stage(stage);
     auto r =
         sx3d::slc::convert(slc_test::read_file(dir / file), *sx3d::slc::parse_language(dialect),
