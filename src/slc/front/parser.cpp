@@ -618,7 +618,8 @@ class Parser {
       note(loc, "effect-file block '" + w + "' skipped");
       return;
     }
-    if (!glsl() && is_geometry_prefix(peek().text) && peek(1).kind == TokKind::kIdent) {
+    if (dialect_ == Dialect::kCg && is_geometry_prefix(peek().text) &&
+        peek(1).kind == TokKind::kIdent) {
       // A Cg geometry program (TRIANGLE TRIANGLE_OUT void gs(AttribArray<float4> p :
       // POSITION) { ... emitVertex(...); }) beside the stages: the targets have no geometry
       // stage, so it is skipped whole, and what only it reaches goes with it.
