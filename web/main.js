@@ -369,6 +369,7 @@ async function start() {
   styleSelect.replaceChildren(...viewer.styles().map((s) => new Option(s, s)));
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
+  viewer.addEventListener('load', () => { styleSelect.value = viewer.style; });  // a file's default
   // Colour schemes over the whole molecule (a selection's own colour: the selection panel).
   const colorSelect = $('color');
   colorSelect.replaceChildren(...viewer.colorSchemes().map((c) => new Option(c.label, c.name)));

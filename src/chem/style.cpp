@@ -12,13 +12,15 @@ std::optional<Style> find_style(std::string_view name) {
   if (name == "spacefill" || name == "cpk" || name == "spheres") return Style::kSpacefill;
   if (name == "sticks" || name == "licorice") return Style::kSticks;
   if (name == "wireframe" || name == "lines") return Style::kWireframe;
+  if (name == "cartoon" || name == "ribbon") return Style::kCartoon;
+  if (name == "surface") return Style::kSurface;
   return std::nullopt;
 }
 
 Style parse_style(std::string_view name) {
   if (std::optional<Style> s = find_style(name)) return *s;
   throw Error("unknown style '" + std::string(name) +
-              "' (ball-and-stick, spacefill, sticks, wireframe)");
+              "' (ball-and-stick, spacefill, sticks, wireframe, cartoon, surface)");
 }
 
 const char* style_name(Style style) {
@@ -31,6 +33,10 @@ const char* style_name(Style style) {
       return "sticks";
     case Style::kWireframe:
       return "wireframe";
+    case Style::kCartoon:
+      return "cartoon";
+    case Style::kSurface:
+      return "surface";
   }
   return "ball-and-stick";
 }
@@ -45,6 +51,10 @@ StyleParams style_params(Style style) {
       return {0.18f, 0.0f, 0.18f, false};
     case Style::kWireframe:
       return {0.0f, 0.0f, 0.0f, true};
+    case Style::kCartoon:  // ligands and ions beside the cartoon as ball-and-stick
+      return {0.0f, 0.25f, 0.12f, false, MeshKind::kCartoon};
+    case Style::kSurface:
+      return {0.0f, 0.25f, 0.12f, false, MeshKind::kSurface};
   }
   return {};
 }

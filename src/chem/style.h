@@ -10,20 +10,28 @@
 
 namespace sx3d::chem {
 
-enum class Style : uint8_t { kBallAndStick, kSpacefill, kSticks, kWireframe };
+enum class Style : uint8_t { kBallAndStick, kSpacefill, kSticks, kWireframe, kCartoon, kSurface };
 
-inline constexpr std::array<Style, 4> kStyles = {Style::kBallAndStick, Style::kSpacefill,
-                                                 Style::kSticks, Style::kWireframe};
+inline constexpr std::array<Style, 6> kStyles = {Style::kBallAndStick, Style::kSpacefill,
+                                                 Style::kSticks,       Style::kWireframe,
+                                                 Style::kCartoon,      Style::kSurface};
+
+// What a style draws besides atoms and bonds: the polymers' cartoon or their molecular
+// surface (render/representation.h). The atoms the mesh stands for are not drawn as atoms;
+// the others (ligands, ions) are, with the style's atom and bond sizes.
+enum class MeshKind : uint8_t { kNone, kCartoon, kSurface };
 
 struct StyleParams {
   float atom_fixed = 0.0f;   // Angstrom
   float atom_scale = 0.0f;   // times the van der Waals radius
   float bond_radius = 0.0f;  // Angstrom; 0: no cylinders
   bool lines = false;        // bonds as lines, atoms as points
+  MeshKind mesh = MeshKind::kNone;
 };
 
 // "ball-and-stick" (also "ballandstick", "balls"), "spacefill" ("cpk", "spheres"), "sticks"
-// ("licorice"), "wireframe" ("lines"); nullopt for anything else.
+// ("licorice"), "wireframe" ("lines"), "cartoon" ("ribbon"), "surface"; nullopt for anything
+// else.
 std::optional<Style> find_style(std::string_view name);
 // As find_style; throws sx3d::Error naming the styles for anything else.
 Style parse_style(std::string_view name);

@@ -96,6 +96,8 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("load", &Viewer::load)
       .function("setStyle", &Viewer::setStyle)
       .function("style", &Viewer::style)
+      .function("setMeshOpacity", &Viewer::setMeshOpacity)
+      .function("meshInfo", &Viewer::meshInfo)
       .function("setShaderParam", &Viewer::setShaderParam)
       .function("getShaderParam", &Viewer::getShaderParam)
       .function("shaderStyles", &Viewer::shaderStyles)

@@ -18,6 +18,7 @@
 #include "render/molecule_renderer.h"
 #include "render/occlusion.h"
 #include "render/pick_grid.h"
+#include "render/representation.h"
 #include "render/scene_renderer.h"
 #include "render/shader_styles.h"
 #include "x3d/molecule_scene.h"
@@ -46,7 +47,13 @@ class Viewer {
   // line, column, message}.
   emscripten::val load(std::string name);
 
+  // A style by name; "auto" (and every load until a style is set) picks the file's default
+  // (render::default_style: cartoon for proteins, waters hidden).
   emscripten::val setStyle(std::string style);
+  // The cartoon's or surface's opacity (0.05 to 1).
+  void setMeshOpacity(float opacity);
+  // What the mesh of the style shows: {kind, vertices, triangles, atoms, skipped: [...]}.
+  emscripten::val meshInfo() const;
   std::string style() const { return render::style_name(style_); }
   // value: a number or an array of numbers. Returns {ok} or {ok:false, error}.
   emscripten::val setShaderParam(std::string element_class, std::string name,
@@ -165,6 +172,9 @@ class Viewer {
   // Compiles what the styles need on the GPU; a shader the GPU refuses is dropped with its
   // looks back on the built-in style, and the refusal returned ("" when all compiled).
   std::string prepare_styles();
+  // Builds the style's mesh (cartoon, surface) when the style or the molecule changed since,
+  // uploads it and marks the atoms it stands for; nothing for atom styles.
+  void refresh_representation(bool molecule_changed);
   // Recomputes colors_ from color_ops_ and uploads them.
   void apply_colors();
   // Per residue, computed when first asked for after a load or an edit.
@@ -191,6 +201,9 @@ class Viewer {
 
   render::Camera camera_;
   render::Style style_ = render::Style::kBallAndStick;
+  bool auto_style_ = true;  // no style set yet: each load takes its file's default
+  render::Representation representation_;
+  double mesh_ms_ = 0;
   render::ShadingTable shading_ = render::ShadingTable::defaults();
   render::ShaderStyles styles_;
   chem::EditHistory history_;

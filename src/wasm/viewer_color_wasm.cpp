@@ -23,6 +23,12 @@ const std::vector<chem::Secondary>& Viewer::secondary() {
 void Viewer::apply_colors() {
   colors_.assign(geometry_.atoms.size(), 0u);
   bool any = false;
+  // Until a colour is given, a cartoon is coloured by chain, as Mol* and NGL open one: a grey
+  // tangle of carbon says nothing about a fold. Its ligands keep their element colours.
+  if (color_ops_.empty() && representation_.kind == chem::MeshKind::kCartoon) {
+    std::vector<uint32_t> c = render::scheme_colors(molecule_, render::ColorScheme::kChain);
+    for (uint32_t i : representation_.mesh_atoms) colors_[i] = c[i];
+  }
   for (const auto& [query, what] : color_ops_) {
     std::vector<uint32_t> atoms;
     try {

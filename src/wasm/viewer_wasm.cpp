@@ -13,6 +13,7 @@
 #include "base/io.h"
 #include "chem/edit.h"
 #include "chem/edit_history.h"
+#include "chem/selection.h"
 #include "wasm/js_result.h"
 #include "wasm/viewer.h"
 #include "x3d/vrml.h"
@@ -181,6 +182,15 @@ val Viewer::load(std::string name) {
       colors_.clear();
       secondary_.clear();
       molecule_renderer_->upload_colors({});
+      if (auto_style_) {
+        style_ = render::default_style(molecule_);
+        // As Mol* and NGL open a protein: its waters hidden under the cartoon.
+        if (style_ == render::Style::kCartoon)
+          for (uint32_t i : chem::select_atoms(molecule_, "water"))
+            geometry_.atoms[i].set_flag(render::AtomRecord::kHidden, true);
+      }
+      representation_ = render::Representation();
+      refresh_representation(true);
       scene_ = x3d::Scene();
       kind_ = Kind::kMolecule;
       parse_ms_ = t1 - t0;
@@ -200,6 +210,7 @@ val Viewer::load(std::string name) {
       geometry_ = render::MoleculeGeometry();
       grid_ = render::PickGrid();
       molecule_renderer_->clear();
+      representation_ = render::Representation();
       std::fill(std::begin(touched_), std::end(touched_), uint8_t(0));
       kind_ = Kind::kScene;
       parse_ms_ = t1 - t0;
@@ -265,7 +276,11 @@ val Viewer::load(std::string name) {
 val Viewer::setStyle(std::string style) {
   val out = val::object();
   try {
-    style_ = render::parse_style(style);
+    auto_style_ = style == "auto";
+    style_ = auto_style_ ? (kind_ == Kind::kMolecule ? render::default_style(molecule_)
+                                                     : render::Style::kBallAndStick)
+                         : render::parse_style(style);
+    if (kind_ == Kind::kMolecule) refresh_representation(false);
     // The view stays, but the depth range must hold the new radii: spacefill atoms are several
     // times the ball-and-stick ones, and surfaces in front of the near plane all clamp to
     // depth 0, where draw order, not distance, picks the atom shown.
@@ -389,6 +404,13 @@ int Viewer::pick(float x, float y) {
   render::StyleParams p = render::style_params(style_);
   render::PickHit hit = pick_grid().pick(geometry_.atoms, camera_.ray(x, y),
                                          [&p](float vdw) { return render::atom_radius(p, vdw); });
+  if (molecule_renderer_->has_mesh()) {
+    // The mesh's nearest triangle under the pixel, against the nearest atom: the nearer wins.
+    make_current();
+    float distance = 0;
+    int32_t on_mesh = molecule_renderer_->pick_mesh(camera_, x, y, distance);
+    if (on_mesh >= 0 && (hit.atom < 0 || distance < hit.t)) hit.atom = on_mesh;
+  }
   highlight_ = hit.atom;
   return hit.atom;
 }
@@ -489,6 +511,7 @@ void Viewer::rebuild_molecule_geometry() {
   geometry_ = std::move(geometry);
   grid_stale_ = true;
   secondary_.clear();  // the backbone may have moved
+  refresh_representation(true);
   if (!color_ops_.empty()) apply_colors();
   camera_.scene_radius =
       std::max(camera_.scene_radius, geometry_.bounds.radius(render::style_params(style_)));

@@ -70,9 +70,15 @@ TEST(Geometry, StylesByNameAndTheirRadii) {
   EXPECT_EQ(parse_style("spacefill"), Style::kSpacefill);
   EXPECT_EQ(parse_style("sticks"), Style::kSticks);
   EXPECT_EQ(parse_style("wireframe"), Style::kWireframe);
-  EXPECT_THROW(parse_style("cartoon"), Error);
-  for (Style s : {Style::kBallAndStick, Style::kSpacefill, Style::kSticks, Style::kWireframe})
-    EXPECT_EQ(parse_style(style_name(s)), s);
+  EXPECT_EQ(parse_style("cartoon"), Style::kCartoon);
+  EXPECT_EQ(parse_style("surface"), Style::kSurface);
+  EXPECT_THROW(parse_style("plaid"), Error);
+  for (Style s : chem::kStyles) EXPECT_EQ(parse_style(style_name(s)), s);
+  // The mesh styles draw their ligands as ball-and-stick does.
+  for (Style s : {Style::kCartoon, Style::kSurface}) {
+    EXPECT_NE(style_params(s).mesh, chem::MeshKind::kNone);
+    EXPECT_EQ(style_params(s).atom_scale, style_params(Style::kBallAndStick).atom_scale);
+  }
   float vdw = chem::element_info(chem::kCarbon).vdw_radius;
   EXPECT_FLOAT_EQ(atom_radius(style_params(Style::kSpacefill), vdw), vdw);
   EXPECT_LT(atom_radius(style_params(Style::kBallAndStick), vdw), vdw);

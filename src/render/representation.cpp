@@ -1,0 +1,91 @@
+#include "render/representation.h"
+
+#include <algorithm>
+
+#include "render/cartoon.h"
+#include "render/molecular_surface.h"
+
+namespace sx3d::render {
+
+namespace {
+
+bool polymer(const chem::Residue& r) {
+  auto kind = static_cast<chem::ResidueKind>(r.kind);
+  return kind == chem::ResidueKind::AminoAcid || kind == chem::ResidueKind::Nucleotide;
+}
+
+// Appends b to a, its indices moved past a's vertices.
+void append(TriangleMesh& a, TriangleMesh&& b) {
+  if (a.vertices.empty()) {
+    std::vector<std::string> skipped = std::move(a.skipped);
+    a = std::move(b);
+    a.skipped.insert(a.skipped.begin(), skipped.begin(), skipped.end());
+    return;
+  }
+  uint32_t base = uint32_t(a.vertices.size());
+  a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+  a.indices.reserve(a.indices.size() + b.indices.size());
+  for (uint32_t i : b.indices) a.indices.push_back(base + i);
+  a.skipped.insert(a.skipped.end(), b.skipped.begin(), b.skipped.end());
+}
+
+}  // namespace
+
+Representation build_representation(const chem::Molecule& mol, chem::MeshKind kind,
+                                    std::span<const chem::Secondary> ss) {
+  Representation r;
+  r.kind = kind;
+  if (kind == chem::MeshKind::kNone || mol.models.empty()) return r;
+  const chem::Model& first = mol.models[0];
+  if (kind == chem::MeshKind::kCartoon) {
+    r.mesh = build_cartoon(mol, ss, cartoon_detail(mol));
+    std::vector<uint8_t> drawn(mol.residues.size(), 0);
+    for (const MeshVertex& v : r.mesh.vertices)
+      if (v.atom < mol.atoms.size()) drawn[mol.atoms[v.atom].residue] = 1;
+    for (size_t k = 0; k < mol.residues.size(); ++k)
+      if (drawn[k])
+        for (uint32_t a = mol.residues[k].atom_begin; a < mol.residues[k].atom_end; ++a)
+          r.mesh_atoms.push_back(a);
+    return r;
+  }
+  // One surface per chain (as Mol* draws them), over the polymer residues of the first model;
+  // a chain's runs (its waters listed later) are one chain by name.
+  size_t total = 0;
+  for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
+    for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
+      if (polymer(mol.residues[k])) total += mol.residues[k].atom_count();
+  SurfaceOptions options = default_surface_options(total);
+  SurfaceScratch scratch;
+  std::vector<uint32_t> atoms;
+  for (uint32_t c = first.chain_begin; c < first.chain_end; ++c) {
+    atoms.clear();
+    for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
+      if (polymer(mol.residues[k]))
+        for (uint32_t a = mol.residues[k].atom_begin; a < mol.residues[k].atom_end; ++a)
+          atoms.push_back(a);
+    if (atoms.empty()) continue;
+    append(r.mesh, build_surface(mol, atoms, options, nullptr, &scratch));
+    r.mesh_atoms.insert(r.mesh_atoms.end(), atoms.begin(), atoms.end());
+  }
+  std::sort(r.mesh_atoms.begin(), r.mesh_atoms.end());
+  return r;
+}
+
+void mark_mesh_atoms(std::vector<AtomRecord>& atoms, const Representation& r) {
+  for (AtomRecord& a : atoms) a.set_flag(AtomRecord::kInMesh, false);
+  for (uint32_t i : r.mesh_atoms)
+    if (i < atoms.size()) atoms[i].set_flag(AtomRecord::kInMesh, true);
+}
+
+chem::Style default_style(const chem::Molecule& mol) {
+  size_t n = 0;
+  if (!mol.models.empty()) {
+    const chem::Model& first = mol.models[0];
+    for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
+      for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
+        if (polymer(mol.residues[k])) n += mol.residues[k].atom_count();
+  }
+  return n > kCartoonAtoms ? chem::Style::kCartoon : chem::Style::kBallAndStick;
+}
+
+}  // namespace sx3d::render
