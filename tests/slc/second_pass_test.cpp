@@ -477,6 +477,12 @@ TEST(SecondPass, IntegerRemainderOfNegatives) {
                   "  return a - b * int(q);"))
       << old;
   EXPECT_TRUE(has(old, "  int k = slc_imod_int_int(-7, 3);")) << old;
+  // GLSL's own % means in GLSL ES what it meant: it stays.
+  std::string glsl =
+      "#version 300 es\nprecision highp float;\nuniform int n;\nout vec4 c;\n"
+      "void main() { int a = n % 3; c = vec4(float(a)); }\n";
+  es = to_es(glsl, Language::kGlsl, Stage::kFragment);
+  EXPECT_TRUE(has(es, "  int a = n % 3;")) << es;
 }
 
 // ---- programs -----------------------------------------------------------------------------

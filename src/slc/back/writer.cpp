@@ -1168,8 +1168,10 @@ class Writer {
       return std::string(op == "==" ? "all(" : "any(") + expr(a, kEqualityP) + " " + op + " " +
              expr(b, kEqualityP + 1) + ")";
     }
+    // (GLSL's own % stays: in GLSL ES it means what it meant in the source.)
     if (glsl_ && op == "%" &&
-        (!es_ || (e.type.base == Base::kInt && !(non_negative(a) && non_negative(b))))) {
+        (!es_ || (e.type.base == Base::kInt && m_.dialect != Dialect::kGlsl &&
+                  !(non_negative(a) && non_negative(b))))) {
       return int_mod(e, min);
     }
     if (op == "^^" && !glsl_) {
@@ -1212,7 +1214,8 @@ class Writer {
   std::string assign(const Expr& e, int min) {
     const Expr& l = e.args[0];
     const Expr& r = e.args[1];
-    if (glsl_ && e.name == "%=" && l.type.is_integer() && (!es_ || l.type.base == Base::kInt)) {
+    if (glsl_ && e.name == "%=" && l.type.is_integer() &&
+        (!es_ || (l.type.base == Base::kInt && m_.dialect != Dialect::kGlsl))) {
       Expr mod;
       mod.kind = ExprKind::kBinary;
       mod.name = "%";
