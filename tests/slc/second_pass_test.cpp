@@ -285,6 +285,18 @@ TEST(SecondPass, GlobalsSetFromHelpersAndWrittenUniforms) {
   convert(src, Language::kHlsl, Stage::kFragment, "main", Language::kGlsl120);
 }
 
+// Neighbour, where the checker folds a float literal into an int: only whole numbers an int
+// holds (converting 1e30 to a long long was undefined behaviour); others keep their cast.
+TEST(SecondPass, FloatLiteralsFoldIntoIntsOnlyWhenWhole) {
+  std::string es = to_es(
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  int big = 1e30; int half = 2.5; int k = 3.0;\n  return big + half + k + uv.x;\n}\n",
+      Language::kHlsl, Stage::kFragment, "main");
+  EXPECT_TRUE(has(es, "  int big = int(1e30);")) << es;
+  EXPECT_TRUE(has(es, "  int half_ = int(2.5);")) << es;
+  EXPECT_TRUE(has(es, "  int k = 3;")) << es;
+}
+
 // ---- matrices -----------------------------------------------------------------------------
 
 // HLSL float2x2 m = 1.0; and float2x2(1.0) set all four elements; GLSL's mat2(1.0) is the

@@ -615,7 +615,11 @@ class Checker {
       s = std::to_string(v) + ".0";
     } else if (from_float && !to_float) {
       double v = std::strtod(s.c_str(), nullptr);
-      if (v != static_cast<double>(static_cast<long long>(v))) {
+      // Folded only where the value is a whole number an int holds (1e30 or a NaN would be
+      // undefined to convert, and no target's int takes it).
+      bool whole = v >= -2147483648.0 && v <= 2147483647.0 &&
+                   v == static_cast<double>(static_cast<long long>(v));
+      if (!whole) {
         e.type = scalar(from);  // keep: the caller wraps a cast
         Expr inner = e;
         e = make_cast(std::move(inner), scalar(to));
