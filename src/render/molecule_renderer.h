@@ -69,7 +69,9 @@ class MoleculeRenderer {
   bool has_mesh() const { return mesh_index_count_ != 0; }
   // The atom whose mesh triangle is under drawing-buffer pixel (x, y), -1 for none, and the
   // distance from the eye to it (a Ray's t): one draw of the mesh into a 1x1 target through a
-  // projection that makes that pixel the whole viewport, read back.
+  // projection that makes that pixel the whole viewport, read back; a second pick at the same
+  // view draws and keeps the whole view's ids, and later ones read them (a grid of 1,700
+  // picks on 4HHB's cartoon took minutes one pixel at a time on SwiftShader).
   int32_t pick_mesh(const Camera& camera, float x, float y, float& distance);
   // Compiles the sphere and cylinder programs of a converted surface function under `key`
   // (kept until the renderer goes); false with the GL log. uniforms: what the code declares.
@@ -111,6 +113,7 @@ class MoleculeRenderer {
   void set_common(const Program& p, const Camera& camera, const ShadingTable& shading,
                   int32_t highlight);
   void set_surface_uniforms(const Program& p, const UniformValues* values);
+  void render_pick_ids(const Camera& camera, const glm::mat4& projection, int w, int h);
   static constexpr int kAtomUnit = 0, kBondUnit = 1, kAtomListUnit = 2, kBondListUnit = 3;
   // The textures a surface's samplers get: a checker (sampler2D) and a sky (samplerCube).
   static constexpr int kTexture2DUnit = 4, kTextureCubeUnit = 5, kAtomColorUnit = 6;
@@ -126,6 +129,10 @@ class MoleculeRenderer {
   uint32_t mesh_index_count_ = 0;
   float mesh_opacity_ = 1.0f;
   unsigned pick_framebuffer_ = 0, pick_color_ = 0, pick_depth_ = 0;
+  int pick_width_ = 0, pick_height_ = 0;
+  uint64_t content_epoch_ = 0, pick_epoch_ = ~uint64_t(0);  // records or mesh changed
+  glm::mat4 pick_view_{0.0f}, pick_projection_{0.0f};       // of the last pick
+  std::vector<uint32_t> pick_ids_;  // the whole view's ids, when a pick read them
   int max_texture_size_ = 0;
   uint32_t atom_count_ = 0, bond_count_ = 0;
   size_t gpu_bytes_ = 0;

@@ -340,11 +340,13 @@ bool MoleculeRenderer::upload(const MoleculeGeometry& g, std::string& error) {
                               sizeof(uint32_t));
   atom_count_ = uint32_t(g.atoms.size());
   bond_count_ = uint32_t(g.bonds.size());
+  ++content_epoch_;
   return true;
 }
 
 void MoleculeRenderer::update_atom(uint32_t index, const AtomRecord& record) {
   if (index >= atom_count_) return;
+  ++content_epoch_;
   const uint32_t width = shaders::kRecordTextureWidth;
   glBindTexture(GL_TEXTURE_2D, atom_texture_);
   glTexSubImage2D(GL_TEXTURE_2D, 0, GLint(index % width), GLint(index / width), 1, 1,
@@ -407,6 +409,7 @@ bool MoleculeRenderer::upload_mesh(const TriangleMesh& mesh, std::string& error)
                mesh.indices.empty() ? nullptr : mesh.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   mesh_index_count_ = uint32_t(mesh.indices.size());
+  ++content_epoch_;
   return true;
 }
 
@@ -576,25 +579,28 @@ FrameStats MoleculeRenderer::draw(const Camera& camera, const ShadingTable& shad
   return stats;
 }
 
-int32_t MoleculeRenderer::pick_mesh(const Camera& camera, float x, float y, float& distance) {
-  if (!has_mesh() || atom_count_ == 0) return -1;
+// Renders the mesh's atom ids into the pick target, w x h pixels, through `projection`.
+void MoleculeRenderer::render_pick_ids(const Camera& camera, const glm::mat4& projection, int w,
+                                       int h) {
   if (!pick_framebuffer_) {
     glGenFramebuffers(1, &pick_framebuffer_);
     glGenRenderbuffers(1, &pick_color_);
     glGenRenderbuffers(1, &pick_depth_);
+  }
+  if (w != pick_width_ || h != pick_height_) {
     glBindRenderbuffer(GL_RENDERBUFFER, pick_color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32UI, 1, 1);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32UI, w, h);
     glBindRenderbuffer(GL_RENDERBUFFER, pick_depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, 1, 1);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, pick_framebuffer_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, pick_color_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, pick_depth_);
+    pick_width_ = w;
+    pick_height_ = h;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, pick_framebuffer_);
-  GLint viewport[4];
-  glGetIntegerv(GL_VIEWPORT, viewport);
-  glViewport(0, 0, 1, 1);
+  glViewport(0, 0, w, h);
   const GLuint none[4] = {0, 0, 0, 0};
   glClearBufferuiv(GL_COLOR, 0, none);
   glDepthMask(GL_TRUE);
@@ -603,15 +609,6 @@ int32_t MoleculeRenderer::pick_mesh(const Camera& camera, float x, float y, floa
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
-  // The pixel's square, scaled up to the whole clip volume.
-  float w = float(std::max(camera.width, 1)), h = float(std::max(camera.height, 1));
-  float cx = 2.0f * x / w - 1.0f, cy = 1.0f - 2.0f * y / h;
-  glm::mat4 zoom(1.0f);
-  zoom[0][0] = w;
-  zoom[1][1] = h;
-  zoom[2][0] = -cx * w;
-  zoom[2][1] = -cy * h;
-  glm::mat4 projection = zoom * camera.projection();
   set_common(mesh_pick_, camera, ShadingTable::defaults(), -1);
   glUniformMatrix4fv(mesh_pick_.projection, 1, GL_FALSE, glm::value_ptr(projection));
   glUniform1i(glGetUniformLocation(mesh_pick_.id, "pickAll"), 1);
@@ -621,8 +618,43 @@ int32_t MoleculeRenderer::pick_mesh(const Camera& camera, float x, float y, floa
   glBindVertexArray(mesh_vao_);
   glDrawElements(GL_TRIANGLES, GLsizei(mesh_index_count_), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
+}
+
+int32_t MoleculeRenderer::pick_mesh(const Camera& camera, float x, float y, float& distance) {
+  if (!has_mesh() || atom_count_ == 0) return -1;
+  const int w = std::max(camera.width, 1), h = std::max(camera.height, 1);
+  const glm::mat4 view = camera.view(), projection = camera.projection();
+  // A click picks once: one pixel drawn. Picks that follow at the same view and content (a
+  // hover, a test's grid) read a whole-view id image drawn once for them.
+  bool same = pick_epoch_ == content_epoch_ && view == pick_view_ && projection == pick_projection_;
+  pick_view_ = view;
+  pick_projection_ = projection;
+  pick_epoch_ = content_epoch_;
+  GLint viewport[4];
+  glGetIntegerv(GL_VIEWPORT, viewport);
   GLuint id[4] = {0, 0, 0, 0};
-  glReadPixels(0, 0, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, id);
+  int px = int(x), py = h - 1 - int(y);  // GL rows run up
+  if (px < 0 || px >= w || py < 0 || py >= h) return -1;
+  if (same && pick_ids_.size() == size_t(w) * size_t(h) * 4) {
+    std::memcpy(id, &pick_ids_[(size_t(py) * size_t(w) + size_t(px)) * 4], sizeof id);
+  } else if (same) {
+    render_pick_ids(camera, projection, w, h);
+    pick_ids_.resize(size_t(w) * size_t(h) * 4);
+    glReadPixels(0, 0, w, h, GL_RGBA_INTEGER, GL_UNSIGNED_INT, pick_ids_.data());
+    std::memcpy(id, &pick_ids_[(size_t(py) * size_t(w) + size_t(px)) * 4], sizeof id);
+  } else {
+    pick_ids_.clear();
+    // The pixel's square, scaled up to the whole clip volume.
+    float cx = (2.0f * (float(px) + 0.5f)) / float(w) - 1.0f;
+    float cy = (2.0f * (float(py) + 0.5f)) / float(h) - 1.0f;
+    glm::mat4 zoom(1.0f);
+    zoom[0][0] = float(w);
+    zoom[1][1] = float(h);
+    zoom[2][0] = -cx * float(w);
+    zoom[2][1] = -cy * float(h);
+    render_pick_ids(camera, zoom * projection, 1, 1);
+    glReadPixels(0, 0, 1, 1, GL_RGBA_INTEGER, GL_UNSIGNED_INT, id);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   if (id[0] == 0 || id[0] > atom_count_) return -1;
