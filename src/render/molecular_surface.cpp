@@ -332,8 +332,9 @@ std::vector<Cluster> cluster_atoms(std::vector<SurfaceAtom>& atoms, std::vector<
 struct Bins {
   float size = 1, inv = 1;
   int n[3] = {1, 1, 1};
-  std::vector<uint32_t> start;  // per bin, into items; one more at the end
-  std::vector<uint32_t> items;  // atom indices (cluster-local)
+  std::vector<uint32_t> start;      // per bin, into items; one more at the end
+  std::vector<uint32_t> items;      // atom indices (cluster-local)
+  std::vector<SurfaceAtom> binned;  // atoms[items[t]], in bin order: a row's run is contiguous
 
   int coord(float v, int k) const { return std::clamp(int(v * inv), 0, n[k] - 1); }
   size_t bin(int x, int y, int z) const { return (size_t(z) * n[1] + y) * n[0] + x; }
@@ -352,11 +353,14 @@ struct Bins {
     std::vector<uint32_t>& fill = scratch;
     fill.assign(start.begin(), start.end() - 1);
     for (size_t i = 0; i < atoms.size(); ++i) items[fill[bin_of(atoms[i])]++] = uint32_t(i);
+    binned.resize(atoms.size());
+    for (size_t t = 0; t < items.size(); ++t) binned[t] = atoms[items[t]];
   }
   std::vector<uint32_t> scratch;
 
-  // Calls f(j) for every atom in the bins that a ball of `radius` around (x, y, z) touches:
-  // per row of bins only the run the ball reaches, one contiguous range of items.
+  // Calls f(t) for every slot t (atom items[t], binned[t]) in the bins that a ball of `radius`
+  // around (x, y, z) touches: per row of bins only the run the ball reaches, one contiguous
+  // range of slots.
   template <class F>
   void for_each_near(float x, float y, float z, float radius, F&& f) const {
     int lo[3], hi[3];
@@ -378,7 +382,7 @@ struct Bins {
         float reach = std::sqrt(left);
         int x0 = std::max(lo[0], coord(x - reach, 0)), x1 = std::min(hi[0], coord(x + reach, 0));
         size_t row = bin(0, by, bz);
-        for (uint32_t t = start[row + x0], e = start[row + x1 + 1]; t < e; ++t) f(items[t]);
+        for (uint32_t t = start[row + x0], e = start[row + x1 + 1]; t < e; ++t) f(t);
       }
     }
   }
@@ -415,23 +419,33 @@ struct SurfaceWork {
                          // of smallest d/r; kNone for none
   Bins bins;
   std::vector<uint32_t> nb_start, nb;  // Ses: neighbours of each atom (accessible spheres meet)
-  std::vector<uint8_t> exposed;        // Ses: atom has an exposed accessible patch
+  std::vector<uint8_t> exposed;        // Ses: atom's accessible sphere has a free point
   std::vector<ProbeSample> samples;    // Ses: probe centres on free arcs
   std::vector<float> table;            // Gaussian: per-axis factors of one atom
   struct Cap {
-    float ux, uy, uz, cos_a;
+    float ux, uy, uz, cos_a, sin_a;  // a neighbour's direction; its half-width
   };
+  struct Cell {
+    float u0, v0, size;
+    int face;
+  };
+  std::vector<Cell> cells;  // sphere_exposed's stack
   std::vector<Cap> caps;
   std::vector<std::pair<float, float>> arcs;
   std::vector<uint32_t> edge_vertices;  // the mesher's vertex of each crossed edge, 5 slices
-  size_t dense_atoms = 0;               // atoms with more neighbours than kMaxNeighbours
+  // The mesh as it is made; copied out at the end into vectors of the exact size, so the
+  // caller's memory is touched once and growth never copies it.
+  std::vector<MeshVertex> vertices;
+  std::vector<uint32_t> indices;
+  size_t dense_atoms = 0;  // atoms with more neighbours than kMaxNeighbours
 
   size_t bytes() const {
     return field.size * 4 + aux.size * 4 + src.size * 4 + bins.start.capacity() * 4 +
            bins.items.capacity() * 4 + bins.scratch.capacity() * 4 + nb.capacity() * 4 +
            nb_start.capacity() * 4 + exposed.capacity() + samples.capacity() * sizeof(ProbeSample) +
            table.capacity() * 4 + caps.capacity() * sizeof(Cap) + arcs.capacity() * 8 +
-           edge_vertices.capacity() * 4;
+           edge_vertices.capacity() * 4 + vertices.capacity() * sizeof(MeshVertex) +
+           indices.capacity() * 4;
   }
 };
 
@@ -480,6 +494,102 @@ inline void for_each_point(const GridShape& g, float h, float x, float y, float 
   }
 }
 
+// Whether caps (sorted largest first) leave any of the unit sphere uncovered, exactly down to
+// cells of 0.05 rad (a patch too small to settle counts as exposed, which costs arcs that turn
+// out covered, never a missed one). The directions are walked as a quadtree on the faces of a
+// cube: a cell whose centre lies in a cap deeper than the cell's angular radius is covered; a
+// centre in no cap is a free direction; else the cell splits. Exposure decides which atoms
+// get the two passes below: a grid test instead (is some grid point's projection free) misses
+// patches smaller than a cell, leaving 0.09 A dents at 0.5 A on 1CRN (the ray-cast test), and
+// deriving it from every pair's arcs cost 25% more on 1AON.
+bool sphere_exposed(std::span<const SurfaceWork::Cap> caps, std::vector<SurfaceWork::Cell>& stack) {
+  if (caps.empty()) return true;
+  constexpr int kStart = 4;         // cells per cube edge to begin with
+  constexpr float kFinest = 0.05f;  // rad
+  stack.clear();
+  for (int f = 0; f < 6; ++f)
+    for (int v = 0; v < kStart; ++v)
+      for (int u = 0; u < kStart; ++u)
+        stack.push_back({-1.0f + 2.0f * u / kStart, -1.0f + 2.0f * v / kStart, 2.0f / kStart, f});
+  size_t last = 0;
+  while (!stack.empty()) {
+    SurfaceWork::Cell c = stack.back();
+    stack.pop_back();
+    int a = c.face / 2;
+    glm::vec3 d(0.0f);
+    d[a] = c.face % 2 ? -1.0f : 1.0f;
+    d[(a + 1) % 3] = c.u0 + 0.5f * c.size;
+    d[(a + 2) % 3] = c.v0 + 0.5f * c.size;
+    d = glm::normalize(d);
+    // Every direction of the cell is within half its diagonal of the centre, seen from the
+    // origin at distance >= 1 from the face.
+    const float rho = 0.70711f * c.size, cos_r = std::cos(rho), sin_r = std::sin(rho);
+    auto deep = [&](const SurfaceWork::Cap& k, float dot) {
+      // Its half-width exceeds rho, and the centre is within half-width - rho of it.
+      return k.cos_a < cos_r && dot >= k.cos_a * cos_r + k.sin_a * sin_r;
+    };
+    const SurfaceWork::Cap& lk = caps[last];
+    if (deep(lk, d.x * lk.ux + d.y * lk.uy + d.z * lk.uz)) continue;
+    bool inside = false, covered = false;
+    for (size_t k = 0; k < caps.size(); ++k) {
+      float dot = d.x * caps[k].ux + d.y * caps[k].uy + d.z * caps[k].uz;
+      if (dot <= caps[k].cos_a) continue;
+      inside = true;
+      if (deep(caps[k], dot)) {
+        covered = true;
+        last = k;
+        break;
+      }
+    }
+    if (covered) continue;
+    if (!inside || rho < kFinest) return true;
+    float half = 0.5f * c.size;
+    for (int q = 0; q < 4; ++q)
+      stack.push_back({c.u0 + half * (q & 1), c.v0 + half * (q >> 1), half, c.face});
+  }
+  return false;
+}
+
+// Caps that neighbours' accessible spheres cut from atom i's, largest first; false when a
+// neighbour's sphere holds all of i's (equal spheres: the first one stays).
+bool neighbour_caps(std::span<const SurfaceAtom> atoms, size_t i, float rp, const SurfaceWork& w,
+                    std::vector<SurfaceWork::Cap>& caps) {
+  const SurfaceAtom& a = atoms[i];
+  const float Ri = a.r + rp;
+  caps.clear();
+  for (uint32_t t = w.nb_start[i]; t < w.nb_start[i + 1]; ++t) {
+    uint32_t j = w.nb[t];
+    const SurfaceAtom& b = atoms[j];
+    float Rj = b.r + rp;
+    float ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    float d = std::sqrt(ux * ux + uy * uy + uz * uz);
+    bool i_in_j = d + Ri <= Rj, j_in_i = d + Rj <= Ri;
+    if (i_in_j && (!j_in_i || j < i)) return false;
+    if (j_in_i) continue;
+    float inv = 1.0f / d, cos_a = (Ri * Ri + d * d - Rj * Rj) / (2 * Ri * d);
+    caps.push_back(
+        {ux * inv, uy * inv, uz * inv, cos_a, std::sqrt(std::max(0.0f, 1.0f - cos_a * cos_a))});
+  }
+  // Largest caps first: a covered direction is found covered sooner.
+  std::sort(caps.begin(), caps.end(),
+            [](const SurfaceWork::Cap& l, const SurfaceWork::Cap& r) { return l.cos_a < r.cos_a; });
+  return true;
+}
+
+// atan2 with an error under 1.2e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], folded): on
+// an arc of 3 A that is 4e-5 A, and it is a third of libm's cost, which was 12% of 1AON.
+inline float fast_atan2(float y, float x) {
+  float ax = std::abs(x), ay = std::abs(y);
+  float mx = std::max(ax, ay), mn = std::min(ax, ay);
+  if (!(mx > 0.0f)) return 0.0f;
+  float a = mn / mx, t = a * a;
+  float r =
+      a * (0.9998660f + t * (-0.3302995f + t * (0.1801410f + t * (-0.0851330f + t * 0.0208351f))));
+  if (ay > ax) r = 1.57079633f - r;
+  if (x < 0.0f) r = 3.14159265f - r;
+  return y < 0.0f ? -r : r;
+}
+
 // Lowers D2 (squared distances to the accessible spheres' outside) to the squared distance from
 // probe centre c over the points within `radius` that lie inside the accessible spheres
 // (s < 0), and makes id their source. Written without branches so that the rows vectorise: it
@@ -508,9 +618,10 @@ void splat_probe(const GridShape& g, float h, glm::vec3 c, float radius, const f
       for (int ix = x0; ix <= x1; ++ix) {
         float dx = ix * h - c.x;
         float d2 = dx * dx + dyz2;
-        bool better = (sr[ix] < 0.0f) & (d2 < dr[ix]);
-        dr[ix] = better ? d2 : dr[ix];
-        ir[ix] = better ? id : ir[ix];
+        float old = dr[ix];
+        uint32_t take = 0u - uint32_t((sr[ix] < 0.0f) & (d2 < old));
+        dr[ix] = sr[ix] < 0.0f ? std::min(d2, old) : old;
+        ir[ix] = (ir[ix] & ~take) | (id & take);
       }
     }
   }
@@ -541,9 +652,10 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
     const SurfaceAtom& a = atoms[i];
     float Ri = a.r + rp;
     size_t before = w.nb.size();
-    w.bins.for_each_near(a.x, a.y, a.z, Ri + p.r_max + rp, [&](uint32_t j) {
+    w.bins.for_each_near(a.x, a.y, a.z, Ri + p.r_max + rp, [&](uint32_t t) {
+      const uint32_t j = w.bins.items[t];
       if (j == i) return;
-      const SurfaceAtom& b = atoms[j];
+      const SurfaceAtom& b = w.bins.binned[t];
       float dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z, R = Ri + b.r + rp;
       if (dx * dx + dy * dy + dz * dz < R * R && w.nb.size() - before < kMaxNeighbours)
         w.nb.push_back(j);
@@ -567,79 +679,6 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
                    });
   }
 
-  // Which atoms may have an exposed patch. s is 1-Lipschitz and 0 on a free point of sphere i,
-  // and some grid point lies within 0.87 h of it: so an atom with no grid point within 0.87 h
-  // of its sphere where s >= -0.87 h has no free point. This keeps the patches too small for a
-  // grid point's projection, whose arcs would otherwise be missed (a 0.09 A dent at 0.5 A on
-  // 1CRN, against the ray-cast check in the tests); the buried rest skip the two passes below.
-  w.exposed.assign(n, 0);
-  const float near_free = 0.87f * h + 1e-4f;
-  for (size_t i : w.bins.items) {
-    const SurfaceAtom& a = atoms[i];
-    const float Ri = a.r + rp;
-    bool maybe = false;
-    for_each_point(g, h, a.x, a.y, a.z, Ri + near_free, std::max(0.0f, Ri - near_free),
-                   [&](size_t q, float, float, float, float) { maybe |= s[q] >= -near_free; });
-    w.exposed[i] = maybe;
-  }
-
-  // D from each atom's exposed patch: a point inside accessible sphere i at depth R_i - d is
-  // that far from its radial projection onto the sphere, which is on the outside's boundary
-  // unless a neighbour's sphere covers it (a spherical cap around the neighbour's direction).
-  const float depth_max = rp + C;
-  for (size_t i : w.bins.items) {
-    if (!w.exposed[i]) continue;
-    const SurfaceAtom& a = atoms[i];
-    const float Ri = a.r + rp;
-    bool buried = false;
-    w.caps.clear();
-    for (uint32_t t = w.nb_start[i]; t < w.nb_start[i + 1]; ++t) {
-      uint32_t j = w.nb[t];
-      const SurfaceAtom& b = atoms[j];
-      float Rj = b.r + rp;
-      float ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-      float d = std::sqrt(ux * ux + uy * uy + uz * uz);
-      bool i_in_j = d + Ri <= Rj, j_in_i = d + Rj <= Ri;
-      if (i_in_j && (!j_in_i || j < i)) {  // equal spheres: the first one stays
-        buried = true;
-        break;
-      }
-      if (j_in_i) continue;
-      float inv = 1.0f / d;
-      w.caps.push_back({ux * inv, uy * inv, uz * inv, (Ri * Ri + d * d - Rj * Rj) / (2 * Ri * d)});
-    }
-    if (buried) {
-      w.exposed[i] = 0;
-      continue;
-    }
-    // Largest caps first: a buried point's projection is found covered sooner.
-    std::sort(
-        w.caps.begin(), w.caps.end(),
-        [](const SurfaceWork::Cap& l, const SurfaceWork::Cap& r) { return l.cos_a < r.cos_a; });
-    const SurfaceWork::Cap* caps = w.caps.data();
-    const size_t ncaps = w.caps.size();
-    size_t last = 0;
-    const uint32_t self = uint32_t(i);
-    for_each_point(g, h, a.x, a.y, a.z, Ri, std::max(0.0f, Ri - depth_max),
-                   [&](size_t q, float d2, float dx, float dy, float dz) {
-                     float d = std::sqrt(d2), depth = Ri - d;
-                     if (!(depth * depth < D2[q]) || !(depth > 0.0f) || d < 1e-6f) return;
-                     if (ncaps) {
-                       const SurfaceWork::Cap& lc = caps[last];
-                       if (dx * lc.ux + dy * lc.uy + dz * lc.uz > lc.cos_a * d) return;
-                       for (size_t k = 0; k < ncaps; ++k) {
-                         const SurfaceWork::Cap& c = caps[k];
-                         if (dx * c.ux + dy * c.uy + dz * c.uz > c.cos_a * d) {
-                           last = k;
-                           return;
-                         }
-                       }
-                     }
-                     D2[q] = depth * depth;
-                     src[q] = self;
-                   });
-  }
-
   // D from the arcs where two accessible spheres meet outside every other: the probe touches
   // both atoms there and sweeps the re-entrant patch. Each free arc is sampled every h (a
   // sample is at most h^2 / (8 probe) farther than the arc: 0.02 A at 0.5 A spacing), and each
@@ -647,6 +686,9 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
   const float step = h;
   const float reach = rp + C + step * step / (8 * std::max(rp, 0.1f));
   w.samples.clear();
+  w.exposed.assign(n, 0);
+  for (size_t i = 0; i < n; ++i)
+    w.exposed[i] = neighbour_caps(atoms, i, rp, w, w.caps) && sphere_exposed(w.caps, w.cells);
   for (size_t i : w.bins.items) {  // in bin order: neighbouring atoms write nearby rows
     if (!w.exposed[i]) continue;
     const SurfaceAtom& a = atoms[i];
@@ -673,6 +715,8 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
       // |x - c_k|^2 < R_k^2 is A cos + B sin < Cc, an interval.
       w.arcs.clear();
       bool covered = false;
+      // (Only a common neighbour can reach the circle; the distance test below finds them
+      // faster than merging the two sorted lists, whose branches do not predict.)
       for (uint32_t u = w.nb_start[i]; u < w.nb_start[i + 1] && !covered; ++u) {
         uint32_t k = w.nb[u];
         if (k == j) continue;
@@ -688,12 +732,12 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
           if (Cc > 0) covered = true;
           continue;
         }
-        float M = std::sqrt(M2);
-        float phi = std::atan2(B, A);
-        float half = std::acos(std::clamp(Cc / M, -1.0f, 1.0f));
-        float start = phi + half, len = 2 * kPi - 2 * half;
-        start = std::fmod(start, 2 * kPi);
+        float M = std::sqrt(M2), cosine = Cc / M;
+        float phi = fast_atan2(B, A);
+        float half = fast_atan2(std::sqrt(std::max(0.0f, 1.0f - cosine * cosine)), cosine);
+        float start = phi + half, len = 2 * kPi - 2 * half;  // start in [-pi, 2 pi]
         if (start < 0) start += 2 * kPi;
+        if (start >= 2 * kPi) start -= 2 * kPi;
         if (start + len > 2 * kPi) {
           w.arcs.push_back({start, 2 * kPi});
           w.arcs.push_back({0.0f, start + len - 2 * kPi});
@@ -702,7 +746,9 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
         }
       }
       if (covered) continue;
-      std::sort(w.arcs.begin(), w.arcs.end());
+      for (size_t x = 1; x < w.arcs.size(); ++x)  // insertion sort: a handful of intervals
+        for (size_t y = x; y > 0 && w.arcs[y] < w.arcs[y - 1]; --y)
+          std::swap(w.arcs[y], w.arcs[y - 1]);
       auto sample = [&](float t0, float t1) {
         int steps = std::max(1, int(std::ceil((t1 - t0) * rho / step)));
         for (int k = 0; k <= steps; ++k) {
@@ -722,10 +768,58 @@ void ses_field(std::span<const SurfaceAtom> atoms, const GridShape& g, const Par
     }
   }
 
+  // D from each atom's exposed patch: a point inside accessible sphere i at depth R_i - d is
+  // that far from its radial projection onto the sphere, which is on the outside's boundary
+  // unless a neighbour's sphere covers it (a spherical cap around the neighbour's direction).
+  const float depth_max = rp + C;
+  for (size_t i : w.bins.items) {
+    if (!w.exposed[i]) continue;
+    const SurfaceAtom& a = atoms[i];
+    const float Ri = a.r + rp;
+    neighbour_caps(atoms, i, rp, w, w.caps);
+    const SurfaceWork::Cap* caps = w.caps.data();
+    const size_t ncaps = w.caps.size();
+    size_t last = 0;
+    const uint32_t self = uint32_t(i);
+    for_each_point(g, h, a.x, a.y, a.z, Ri, std::max(0.0f, Ri - depth_max),
+                   [&](size_t q, float d2, float dx, float dy, float dz) {
+                     float d = std::sqrt(d2), depth = Ri - d;
+                     if (!(depth * depth < D2[q]) || !(depth > 0.0f) || d < 1e-6f) return;
+                     if (ncaps) {
+                       const SurfaceWork::Cap& lc = caps[last];
+                       if (dx * lc.ux + dy * lc.uy + dz * lc.uz > lc.cos_a * d) return;
+                       for (size_t k = 0; k < ncaps; ++k) {
+                         const SurfaceWork::Cap& c = caps[k];
+                         if (dx * c.ux + dy * c.uy + dz * c.uz > c.cos_a * d) {
+                           last = k;
+                           return;
+                         }
+                       }
+                     }
+                     D2[q] = depth * depth;
+                     src[q] = self;
+                   });
+  }
+
   // The field: outside the accessible spheres, minus (probe + s); inside, D - probe.
   for (size_t q = 0; q < np; ++q) {
     float v = s[q] >= 0.0f ? -(rp + s[q]) : std::sqrt(D2[q]) - rp;
     s[q] = std::clamp(v, -C, C);
+  }
+}
+
+// One row of one atom's Gaussian: the term added, and the atom of smallest d^2 / r^2 kept.
+// Without branches, so that it vectorises.
+void gaussian_row(float* __restrict f, float* __restrict key, uint32_t* __restrict near,
+                  const float* __restrict fx, int x_lo, int x0, int x1, float wyz, float ax,
+                  float h, float dyz2, float inv_r2, uint32_t atom) {
+  for (int ix = x0; ix <= x1; ++ix) {
+    float dx = ix * h - ax;
+    f[ix] += wyz * fx[ix - x_lo];
+    float kk = (dx * dx + dyz2) * inv_r2, old = key[ix];
+    uint32_t take = 0u - uint32_t(kk < old);  // all ones where this atom is nearer
+    key[ix] = std::min(kk, old);
+    near[ix] = (near[ix] & ~take) | (atom & take);
   }
 }
 
@@ -777,15 +871,8 @@ void gaussian_field(std::span<const SurfaceAtom> atoms, const GridShape& g, cons
         int x1 = std::min(hi[0], int(std::floor((a.x + half) / h)));
         float wyz = wz * fy[iy - lo[1]];
         size_t row = (size_t(iz) * g.n[1] + iy) * g.n[0];
-        for (int ix = x0; ix <= x1; ++ix) {
-          float dx = ix * h - a.x;
-          f[row + ix] += wyz * fx[ix - lo[0]];
-          float kk = (dx * dx + dyz2) * inv_r2;
-          if (kk < key[row + ix]) {
-            key[row + ix] = kk;
-            near[row + ix] = uint32_t(i);
-          }
-        }
+        gaussian_row(f + row, key + row, near + row, fx, lo[0], x0, x1, wyz, a.x, h, dyz2, inv_r2,
+                     uint32_t(i));
       }
     }
   }
@@ -804,7 +891,8 @@ struct Mesher {
   std::span<const uint32_t> index;
   const Bins& bins;
   std::vector<uint32_t>& edge_vertices;
-  TriangleMesh& mesh;
+  std::vector<MeshVertex>& vertices;
+  std::vector<uint32_t>& indices;
 
   float iso() const { return p.kind == SurfaceKind::Ses ? 0.0f : 1.0f; }
 
@@ -839,8 +927,7 @@ struct Mesher {
   uint32_t nearest(glm::vec3 q, const uint32_t* hints, int nhints) const {
     uint32_t best = kNone;
     float bd = kBig;
-    auto consider = [&](uint32_t j) {
-      const SurfaceAtom& a = atoms[j];
+    auto consider = [&](const SurfaceAtom& a, uint32_t j) {
       float dx = q.x - a.x, dy = q.y - a.y, dz = q.z - a.z;
       float lim = bd + a.r;
       float d2 = dx * dx + dy * dy + dz * dz;
@@ -852,12 +939,13 @@ struct Mesher {
       }
     };
     for (int k = 0; k < nhints; ++k)
-      if (hints[k] < atoms.size()) consider(hints[k]);
+      if (hints[k] < atoms.size()) consider(atoms[hints[k]], hints[k]);
     if (best == kNone) {  // no hint (not met inside the field's reach): every atom
-      for (uint32_t j = 0; j < atoms.size(); ++j) consider(j);
+      for (uint32_t j = 0; j < atoms.size(); ++j) consider(atoms[j], j);
       return best;
     }
-    bins.for_each_near(q.x, q.y, q.z, bd + p.r_max, consider);
+    bins.for_each_near(q.x, q.y, q.z, bd + p.r_max,
+                       [&](uint32_t t) { consider(bins.binned[t], bins.items[t]); });
     return best;
   }
 
@@ -920,8 +1008,8 @@ struct Mesher {
     nh += add_hints(i1, hints + nh);
     uint32_t atom = nearest(q, hints, nh);
     glm::vec3 world(q.x + g.origin[0], q.y + g.origin[1], q.z + g.origin[2]);
-    mesh.vertices.push_back(mesh_vertex(world, normal, index[atom]));
-    return uint32_t(mesh.vertices.size() - 1);
+    vertices.push_back(mesh_vertex(world, normal, index[atom]));
+    return uint32_t(vertices.size() - 1);
   }
 
   void run() {
@@ -987,7 +1075,7 @@ struct Mesher {
             const EdgeRef& r = refs[cc.edges[t]];
             size_t at2 = size_t(y + r.oy) * nx + x + r.ox;
             uint32_t id = r.axis == 0 ? ex[r.oz][at2] : r.axis == 1 ? ey[r.oz][at2] : ez[at2];
-            mesh.indices.push_back(id);
+            indices.push_back(id);
           }
         }
       }
@@ -1008,18 +1096,22 @@ std::string format_float(double v) {
 using namespace surface_internal;
 
 float surface_spacing(size_t atom_count, SurfaceKind kind) {
-  // Work grows with atoms x (reach / spacing)^3: past kFine atoms the spacing grows as the cube
-  // root of the count, so a build costs about what kFine atoms cost at the finest spacing.
-  const double fine = kind == SurfaceKind::Ses ? 0.5 : 0.7;
-  const double kFine = kind == SurfaceKind::Ses ? 5000.0 : 5000.0;
+  // A build's work is about atoms x (reach / spacing)^3, so past n0 atoms the spacing grows as
+  // the cube root of the count and a build costs about what n0 atoms cost at the finest
+  // spacing. Measured (bench_surface): SES 1CRN at 0.5 A, Gaussian 1AON at 1.08 A and the
+  // million atoms chain by chain at 2.79 A (figures in molecular_surface.h).
+  const bool ses = kind == SurfaceKind::Ses;
+  const double fine = ses ? 0.5 : 0.6, n0 = ses ? 2000.0 : 10000.0;
   double n = double(std::max<size_t>(atom_count, 1));
-  double h = n <= kFine ? fine : fine * std::cbrt(n / kFine);
+  double h = fine * std::cbrt(std::max(1.0, n / n0));
   return float(std::min(h, 4.0));
 }
 
 SurfaceOptions default_surface_options(size_t total_atoms) {
+  // The SES costs about five times the Gaussian surface at one spacing (the neighbour pairs'
+  // arcs), so past a small protein the Gaussian surface takes over, as Mol* does.
   SurfaceOptions o;
-  o.kind = total_atoms <= 100000 ? SurfaceKind::Ses : SurfaceKind::Gaussian;
+  o.kind = total_atoms <= 5000 ? SurfaceKind::Ses : SurfaceKind::Gaussian;
   o.spacing = surface_spacing(total_atoms, o.kind);
   return o;
 }
@@ -1120,6 +1212,8 @@ TriangleMesh build_surface(const chem::Molecule& mol, std::span<const uint32_t> 
   SurfaceScratch own;
   SurfaceWork& w = scratch ? scratch->work() : own.work();
   w.dense_atoms = 0;
+  w.vertices.clear();
+  w.indices.clear();
   size_t largest = 0;
   for (const Cluster& c : clusters) largest = std::max(largest, grid_shape(c.box, p).points());
   w.field.reserve(largest);
@@ -1133,7 +1227,9 @@ TriangleMesh build_surface(const chem::Molecule& mol, std::span<const uint32_t> 
       a.y -= g.origin[1];
       a.z -= g.origin[2];
     }
-    w.bins.build(local, g, h, std::max(h, 2.0f));
+    // Bins of about the largest query radius (a vertex is within the probe of its nearest
+    // atom's sphere), so that a query reads at most two bins along each axis.
+    w.bins.build(local, g, h, std::max(h, p.r_max + (p.kind == SurfaceKind::Ses ? p.probe : 1.5f)));
     w.samples.clear();
     if (p.kind == SurfaceKind::Ses) {
       ses_field(local, g, p, w);
@@ -1149,9 +1245,16 @@ TriangleMesh build_surface(const chem::Molecule& mol, std::span<const uint32_t> 
              std::span<const uint32_t>(index.data() + c.begin, c.end - c.begin),
              w.bins,
              w.edge_vertices,
-             mesh};
+             w.vertices,
+             w.indices};
     m.run();
   }
+  mesh.vertices.reserve(w.vertices.size());
+  advise_huge_pages(mesh.vertices.data(), w.vertices.size() * sizeof(MeshVertex));
+  mesh.vertices.assign(w.vertices.begin(), w.vertices.end());
+  mesh.indices.reserve(w.indices.size());
+  advise_huge_pages(mesh.indices.data(), w.indices.size() * sizeof(uint32_t));
+  mesh.indices.assign(w.indices.begin(), w.indices.end());
   if (w.dense_atoms)
     mesh.skipped.push_back("surface: " + std::to_string(w.dense_atoms) + " atoms have more than " +
                            std::to_string(kMaxNeighbours) +

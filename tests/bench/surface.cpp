@@ -92,7 +92,8 @@ std::vector<std::vector<uint32_t>> chains_of(const Molecule& mol) {
   return out;
 }
 
-void run(benchmark::State& state, const Molecule& mol, bool per_chain, SurfaceOptions options) {
+void run(benchmark::State& state, const Molecule& mol, bool per_chain, SurfaceOptions options,
+         bool reuse = true) {
   std::vector<std::vector<uint32_t>> lists;
   if (per_chain) {
     lists = chains_of(mol);
@@ -102,11 +103,13 @@ void run(benchmark::State& state, const Molecule& mol, bool per_chain, SurfaceOp
   }
   size_t vertices = 0, triangles = 0, points = 0;
   float spacing = 0;
+  sx3d::render::SurfaceScratch scratch;  // one per run, as a caller wrapping chain after chain
   for (auto _ : state) {
     vertices = triangles = points = 0;
     for (const auto& list : lists) {
       sx3d::render::SurfaceInfo info;
-      sx3d::render::TriangleMesh mesh = sx3d::render::build_surface(mol, list, options, &info);
+      sx3d::render::TriangleMesh mesh =
+          sx3d::render::build_surface(mol, list, options, &info, reuse ? &scratch : nullptr);
       vertices += mesh.vertices.size();
       triangles += mesh.indices.size() / 3;
       points += info.grid_points;
@@ -130,50 +133,56 @@ SurfaceOptions with(SurfaceKind kind, float spacing) {
   return o;
 }
 
-void BM_1crn_ses(benchmark::State& s) {
-  run(s, load("1CRN.pdb"), false, with(SurfaceKind::Ses, float(s.range(0)) / 100));
+const Molecule& crn() {
+  return load("1CRN.pdb");
 }
-void BM_1crn_gaussian(benchmark::State& s) {
-  run(s, load("1CRN.pdb"), false, with(SurfaceKind::Gaussian, float(s.range(0)) / 100));
+const Molecule& aon() {
+  return load("1AON.pdb.gz");
 }
-void BM_1aon_ses(benchmark::State& s) {
-  run(s, load("1AON.pdb.gz"), false, with(SurfaceKind::Ses, float(s.range(0)) / 100));
-}
-void BM_1aon_gaussian(benchmark::State& s) {
-  run(s, load("1AON.pdb.gz"), false, with(SurfaceKind::Gaussian, float(s.range(0)) / 100));
-}
-void BM_1aon_ses_per_chain(benchmark::State& s) {
-  run(s, load("1AON.pdb.gz"), true, with(SurfaceKind::Ses, float(s.range(0)) / 100));
+
+// The defaults (default_surface_options for the whole scene), as the page would build them.
+void BM_1crn_default(benchmark::State& s) {
+  run(s, crn(), false, sx3d::render::default_surface_options(crn().atoms.size()));
 }
 void BM_1aon_default(benchmark::State& s) {
-  const Molecule& m = load("1AON.pdb.gz");
-  run(s, m, false, sx3d::render::default_surface_options(m.atoms.size()));
+  run(s, aon(), false, sx3d::render::default_surface_options(aon().atoms.size()));
 }
 void BM_1aon_default_per_chain(benchmark::State& s) {
-  const Molecule& m = load("1AON.pdb.gz");
-  run(s, m, true, sx3d::render::default_surface_options(m.atoms.size()));
+  run(s, aon(), true, sx3d::render::default_surface_options(aon().atoms.size()));
+}
+void BM_1aon_default_per_chain_fresh(benchmark::State& s) {  // no scratch shared
+  run(s, aon(), true, sx3d::render::default_surface_options(aon().atoms.size()), false);
 }
 void BM_1M_default_per_chain(benchmark::State& s) {
-  const Molecule& m = million();
-  run(s, m, true, sx3d::render::default_surface_options(m.atoms.size()));
+  run(s, million(), true, sx3d::render::default_surface_options(million().atoms.size()));
+}
+// One kind at a spacing (the argument, in hundredths of an Angstrom).
+void BM_1crn_ses(benchmark::State& s) {
+  run(s, crn(), false, with(SurfaceKind::Ses, float(s.range(0)) / 100));
+}
+void BM_1crn_gaussian(benchmark::State& s) {
+  run(s, crn(), false, with(SurfaceKind::Gaussian, float(s.range(0)) / 100));
+}
+void BM_1aon_ses(benchmark::State& s) {
+  run(s, aon(), false, with(SurfaceKind::Ses, float(s.range(0)) / 100));
+}
+void BM_1aon_gaussian(benchmark::State& s) {
+  run(s, aon(), false, with(SurfaceKind::Gaussian, float(s.range(0)) / 100));
 }
 void BM_1M_gaussian_per_chain(benchmark::State& s) {
   run(s, million(), true, with(SurfaceKind::Gaussian, float(s.range(0)) / 100));
 }
 
-BENCHMARK(BM_1crn_ses)->Arg(80)->Arg(50)->Arg(35)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_1crn_gaussian)->Arg(80)->Arg(50)->Arg(35)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_1aon_ses)->Arg(120)->Arg(80)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_1aon_gaussian)->Arg(120)->Arg(80)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_1aon_ses_per_chain)->Arg(80)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_1crn_default)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_1aon_default)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_1aon_default_per_chain)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_1M_default_per_chain)->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_1M_gaussian_per_chain)
-    ->Arg(300)
-    ->Arg(200)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+BENCHMARK(BM_1aon_default_per_chain_fresh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_1M_default_per_chain)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_1crn_ses)->Arg(70)->Arg(35)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_1crn_gaussian)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_1aon_ses)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_1aon_gaussian)->Arg(70)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_1M_gaussian_per_chain)->Arg(200)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

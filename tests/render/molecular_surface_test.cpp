@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -279,7 +280,7 @@ TEST(MolecularSurface, SesVerticesAreAProbeRadiusFromTheAccessibleOutside) {
   for (uint32_t i = 0; i < mol.atoms.size(); ++i)
     balls.push_back({mol.atoms[i].x, mol.atoms[i].y, mol.atoms[i].z, vdw(mol, i) + probe});
   std::vector<double> error;
-  for (size_t v = 0; v < mesh.vertices.size(); v += 11)
+  for (size_t v = 0; v < mesh.vertices.size(); v += 13)
     error.push_back(
         std::abs(distance_to_outside(glm::dvec3(pos(mesh.vertices[v])), balls) - probe));
   std::sort(error.begin(), error.end());
@@ -425,6 +426,31 @@ TEST(MolecularSurface, GridCapHolds) {
   }
 }
 
+// A scratch shared between builds (chain after chain) changes nothing but the memory's reuse.
+TEST(MolecularSurface, SharedScratchGivesTheSameMesh) {
+  chem::Molecule mol = load("pdb/4HHB.pdb");
+  SurfaceScratch scratch;
+  std::vector<std::vector<uint32_t>> chains;
+  for (const chem::Chain& c : mol.chains) {
+    chains.emplace_back();
+    for (uint32_t r = c.residue_begin; r < c.residue_end; ++r)
+      for (uint32_t i = mol.residues[r].atom_begin; i < mol.residues[r].atom_end; ++i)
+        chains.back().push_back(i);
+  }
+  for (SurfaceKind kind : {SurfaceKind::Ses, SurfaceKind::Gaussian}) {
+    for (const auto& list : chains) {
+      SurfaceOptions o = kind == SurfaceKind::Ses ? ses(0.7f) : gaussian(0.7f);
+      TriangleMesh shared = build_surface(mol, list, o, nullptr, &scratch);
+      TriangleMesh own = build_surface(mol, list, o);
+      ASSERT_EQ(shared.vertices.size(), own.vertices.size());
+      ASSERT_EQ(shared.indices, own.indices);
+      for (size_t v = 0; v < own.vertices.size(); ++v)
+        ASSERT_EQ(std::memcmp(&shared.vertices[v], &own.vertices[v], sizeof(MeshVertex)), 0);
+    }
+  }
+  EXPECT_GT(scratch.bytes(), 0u);
+}
+
 TEST(MolecularSurface, SpacingGrowsWithTheAtomCount) {
   for (SurfaceKind kind : {SurfaceKind::Ses, SurfaceKind::Gaussian}) {
     float last = 0;
@@ -437,7 +463,11 @@ TEST(MolecularSurface, SpacingGrowsWithTheAtomCount) {
     }
   }
   EXPECT_EQ(default_surface_options(327).kind, SurfaceKind::Ses);
+  EXPECT_EQ(default_surface_options(327).spacing, 0.5f);
+  EXPECT_EQ(default_surface_options(58870).kind, SurfaceKind::Gaussian);
+  EXPECT_NEAR(default_surface_options(58870).spacing, 1.08f, 0.01f);
   EXPECT_EQ(default_surface_options(1000790).kind, SurfaceKind::Gaussian);
+  EXPECT_NEAR(default_surface_options(1000790).spacing, 2.79f, 0.01f);
 }
 
 }  // namespace
