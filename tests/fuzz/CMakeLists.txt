@@ -8,7 +8,7 @@ foreach(src ${fuzz_sources})
   target_compile_options(${name} PRIVATE ${SHADERX3D_WARNINGS})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(${name} PRIVATE sx3d_muse sx3d_x3d sx3d_slc sx3d_chem sx3d_base)
-  if(name STREQUAL "fuzz_cartoon")
-    target_link_libraries(${name} PRIVATE sx3d_render)  # the cartoon mesh builder
+  if(name MATCHES "^fuzz_(cartoon|surface)$")
+    target_link_libraries(${name} PRIVATE sx3d_render)  # the cartoon and surface builders
   endif()
 endforeach()
