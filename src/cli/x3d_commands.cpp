@@ -8,6 +8,7 @@
 #include "base/io.h"
 #include "chem/molecule.h"
 #include "cli/command.h"
+#include "render/representation.h"
 #include "x3d/molecule_scene.h"
 #include "x3d/vrml.h"
 #include "x3d/x3d_xml.h"
@@ -23,8 +24,9 @@ std::string extension_of(const std::string& path) {
 
 x3d::MoleculeSceneOptions scene_options(Args& args) {
   x3d::MoleculeSceneOptions o;
-  if (auto s = args.choice("--style", {"ball-and-stick", "spacefill", "sticks", "wireframe"}))
-    o.style = *x3d::parse_style(*s);
+  std::vector<std::string> styles;
+  for (chem::Style s : chem::kStyles) styles.emplace_back(chem::style_name(s));
+  if (auto s = args.choice("--style", styles)) o.style = *x3d::parse_style(*s);
   if (auto p = args.choice("--profile", {"auto", "classic", "instanced"}))
     o.profile = *x3d::parse_profile(*p);
   if (auto t = args.integer("--instanced-above", 0, 1 << 30))
@@ -105,7 +107,7 @@ int run_cml2x3d(Args& args) {
   bool perceive = args.flag("--perceive-bonds");
   std::string bytes = read_input(in[0]);
   chem::Molecule mol = read_cml_file(in[0], bytes, perceive);
-  x3d::Scene scene = x3d::molecule_scene(mol, o);
+  x3d::Scene scene = render::representation_scene(mol, o, {}, render::ShadingTable::defaults());
   write_output(out, write_scene(scene, ext, bs));
   return kOk;
 }
@@ -154,13 +156,15 @@ int run_convert(Args& args) {
     write_output(*out, chem::write_cml(mol));
     return kOk;
   }
-  x3d::Scene scene = x3d::molecule_scene(mol, o);
+  x3d::Scene scene = render::representation_scene(mol, o, {}, render::ShadingTable::defaults());
   write_output(*out, write_scene(scene, out_ext, bs));
   return kOk;
 }
 
 const char* kSceneOptions =
-    "  --style S           ball-and-stick (default), spacefill, sticks, wireframe\n"
+    "  --style S           ball-and-stick (default), spacefill, sticks, wireframe,\n"
+    "                      cartoon (polymers as a cartoon by chain, ligands as\n"
+    "                      ball-and-stick), surface (a molecular surface per chain)\n"
     "  --profile P         auto (default: instanced above 5000 atoms), classic, instanced\n"
     "  --instanced-above N the atom count above which auto picks instanced\n"
     "  --labels            element labels (Text) on the atoms (classic profile: auto\n"

@@ -66,6 +66,7 @@ class MoleculeRenderer {
   // transparent pass. False (with a message) when it is too big for the GPU's buffers.
   bool upload_mesh(const TriangleMesh& mesh, std::string& error);
   void set_mesh_opacity(float opacity) { mesh_opacity_ = opacity; }
+  float mesh_opacity() const { return mesh_opacity_; }
   bool has_mesh() const { return mesh_index_count_ != 0; }
   // The atom whose mesh triangle is under drawing-buffer pixel (x, y), -1 for none, and the
   // distance from the eye to it (a Ray's t): one draw of the mesh into a 1x1 target through a

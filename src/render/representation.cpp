@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "chem/edit_history.h"
 #include "render/cartoon.h"
+#include "render/color_schemes.h"
 #include "render/molecular_surface.h"
 
 namespace sx3d::render {
@@ -69,6 +71,59 @@ Representation build_representation(const chem::Molecule& mol, chem::MeshKind ki
   }
   std::sort(r.mesh_atoms.begin(), r.mesh_atoms.end());
   return r;
+}
+
+x3d::MeshShape export_mesh(const chem::Molecule& mol, const Representation& r,
+                           std::span<const uint32_t> colors, const ShadingTable& shading,
+                           float opacity) {
+  x3d::MeshShape m;
+  m.name = r.kind == chem::MeshKind::kCartoon ? "Cartoon" : "Surface";
+  m.transparency = 1.0f - std::clamp(opacity, 0.0f, 1.0f);
+  m.positions.reserve(r.mesh.vertices.size() * 3);
+  m.normals.reserve(r.mesh.vertices.size() * 3);
+  m.colors.reserve(r.mesh.vertices.size() * 3);
+  for (const MeshVertex& v : r.mesh.vertices) {
+    glm::vec3 n = unpack_normal(v.normal);
+    m.positions.insert(m.positions.end(), {v.x, v.y, v.z});
+    m.normals.insert(m.normals.end(), {n.x, n.y, n.z});
+    uint32_t c = v.atom < colors.size() ? colors[v.atom] : 0u;
+    if (c >> 24) {
+      m.colors.insert(m.colors.end(), {float(c & 0xff) / 255.0f, float(c >> 8 & 0xff) / 255.0f,
+                                       float(c >> 16 & 0xff) / 255.0f});
+    } else {
+      size_t k = v.atom < mol.atoms.size() ? size_t(chem::element_class(mol.atoms[v.atom].element))
+                                           : size_t(chem::ElementClass::Other);
+      const float* base = shading.classes[k].base_color;
+      m.colors.insert(m.colors.end(), {base[0], base[1], base[2]});
+    }
+  }
+  m.indices.assign(r.mesh.indices.begin(), r.mesh.indices.end());
+  return m;
+}
+
+chem::Molecule atoms_beside_mesh(const chem::Molecule& mol, const Representation& r) {
+  chem::Molecule out = mol;
+  if (r.mesh_atoms.empty()) return out;
+  chem::EditHistory history;
+  chem::apply(out, history, chem::delete_edit(r.mesh_atoms));
+  return out;
+}
+
+x3d::Scene representation_scene(const chem::Molecule& mol, x3d::MoleculeSceneOptions options,
+                                std::span<const uint32_t> colors, const ShadingTable& shading,
+                                float opacity, const Representation* built) {
+  chem::MeshKind kind = chem::style_params(options.style).mesh;
+  if (kind == chem::MeshKind::kNone) return x3d::molecule_scene(mol, options);
+  Representation made;
+  if (!built) made = build_representation(mol, kind, chem::secondary_structure(mol));
+  const Representation& r = built ? *built : made;
+  std::vector<uint32_t> by_chain;
+  if (colors.empty() && kind == chem::MeshKind::kCartoon) {
+    by_chain = scheme_colors(mol, ColorScheme::kChain);
+    colors = by_chain;
+  }
+  options.mesh = export_mesh(mol, r, colors, shading, opacity);
+  return x3d::molecule_scene(atoms_beside_mesh(mol, r), options);
 }
 
 void mark_mesh_atoms(std::vector<AtomRecord>& atoms, const Representation& r) {

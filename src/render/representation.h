@@ -11,8 +11,10 @@
 #include "chem/molecule.h"
 #include "chem/secondary.h"
 #include "chem/style.h"
+#include "render/element_shading.h"
 #include "render/molecule_geometry.h"
 #include "render/triangle_mesh.h"
+#include "x3d/molecule_scene.h"
 
 namespace sx3d::render {
 
@@ -28,6 +30,24 @@ struct Representation {
 // nucleotides and stands for them.
 Representation build_representation(const chem::Molecule& mol, chem::MeshKind kind,
                                     std::span<const chem::Secondary> ss);
+
+// The export's mesh (x3d::MeshShape) of a representation: each vertex takes its atom's colour
+// as the page draws it, colors[atom] (color_schemes.h) when given and not 0, else its element
+// class's baseColor in `shading`; opacity as drawn.
+x3d::MeshShape export_mesh(const chem::Molecule& mol, const Representation& r,
+                           std::span<const uint32_t> colors, const ShadingTable& shading,
+                           float opacity = 1.0f);
+// mol without the atoms the representation stands for (and their bonds): what the export
+// writes as atoms beside the mesh.
+chem::Molecule atoms_beside_mesh(const chem::Molecule& mol, const Representation& r);
+
+// The X3D scene of mol in options.style (x3d::molecule_scene), for a mesh style with the mesh
+// and without the atoms it stands for: what the page's download and `shaderx3d convert
+// --style cartoon` write. built: the representation already made (the page's), or null to
+// build it. colors: per atom as drawn; empty gives a cartoon its default, by chain.
+x3d::Scene representation_scene(const chem::Molecule& mol, x3d::MoleculeSceneOptions options,
+                                std::span<const uint32_t> colors, const ShadingTable& shading,
+                                float opacity = 1.0f, const Representation* built = nullptr);
 
 // Sets kInMesh on exactly the representation's atoms (clears it on all others).
 void mark_mesh_atoms(std::vector<AtomRecord>& atoms, const Representation& r);

@@ -683,7 +683,8 @@ val Viewer::exportText(std::string format) {
         options.style =
             x3d::parse_style(render::style_name(style_)).value_or(x3d::Style::kBallAndStick);
         options.class_looks = render::export_looks(styles_, shading_);
-        made = x3d::molecule_scene(molecule_, options);
+        made = render::representation_scene(molecule_, options, colors_, shading_,
+                                            molecule_renderer_->mesh_opacity(), &representation_);
         scene = &made;
       }
       text = format == "x3d"    ? x3d::write_x3d_xml(*scene)

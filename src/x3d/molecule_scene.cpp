@@ -758,6 +758,39 @@ struct Builder {
       }
   }
 
+  void mesh_shape(NodeId group, const MeshShape& m) {
+    NodeId shape = s.add_node("Shape", m.name);
+    NodeId appearance = s.add_node("Appearance");
+    NodeId mat = s.add_node("Material");
+    // The atom shader's defaults (Ka 0.2, Ks 0.5, phongN 32 of the manifest) as X3D's terms.
+    s.set(mat, "ambientIntensity", make_float(0.2f));
+    s.set(mat, "specularColor", make_floats(FieldType::SFColor, {0.5f, 0.5f, 0.5f}));
+    s.set(mat, "shininess", make_float(0.25f));
+    if (m.transparency > 0) s.set(mat, "transparency", make_float(round3(m.transparency)));
+    s.add_child(appearance, "material", mat);
+    s.add_child(shape, "appearance", appearance);
+    NodeId set = s.add_node("IndexedTriangleSet");
+    s.set(set, "solid", make_bool(false));  // a cartoon's ribbons are seen from both sides
+    s.set(set, "index", make_ints(m.indices));
+    NodeId coord = s.add_node("Coordinate");
+    std::vector<float> p(m.positions);
+    for (float& v : p) v = round3(v);
+    s.set(coord, "point", make_floats(FieldType::MFVec3f, std::move(p)));
+    s.add_child(set, "coord", coord);
+    NodeId normal = s.add_node("Normal");
+    std::vector<float> n(m.normals);
+    for (float& v : n) v = round3(v);
+    s.set(normal, "vector", make_floats(FieldType::MFVec3f, std::move(n)));
+    s.add_child(set, "normal", normal);
+    NodeId color = s.add_node("Color");
+    std::vector<float> c(m.colors);
+    for (float& v : c) v = round3(v);
+    s.set(color, "color", make_floats(FieldType::MFColor, std::move(c)));
+    s.add_child(set, "color", color);
+    s.add_child(shape, "geometry", set);
+    s.add_child(group, "children", shape);
+  }
+
   Scene build() {
     bool classic_only = opt.labels || opt.loq;
     if (opt.profile == Profile::kInstanced && classic_only)
@@ -784,8 +817,17 @@ struct Builder {
         max_r = std::max(max_r, atom_radius(mol, a, opt.style));
       }
     }
+    if (opt.mesh && !opt.mesh->positions.empty()) {
+      const std::vector<float>& p = opt.mesh->positions;
+      if (mol.atoms.empty()) lo = hi = {p[0], p[1], p[2]};
+      for (size_t i = 0; i + 2 < p.size(); i += 3) {
+        lo = {std::min(lo.x, p[i]), std::min(lo.y, p[i + 1]), std::min(lo.z, p[i + 2])};
+        hi = {std::max(hi.x, p[i]), std::max(hi.y, p[i + 1]), std::max(hi.z, p[i + 2])};
+      }
+    }
     viewpoint(lo, hi, max_r);
     NodeId group = s.add_node("Group", "Molecule");
+    if (opt.mesh && !opt.mesh->indices.empty()) mesh_shape(group, *opt.mesh);
     if (opt.style == Style::kWireframe)
       wireframe(group);
     else if (instanced)

@@ -49,6 +49,19 @@ struct ClassLook {
   std::string vertex, fragment;
 };
 
+// A mesh drawn with the atoms (the page's cartoon or molecular surface,
+// render/representation.h, which also gives the molecule without the atoms it stands for):
+// one Shape with an IndexedTriangleSet, per-vertex normals and colours (each vertex its
+// atom's colour as the page draws it), and a Material. No ComposedShader: the atom shader
+// takes its colour from a uniform, and a mesh's colour is per vertex.
+struct MeshShape {
+  std::string name;                       // DEF: "Cartoon", "Surface"
+  std::vector<float> positions, normals;  // xyz per vertex
+  std::vector<float> colors;              // rgb per vertex
+  std::vector<int32_t> indices;           // three per triangle, counter-clockwise from outside
+  float transparency = 0;
+};
+
 struct MoleculeSceneOptions {
   Style style = Style::kBallAndStick;
   // kAuto: instanced above instanced_threshold atoms, unless labels or loq is asked for. Labels
@@ -61,6 +74,7 @@ struct MoleculeSceneOptions {
   std::string title;    // WorldInfo and meta title; the molecule's title when empty
   // Per element class: the page's shading; none: the atom shader's manifest defaults.
   std::array<std::optional<ClassLook>, chem::kElementClassCount> class_looks;
+  std::optional<MeshShape> mesh;
 };
 
 // The radius an atom is exported with in the style (Angstrom): chem::atom_radius, except that

@@ -9,7 +9,10 @@
 #include "chem/molecule.h"
 #include "chem/secondary.h"
 #include "chem/selection.h"
+#include "render/color_schemes.h"
 #include "render/representation.h"
+#include "x3d/x3d_test_util.h"
+#include "x3d/x3d_xml.h"
 
 namespace sx3d::render {
 namespace {
@@ -51,6 +54,39 @@ TEST(Representation, TheSurfaceWrapsEachChainsPolymer) {
   Representation s = build_representation(dna, chem::MeshKind::kSurface, {});
   EXPECT_EQ(s.mesh_atoms, chem::select_atoms(dna, "(protein or nucleic) and model 1"));
   for (uint32_t i : s.mesh.indices) ASSERT_LT(i, s.mesh.vertices.size());
+}
+
+// The export writes what is shown: the mesh's triangles, normals and colours, and as atoms
+// only those the mesh does not stand for; valid X3D 4.0.
+TEST(Representation, TheExportCarriesTheMeshAndTheAtomsBesideIt) {
+  chem::Molecule mol = load("4HHB.pdb");
+  Representation r =
+      build_representation(mol, chem::MeshKind::kCartoon, chem::secondary_structure(mol));
+  chem::Molecule rest = atoms_beside_mesh(mol, r);
+  EXPECT_EQ(rest.atoms.size(), mol.atoms.size() - r.mesh_atoms.size());
+  EXPECT_EQ(chem::select_atoms(rest, "resname HEM").size(), 172u);
+  EXPECT_TRUE(chem::select_atoms(rest, "protein").empty());
+  x3d::MoleculeSceneOptions options;
+  options.style = chem::Style::kCartoon;
+  x3d::Scene scene = representation_scene(mol, options, {}, ShadingTable::defaults(), 1.0f, &r);
+  std::string text = x3d::write_x3d_xml(scene);
+  EXPECT_EQ(x3d::testing::validate_x3d(text, "cartoon.x3d"), "");
+  x3d::Scene back = x3d::read_x3d_xml(text, {});
+  size_t sets = 0;
+  for (size_t i = 0; i < back.nodes.size(); ++i) {
+    const x3d::Node& n = back.node(x3d::NodeId(i));
+    if (n.type != "IndexedTriangleSet") continue;
+    ++sets;
+    const x3d::Field* index = n.find("index");
+    ASSERT_NE(index, nullptr);
+    EXPECT_EQ(index->value.size(), r.mesh.indices.size());
+  }
+  EXPECT_EQ(sets, 1u);
+  // By chain by default: the mesh's colours are not all one.
+  x3d::MeshShape m =
+      export_mesh(mol, r, scheme_colors(mol, ColorScheme::kChain), ShadingTable::defaults());
+  ASSERT_EQ(m.colors.size(), r.mesh.vertices.size() * 3);
+  EXPECT_NE(m.colors.front(), m.colors[m.colors.size() - 3]);
 }
 
 TEST(Representation, ProteinsOpenAsACartoonAndSmallMoleculesAsAtoms) {
