@@ -82,7 +82,7 @@ in vec4 x3d_Vertex;
 // The uniform names are the dissertation's: modelViewProjection, model, modelIT and
 // viewPosition. The converter binds them to the X3D browser's matrices; under that binding
 // "model space" is eye space and viewPosition is the origin.
-void main_entry(vec4 position, vec3 normal, mat4 modelViewProjection, mat4 model, mat4 modelIT, out vec4 oPosition, out vec3 oWorldPos, out vec3 oNormal)
+void main_entry(vec4 position, vec3 normal, out vec4 oPosition, out vec3 oWorldPos, out vec3 oNormal)
 {
   oPosition = x3d_ProjectionMatrix * x3d_ModelViewMatrix * position;
   oWorldPos = (x3d_ModelViewMatrix * position).xyz;
@@ -97,7 +97,7 @@ void main()
   vec4 oPosition_;
   vec3 oWorldPos_;
   vec3 oNormal_;
-  main_entry(position_, normal_, x3d_ProjectionMatrix * x3d_ModelViewMatrix, x3d_ModelViewMatrix, mat4(x3d_NormalMatrix), oPosition_, oWorldPos_, oNormal_);
+  main_entry(position_, normal_, oPosition_, oWorldPos_, oNormal_);
   gl_Position = oPosition_;
   v_TEXCOORD0 = vec4(oWorldPos_, 1.0);
   v_TEXCOORD1 = vec4(oNormal_, 1.0);
@@ -117,7 +117,7 @@ uniform float phongN;
 uniform float transparency;
 out vec4 fragColor;
 // Atom shader, fragment program (Cg, fp30 style): Blinn-Phong with a white highlight.
-void main_entry(vec3 worldPos, vec3 normal, vec3 viewPosition, vec3 lightPosition, vec3 baseColor, float Ka, float Kd, float Ks, float phongN, float transparency, out vec4 oColor)
+void main_entry(vec3 worldPos, vec3 normal, out vec4 oColor)
 {
   vec3 N = normalize(normal);
   vec3 L = normalize(lightPosition - worldPos);
@@ -135,7 +135,7 @@ void main()
   vec3 normal_;
   normal_ = v_TEXCOORD1.xyz;
   vec4 oColor_;
-  main_entry(worldPos_, normal_, vec3(0.0), lightPosition, baseColor, Ka, Kd, Ks, phongN, transparency, oColor_);
+  main_entry(worldPos_, normal_, oColor_);
   fragColor = oColor_;
 }
 ]]></xsl:variable>

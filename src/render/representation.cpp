@@ -50,8 +50,8 @@ Representation build_representation(const chem::Molecule& mol, chem::MeshKind ki
           r.mesh_atoms.push_back(a);
     return r;
   }
-  // One surface per chain (as Mol* draws them), over the polymer residues of the first model;
-  // a chain's runs (its waters listed later) are one chain by name.
+  // One surface per Chain entry (as Mol* draws one per chain), over the polymer residues of
+  // the first model: a chain's later run (its waters) holds no polymer and adds nothing.
   size_t total = 0;
   for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
     for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
