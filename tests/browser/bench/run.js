@@ -9,7 +9,7 @@
 // Prints a table with each peer's ratio to the fastest peer and writes build/bench/results.json.
 //
 // Usage: node tests/browser/bench/run.js [--sizes 1crn,100k,1m,x3d10k,x3d100k]
-//          [--viewers ours,molstar,ngl,3dmol,x_ite] [--styles ball-and-stick,spacefill]
+//          [--viewers ours,molstar,ngl,3dmol,x_ite] [--styles ball-and-stick,spacefill,cartoon,surface]
 //          [--shaders toon,noisebump]   (ours also with that library shader on every atom)
 //          [--x3d-forms protos,shapes]
 //          [--rotate-ms 5000] [--out build/bench/results.json] [--no-lines-fallback]
@@ -38,7 +38,7 @@ export const VIEWERS = {
   ours: { page: 'ours.html', kinds: ['molecule', 'x3d'] },
   molstar: { page: 'molstar.html', kinds: ['molecule'] },
   ngl: { page: 'ngl.html', kinds: ['molecule'] },
-  '3dmol': { page: '3dmol.html', kinds: ['molecule'] },
+  '3dmol': { page: '3dmol.html', kinds: ['molecule'], without: ['surface'] },  // its surface is another API
   x_ite: { page: 'x_ite.html', kinds: ['x3d'] },
 };
 const PEERS = ['molstar', 'ngl', '3dmol', 'x_ite'];
@@ -250,7 +250,8 @@ export function planCases(opts) {
     const styles = kind === 'x3d' ? opts.x3dForms : opts.styles;
     for (const style of styles) {
       for (const viewer of opts.viewers)
-        if (VIEWERS[viewer].kinds.includes(kind)) cases.push({ size, style, viewer });
+        if (VIEWERS[viewer].kinds.includes(kind) && !(VIEWERS[viewer].without || []).includes(style))
+          cases.push({ size, style, viewer });
       // Ours with a library shader style on every atom ("spacefill+toon"), beside the built-in.
       if (kind === 'molecule' && opts.viewers.includes('ours'))
         for (const shader of opts.shaders || []) cases.push({ size, style: `${style}+${shader}`, viewer: 'ours' });
