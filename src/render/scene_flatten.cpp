@@ -1041,6 +1041,134 @@ glm::mat4 billboard_rotation(glm::vec3 to_viewer, glm::vec3 axis, glm::vec3 view
   return glm::mat4(glm::vec4(x, 0), glm::vec4(a, 0), glm::vec4(p, 0), glm::vec4(0, 0, 0, 1));
 }
 
+namespace {
+
+TextMetrics text_metrics = nullptr;
+
+// The next code point of UTF-8 text (a bad byte is taken as Latin-1, as files of the 1990s
+// are written).
+uint32_t next_code_point(const std::string& str, size_t& i) {
+  auto byte = [&](size_t k) { return uint32_t(uint8_t(str[k])); };
+  uint32_t c = byte(i);
+  int more = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0;
+  if (more == 0) {
+    ++i;
+    return c;
+  }
+  uint32_t cp = c & (0x3Fu >> more);
+  for (int k = 1; k <= more; ++k) {
+    if (i + size_t(k) >= str.size() || (byte(i + size_t(k)) & 0xC0) != 0x80) {
+      ++i;
+      return c;
+    }
+    cp = (cp << 6) | (byte(i + size_t(k)) & 0x3F);
+  }
+  i += size_t(more) + 1;
+  return cp;
+}
+
+}  // namespace
+
+void set_text_metrics(TextMetrics metrics) {
+  text_metrics = metrics;
+}
+
+float glyph_advance(int font, uint32_t codepoint) {
+  float a = text_metrics ? text_metrics(font, codepoint) : 0.6f;
+  return std::clamp(a, 0.0f, kGlyphCellEm);
+}
+
+Mesh text_mesh(const Scene& s, const Node& text) {
+  Mesh m;
+  m.solid = boolean(s, text, "solid", false);
+  int family = 0, style = 0;
+  float size = 1.0f, spacing = 1.0f;
+  std::string major = "BEGIN", minor = "FIRST";
+  if (NodeId fs = child(text, "fontStyle"); fs != x3d::kNoNode) {
+    const Node& f = s.node(fs);
+    // The first family we know wins; a named font we do not have falls to the next, then SERIF.
+    for (const std::string& name : strings(s, f, "family")) {
+      if (name == "SERIF" || name == "SANS" || name == "TYPEWRITER") {
+        family = name == "SERIF" ? 0 : name == "SANS" ? 1 : 2;
+        break;
+      }
+    }
+    std::vector<std::string> st = strings(s, f, "style");
+    if (!st.empty())
+      style = st[0] == "BOLD" ? 1 : st[0] == "ITALIC" ? 2 : st[0] == "BOLDITALIC" ? 3 : 0;
+    size = number(s, f, "size", 1.0f);
+    spacing = number(s, f, "spacing", 1.0f);
+    std::vector<std::string> j = strings(s, f, "justify");
+    if (!j.empty() && !j[0].empty()) major = j[0];
+    if (j.size() > 1 && !j[1].empty()) minor = j[1];
+  }
+  int font = text_font_index(family, style);
+  m.text_font = int8_t(font);
+  std::vector<std::string> lines = strings(s, text, "string");
+  std::vector<float> lengths = floats(s, text, "length");
+  float max_extent = number(s, text, "maxExtent", 0.0f);
+  // Each line's code points and natural width (ems times size).
+  std::vector<std::vector<uint32_t>> cps(lines.size());
+  std::vector<float> widths(lines.size(), 0.0f);
+  float widest = 0.0f;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    for (size_t i = 0; i < lines[l].size();) {
+      uint32_t c = next_code_point(lines[l], i);
+      if (c < uint32_t(kGlyphFirst) || c > uint32_t(kGlyphLast)) c = '?';
+      cps[l].push_back(c);
+      widths[l] += glyph_advance(font, c) * size;
+    }
+  }
+  // length[i] > 0 stretches or squeezes line i to that length; maxExtent squeezes every line
+  // by the same factor when the longest is past it (X3D 15.4.1).
+  std::vector<float> scale(lines.size(), 1.0f);
+  for (size_t l = 0; l < lines.size(); ++l) {
+    if (l < lengths.size() && lengths[l] > 0.0f && widths[l] > 0.0f)
+      scale[l] = lengths[l] / widths[l];
+    widest = std::max(widest, widths[l] * scale[l]);
+  }
+  if (max_extent > 0.0f && widest > max_extent)
+    for (float& k : scale) k *= max_extent / widest;
+  float step = size * spacing;
+  float n = float(lines.size());
+  // Minor justification: where the first line's baseline is.
+  float first = 0.0f;
+  if (minor == "BEGIN")
+    first = -kGlyphAscentEm * size;
+  else if (minor == "MIDDLE")
+    first = (-kGlyphAscentEm * size + (n - 1.0f) * step + kGlyphDescentEm * size) * 0.5f;
+  else if (minor == "END")
+    first = (n - 1.0f) * step + kGlyphDescentEm * size;
+  const float atlas_w = float(kGlyphColumns * kGlyphCellPixels);
+  const float atlas_h = float(kGlyphRows * kGlyphCellPixels);
+  glm::vec3 normal(0.0f, 0.0f, 1.0f);
+  for (size_t l = 0; l < lines.size(); ++l) {
+    float width = widths[l] * scale[l];
+    float x = major == "MIDDLE" ? -width * 0.5f : major == "END" ? -width : 0.0f;
+    float baseline = first - float(l) * step;
+    float y0 = baseline - kGlyphBaselineEm * size, y1 = y0 + kGlyphCellEm * size;
+    for (uint32_t c : cps[l]) {
+      float advance = glyph_advance(font, c);
+      float x1 = x + advance * size * scale[l];
+      if (c != ' ' && advance > 0.0f) {
+        int cell = int(c) - kGlyphFirst;
+        float u0 = float((cell % kGlyphColumns) * kGlyphCellPixels) / atlas_w;
+        float u1 = u0 + advance * kGlyphEmPixels / atlas_w;
+        float v_top = float((cell / kGlyphColumns) * kGlyphCellPixels) / atlas_h;
+        float v_bottom = v_top + float(kGlyphCellPixels) / atlas_h;
+        glm::vec3 p[4] = {{x, y0, 0.0f}, {x1, y0, 0.0f}, {x1, y1, 0.0f}, {x, y1, 0.0f}};
+        glm::vec2 uv[4] = {{u0, v_bottom}, {u1, v_bottom}, {u1, v_top}, {u0, v_top}};
+        for (int k : {0, 1, 2, 0, 2, 3}) {
+          add_vertex(m, p[k], normal);
+          m.texcoords.insert(m.texcoords.end(), {uv[k].x, uv[k].y});
+        }
+      }
+      x = x1;
+    }
+  }
+  return m;
+}
+
 std::optional<Mesh> build_mesh(const Scene& s, NodeId geometry, std::string& message) {
   const Node& n = s.node(geometry);
   const std::string& t = n.type;
@@ -1062,6 +1190,7 @@ std::optional<Mesh> build_mesh(const Scene& s, NodeId geometry, std::string& mes
   if (t == "IndexedLineSet") return indexed_line_set(s, n);
   if (t == "LineSet") return line_set(s, n);
   if (t == "PointSet") return point_set(s, n);
+  if (t == "Text") return text_mesh(s, n);
   message = t + " is not drawn";
   return std::nullopt;
 }

@@ -26,6 +26,8 @@ struct Mesh {
   std::vector<float> texcoords;  // uv per vertex, or empty
   bool solid = true;             // back faces culled
   float sphere_radius = 0.0f;    // > 0: a Sphere node's mesh (the GL side may ray-cast it)
+  int8_t text_font = -1;         // >= 0: a Text node's glyph quads, textured from that font's
+                                 // atlas (text_font_index; texcoords are atlas coordinates)
   glm::vec3 lo{0.0f}, hi{0.0f};  // object-space bounds
   size_t vertex_count() const { return positions.size() / 3; }
 };
@@ -169,6 +171,31 @@ struct FlatScene {
   glm::vec3 center() const { return (lo + hi) * 0.5f; }
   float radius() const { return glm::length(hi - lo) * 0.5f; }
 };
+
+// Text (X3D 4.0 15.4.1, FontStyle 15.4.2). The glyphs are rasterised by the page's own fonts
+// (a 2D canvas, scene_renderer_gl.cpp) into one atlas texture per font, and a Text is a mesh
+// of one textured quad per glyph in its local XY plane, facing +z: the browser's fonts are
+// antialiased, have serif, sans and typewriter families and every Latin-1 glyph, which a
+// built-in font in the core would not give for less code. Layout is here, GL-free: a glyph's
+// quad is its advance wide (so neighbours never overlap and need no sorting) and
+// kGlyphCellEm tall, baseline kGlyphBaselineEm above the cell's bottom.
+inline constexpr int kGlyphFirst = 32, kGlyphLast = 255;   // Latin-1; others draw as '?'
+inline constexpr int kGlyphColumns = 16, kGlyphRows = 14;  // cells in an atlas
+inline constexpr int kGlyphCellPixels = 64, kGlyphEmPixels = 40;
+inline constexpr float kGlyphCellEm = float(kGlyphCellPixels) / kGlyphEmPixels;  // 1.6
+inline constexpr float kGlyphBaselineEm = 0.4f;                        // cell bottom to baseline
+inline constexpr float kGlyphAscentEm = 0.8f, kGlyphDescentEm = 0.2f;  // for minor justify
+// family: 0 SERIF, 1 SANS, 2 TYPEWRITER; style: 0 PLAIN, 1 BOLD, 2 ITALIC, 3 BOLDITALIC.
+inline int text_font_index(int family, int style) {
+  return family * 4 + style;
+}
+// A glyph's advance in ems for a font: the page measures its fonts (set_text_metrics);
+// without it (natively) 0.6 for every glyph, a typewriter font's advance.
+using TextMetrics = float (*)(int font, uint32_t codepoint);
+void set_text_metrics(TextMetrics metrics);
+float glyph_advance(int font, uint32_t codepoint);
+// A Text node's mesh (exposed for the tests).
+Mesh text_mesh(const x3d::Scene& scene, const x3d::Node& text);
 
 // Walks the scene's root statements. ProtoInstances are expanded in place
 // (x3d::instantiate), which is why the scene is taken by reference.
