@@ -137,22 +137,8 @@ inline Profile unfolded(Profile pr, const Frame& f) {
   return pr;
 }
 
-// pack_normal's encoding (triangle_mesh.h), rounding half away from zero by truncation
-// instead of its two lroundf calls, which were an eighth of the whole build.
 inline uint32_t pack(vec3 n) {
-  float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
-  if (!(l1 > 0.0f)) return 0;
-  n *= 1.0f / l1;
-  float ex = n.x, ey = n.y;
-  if (n.z < 0.0f) {
-    ex = (1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f);
-    ey = (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f);
-  }
-  auto snorm = [](float f) {
-    f = std::clamp(f, -1.0f, 1.0f) * 32767.0f;
-    return uint32_t(uint16_t(int16_t(int32_t(f + (f >= 0.0f ? 0.5f : -0.5f)))));
-  };
-  return snorm(ex) | snorm(ey) << 16;
+  return pack_normal(n);
 }
 
 // Grows a vector by n elements and returns where they start: the writers below fill them

@@ -49,8 +49,11 @@ inline uint32_t pack_normal(glm::vec3 n) {
     e = glm::vec2((1.0f - std::abs(n.y)) * (n.x >= 0.0f ? 1.0f : -1.0f),
                   (1.0f - std::abs(n.x)) * (n.y >= 0.0f ? 1.0f : -1.0f));
   }
+  // Half away from zero by truncation: two lroundf calls here were an eighth of the cartoon's
+  // build (tests/bench/cartoon.cpp).
   auto snorm = [](float f) {
-    return uint32_t(uint16_t(int16_t(std::lround(std::clamp(f, -1.0f, 1.0f) * 32767.0f))));
+    f = std::clamp(f, -1.0f, 1.0f) * 32767.0f;
+    return uint32_t(uint16_t(int16_t(int32_t(f + (f >= 0.0f ? 0.5f : -0.5f)))));
   };
   return snorm(e.x) | snorm(e.y) << 16;
 }

@@ -41,6 +41,9 @@ before(async () => {
   ({ page, errors } = await openViewer(browser.context, `${server.url}/`));
   defaults = await page.evaluate((classes) => Object.fromEntries(classes.map((c) =>
     [c, window.viewer.getShaderParam(c, 'baseColor')])), CLASSES);
+  // Every atom's pixels are checked: an atom style, not the cartoon a protein opens with
+  // (cartoon.test.js checks that one residue by residue).
+  await page.evaluate(() => window.viewer.setStyle('ball-and-stick'));
 });
 let defaults;
 after(async () => { await browser?.close(); await server?.stop(); });
