@@ -407,6 +407,14 @@ class Parser {
         "sample",          "precise",  "groupshared", "varying",
         "__inline",        "snorm",    "unorm",       "forceinline",
         "noinline",        "flat"};
+    // GLSL before 1.30 (ES 1.00, 1.10, 1.20) has none of 1.30's and ES 3.00's layout, smooth,
+    // noperspective, buffer, memory or precise qualifiers: they are ordinary names there
+    // (vec4 shade(vec4 layout) is valid GLSL ES 1.00). flat stays: ES 1.00 reserves it.
+    static const std::unordered_set<std::string_view> kGlsl130 = {
+        "smooth", "noperspective", "precise", "layout", "buffer", "coherent", "readonly",
+        "writeonly"};
+    if (glsl() && module_.glsl_version < 130 && kGlsl130.count(std::string_view(w)) != 0)
+      return false;
     return glsl() ? kGlsl.count(std::string_view(w)) != 0 : kCg.count(std::string_view(w)) != 0;
   }
 
