@@ -32,8 +32,9 @@ TEST(MeaningFound, NewerQualifierWordsAreNamesInOldGlsl) {
     auto r = sx3d::slc::convert(std::string(version) + src, Language::kGlsl, Language::kGlslEs300,
                                 Stage::kFragment, o);
     ASSERT_TRUE(r.ok) << slc_test::errors_of(r) << version;
-    EXPECT_TRUE(has(r.code, "vec4 shade(vec4 layout_)\n{\n  float smooth_ = sample_;\n"
-                            "  layout_.yx = layout_.xy * smooth_;\n  return layout_;"))
+    EXPECT_TRUE(has(r.code,
+                    "vec4 shade(vec4 layout_)\n{\n  float smooth_ = sample_;\n"
+                    "  layout_.yx = layout_.xy * smooth_;\n  return layout_;"))
         << r.code;
     EXPECT_TRUE(has(r.code, "float buffer_ = 0.5;")) << r.code;
     EXPECT_TRUE(has(r.code, "  float precise_ = buffer_;")) << r.code;
