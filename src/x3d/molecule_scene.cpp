@@ -769,9 +769,15 @@ struct Builder {
     if (m.transparency > 0) s.set(mat, "transparency", make_float(round3(m.transparency)));
     s.add_child(appearance, "material", mat);
     s.add_child(shape, "appearance", appearance);
-    NodeId set = s.add_node("IndexedTriangleSet");
+    // IndexedFaceSet rather than IndexedTriangleSet: VRML97 has only the first, and every X3D
+    // browser reads it.
+    NodeId set = s.add_node("IndexedFaceSet");
     s.set(set, "solid", make_bool(false));  // a cartoon's ribbons are seen from both sides
-    s.set(set, "index", make_ints(m.indices));
+    std::vector<int32_t> faces;
+    faces.reserve(m.indices.size() / 3 * 4);
+    for (size_t i = 0; i + 2 < m.indices.size(); i += 3)
+      faces.insert(faces.end(), {m.indices[i], m.indices[i + 1], m.indices[i + 2], -1});
+    s.set(set, "coordIndex", make_ints(std::move(faces)));
     NodeId coord = s.add_node("Coordinate");
     std::vector<float> p(m.positions);
     for (float& v : p) v = round3(v);

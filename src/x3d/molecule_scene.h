@@ -51,7 +51,7 @@ struct ClassLook {
 
 // A mesh drawn with the atoms (the page's cartoon or molecular surface,
 // render/representation.h, which also gives the molecule without the atoms it stands for):
-// one Shape with an IndexedTriangleSet, per-vertex normals and colours (each vertex its
+// one Shape with an IndexedFaceSet of triangles, per-vertex normals and colours (each vertex its
 // atom's colour as the page draws it), and a Material. No ComposedShader: the atom shader
 // takes its colour from a uniform, and a mesh's colour is per vertex.
 struct MeshShape {

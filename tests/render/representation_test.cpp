@@ -75,11 +75,11 @@ TEST(Representation, TheExportCarriesTheMeshAndTheAtomsBesideIt) {
   size_t sets = 0;
   for (size_t i = 0; i < back.nodes.size(); ++i) {
     const x3d::Node& n = back.node(x3d::NodeId(i));
-    if (n.type != "IndexedTriangleSet") continue;
+    if (n.type != "IndexedFaceSet") continue;
     ++sets;
-    const x3d::Field* index = n.find("index");
+    const x3d::Field* index = n.find("coordIndex");
     ASSERT_NE(index, nullptr);
-    EXPECT_EQ(index->value.size(), r.mesh.indices.size());
+    EXPECT_EQ(index->value.size(), r.mesh.indices.size() / 3 * 4);  // each triangle ends in -1
   }
   EXPECT_EQ(sets, 1u);
   // By chain by default: the mesh's colours are not all one.
