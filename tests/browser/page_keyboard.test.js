@@ -235,8 +235,10 @@ test('the live region says the file, counts, chains, ligands and the picked atom
     `4HHB.pdb: ${loaded.atoms} atoms, ${loaded.bonds} bonds; ${het.chains.length} chains (${het.chains.join(', ')}); ` +
     `ligands: ${ligands}; ${het.waters} waters.`);
   assert.ok(het.waters > 0 && het.ligands.length >= 2, 'the case is real');
+  // The atom nearest the viewer: a click at its centre hits it (in an atom style: the protein
+  // opened as a cartoon, which draws its residues, not its atoms).
+  await page.evaluate(() => window.viewer.setStyle('ball-and-stick'));
   await nextFrame(page);
-  // The atom nearest the viewer: a click at its centre hits it.
   const front = await page.evaluate(() => {
     const v = window.viewer;
     let best = null;

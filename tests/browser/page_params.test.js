@@ -64,11 +64,11 @@ test('?style=NAME sets the style; a wrong name lists the styles', async () => {
   assert.equal(await page.locator('#style').inputValue(), 'spacefill');
   assert.deepEqual(errors, []);
   await page.close();
-  const bad = await open('?style=cartoon');
+  const bad = await open('?style=plaid');
   const styles = await bad.page.evaluate(() => window.viewer.styles());
   await bad.page.waitForFunction(() => document.body.dataset.loaded && !document.getElementById('error').hidden);
   const error = await bad.page.locator('#error-text').textContent();
-  assert.equal(error, `?style=cartoon: not a style; the styles are ${styles.join(', ')}`);
+  assert.equal(error, `?style=plaid: not a style; the styles are ${styles.join(', ')}`);
   assert.equal(await bad.page.evaluate(() => window.viewer.style), 'ball-and-stick');
   await bad.page.close();
 });
