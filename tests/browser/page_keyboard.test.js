@@ -236,8 +236,8 @@ test('the live region says the file, counts, chains, ligands and the picked atom
     `ligands: ${ligands}; ${het.waters} waters.`);
   assert.ok(het.waters > 0 && het.ligands.length >= 2, 'the case is real');
   // The atom nearest the viewer: a click at its centre hits it (in an atom style: the protein
-  // opened as a cartoon, which draws its residues, not its atoms).
-  await page.evaluate(() => window.viewer.setStyle('ball-and-stick'));
+  // opened as a cartoon, which draws its residues, not its atoms, and hid its waters).
+  await page.evaluate(() => { window.viewer.setStyle('ball-and-stick'); window.viewer.show(); });
   await nextFrame(page);
   const front = await page.evaluate(() => {
     const v = window.viewer;
