@@ -1,0 +1,383 @@
+// The cases of tests/browser/slc_meaning.test.js (its header says what they compare). Each:
+//   id, from ('hlsl' | 'cg' | 'glsl'), vs, fs (sources; vsEntry / fsEntry for Cg and HLSL),
+//   ref: {vs, fs}, GLSL ES (1.00 or 3.00) drawn as written,
+//   uniforms: name -> value (matrices as rows; NAME_rowK gives a reference row K of NAME),
+//   draw: 'quad' (default: two triangles over the framebuffer) or 'ids' (a 4-vertex strip from
+//         gl_VertexID, 2 instances, no attributes),
+//   mutants: [{what, stage, find, replace}]: the wrong output an old bug gave, made from the
+//         converted text by a regular expression; it must differ from the reference.
+export const W = 8, H = 6;
+
+// ---- shared stages ----------------------------------------------------------------------
+// Position and TEXCOORD0 straight through: uv is (0, 0) at the bottom left, (1, 1) top right.
+const D3D_VS = `void vs(float4 p : POSITION, float2 uv : TEXCOORD0,
+        out float4 oPos : POSITION, out float2 oUv : TEXCOORD0) { oPos = p; oUv = uv; }`;
+const REF_VS = `#version 300 es
+in vec4 x3d_Vertex;
+in vec4 x3d_TexCoord0;
+out vec2 uv;
+void main() { gl_Position = x3d_Vertex; uv = x3d_TexCoord0.xy; }`;
+const refFs = (decls, body) => `#version 300 es
+precision highp float;
+precision highp int;
+in vec2 uv;
+out vec4 colour;
+${decls}
+void main() { ${body} }`;
+const GLSL100_VS = `attribute vec4 position;
+attribute vec2 texcoord;
+varying vec2 uv;
+void main() { uv = texcoord; gl_Position = position; }`;
+
+// HLSL / Cg fragment stage with the shared vertex stage.
+const d3d = (id, from, fs, ref, extra = {}) => ({
+  id, from, vs: D3D_VS, vsEntry: 'vs', fs, fsEntry: 'main', ref: { vs: REF_VS, fs: ref }, ...extra,
+});
+
+// Non-symmetric matrices, so that an order or a transpose shows.
+const R3 = [[1, 2, 0.5], [-1, 0.25, 3], [0.75, -2, 1.5]];
+const M4 = [[1, 2, 3, 4], [0.5, -1, 1.5, -2], [0.25, 0.75, -0.5, 2.5], [-3, 1, 0.125, 0.5]];
+const T4 = [[0.5, 0.1, 0, 0.2], [0.3, 0.9, 0.1, 0], [0.1, 0.2, 0.7, 0.3], [0, 0, 0.5, 1]];
+
+export const cases = [
+  // ---- HLSL ------------------------------------------------------------------------------
+  // float2x2 m = 1.0 and float2x2(0.5) fill all four elements (GLSL's mat2(1.0) is the
+  // identity).
+  d3d('hlsl matrix from a scalar fills it', 'hlsl',
+      `float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float2x2 m = 1.0;
+  float2x2 n = float2x2(0.5);
+  float3x3 z = 0;
+  return float4(mul(m, uv), mul(n, uv).x, mul(z, uv.xyx).y + 1);
+}`,
+      refFs('', 'float s = uv.x + uv.y; colour = vec4(s, s, 0.5 * s, 1.0);'),
+      { mutants: [{ what: 'float2x2 m = 1.0 as mat2(1.0)', find: 'mat2\\(vec2\\(1\\.0\\), vec2\\(1\\.0\\)\\)', replace: 'mat2(1.0)' }] }),
+  // mul(M, v) is M v, mul(v, M) is v^T M, M[i] is row i, _m02 / _34 pick row and column,
+  // float2x2(1, 2, 3, 4) has the rows (1, 2) and (3, 4). The reference reads the rows as vectors.
+  d3d('hlsl mul order, rows and element names', 'hlsl',
+      `float3x3 R;
+float4x4 M;
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float3 v = float3(uv, 1);
+  float3 a = mul(R, v);
+  float3 b = mul(v, R);
+  float4 r1 = M[1];
+  float e = M._m02 + M._34 * 10;
+  float2x2 k = float2x2(1, 2, 3, 4);
+  float2 kv = mul(k, uv);
+  float3x3 t = transpose(R);
+  return float4(a.x + b.y, a.z - b.x, dot(r1, float4(uv, uv)) + e, kv.x - kv.y * 0.5 + t[0].y);
+}`,
+      refFs('uniform vec3 R_row0, R_row1, R_row2;\nuniform vec4 M_row0, M_row1, M_row2, M_row3;',
+            `vec3 v = vec3(uv, 1.0);
+  vec3 a = vec3(dot(R_row0, v), dot(R_row1, v), dot(R_row2, v));
+  vec3 b = v.x * R_row0 + v.y * R_row1 + v.z * R_row2;
+  float e = M_row0.z + M_row2.w * 10.0;
+  vec2 kv = vec2(uv.x + 2.0 * uv.y, 3.0 * uv.x + 4.0 * uv.y);
+  colour = vec4(a.x + b.y, a.z - b.x, dot(M_row1, vec4(uv, uv)) + e, kv.x - kv.y * 0.5 + R_row1.x);`),
+      { uniforms: { R: R3, M: M4 },
+        mutants: [{ what: 'mul(v, M) as M * v', find: 'R \\* v', replace: 'v * R' }] }),
+  // A written uniform's private copy goes by declaration: the block's own tint is read in the
+  // block, f's val += 1 changes f's parameter only, g(tint) doubles the copy.
+  d3d('hlsl written uniforms are copied by declaration', 'hlsl',
+      `float4 tint;
+float val;
+void f(float val) { val += 1; }
+void g(inout float4 c) { c *= 2; }
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float4 c = float4(uv, 0.25, 1);
+  { float4 tint = c * 2; c = tint; }
+  f(val);
+  g(tint);
+  return c * val + tint;
+}`,
+      refFs('uniform vec4 tint;\nuniform float val;',
+            'vec4 c = vec4(uv, 0.25, 1.0) * 2.0; colour = c * val + tint * 2.0;'),
+      { uniforms: { tint: [0.1, 0.2, 0.3, 0.4], val: 0.5 },
+        mutants: [{ what: 'the block reads the global copy', find: 'c = tint;', replace: 'c = tint_copy;' }] }),
+  // input is reserved in GLSL: the uniform is input_, its written copy another name.
+  d3d('hlsl written uniform with a reserved name', 'hlsl',
+      `float input;
+float4 main(float2 uv : TEXCOORD0) : COLOR { input *= 2; return float4(input + uv.x, input, 0, 1); }`,
+      refFs('uniform float input_;', 'colour = vec4(2.0 * input_ + uv.x, 2.0 * input_, 0.0, 1.0);'),
+      { uniforms: { input_: 0.3 } }),
+  // The binding table binds the global worldViewProj (to x3d_ProjectionMatrix *
+  // x3d_ModelViewMatrix), not xform's parameter: xform(texViewProj, p) is texViewProj p.
+  {
+    id: 'hlsl binding table goes by declaration', from: 'hlsl',
+    vs: `float4x4 worldViewProj;
+float4x4 texViewProj;
+float4 xform(float4x4 worldViewProj, float4 p) { return mul(worldViewProj, p); }
+void vs(float4 p : POSITION, out float4 o : POSITION, out float4 t : TEXCOORD0) {
+  o = mul(worldViewProj, p);
+  t = xform(texViewProj, p);
+}`, vsEntry: 'vs',
+    fs: 'float4 main(float4 t : TEXCOORD0) : COLOR { return t; }', fsEntry: 'main',
+    ref: {
+      vs: `#version 300 es
+in vec4 x3d_Vertex;
+uniform mat4 x3d_ModelViewMatrix, x3d_ProjectionMatrix;
+uniform vec4 texViewProj_row0, texViewProj_row1, texViewProj_row2, texViewProj_row3;
+out vec4 t;
+void main() {
+  gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * x3d_Vertex;
+  vec4 p = x3d_Vertex;
+  t = vec4(dot(texViewProj_row0, p), dot(texViewProj_row1, p), dot(texViewProj_row2, p), dot(texViewProj_row3, p));
+}`,
+      fs: '#version 300 es\nprecision highp float;\nin vec4 t;\nout vec4 colour;\nvoid main() { colour = t; }',
+    },
+    // The quad shrunk and moved by the model-view matrix, so pixels outside it stay clear.
+    uniforms: { texViewProj: T4, x3d_ModelViewMatrix: [[0.5, 0, 0, 0.25], [0, 0.75, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]],
+                x3d_ProjectionMatrix: [[1, 0, 0, 0], [0, 1, 0, -0.1], [0, 0, 1, 0], [0, 0, 0, 1]] },
+    mutants: [{ what: "xform's parameter bound to the built-in matrices", stage: 'vertex',
+                find: 'return worldViewProj \\* p;', replace: 'return x3d_ProjectionMatrix * x3d_ModelViewMatrix * p;' }],
+  },
+  // D3D9's VPOS: pixel column from the left, row from the top, at the pixels' corners.
+  d3d('hlsl VPOS counts rows from the top', 'hlsl',
+      'float4 main(float2 vp : VPOS) : COLOR { return float4(vp, vp.x * 0.5 + vp.y, 1); }',
+      refFs('', `vec2 px = vec2(floor(gl_FragCoord.x), float(${H - 1}) - floor(gl_FragCoord.y));
+  colour = vec4(px, px.x * 0.5 + px.y, 1.0);`),
+      { mutants: [{ what: 'VPOS as gl_FragCoord.xy', find: 'vp_ = vec2\\(gl_FragCoord[^;]*;', replace: 'vp_ = gl_FragCoord.xy;' }] }),
+  // SV_Position: from the top too, at the pixels' centres.
+  d3d('hlsl SV_Position counts rows from the top', 'hlsl',
+      'float4 main(float4 p : SV_Position) : SV_Target { return float4(p.xy, 0, 1); }',
+      refFs('', `colour = vec4(floor(gl_FragCoord.x) + 0.5, float(${H - 1}) - floor(gl_FragCoord.y) + 0.5, 0.0, 1.0);`)),
+  // HLSL's ddy follows Direct3D's y, down the screen: uv.y falls by 1/H a row.
+  d3d('hlsl ddy is down the screen', 'hlsl',
+      'float4 main(float2 uv : TEXCOORD0) : COLOR { return float4(ddx(uv.x), ddy(uv.y), ddy(uv.x * 3), ddx(uv.y) + 1); }',
+      refFs('', `colour = vec4(1.0 / ${W}.0, -1.0 / ${H}.0, 0.0, 1.0);`),
+      { mutants: [{ what: "ddy with OpenGL's sign", find: '-dFdy\\(', replace: 'dFdy(' }] }),
+  // HLSL's integer % keeps the dividend's sign (C's truncation): n = -4..3 over x, m = -3..2
+  // over y.
+  d3d('hlsl integer % with negative operands', 'hlsl',
+      `float4 main(float2 uv : TEXCOORD0) : COLOR {
+  int n = (int)floor(uv.x * 8) - 4;
+  int m = (int)floor(uv.y * 6) - 3;
+  int a = n % 3;
+  int b = (n * 5) % (m == 0 ? 7 : m);
+  int c = n;
+  c %= -2;
+  int2 d = int2(n, m) % int2(-3, 2);
+  return float4(a, b, c, d.x * 10 + d.y);
+}`,
+      refFs('', `int n = int(floor(uv.x * 8.0)) - 4;
+  int m = int(floor(uv.y * 6.0)) - 3;
+  int q = (m == 0 ? 7 : m);
+  // x % y = x - y * trunc(x / y), written with floats (exact for these small numbers).
+  float a = float(n) - 3.0 * trunc(float(n) / 3.0);
+  float b = float(n * 5) - float(q) * trunc(float(n * 5) / float(q));
+  float c = float(n) + 2.0 * trunc(float(n) / -2.0);
+  float dx = float(n) + 3.0 * trunc(float(n) / -3.0);
+  float dy = float(m) - 2.0 * trunc(float(m) / 2.0);
+  colour = vec4(a, b, c, dx * 10.0 + dy);`),
+      { mutants: [{ what: "GLSL's own % (undefined for negatives)", find: '\\(abs\\(n\\) % 3\\) \\* sign\\(n\\)', replace: 'n % 3' }] }),
+  // tex2D, tex2Dlod and tex2Dproj of a known texture; the reference fetches the texels by
+  // index (NEAREST, every lookup a quarter texel or more from an edge).
+  d3d('hlsl tex2D, tex2Dlod, tex2Dproj', 'hlsl',
+      `sampler2D s;
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  return tex2D(s, uv) * 0.5 + tex2Dlod(s, float4(uv.x + 0.25, uv.y, 0, 0)) * 0.25
+       + tex2Dproj(s, float4(uv * 3, 0, 3)).zyxw * 0.25;
+}`,
+      refFs('uniform sampler2D s;', `ivec2 size = ivec2(4, 3);
+  ivec2 t = ivec2(uv * vec2(size));
+  ivec2 t2 = ivec2(vec2(uv.x + 0.25, uv.y) * vec2(size)) % size;
+  colour = texelFetch(s, t, 0) * 0.5 + texelFetch(s, t2, 0) * 0.25 + texelFetch(s, t, 0).zyxw * 0.25;`)),
+  // Swizzle stores: matrix elements (m._11_12 = ...), a matrix row's part (k[1].xy = ...), a
+  // vector's write mask.
+  d3d('hlsl swizzle and matrix element stores', 'hlsl',
+      `float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float4x4 m = 0;
+  m._11_12 = uv;
+  m._m21_m33 += uv;
+  float3x3 k = 0;
+  k[1].xy = uv.yx;
+  k[2].z += 0.5;
+  float4 v = 0;
+  v.zx = uv;
+  v.w = 1;
+  return float4(m._12 * 2 + m._m21, m._m33 * 3 + k._22, k._21 - k._33, v.x * 4 + v.z + v.w);
+}`,
+      refFs('', 'colour = vec4(2.0 * uv.y + uv.x, 3.0 * uv.y + uv.x, uv.y - 0.5, 4.0 * uv.y + uv.x + 1.0);')),
+  // SV_VertexID / SV_InstanceID are what the draw counts: a strip of 4 vertices drawn twice,
+  // instance k covering the k-th half of the framebuffer.
+  {
+    id: 'hlsl SV_VertexID and SV_InstanceID', from: 'hlsl', draw: 'ids',
+    vs: `void vs(uint id : SV_VertexID, uint inst : SV_InstanceID, out float4 p : POSITION, out float4 c : TEXCOORD0) {
+  float x = (float)(id % 2) + (float)inst - 1;
+  float y = (float)(id / 2) * 2 - 1;
+  p = float4(x, y, 0, 1);
+  c = float4(id % 2, id / 2, inst, 1);
+}`, vsEntry: 'vs',
+    fs: 'float4 main(float4 c : TEXCOORD0) : COLOR { return c; }', fsEntry: 'main',
+    ref: {
+      vs: `#version 300 es
+out vec4 c;
+void main() {
+  int id = gl_VertexID, inst = gl_InstanceID;
+  gl_Position = vec4(float(id % 2 + inst - 1), float(id / 2) * 2.0 - 1.0, 0.0, 1.0);
+  c = vec4(float(id % 2), float(id / 2), float(inst), 1.0);
+}`,
+      fs: '#version 300 es\nprecision highp float;\nin vec4 c;\nout vec4 colour;\nvoid main() { colour = c; }',
+    },
+  },
+  // Intrinsics whose GLSL namesake means something else: fmod keeps x's sign (GLSL's mod
+  // floors), atan2(y, x) is atan(y, x), lerp, frac of negatives, saturate, rsqrt, clip.
+  d3d('hlsl fmod, atan2, lerp, frac, saturate, clip', 'hlsl',
+      `float4 main(float2 uv : TEXCOORD0) : COLOR {
+  clip(uv.x - 0.1);
+  float x = uv.x * 8 - 4;
+  float2 f = fmod(float2(x, -x), 1.5);
+  float a = atan2(uv.y, -uv.x);
+  return float4(f, a + lerp(uv.x, uv.y, 0.25), frac(-x) + saturate(x) + rsqrt(uv.y * 4));
+}`,
+      refFs('', `if (uv.x < 0.1) discard;
+  float x = uv.x * 8.0 - 4.0;
+  vec2 f = sign(vec2(x, -x)) * mod(abs(vec2(x, -x)), 1.5);
+  // atan2(y, x) with x < 0 (uv.x > 0): the angle of (-uv.x, uv.y), in (pi/2, pi).
+  float a = 3.14159265 - atan(uv.y / uv.x);
+  colour = vec4(f, a + uv.x * 0.75 + uv.y * 0.25, (-x - floor(-x)) + clamp(x, 0.0, 1.0) + 1.0 / sqrt(uv.y * 4.0));`),
+      { mutants: [{ what: "fmod as GLSL's mod", find: '= slc_fmod\\(', replace: '= mod(' }] }),
+  // ---- Cg --------------------------------------------------------------------------------
+  // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
+  d3d('cg mul order and rows', 'cg',
+      `float4 main(float2 uv : TEXCOORD0, uniform float3x3 R, uniform float4x4 M) : COLOR {
+  float3 v = float3(uv, 1);
+  float3 a = mul(R, v);
+  float3 b = mul(v, R);
+  float2x2 k = float2x2(1, 2, 3, 4);
+  float2 kv = mul(k, uv);
+  return float4(a.x + b.y, a.z - b.x, dot(M[1], float4(uv, uv)) + M._m02, kv.x - kv.y * 0.5);
+}`,
+      refFs('uniform vec3 R_row0, R_row1, R_row2;\nuniform vec4 M_row0, M_row1;',
+            `vec3 v = vec3(uv, 1.0);
+  vec3 a = vec3(dot(R_row0, v), dot(R_row1, v), dot(R_row2, v));
+  vec3 b = v.x * R_row0 + v.y * R_row1 + v.z * R_row2;
+  vec2 kv = vec2(uv.x + 2.0 * uv.y, 3.0 * uv.x + 4.0 * uv.y);
+  colour = vec4(a.x + b.y, a.z - b.x, dot(M_row1, vec4(uv, uv)) + M_row0.z, kv.x - kv.y * 0.5);`),
+      { uniforms: { R: R3, M: M4 } }),
+  // Cg's ddy is OpenGL's (up the screen); WPOS is gl_FragCoord.
+  d3d('cg ddy is up the screen, WPOS is gl_FragCoord', 'cg',
+      'float4 main(float2 uv : TEXCOORD0, float4 wp : WPOS) : COLOR { return float4(ddx(uv.x), ddy(uv.y), wp.xy); }',
+      refFs('', `colour = vec4(1.0 / ${W}.0, 1.0 / ${H}.0, gl_FragCoord.xy);`),
+      { mutants: [{ what: "ddy with Direct3D's sign", find: 'dFdy\\(', replace: '-dFdy(' }] }),
+  // tex2D and write masks.
+  d3d('cg tex2D and write masks', 'cg',
+      `float4 main(float2 uv : TEXCOORD0, uniform sampler2D s) : COLOR {
+  float4 c = tex2D(s, uv);
+  float4 o = 0;
+  o.wy = c.xz;
+  o.xz = uv.yx;
+  return o;
+}`,
+      refFs('uniform sampler2D s;', 'vec4 c = texelFetch(s, ivec2(uv * vec2(4.0, 3.0)), 0); colour = vec4(uv.y, c.z, uv.x, c.x);')),
+  // A Cg file that also holds geometry programs (AttribArray, emitVertex, TRIANGLE_OUT): its
+  // vertex and fragment entries still convert, and draw.
+  {
+    id: 'cg file with geometry programs', from: 'cg', vsEntry: 'vmain', fsEntry: 'fmain',
+    vs: `struct VOut { float4 pos : POSITION; float4 col : COLOR0; };
+VOut vmain(float4 p : POSITION, float2 uv : TEXCOORD0, uniform float4x4 mvp) {
+  VOut o; o.pos = mul(mvp, p); o.col = float4(uv, 0.5, 1); return o; }
+void emit_one(float4 c, float4 col) { emitVertex(c : POSITION, col : COLOR0); }
+TRIANGLE TRIANGLE_OUT void gmain(AttribArray<float4> pos : POSITION,
+                                 AttribArray<float4> col : COLOR0) {
+  for (int i = 0; i < pos.length; i++) emit_one(pos[i], col[i]);
+  restartStrip();
+}`,
+    fs: `float4 fmain(float4 col : COLOR0, uniform unsigned int mode, uniform unsigned int2 pair) : COLOR {
+  return col * (mode % 2u) + pair.y;
+}`,
+    ref: { vs: REF_VS, fs: refFs('', 'colour = vec4(uv, 0.5, 1.0) + 2.0;') },
+    uniforms: { mvp: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], mode: 3, pair: [5, 2] },
+  },
+  // ---- GLSL ES 1.00: the original runs in WebGL2 as written, and is the reference --------
+  {
+    id: 'glsl es 1.00 matrices', from: 'glsl', vs: GLSL100_VS,
+    fs: `precision mediump float;
+varying vec2 uv;
+uniform mat2 m;
+void main() {
+  mat2 d = mat2(2.0);
+  mat2 k = mat2(1.0, 2.0, 3.0, 4.0);
+  vec2 a = m * uv;
+  vec2 b = uv * m;
+  gl_FragColor = vec4(a + d * uv, b.x + (k * uv).y, k[1].x + m[0].y);
+}`,
+    uniforms: { m: [[1, 2], [-0.5, 0.25]] },
+  },
+  {
+    id: 'glsl es 1.00 swizzle stores, texture2D, reserved names', from: 'glsl', vs: GLSL100_VS,
+    fs: `precision mediump float;
+varying vec2 uv;
+uniform sampler2D tex;
+uniform float sample;
+vec4 shade(vec4 layout) { float smooth = sample; layout.yx = layout.xy * smooth; return layout; }
+void main() {
+  vec4 c = vec4(0.0);
+  c.zx = uv;
+  c.y = c.z * 2.0;
+  c.w += 1.0;
+  vec4 t = texture2D(tex, uv) + texture2DProj(tex, vec3(uv * 2.0, 2.0));
+  gl_FragColor = shade(c) * 0.5 + t * 0.25;
+}`,
+    uniforms: { sample: 0.75, sample_: 0.75 },
+  },
+  {
+    id: 'glsl es 1.00 gl_FragCoord and loops', from: 'glsl', vs: GLSL100_VS,
+    fs: `precision highp float;
+varying vec2 uv;
+const int N = 4;
+void main() {
+  float s = 0.0;
+  for (int i = 0; i < N; ++i) s += float(i) * uv.x;
+  gl_FragColor = vec4(gl_FragCoord.xy, s, gl_FrontFacing ? 1.0 : 0.0);
+}`,
+  },
+  // ---- desktop GLSL 1.20: cannot run in WebGL2; the reference is GLSL ES 3.00 by hand -------
+  {
+    id: 'glsl 1.20 built-ins, non-square matrices', from: 'glsl',
+    vs: `#version 120
+void main() { gl_TexCoord[0] = gl_MultiTexCoord0; gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex; }`,
+    fs: `#version 120
+uniform sampler2D tex;
+void main() {
+  vec2 uv = gl_TexCoord[0].xy;
+  mat2x3 q = mat2x3(1.0);
+  mat3x2 r = mat3x2(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+  vec3 w = q * uv;
+  vec2 z = r * vec3(uv, 1.0);
+  gl_FragColor = vec4(w.xy, z.x - z.y, w.z + 1.0) * 0.5 + texture2D(tex, uv) * 0.5;
+}`,
+    ref: {
+      vs: `#version 300 es
+in vec4 x3d_Vertex;
+in vec4 x3d_TexCoord0;
+uniform mat4 x3d_ModelViewMatrix, x3d_ProjectionMatrix;
+out vec2 uv;
+void main() { gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * x3d_Vertex; uv = x3d_TexCoord0.xy; }`,
+      // r's columns are (1, 2), (3, 4), (5, 6).
+      fs: refFs('uniform sampler2D tex;', `vec2 z = vec2(uv.x + 3.0 * uv.y + 5.0, 2.0 * uv.x + 4.0 * uv.y + 6.0);
+  colour = vec4(uv, z.x - z.y, 1.0) * 0.5 + texelFetch(tex, ivec2(uv * vec2(4.0, 3.0)), 0) * 0.5;`),
+    },
+    uniforms: { x3d_ModelViewMatrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -3], [0, 0, 0, 1]],
+                x3d_ProjectionMatrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, -1], [0, 0, -1, 0]] },
+  },
+  // --pair: a fragment input array the vertex stage does not write reads zeros (it was an
+  // uninitialised global): five lookups at (0, 0).
+  {
+    id: 'glsl 1.10 unwritten array varying reads zero', from: 'glsl',
+    vs: 'void main() { gl_Position = ftransform(); }',
+    fs: `uniform sampler2D s;
+varying vec2 texCoord[5];
+varying mat2 rot;
+void main() { vec4 c = vec4(0.0);
+  for (int i = 0; i < 5; ++i) c += texture2D(s, rot * texCoord[i] + vec2(0.1, 0.1));
+  gl_FragColor = c; }`,
+    ref: {
+      vs: REF_VS,
+      fs: refFs('uniform sampler2D s;', 'colour = 5.0 * texelFetch(s, ivec2(0, 0), 0);'),
+    },
+  },
+];
+// GLSL ES 1.00 cases without a ref run the original itself.
+for (const c of cases) if (!c.ref) c.ref = { vs: c.vs, fs: c.fs };
