@@ -238,6 +238,66 @@ void main() {
   float a = 3.14159265 - atan(uv.y / uv.x);
   colour = vec4(f, a + uv.x * 0.75 + uv.y * 0.25, (-x - floor(-x)) + clamp(x, 0.0, 1.0) + 1.0 / sqrt(uv.y * 4.0));`),
       { mutants: [{ what: "fmod as GLSL's mod", find: '= slc_fmod\\(', replace: '= mod(' }] }),
+  // Constants and initialisers: a const matrix from rows keeps its rows (now written as
+  // reordered components), a local const from a uniform, a static const array of non-constants,
+  // a partial initialiser list (the rest is 0).
+  d3d('hlsl const matrices, const from a uniform, initialiser lists', 'hlsl',
+      `float4 tint;
+const static float3x3 R = float3x3(float3(1, 0, 0), float3(0, 0.8, 0.6), float3(0, -0.6, 0.8));
+static const float3 axis = float3(0, 1, 0);
+const static float3x3 S = float3x3(axis, axis.zxy, -axis);
+static float4 C = 1;
+static const float4 arr[2] = { C, C * 0.5 };
+static float4 v = {0, 0.25, 1};
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  const float k = tint.a * 2;
+  float3 n = float3(uv, 1);
+  float3 a = mul(R, n);
+  float3 b = mul(S, n);
+  return float4(a.y + b.x, a.z - b.z * 0.5 + k, arr[1].x + v.y, v.z + v.w + b.y);
+}`,
+      // a = (n.x, 0.8 n.y + 0.6, -0.6 n.y + 0.8); b = (n.y, 1, -n.y).
+      refFs('uniform vec4 tint;', `colour = vec4(0.8 * uv.y + 0.6 + uv.y, -0.6 * uv.y + 0.8 + 0.5 * uv.y + 2.0 * tint.w,
+                0.75, 2.0);`),
+      { uniforms: { tint: [0.1, 0.2, 0.3, 0.4] } }),
+  // DX9 syntax and the preprocessor: token pasting into more than one token, defined from a
+  // macro, __LINE__, typedef in a function, 1.#INF, an array size -N, a declaration in an if.
+  (() => {
+    const fs = `#define UV(s) s##.xy
+#define X 1
+#define HAS_X defined(X)
+#if HAS_X
+#define GAIN 2
+#else
+#define GAIN 0
+#endif
+static const int N = -2;
+static float4 arr[-N] = {1, 2, 3, 4, 5, 6, 7, 8};
+float4 main(float4 t : TEXCOORD0) : COLOR {
+  typedef float3 color3;
+  color3 c = UV(t).xyx;
+  float big = 1.#INF;
+  int l = __LINE__;
+  if (float x = t.x - 0.5) c.z = x;
+  return float4(c * GAIN, min(big, 3) + l * 0.01 + arr[1].y);
+}`;
+    const line = fs.split('\n').findIndex((l) => l.includes('int l = __LINE__')) + 1;
+    return d3d('hlsl preprocessor and DX9 syntax', 'hlsl', fs,
+               refFs('', `colour = vec4(2.0 * uv, 2.0 * (uv.x - 0.5), 3.0 + ${line}.0 * 0.01 + 6.0);`));
+  })(),
+  // A semantic on a struct-typed member numbers the inner members from it (TEXCOORD2, 3) on
+  // both sides of the pair; a member without a semantic reads 0 in the fragment stage.
+  {
+    id: 'hlsl struct member semantics across the pair', from: 'hlsl', vsEntry: 'vs', fsEntry: 'ps',
+    vs: `struct Inner { float2 uv; float3 n; };
+struct VOut { float4 p : POSITION; Inner d : TEXCOORD2; float fog; };
+VOut vs(float4 p : POSITION, float2 uv : TEXCOORD0) {
+  VOut o; o.p = p; o.d.uv = uv; o.d.n = float3(uv.yx, 0.5); o.fog = 1; return o; }`,
+    fs: `struct Inner { float2 uv; float3 n; };
+struct PIn { Inner d : TEXCOORD2; float fog; };
+float4 ps(PIn i) : COLOR { return float4(i.d.uv + i.d.n.xy * 2, i.d.n.z, i.fog + 0.5); }`,
+    ref: { vs: REF_VS, fs: refFs('', 'colour = vec4(uv + 2.0 * uv.yx, 0.5, 0.5);') },
+  },
   // ---- Cg --------------------------------------------------------------------------------
   // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
   d3d('cg mul order and rows', 'cg',
@@ -332,6 +392,21 @@ void main() {
   for (int i = 0; i < N; ++i) s += float(i) * uv.x;
   gl_FragColor = vec4(gl_FragCoord.xy, s, gl_FrontFacing ? 1.0 : 0.0);
 }`,
+  },
+  {
+    id: 'glsl es 1.00 vertex stage matrices', from: 'glsl',
+    vs: `attribute vec4 position;
+attribute vec2 texcoord;
+uniform mat4 mv;
+uniform mat3 nm;
+varying vec3 n;
+varying vec2 uv;
+void main() { uv = texcoord; n = nm * vec3(texcoord, 1.0); gl_Position = mv * position; }`,
+    fs: `precision mediump float;
+varying vec3 n;
+varying vec2 uv;
+void main() { gl_FragColor = vec4(normalize(n), uv.x); }`,
+    uniforms: { mv: [[0.8, 0, 0, 0.1], [0, 0.6, 0, -0.2], [0, 0, 1, 0], [0, 0, 0, 1]], nm: R3 },
   },
   // ---- desktop GLSL 1.20: cannot run in WebGL2; the reference is GLSL ES 3.00 by hand -------
   {
