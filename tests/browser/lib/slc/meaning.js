@@ -29,6 +29,28 @@ function texture(gl) {
   return t;
 }
 
+// samplerCube (unit 1): one texel a face, face f = +X, -X, +Y, -Y, +Z, -Z has the colour
+// FACES[f]. sampler2DArray (unit 2): 1 x 1 texels, layer k has LAYERS[k].
+export const FACES = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255],
+                      [255, 255, 0, 255], [0, 255, 255, 255], [255, 0, 255, 255]];
+export const LAYERS = [[51, 102, 153, 255], [204, 153, 102, 51], [255, 255, 255, 0]];
+function moreTextures(gl) {
+  gl.activeTexture(gl.TEXTURE1);
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, gl.createTexture());
+  for (let f = 0; f < 6; f++)
+    gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+                  new Uint8Array(FACES[f]));
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.activeTexture(gl.TEXTURE2);
+  gl.bindTexture(gl.TEXTURE_2D_ARRAY, gl.createTexture());
+  gl.texImage3D(gl.TEXTURE_2D_ARRAY, 0, gl.RGBA8, 1, 1, LAYERS.length, 0, gl.RGBA, gl.UNSIGNED_BYTE,
+                new Uint8Array(LAYERS.flat()));
+  gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.activeTexture(gl.TEXTURE0);
+}
+
 function compile(gl, type, text) {
   const s = gl.createShader(type);
   gl.shaderSource(s, text);
@@ -77,6 +99,8 @@ function setUniforms(gl, program, uniforms, w, h) {
     const info = gl.getActiveUniform(program, i), name = info.name.replace(/\[0\]$/, '');
     const loc = gl.getUniformLocation(program, info.name);
     if (info.type === gl.SAMPLER_2D) { gl.uniform1i(loc, 0); continue; }
+    if (info.type === gl.SAMPLER_CUBE) { gl.uniform1i(loc, 1); continue; }
+    if (info.type === gl.SAMPLER_2D_ARRAY) { gl.uniform1i(loc, 2); continue; }
     const v = uniformValue(uniforms, name, w, h);
     if (v === undefined) { unset.push(name); continue; }
     const flat = [v].flat(2);
@@ -155,6 +179,7 @@ export async function runCases(cases, w, h) {
   gl.disable(gl.DEPTH_TEST);
   gl.disable(gl.BLEND);
   gl.activeTexture(gl.TEXTURE0);
+  moreTextures(gl);
   texture(gl);
   gl.bindVertexArray(gl.createVertexArray());
   const results = [];

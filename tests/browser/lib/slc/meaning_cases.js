@@ -24,6 +24,14 @@ in vec2 uv;
 out vec4 colour;
 ${decls}
 void main() { ${body} }`;
+// The cube map's face colours (lib/slc/meaning.js FACES), picked by the major axis.
+const CUBE_FACE = `vec4 face(vec3 d) {
+  vec3 a = abs(d);
+  if (a.x > a.y && a.x > a.z) return d.x > 0.0 ? vec4(1, 0, 0, 1) : vec4(0, 1, 0, 1);
+  if (a.y > a.z) return d.y > 0.0 ? vec4(0, 0, 1, 1) : vec4(1, 1, 0, 1);
+  return d.z > 0.0 ? vec4(0, 1, 1, 1) : vec4(1, 0, 1, 1);
+}
+`;
 const GLSL100_VS = `attribute vec4 position;
 attribute vec2 texcoord;
 varying vec2 uv;
@@ -298,6 +306,24 @@ struct PIn { Inner d : TEXCOORD2; float fog; };
 float4 ps(PIn i) : COLOR { return float4(i.d.uv + i.d.n.xy * 2, i.d.n.z, i.fog + 0.5); }`,
     ref: { vs: REF_VS, fs: refFs('', 'colour = vec4(uv + 2.0 * uv.yx, 0.5, 0.5);') },
   },
+  // texCUBE through a samplerCUBE_float, tex2D through a sampler2D_half, tex2DArray: the
+  // reference picks the cube face by the major axis by hand (no two of |x|, |y|, |z| are equal
+  // at any pixel) and the array layer by index.
+  d3d('hlsl texCUBE, sampler2D_half, tex2DArray', 'hlsl',
+      `samplerCUBE_float c;
+sampler2D_half h;
+sampler2DArray layers;
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float3 d = float3(uv * 2 - 1, 0.3);
+  float3 e = float3(0.3, d.y, d.x);
+  return texCUBE(c, d) * 0.5 + texCUBE(c, e) * 0.25
+       + tex2D(h, uv) * 0.125 + tex2DArray(layers, float3(uv, floor(uv.x * 3))) * 0.125;
+}`,
+      refFs(CUBE_FACE + 'uniform sampler2D h;\nuniform highp sampler2DArray layers;',
+            `vec3 d = vec3(uv * 2.0 - 1.0, 0.3);
+  vec3 e = vec3(0.3, d.y, d.x);
+  colour = face(d) * 0.5 + face(e) * 0.25 + texelFetch(h, ivec2(uv * vec2(4.0, 3.0)), 0) * 0.125
+         + texelFetch(layers, ivec3(0, 0, int(floor(uv.x * 3.0))), 0) * 0.125;`)),
   // ---- Cg --------------------------------------------------------------------------------
   // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
   d3d('cg mul order and rows', 'cg',
@@ -350,6 +376,12 @@ TRIANGLE TRIANGLE_OUT void gmain(AttribArray<float4> pos : POSITION,
     ref: { vs: REF_VS, fs: refFs('', 'colour = vec4(uv, 0.5, 1.0) + 2.0;') },
     uniforms: { mvp: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], mode: 3, pair: [5, 2] },
   },
+  // Cg's texCUBE.
+  d3d('cg texCUBE', 'cg',
+      `float4 main(float2 uv : TEXCOORD0, uniform samplerCUBE c) : COLOR {
+  return texCUBE(c, float3(0.3, uv.yx * 2 - 1)).zyxw;
+}`,
+      refFs(CUBE_FACE, 'colour = face(vec3(0.3, uv.yx * 2.0 - 1.0)).zyxw;')),
   // ---- GLSL ES 1.00: the original runs in WebGL2 as written, and is the reference --------
   {
     id: 'glsl es 1.00 matrices', from: 'glsl', vs: GLSL100_VS,
@@ -436,6 +468,27 @@ void main() { gl_Position = x3d_ProjectionMatrix * x3d_ModelViewMatrix * x3d_Ver
     },
     uniforms: { x3d_ModelViewMatrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -3], [0, 0, 0, 1]],
                 x3d_ProjectionMatrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, -1], [0, 0, -1, 0]] },
+  },
+  // GL_EXT_texture_array's texture2DArray and textureCube in desktop GLSL 1.20.
+  {
+    id: 'glsl 1.20 texture2DArray and textureCube', from: 'glsl',
+    vs: `#version 120
+varying vec2 uv;
+void main() { uv = gl_MultiTexCoord0.xy; gl_Position = gl_Vertex; }`,
+    fs: `#version 120
+#extension GL_EXT_texture_array : enable
+uniform sampler2DArray layers;
+uniform samplerCube c;
+varying vec2 uv;
+void main() {
+  gl_FragColor = texture2DArray(layers, vec3(uv, floor(uv.y * 3.0))) * 0.5
+               + textureCube(c, vec3(uv * 2.0 - 1.0, -0.3)) * 0.5;
+}`,
+    ref: {
+      vs: REF_VS,
+      fs: refFs(CUBE_FACE + 'uniform highp sampler2DArray layers;', `colour = texelFetch(layers, ivec3(0, 0, int(floor(uv.y * 3.0))), 0) * 0.5
+         + face(vec3(uv * 2.0 - 1.0, -0.3)) * 0.5;`),
+    },
   },
   // --pair: a fragment input array the vertex stage does not write reads zeros (it was an
   // uninitialised global): five lookups at (0, 0).
