@@ -118,6 +118,12 @@ function setUniforms(gl, program, uniforms, w, h) {
       case gl.FLOAT_MAT2: gl.uniformMatrix2fv(loc, false, columnMajor(v)); break;
       case gl.FLOAT_MAT3: gl.uniformMatrix3fv(loc, false, columnMajor(v)); break;
       case gl.FLOAT_MAT4: gl.uniformMatrix4fv(loc, false, columnMajor(v)); break;
+      case gl.FLOAT_MAT2x3: gl.uniformMatrix2x3fv(loc, false, columnMajor(v)); break;
+      case gl.FLOAT_MAT2x4: gl.uniformMatrix2x4fv(loc, false, columnMajor(v)); break;
+      case gl.FLOAT_MAT3x2: gl.uniformMatrix3x2fv(loc, false, columnMajor(v)); break;
+      case gl.FLOAT_MAT3x4: gl.uniformMatrix3x4fv(loc, false, columnMajor(v)); break;
+      case gl.FLOAT_MAT4x2: gl.uniformMatrix4x2fv(loc, false, columnMajor(v)); break;
+      case gl.FLOAT_MAT4x3: gl.uniformMatrix4x3fv(loc, false, columnMajor(v)); break;
       default: unset.push(`${name} (type 0x${info.type.toString(16)})`);
     }
   }

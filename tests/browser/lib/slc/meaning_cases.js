@@ -324,6 +324,36 @@ float4 main(float2 uv : TEXCOORD0) : COLOR {
   vec3 e = vec3(0.3, d.y, d.x);
   colour = face(d) * 0.5 + face(e) * 0.25 + texelFetch(h, ivec2(uv * vec2(4.0, 3.0)), 0) * 0.125
          + texelFetch(layers, ivec3(0, 0, int(floor(uv.x * 3.0))), 0) * 0.125;`)),
+  // Non-square matrices (float4x3 is 4 rows of 3: a mat3x4 in GLSL), vector ?: component by
+  // component, integer division, implicit truncation, sincos, any / all.
+  d3d('hlsl non-square matrices, vector ?:, sincos, promotions', 'hlsl',
+      `float4x3 W;
+float3x4 Q;
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float f = 7 / 2;
+  int i = -7 / 2;
+  float2 t = uv > 0.5 ? float2(1, 2) : float2(3, 4);
+  float3 v = float4(uv, 0.25, 9);
+  float s, c;
+  sincos(uv.x, s, c);
+  float3 w = mul(float4(uv, 1, 1), W);
+  float3 q = mul(Q, float4(uv, 1, 1));
+  float3 r = W[2];
+  float2x3 k = float2x3(1, 2, 3, 4, 5, 6);
+  float3 kv = mul(uv, k);
+  bool b = any(uv > 0.7) && !all(uv > 0.7);
+  return float4(f + i + t.x * 10 + t.y, v.z + s * c + w.y + r.z, q.z + kv.z + b, Q._24 + W._32);
+}`,
+      refFs('uniform vec3 W_row0, W_row1, W_row2, W_row3;\nuniform vec4 Q_row0, Q_row1, Q_row2;',
+            `vec2 t = vec2(uv.x > 0.5 ? 1.0 : 3.0, uv.y > 0.5 ? 2.0 : 4.0);
+  vec3 w = uv.x * W_row0 + uv.y * W_row1 + W_row2 + W_row3;
+  vec4 p = vec4(uv, 1.0, 1.0);
+  float kz = 3.0 * uv.x + 6.0 * uv.y;
+  float b = (uv.x > 0.7) != (uv.y > 0.7) ? 1.0 : 0.0;
+  colour = vec4(3.0 - 3.0 + t.x * 10.0 + t.y, 0.25 + sin(uv.x) * cos(uv.x) + w.y + W_row2.z,
+                dot(Q_row2, p) + kz + b, Q_row1.w + W_row2.y);`),
+      { uniforms: { W: [[1, 0.5, -1], [2, 0.25, 0.75], [-0.5, 1.5, 0.125], [0.3, -0.2, 1]],
+                    Q: [[0.5, 1, -1, 2], [0.25, -0.5, 1.5, 0.75], [1, 2, 3, -0.25]] } }),
   // ---- Cg --------------------------------------------------------------------------------
   // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
   d3d('cg mul order and rows', 'cg',
