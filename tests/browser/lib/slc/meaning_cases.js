@@ -412,6 +412,39 @@ TRIANGLE TRIANGLE_OUT void gmain(AttribArray<float4> pos : POSITION,
   return texCUBE(c, float3(0.3, uv.yx * 2 - 1)).zyxw;
 }`,
       refFs(CUBE_FACE, 'colour = face(vec3(0.3, uv.yx * 2.0 - 1.0)).zyxw;')),
+  // Cg vertex stage: the binding table's modelViewProjection and glstate.matrix.modelview[0]
+  // are X_ITE's matrices; half and fixed are float.
+  {
+    id: 'cg binding table and glstate', from: 'cg', vsEntry: 'vmain', fsEntry: 'fmain',
+    vs: `void vmain(float4 p : POSITION, float2 uv : TEXCOORD0, uniform float4x4 modelViewProjection,
+           out float4 o : POSITION, out float4 c : COLOR0, out float2 t : TEXCOORD0) {
+  o = mul(modelViewProjection, p);
+  c = mul(glstate.matrix.modelview[0], p);
+  t = uv;
+}`,
+    fs: `half4 fmain(half4 c : COLOR0, float2 t : TEXCOORD0) : COLOR {
+  fixed k = 0.5;
+  return c * k + half4(t, 0, 0);
+}`,
+    ref: {
+      vs: `#version 300 es
+in vec4 x3d_Vertex;
+in vec4 x3d_TexCoord0;
+uniform vec4 x3d_ModelViewMatrix_row0, x3d_ModelViewMatrix_row1, x3d_ModelViewMatrix_row2, x3d_ModelViewMatrix_row3;
+uniform mat4 x3d_ProjectionMatrix, x3d_ModelViewMatrix;
+out vec4 c;
+out vec2 uv;
+void main() {
+  vec4 p = x3d_Vertex;
+  c = vec4(dot(x3d_ModelViewMatrix_row0, p), dot(x3d_ModelViewMatrix_row1, p), dot(x3d_ModelViewMatrix_row2, p), dot(x3d_ModelViewMatrix_row3, p));
+  gl_Position = x3d_ProjectionMatrix * c;
+  uv = x3d_TexCoord0.xy;
+}`,
+      fs: '#version 300 es\nprecision highp float;\nin vec4 c;\nin vec2 uv;\nout vec4 colour;\nvoid main() { colour = c * 0.5 + vec4(uv, 0.0, 0.0); }',
+    },
+    uniforms: { x3d_ModelViewMatrix: [[0.75, 0, 0, 0.1], [0, 0.5, 0, 0.2], [0, 0, 1, -2], [0, 0, 0, 1]],
+                x3d_ProjectionMatrix: [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -0.5, -0.5], [0, 0, -0.5, 0]] },
+  },
   // ---- GLSL ES 1.00: the original runs in WebGL2 as written, and is the reference --------
   {
     id: 'glsl es 1.00 matrices', from: 'glsl', vs: GLSL100_VS,
