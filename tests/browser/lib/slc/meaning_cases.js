@@ -354,6 +354,33 @@ float4 main(float2 uv : TEXCOORD0) : COLOR {
                 dot(Q_row2, p) + kz + b, Q_row1.w + W_row2.y);`),
       { uniforms: { W: [[1, 0.5, -1], [2, 0.25, 0.75], [-0.5, 1.5, 0.125], [0.3, -0.2, 1]],
                     Q: [[0.5, 1, -1, 2], [0.25, -0.5, 1.5, 0.75], [1, 2, 3, -0.25]] } }),
+  // Matrix * matrix is element by element in HLSL (matrixCompMult); rows stored through a
+  // dynamic index (m[i] = ...), elements read by loop indices (M[r][c]), a scalar swizzle
+  // smeared to a float4, p.x++, == on vectors.
+  d3d('hlsl element-wise matrix product, dynamic rows, smearing', 'hlsl',
+      `float4x4 M;
+sampler2D s;
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float2x2 a = float2x2(1, 2, 3, 4);
+  float2x2 b = float2x2(uv.x, 1, 0.5, uv.y);
+  float2x2 e = a * b;
+  float3x3 m = 0;
+  for (int i = 0; i < 3; i++) m[i] = float3(i, i * 2, uv.x);
+  float acc = 0;
+  for (int r = 0; r < 4; r++) for (int c = 0; c < 4; c++) acc += M[r][c] * (r * 4 + c);
+  float4x4 N = M;
+  N[2] = float4(uv, uv);
+  N[1][3] = 5;
+  float2 p = uv; p.x++;
+  bool2 eq = uv == uv.yx;
+  float4 g = tex2D(s, uv).r;
+  return float4(e._12 + e._21, m._32 + m._23 + m._31, acc + N._43 + N._24 + N._31, p.x + eq.x + g.y);
+}`,
+      // sum of M[r][c] (4r + c) over M4 is 29.5; e = (1 uv.x, 2 1; 3 0.5, 4 uv.y).
+      refFs('uniform sampler2D s;', `float r = texelFetch(s, ivec2(uv * vec2(4.0, 3.0)), 0).r;
+  colour = vec4(2.0 + 1.5, 4.0 + uv.x + 2.0, 29.5 + 0.125 + 5.0 + uv.x, uv.x + 1.0 + r);`),
+      { uniforms: { M: M4 },
+        mutants: [{ what: "a * b as GLSL's matrix product", find: 'matrixCompMult\\(a, b\\)', replace: 'a * b' }] }),
   // ---- Cg --------------------------------------------------------------------------------
   // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
   d3d('cg mul order and rows', 'cg',
