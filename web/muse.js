@@ -1,6 +1,8 @@
 // MUSE, the page's side: joins a room of `shaderx3d serve` (ws://<host>/muse/<room>) and keeps
 // one viewer in step with everyone else in it: the molecule loaded, the style, every shader
-// parameter, the highlighted atom and every edit (atoms moved and added). The frames are those
+// parameter and shader style, the highlighted atom, every edit (moves, adds, deletions,
+// fragments, undo and redo), the colours, the hidden atoms, the selection, and the labels and
+// measurements. The frames are those
 // of src/muse/README.md: a molecule is a binary frame "name\n<file bytes>", a setting a text
 // frame "key\n<JSON value>".
 //
@@ -28,6 +30,28 @@ const MAX_BACKOFF_MS = 10000;
 const OFFLINE_AFTER = 5;  // failed tries in a row before the page says it is offline
 
 const MAX_EPHEMERAL_BYTES = 1024;  // the server's bound on a pointer or camera value
+
+// What a page takes from a room (anyone in it may send anything): colour and visibility steps
+// at most MAX_STEPS, queries at most MAX_QUERY characters, colours or schemes MAX_WHAT, label
+// texts MAX_TEXT, labels MAX_ANNOTATIONS, measurements 2-4 atoms of the molecule shown.
+const MAX_STEPS = 256;
+const MAX_QUERY = 2048;
+const MAX_WHAT = 64;
+const MAX_TEXT = 128;
+const MAX_ANNOTATIONS = 2000;
+const MAX_SETTING_CHARS = 60000;  // under the server's 64 KiB for one setting frame
+const MOLECULAR = new Set(['colors', 'hidden', 'selection', 'annotations']);
+
+const isEmpty = (value) => (typeof value === 'string' ? !value.trim()
+  : Array.isArray(value) ? !value.length
+    : !value || (!value.labels?.length && !value.measures?.length));
+// The oldest steps go until the list fits one setting frame (what a page would not type).
+function fitted(steps) {
+  while (steps.length && JSON.stringify(steps).length > MAX_SETTING_CHARS) steps = steps.slice(1);
+  return steps;
+}
+const isQuery = (q) => typeof q === 'string' && q.length <= MAX_QUERY;
+const isAtom = (viewer, i) => Number.isInteger(i) && i >= 0 && i < viewer.stats().atoms;
 
 export function joinRoom(viewer, name, {
   url = roomUrl(name), invite = inviteInAddress(), ui = true, name: person = null, color = null,
@@ -117,12 +141,80 @@ export function joinRoom(viewer, name, {
   };
   viewer.addEventListener('edit', onEdit);
 
+  // Colours, hidden atoms, the selection and the labels and measurements are settings too,
+  // each the whole of it (the room keeps the latest, so a late joiner gets the end state, and
+  // applying one twice changes nothing): `colors` the viewer's step list, `hidden` the steps
+  // of hide/show/isolate since the last show of everything, `selection` the highlighted query,
+  // `annotations` the labels (atom, text) and measurements (atoms). Undoing a colour fires
+  // 'color' with the steps it restores, so it goes out the same way. What came from the room
+  // is applied with `applying` set, so its events send nothing back.
+  const molecular = new Map();  // key -> whether the room's last value of it is not empty
+  const share = (key, value, empty) => {
+    molecular.set(key, !empty);
+    setting(key, value);
+  };
+  // The hide/show/isolate steps since everything was last shown (or the molecule's atoms were
+  // renumbered, which the core clears its hidden bits for), as this page's core has them.
+  let hiddenSteps = [];
+  const onVisibility = ({ detail: { query, hidden, isolated } }) => {
+    const q = String(query);
+    if (isolated) hiddenSteps.push([q, false], [`not (${q})`, true]);
+    else if (q === 'all' && !hidden) hiddenSteps = [];
+    else hiddenSteps.push([q, !!hidden]);
+    if (!applying) share('hidden', fitted(hiddenSteps.slice(-MAX_STEPS)), !hiddenSteps.length);
+  };
+  const annotationValue = () => {
+    const items = viewer.annotations();
+    return {
+      labels: items.filter((i) => i.kind === 'label').map((i) => [i.atoms[0], i.text]),
+      measures: items.filter((i) => i.kind === 'measure').map((i) => i.atoms),
+    };
+  };
+  const shareColors = () => { if (!applying) share('colors', fitted(viewer._colorSteps.slice(-MAX_STEPS)), !viewer._colorSteps.length); };
+  const shareSelection = ({ detail: { query } }) => { if (!applying) share('selection', String(query).slice(0, MAX_QUERY), !String(query).trim()); };
+  const shareAnnotations = () => {
+    if (applying) return;
+    const value = annotationValue();
+    while (JSON.stringify(value).length > MAX_SETTING_CHARS && value.labels.length) value.labels.pop();
+    share('annotations', value, !value.labels.length && !value.measures.length);
+  };
+  // An edit that renumbers atoms clears the labels and measurements (the viewer does), the
+  // hidden and highlighted bits (the core does) without an event: the room's copies go too,
+  // or a late joiner would get them back on other atoms.
+  const afterEdit = () => {
+    if (hiddenSteps.length && !viewer.native.countAtomFlag('hidden')) {
+      hiddenSteps = [];
+      if (!applying) share('hidden', [], true);
+    }
+    if (applying) return;
+    if (molecular.get('selection') && !viewer.native.countAtomFlag('marked')) share('selection', '', true);
+    if (molecular.get('annotations') && !viewer.annotations().length) shareAnnotations();
+  };
+  viewer.addEventListener('color', shareColors);
+  viewer.addEventListener('visibility', onVisibility);
+  viewer.addEventListener('selection', shareSelection);
+  viewer.addEventListener('annotation', shareAnnotations);
+  viewer.addEventListener('edit', afterEdit);
+  // A new molecule drops its colours, hidden atoms, selection and annotations here; the
+  // room's, which name the old one's atoms, are emptied after it.
+  const afterLoad = () => {
+    hiddenSteps = [];
+    if (applying) return;
+    const empty = { colors: [], hidden: [], selection: '', annotations: { labels: [], measures: [] } };
+    for (const [key, value] of Object.entries(empty)) if (molecular.get(key)) share(key, value, true);
+  };
+  viewer.addEventListener('load', afterLoad);
+
   const apply = async (action) => {
     applying = true;
     try { await action(); } finally { applying = false; }
   };
   const applyText = (key, body) => {
-    pending = pending.then(() => apply(() => applySetting(viewer, key, JSON.parse(body))))
+    pending = pending.then(() => apply(() => {
+      const value = JSON.parse(body);
+      if (MOLECULAR.has(key)) molecular.set(key, !isEmpty(value));
+      return applySetting(viewer, key, value);
+    }))
       .catch((error) => emit('error', String(error.message || error)));
   };
   const answered = () => { unacked.shift(); };
@@ -138,7 +230,10 @@ export function joinRoom(viewer, name, {
       const fileName = new TextDecoder().decode(bytes.subarray(0, newline));
       if (welcomed) room.seq += 1;
       // Settings that follow wait for the molecule, whose load replaces the scene.
-      pending = pending.then(() => apply(() => viewer.loadBytes(bytes.slice(newline + 1), { name: fileName })));
+      pending = pending.then(() => apply(() => {
+        for (const key of molecular.keys()) molecular.set(key, false);
+        return viewer.loadBytes(bytes.slice(newline + 1), { name: fileName });
+      }));
       return;
     }
     const text = String(e.data);
@@ -245,6 +340,12 @@ export function joinRoom(viewer, name, {
     viewer.removeEventListener('edit', onEdit);
     viewer.removeEventListener('shaderstyle', onShaderStyle);
     viewer.removeEventListener('shaderload', onShaderLoad);
+    viewer.removeEventListener('color', shareColors);
+    viewer.removeEventListener('visibility', onVisibility);
+    viewer.removeEventListener('selection', shareSelection);
+    viewer.removeEventListener('annotation', shareAnnotations);
+    viewer.removeEventListener('edit', afterEdit);
+    viewer.removeEventListener('load', afterLoad);
     Object.assign(viewer, { loadBytes, setStyle, setShaderParam });
     setState('offline');
     emit('close', url);
@@ -365,10 +466,58 @@ function retryStyles(viewer) {
   for (const [target, name] of [...styles]) if (viewer.setShaderStyle(target, name).ok) styles.delete(target);
 }
 
+// Another page's undo of an edit takes back the last edit here, even where this page's own
+// history has a style or colour change after it (viewer.undo() would take that back instead).
+function undoEdit(viewer, op) {
+  const [from, to] = op === 'undo' ? [viewer._undo, viewer._redo] : [viewer._redo, viewer._undo];
+  const at = from.map((e) => e.kind).lastIndexOf('edit');
+  if (at >= 0) to.push(...from.splice(at, 1));
+  // (What viewer.undo() does for an edit on top; the core has its own history of the edits.)
+  return viewer._changed({ op }, op === 'undo' ? viewer.native.undo() : viewer.native.redo());
+}
+
 function applySetting(viewer, key, value) {
   if (key === 'style') return viewer.setStyle(value);
   if (key === 'highlight') {
-    return value < 0 ? viewer.clearPick() : viewer.select(value);
+    if (!Number.isInteger(value)) throw new Error('highlight: not an atom index');
+    return value < 0 || !isAtom(viewer, value) ? viewer.clearPick() : viewer.select(value);
+  }
+  if (key === 'colors') {
+    if (!Array.isArray(value) || value.length > MAX_STEPS ||
+        !value.every((s) => Array.isArray(s) && s.length === 2 && isQuery(s[0]) &&
+                            typeof s[1] === 'string' && s[1].length <= MAX_WHAT))
+      throw new Error(`colors: not a list of at most ${MAX_STEPS} [query, colour] steps`);
+    if (JSON.stringify(value) === JSON.stringify(viewer._colorSteps)) return;
+    return viewer._setColorSteps(value);
+  }
+  if (key === 'hidden') {
+    if (!Array.isArray(value) || value.length > MAX_STEPS ||
+        !value.every((s) => Array.isArray(s) && s.length === 2 && isQuery(s[0]) && typeof s[1] === 'boolean'))
+      throw new Error(`hidden: not a list of at most ${MAX_STEPS} [query, hidden] steps`);
+    // Everything shown, then the steps: the same atoms hidden as on the page that sent them.
+    // (This page's older hide and show steps are dropped: the show of everything ends them.)
+    viewer._atomFlags = viewer._atomFlags.filter(([, flag]) => flag !== 'hidden');
+    viewer.show('all');
+    for (const [query, hidden] of value) if (hidden) viewer.hide(query); else viewer.show(query);
+    return;
+  }
+  if (key === 'selection') {
+    if (!isQuery(value)) throw new Error('selection: not a query');
+    return viewer.select(value);
+  }
+  if (key === 'annotations') {
+    const { labels, measures } = value || {};
+    if (!Array.isArray(labels) || !Array.isArray(measures) || labels.length + measures.length > MAX_ANNOTATIONS ||
+        !labels.every((l) => Array.isArray(l) && l.length === 2 && isAtom(viewer, l[0]) &&
+                             typeof l[1] === 'string' && l[1].length <= MAX_TEXT) ||
+        !measures.every((m) => Array.isArray(m) && m.length >= 2 && m.length <= 4 && m.every((i) => isAtom(viewer, i))))
+      throw new Error(`annotations: not labels and measurements of this molecule's atoms (at most ${MAX_ANNOTATIONS})`);
+    viewer.clearAnnotations();
+    // A label is the atom and its text, drawn as text (never markup).
+    for (const [atom, text] of labels) viewer._annotations.add('label', [atom], text);
+    for (const atoms of measures) viewer.addMeasurement(...atoms);
+    if (labels.length) viewer.dispatchEvent(new CustomEvent('annotation', { detail: { kind: 'label', query: null, count: labels.length } }));
+    return;
   }
   if (key === 'edit') {
     if (value.op === 'move') return viewer.moveAtom(value.atom, value.x, value.y, value.z);
@@ -378,8 +527,7 @@ function applySetting(viewer, key, value) {
     }
     if (value.op === 'delete') return viewer.deleteAtoms(value.query);
     if (value.op === 'fragment') return viewer.addFragment(value.name, { bondTo: value.bondTo });
-    if (value.op === 'undo') return viewer.undo();
-    if (value.op === 'redo') return viewer.redo();
+    if (value.op === 'undo' || value.op === 'redo') return undoEdit(viewer, value.op);
     return;
   }
   if (key.startsWith('shaderload/')) {
