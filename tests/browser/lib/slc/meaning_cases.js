@@ -580,6 +580,27 @@ void main() {
          + face(vec3(uv * 2.0 - 1.0, -0.3)) * 0.5;`),
     },
   },
+  // GLSL 1.10's fixed-function varyings across the pair: gl_FrontColor to gl_Color,
+  // gl_TexCoord[1], and gl_FragData[0]; a swizzle store of its own swizzle (c.xy = c.yx).
+  {
+    id: 'glsl 1.10 gl_FrontColor, gl_TexCoord[1], gl_FragData', from: 'glsl',
+    vs: `void main() {
+  gl_FrontColor = vec4(gl_MultiTexCoord0.xy, 0.5, 1.0);
+  gl_TexCoord[1] = gl_MultiTexCoord0 * 2.0;
+  gl_Position = ftransform();
+}`,
+    fs: `uniform sampler2D t;
+void main() {
+  vec4 c = gl_Color;
+  c.xy = c.yx;
+  gl_FragData[0] = c * 0.5 + texture2D(t, gl_TexCoord[1].xy * 0.5) + vec4(gl_FragCoord.y);
+}`,
+    ref: {
+      vs: REF_VS,
+      fs: refFs('uniform sampler2D t;', `colour = vec4(uv.y, uv.x, 0.5, 1.0) * 0.5 + texelFetch(t, ivec2(uv * vec2(4.0, 3.0)), 0)
+         + vec4(gl_FragCoord.y);`),
+    },
+  },
   // --pair: a fragment input array the vertex stage does not write reads zeros (it was an
   // uninitialised global): five lookups at (0, 0).
   {
