@@ -370,6 +370,12 @@ async function start() {
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
   viewer.addEventListener('load', () => { styleSelect.value = viewer.style; });  // a file's default
+  // The cartoon's and surface's opacity, shown while one of them is the style.
+  const opacity = $('mesh-opacity'), opacityLabel = $('mesh-opacity-label');
+  const meshStyle = () => { opacityLabel.hidden = !['cartoon', 'surface'].includes(viewer.style); };
+  opacity.addEventListener('input', () => viewer.setMeshOpacity(Number(opacity.value)));
+  viewer.addEventListener('style', meshStyle);
+  viewer.addEventListener('load', meshStyle);
   // Colour schemes over the whole molecule (a selection's own colour: the selection panel).
   const colorSelect = $('color');
   colorSelect.replaceChildren(...viewer.colorSchemes().map((c) => new Option(c.label, c.name)));

@@ -6,7 +6,9 @@
 //   await viewer.load('data/1crn.pdb');                 // URL, File/Blob, ArrayBuffer, Uint8Array
 //   await viewer.load(bytes, { name: '1abc.cif.gz' });   // gzip is inflated here
 //   viewer.stats()       -> { file, atoms, bonds, firstFrameMs, frames, ... }
-//   viewer.setStyle('spacefill')                         // ball-and-stick, spacefill, sticks, wireframe
+//   viewer.setStyle('spacefill')                         // ball-and-stick, spacefill, sticks, wireframe,
+//                                                        //   cartoon, surface; 'auto': the file's default
+//   viewer.setMeshOpacity(0.5)                           // the cartoon's or surface's opacity
 //   viewer.setShaderParam('Oxygen', 'phongN', 80)        // baseColor, Ka, Kd, Ks, phongN, transparency
 //   viewer.getShaderParam('Oxygen', 'phongN')
 //   viewer.shaderStyles() -> [{ name, title, library }]  // the library's shaders, then loaded ones
@@ -226,6 +228,7 @@ export class Viewer extends EventTarget {
     this._fitShared();
     this.native.resize(this.canvas.width, this.canvas.height);
     if (this._styleSet) this.native.setStyle(this._styleSet);
+    if (this._meshOpacity !== undefined) this.native.setMeshOpacity(this._meshOpacity);
     for (const [name, s] of this._shadersLoaded) this.native.loadShader(s.text, name, s.language, s.entry);
     if (this._shown) {
       const { bytes, name } = this._shown;
@@ -492,6 +495,14 @@ export class Viewer extends EventTarget {
     return this.native.style();
   }
   get style() { return this.native.style(); }
+  // The cartoon's or surface's opacity, 0.05 to 1 (a surface over the atoms it wraps).
+  setMeshOpacity(opacity) {
+    this.native.setMeshOpacity(Number(opacity));
+    this._meshOpacity = Number(opacity);
+    this.invalidate();
+    this.dispatchEvent(new CustomEvent('meshopacity', { detail: Number(opacity) }));
+  }
+  get meshOpacity() { return this._meshOpacity ?? 1; }
 
   setShaderParam(elementClass, name, value) {
     const before = this.native.getShaderParam(elementClass, name);

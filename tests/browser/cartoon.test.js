@@ -47,6 +47,7 @@ test('a protein opens as a cartoon by chain, its waters hidden; a click picks a 
   assert.equal(state.mesh.kind, 'cartoon');
   assert.deepEqual(state.mesh.skipped, []);
   assert.equal(state.hidden, 221);  // 4HHB's waters (HOH), hidden as Mol* hides them
+  assert.equal(await page.locator('#mesh-opacity').isVisible(), true);  // the cartoon's opacity
   const grid = await picked();
   const onCartoon = grid.filter((p) => p.name === 'CA');
   assert.ok(onCartoon.length > 200, `${onCartoon.length} cartoon pixels`);
@@ -133,12 +134,14 @@ test('the surface shades, picks its atoms and fades with its opacity', { timeout
   // Shaded per pixel: a surface is not one flat colour.
   const lum = opaque.map((c) => c[0] + c[1] + c[2]);
   assert.ok(Math.max(...lum) - Math.min(...lum) > 120, 'lit and shadowed parts');
-  await page.evaluate(() => { window.viewer.native.setMeshOpacity(0.4); window.viewer.invalidate(); });
+  await page.locator('#mesh-opacity').fill('0.4');  // the top bar's slider
   const faded = await shown(grid);
   let changed = 0;
   grid.forEach((p, k) => { if (colourDistance(opaque[k], faded[k]) > 15) changed++; });
   assert.ok(changed > 0.8 * grid.length, `${changed} of ${grid.length} pixels blend with what is behind`);
-  await page.evaluate(() => { window.viewer.native.setMeshOpacity(1); window.viewer.setStyle('ball-and-stick'); });
+  assert.equal(await page.evaluate(() => window.viewer.meshOpacity), 0.4);
+  await page.evaluate(() => { window.viewer.setMeshOpacity(1); window.viewer.setStyle('ball-and-stick'); });
+  assert.equal(await page.locator('#mesh-opacity').isVisible(), false);
   const atoms = await page.evaluate(() => window.viewer.native.meshInfo());
   assert.equal(atoms.kind, 'none');
   assert.deepEqual(errors, []);
