@@ -381,6 +381,28 @@ float4 main(float2 uv : TEXCOORD0) : COLOR {
   colour = vec4(2.0 + 1.5, 4.0 + uv.x + 2.0, 29.5 + 0.125 + 5.0 + uv.x, uv.x + 1.0 + r);`),
       { uniforms: { M: M4 },
         mutants: [{ what: "a * b as GLSL's matrix product", find: 'matrixCompMult\\(a, b\\)', replace: 'a * b' }] }),
+  // Uniform arrays and structs, register(), VFACE (the quad faces the viewer), saturate,
+  // sign, step.
+  d3d('hlsl uniform arrays and structs, VFACE', 'hlsl',
+      `float4 tint : register(c0);
+float4 lights[3];
+struct L { float3 dir; float power; };
+L light;
+float4 main(float2 uv : TEXCOORD0, float face : VFACE) : COLOR {
+  float4 sum = 0;
+  for (int i = 0; i < 3; ++i) sum += lights[i] * (i + 1);
+  float3 n = normalize(float3(uv, 1));
+  float d = saturate(dot(n, light.dir)) * light.power;
+  float4 c = tint;
+  c.rgb *= d;
+  return sum + c + (face > 0 ? 0.5 : -0.5) + sign(uv.x - 0.5) + step(0.5, uv.y);
+}`,
+      refFs('uniform vec4 tint;\nuniform vec4 lights[3];\nuniform vec3 dir;\nuniform float power;',
+            `vec4 sum = lights[0] + 2.0 * lights[1] + 3.0 * lights[2];
+  float d = clamp(dot(vec3(uv, 1.0) / length(vec3(uv, 1.0)), dir), 0.0, 1.0) * power;
+  colour = sum + vec4(tint.xyz * d, tint.w) + 0.5 + (uv.x > 0.5 ? 1.0 : -1.0) + (uv.y >= 0.5 ? 1.0 : 0.0);`),
+      { uniforms: { tint: [0.1, 0.2, 0.3, 0.4], lights: [[1, 0, 0, 0.5], [0, 0.25, 0, 1], [0, 0, 0.125, -1]],
+                    'light.dir': [0.6, 0, 0.8], 'light.power': 1.5, dir: [0.6, 0, 0.8], power: 1.5 } }),
   // ---- Cg --------------------------------------------------------------------------------
   // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
   d3d('cg mul order and rows', 'cg',
