@@ -403,6 +403,25 @@ float4 main(float2 uv : TEXCOORD0, float face : VFACE) : COLOR {
   colour = sum + vec4(tint.xyz * d, tint.w) + 0.5 + (uv.x > 0.5 ? 1.0 : -1.0) + (uv.y >= 0.5 ? 1.0 : 0.0);`),
       { uniforms: { tint: [0.1, 0.2, 0.3, 0.4], lights: [[1, 0, 0, 0.5], [0, 0.25, 0, 1], [0, 0, 0.125, -1]],
                     'light.dir': [0.6, 0, 0.8], 'light.power': 1.5, dir: [0.6, 0, 0.8], power: 1.5 } }),
+  // HLSL intrinsics that GLSL has not, or has another way: clip of a vector (any component
+  // below 0), lit, modf, ldexp, log10, determinant of a matrix from rows, dst.
+  d3d('hlsl clip of a vector, lit, modf, ldexp, log10, dst', 'hlsl',
+      `float4 main(float2 uv : TEXCOORD0) : COLOR {
+  clip(float3(uv.x - 0.2, uv.y - 0.3, 1));
+  float4 l = lit(uv.x - 0.3, uv.y - 0.2, 4);
+  float ip;
+  float fr = modf(uv.x * 5 - 2, ip);
+  float e = 3;
+  float3x3 R = float3x3(1, 2, 0, 0, 1, 3, 2, 0, 1);
+  return float4(l.y + l.z * 0.5, fr + ip * 0.1, ldexp(uv.y, e) + log10(uv.x * 100) + determinant(R),
+                dst(uv.xyxy, uv.yxyx).w);
+}`,
+      refFs('', `if (uv.x < 0.2 || uv.y < 0.3) discard;
+  float nl = uv.x - 0.3, nh = uv.y - 0.2;
+  float spec = (nl < 0.0 || nh < 0.0) ? 0.0 : nh * nh * nh * nh;
+  float x = uv.x * 5.0 - 2.0, ip = trunc(x);
+  // det of the rows (1, 2, 0), (0, 1, 3), (2, 0, 1) is 1 + 12.
+  colour = vec4(max(nl, 0.0) + spec * 0.5, (x - ip) + ip * 0.1, uv.y * 8.0 + log(uv.x * 100.0) / log(10.0) + 13.0, uv.x);`)),
   // ---- Cg --------------------------------------------------------------------------------
   // Cg's matrices are HLSL's: mul order, rows, float2x2(1, 2, 3, 4).
   d3d('cg mul order and rows', 'cg',
