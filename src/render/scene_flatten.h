@@ -160,7 +160,7 @@ struct FlatScene {
   std::optional<glm::vec3> background;
   glm::vec3 lo{0.0f}, hi{0.0f};       // world bounds of everything drawn (LOD level 0)
   size_t shapes = 0;                  // Shape nodes met (instances counted)
-  std::vector<std::string> messages;  // "line 12: Text is not drawn"
+  std::vector<std::string> messages;  // "line 12: Extrusion is not drawn"
   // For events (see DynamicTransform).
   std::vector<DynamicTransform> transforms;
   std::vector<DynamicInstance> dynamic_instances;

@@ -1,4 +1,5 @@
 #include <GLES3/gl3.h>
+#include <emscripten/val.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,100 @@
 namespace sx3d::render {
 namespace {
 
+// The page's fonts, rasterised on first use (a Text's layout asks for its advances while the
+// scene is flattened, its mesh for the atlas when uploaded) and kept for the page's life.
+constexpr int kFonts = 12;
+constexpr size_t kAtlasBytes =
+    size_t(kGlyphColumns * kGlyphCellPixels) * size_t(kGlyphRows * kGlyphCellPixels);
+struct PageFont {
+  bool ready = false;
+  float advances[kGlyphLast - kGlyphFirst + 1] = {};
+  std::vector<unsigned char> pixels;  // kept: each renderer (GL context) uploads its own
+};
+PageFont page_fonts[kFonts];
+
+// A font's glyph atlas drawn by the page in a 2D canvas: code point kGlyphFirst + i in cell
+// i, pen at the cell's left edge, baseline kGlyphBaselineEm above its bottom, kGlyphEmPixels
+// to the em; its coverage (alpha) to pixels, rows from the top. The browser's own fonts (CSS
+// serif, sans-serif, monospace) are what an X3D browser in a page draws with. Where there is
+// no canvas (a worker without OffscreenCanvas), advances are 0.6 em and the atlas is empty.
+void rasterise_font(int font, PageFont& f) {
+  using emscripten::val;
+  const int w = kGlyphColumns * kGlyphCellPixels, h = kGlyphRows * kGlyphCellPixels;
+  std::fill(std::begin(f.advances), std::end(f.advances), 0.6f);
+  val document = val::global("document");
+  if (document.isUndefined()) return;
+  val canvas = document.call<val>("createElement", std::string("canvas"));
+  canvas.set("width", w);
+  canvas.set("height", h);
+  val ctx = canvas.call<val>("getContext", std::string("2d"));
+  if (ctx.isNull() || ctx.isUndefined()) return;
+  static const char* families[3] = {"serif", "sans-serif", "monospace"};
+  static const char* styles[4] = {"", "bold ", "italic ", "italic bold "};
+  ctx.set("font", std::string(styles[font & 3]) + std::to_string(kGlyphEmPixels) + "px " +
+                      families[std::min(font >> 2, 2)]);
+  ctx.set("textBaseline", std::string("alphabetic"));
+  ctx.set("fillStyle", std::string("#fff"));
+  for (int c = kGlyphFirst; c <= kGlyphLast; ++c) {
+    int i = c - kGlyphFirst;
+    int x = (i % kGlyphColumns) * kGlyphCellPixels, y = (i / kGlyphColumns) * kGlyphCellPixels;
+    if (c > 126 && c < 160) {  // C1 controls: nothing to draw
+      f.advances[i] = 0.0f;
+      continue;
+    }
+    val ch = val::global("String").call<val>("fromCharCode", c);
+    f.advances[i] =
+        float(ctx.call<val>("measureText", ch)["width"].as<double>()) / float(kGlyphEmPixels);
+    ctx.call<void>("save");
+    ctx.call<void>("beginPath");
+    ctx.call<void>("rect", x, y, kGlyphCellPixels, kGlyphCellPixels);
+    ctx.call<void>("clip");
+    ctx.call<void>("fillText", ch, x,
+                   float(y + kGlyphCellPixels) - kGlyphBaselineEm * float(kGlyphEmPixels));
+    ctx.call<void>("restore");
+  }
+  std::vector<unsigned char> rgba(kAtlasBytes * 4);
+  val data = ctx.call<val>("getImageData", 0, 0, w, h)["data"];
+  val(emscripten::typed_memory_view(rgba.size(), rgba.data())).call<void>("set", data);
+  for (size_t k = 0; k < kAtlasBytes; ++k) f.pixels[k] = rgba[k * 4 + 3];
+}
+
+PageFont& page_font(int font) {
+  PageFont& f = page_fonts[std::clamp(font, 0, kFonts - 1)];
+  if (!f.ready) {
+    f.pixels.assign(kAtlasBytes, 0);
+    rasterise_font(font, f);
+    f.ready = true;
+  }
+  return f;
+}
+
+float page_glyph_advance(int font, uint32_t codepoint) {
+  if (codepoint < uint32_t(kGlyphFirst) || codepoint > uint32_t(kGlyphLast)) codepoint = '?';
+  return page_font(font).advances[codepoint - uint32_t(kGlyphFirst)];
+}
+
+// The font's atlas texture in this renderer's context (mipmapped, so small text does not
+// shimmer), made on first use.
+unsigned font_texture(unsigned (&textures)[kFonts], int font) {
+  font = std::clamp(font, 0, kFonts - 1);
+  if (textures[font]) return textures[font];
+  PageFont& f = page_font(font);
+  glGenTextures(1, &textures[font]);
+  glBindTexture(GL_TEXTURE_2D, textures[font]);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGlyphColumns * kGlyphCellPixels,
+               kGlyphRows * kGlyphCellPixels, 0, GL_RED, GL_UNSIGNED_BYTE, f.pixels.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return textures[font];
+}
+
 unsigned link(const char* vs_source, const char* fs_source, std::string& error) {
   return link_program(
       vs_source, fs_source,
@@ -25,6 +120,7 @@ struct ProgramInfo {
   int light_count = -1, light_type = -1, light_color = -1, light_terms = -1, light_pos = -1,
       light_dir = -1, light_att = -1;
   int diffuse = -1, emissive = -1, specular = -1, material_terms = -1, lit = -1;
+  int texture_mode = -1;
   // ComposedShader: its fields and the plain x3d_ matrices of the fragment stage.
   std::vector<int> uniform_locations;
   int x3d_projection = -1;
@@ -48,6 +144,12 @@ void locate(ProgramInfo& p) {
   p.specular = at("specularColor");
   p.material_terms = at("materialTerms");
   p.lit = at("lit");
+  p.texture_mode = at("textureMode");
+  if (int sampler = at("sx3d_Texture"); sampler >= 0) {
+    glUseProgram(p.id);
+    glUniform1i(sampler, 1);
+    glUseProgram(0);
+  }
 }
 
 // The world centre and radius of each instance of a sphere mesh, when every instance matrix
@@ -81,6 +183,7 @@ struct SceneRenderer::Impl {
     GLenum mode = GL_TRIANGLES;
     GLsizei count = 0;
     bool solid = true, has_color = false;
+    int font = -1;  // a Text's: its font's atlas texture
   };
   std::vector<GpuMesh> meshes;
   struct GpuBatch {
@@ -90,7 +193,9 @@ struct SceneRenderer::Impl {
     bool transparent = false;
   };
   std::vector<GpuBatch> batches;
-  unsigned empty_vao = 0;       // impostor draws pull everything from their texture
+  unsigned empty_vao = 0;      // impostor draws pull everything from their texture
+  unsigned white_texture = 0;  // 1 x 1, on unit 1 when a shape has no texture of its own
+  unsigned font_textures[kFonts] = {};
   std::vector<int> lod_levels;  // per frame, sized at load
   std::vector<uint8_t> lod_visible;
   size_t bytes = 0;
@@ -128,6 +233,9 @@ SceneRenderer::~SceneRenderer() {
   if (impl_->gouraud.id) glDeleteProgram(impl_->gouraud.id);
   if (impl_->sphere_impostor.id) glDeleteProgram(impl_->sphere_impostor.id);
   if (impl_->empty_vao) glDeleteVertexArrays(1, &impl_->empty_vao);
+  if (impl_->white_texture) glDeleteTextures(1, &impl_->white_texture);
+  for (unsigned t : impl_->font_textures)
+    if (t) glDeleteTextures(1, &t);
 }
 
 size_t SceneRenderer::gpu_bytes() const {
@@ -140,6 +248,7 @@ bool SceneRenderer::init(std::string& error) {
   impl_->sphere_impostor.id =
       link(shaders::kSphereImpostorVertex, shaders::kSphereImpostorFragment, error);
   if (!impl_->phong.id || !impl_->gouraud.id || !impl_->sphere_impostor.id) return false;
+  set_text_metrics(page_glyph_advance);
   locate(impl_->phong);
   locate(impl_->gouraud);
   ProgramInfo& impostor = impl_->sphere_impostor;
@@ -149,6 +258,13 @@ bool SceneRenderer::init(std::string& error) {
   glUniform1i(glGetUniformLocation(impostor.id, "sphereInstances"), 0);
   glUseProgram(0);
   glGenVertexArrays(1, &impl_->empty_vao);
+  glGenTextures(1, &impl_->white_texture);
+  glBindTexture(GL_TEXTURE_2D, impl_->white_texture);
+  const unsigned char white[4] = {255, 255, 255, 255};
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
   return true;
 }
 
@@ -338,6 +454,10 @@ void SceneRenderer::Impl::upload_mesh(const Mesh& m) {
                                            : GL_POINTS;
   g.solid = m.solid;
   g.has_color = !m.colors.empty();
+  if (m.text_font >= 0 && !m.texcoords.empty()) {
+    g.font = m.text_font;
+    font_texture(font_textures, g.font);
+  }
   meshes.push_back(g);
 }
 
@@ -459,8 +579,8 @@ void SceneRenderer::Impl::draw_batch(Frame& fr, size_t bi) {
   } else if (a.shader >= 0 && user[size_t(a.shader)].id) {
     p = &user[size_t(a.shader)];
     shader = &f.shaders[size_t(a.shader)];
-  } else if (a.gouraud) {
-    p = &gouraud;
+  } else if (a.gouraud && m.font < 0) {
+    p = &gouraud;  // (Text is always per pixel: the glyphs are a texture)
   }
   glUseProgram(p->id);
   glm::mat4 batch_view = fr.view;
@@ -495,6 +615,14 @@ void SceneRenderer::Impl::draw_batch(Frame& fr, size_t bi) {
   if (p->material_terms >= 0)
     glUniform3f(p->material_terms, mat.ambient_intensity, mat.shininess, mat.transparency);
   if (p->lit >= 0) glUniform1i(p->lit, lit ? 1 : 0);
+  if (p->texture_mode >= 0) glUniform1i(p->texture_mode, m.font >= 0 ? 1 : 0);
+  if (p->texture_mode >= 0) {
+    // Unit 1 always holds a float texture for sx3d_Texture: the molecule path leaves integer
+    // textures bound, and a sampler2D over one makes WebGL refuse the draw even unsampled.
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, m.font >= 0 ? font_texture(font_textures, m.font) : white_texture);
+    glActiveTexture(GL_TEXTURE0);
+  }
   if (shader) {
     for (size_t u = 0; u < shader->uniforms.size(); ++u)
       if (p->uniform_locations[u] >= 0)
@@ -577,6 +705,8 @@ int SceneRenderer::draw(const Camera& camera, const ShadingTable* overrides,
     bool t = f.appearances[size_t(b.appearance)].material.transparency > 0.0f;
     if (overrides && touched && b.element_class >= 0 && (touched[b.element_class] & 32))
       t = overrides->classes[size_t(b.element_class)].transparency > 0.0f;
+    // A Text's glyph edges are antialiased coverage: blended like a transparent shape.
+    if (im.meshes[size_t(b.mesh)].font >= 0) t = true;
     im.batches[i].transparent = t;
     if (t) {
       any_transparent = true;

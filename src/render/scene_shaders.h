@@ -1,7 +1,8 @@
 // The built-in programs of the general X3D path: Material lit per pixel (Phong) or per vertex
 // (Gouraud) with the X3D lighting equation (X3D 4.0 17.2.2.4), up to 8 lights in eye space.
-// Every instance has its model matrix as an attribute, so shapes that share geometry and
-// appearance are one instanced draw.
+// A Text's glyphs are textured quads (textureMode 1, the atlas on unit 1, see
+// scene_flatten.h). Every instance has its model matrix as an attribute, so shapes that share
+// geometry and appearance are one instanced draw.
 #pragma once
 
 #include "render/impostor_glsl.h"
@@ -64,12 +65,14 @@ inline constexpr const char* kPhongVertex =
     "out vec3 vPosition;\n"
     "out vec3 vNormal;\n"
     "out vec4 vColor;\n"
+    "out vec2 vTexCoord;\n"
     "void main() {\n"
     "  mat4 mv = sx3d_ViewMatrix * sx3d_InstanceMatrix;\n"
     "  vec4 eye = mv * x3d_Vertex;\n"
     "  vPosition = eye.xyz;\n"
     "  vNormal = transpose(inverse(mat3(mv))) * x3d_Normal;\n"
     "  vColor = x3d_Color;\n"
+    "  vTexCoord = x3d_TexCoord0;\n"
     "  gl_PointSize = pointSize;\n"
     "  gl_Position = x3d_ProjectionMatrix * eye;\n"
     "}\n";
@@ -82,12 +85,20 @@ inline constexpr const char* kPhongFragment =
     "in vec3 vPosition;\n"
     "in vec3 vNormal;\n"
     "in vec4 vColor;\n"
+    "in vec2 vTexCoord;\n"
+    /* 1: a Text's glyph atlas (coverage in red) scales alpha */
+    "uniform int textureMode;\n"
+    "uniform sampler2D sx3d_Texture;\n"
     "out vec4 fragColor;\n"
     "void main() {\n"
     "  vec3 N = normalize(vNormal);\n"
     "  if (!gl_FrontFacing) N = -N;\n"
     "  vec3 base = hasColor == 1 ? vColor.rgb : (lit == 1 ? diffuseColor : emissiveColor);\n"
     "  float alpha = (1.0 - materialTerms.z) * (hasColor == 1 ? vColor.a : 1.0);\n"
+    "  if (textureMode == 1) {\n"
+    "    alpha *= texture(sx3d_Texture, vTexCoord).r;\n"
+    "    if (alpha < 0.004) discard;\n"
+    "  }\n"
     "  fragColor = vec4(x3dLighting(vPosition, N, base), alpha);\n"
     "}\n";
 

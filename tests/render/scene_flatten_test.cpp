@@ -42,12 +42,18 @@ TEST(SceneFlatten, ChemistryFilesBatchAtomsByPrototype) {
          it != std::sregex_iterator(); ++it)
       ++expected[(*it)[1]];
     ASSERT_GT(expected["Carbon"], 0u) << file;
-    // Each atom prototype body has one Sphere shape (plus a Text label we do not draw): the
-    // sphere batches' instance counts are exactly the per-element instance counts.
+    // Each atom prototype body has one Sphere shape (plus a Text label, drawn as glyph quads):
+    // the sphere batches' instance counts are exactly the per-element instance counts.
     std::multiset<size_t> sphere_batches, wanted;
-    for (const Batch& b : flat.batches)
-      if (flat.meshes[size_t(b.mesh)].primitive == Mesh::kTriangles)
+    size_t labels = 0;
+    for (const Batch& b : flat.batches) {
+      const Mesh& m = flat.meshes[size_t(b.mesh)];
+      if (m.text_font >= 0)
+        labels += b.matrices.size();
+      else if (m.primitive == Mesh::kTriangles)
         sphere_batches.insert(b.matrices.size());
+    }
+    EXPECT_GT(labels, 0u) << file;
     for (auto& [name, n] : expected)
       if (name != "line" && name != "Bond" && name != "bond") wanted.insert(n);
     EXPECT_EQ(sphere_batches, wanted) << file;
