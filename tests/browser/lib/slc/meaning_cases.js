@@ -571,6 +571,18 @@ varying vec2 uv;
 void main() { gl_FragColor = vec4(normalize(n), uv.x); }`,
     uniforms: { mv: [[0.8, 0, 0, 0.1], [0, 0.6, 0, -0.2], [0, 0, 1, 0], [0, 0, 0, 1]], nm: R3 },
   },
+  // Names that GLSL ES 1.00 leaves free and ES 3.00 takes (texture, round, inverse, trunc):
+  // renamed, and the shader's own round still the one called.
+  {
+    id: 'glsl es 1.00 names that ES 3.00 built-ins take', from: 'glsl', vs: GLSL100_VS,
+    fs: `precision mediump float;
+varying vec2 uv;
+uniform sampler2D texture;
+float round(float x) { return floor(x + 0.5) * 2.0; }
+vec2 inverse(vec2 v) { return 1.0 / v; }
+float trunc = 0.25;
+void main() { gl_FragColor = texture2D(texture, uv) + vec4(round(uv.x), inverse(uv + 1.0), trunc); }`,
+  },
   // ---- desktop GLSL 1.20: cannot run in WebGL2; the reference is GLSL ES 3.00 by hand -------
   {
     id: 'glsl 1.20 built-ins, non-square matrices', from: 'glsl',
