@@ -207,7 +207,8 @@ export function joinRoom(viewer, name, {
 
   const apply = async (action) => {
     applying = true;
-    try { await action(); } finally { applying = false; }
+    viewer._remote = true;  // not this page's to undo (viewer.js _remember)
+    try { await action(); } finally { applying = false; viewer._remote = false; }
   };
   const applyText = (key, body) => {
     pending = pending.then(() => apply(() => {

@@ -749,6 +749,9 @@ export class Viewer extends EventTarget {
   redo() { return this._step(this._redo, this._undo, 'after', 'redo'); }
   _remember(entry) {
     if (this._replaying) return;
+    // A room member's style, colour or shader change is theirs to undo, not this page's.
+    // (Edits stay: the core keeps one edit history, which undo() walks in order.)
+    if (this._remote && entry.kind !== 'edit') return;
     const last = this._undo[this._undo.length - 1];
     // A slider's drag is one step: values of the same parameter in a row merge.
     if (entry.kind === 'param' && last?.kind === 'param' && last.key === entry.key) last.after = entry.after;
@@ -784,6 +787,9 @@ export class Viewer extends EventTarget {
   measure(...atoms) { return this.native.measure(atoms); }
   _changed(detail, result) {
     if (!result.ok) return result;
+    // A deletion renumbers the atoms and the core drops every mark and hidden bit: so do the
+    // steps replayed on a fresh core.
+    if (detail.op === 'delete' || ['delete', 'fragment'].includes(result.kind)) this._atomFlags = [];
     if (detail.op !== 'undo' && detail.op !== 'redo') this._remember({ kind: 'edit' });
     this._edits.push(detail);
     this._annotations.clear();  // atom indices may have moved
