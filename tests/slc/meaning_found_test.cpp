@@ -52,4 +52,45 @@ TEST(MeaningFound, NewerQualifierWordsAreNamesInOldGlsl) {
   EXPECT_TRUE(has(r.code, "layout(location = 0) out vec4 c;")) << r.code;
 }
 
+// Found beside the pixel test's swizzle-store case: a matrix element swizzle (m._11_12), a
+// part of a matrix row (n[1].xy) or a whole row (n[2]) passed to an out / inout parameter
+// became vec2(m[0][0], m[1][0]) / transpose(n)[1].xy, no l-values ("Non-L-value cannot be
+// passed for 'out' or 'inout' parameters"). The call goes through a temporary, stored back.
+TEST(MeaningFound, MatrixPartsAsOutArguments) {
+  std::string src =
+      "void g(inout float2 c) { c *= 2; }\n"
+      "void r(out float3 k) { k = float3(1, 2, 3); }\n"
+      "void h(out float k) { k = 3; }\n"
+      "float4 main(float2 uv : TEXCOORD0) : COLOR {\n"
+      "  float4x4 m = 1;\n"
+      "  g(m._11_12);\n"
+      "  float3x3 n = 0;\n"
+      "  g(n[1].xy);\n"
+      "  r(n[2]);\n"
+      "  h(m._44);\n"
+      "  float4 v = float4(uv, 0, 0);\n"
+      "  g(v.wz);\n"
+      "  return float4(m._11 + m._12, n._21 + n._22, n._31 + m._44, v.z);\n}\n";
+  for (Language to : {Language::kGlslEs300, Language::kGlsl120}) {
+    sx3d::slc::Options o;
+    o.banner = false;
+    o.entry = "main";
+    auto r = sx3d::slc::convert(src, Language::kHlsl, to, Stage::kFragment, o);
+    ASSERT_TRUE(r.ok) << slc_test::errors_of(r);
+    EXPECT_TRUE(has(r.code,
+                    "  {\n    vec2 slc_arg0 = vec2(m[0][0], m[1][0]);\n    g(slc_arg0);\n"
+                    "    slc_set_mat4_0001(m, slc_arg0);\n  }\n"))
+        << r.code;
+    EXPECT_TRUE(has(r.code,
+                    "    vec2 slc_arg1 = transpose(n)[1].xy;\n    g(slc_arg1);\n"
+                    "    slc_set_part_mat3_xy(n, 1, slc_arg1);\n"))
+        << r.code;
+    EXPECT_TRUE(has(r.code, "    r(slc_arg2);\n    slc_set_row_mat3(n, 2, slc_arg2);\n")) << r.code;
+    EXPECT_TRUE(has(r.code, "  h(m[3][3]);\n")) << r.code;
+    EXPECT_TRUE(has(r.code, "  g(v.wz);\n")) << r.code;
+    auto v = sx3d::slc::validate(r.code, to, Stage::kFragment);
+    EXPECT_TRUE(v.ok) << v.log << "\n" << r.code;
+  }
+}
+
 }  // namespace

@@ -973,6 +973,10 @@ class Writer {
         if (s.expr.kind == ExprKind::kBuiltin && s.expr.name == "clip") {
           return out + indent + clip(s.expr) + "\n";
         }
+        if (glsl_ && s.expr.kind == ExprKind::kCall) {
+          std::string through = call_through_temporaries(s.expr, indent);
+          if (!through.empty()) return out + through;
+        }
         return out + indent + expr(s.expr, kComma) + ";\n";
       case StmtKind::kDecl:
         for (const VarDecl& v : s.decls) {
@@ -1300,6 +1304,49 @@ class Writer {
       return fn + "(" + expr(m, kComma) + ", " + i + ", " + v + ")";
     }
     return paren(expr(l, kUnaryP) + " " + e.name + " " + expr(r, kAssignP), kAssignP, min);
+  }
+
+  // f(m._11_12), f(m[1].xy), f(m[1]) as a statement, where m is an HLSL / Cg matrix: the GLSL
+  // forms of those arguments (vec2(m[0][0], m[1][0]), transpose(m)[1]) are no l-values, so an
+  // out or inout parameter cannot take them. The call goes through a temporary per such
+  // argument, stored back with the assignment's own helpers (an in parameter's is stored back
+  // unchanged). Empty when no argument needs it.
+  // (The argument is read and stored back, so it must have no effects of its own: m[i++].xy
+  // keeps the old output.)
+  bool glsl_non_lvalue(const Expr& a) const {
+    if (has_effects(a)) return false;
+    return (a.kind == ExprKind::kMatrixElement && a.name.size() > 2) ||
+           (a.kind == ExprKind::kMember && a.swizzle && a.name.size() > 1 &&
+            transposed_index(a.args[0])) ||
+           transposed_index(a);
+  }
+  std::string call_through_temporaries(const Expr& e, const std::string& indent) {
+    bool any = false;
+    for (const Expr& a : e.args) any |= a.lvalue && glsl_non_lvalue(a);
+    if (!any) return "";
+    std::string in = indent + "  ", out = indent + "{\n", back;
+    Expr call = e;
+    for (size_t k = 0; k < e.args.size(); ++k) {
+      const Expr& a = e.args[k];
+      if (!a.lvalue || !glsl_non_lvalue(a)) continue;
+      std::string t = "slc_arg" + std::to_string(temporaries_++);
+      out += in + type_name(a.type) + " " + t + " = " + expr(a, kAssignP) + ";\n";
+      Expr var;
+      var.kind = ExprKind::kVar;
+      var.name = t;
+      var.type = a.type;
+      var.loc = a.loc;
+      var.lvalue = true;
+      Expr store;
+      store.kind = ExprKind::kAssign;
+      store.name = "=";
+      store.type = a.type;
+      store.loc = a.loc;
+      store.args = {a, var};
+      back += in + expr(store, kComma) + ";\n";
+      call.args[k] = var;
+    }
+    return out + in + expr(call, kComma) + ";\n" + back + indent + "}\n";
   }
 
   // An index that selects a row of the target's matrix where the source meant a column, or
@@ -1805,6 +1852,7 @@ class Writer {
   bool glsl_ = false, es_ = false, cg_ = false, vs_ = false, many_frag_outputs_ = false;
   std::map<std::string, const StructDef*> structs_;
   std::map<std::string, std::string> helpers_;
+  int temporaries_ = 0;  // slc_argN: call_through_temporaries' temporaries
   std::map<std::string, std::string> frag_outputs_;  // GLSL 1.20: output name -> gl_Frag*
   std::map<const Expr*, std::string> output_uses_;   // the kVars that name an output
   std::set<std::string> extensions_;
