@@ -207,6 +207,23 @@ float4 main(float2 uv : TEXCOORD0) : COLOR {
   return float4(m._12 * 2 + m._m21, m._m33 * 3 + k._22, k._21 - k._33, v.x * 4 + v.z + v.w);
 }`,
       refFs('', 'colour = vec4(2.0 * uv.y + uv.x, 3.0 * uv.y + uv.x, uv.y - 0.5, 4.0 * uv.y + uv.x + 1.0);')),
+  // Matrix parts as out / inout arguments: m._11_12, a part of a row, a whole row.
+  d3d('hlsl matrix parts as out and inout arguments', 'hlsl',
+      `void g(inout float2 c) { c = c * 2 + 1; }
+void r(out float3 k, float2 uv) { k = float3(uv, 3); }
+float4 main(float2 uv : TEXCOORD0) : COLOR {
+  float4x4 m = 0;
+  m._11_12 = uv;
+  g(m._11_12);
+  float3x3 n = 0;
+  n[1] = float3(uv.yx, 1);
+  g(n[1].xy);
+  r(n[2], uv * 3);
+  return float4(m._11 + m._12 * 10, n._21 - n._22 * 3, n._31 + n._32 * 5, n._33 + n._23);
+}`,
+      refFs('', `vec2 m = uv * 2.0 + 1.0;
+  vec2 n1 = uv.yx * 2.0 + 1.0;
+  colour = vec4(m.x + m.y * 10.0, n1.x - n1.y * 3.0, 3.0 * uv.x + 15.0 * uv.y, 3.0 + 1.0);`)),
   // SV_VertexID / SV_InstanceID are what the draw counts: a strip of 4 vertices drawn twice,
   // instance k covering the k-th half of the framebuffer.
   {
