@@ -30,7 +30,7 @@
 // reference: the case would catch the bug. A mutant whose pattern no longer matches the output
 // is skipped with a note (the output changed shape; update the pattern).
 // Measured (Debian chromium, SwiftShader, Dec 2026): every converted program equal to its
-// reference within 1.1e-7 (30 of 33 exactly); every mutant off by 0.3 or more (SwiftShader's
+// reference within 1.1e-7 (32 of 37 exactly); all 10 mutants off by 0.3 or more (SwiftShader's
 // own % of a negative int differs from HLSL's, so even that undefined case shows).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
