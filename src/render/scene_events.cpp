@@ -163,6 +163,53 @@ SceneUpdate SceneEvents::emit(NodeId node,
   return apply();
 }
 
+SceneUpdate SceneEvents::viewer(glm::vec3 eye, glm::quat orientation, double now) {
+  proximity_.resize(flat_.proximity_sensors.size());
+  for (size_t i = 0; i < flat_.proximity_sensors.size(); ++i) {
+    const ProximityDesc& p = flat_.proximity_sensors[i];
+    Proximity& state = proximity_[i];
+    glm::mat4 world =
+        (p.transform >= 0 ? flat_.transforms[size_t(p.transform)].world : glm::mat4(1.0f)) *
+        p.below;
+    glm::mat4 to_local = glm::inverse(world);
+    glm::vec3 local = glm::vec3(to_local * glm::vec4(eye, 1.0f));
+    std::vector<float> c = field_floats(scene_, p.node, "center");
+    std::vector<float> z = field_floats(scene_, p.node, "size");
+    glm::vec3 center = c.size() >= 3 ? glm::vec3(c[0], c[1], c[2]) : glm::vec3(0.0f);
+    glm::vec3 size = z.size() >= 3 ? glm::vec3(z[0], z[1], z[2]) : glm::vec3(0.0f);
+    glm::vec3 d = glm::abs(local - center);
+    // A box of size 0 on any axis holds nothing (X3D: such a sensor is never active).
+    bool in = enabled(scene_, p.node) && size.x > 0.0f && size.y > 0.0f && size.z > 0.0f &&
+              d.x <= size.x * 0.5f && d.y <= size.y * 0.5f && d.z <= size.z * 0.5f;
+    std::vector<std::pair<std::string, Value>> out;
+    if (in) {
+      if (!state.inside) {
+        out.emplace_back("isActive", x3d::make_bool(true));
+        out.emplace_back("enterTime", x3d::make_double(x3d::FieldType::SFTime, now));
+      }
+      std::vector<float> position = {local.x, local.y, local.z};
+      // The eye frame's rotation in the sensor's frame (scale taken out of the columns).
+      glm::mat3 r(to_local);
+      for (int k = 0; k < 3; ++k) r[k] = glm::normalize(r[k]);
+      std::vector<float> rotation =
+          rotation_floats(glm::normalize(glm::quat_cast(r) * orientation));
+      if (!state.inside || position != state.position)
+        out.emplace_back("position_changed", x3d::make_floats(x3d::FieldType::SFVec3f, position));
+      if (!state.inside || rotation != state.orientation)
+        out.emplace_back("orientation_changed",
+                         x3d::make_floats(x3d::FieldType::SFRotation, rotation));
+      state.position = position;
+      state.orientation = rotation;
+    } else if (state.inside) {
+      out.emplace_back("isActive", x3d::make_bool(false));
+      out.emplace_back("exitTime", x3d::make_double(x3d::FieldType::SFTime, now));
+    }
+    state.inside = in;
+    if (!out.empty()) graph_.emit(p.node, out, now);
+  }
+  return apply();
+}
+
 SceneUpdate SceneEvents::apply() {
   SceneUpdate u;
   bool any_transform = false;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "render/scene_flatten.h"
 #include "x3d/events.h"
@@ -56,11 +57,20 @@ class SceneEvents {
   // The pointer's ray (world space, unit direction) at `now`.
   SceneUpdate pointer(PointerAction action, glm::vec3 origin, glm::vec3 direction, double now);
 
+  // The viewer at `eye` with `orientation` (its eye frame, world space) at `now`: each
+  // enabled ProximitySensor (X3D 4.0 22.4.1) whose box (center, size, in its own frame)
+  // holds the eye sends isActive TRUE and enterTime on entering, position_changed and
+  // orientation_changed (the viewer in the sensor's frame) when they change, and isActive
+  // FALSE and exitTime on leaving.
+  SceneUpdate viewer(glm::vec3 eye, glm::quat orientation, double now);
+  bool has_proximity_sensors() const { return !flat_.proximity_sensors.empty(); }
+
   // Outputs of a node computed outside (a Script's, by the page's ECMAScript) at `now`.
   SceneUpdate emit(x3d::NodeId node, const std::vector<std::pair<std::string, x3d::Value>>& outputs,
                    double now);
 
-  bool wants_ticks(double now) const { return graph_.wants_ticks(now); }
+  // A ProximitySensor follows the viewer, so a scene with one is ticked every frame.
+  bool wants_ticks(double now) const { return graph_.wants_ticks(now) || has_proximity_sensors(); }
   bool has_sensors() const { return !flat_.sensor_groups.empty(); }
   // A sensor holds the pointer (between a press on its geometry and the release).
   bool captured() const { return active_ >= 0; }
@@ -101,6 +111,11 @@ class SceneEvents {
   int32_t over_ = -1, active_ = -1;  // sensor groups
   std::vector<Drag> drags_;
   glm::vec3 direction_{0.0f, 0.0f, -1.0f};  // the pointer's ray, for activate()
+  struct Proximity {
+    bool inside = false;
+    std::vector<float> position, orientation;  // last sent
+  };
+  std::vector<Proximity> proximity_;  // per flat_.proximity_sensors
 };
 
 }  // namespace sx3d::render

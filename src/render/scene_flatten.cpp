@@ -948,6 +948,8 @@ struct Walker {
       if (out.background) return;
       std::vector<float> sky = floats(scene, n, "skyColor");
       if (sky.size() >= 3) out.background = glm::vec3(sky[0], sky[1], sky[2]);
+    } else if (type == "ProximitySensor") {
+      out.proximity_sensors.push_back({id, ctx.transform, ctx.since});
     } else if (type == "Inline") {
       warn(n, "Inline is not loaded by the page");
     } else if (kind == x3d::NodeKind::kUnknown) {

@@ -141,6 +141,12 @@ struct SensorGroup {
   int32_t transform = -1;  // their frame: transforms[transform].world * below (or below)
   glm::mat4 below{1.0f};
 };
+// A ProximitySensor and its frame: transforms[transform].world * below (or below).
+struct ProximityDesc {
+  x3d::NodeId node = x3d::kNoNode;
+  int32_t transform = -1;
+  glm::mat4 below{1.0f};
+};
 // A ProtoInstance expanded while flattening: its copied body nodes are first_copy, ...
 struct ExpandedInstance {
   x3d::NodeId instance = x3d::kNoNode, first_copy = x3d::kNoNode;
@@ -167,6 +173,7 @@ struct FlatScene {
   std::vector<SwitchDesc> switches;
   std::vector<DynamicSource> dynamic_appearances, dynamic_shaders, dynamic_meshes;
   std::vector<SensorGroup> sensor_groups;
+  std::vector<ProximityDesc> proximity_sensors;
   std::vector<ExpandedInstance> expanded;
   glm::vec3 center() const { return (lo + hi) * 0.5f; }
   float radius() const { return glm::length(hi - lo) * 0.5f; }

@@ -28,9 +28,16 @@ val Viewer::tick(double seconds) {
   render::SceneEvents* events = kind_ == Kind::kScene ? scene_renderer_->events() : nullptr;
   if (!events) return answer(false, false, nullptr);
   make_current();
+  bool redraw = false;
+  if (events->has_proximity_sensors()) {
+    // ProximitySensors against the camera as it is drawn now (the view the page last set).
+    render::SceneUpdate near = events->viewer(camera_.eye(), camera_.orientation, seconds);
+    scene_renderer_->update(near);
+    redraw = near.redraw;
+  }
   render::SceneUpdate u = events->tick(seconds);
   scene_renderer_->update(u);
-  return answer(u.redraw, events->wants_ticks(seconds), events);
+  return answer(u.redraw || redraw, events->wants_ticks(seconds), events);
 }
 
 val Viewer::pointer(std::string action, float x, float y, double seconds) {
