@@ -127,6 +127,7 @@ class MoleculeRenderer {
   unsigned atom_color_texture_ = 0;
   bool use_atom_colors_ = false;
   unsigned mesh_vao_ = 0, mesh_vertices_ = 0, mesh_indices_ = 0;
+  unsigned warm_vao_ = 0, warm_vertices_ = 0, warm_indices_ = 0;  // warm_up's one triangle
   uint32_t mesh_index_count_ = 0;
   float mesh_opacity_ = 1.0f;
   unsigned pick_framebuffer_ = 0, pick_color_ = 0, pick_depth_ = 0;

@@ -22,8 +22,9 @@ MoleculeRenderer::~MoleculeRenderer() {
     glDeleteProgram(s.mesh.id);
   }
   if (atom_color_texture_) glDeleteTextures(1, &atom_color_texture_);
-  if (mesh_vao_) glDeleteVertexArrays(1, &mesh_vao_);
-  for (unsigned* b : {&mesh_vertices_, &mesh_indices_})
+  for (unsigned* a : {&mesh_vao_, &warm_vao_})
+    if (*a) glDeleteVertexArrays(1, a);
+  for (unsigned* b : {&mesh_vertices_, &mesh_indices_, &warm_vertices_, &warm_indices_})
     if (*b) glDeleteBuffers(1, b);
   if (pick_framebuffer_) glDeleteFramebuffers(1, &pick_framebuffer_);
   for (unsigned* r : {&pick_color_, &pick_depth_})
@@ -77,6 +78,30 @@ void MoleculeRenderer::locate(Program& p) {
   glUseProgram(0);
 }
 
+// A vertex array over one interleaved buffer as MeshVertex lays it out (24 bytes) and its
+// index buffer; the array buffer stays bound for the caller's first glBufferData.
+static void make_mesh_buffers(unsigned& vao, unsigned& vertices, unsigned& indices) {
+  glGenVertexArrays(1, &vao);
+  glGenBuffers(1, &vertices);
+  glGenBuffers(1, &indices);
+  glBindVertexArray(vao);
+  glBindBuffer(GL_ARRAY_BUFFER, vertices);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices);
+  const GLsizei stride = sizeof(MeshVertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_SHORT, GL_TRUE, stride,
+                        reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride,
+                         reinterpret_cast<void*>(offsetof(MeshVertex, atom)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 2, GL_UNSIGNED_SHORT, GL_TRUE, stride,
+                        reinterpret_cast<void*>(offsetof(MeshVertex, u)));
+  glBindVertexArray(0);
+}
+
 bool MoleculeRenderer::init(std::string& error) {
   // All programs are queued before any is asked about: one wait instead of one per stage,
   // and with KHR_parallel_shader_compile the driver compiles them side by side.
@@ -108,27 +133,19 @@ bool MoleculeRenderer::init(std::string& error) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
-  // The mesh's one interleaved buffer, as MeshVertex lays it out (24 bytes).
-  glGenVertexArrays(1, &mesh_vao_);
-  glGenBuffers(1, &mesh_vertices_);
-  glGenBuffers(1, &mesh_indices_);
-  glBindVertexArray(mesh_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh_vertices_);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_indices_);
-  const GLsizei stride = sizeof(MeshVertex);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(0));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_SHORT, GL_TRUE, stride,
-                        reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, stride,
-                         reinterpret_cast<void*>(offsetof(MeshVertex, atom)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 2, GL_UNSIGNED_SHORT, GL_TRUE, stride,
-                        reinterpret_cast<void*>(offsetof(MeshVertex, u)));
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  make_mesh_buffers(mesh_vao_, mesh_vertices_, mesh_indices_);
+  // The warm-up's own triangle, so that a mesh style's first frame finds its pipeline built
+  // and warming never draws (or replaces) the mesh shown.
+  make_mesh_buffers(warm_vao_, warm_vertices_, warm_indices_);
+  {
+    MeshVertex v[3] = {mesh_vertex({0, 0, -8}, {0, 0, 1}, 0), mesh_vertex({1, 0, -8}, {0, 0, 1}, 0),
+                       mesh_vertex({0, 1, -8}, {0, 0, 1}, 0)};
+    const uint32_t index[3] = {0, 1, 2};
+    glBindVertexArray(warm_vao_);
+    glBufferData(GL_ARRAY_BUFFER, sizeof v, v, GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof index, index, GL_STATIC_DRAW);
+    glBindVertexArray(0);
+  }
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture_size_);
   clear();  // the record textures get storage: an empty molecule
   warm_up();
@@ -174,11 +191,17 @@ void MoleculeRenderer::warm_up(const std::string& surface) {
   glClearDepthf(0.0f);
   glClear(GL_DEPTH_BUFFER_BIT);
   glClearDepthf(1.0f);
+  const unsigned kept_vao = mesh_vao_;
+  const uint32_t kept_mesh = mesh_index_count_;
+  mesh_vao_ = warm_vao_;
+  mesh_index_count_ = 3;
   SurfaceDraw only{surface, 0, ~0u, false, nullptr};
   draw(camera, ShadingTable::defaults(), style_params(Style::kBallAndStick), -1, {}, {}, {},
        surface.empty() ? ~0u : 0u,
        surface.empty() ? std::span<const SurfaceDraw>() : std::span(&only, 1));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  mesh_vao_ = kept_vao;
+  mesh_index_count_ = kept_mesh;
   for (int k = 0; k < 4; ++k) {
     glDeleteTextures(1, textures[k]);
     *textures[k] = kept[k];
