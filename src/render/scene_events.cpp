@@ -163,7 +163,51 @@ SceneUpdate SceneEvents::emit(NodeId node,
   return apply();
 }
 
-SceneUpdate SceneEvents::viewer(glm::vec3 eye, glm::quat orientation, double now) {
+namespace {
+
+// Whether the box (center, size, in the frame `world`) meets the frustum of `view_projection`:
+// not when all eight corners are outside one of its six planes (conservative near the edges).
+bool box_in_view(const glm::mat4& view_projection, const glm::mat4& world, glm::vec3 center,
+                 glm::vec3 size) {
+  glm::vec4 corners[8];
+  for (int k = 0; k < 8; ++k) {
+    glm::vec3 c = center + 0.5f * size * glm::vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+    corners[k] = view_projection * world * glm::vec4(c, 1.0f);
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    for (float side : {-1.0f, 1.0f}) {
+      bool all_out = true;
+      for (const glm::vec4& c : corners)
+        if (side * c[axis] <= c.w) all_out = false;
+      if (all_out) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+SceneUpdate SceneEvents::viewer(glm::vec3 eye, glm::quat orientation, double now,
+                                const glm::mat4* view_projection) {
+  if (view_projection) {
+    visible_.resize(flat_.visibility_sensors.size(), 0);
+    for (size_t i = 0; i < flat_.visibility_sensors.size(); ++i) {
+      const ProximityDesc& p = flat_.visibility_sensors[i];
+      glm::mat4 world =
+          (p.transform >= 0 ? flat_.transforms[size_t(p.transform)].world : glm::mat4(1.0f)) *
+          p.below;
+      std::vector<float> c = field_floats(scene_, p.node, "center");
+      std::vector<float> z = field_floats(scene_, p.node, "size");
+      glm::vec3 center = c.size() >= 3 ? glm::vec3(c[0], c[1], c[2]) : glm::vec3(0.0f);
+      glm::vec3 size = z.size() >= 3 ? glm::vec3(z[0], z[1], z[2]) : glm::vec3(0.0f);
+      bool in = enabled(scene_, p.node) && box_in_view(*view_projection, world, center, size);
+      if (in == bool(visible_[i])) continue;
+      visible_[i] = in;
+      graph_.emit(p.node,
+                  {{"isActive", x3d::make_bool(in)},
+                   {in ? "enterTime" : "exitTime", x3d::make_double(x3d::FieldType::SFTime, now)}},
+                  now);
+    }
+  }
   proximity_.resize(flat_.proximity_sensors.size());
   for (size_t i = 0; i < flat_.proximity_sensors.size(); ++i) {
     const ProximityDesc& p = flat_.proximity_sensors[i];

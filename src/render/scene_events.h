@@ -61,9 +61,15 @@ class SceneEvents {
   // enabled ProximitySensor (X3D 4.0 22.4.1) whose box (center, size, in its own frame)
   // holds the eye sends isActive TRUE and enterTime on entering, position_changed and
   // orientation_changed (the viewer in the sensor's frame) when they change, and isActive
-  // FALSE and exitTime on leaving.
-  SceneUpdate viewer(glm::vec3 eye, glm::quat orientation, double now);
-  bool has_proximity_sensors() const { return !flat_.proximity_sensors.empty(); }
+  // FALSE and exitTime on leaving. With the camera's projection * view, each enabled
+  // VisibilitySensor (22.4.2) whose box meets the view frustum sends isActive TRUE and
+  // enterTime when it comes into view, isActive FALSE and exitTime when it leaves it
+  // (occlusion is not considered: the spec allows a browser to be conservative).
+  SceneUpdate viewer(glm::vec3 eye, glm::quat orientation, double now,
+                     const glm::mat4* view_projection = nullptr);
+  bool has_proximity_sensors() const {
+    return !flat_.proximity_sensors.empty() || !flat_.visibility_sensors.empty();
+  }
 
   // Outputs of a node computed outside (a Script's, by the page's ECMAScript) at `now`.
   SceneUpdate emit(x3d::NodeId node, const std::vector<std::pair<std::string, x3d::Value>>& outputs,
@@ -116,6 +122,7 @@ class SceneEvents {
     std::vector<float> position, orientation;  // last sent
   };
   std::vector<Proximity> proximity_;  // per flat_.proximity_sensors
+  std::vector<uint8_t> visible_;      // per flat_.visibility_sensors
 };
 
 }  // namespace sx3d::render

@@ -141,7 +141,8 @@ struct SensorGroup {
   int32_t transform = -1;  // their frame: transforms[transform].world * below (or below)
   glm::mat4 below{1.0f};
 };
-// A ProximitySensor and its frame: transforms[transform].world * below (or below).
+// A ProximitySensor or VisibilitySensor and its frame: transforms[transform].world * below
+// (or below).
 struct ProximityDesc {
   x3d::NodeId node = x3d::kNoNode;
   int32_t transform = -1;
@@ -173,7 +174,7 @@ struct FlatScene {
   std::vector<SwitchDesc> switches;
   std::vector<DynamicSource> dynamic_appearances, dynamic_shaders, dynamic_meshes;
   std::vector<SensorGroup> sensor_groups;
-  std::vector<ProximityDesc> proximity_sensors;
+  std::vector<ProximityDesc> proximity_sensors, visibility_sensors;
   std::vector<ExpandedInstance> expanded;
   glm::vec3 center() const { return (lo + hi) * 0.5f; }
   float radius() const { return glm::length(hi - lo) * 0.5f; }

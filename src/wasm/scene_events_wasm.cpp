@@ -30,8 +30,10 @@ val Viewer::tick(double seconds) {
   make_current();
   bool redraw = false;
   if (events->has_proximity_sensors()) {
-    // ProximitySensors against the camera as it is drawn now (the view the page last set).
-    render::SceneUpdate near = events->viewer(camera_.eye(), camera_.orientation, seconds);
+    // Proximity and VisibilitySensors against the camera as it is drawn now.
+    glm::mat4 view_projection = camera_.projection() * camera_.view();
+    render::SceneUpdate near =
+        events->viewer(camera_.eye(), camera_.orientation, seconds, &view_projection);
     scene_renderer_->update(near);
     redraw = near.redraw;
   }

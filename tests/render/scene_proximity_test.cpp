@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "render/scene_events.h"
 #include "x3d/vrml.h"
 
@@ -108,6 +110,51 @@ ROUTE B.isActive TO M.set_on
   events.viewer(glm::vec3(0), glm::quat(1, 0, 0, 0), 1.0);
   EXPECT_EQ(floats_of(scene, "L", "on"), std::vector<float>{0.0f});
   EXPECT_EQ(floats_of(scene, "M", "on"), std::vector<float>{0.0f});  // size 0 0 0: never
+}
+
+}  // namespace
+}  // namespace sx3d::render
+
+namespace sx3d::render {
+namespace {
+
+// VisibilitySensor (22.4.2): its box against the view frustum, here a 90 degree perspective
+// from the origin looking down -z; the sensor's 2 m box sits at z = -10.
+TEST(SceneVisibility, ComesIntoViewAndLeavesIt) {
+  x3d::Scene scene = x3d::read_vrml(R"(#X3D V4.0 utf8
+PROFILE Full
+DEF T Transform { translation 0 0 -10 children DEF V VisibilitySensor { size 2 2 2 } }
+DEF L DirectionalLight { on FALSE }
+DEF CLOCK TimeSensor { }
+ROUTE V.isActive TO L.set_on
+ROUTE V.enterTime TO CLOCK.set_startTime
+ROUTE V.exitTime TO CLOCK.set_stopTime
+)");
+  FlatScene flat = flatten_scene(scene);
+  ASSERT_EQ(flat.visibility_sensors.size(), 1u);
+  SceneEvents events(scene, flat);
+  EXPECT_TRUE(events.has_proximity_sensors());
+  glm::mat4 projection = glm::perspective(1.5707963f, 1.0f, 0.1f, 100.0f);
+  glm::quat straight(1, 0, 0, 0);
+  glm::mat4 ahead = projection * glm::lookAt(glm::vec3(0), glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
+  events.viewer(glm::vec3(0), straight, 1.0, &ahead);
+  EXPECT_EQ(floats_of(scene, "L", "on"), std::vector<float>{1.0f});
+  EXPECT_EQ(floats_of(scene, "CLOCK", "startTime"), std::vector<float>{1.0f});
+  // Looking the other way (down +z): the box is behind the viewer.
+  glm::mat4 behind = projection * glm::lookAt(glm::vec3(0), glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+  events.viewer(glm::vec3(0), straight, 2.0, &behind);
+  EXPECT_EQ(floats_of(scene, "L", "on"), std::vector<float>{0.0f});
+  EXPECT_EQ(floats_of(scene, "CLOCK", "stopTime"), std::vector<float>{2.0f});
+  // Looking along -x: 45 degrees each side, the box at bearing 90 degrees is out of view;
+  // turned to 40 degrees off -z (box at 40 degrees from the axis, half-width 45) it is in.
+  glm::mat4 side = projection * glm::lookAt(glm::vec3(0), glm::vec3(-1, 0, 0), glm::vec3(0, 1, 0));
+  events.viewer(glm::vec3(0), straight, 3.0, &side);
+  EXPECT_EQ(floats_of(scene, "L", "on"), std::vector<float>{0.0f});
+  float a = 0.6981317f;  // 40 degrees
+  glm::mat4 slant = projection * glm::lookAt(glm::vec3(0), glm::vec3(-std::sin(a), 0, -std::cos(a)),
+                                             glm::vec3(0, 1, 0));
+  events.viewer(glm::vec3(0), straight, 4.0, &slant);
+  EXPECT_EQ(floats_of(scene, "L", "on"), std::vector<float>{1.0f});
 }
 
 }  // namespace
