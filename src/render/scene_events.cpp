@@ -1,6 +1,8 @@
 #include "render/scene_events.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -251,6 +253,46 @@ SceneUpdate SceneEvents::viewer(glm::vec3 eye, glm::quat orientation, double now
     state.inside = in;
     if (!out.empty()) graph_.emit(p.node, out, now);
   }
+  return apply();
+}
+
+namespace {
+
+// X3D's action key numbers (21.4.1) for KeyboardEvent.key names; 0: not an action key.
+int32_t action_key(const std::string& key) {
+  if (key.size() >= 2 && key.size() <= 3 && key[0] == 'F' && std::isdigit(uint8_t(key[1]))) {
+    int n = std::atoi(key.c_str() + 1);
+    if (n >= 1 && n <= 12) return n;
+  }
+  static const std::pair<const char*, int32_t> named[] = {
+      {"Home", 13},    {"End", 14},       {"PageUp", 15},    {"PageDown", 16},
+      {"ArrowUp", 17}, {"ArrowDown", 18}, {"ArrowLeft", 19}, {"ArrowRight", 20}};
+  for (const auto& [name, code] : named)
+    if (key == name) return code;
+  return 0;
+}
+
+}  // namespace
+
+SceneUpdate SceneEvents::key(bool down, const std::string& key, double now) {
+  std::vector<std::pair<std::string, Value>> out;
+  out.emplace_back("isActive", x3d::make_bool(down));
+  if (key == "Shift" || key == "Control" || key == "Alt") {
+    std::string field = key == "Shift" ? "shiftKey" : key == "Control" ? "controlKey" : "altKey";
+    out.emplace_back(field, x3d::make_bool(down));
+  } else if (int32_t code = action_key(key)) {
+    out.emplace_back(down ? "actionKeyPress" : "actionKeyRelease", x3d::make_int(code));
+  } else if (!key.empty() && (key.size() == 1 || uint8_t(key[0]) >= 0x80)) {
+    // One character (UTF-8); named keys (Enter, Tab, Escape) as their control characters.
+    out.emplace_back(down ? "keyPress" : "keyRelease", x3d::make_string(key));
+  } else if (key == "Enter" || key == "Tab" || key == "Escape" || key == "Backspace") {
+    std::string c(1, key == "Enter" ? '\r' : key == "Tab" ? '\t' : key == "Escape" ? 27 : 8);
+    out.emplace_back(down ? "keyPress" : "keyRelease", x3d::make_string(c));
+  } else {
+    return {};  // a key X3D has no output for (CapsLock, Meta ...)
+  }
+  for (NodeId k : flat_.key_sensors)
+    if (enabled(scene_, k)) graph_.emit(k, out, now);
   return apply();
 }
 

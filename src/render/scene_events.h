@@ -71,6 +71,14 @@ class SceneEvents {
     return !flat_.proximity_sensors.empty() || !flat_.visibility_sensors.empty();
   }
 
+  // A key from the page's keyboard (its KeyboardEvent.key, "a", "Shift", "ArrowUp", "F1"):
+  // every enabled KeySensor (X3D 4.0 21.4.1) sends isActive TRUE on a press and FALSE on
+  // the release, keyPress / keyRelease (SFString) for a character key, actionKeyPress /
+  // actionKeyRelease (SFInt32: F1-F12 1-12, HOME 13, END 14, PGUP 15, PGDN 16, UP 17,
+  // DOWN 18, LEFT 19, RIGHT 20) for an action key, shiftKey / controlKey / altKey for those.
+  SceneUpdate key(bool down, const std::string& key, double now);
+  bool has_key_sensors() const { return !flat_.key_sensors.empty(); }
+
   // Outputs of a node computed outside (a Script's, by the page's ECMAScript) at `now`.
   SceneUpdate emit(x3d::NodeId node, const std::vector<std::pair<std::string, x3d::Value>>& outputs,
                    double now);

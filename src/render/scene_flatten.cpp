@@ -950,6 +950,8 @@ struct Walker {
       if (sky.size() >= 3) out.background = glm::vec3(sky[0], sky[1], sky[2]);
     } else if (type == "ProximitySensor") {
       out.proximity_sensors.push_back({id, ctx.transform, ctx.since});
+    } else if (type == "KeySensor") {
+      out.key_sensors.push_back(id);
     } else if (type == "VisibilitySensor") {
       out.visibility_sensors.push_back({id, ctx.transform, ctx.since});
     } else if (type == "Inline") {

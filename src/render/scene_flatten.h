@@ -175,6 +175,7 @@ struct FlatScene {
   std::vector<DynamicSource> dynamic_appearances, dynamic_shaders, dynamic_meshes;
   std::vector<SensorGroup> sensor_groups;
   std::vector<ProximityDesc> proximity_sensors, visibility_sensors;
+  std::vector<x3d::NodeId> key_sensors;  // KeySensor and StringSensor nodes
   std::vector<ExpandedInstance> expanded;
   glm::vec3 center() const { return (lo + hi) * 0.5f; }
   float radius() const { return glm::length(hi - lo) * 0.5f; }

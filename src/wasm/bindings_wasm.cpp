@@ -128,6 +128,7 @@ EMSCRIPTEN_BINDINGS(shaderx3d) {
       .function("atomScreenPosition", &Viewer::atomScreenPosition)
       .function("tick", &Viewer::tick)
       .function("pointer", &Viewer::pointer)
+      .function("key", &Viewer::key)
       .function("scripts", &Viewer::scripts)
       .function("takeScriptEvents", &Viewer::takeScriptEvents)
       .function("scriptOutput", &Viewer::scriptOutput)

@@ -56,6 +56,21 @@ val Viewer::pointer(std::string action, float x, float y, double seconds) {
   return answer(u.redraw, events->wants_ticks(seconds), events);
 }
 
+val Viewer::key(std::string action, std::string key, double seconds) {
+  render::SceneEvents* events = kind_ == Kind::kScene ? scene_renderer_->events() : nullptr;
+  if (!events || !events->has_key_sensors()) {
+    val out = answer(false, events && events->wants_ticks(seconds), events);
+    out.set("used", false);
+    return out;
+  }
+  make_current();
+  render::SceneUpdate u = events->key(action == "down", key, seconds);
+  scene_renderer_->update(u);
+  val out = answer(u.redraw, events->wants_ticks(seconds), events);
+  out.set("used", true);
+  return out;
+}
+
 }  // namespace sx3d::wasm
 
 namespace sx3d::wasm {

@@ -123,6 +123,9 @@ class Viewer {
   // is under it)}.
   emscripten::val tick(double seconds);
   emscripten::val pointer(std::string action, float x, float y, double seconds);
+  // A key for the scene's KeySensors: action "down" or "up", key as KeyboardEvent.key.
+  // Answered as tick's, with {used: the scene has a KeySensor (the page may keep the key)}.
+  emscripten::val key(std::string action, std::string key, double seconds);
   // The scene's Scripts for the page to run: [{id, def, line, source (null: external only),
   // fields: [{name, access, value: {type, data}}]}]; the events that reached them since the
   // last call: [{script, field, value, time}]; and their outputs back: outputs is

@@ -1,0 +1,62 @@
+// KeySensor in the page's core: Viewer.key (the binding the page's keyboard handler is to
+// call; web/viewer.js does not forward keys yet) drives the sensor, whose isActive, through a
+// BooleanFilter and two IntegerTriggers, picks a Switch's red box while a key is held and its
+// green box after the release. The scene is small and hand-written here (ours).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launchBrowser } from './harness.js';
+import { openViewer, pixels, nextFrame } from './lib/page.js';
+
+let server, browser, page, errors;
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openViewer(browser.context, `${server.url}/`));
+});
+after(async () => { await browser?.close(); await server?.stop(); });
+
+const scene = `<?xml version="1.0" encoding="UTF-8"?>
+<X3D profile='Immersive' version='3.3'><Scene>
+<Background skyColor='0 0 0.4'/><Viewpoint position='0 0 10'/>
+<KeySensor DEF='K'/>
+<BooleanFilter DEF='F'/>
+<IntegerTrigger DEF='RED' integerKey='0'/><IntegerTrigger DEF='GREEN' integerKey='1'/>
+<Switch DEF='S' whichChoice='1'>
+<Shape><Appearance><Material diffuseColor='1 0 0' emissiveColor='0.5 0 0'/></Appearance><Box size='3 3 3'/></Shape>
+<Shape><Appearance><Material diffuseColor='0 1 0' emissiveColor='0 0.5 0'/></Appearance><Box size='3 3 3'/></Shape>
+</Switch>
+<ROUTE fromNode='K' fromField='isActive' toNode='F' toField='set_boolean'/>
+<ROUTE fromNode='F' fromField='inputTrue' toNode='RED' toField='set_boolean'/>
+<ROUTE fromNode='F' fromField='inputNegate' toNode='GREEN' toField='set_boolean'/>
+<ROUTE fromNode='RED' fromField='triggerValue' toNode='S' toField='whichChoice'/>
+<ROUTE fromNode='GREEN' fromField='triggerValue' toNode='S' toField='whichChoice'/>
+</Scene></X3D>`;
+
+async function centre() {
+  await nextFrame(page);
+  const box = await page.locator('#view').boundingBox();
+  const [c] = await pixels(page, [{ x: box.width / 2, y: box.height / 2 }]);
+  return c;
+}
+
+test('a KeySensor sees a key held and released', { timeout: 120000 }, async () => {
+  const loaded = await page.evaluate(async (text) => {
+    const r = await window.viewer.load(new TextEncoder().encode(text), { name: 'keys.x3d' });
+    return { ok: r.ok, error: r.error, messages: r.messages || [] };
+  }, scene);
+  assert.ok(loaded.ok, loaded.error);
+  assert.deepEqual(loaded.messages.filter((m) => /KeySensor/.test(m)), []);
+  const first = await centre();
+  assert.ok(first[1] > 150 && first[0] < 60, `before any key the box is ${first.slice(0, 3)}`);
+  const down = await page.evaluate(() => window.viewer.native.key('down', 'a', Date.now() / 1000));
+  assert.ok(down.used && down.redraw, JSON.stringify(down));
+  const held = await centre();
+  assert.ok(held[0] > 150 && held[1] < 60, `with the key held the box is ${held.slice(0, 3)}`);
+  await page.evaluate(() => window.viewer.native.key('up', 'a', Date.now() / 1000));
+  const released = await centre();
+  assert.ok(released[1] > 150 && released[0] < 60, `released, the box is ${released.slice(0, 3)}`);
+  // A key X3D has no output for changes nothing.
+  const caps = await page.evaluate(() => window.viewer.native.key('down', 'CapsLock', Date.now() / 1000));
+  assert.equal(caps.redraw, false);
+  assert.deepEqual(errors, []);
+});
