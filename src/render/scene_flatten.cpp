@@ -667,6 +667,12 @@ struct Walker {
     AppearanceDesc a;
     a.material = material_desc(scene, appearance);
     a.shader = shader_of(appearance);
+    if (appearance != x3d::kNoNode) {
+      // Textures are not drawn yet: the shape keeps its Material, and the page says so.
+      NodeId texture = child(scene.node(appearance), "texture");
+      if (texture != x3d::kNoNode && a.shader < 0)
+        warn(scene.node(texture), scene.node(texture).type + " is not drawn (untextured)");
+    }
     int32_t idx = int32_t(out.appearances.size());
     out.appearances.push_back(a);
     appearance_of_hash.emplace(h, idx);

@@ -138,5 +138,17 @@ TEST(SceneText, FlattenedAsADrawnBatch) {
   EXPECT_FLOAT_EQ(flat.lo.z, 3.0f);
 }
 
+TEST(SceneText, AnImageTextureDrawsUntexturedWithAMessage) {
+  x3d::Scene s = parse(
+      "<Shape><Appearance><Material diffuseColor='1 0 0'/><ImageTexture url='\"missing.png\"'/>"
+      "</Appearance><Box/></Shape>");
+  FlatScene flat = flatten_scene(s);
+  ASSERT_EQ(flat.batches.size(), 1u);
+  EXPECT_EQ(flat.appearances[0].material.diffuse, glm::vec3(1, 0, 0));
+  ASSERT_EQ(flat.messages.size(), 1u);
+  EXPECT_NE(flat.messages[0].find("ImageTexture is not drawn"), std::string::npos)
+      << flat.messages[0];
+}
+
 }  // namespace
 }  // namespace sx3d::render
