@@ -18,6 +18,8 @@ export const KEYS_HELP = 'Arrow keys turn, Shift+arrow keys pan, + and - zoom, H
 export function bindViewKeys(viewer, target) {
   const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
   const handler = (e) => {
+    // An X3D scene with a KeySensor takes the keys (X3D 4.0, 21.4.1), the view does not.
+    if (viewer.sceneKey?.('down', e.key).used) { e.preventDefault(); return; }
     if (e.ctrlKey || e.metaKey || e.altKey) return;
     const arrow = arrows[e.key];
     if (arrow) {
@@ -38,6 +40,8 @@ export function bindViewKeys(viewer, target) {
     }
     e.preventDefault();  // arrows and Home would scroll the page
   };
+  const up = (e) => { if (viewer.sceneKey?.('up', e.key).used) e.preventDefault(); };
   target.addEventListener('keydown', handler);
-  return () => target.removeEventListener('keydown', handler);
+  target.addEventListener('keyup', up);
+  return () => { target.removeEventListener('keydown', handler); target.removeEventListener('keyup', up); };
 }

@@ -339,6 +339,16 @@ export class Viewer extends EventTarget {
     });
   }
 
+  // A key for an X3D scene's KeySensors ('down' or 'up', KeyboardEvent.key): { used } says the
+  // scene has one, which then takes the key instead of the view.
+  sceneKey(action, key) {
+    if (!this._scene) return { used: false };
+    const r = this.native.key(action, key, this._now());
+    if (r.redraw) this.invalidate();
+    if (r.active) this._animating = true;
+    return r;
+  }
+
   // Holds an X3D scene's clock at `seconds` (X3D time, since 1970) and draws that moment;
   // null gives the clock back to the page. For tests and recordings.
   setTime(seconds) {

@@ -545,7 +545,7 @@ size_t cartoon_vertices_per_residue(const CartoonOptions& options) {
 }
 
 CartoonOptions cartoon_detail(size_t residues) {
-  static constexpr int kTiers[][2] = {{8, 16}, {8, 12}, {6, 10}, {4, 8}, {4, 6}, {2, 6}};
+  static constexpr int kTiers[][2] = {{8, 16}, {8, 12}, {6, 10}, {4, 8}, {4, 6}, {2, 6}, {2, 4}};
   CartoonOptions o;
   for (const auto& tier : kTiers) {
     o.segments_per_residue = tier[0];

@@ -76,13 +76,15 @@ struct CartoonOptions {
 // * (sides + 1).
 size_t cartoon_vertices_per_residue(const CartoonOptions& options);
 
-// The finest detail, from 8 rings x 16 sides down to 2 x 6, whose tubes for `residues`
-// residues fit in kDetailVertexBudget vertices (the coarsest when none does). Measured by
-// tests/bench/cartoon.cpp: a million-atom assembly (1AON x 17, 136k residues) gets 2 x 6,
-// 21 vertices a residue: 2.93M vertices (70 MB) and 10.0M indices (40 MB); 1AON alone (8k
-// residues) and anything smaller gets 8 x 16, 153 a residue: 1.23M vertices (30 MB) and
-// 6.2M indices (25 MB) for 1AON, 7,006 and 34,848 for 1CRN.
-inline constexpr size_t kDetailVertexBudget = 3'000'000;
+// The finest detail, from 8 rings x 16 sides down to 2 x 4, whose tubes for `residues`
+// residues fit in kDetailVertexBudget vertices (the coarsest when none does). The budget is
+// what the GPU draws every frame, and the one a machine without a GPU (SwiftShader) can turn:
+// at 3M vertices, 1AON x 2 (16k residues, 8 x 16) drew 0.51 fps and its first frame took
+// 4.5 s, where Mol*'s cartoon drew 1.26 fps (tests/browser/bench, Dec 2026). At 600k: 4HHB
+// (574 residues) keeps 8 x 16, 1AON (8k) gets 4 x 8 (45 a residue, 360k vertices), 1AON x 2
+// gets 4 x 6, and a million atoms (1AON x 17, 136k residues) 2 x 4, 15 a residue: 2.0M
+// vertices, the coarsest.
+inline constexpr size_t kDetailVertexBudget = 600'000;
 CartoonOptions cartoon_detail(size_t residues);
 // The same for mol's amino acids and nucleotides of the first model (what is drawn; waters
 // and ligands do not count).

@@ -1,5 +1,5 @@
-// KeySensor in the page's core: Viewer.key (the binding the page's keyboard handler is to
-// call; web/viewer.js does not forward keys yet) drives the sensor, whose isActive, through a
+// KeySensor in the page's core: Viewer.key (the binding the page's keyboard handler calls,
+// keys.js) drives the sensor, whose isActive, through a
 // BooleanFilter and two IntegerTriggers, picks a Switch's red box while a key is held and its
 // green box after the release. The scene is small and hand-written here (ours).
 import { test, before, after } from 'node:test';
@@ -58,5 +58,15 @@ test('a KeySensor sees a key held and released', { timeout: 120000 }, async () =
   // A key X3D has no output for changes nothing.
   const caps = await page.evaluate(() => window.viewer.native.key('down', 'CapsLock', Date.now() / 1000));
   assert.equal(caps.redraw, false);
+  // A real key on the focused view reaches the sensor, and the view does not take it.
+  const camera = await page.evaluate(() => JSON.stringify(window.viewer.camera().orientation));
+  await page.focus('#view');
+  await page.keyboard.down('ArrowLeft');
+  const pressed = await centre();
+  assert.ok(pressed[0] > 150 && pressed[1] < 60, `with ArrowLeft held the box is ${pressed.slice(0, 3)}`);
+  await page.keyboard.up('ArrowLeft');
+  const let_go = await centre();
+  assert.ok(let_go[1] > 150 && let_go[0] < 60, `released, the box is ${let_go.slice(0, 3)}`);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.viewer.camera().orientation)), camera);
   assert.deepEqual(errors, []);
 });

@@ -521,19 +521,23 @@ TEST(Cartoon, MillionAtomsStayWithinTheBound) {
   CartoonOptions o = cartoon_detail(mol);
   TriangleMesh mesh = build_cartoon(mol, ss, o);
   EXPECT_TRUE(mesh.skipped.empty());
-  EXPECT_GT(mesh.vertices.size(), 2'000'000u);
-  EXPECT_LE(mesh.vertices.size(), 3'000'000u);
+  EXPECT_GT(mesh.vertices.size(), 1'500'000u);  // 15 a residue and the caps
+  EXPECT_LE(mesh.vertices.size(), 2'500'000u);
   EXPECT_LE(mesh.indices.size(), 20'000'000u);
   // Every copy's residues are drawn.
   EXPECT_EQ(named_atoms(mesh).size(), size_t(copies) * named_atoms(cartoon(one)).size());
 }
 
 TEST(Cartoon, DetailFallsWithSize) {
-  CartoonOptions small = cartoon_detail(46), big = cartoon_detail(136'000);
+  CartoonOptions small = cartoon_detail(46), mid = cartoon_detail(16'000),
+                 big = cartoon_detail(136'000);
   EXPECT_EQ(small.segments_per_residue, 8);
   EXPECT_EQ(small.sides, 16);
-  EXPECT_LE(cartoon_vertices_per_residue(big) * 136'000, kDetailVertexBudget);
-  EXPECT_LT(cartoon_vertices_per_residue(big), cartoon_vertices_per_residue(small));
+  EXPECT_LE(cartoon_vertices_per_residue(mid) * 16'000, kDetailVertexBudget);  // 1AON x 2
+  EXPECT_LT(cartoon_vertices_per_residue(mid), cartoon_vertices_per_residue(small));
+  // A million atoms fit no tier: the coarsest, 2 rings x 4 sides.
+  EXPECT_EQ(big.segments_per_residue, 2);
+  EXPECT_EQ(big.sides, 4);
 }
 
 }  // namespace
