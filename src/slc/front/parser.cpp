@@ -411,8 +411,8 @@ class Parser {
     // noperspective, buffer, memory or precise qualifiers: they are ordinary names there
     // (vec4 shade(vec4 layout) is valid GLSL ES 1.00). flat stays: ES 1.00 reserves it.
     static const std::unordered_set<std::string_view> kGlsl130 = {
-        "smooth", "noperspective", "precise", "layout", "buffer", "coherent", "readonly",
-        "writeonly"};
+        "smooth", "noperspective", "precise",  "layout",
+        "buffer", "coherent",      "readonly", "writeonly"};
     if (glsl() && module_.glsl_version < 130 && kGlsl130.count(std::string_view(w)) != 0)
       return false;
     return glsl() ? kGlsl.count(std::string_view(w)) != 0 : kCg.count(std::string_view(w)) != 0;
