@@ -416,3 +416,32 @@ test('X_ITE: caffeine.cml wireframe: no errors, each bond half in its atom\'s cl
   assert.ok(x >= MIN_BOND_HALVES * checked && o >= MIN_BOND_HALVES * checked,
             `bond halves in their atom's colour: X_ITE ${x}, ours ${o} of ${checked}; ${odd}`);
 });
+
+// The cartoon export (an IndexedFaceSet with per-vertex normals and colours beside the
+// ligands' InstancedShapes): X_ITE draws it without errors, covering what our renderer covers
+// from the file's Viewpoint, in the chains' several colours.
+test('X_ITE: 4HHB cartoon: no errors, the same cartoon as ours, by chain', { timeout: 240000 }, async (t) => {
+  const x3dFile = path.join(site, '4HHB.cartoon.x3d');
+  execFileSync(cli, ['convert', path.join(data, 'pdb/4HHB.pdb'), '-o', x3dFile, '--profile', 'instanced',
+                     '--style', 'cartoon']);
+  assert.match(readFileSync(x3dFile, 'utf8'), /<Shape DEF='Cartoon'>/);
+  const box = await ours.locator('#view').boundingBox();
+  const width = Math.round(box.width), height = Math.round(box.height);
+  const pictures = await drawBoth(x3dFile, width, height);
+  assert.deepEqual(xiteErrors, [], 'X_ITE console errors');
+  const covered = (img) => {
+    const bg = at(img, 1, 1), out = new Set();
+    for (let y = 2; y < height - 2; y += 3)
+      for (let x = 2; x < width - 2; x += 3)
+        if (colourDistance(at(img, x, y), bg) > FOREGROUND) out.add(`${x},${y}`);
+    return out;
+  };
+  const x = covered(pictures.xite), o = covered(pictures.ours);
+  const both = [...x].filter((k) => o.has(k)).length;
+  t.diagnostic(`4HHB cartoon: ${x.size} covered samples in X_ITE, ${o.size} in ours, ${both} in both`);
+  assert.ok(o.size > 500, `ours covers ${o.size} samples`);
+  assert.ok(both >= 0.9 * Math.max(x.size, o.size), `${both} of ${x.size} / ${o.size} covered in both`);
+  // Chains in their own colours: the covered pixels' brightest channel is not all one.
+  const hues = new Set([...x].map((k) => { const [px, py] = k.split(',').map(Number); const c = at(pictures.xite, px, py); return c.indexOf(Math.max(...c)); }));
+  assert.ok(hues.size >= 2, `X_ITE's cartoon hues: ${[...hues]}`);
+});
