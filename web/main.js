@@ -370,6 +370,7 @@ async function start() {
   styleSelect.addEventListener('change', () => viewer.setStyle(styleSelect.value));
   viewer.addEventListener('style', (e) => { styleSelect.value = e.detail; });
   viewer.addEventListener('load', () => { styleSelect.value = viewer.style; });  // a file's default
+  viewer.addEventListener('visibility', () => { $('summary-shown').textContent = describeShown(viewer); });
   // The cartoon's and surface's opacity, shown while one of them is the style.
   const opacity = $('mesh-opacity'), opacityLabel = $('mesh-opacity-label');
   const meshStyle = () => { opacityLabel.hidden = !['cartoon', 'surface'].includes(viewer.style); };

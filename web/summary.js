@@ -58,6 +58,9 @@ export function describeShown(viewer) {
     ? `; ligands: ${c.ligands.map(([name, n]) => (n > 1 ? `${name} ×${n}` : name)).join(', ')}`
     : '; no ligands';
   if (c.waters) text += `; ${plural(c.waters, 'water')}`;
+  // A protein opens as a cartoon with its waters hidden: say what is not drawn.
+  const hidden = viewer.native?.countAtomFlag?.('hidden') ?? 0;
+  if (hidden > 0) text += ` (${plural(hidden, 'atom')} hidden)`;
   return `${text}.`;
 }
 

@@ -233,7 +233,7 @@ test('the live region says the file, counts, chains, ligands and the picked atom
   const ligands = het.ligands.map(([n, k]) => (k > 1 ? `${n} ×${k}` : n)).join(', ');
   assert.equal(await page.locator('#summary-shown').textContent(),
     `4HHB.pdb: ${loaded.atoms} atoms, ${loaded.bonds} bonds; ${het.chains.length} chains (${het.chains.join(', ')}); ` +
-    `ligands: ${ligands}; ${het.waters} waters.`);
+    `ligands: ${ligands}; ${het.waters} waters (${het.waters} atoms hidden).`);  // opened as a cartoon
   assert.ok(het.waters > 0 && het.ligands.length >= 2, 'the case is real');
   // The atom nearest the viewer: a click at its centre hits it (in an atom style: the protein
   // opened as a cartoon, which draws its residues, not its atoms, and hid its waters).
