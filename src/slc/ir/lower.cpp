@@ -680,7 +680,10 @@ class EntryToGlobals {
             value.kind = mem.type.matrix ? ExprKind::kCast : ExprKind::kConstruct;
             value.type = mem.type;
             value.args.push_back(std::move(zero));
-            if (mem.type.is_scalar()) value = std::move(value.args[0]);
+            if (mem.type.is_scalar()) {
+              Expr inner = std::move(value.args[0]);  // not straight into its own parent, whose
+              value = std::move(inner);               // args die mid-move (ASan: use after free)
+            }
             body->body.push_back(expr_stmt(assign(field, std::move(value))));
           }
           continue;
