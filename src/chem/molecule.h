@@ -92,6 +92,12 @@ enum class ResidueKind : uint8_t {
   Other,        // ligands and unknown residues: bonds by distance
 };
 
+// An amino acid or a nucleotide: what a cartoon and a polymer surface draw.
+inline bool is_polymer(const Residue& r) {
+  auto kind = static_cast<ResidueKind>(r.kind);
+  return kind == ResidueKind::AminoAcid || kind == ResidueKind::Nucleotide;
+}
+
 struct Chain {
   char name[8] = {};   // PDB chainID / mmCIF auth_asym_id
   uint32_t model = 0;  // index into Molecule::models

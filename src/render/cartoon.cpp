@@ -560,10 +560,8 @@ CartoonOptions cartoon_detail(const chem::Molecule& mol) {
   if (!mol.models.empty()) {
     const chem::Model& m = mol.models[0];
     for (uint32_t c = m.chain_begin; c < m.chain_end && c < mol.chains.size(); ++c)
-      for (uint32_t r = mol.chains[c].residue_begin; r < mol.chains[c].residue_end; ++r) {
-        auto kind = chem::ResidueKind(mol.residues[r].kind);
-        polymer += kind == chem::ResidueKind::AminoAcid || kind == chem::ResidueKind::Nucleotide;
-      }
+      for (uint32_t r = mol.chains[c].residue_begin; r < mol.chains[c].residue_end; ++r)
+        polymer += chem::is_polymer(mol.residues[r]);
   }
   return cartoon_detail(polymer);
 }

@@ -67,11 +67,6 @@ uint32_t rainbow(float t) {
   }
 }
 
-bool polymer(const chem::Residue& r) {
-  auto kind = static_cast<chem::ResidueKind>(r.kind);
-  return kind == chem::ResidueKind::AminoAcid || kind == chem::ResidueKind::Nucleotide;
-}
-
 int hex_digit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   if (c >= 'a' && c <= 'f') return c - 'a' + 10;
@@ -167,7 +162,7 @@ std::vector<uint32_t> scheme_colors(const chem::Molecule& mol, ColorScheme schem
     case ColorScheme::kSecondary:
       for (size_t r = 0; r < mol.residues.size(); ++r) {
         const chem::Residue& res = mol.residues[r];
-        if (!polymer(res)) continue;
+        if (!chem::is_polymer(res)) continue;
         chem::Secondary s = r < ss.size() ? ss[r] : chem::Secondary::Coil;
         uint32_t color = chem::is_helix(s)            ? kHelix
                          : chem::is_strand(s)         ? kStrand
@@ -179,11 +174,12 @@ std::vector<uint32_t> scheme_colors(const chem::Molecule& mol, ColorScheme schem
     case ColorScheme::kRainbow:
       for (const chem::Chain& c : mol.chains) {
         uint32_t n = 0;
-        for (uint32_t r = c.residue_begin; r < c.residue_end; ++r) n += polymer(mol.residues[r]);
+        for (uint32_t r = c.residue_begin; r < c.residue_end; ++r)
+          n += chem::is_polymer(mol.residues[r]);
         uint32_t k = 0;
         for (uint32_t r = c.residue_begin; r < c.residue_end; ++r) {
           const chem::Residue& res = mol.residues[r];
-          if (!polymer(res)) continue;
+          if (!chem::is_polymer(res)) continue;
           uint32_t color = rainbow(n > 1 ? float(k) / float(n - 1) : 0.0f);
           ++k;
           std::fill(out.begin() + res.atom_begin, out.begin() + res.atom_end, color);

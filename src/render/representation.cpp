@@ -11,9 +11,15 @@ namespace sx3d::render {
 
 namespace {
 
-bool polymer(const chem::Residue& r) {
-  auto kind = static_cast<chem::ResidueKind>(r.kind);
-  return kind == chem::ResidueKind::AminoAcid || kind == chem::ResidueKind::Nucleotide;
+// Atoms of the first model's amino acids and nucleotides.
+size_t polymer_atoms(const chem::Molecule& mol) {
+  size_t n = 0;
+  if (mol.models.empty()) return 0;
+  const chem::Model& first = mol.models[0];
+  for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
+    for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
+      if (chem::is_polymer(mol.residues[k])) n += mol.residues[k].atom_count();
+  return n;
 }
 
 // Appends b to a, its indices moved past a's vertices.
@@ -52,17 +58,13 @@ Representation build_representation(const chem::Molecule& mol, chem::MeshKind ki
   }
   // One surface per Chain entry (as Mol* draws one per chain), over the polymer residues of
   // the first model: a chain's later run (its waters) holds no polymer and adds nothing.
-  size_t total = 0;
-  for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
-    for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
-      if (polymer(mol.residues[k])) total += mol.residues[k].atom_count();
-  SurfaceOptions options = default_surface_options(total);
+  SurfaceOptions options = default_surface_options(polymer_atoms(mol));
   SurfaceScratch scratch;
   std::vector<uint32_t> atoms;
   for (uint32_t c = first.chain_begin; c < first.chain_end; ++c) {
     atoms.clear();
     for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
-      if (polymer(mol.residues[k]))
+      if (chem::is_polymer(mol.residues[k]))
         for (uint32_t a = mol.residues[k].atom_begin; a < mol.residues[k].atom_end; ++a)
           atoms.push_back(a);
     if (atoms.empty()) continue;
@@ -133,14 +135,7 @@ void mark_mesh_atoms(std::vector<AtomRecord>& atoms, const Representation& r) {
 }
 
 chem::Style default_style(const chem::Molecule& mol) {
-  size_t n = 0;
-  if (!mol.models.empty()) {
-    const chem::Model& first = mol.models[0];
-    for (uint32_t c = first.chain_begin; c < first.chain_end; ++c)
-      for (uint32_t k = mol.chains[c].residue_begin; k < mol.chains[c].residue_end; ++k)
-        if (polymer(mol.residues[k])) n += mol.residues[k].atom_count();
-  }
-  return n > kCartoonAtoms ? chem::Style::kCartoon : chem::Style::kBallAndStick;
+  return polymer_atoms(mol) > kCartoonAtoms ? chem::Style::kCartoon : chem::Style::kBallAndStick;
 }
 
 }  // namespace sx3d::render
