@@ -99,7 +99,7 @@ class MoleculeRenderer {
     int base_color = -1, ka = -1, kd = -1, ks = -1, phong_n = -1, transparency = -1;
     int light_position = -1, draw_pass = -1, radius_params = -1, loq_params = -1;
     int highlight = -1, bond_radius = -1, use_list = -1, draw_look = -1, class_mask = -1;
-    int normal_matrix = -1, use_atom_colors = -1, mesh_opacity = -1;
+    int normal_matrix = -1, use_atom_colors = -1, mesh_opacity = -1, pick_all = -1;
     std::vector<std::pair<int, std::string>> uniforms;  // surface programs: location, type
     std::vector<std::string> names;                     // and name
   };

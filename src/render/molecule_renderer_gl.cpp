@@ -68,6 +68,7 @@ void MoleculeRenderer::locate(Program& p) {
   p.normal_matrix = at("x3d_NormalMatrix");
   p.use_atom_colors = at("useAtomColors");
   p.mesh_opacity = at("meshOpacity");
+  p.pick_all = at("pickAll");
   // The record textures live on fixed units for every program.
   glUseProgram(p.id);
   glUniform1i(at("atomRecords"), kAtomUnit);
@@ -634,7 +635,7 @@ void MoleculeRenderer::render_pick_ids(const Camera& camera, const glm::mat4& pr
   glDisable(GL_BLEND);
   set_common(mesh_pick_, camera, ShadingTable::defaults(), -1);
   glUniformMatrix4fv(mesh_pick_.projection, 1, GL_FALSE, glm::value_ptr(projection));
-  glUniform1i(glGetUniformLocation(mesh_pick_.id, "pickAll"), 1);
+  glUniform1i(mesh_pick_.pick_all, 1);
   glActiveTexture(GL_TEXTURE0 + kAtomUnit);
   glBindTexture(GL_TEXTURE_2D, atom_texture_);
   glActiveTexture(GL_TEXTURE0);

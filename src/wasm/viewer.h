@@ -176,8 +176,9 @@ class Viewer {
   // looks back on the built-in style, and the refusal returned ("" when all compiled).
   std::string prepare_styles();
   // Builds the style's mesh (cartoon, surface) when the style or the molecule changed since,
-  // uploads it and marks the atoms it stands for; nothing for atom styles.
-  void refresh_representation(bool molecule_changed);
+  // uploads it and marks the atoms it stands for; nothing for atom styles. True when it also
+  // applied the colours (a cartoon's default is its own).
+  bool refresh_representation(bool molecule_changed);
   // Recomputes colors_ from color_ops_ and uploads them.
   void apply_colors();
   // Per residue, computed when first asked for after a load or an edit.

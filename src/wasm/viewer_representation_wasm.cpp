@@ -14,10 +14,10 @@ namespace sx3d::wasm {
 
 using emscripten::val;
 
-void Viewer::refresh_representation(bool molecule_changed) {
+bool Viewer::refresh_representation(bool molecule_changed) {
   chem::MeshKind want = render::style_params(style_).mesh;
   bool had = representation_.kind != chem::MeshKind::kNone;
-  if (!molecule_changed && want == representation_.kind) return;
+  if (!molecule_changed && want == representation_.kind) return false;
   make_current();
   auto t0 = std::chrono::steady_clock::now();
   representation_ = want == chem::MeshKind::kNone
@@ -33,11 +33,12 @@ void Viewer::refresh_representation(bool molecule_changed) {
     std::string unused;  // an empty mesh always fits
     molecule_renderer_->upload_mesh(representation_.mesh, unused);
   }
-  if (!had && want == chem::MeshKind::kNone) return;  // no flag was set, none to clear
+  if (!had && want == chem::MeshKind::kNone) return false;  // no flag was set, none to clear
   render::mark_mesh_atoms(geometry_.atoms, representation_);
   std::string unused;  // the same records as shown
   molecule_renderer_->upload(geometry_, unused);
   apply_colors();  // a cartoon's default colours are its own
+  return true;
 }
 
 void Viewer::setMeshOpacity(float opacity) {

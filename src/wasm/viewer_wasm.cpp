@@ -511,8 +511,7 @@ void Viewer::rebuild_molecule_geometry() {
   geometry_ = std::move(geometry);
   grid_stale_ = true;
   secondary_.clear();  // the backbone may have moved
-  refresh_representation(true);
-  if (!color_ops_.empty()) apply_colors();
+  if (!refresh_representation(true) && !color_ops_.empty()) apply_colors();
   camera_.scene_radius =
       std::max(camera_.scene_radius, geometry_.bounds.radius(render::style_params(style_)));
 }
