@@ -5,6 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startServer, launchBrowser } from './harness.js';
+import { sensorSwitchScene } from './lib/sensor_scene.js';
 import { openViewer, pixels, nextFrame } from './lib/page.js';
 
 let server, browser, page, errors;
@@ -15,22 +16,7 @@ before(async () => {
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
-const scene = `<?xml version="1.0" encoding="UTF-8"?>
-<X3D profile='Immersive' version='3.3'><Scene>
-<Background skyColor='0 0 0.4'/><Viewpoint position='0 0 10'/>
-<KeySensor DEF='K'/>
-<BooleanFilter DEF='F'/>
-<IntegerTrigger DEF='RED' integerKey='0'/><IntegerTrigger DEF='GREEN' integerKey='1'/>
-<Switch DEF='S' whichChoice='1'>
-<Shape><Appearance><Material diffuseColor='1 0 0' emissiveColor='0.5 0 0'/></Appearance><Box size='3 3 3'/></Shape>
-<Shape><Appearance><Material diffuseColor='0 1 0' emissiveColor='0 0.5 0'/></Appearance><Box size='3 3 3'/></Shape>
-</Switch>
-<ROUTE fromNode='K' fromField='isActive' toNode='F' toField='set_boolean'/>
-<ROUTE fromNode='F' fromField='inputTrue' toNode='RED' toField='set_boolean'/>
-<ROUTE fromNode='F' fromField='inputNegate' toNode='GREEN' toField='set_boolean'/>
-<ROUTE fromNode='RED' fromField='triggerValue' toNode='S' toField='whichChoice'/>
-<ROUTE fromNode='GREEN' fromField='triggerValue' toNode='S' toField='whichChoice'/>
-</Scene></X3D>`;
+const scene = sensorSwitchScene("<KeySensor DEF='K'/>", 'K');
 
 async function centre() {
   await nextFrame(page);

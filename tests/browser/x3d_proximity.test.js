@@ -5,6 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startServer, launchBrowser } from './harness.js';
+import { sensorSwitchScene } from './lib/sensor_scene.js';
 import { openViewer, pixels, nextFrame, cameraProjector } from './lib/page.js';
 
 let server, browser, page, errors;
@@ -15,22 +16,7 @@ before(async () => {
 });
 after(async () => { await browser?.close(); await server?.stop(); });
 
-const scene = `<?xml version="1.0" encoding="UTF-8"?>
-<X3D profile='Immersive' version='3.3'><Scene>
-<Background skyColor='0 0 0.4'/><Viewpoint position='0 0 10'/>
-<ProximitySensor DEF='P' size='30 30 30'/>
-<BooleanFilter DEF='F'/>
-<IntegerTrigger DEF='RED' integerKey='0'/><IntegerTrigger DEF='GREEN' integerKey='1'/>
-<Switch DEF='S' whichChoice='1'>
-<Shape><Appearance><Material diffuseColor='1 0 0' emissiveColor='0.5 0 0'/></Appearance><Box size='3 3 3'/></Shape>
-<Shape><Appearance><Material diffuseColor='0 1 0' emissiveColor='0 0.5 0'/></Appearance><Box size='3 3 3'/></Shape>
-</Switch>
-<ROUTE fromNode='P' fromField='isActive' toNode='F' toField='set_boolean'/>
-<ROUTE fromNode='F' fromField='inputTrue' toNode='RED' toField='set_boolean'/>
-<ROUTE fromNode='F' fromField='inputNegate' toNode='GREEN' toField='set_boolean'/>
-<ROUTE fromNode='RED' fromField='triggerValue' toNode='S' toField='whichChoice'/>
-<ROUTE fromNode='GREEN' fromField='triggerValue' toNode='S' toField='whichChoice'/>
-</Scene></X3D>`;
+const scene = sensorSwitchScene("<ProximitySensor DEF='P' size='30 30 30'/>", 'P');
 
 async function centre() {
   // A few frames of the page's own loop: it ticks the scene (the sensor reads the camera).
@@ -68,9 +54,8 @@ test('a ProximitySensor follows the camera: red inside, green outside', { timeou
 // VisibilitySensor: a small sensor box at x = 7, out of the first view (which sees about
 // x -4..4 at z = 0), routed as above: the box is green; panned so that both the sensor and the
 // box are in view it turns red; panned back, green again.
-const visibility = scene
-  .replace("<ProximitySensor DEF='P' size='30 30 30'/>",
-    "<Transform translation='7 0 0'><VisibilitySensor DEF='P' size='1 1 1'/></Transform>");
+const visibility = sensorSwitchScene(
+  "<Transform translation='7 0 0'><VisibilitySensor DEF='P' size='1 1 1'/></Transform>", 'P');
 
 async function boxColour() {
   for (let i = 0; i < 3; i++) await nextFrame(page);
